@@ -1,0 +1,304 @@
+//! Euler angles in all 24 conventions, to and from rotations.
+//!
+//! A sequence is written as in SciPy: three letters from `x`, `y`, `z`, no
+//! two neighbours equal. UPPERCASE is intrinsic (each rotation about the
+//! body's axes as already rotated), lowercase is extrinsic (about the fixed
+//! axes). That gives 6 Tait-Bryan sequences (`XYZ`, `ZYX`, ...: three
+//! different axes) and 6 proper ones (`ZXZ`, `YXY`, ...: first axis = last)
+//! in each frame. Angles are always in sequence order: `ZYX` takes
+//! `[yaw, pitch, roll]`. Intrinsic `ABC` with `[a, b, c]` equals extrinsic
+//! `cba` with `[c, b, a]`: the same three turns, described from the other
+//! frame.
+//!
+//! Quaternion → Euler is Bernardes & Viollet (2022), "Quaternion to Euler
+//! angles conversion: a direct, general and computationally efficient
+//! method", PLoS ONE 17(11) e0276302: one formula for all 24 conventions,
+//! working on the quaternion directly, with every angle from `atan2` of
+//! well-conditioned quantities (no `asin`/`acos`, whose slope is infinite at
+//! gimbal lock), so it is accurate to machine precision right up to the lock.
+
+use std::f64::consts::{FRAC_PI_2, PI};
+use std::fmt;
+use std::str::FromStr;
+
+use glam::DQuat;
+
+use crate::error::{ensure_finite, Error};
+use crate::quaternion::norm_n;
+use crate::rotation::Rotation;
+
+/// Where the middle angle is within this many radians of its singular value
+/// (±π/2 for Tait-Bryan, 0 or π for proper sequences), [`to_euler`] reports
+/// gimbal lock, sets the third angle to 0 and puts the whole remaining
+/// rotation into the first. This is SciPy's rule; the round-trip error it
+/// costs is below 4e-7 rad.
+pub const GIMBAL_LOCK_TOLERANCE: f64 = 1e-7;
+
+/// The 12 axis patterns (0 = x, 1 = y, 2 = z); each exists intrinsic and
+/// extrinsic. Tait-Bryan first, then proper.
+const AXIS_PATTERNS: [[usize; 3]; 12] = [
+    [0, 1, 2],
+    [0, 2, 1],
+    [1, 0, 2],
+    [1, 2, 0],
+    [2, 0, 1],
+    [2, 1, 0],
+    [0, 1, 0],
+    [0, 2, 0],
+    [1, 0, 1],
+    [1, 2, 1],
+    [2, 0, 2],
+    [2, 1, 2],
+];
+
+/// One of the 24 Euler-angle conventions: three axes and whether they are
+/// the body's (intrinsic) or the fixed frame's (extrinsic).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct EulerSequence {
+    axes: [usize; 3],
+    intrinsic: bool,
+}
+
+impl EulerSequence {
+    /// All 24 sequences: the 12 intrinsic ones, then the 12 extrinsic ones,
+    /// Tait-Bryan before proper in each.
+    pub fn all() -> impl Iterator<Item = EulerSequence> {
+        [true, false].into_iter().flat_map(|intrinsic| {
+            AXIS_PATTERNS
+                .into_iter()
+                .map(move |axes| EulerSequence { axes, intrinsic })
+        })
+    }
+
+    /// Reads a sequence such as `"ZYX"` (intrinsic) or `"zxz"` (extrinsic).
+    ///
+    /// # Errors
+    /// [`Error::InvalidSequence`] naming `param` for anything else: a wrong
+    /// length, a letter other than x/y/z, mixed case (`"XyZ"`), or two equal
+    /// neighbours (`"XXY"`).
+    ///
+    /// ```
+    /// use rotkit::EulerSequence;
+    /// let s = EulerSequence::parse("seq", "ZYX").unwrap();
+    /// assert!(s.is_intrinsic() && !s.is_proper());
+    /// assert!(EulerSequence::parse("seq", "XyZ").is_err());
+    /// ```
+    pub fn parse(param: &'static str, text: &str) -> Result<Self, Error> {
+        let invalid = |reason| Error::InvalidSequence {
+            param,
+            seq: text.to_string(),
+            reason,
+        };
+        let bytes = text.as_bytes();
+        if bytes.len() != 3 {
+            return Err(invalid("it must have exactly 3 letters"));
+        }
+        let upper = bytes.iter().all(|b| b.is_ascii_uppercase());
+        let lower = bytes.iter().all(|b| b.is_ascii_lowercase());
+        if !upper && !lower {
+            return Err(invalid(
+                "mixed case: all uppercase is intrinsic, all lowercase extrinsic",
+            ));
+        }
+        let mut axes = [0; 3];
+        for (axis, b) in axes.iter_mut().zip(bytes) {
+            *axis = match b.to_ascii_lowercase() {
+                b'x' => 0,
+                b'y' => 1,
+                b'z' => 2,
+                _ => return Err(invalid("letters must be x, y or z")),
+            };
+        }
+        if axes[0] == axes[1] || axes[1] == axes[2] {
+            return Err(invalid("two neighbouring axes are equal"));
+        }
+        Ok(EulerSequence {
+            axes,
+            intrinsic: upper,
+        })
+    }
+
+    /// For sequences fixed in the code; `axes` must be a valid pattern.
+    pub(crate) const fn from_valid_axes(axes: [usize; 3], intrinsic: bool) -> Self {
+        EulerSequence { axes, intrinsic }
+    }
+
+    /// The axes in sequence order, 0 = x, 1 = y, 2 = z.
+    pub fn axes(self) -> [usize; 3] {
+        self.axes
+    }
+
+    /// Whether the rotations are about the body's own (moving) axes.
+    pub fn is_intrinsic(self) -> bool {
+        self.intrinsic
+    }
+
+    /// Whether the first and last axes are the same (`ZXZ`), as opposed to
+    /// Tait-Bryan (three different axes, `ZYX`).
+    pub fn is_proper(self) -> bool {
+        self.axes[0] == self.axes[2]
+    }
+
+    /// The same three turns described from the other frame: intrinsic `ABC`
+    /// with `[a, b, c]` is extrinsic `cba` with `[c, b, a]`.
+    pub fn reversed(self) -> Self {
+        let [i, j, k] = self.axes;
+        EulerSequence {
+            axes: [k, j, i],
+            intrinsic: !self.intrinsic,
+        }
+    }
+}
+
+impl fmt::Display for EulerSequence {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let letters = if self.intrinsic { *b"XYZ" } else { *b"xyz" };
+        for &a in &self.axes {
+            write!(f, "{}", letters[a] as char)?;
+        }
+        Ok(())
+    }
+}
+
+impl FromStr for EulerSequence {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self, Error> {
+        EulerSequence::parse("seq", s)
+    }
+}
+
+/// Angles from [`to_euler`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EulerAngles {
+    /// In sequence order, radians. First and third in `[-π, π]`; middle in
+    /// `[-π/2, π/2]` (Tait-Bryan) or `[0, π]` (proper).
+    pub angles: [f64; 3],
+    /// True where the middle angle is within [`GIMBAL_LOCK_TOLERANCE`] of its
+    /// singular value; the third angle is then 0.
+    pub gimbal_lock: bool,
+}
+
+/// The rotation by `angle` radians about coordinate axis `axis` (0, 1, 2).
+fn elemental(axis: usize, angle: f64) -> DQuat {
+    let (s, c) = (0.5 * angle).sin_cos();
+    let mut v = [0.0; 3];
+    v[axis] = s;
+    DQuat::from_xyzw(v[0], v[1], v[2], c)
+}
+
+/// The rotation given by Euler angles `angles` (radians, in sequence order)
+/// in convention `seq`: intrinsic `ABC` is `R_A(a) R_B(b) R_C(c)`, extrinsic
+/// `abc` is `R_C(c) R_B(b) R_A(a)`. Any finite angles are accepted.
+///
+/// # Errors
+/// [`Error::NonFinite`] naming `angles`.
+///
+/// ```
+/// use rotkit::{from_euler, EulerSequence};
+/// let zyx: EulerSequence = "ZYX".parse().unwrap();
+/// let r = from_euler(zyx, [45f64.to_radians(), 90f64.to_radians(), 0.0]).unwrap();
+/// let [w, x, y, z] = r.to_quaternion(true);
+/// assert!((w - 0.6532814824381883).abs() < 1e-15 && (x + 0.2705980500730985).abs() < 1e-15);
+/// assert!((y - 0.6532814824381883).abs() < 1e-15 && (z - 0.2705980500730985).abs() < 1e-15);
+/// ```
+pub fn from_euler(seq: EulerSequence, angles: [f64; 3]) -> Result<Rotation, Error> {
+    ensure_finite("angles", &angles)?;
+    let [a, b, c] = [0, 1, 2].map(|n| elemental(seq.axes[n], angles[n]));
+    let q = if seq.intrinsic { a * b * c } else { c * b * a };
+    Ok(Rotation::from_unit(q.normalize()))
+}
+
+/// The Euler angles of `r` in convention `seq` (radians, sequence order),
+/// by Bernardes & Viollet's method. Ranges: first and third in `[-π, π]`,
+/// middle in `[-π/2, π/2]` for Tait-Bryan and `[0, π]` for proper sequences.
+/// At gimbal lock (see [`GIMBAL_LOCK_TOLERANCE`]) the third angle is 0 and
+/// `gimbal_lock` is true.
+///
+/// ```
+/// use rotkit::{to_euler, EulerSequence, Rotation};
+/// // The seed's quaternion typed to 3 decimals is exactly at pitch = 90°.
+/// let r = Rotation::from_quaternion([0.653, -0.271, 0.653, 0.271], true).unwrap();
+/// let e = to_euler(r, "ZYX".parse().unwrap());
+/// assert!(e.gimbal_lock);
+/// let [yaw, pitch, roll] = e.angles.map(f64::to_degrees);
+/// assert_eq!((format!("{yaw:.3}"), pitch, roll), ("45.078".to_string(), 90.0, 0.0));
+/// ```
+pub fn to_euler(r: Rotation, seq: EulerSequence) -> EulerAngles {
+    euler_from_quaternion(r.quat(), seq)
+}
+
+/// Bernardes & Viollet's algorithm on any non-zero quaternion (it is
+/// invariant to scale, so the input need not be normalized).
+pub(crate) fn euler_from_quaternion(q: DQuat, seq: EulerSequence) -> EulerAngles {
+    // The method is stated for extrinsic sequences; an intrinsic one is the
+    // reversed extrinsic sequence with the angles reversed.
+    let ext = if seq.intrinsic { seq.reversed() } else { seq };
+    let [i, j, k0] = ext.axes;
+    let proper = i == k0;
+    let k = if proper { 3 - i - j } else { k0 };
+    // +1 for an even permutation (i, j, k) of (x, y, z), −1 for an odd one.
+    let sign = ((i as i32 - j as i32) * (j as i32 - k as i32) * (k as i32 - i as i32) / 2) as f64;
+    let qv = [q.x, q.y, q.z];
+    let (a, b, c, d) = if proper {
+        (q.w, qv[i], qv[j], qv[k] * sign)
+    } else {
+        // Tait-Bryan: rotate the quaternion by 45° about axis j, which turns
+        // the sequence into a proper one (the common factor 1/√2 cancels).
+        (
+            q.w - qv[j],
+            qv[i] + qv[k] * sign,
+            qv[j] + q.w,
+            qv[k] * sign - qv[i],
+        )
+    };
+    let mut middle = 2.0 * norm_n(&[c, d]).atan2(norm_n(&[a, b]));
+    let half_sum = b.atan2(a);
+    let half_diff = d.atan2(c);
+    let near_zero = middle.abs() <= GIMBAL_LOCK_TOLERANCE;
+    let near_pi = (middle - PI).abs() <= GIMBAL_LOCK_TOLERANCE;
+    let gimbal_lock = near_zero || near_pi;
+    // Angles in the extrinsic frame: first, middle, last.
+    let (mut first, mut last) = if !gimbal_lock {
+        (half_sum - half_diff, half_sum + half_diff)
+    } else {
+        // Only the sum (middle ≈ 0) or the difference (middle ≈ π) of first
+        // and last is determined. The angle returned third is set to 0; in
+        // the extrinsic frame that is `last` for extrinsic sequences and
+        // `first` for intrinsic ones (which are reversed back below).
+        let free = if near_zero {
+            2.0 * half_sum
+        } else {
+            2.0 * half_diff
+        };
+        if seq.intrinsic {
+            (0.0, free)
+        } else if near_zero {
+            (free, 0.0)
+        } else {
+            (-free, 0.0)
+        }
+    };
+    if !proper {
+        last *= sign;
+        middle -= FRAC_PI_2;
+    }
+    if seq.intrinsic {
+        std::mem::swap(&mut first, &mut last);
+    }
+    EulerAngles {
+        // `+ 0.0` turns a −0 (from `0 · sign`) into +0.
+        angles: [wrap(first) + 0.0, middle + 0.0, wrap(last) + 0.0],
+        gimbal_lock,
+    }
+}
+
+/// Brings an angle from `[-2π, 2π]` into `[-π, π]`.
+fn wrap(a: f64) -> f64 {
+    if a > PI {
+        a - 2.0 * PI
+    } else if a < -PI {
+        a + 2.0 * PI
+    } else {
+        a
+    }
+}

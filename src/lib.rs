@@ -1,0 +1,52 @@
+//! # rotkit
+//!
+//! Exact conversions between 3D rotation representations — quaternions,
+//! Euler angles in all 24 conventions, rotation matrices, axis-angle and
+//! rotation vectors — and quaternion algebra, at machine precision
+//! everywhere, gimbal lock included, and honest about bad input.
+//!
+//! ## Conventions
+//! | what | convention |
+//! |---|---|
+//! | rotations | active, right-handed |
+//! | quaternions | `[x, y, z, w]` (scalar last); `scalar_first` reads/writes `[w, x, y, z]`; results canonical (`w > 0`, or where `w = 0` the first non-zero of x, y, z positive) |
+//! | matrices | act on column vectors, `v' = R v`; 9 numbers row-major |
+//! | angles | radians |
+//! | Euler sequences | SciPy syntax: `"ZYX"` intrinsic, `"zyx"` extrinsic; angles in sequence order |
+//! | Euler ranges | first, third in `[-π, π]`; middle in `[-π/2, π/2]` (Tait-Bryan) or `[0, π]` (proper) |
+//! | gimbal lock | middle within [`GIMBAL_LOCK_TOLERANCE`] of singular: third angle = 0, flagged |
+//! | axis-angle | angle in `[0, π]` |
+//!
+//! ```
+//! use rotkit::{from_euler, to_euler, EulerSequence};
+//! let zyx: EulerSequence = "ZYX".parse().unwrap();
+//! let r = from_euler(zyx, [0.1, 0.2, 0.3]).unwrap();
+//! let back = to_euler(r, zyx);
+//! assert!(back.angles.iter().zip([0.1, 0.2, 0.3]).all(|(a, b)| (a - b).abs() < 1e-15));
+//! assert!(!back.gimbal_lock);
+//! ```
+//!
+//! The JavaScript API (built with wasm-pack) is a thin layer over these
+//! functions and exists only in the wasm32 build.
+
+pub mod axis_angle;
+pub mod directx;
+pub mod error;
+pub mod euler;
+pub mod matrix;
+pub mod quaternion;
+pub mod rotation;
+
+#[cfg(target_arch = "wasm32")]
+mod wasm;
+
+pub use axis_angle::{
+    from_axis_angle, from_rotation_vector, to_axis_angle, to_rotation_vector, AxisAngle,
+};
+pub use error::Error;
+pub use euler::{from_euler, to_euler, EulerAngles, EulerSequence, GIMBAL_LOCK_TOLERANCE};
+pub use matrix::{
+    analyze_matrix, from_matrix, to_matrix, MatrixAnalysis, ORTHONORMALITY_TOLERANCE,
+};
+pub use quaternion::Quaternion;
+pub use rotation::Rotation;

@@ -1,0 +1,287 @@
+//! General quaternions (not only unit ones) and their algebra.
+//!
+//! Components are stored scalar-last, `(x, y, z, w)` = `w + x i + y j + z k`,
+//! in a glam [`DQuat`], which provides the Hamilton product. Norms and
+//! normalization are computed here, scaled by the largest component first, so
+//! that `[1e300, 0, 0, 1e300]` and `[1e-300, 0, 0, 0]` neither overflow nor
+//! underflow (glam's `length`/`normalize` do both).
+
+use glam::{DQuat, DVec3};
+
+use crate::error::{ensure_finite, Error};
+
+/// A quaternion `w + x i + y j + z k` with f64 components.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Quaternion(pub DQuat);
+
+impl Quaternion {
+    /// Builds `w + x i + y j + z k`.
+    pub const fn new(x: f64, y: f64, z: f64, w: f64) -> Self {
+        Quaternion(DQuat::from_xyzw(x, y, z, w))
+    }
+
+    /// From `[x, y, z, w]`, or `[w, x, y, z]` when `scalar_first`.
+    pub fn from_array(a: [f64; 4], scalar_first: bool) -> Self {
+        if scalar_first {
+            Self::new(a[1], a[2], a[3], a[0])
+        } else {
+            Self::new(a[0], a[1], a[2], a[3])
+        }
+    }
+
+    /// `[x, y, z, w]`, or `[w, x, y, z]` when `scalar_first`.
+    pub fn to_array(self, scalar_first: bool) -> [f64; 4] {
+        let q = self.0;
+        if scalar_first {
+            [q.w, q.x, q.y, q.z]
+        } else {
+            [q.x, q.y, q.z, q.w]
+        }
+    }
+
+    /// The vector part `(x, y, z)`.
+    pub fn vector(self) -> DVec3 {
+        DVec3::new(self.0.x, self.0.y, self.0.z)
+    }
+
+    /// The scalar part `w`.
+    pub fn scalar(self) -> f64 {
+        self.0.w
+    }
+
+    /// Euclidean norm `√(x² + y² + z² + w²)`, without overflow or underflow.
+    pub fn norm(self) -> f64 {
+        norm4(self.to_array(false))
+    }
+
+    /// The same rotation direction at unit norm.
+    ///
+    /// # Errors
+    /// [`Error::ZeroNorm`] for the zero quaternion, [`Error::NonFinite`] when a
+    /// component is NaN or infinite; both name `param`.
+    pub fn normalize(self, param: &'static str) -> Result<Self, Error> {
+        let a = normalize4(param, self.to_array(false))?;
+        Ok(Self::from_array(a, false))
+    }
+
+    /// Component-wise sum.
+    pub fn add(self, o: Self) -> Self {
+        Quaternion(self.0 + o.0)
+    }
+
+    /// Component-wise difference.
+    pub fn sub(self, o: Self) -> Self {
+        Quaternion(self.0 - o.0)
+    }
+
+    /// Hamilton product `self · o` (as a rotation: `o` first, then `self`).
+    pub fn mul(self, o: Self) -> Self {
+        Quaternion(self.0.mul_quat(o.0))
+    }
+
+    /// Every component times `s`.
+    pub fn scale(self, s: f64) -> Self {
+        Quaternion(self.0 * s)
+    }
+
+    /// `w − x i − y j − z k`.
+    pub fn conjugate(self) -> Self {
+        Quaternion(self.0.conjugate())
+    }
+
+    /// Four-dimensional dot product.
+    pub fn dot(self, o: Self) -> f64 {
+        self.0.dot(o.0)
+    }
+
+    /// Multiplicative inverse `q* / |q|²`, computed as `(q*/|q|)/|q|` so that
+    /// neither tiny nor huge quaternions overflow.
+    ///
+    /// # Errors
+    /// [`Error::ZeroNorm`] for zero, [`Error::NonFinite`] for NaN or infinite.
+    pub fn inverse(self, param: &'static str) -> Result<Self, Error> {
+        ensure_finite(param, &self.to_array(false))?;
+        let n = self.norm();
+        if n == 0.0 {
+            return Err(Error::ZeroNorm { param });
+        }
+        Ok(Quaternion(self.0.conjugate() / n / n))
+    }
+
+    /// Exponential `e^w (cos|v| + v̂ sin|v|)`; `v̂ sin|v|` is computed as
+    /// `v · sin|v|/|v|` with a series near zero, so small vectors keep full
+    /// relative precision.
+    pub fn exp(self) -> Self {
+        let v = self.vector();
+        let t = norm3(v);
+        let ew = self.0.w.exp();
+        let v = v * (ew * sinc(t));
+        Self::new(v.x, v.y, v.z, ew * t.cos())
+    }
+
+    /// Natural logarithm `ln|q| + v̂ atan2(|v|, w)`. For a real negative `q`
+    /// (vector part zero, `w < 0`) the vector part is chosen as `π i`.
+    ///
+    /// # Errors
+    /// [`Error::ZeroNorm`] for zero (its logarithm is −∞), [`Error::NonFinite`]
+    /// for NaN or infinite components.
+    pub fn log(self, param: &'static str) -> Result<Self, Error> {
+        ensure_finite(param, &self.to_array(false))?;
+        let n = self.norm();
+        if n == 0.0 {
+            return Err(Error::ZeroNorm { param });
+        }
+        let v = self.vector();
+        let s = norm3(v);
+        let v = if s == 0.0 {
+            if self.0.w < 0.0 {
+                DVec3::new(std::f64::consts::PI, 0.0, 0.0)
+            } else {
+                DVec3::ZERO
+            }
+        } else {
+            v * (s.atan2(self.0.w) / s)
+        };
+        Ok(Self::new(v.x, v.y, v.z, n.ln()))
+    }
+}
+
+/// `sin(t)/t`, with its Taylor series where the quotient would lose precision
+/// (and at t = 0, where it is 0/0).
+pub(crate) fn sinc(t: f64) -> f64 {
+    if t.abs() < 1e-4 {
+        let t2 = t * t;
+        1.0 - t2 / 6.0 + t2 * t2 / 120.0
+    } else {
+        t.sin() / t
+    }
+}
+
+/// Largest absolute value of the components.
+fn max_abs(a: &[f64]) -> f64 {
+    a.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+}
+
+/// Euclidean norm of any short vector, scaled by its largest component so it
+/// never overflows or underflows. NaN in, NaN out.
+pub(crate) fn norm_n(a: &[f64]) -> f64 {
+    if a.iter().any(|v| v.is_nan()) {
+        return f64::NAN;
+    }
+    let m = max_abs(a);
+    if m == 0.0 || m.is_infinite() {
+        return m;
+    }
+    // Inside this range the squares neither overflow nor underflow to zero.
+    if (1e-150..1e150).contains(&m) {
+        return a.iter().map(|v| v * v).sum::<f64>().sqrt();
+    }
+    m * a.iter().map(|v| (v / m) * (v / m)).sum::<f64>().sqrt()
+}
+
+pub(crate) fn norm3(v: DVec3) -> f64 {
+    norm_n(&[v.x, v.y, v.z])
+}
+
+pub(crate) fn norm4(a: [f64; 4]) -> f64 {
+    norm_n(&a)
+}
+
+/// Divides `a` by its norm, scaling by the largest component first.
+///
+/// # Errors
+/// [`Error::NonFinite`] or [`Error::ZeroNorm`], naming `param`.
+pub(crate) fn normalize_n<const N: usize>(
+    param: &'static str,
+    a: [f64; N],
+) -> Result<[f64; N], Error> {
+    ensure_finite(param, &a)?;
+    let m = max_abs(&a);
+    if m == 0.0 {
+        return Err(Error::ZeroNorm { param });
+    }
+    let scaled = a.map(|v| v / m);
+    let n = norm_n(&scaled);
+    Ok(scaled.map(|v| v / n))
+}
+
+pub(crate) fn normalize4(param: &'static str, a: [f64; 4]) -> Result<[f64; 4], Error> {
+    normalize_n(param, a)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn seed_mathematica_product() {
+        // Quaternion[2,1,1,3] ** Quaternion[2,1,1,0] ** Quaternion[1,1,1,1] = Quaternion[-12,4,14,2]
+        let p = Quaternion::from_array([2.0, 1.0, 1.0, 3.0], true)
+            .mul(Quaternion::from_array([2.0, 1.0, 1.0, 0.0], true))
+            .mul(Quaternion::from_array([1.0, 1.0, 1.0, 1.0], true));
+        assert_eq!(p.to_array(true), [-12.0, 4.0, 14.0, 2.0]);
+    }
+
+    #[test]
+    fn norm_neither_overflows_nor_underflows() {
+        assert_eq!(
+            Quaternion::new(1e300, 0.0, 0.0, 1e300).norm(),
+            1e300 * 2f64.sqrt()
+        );
+        assert_eq!(Quaternion::new(1e-300, 0.0, 0.0, 0.0).norm(), 1e-300);
+        assert_eq!(Quaternion::new(5e-324, 0.0, 0.0, 0.0).norm(), 5e-324);
+        let n = Quaternion::new(1e300, 0.0, 0.0, 1e300)
+            .normalize("q")
+            .unwrap();
+        assert!((n.0.x - std::f64::consts::FRAC_1_SQRT_2).abs() < 2e-16);
+        assert_eq!(
+            Quaternion::new(5e-324, 0.0, 0.0, 0.0)
+                .normalize("q")
+                .unwrap()
+                .to_array(false),
+            [1.0, 0.0, 0.0, 0.0]
+        );
+    }
+
+    #[test]
+    fn zero_and_nan_are_errors() {
+        assert_eq!(
+            Quaternion::new(0.0, 0.0, 0.0, 0.0).normalize("q"),
+            Err(Error::ZeroNorm { param: "q" })
+        );
+        assert_eq!(
+            Quaternion::new(f64::NAN, 0.0, 0.0, 1.0).normalize("q"),
+            Err(Error::NonFinite { param: "q" })
+        );
+        assert!(Quaternion::new(0.0, 0.0, 0.0, 0.0).inverse("q").is_err());
+        assert!(Quaternion::new(0.0, 0.0, 0.0, 0.0).log("q").is_err());
+    }
+
+    #[test]
+    fn inverse_of_general_quaternion() {
+        let q = Quaternion::new(1.0, 2.0, 3.0, 4.0);
+        let p = q.mul(q.inverse("q").unwrap());
+        for (a, b) in p.to_array(false).iter().zip([0.0, 0.0, 0.0, 1.0]) {
+            assert!((a - b).abs() < 1e-15, "{p:?}");
+        }
+    }
+
+    #[test]
+    fn exp_log_inverse_pair() {
+        let q = Quaternion::new(0.3, -0.2, 0.5, 1.7);
+        let back = q.log("q").unwrap().exp();
+        for (a, b) in back.to_array(false).iter().zip(q.to_array(false)) {
+            assert!((a - b).abs() < 1e-15, "{back:?}");
+        }
+        // exp(θ/2 · i) is the rotation by θ about x.
+        let e = Quaternion::new(0.25, 0.0, 0.0, 0.0).exp();
+        assert!((e.0.x - 0.25f64.sin()).abs() < 1e-17 && (e.0.w - 0.25f64.cos()).abs() < 1e-17);
+        // Tiny vector parts keep relative precision.
+        let t = Quaternion::new(1e-20, 0.0, 0.0, 1.0).log("q").unwrap();
+        assert_eq!(t.0.x, 1e-20);
+        assert_eq!(
+            Quaternion::new(0.0, 0.0, 0.0, -2.0).log("q").unwrap().0.x,
+            std::f64::consts::PI
+        );
+    }
+}

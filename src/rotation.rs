@@ -1,0 +1,191 @@
+//! [`Rotation`]: a 3D rotation stored as a canonical unit quaternion, and
+//! the operations on rotations (composition, inverse, applying to vectors,
+//! distance, interpolation, comparison).
+//!
+//! Conventions, shared by every module: rotations are active and
+//! right-handed; as a matrix a rotation acts on column vectors (`v' = R v`);
+//! quaternions are `[x, y, z, w]` unless `scalar_first`.
+
+use glam::{DQuat, DVec3};
+
+use crate::error::{ensure_finite, Error};
+use crate::quaternion::{norm3, normalize4, Quaternion};
+
+/// A rotation of 3D space. Always holds a unit quaternion in canonical form:
+/// `w > 0`, or where `w = 0`, the first non-zero of `x, y, z` positive, so
+/// each rotation has exactly one stored form.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rotation {
+    q: DQuat,
+}
+
+impl Default for Rotation {
+    fn default() -> Self {
+        Self::IDENTITY
+    }
+}
+
+impl Rotation {
+    /// The rotation that changes nothing.
+    pub const IDENTITY: Rotation = Rotation { q: DQuat::IDENTITY };
+
+    /// From a unit quaternion the caller guarantees is normalized; only the
+    /// sign is made canonical.
+    pub(crate) fn from_unit(q: DQuat) -> Self {
+        Rotation { q: canonical(q) }
+    }
+
+    /// From any non-zero finite quaternion, `[x, y, z, w]` or, with
+    /// `scalar_first`, `[w, x, y, z]`; it is normalized without overflow or
+    /// underflow, so `[1e300, 0, 0, 1e300]` and `[1e-300, 0, 0, 0]` are fine.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] or [`Error::ZeroNorm`] naming `q`.
+    ///
+    /// ```
+    /// use rotkit::Rotation;
+    /// let r = Rotation::from_quaternion([0.0, 0.0, 2.0, 2.0], false).unwrap();
+    /// let [x, y, z, w] = r.to_quaternion(false);
+    /// assert!((z - 0.5f64.sqrt()).abs() < 2e-16 && (w - 0.5f64.sqrt()).abs() < 2e-16);
+    /// assert_eq!((x, y), (0.0, 0.0));
+    /// ```
+    pub fn from_quaternion(q: [f64; 4], scalar_first: bool) -> Result<Self, Error> {
+        let [x, y, z, w] = Quaternion::from_array(q, scalar_first).to_array(false);
+        let [x, y, z, w] = normalize4("q", [x, y, z, w])?;
+        Ok(Self::from_unit(DQuat::from_xyzw(x, y, z, w)))
+    }
+
+    /// The canonical unit quaternion, `[x, y, z, w]` or, with
+    /// `scalar_first`, `[w, x, y, z]`.
+    pub fn to_quaternion(self, scalar_first: bool) -> [f64; 4] {
+        Quaternion(self.q).to_array(scalar_first)
+    }
+
+    /// The canonical unit quaternion as a glam `DQuat`.
+    pub fn quat(self) -> DQuat {
+        self.q
+    }
+
+    /// `self · other`: the rotation that applies `other` first, then `self`
+    /// (the matrix product `R_self R_other`).
+    pub fn multiply(self, other: Rotation) -> Rotation {
+        // A product of unit quaternions drifts from unit norm by a few ulps;
+        // renormalizing keeps long chains of products exact.
+        let p = self.q.mul_quat(other.q);
+        let n = p.length();
+        Rotation::from_unit(p / n)
+    }
+
+    /// The rotation that undoes this one.
+    pub fn inverse(self) -> Rotation {
+        Rotation::from_unit(self.q.conjugate())
+    }
+
+    /// Rotates the vector `v` (`R v`).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] naming `v`.
+    pub fn apply(self, v: [f64; 3]) -> Result<[f64; 3], Error> {
+        ensure_finite("v", &v)?;
+        Ok(self.q.mul_vec3(DVec3::from_array(v)).to_array())
+    }
+
+    /// The angle of the rotation `self⁻¹ · other`, in `[0, π]`, computed as
+    /// `2·atan2(|vec|, |w|)` so that tiny angles keep full precision (the
+    /// `2·acos(w)` formula loses half the digits near 0).
+    pub fn angle_to(self, other: Rotation) -> f64 {
+        let d = self.q.conjugate().mul_quat(other.q);
+        2.0 * norm3(DVec3::new(d.x, d.y, d.z)).atan2(d.w.abs())
+    }
+
+    /// The rotation a fraction `t` of the way from `self` to `other` along
+    /// the shorter great arc (`t = 0` gives `self`, `t = 1` gives `other`;
+    /// other `t` extrapolate). Computed as `self · (self⁻¹ other)^t` through
+    /// the axis and angle of the relative rotation, which stays accurate for
+    /// nearly equal rotations where the textbook `sin((1−t)θ)/sin θ` form
+    /// divides by almost zero.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] naming `t`.
+    pub fn slerp(self, other: Rotation, t: f64) -> Result<Rotation, Error> {
+        ensure_finite("t", &[t])?;
+        let d = canonical(self.q.conjugate().mul_quat(other.q));
+        let v = DVec3::new(d.x, d.y, d.z);
+        let s = norm3(v);
+        if s == 0.0 {
+            return Ok(self);
+        }
+        let half = s.atan2(d.w) * t;
+        let (sin, cos) = half.sin_cos();
+        let step = v * (sin / s);
+        let step = DQuat::from_xyzw(step.x, step.y, step.z, cos);
+        Ok(self.multiply(Rotation::from_unit(step)))
+    }
+
+    /// Whether the two rotations differ by at most `tol` radians
+    /// ([`Rotation::angle_to`]); `q` and `−q` are the same rotation.
+    pub fn approx_eq(self, other: Rotation, tol: f64) -> bool {
+        self.angle_to(other) <= tol
+    }
+}
+
+/// Makes the sign unique: `w > 0`, or where `w = 0` the first non-zero of
+/// `x, y, z` positive. Also turns `-0.0` components into `+0.0`.
+pub(crate) fn canonical(q: DQuat) -> DQuat {
+    let first_nonzero = [q.w, q.x, q.y, q.z]
+        .into_iter()
+        .find(|c| *c != 0.0)
+        .unwrap_or(1.0);
+    let q = if first_nonzero < 0.0 { -q } else { q };
+    DQuat::from_xyzw(q.x + 0.0, q.y + 0.0, q.z + 0.0, q.w + 0.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn canonical_sign() {
+        let r = Rotation::from_quaternion([0.0, 0.0, 0.0, -1.0], false).unwrap();
+        assert_eq!(r.to_quaternion(false), [0.0, 0.0, 0.0, 1.0]);
+        assert!(r.to_quaternion(false)[0].is_sign_positive());
+        let r = Rotation::from_quaternion([0.0, -1.0, 0.0, 0.0], false).unwrap();
+        assert_eq!(r.to_quaternion(false), [0.0, 1.0, 0.0, 0.0]);
+        let r = Rotation::from_quaternion([-0.0, 0.0, -3.0, 4.0], false).unwrap();
+        assert_eq!(r.to_quaternion(true), [0.8, 0.0, 0.0, -0.6]);
+    }
+
+    #[test]
+    fn multiply_applies_other_first() {
+        let z90 = Rotation::from_quaternion([0.0, 0.0, 1.0, 1.0], false).unwrap();
+        let x90 = Rotation::from_quaternion([1.0, 0.0, 0.0, 1.0], false).unwrap();
+        // x90 takes y to z; then z90 takes z to z. x90 takes z to -y; z90 takes -y to x.
+        let v = z90.multiply(x90).apply([0.0, 0.0, 1.0]).unwrap();
+        assert!(
+            (v[0] - 1.0).abs() < 1e-15 && v[1].abs() < 1e-15 && v[2].abs() < 1e-15,
+            "{v:?}"
+        );
+    }
+
+    #[test]
+    fn angle_to_is_exact_for_tiny_angles() {
+        let a = Rotation::IDENTITY;
+        let b = Rotation::from_quaternion([1e-12, 0.0, 0.0, 1.0], false).unwrap();
+        assert!((a.angle_to(b) - 2e-12).abs() < 1e-27);
+        assert_eq!(a.angle_to(a), 0.0);
+        let flip = Rotation::from_quaternion([1.0, 0.0, 0.0, 0.0], false).unwrap();
+        assert!((a.angle_to(flip) - std::f64::consts::PI).abs() < 1e-15);
+    }
+
+    #[test]
+    fn slerp_endpoints_and_midpoint() {
+        let a = Rotation::IDENTITY;
+        let b = Rotation::from_quaternion([0.0, 0.0, 1.0, 1.0], false).unwrap();
+        assert!(a.slerp(b, 0.0).unwrap().angle_to(a) < 1e-16);
+        assert!(a.slerp(b, 1.0).unwrap().angle_to(b) < 1e-15);
+        let mid = a.slerp(b, 0.5).unwrap();
+        assert!((a.angle_to(mid) - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
+        assert!((b.angle_to(mid) - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
+        assert!(a.slerp(b, f64::NAN).is_err());
+    }
+}

@@ -1,0 +1,375 @@
+//! Accuracy of the pure core, measured as the rotation angle between results
+//! (2·atan2(|vec|, |w|) of q1⁻¹q2, never acos), against references computed
+//! independently of the code under test: elemental rotation matrices
+//! multiplied by hand, and exact 180° matrices 2nnᵀ − I.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+use rotkit::{
+    from_axis_angle, from_euler, from_matrix, from_rotation_vector, to_axis_angle, to_euler,
+    to_matrix, to_rotation_vector, EulerSequence, Rotation, GIMBAL_LOCK_TOLERANCE,
+};
+
+/// splitmix64: a tiny seeded generator, so every run tests the same cases.
+struct Rng(u64);
+impl Rng {
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [lo, hi).
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
+    }
+    /// A rotation uniformly distributed over SO(3) (normalized Gaussian-ish
+    /// 4-vector from the Box–Muller transform).
+    fn rotation(&mut self) -> Rotation {
+        let mut g = || {
+            let (u, v) = (self.uniform(1e-300, 1.0), self.uniform(0.0, 2.0 * PI));
+            (-2.0 * u.ln()).sqrt() * v.cos()
+        };
+        Rotation::from_quaternion([g(), g(), g(), g()], false).unwrap()
+    }
+}
+
+/// The angle of q1⁻¹q2 in [0, π], by atan2, from the quaternions alone.
+fn angle_between(a: Rotation, b: Rotation) -> f64 {
+    let [x1, y1, z1, w1] = a.to_quaternion(false);
+    let [x2, y2, z2, w2] = b.to_quaternion(false);
+    // conj(q1) · q2
+    let w = w1 * w2 + x1 * x2 + y1 * y2 + z1 * z2;
+    let x = w1 * x2 - x1 * w2 - y1 * z2 + z1 * y2;
+    let y = w1 * y2 + x1 * z2 - y1 * w2 - z1 * x2;
+    let z = w1 * z2 - x1 * y2 + y1 * x2 - z1 * w2;
+    2.0 * (x * x + y * y + z * z).sqrt().atan2(w.abs())
+}
+
+/// Elemental rotation matrix about axis 0/1/2, written out by hand.
+fn elemental_matrix(axis: usize, t: f64) -> [[f64; 3]; 3] {
+    let (s, c) = t.sin_cos();
+    match axis {
+        0 => [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]],
+        1 => [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]],
+        _ => [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
+    }
+}
+
+fn matmul(a: [[f64; 3]; 3], b: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    let mut m = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            m[i][j] = (0..3).map(|k| a[i][k] * b[k][j]).sum();
+        }
+    }
+    m
+}
+
+fn flat(m: [[f64; 3]; 3]) -> [f64; 9] {
+    [
+        m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2],
+    ]
+}
+
+fn check_ranges(seq: EulerSequence, angles: [f64; 3]) {
+    let [a, b, c] = angles;
+    assert!(
+        (-PI..=PI).contains(&a) && (-PI..=PI).contains(&c),
+        "{seq} {angles:?}"
+    );
+    if seq.is_proper() {
+        assert!((0.0..=PI).contains(&b), "{seq} {angles:?}");
+    } else {
+        assert!((-FRAC_PI_2..=FRAC_PI_2).contains(&b), "{seq} {angles:?}");
+    }
+}
+
+#[test]
+fn all_24_sequences_parse_and_print() {
+    let names: Vec<String> = EulerSequence::all().map(|s| s.to_string()).collect();
+    assert_eq!(names.len(), 24);
+    for n in &names {
+        assert_eq!(&EulerSequence::parse("seq", n).unwrap().to_string(), n);
+    }
+    for bad in [
+        "XyZ", "XXY", "abc", "ZYXZ", "ZY", "", "xYx", "zzx", "XYY", "xyw", "ΖYX",
+    ] {
+        assert!(EulerSequence::parse("seq", bad).is_err(), "{bad}");
+    }
+}
+
+#[test]
+fn from_euler_equals_the_product_of_elemental_rotations() {
+    let mut rng = Rng(1);
+    for seq in EulerSequence::all() {
+        for _ in 0..200 {
+            let angles = [0; 3].map(|_| rng.uniform(-PI, PI));
+            let [m0, m1, m2] = [0, 1, 2].map(|n| elemental_matrix(seq.axes()[n], angles[n]));
+            // Intrinsic: R_A R_B R_C. Extrinsic: R_C R_B R_A.
+            let m = if seq.is_intrinsic() {
+                matmul(matmul(m0, m1), m2)
+            } else {
+                matmul(matmul(m2, m1), m0)
+            };
+            let expected = from_matrix(flat(m), false).unwrap();
+            let got = from_euler(seq, angles).unwrap();
+            assert!(angle_between(expected, got) <= 4e-15, "{seq} {angles:?}");
+        }
+    }
+}
+
+#[test]
+fn intrinsic_zyx_is_extrinsic_xyz_reversed() {
+    let zyx = EulerSequence::parse("seq", "ZYX").unwrap();
+    let xyz = EulerSequence::parse("seq", "xyz").unwrap();
+    let a = from_euler(zyx, [0.3, -0.5, 1.1]).unwrap();
+    let b = from_euler(xyz, [1.1, -0.5, 0.3]).unwrap();
+    assert!(angle_between(a, b) <= 2e-16);
+}
+
+#[test]
+fn round_trip_on_random_rotations() {
+    let mut rng = Rng(2);
+    let mut worst: f64 = 0.0;
+    for seq in EulerSequence::all() {
+        for _ in 0..5000 {
+            let r = rng.rotation();
+            let e = to_euler(r, seq);
+            check_ranges(seq, e.angles);
+            let err = angle_between(r, from_euler(seq, e.angles).unwrap());
+            worst = worst.max(err);
+            assert!(err <= 4e-15, "{seq} {r:?} {e:?} err {err:e}");
+        }
+    }
+    println!("worst random round-trip error: {worst:e} rad");
+}
+
+#[test]
+fn round_trip_toward_gimbal_lock() {
+    let mut rng = Rng(3);
+    let mut worst_outside: f64 = 0.0;
+    let mut worst_inside: f64 = 0.0;
+    for seq in EulerSequence::all() {
+        let singular: &[f64] = if seq.is_proper() {
+            &[0.0, PI]
+        } else {
+            &[-FRAC_PI_2, FRAC_PI_2]
+        };
+        for &s in singular {
+            for k in 1..=16 {
+                let d = 10f64.powi(-k);
+                for middle in [s - d, s + d, s] {
+                    for _ in 0..20 {
+                        let angles = [rng.uniform(-PI, PI), middle, rng.uniform(-PI, PI)];
+                        let r = from_euler(seq, angles).unwrap();
+                        let e = to_euler(r, seq);
+                        check_ranges(seq, e.angles);
+                        let err = angle_between(r, from_euler(seq, e.angles).unwrap());
+                        let distance = (middle - s).abs();
+                        if distance > 2.0 * GIMBAL_LOCK_TOLERANCE {
+                            worst_outside = worst_outside.max(err);
+                            assert!(!e.gimbal_lock, "{seq} {angles:?} {e:?}");
+                            assert!(err <= 4e-15, "{seq} {angles:?} {e:?} err {err:e}");
+                        } else {
+                            worst_inside = worst_inside.max(err);
+                            assert!(err <= 4e-7, "{seq} {angles:?} {e:?} err {err:e}");
+                            if distance < 0.5 * GIMBAL_LOCK_TOLERANCE {
+                                assert!(e.gimbal_lock, "{seq} {angles:?} {e:?}");
+                            }
+                            if e.gimbal_lock {
+                                assert_eq!(e.angles[2], 0.0, "{seq} {angles:?} {e:?}");
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    println!(
+        "worst near-lock error: {worst_outside:e} rad outside the band, {worst_inside:e} inside"
+    );
+}
+
+#[test]
+fn seed_values() {
+    let zyx = EulerSequence::parse("seq", "ZYX").unwrap();
+    // Intrinsic ZYX (45°, 90°, 0°) ↔ (w, x, y, z) = (0.6533, -0.2706, 0.6533, 0.2706).
+    let r = from_euler(zyx, [45f64.to_radians(), 90f64.to_radians(), 0.0]).unwrap();
+    let [w, x, y, z] = r.to_quaternion(true);
+    for (got, want) in [(w, 0.6533), (x, -0.2706), (y, 0.6533), (z, 0.2706)] {
+        assert!((got - want).abs() < 5e-5, "{got} vs {want}");
+    }
+    let e = to_euler(r, zyx);
+    assert!(e.gimbal_lock);
+    assert!(
+        (e.angles[0].to_degrees() - 45.0).abs() < 1e-12 && e.angles[2] == 0.0,
+        "{e:?}"
+    );
+    assert!((e.angles[1] - FRAC_PI_2).abs() < 1e-15);
+    // The quaternion typed to 3 decimals is exactly singular: 45.078°, 90°, 0°.
+    let typed = Rotation::from_quaternion([0.653, -0.271, 0.653, 0.271], true).unwrap();
+    let e = to_euler(typed, zyx);
+    assert!(e.gimbal_lock);
+    assert_eq!(e.angles[1], FRAC_PI_2);
+    assert_eq!(e.angles[2], 0.0);
+    let yaw = e.angles[0].to_degrees();
+    assert!((yaw - 45.078).abs() < 5e-4, "{yaw}");
+    assert!((yaw - 2.0 * (0.271f64 + 0.271).atan2(0.653 + 0.653).to_degrees()).abs() < 1e-12);
+}
+
+#[test]
+fn matrix_round_trip_and_exact_half_turns() {
+    let mut rng = Rng(4);
+    let mut worst: f64 = 0.0;
+    // Exact references: an integer quaternion (a, b, c, d) with n = a²+b²+c²+d²
+    // has the rational matrix (integer entries)/n; each entry is one
+    // correctly rounded division, and the true quaternion is (a, b, c, d)/√n.
+    for _ in 0..20000 {
+        let [a, b, c, d] = [0; 4].map(|_| rng.uniform(-1000.0, 1000.0).round());
+        let n = a * a + b * b + c * c + d * d;
+        if n == 0.0 {
+            continue;
+        }
+        let m = [
+            [
+                a * a + b * b - c * c - d * d,
+                2.0 * (b * c - a * d),
+                2.0 * (b * d + a * c),
+            ],
+            [
+                2.0 * (b * c + a * d),
+                a * a - b * b + c * c - d * d,
+                2.0 * (c * d - a * b),
+            ],
+            [
+                2.0 * (b * d - a * c),
+                2.0 * (c * d + a * b),
+                a * a - b * b - c * c + d * d,
+            ],
+        ]
+        .map(|row| row.map(|e| e / n));
+        let expected = Rotation::from_quaternion([b, c, d, a], false).unwrap();
+        let err = angle_between(expected, from_matrix(flat(m), false).unwrap());
+        worst = worst.max(err);
+        assert!(err <= 1e-15, "{:?} err {err:e}", [a, b, c, d]);
+    }
+    // Round trip through to_matrix, whose own rounding adds to the error.
+    let mut worst_round_trip: f64 = 0.0;
+    for _ in 0..20000 {
+        let r = rng.rotation();
+        let err = angle_between(r, from_matrix(to_matrix(r), false).unwrap());
+        worst_round_trip = worst_round_trip.max(err);
+        assert!(err <= 2e-15, "{r:?} err {err:e}");
+    }
+    println!("worst quaternion → matrix → quaternion error: {worst_round_trip:e} rad");
+    // 180° about n: R = 2nnᵀ − I, trace −1, w = 0.
+    let mut axes: Vec<[f64; 3]> = vec![
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [1.0, 1.0, 0.0],
+        [1.0, 0.0, -1.0],
+        [0.0, 1.0, 1.0],
+        [1.0, 1.0, 1.0],
+        [-1.0, 2.0, 3.0],
+        [1e-8, 0.0, 1.0],
+    ];
+    for _ in 0..2000 {
+        axes.push([
+            rng.uniform(-1.0, 1.0),
+            rng.uniform(-1.0, 1.0),
+            rng.uniform(-1.0, 1.0),
+        ]);
+    }
+    for a in axes {
+        let len = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+        let n = a.map(|c| c / len);
+        let m = [0, 1, 2]
+            .map(|i| [0, 1, 2].map(|j| 2.0 * n[i] * n[j] - if i == j { 1.0 } else { 0.0 }));
+        let got = from_matrix(flat(m), false).unwrap();
+        let expected = Rotation::from_quaternion([n[0], n[1], n[2], 0.0], false).unwrap();
+        let err = angle_between(expected, got);
+        worst = worst.max(err);
+        assert!(err <= 1e-15, "axis {n:?} err {err:e}");
+        assert!((got.angle_to(Rotation::IDENTITY) - PI).abs() <= 1e-15);
+    }
+    println!("worst matrix → quaternion error: {worst:e} rad");
+}
+
+#[test]
+fn matrices_that_are_not_rotations() {
+    let reflection = [-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    let scaling = [2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    assert!(from_matrix(reflection, false).is_err());
+    assert!(from_matrix(reflection, true).is_err());
+    assert!(from_matrix([0.0; 9], true).is_err());
+    assert!(from_matrix(scaling, false).is_err());
+    assert_eq!(from_matrix(scaling, true).unwrap(), Rotation::IDENTITY);
+    // Typed to 3 decimals: 30° about z. Accepted and projected.
+    let typed = [0.866, -0.5, 0.0, 0.5, 0.866, 0.0, 0.0, 0.0, 1.0];
+    let r = from_matrix(typed, false).unwrap();
+    assert!((r.angle_to(Rotation::IDENTITY) - 30f64.to_radians()).abs() < 1e-3);
+    // The projection is the polar factor: for a symmetric perturbation of a
+    // rotation R·(I + εS) the nearest rotation is R itself.
+    let r0 = Rng(5).rotation();
+    let m0 = to_matrix(r0);
+    let s = [[0.3, 0.1, -0.2], [0.1, -0.4, 0.05], [-0.2, 0.05, 0.1]];
+    let rm = [
+        [m0[0], m0[1], m0[2]],
+        [m0[3], m0[4], m0[5]],
+        [m0[6], m0[7], m0[8]],
+    ];
+    let eps = 1e-3;
+    let perturbed = matmul(
+        rm,
+        [0, 1, 2].map(|i| [0, 1, 2].map(|j| if i == j { 1.0 } else { 0.0 } + eps * s[i][j])),
+    );
+    let projected = from_matrix(flat(perturbed), false).unwrap();
+    assert!(
+        angle_between(r0, projected) <= 1e-15,
+        "{:e}",
+        angle_between(r0, projected)
+    );
+    // Badly scaled but positive determinant: still projected with orthonormalize.
+    let stretched = matmul(rm, [[1e6, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1e-6]]);
+    assert!(angle_between(r0, from_matrix(flat(stretched), true).unwrap()) <= 1e-15);
+}
+
+#[test]
+fn axis_angle_and_rotation_vector() {
+    let mut rng = Rng(6);
+    for _ in 0..10000 {
+        let r = rng.rotation();
+        let aa = to_axis_angle(r);
+        assert!((0.0..=PI).contains(&aa.angle));
+        assert!(angle_between(r, from_axis_angle(aa.axis, aa.angle).unwrap()) <= 4e-16 * 4.0);
+        let v = to_rotation_vector(r);
+        assert!(angle_between(r, from_rotation_vector(v).unwrap()) <= 4e-16 * 4.0);
+    }
+    // Tiny rotations keep full relative precision.
+    for t in [1e-3, 1e-5, 1e-8, 1e-10, 1e-15, 1e-20, 1e-300] {
+        let v = to_rotation_vector(from_rotation_vector([t, -2.0 * t, 0.5 * t]).unwrap());
+        for (got, want) in v.iter().zip([t, -2.0 * t, 0.5 * t]) {
+            assert!(
+                ((got - want) / want).abs() <= 4.0 * f64::EPSILON,
+                "{t:e}: {v:?}"
+            );
+        }
+        let aa = to_axis_angle(from_axis_angle([0.0, 0.0, 1.0], t).unwrap());
+        assert!(
+            ((aa.angle - t) / t).abs() <= 4.0 * f64::EPSILON,
+            "{t:e}: {aa:?}"
+        );
+    }
+    // Zero axis: only with a zero angle.
+    assert_eq!(from_axis_angle([0.0; 3], 0.0).unwrap(), Rotation::IDENTITY);
+    assert!(from_axis_angle([0.0; 3], 1.0).is_err());
+    // Half turn (w = 0 exactly): angle π and the canonical axis, whose first
+    // non-zero component is positive.
+    let aa = to_axis_angle(Rotation::from_quaternion([0.0, -1.0, 0.0, 0.0], false).unwrap());
+    assert_eq!(aa.axis, [0.0, 1.0, 0.0]);
+    assert_eq!(aa.angle, PI);
+}
