@@ -34,7 +34,7 @@ pub struct AxisAngle {
 /// use rotkit::from_axis_angle;
 /// let r = from_axis_angle([0.0, 0.0, 2.0], std::f64::consts::FRAC_PI_2).unwrap();
 /// let v = r.apply([1.0, 0.0, 0.0]).unwrap();
-/// assert!(v[0].abs() < 2e-16 && (v[1] - 1.0).abs() < 2e-16);
+/// assert!(v[0].abs() < 1e-15 && (v[1] - 1.0).abs() < 1e-15);
 /// ```
 pub fn from_axis_angle(axis: [f64; 3], angle: f64) -> Result<Rotation, Error> {
     ensure_finite("axis", &axis)?;

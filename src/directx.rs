@@ -45,7 +45,7 @@ pub fn quaternion_multiply(q1: [f64; 4], q2: [f64; 4]) -> Result<[f64; 4], Error
         Quaternion::from_array(q1, false),
         Quaternion::from_array(q2, false),
     );
-    Ok(b.mul(a).to_array(false))
+    Ok((b * a).to_array(false))
 }
 
 /// `XMQuaternionRotationMatrix(m)`: the unit quaternion of a DirectX matrix,

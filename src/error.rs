@@ -53,7 +53,7 @@ impl fmt::Display for Error {
                 write!(f, "{param}: every component must be finite (found NaN or ±Infinity)")
             }
             Error::ZeroNorm { param } => {
-                write!(f, "{param}: has zero norm, so it has no direction or rotation")
+                write!(f, "{param}: is zero (norm 0), which gives no direction and no rotation")
             }
             Error::ZeroAxis { param } => write!(
                 f,
@@ -73,15 +73,17 @@ impl fmt::Display for Error {
                 if *determinant <= 0.0 {
                     write!(
                         f,
-                        "{param}: not a rotation: determinant is {determinant:e} (a rotation has +1; \
-                         a value <= 0 means a reflection or a singular matrix, which no rotation can represent)"
+                        "{param}: not a rotation: its determinant is {} (a rotation has +1; \
+                         a value <= 0 means a reflection or a singular matrix, which no rotation can represent)",
+                        short(*determinant)
                     )
                 } else {
                     write!(
                         f,
-                        "{param}: not a rotation: ‖MᵀM − I‖ = {orthonormality_error:e} exceeds the tolerance {:e}; \
+                        "{param}: not a rotation: ‖MᵀM − I‖ = {} exceeds the tolerance {}; \
                          pass {{ orthonormalize: true }} to use the nearest rotation",
-                        crate::matrix::ORTHONORMALITY_TOLERANCE
+                        short(*orthonormality_error),
+                        short(crate::matrix::ORTHONORMALITY_TOLERANCE)
                     )
                 }
             }
@@ -90,6 +92,16 @@ impl fmt::Display for Error {
 }
 
 impl std::error::Error for Error {}
+
+/// A number as a reader wants it in a message: plain where that is short,
+/// exponent notation where it is very large or small.
+fn short(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e6).contains(&x.abs()) {
+        format!("{}", (x * 1e6).round() / 1e6)
+    } else {
+        format!("{x:.3e}")
+    }
+}
 
 /// Checks that every value is finite, naming `param` if not.
 pub(crate) fn ensure_finite(param: &'static str, values: &[f64]) -> Result<(), Error> {

@@ -37,8 +37,10 @@ pub mod matrix;
 pub mod quaternion;
 pub mod rotation;
 
+/// The JavaScript API (wasm32 builds only); public so that wasm tests can
+/// call it as JavaScript would.
 #[cfg(target_arch = "wasm32")]
-mod wasm;
+pub mod wasm;
 
 pub use axis_angle::{
     from_axis_angle, from_rotation_vector, to_axis_angle, to_rotation_vector, AxisAngle,

@@ -109,7 +109,9 @@ pub fn from_matrix(m: [f64; 9], orthonormalize: bool) -> Result<Rotation, Error>
         determinant,
         orthonormality_error,
     };
-    if !(determinant > 0.0) || (!orthonormalize && orthonormality_error > ORTHONORMALITY_TOLERANCE)
+    if determinant.is_nan()
+        || determinant <= 0.0
+        || (!orthonormalize && orthonormality_error > ORTHONORMALITY_TOLERANCE)
     {
         return Err(refuse);
     }
@@ -169,12 +171,12 @@ fn nearest_rotation(m: DMat3) -> Option<DMat3> {
         return None;
     }
     let mut x = m * (1.0 / scale);
-    if !(x.determinant() > 0.0) {
+    if x.determinant().is_nan() || x.determinant() <= 0.0 {
         return None;
     }
     for _ in 0..100 {
         let det = x.determinant();
-        if !(det > 0.0) || !det.is_finite() {
+        if !det.is_finite() || det <= 0.0 {
             return None;
         }
         let inv_t = x.inverse().transpose();

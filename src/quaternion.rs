@@ -64,26 +64,6 @@ impl Quaternion {
         Ok(Self::from_array(a, false))
     }
 
-    /// Component-wise sum.
-    pub fn add(self, o: Self) -> Self {
-        Quaternion(self.0 + o.0)
-    }
-
-    /// Component-wise difference.
-    pub fn sub(self, o: Self) -> Self {
-        Quaternion(self.0 - o.0)
-    }
-
-    /// Hamilton product `self · o` (as a rotation: `o` first, then `self`).
-    pub fn mul(self, o: Self) -> Self {
-        Quaternion(self.0.mul_quat(o.0))
-    }
-
-    /// Every component times `s`.
-    pub fn scale(self, s: f64) -> Self {
-        Quaternion(self.0 * s)
-    }
-
     /// `w − x i − y j − z k`.
     pub fn conjugate(self) -> Self {
         Quaternion(self.0.conjugate())
@@ -143,6 +123,38 @@ impl Quaternion {
             v * (s.atan2(self.0.w) / s)
         };
         Ok(Self::new(v.x, v.y, v.z, n.ln()))
+    }
+}
+
+impl std::ops::Add for Quaternion {
+    type Output = Quaternion;
+    /// Component-wise sum.
+    fn add(self, o: Self) -> Self {
+        Quaternion(self.0 + o.0)
+    }
+}
+
+impl std::ops::Sub for Quaternion {
+    type Output = Quaternion;
+    /// Component-wise difference.
+    fn sub(self, o: Self) -> Self {
+        Quaternion(self.0 - o.0)
+    }
+}
+
+impl std::ops::Mul for Quaternion {
+    type Output = Quaternion;
+    /// Hamilton product `self · o` (as a rotation: `o` first, then `self`).
+    fn mul(self, o: Self) -> Self {
+        Quaternion(self.0.mul_quat(o.0))
+    }
+}
+
+impl std::ops::Mul<f64> for Quaternion {
+    type Output = Quaternion;
+    /// Every component times `s`.
+    fn mul(self, s: f64) -> Self {
+        Quaternion(self.0 * s)
     }
 }
 
@@ -217,8 +229,8 @@ mod tests {
     fn seed_mathematica_product() {
         // Quaternion[2,1,1,3] ** Quaternion[2,1,1,0] ** Quaternion[1,1,1,1] = Quaternion[-12,4,14,2]
         let p = Quaternion::from_array([2.0, 1.0, 1.0, 3.0], true)
-            .mul(Quaternion::from_array([2.0, 1.0, 1.0, 0.0], true))
-            .mul(Quaternion::from_array([1.0, 1.0, 1.0, 1.0], true));
+            * Quaternion::from_array([2.0, 1.0, 1.0, 0.0], true)
+            * Quaternion::from_array([1.0, 1.0, 1.0, 1.0], true);
         assert_eq!(p.to_array(true), [-12.0, 4.0, 14.0, 2.0]);
     }
 
@@ -260,7 +272,7 @@ mod tests {
     #[test]
     fn inverse_of_general_quaternion() {
         let q = Quaternion::new(1.0, 2.0, 3.0, 4.0);
-        let p = q.mul(q.inverse("q").unwrap());
+        let p = q * q.inverse("q").unwrap();
         for (a, b) in p.to_array(false).iter().zip([0.0, 0.0, 0.0, 1.0]) {
             assert!((a - b).abs() < 1e-15, "{p:?}");
         }

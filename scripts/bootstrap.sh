@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Installs what building and testing rotkit needs, and only what is missing,
+# so a second run takes about a second. `--browser` also makes sure Debian's
+# Chromium is there for the browser tests.
+#
+# Facts about this kind of machine that shape it: the npm `wasm-pack` package
+# downloads a binary from GitHub and fails, so wasm-pack comes from crates.io;
+# wasm-pack downloads wasm-bindgen unless the CLI on PATH matches the crate's
+# exact version, and binaryen unless `wasm-opt` is on PATH (the npm
+# `binaryen` devDependency provides it inside npm scripts);
+# `cargo install wasm-bindgen-cli --locked` fails (a locked dependency is gone
+# from the registry) while the unlocked install works.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+say() { printf 'bootstrap: %s\n' "$*"; }
+
+if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
+  say "adding the wasm32-unknown-unknown target"
+  rustup target add wasm32-unknown-unknown
+fi
+
+if ! command -v wasm-pack >/dev/null 2>&1; then
+  say "installing wasm-pack from crates.io (a few minutes, once)"
+  cargo install wasm-pack
+fi
+
+# The version of the wasm-bindgen crate that Cargo.lock pins.
+bindgen_version=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock)
+if [ -z "$bindgen_version" ]; then
+  say "Cargo.lock names no wasm-bindgen version" >&2
+  exit 1
+fi
+if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$bindgen_version" ]; then
+  say "installing wasm-bindgen-cli $bindgen_version (a few minutes, once)"
+  cargo install wasm-bindgen-cli --version "=$bindgen_version" --force
+fi
+
+# npm dependencies: reinstall only when package-lock.json changed since the
+# last install (npm keeps its own copy in node_modules/.package-lock.json).
+if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
+  say "installing npm dependencies"
+  npm ci --no-audit --no-fund
+fi
+
+if [ "${1:-}" = "--browser" ] && [ ! -x /usr/bin/chromium ]; then
+  say "installing Debian's chromium for the browser tests"
+  if [ "$(id -u)" = 0 ]; then sudo=""; else sudo="sudo"; fi
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq chromium
+fi

@@ -1,0 +1,41 @@
+// Makes wasm-bindgen's generated glue keep rotkit's promise that every bad
+// argument is a TypeError or RangeError naming the parameter:
+// - a method given something that is not the expected class (e.g.
+//   rotation.multiply(null)) throws a plain Error "expected instance of
+//   Rotation"; here it becomes a TypeError that names the parameter;
+// - a call on an object after free() throws a plain Error "null pointer
+//   passed to rust"; here it becomes a TypeError that says what happened.
+// Each replacement must match, so a wasm-bindgen upgrade that changes the
+// glue fails the build instead of silently dropping the fix.
+import { readFileSync, writeFileSync } from 'node:fs';
+
+const file = process.argv[2];
+let glue = readFileSync(file, 'utf8');
+
+function replace(pattern, replacement, what) {
+  const next = glue.replace(pattern, replacement);
+  if (next === glue) {
+    console.error(`patch-glue: ${what} not found in ${file}; update scripts/patch-glue.mjs`);
+    process.exit(1);
+  }
+  glue = next;
+}
+
+replace(/_assertClass\((\w+), (\w+)\);/g, "_assertClass($1, $2, '$1');", 'calls of _assertClass');
+replace(
+  /function _assertClass\(instance, klass\) \{\n\s*if \(!\(instance instanceof klass\)\) \{\n\s*throw new Error\(`expected instance of \$\{klass.name\}`\);\n\s*\}\n\}/,
+  `function _assertClass(instance, klass, param) {
+    if (!(instance instanceof klass)) {
+        const got = instance === null ? 'null' : Array.isArray(instance) ? 'an array' : typeof instance === 'object' ? (instance.constructor && instance.constructor.name) || 'object' : typeof instance;
+        throw new TypeError(\`\${param} must be a \${klass.name}, got \${got}\`);
+    }
+}`,
+  'the _assertClass function',
+);
+replace(
+  /throw new Error\(getStringFromWasm0\(arg0, arg1\)\);/,
+  `const message = getStringFromWasm0(arg0, arg1);
+            throw new TypeError(message === 'null pointer passed to rust' ? 'an object used here (this, or an argument) was freed by free() and cannot be used any more' : message);`,
+  'the wasm-bindgen throw import',
+);
+writeFileSync(file, glue);
