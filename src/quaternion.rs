@@ -74,13 +74,19 @@ impl Quaternion {
         self.0.dot(o.0)
     }
 
-    /// Multiplicative inverse `q* / |q|²`, computed as `(q*/|q|)/|q|` so that
-    /// neither tiny nor huge quaternions overflow.
+    /// Multiplicative inverse `q* / |q|²`. Where `|q|²` is a normal f64 that
+    /// is one correctly rounded division per component; for tiny or huge
+    /// quaternions it is `(q*/|q|)/|q|`, which neither overflows nor
+    /// underflows.
     ///
     /// # Errors
     /// [`Error::ZeroNorm`] for zero, [`Error::NonFinite`] for NaN or infinite.
     pub fn inverse(self, param: &'static str) -> Result<Self, Error> {
         ensure_finite(param, &self.to_array(false))?;
+        let n2 = self.0.dot(self.0);
+        if (1e-300..1e300).contains(&n2) {
+            return Ok(Quaternion(self.0.conjugate() / n2));
+        }
         let n = self.norm();
         if n == 0.0 {
             return Err(Error::ZeroNorm { param });

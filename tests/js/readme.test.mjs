@@ -1,0 +1,60 @@
+// Every ```js example in README.md runs against the built package, and every
+// `console.log(...) // → value` in it prints that value (to the decimals
+// written), so the README cannot drift from the code.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+
+const require = createRequire(import.meta.url);
+const rotkit = require('../../pkg');
+const readme = readFileSync(new URL('../../README.md', import.meta.url), 'utf8');
+const blocks = [...readme.matchAll(/```js\n([\s\S]*?)```/g)].map((m) => m[1]);
+
+/** Leaves of a value in order: numbers, booleans, strings; keys checked on the way. */
+function leaves(value, path = '') {
+  if (ArrayBuffer.isView(value)) value = Array.from(value);
+  if (Array.isArray(value)) return value.flatMap((v, i) => leaves(v, `${path}[${i}]`));
+  if (value !== null && typeof value === 'object') {
+    return Object.keys(value).sort().flatMap((k) => leaves(value[k], `${path}.${k}`));
+  }
+  return [{ path, value }];
+}
+
+/** The number of decimals each number literal in `text` is written with. */
+function decimals(text) {
+  return [...text.matchAll(/-?\d+(?:\.(\d+))?(?:e-?\d+)?/g)].map((m) => (m[1] ? m[1].length : 0));
+}
+
+function checkExpected(actual, expectedText, where) {
+  const expected = (0, eval)(`(${expectedText})`);
+  const got = leaves(actual);
+  const want = leaves(expected);
+  assert.deepEqual(got.map((l) => l.path), want.map((l) => l.path), `${where}: shape of ${expectedText}`);
+  const places = decimals(expectedText.replace(/[a-zA-Z_]\w*(?=\s*:)/g, ''));
+  let n = 0;
+  for (const [i, w] of want.entries()) {
+    const g = got[i].value;
+    if (typeof w.value === 'number') {
+      const tol = 0.5 * 10 ** -places[n++] + 1e-12;
+      assert.ok(Math.abs(g - w.value) <= tol, `${where}: ${w.path} is ${g}, README says ${w.value}`);
+    } else {
+      assert.equal(g, w.value, `${where}: ${w.path}`);
+    }
+  }
+}
+
+test('README has examples', () => assert.ok(blocks.length >= 10, `${blocks.length} blocks`));
+
+for (const [index, code] of blocks.entries()) {
+  test(`README example ${index + 1}`, () => {
+    const logged = [];
+    const fakeConsole = { log: (v) => logged.push(v) };
+    const fakeRequire = (name) => (name === './pkg' ? rotkit : require(name));
+    const run = new Function('require', 'console', 'Rotation', `{\n${code}\n}`);
+    run(fakeRequire, fakeConsole, rotkit.Rotation);
+    const expectations = [...code.matchAll(/console\.log\(.*\);\s*\/\/ → (.*)$/gm)].map((m) => m[1]);
+    assert.equal(logged.length, [...code.matchAll(/console\.log\(/g)].length);
+    for (const [i, text] of expectations.entries()) checkExpected(logged[i], text.trim(), `example ${index + 1} line ${i + 1}`);
+  });
+}
