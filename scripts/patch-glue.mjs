@@ -4,7 +4,8 @@
 //   rotation.multiply(null)) throws a plain Error "expected instance of
 //   Rotation"; here it becomes a TypeError that names the parameter;
 // - a call on an object after free() throws a plain Error "null pointer
-//   passed to rust"; here it becomes a TypeError that says what happened.
+//   passed to rust"; here it becomes a TypeError that says what happened,
+//   naming the parameter where the freed object is an argument.
 // Each replacement must match, so a wasm-bindgen upgrade that changes the
 // glue fails the build instead of silently dropping the fix.
 import { readFileSync, writeFileSync } from 'node:fs';
@@ -28,6 +29,9 @@ replace(
     if (!(instance instanceof klass)) {
         const got = instance === null ? 'null' : Array.isArray(instance) ? 'an array' : typeof instance === 'object' ? (instance.constructor && instance.constructor.name) || 'object' : typeof instance;
         throw new TypeError(\`\${param} must be a \${klass.name}, got \${got}\`);
+    }
+    if (!instance.__wbg_ptr) {
+        throw new TypeError(\`\${param}: this \${klass.name} was freed by free() and cannot be used any more\`);
     }
 }`,
   'the _assertClass function',

@@ -12,7 +12,7 @@ step "cargo test: the pure Rust core"
 cargo test --quiet
 
 step "wasm-pack test --node: the JavaScript binding inside wasm"
-wasm-pack --quiet test --node
+wasm-pack test --node
 
 step "node --test tests/js: the built package as Node users call it"
 bash scripts/build.sh node

@@ -10,15 +10,19 @@
 //! The rotations themselves are the same: `XMMatrixRotationX(θ)` is
 //! rotkit's rotation by θ about x. (DirectX calls this "clockwise looking
 //! along the axis toward the origin", which is the right-handed turn seen
-//! from the other side.) Quaternions are `[x, y, z, w]`. Results are rotkit's
-//! accurate ones, not DirectXMath's float32 ones: the seed prints
-//! `5.96046e-08` where the exact value is 0.
+//! from the other side.) Quaternions are `[x, y, z, w]`, and their sign is
+//! DirectXMath's, not made canonical: `quaternion_rotation_roll_pitch_yaw`
+//! returns its formula's product, `quaternion_rotation_matrix` makes the
+//! component its branch picks positive. Values are f64-accurate, not
+//! DirectXMath's float32: the seed prints `5.96046e-08` for cos 90°, rotkit
+//! 6.1e-17.
 
-use crate::axis_angle::{from_axis_angle, to_axis_angle, AxisAngle};
+use crate::axis_angle::{from_axis_angle, AxisAngle};
 use crate::error::{ensure_finite, Error};
-use crate::euler::{from_euler, EulerSequence};
+use crate::euler::{euler_product, EulerSequence};
+use crate::kernels::sin_cos_f64;
 use crate::matrix::{from_matrix, to_matrix, transpose};
-use crate::quaternion::Quaternion;
+use crate::quaternion::{norm3, Quaternion};
 use crate::rotation::Rotation;
 
 /// DirectX's roll-pitch-yaw: roll (z) first, then pitch (x), then yaw (y),
@@ -54,10 +58,28 @@ pub fn quaternion_multiply(q1: [f64; 4], q2: [f64; 4]) -> Result<[f64; 4], Error
 /// result is normalized and canonical, and a matrix that is no rotation is
 /// refused rather than turned into garbage.
 ///
+/// The sign is DirectXMath's: its branches on the diagonal pick x
+/// (`r33 ≤ 0`, `r22 ≤ r11`), y (`r33 ≤ 0`, `r22 > r11`), z (`r33 > 0`,
+/// `r11 + r22 ≤ 0`) or w, and that component comes out positive (it is at
+/// least 1/2 in magnitude, so the choice is well conditioned).
+///
 /// # Errors
 /// As [`crate::from_matrix`], naming `m`.
 pub fn quaternion_rotation_matrix(m: [f64; 9]) -> Result<[f64; 4], Error> {
-    Ok(from_matrix(transpose(m), false)?.to_quaternion(false))
+    let q = from_matrix(transpose(m), false)?.to_quaternion(false);
+    let (r11, r22, r33) = (m[0], m[4], m[8]);
+    let picked = if r33 <= 0.0 {
+        if r22 - r11 <= 0.0 {
+            0
+        } else {
+            1
+        }
+    } else if r22 + r11 <= 0.0 {
+        2
+    } else {
+        3
+    };
+    Ok(if q[picked] < 0.0 { q.map(|c| -c) } else { q })
 }
 
 /// `XMMatrixRotationQuaternion(q)`: the 4×4 row-vector matrix of a rotation
@@ -66,45 +88,60 @@ pub fn quaternion_rotation_matrix(m: [f64; 9]) -> Result<[f64; 4], Error> {
 /// # Errors
 /// As [`Rotation::from_quaternion`], naming `q`.
 pub fn matrix_rotation_quaternion(q: [f64; 4]) -> Result<[f64; 16], Error> {
-    Ok(to_xm_matrix(to_matrix(Rotation::from_quaternion(
-        q, false,
-    )?)))
+    Ok(to_xm_matrix(to_matrix(Rotation::from_quaternion(q, false)?)))
 }
 
 /// `XMQuaternionRotationRollPitchYaw(pitch, yaw, roll)`: pitch about x, yaw
-/// about y, roll about z, applied roll first, then pitch, then yaw.
+/// about y, roll about z, applied roll first, then pitch, then yaw. The
+/// product `q_yaw · q_pitch · q_roll` exactly as DirectXMath's formula
+/// computes it, sign included (`w` is negative for pitch = 3π/2).
 ///
 /// # Errors
-/// [`Error::NonFinite`] naming `angles` (pitch, yaw, roll).
-pub fn quaternion_rotation_roll_pitch_yaw(
-    pitch: f64,
-    yaw: f64,
-    roll: f64,
-) -> Result<[f64; 4], Error> {
-    Ok(from_euler(ROLL_PITCH_YAW, [yaw, pitch, roll])?.to_quaternion(false))
+/// [`Error::NonFinite`] naming `pitch`, `yaw` or `roll`.
+pub fn quaternion_rotation_roll_pitch_yaw(pitch: f64, yaw: f64, roll: f64) -> Result<[f64; 4], Error> {
+    euler_product(ROLL_PITCH_YAW, roll_pitch_yaw_angles(pitch, yaw, roll)?)
+}
+
+/// `[yaw, pitch, roll]` for intrinsic YXZ, each checked under its own name.
+fn roll_pitch_yaw_angles(pitch: f64, yaw: f64, roll: f64) -> Result<[f64; 3], Error> {
+    ensure_finite("pitch", &[pitch])?;
+    ensure_finite("yaw", &[yaw])?;
+    ensure_finite("roll", &[roll])?;
+    Ok([yaw, pitch, roll])
 }
 
 /// `XMMatrixRotationRollPitchYaw(pitch, yaw, roll)` as a 4×4 row-vector
 /// matrix; see [`quaternion_rotation_roll_pitch_yaw`].
 ///
 /// # Errors
-/// [`Error::NonFinite`] naming `angles`.
+/// [`Error::NonFinite`] naming `pitch`, `yaw` or `roll`.
 pub fn matrix_rotation_roll_pitch_yaw(pitch: f64, yaw: f64, roll: f64) -> Result<[f64; 16], Error> {
-    Ok(to_xm_matrix(to_matrix(from_euler(
-        ROLL_PITCH_YAW,
-        [yaw, pitch, roll],
-    )?)))
+    let q = quaternion_rotation_roll_pitch_yaw(pitch, yaw, roll)?;
+    Ok(to_xm_matrix(to_matrix(Rotation::from_quaternion(q, false)?)))
 }
 
-/// `XMQuaternionToAxisAngle(q)`: axis and angle of a rotation quaternion.
-/// DirectXMath returns the raw vector part as the axis and `2·acos(w)` as
-/// the angle; rotkit returns the unit axis and the accurate angle in
-/// `[0, π]` (what the seed program obtains after `XMVector3Normalize`).
+/// `XMQuaternionToAxisAngle(q)`: axis and angle of a quaternion, without
+/// changing its sign, so the angle is DirectXMath's `2·acos(w)` in
+/// `[0, 2π]` — computed as `2·atan2(|v|, w)`, which is accurate where acos
+/// is not and needs no normalization. DirectXMath returns the raw vector
+/// part as the axis; rotkit returns it normalized (what the seed program
+/// does next with `XMVector3Normalize`), `[1, 0, 0]` where it is zero.
 ///
 /// # Errors
-/// As [`Rotation::from_quaternion`], naming `q`.
+/// [`Error::NonFinite`] or [`Error::ZeroNorm`], naming `q`.
 pub fn quaternion_to_axis_angle(q: [f64; 4]) -> Result<AxisAngle, Error> {
-    Ok(to_axis_angle(Rotation::from_quaternion(q, false)?))
+    let q = Quaternion::from_array(q, false).normalize("q")?;
+    let v = q.vector();
+    let s = norm3(v);
+    let axis = if s == 0.0 {
+        [1.0, 0.0, 0.0]
+    } else {
+        (v / s).to_array()
+    };
+    Ok(AxisAngle {
+        axis,
+        angle: 2.0 * s.atan2(q.scalar()),
+    })
 }
 
 /// `XMMatrixRotationAxis(axis, angle)` as a 4×4 row-vector matrix.
@@ -115,12 +152,28 @@ pub fn matrix_rotation_axis(axis: [f64; 3], angle: f64) -> Result<[f64; 16], Err
     Ok(to_xm_matrix(to_matrix(from_axis_angle(axis, angle)?)))
 }
 
-/// `XMMatrixRotationX(angle)`.
+/// The elemental rotation about coordinate axis `axis` straight from
+/// `sin` and `cos` (so cos 90° is 6.1e-17, not a rounding residue of a
+/// quaternion product), as a DirectX matrix.
+fn elemental(axis: usize, angle: f64) -> Result<[f64; 16], Error> {
+    ensure_finite("angle", &[angle])?;
+    let (s, c) = sin_cos_f64(angle);
+    // Column-vector matrix rows for x, y, z; to_xm_matrix transposes.
+    let m = match axis {
+        0 => [1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c],
+        1 => [c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c],
+        _ => [c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0],
+    };
+    Ok(to_xm_matrix(m))
+}
+
+/// `XMMatrixRotationX(angle)`: `[[1, 0, 0], [0, c, s], [0, −s, c]]` in
+/// DirectX's layout.
 ///
 /// # Errors
 /// [`Error::NonFinite`] naming `angle`.
 pub fn matrix_rotation_x(angle: f64) -> Result<[f64; 16], Error> {
-    matrix_rotation_axis([1.0, 0.0, 0.0], angle)
+    elemental(0, angle)
 }
 
 /// `XMMatrixRotationY(angle)`.
@@ -128,7 +181,7 @@ pub fn matrix_rotation_x(angle: f64) -> Result<[f64; 16], Error> {
 /// # Errors
 /// [`Error::NonFinite`] naming `angle`.
 pub fn matrix_rotation_y(angle: f64) -> Result<[f64; 16], Error> {
-    matrix_rotation_axis([0.0, 1.0, 0.0], angle)
+    elemental(1, angle)
 }
 
 /// `XMMatrixRotationZ(angle)`.
@@ -136,7 +189,7 @@ pub fn matrix_rotation_y(angle: f64) -> Result<[f64; 16], Error> {
 /// # Errors
 /// [`Error::NonFinite`] naming `angle`.
 pub fn matrix_rotation_z(angle: f64) -> Result<[f64; 16], Error> {
-    matrix_rotation_axis([0.0, 0.0, 1.0], angle)
+    elemental(2, angle)
 }
 
 #[cfg(test)]
@@ -154,8 +207,7 @@ mod tests {
         let pitch = 90f64.to_radians();
         let q = quaternion_rotation_roll_pitch_yaw(pitch, 0.0, 0.0).unwrap();
         assert!(close(&q, &[h, 0.0, 0.0, h], 2e-16), "{q:?}");
-        let from_m =
-            quaternion_rotation_matrix([1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0]).unwrap();
+        let from_m = quaternion_rotation_matrix([1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0]).unwrap();
         assert!(close(&from_m, &[h, 0.0, 0.0, h], 2e-16), "{from_m:?}");
         let expected = [
             1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0,
@@ -179,6 +231,24 @@ mod tests {
             1e-15
         ));
         assert!(close(&matrix_rotation_x(pitch).unwrap(), &expected, 1e-15));
+    }
+
+    #[test]
+    fn signs_are_directxmaths() {
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        let three_halves = 1.5 * std::f64::consts::PI;
+        // 270° about x: DirectXMath's formula gives (sin 135°, 0, 0, cos 135°).
+        let q = quaternion_rotation_roll_pitch_yaw(three_halves, 0.0, 0.0).unwrap();
+        assert!(close(&q, &[h, 0.0, 0.0, -h], 2e-16), "{q:?}");
+        // Its matrix picks x (r33 = cos 270° ≤ 0, r22 ≤ r11) and makes it positive.
+        let m = matrix_rotation_x(three_halves).unwrap();
+        let upper = [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]];
+        let q = quaternion_rotation_matrix(upper).unwrap();
+        assert!(close(&q, &[h, 0.0, 0.0, -h], 2e-16), "{q:?}");
+        // And the axis-angle keeps the angle past π.
+        let aa = quaternion_to_axis_angle([h, 0.0, 0.0, -h]).unwrap();
+        assert_eq!(aa.axis, [1.0, 0.0, 0.0]);
+        assert!((aa.angle - three_halves).abs() < 1e-15);
     }
 
     #[test]

@@ -30,6 +30,9 @@ pub enum Error {
         param: &'static str,
         determinant: f64,
         orthonormality_error: f64,
+        /// The determinant's sign, decided on the matrix scaled to unit
+        /// largest entry (`determinant` itself may round to 0 or ±∞).
+        positive_determinant: bool,
     },
 }
 
@@ -50,10 +53,16 @@ impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Error::NonFinite { param } => {
-                write!(f, "{param}: every component must be finite (found NaN or ±Infinity)")
+                write!(
+                    f,
+                    "{param}: every component must be finite (found NaN or ±Infinity)"
+                )
             }
             Error::ZeroNorm { param } => {
-                write!(f, "{param}: is zero (norm 0), which gives no direction and no rotation")
+                write!(
+                    f,
+                    "{param}: is zero (norm 0), which gives no direction and no rotation"
+                )
             }
             Error::ZeroAxis { param } => write!(
                 f,
@@ -69,8 +78,9 @@ impl fmt::Display for Error {
                 param,
                 determinant,
                 orthonormality_error,
+                positive_determinant,
             } => {
-                if *determinant <= 0.0 {
+                if !positive_determinant {
                     write!(
                         f,
                         "{param}: not a rotation: its determinant is {} (a rotation has +1; \

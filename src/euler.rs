@@ -24,7 +24,8 @@ use std::str::FromStr;
 use glam::DQuat;
 
 use crate::error::{ensure_finite, Error};
-use crate::quaternion::norm_n;
+use crate::kernels;
+use crate::lanes::Lanes;
 use crate::rotation::Rotation;
 
 /// Where the middle angle is within this many radians of its singular value
@@ -178,12 +179,44 @@ pub struct EulerAngles {
     pub gimbal_lock: bool,
 }
 
-/// The rotation by `angle` radians about coordinate axis `axis` (0, 1, 2).
-fn elemental(axis: usize, angle: f64) -> DQuat {
-    let (s, c) = (0.5 * angle).sin_cos();
-    let mut v = [0.0; 3];
-    v[axis] = s;
-    DQuat::from_xyzw(v[0], v[1], v[2], c)
+/// What the kernels need to know about a sequence, worked out once per
+/// sequence rather than once per rotation (a batch converts millions with
+/// one plan).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Plan {
+    /// The axes in sequence order.
+    axes: [usize; 3],
+    intrinsic: bool,
+    /// Bernardes–Viollet's axes for the equivalent extrinsic sequence:
+    /// `i` first, `j` middle, `k` the third axis (for proper sequences the
+    /// one not used).
+    i: usize,
+    j: usize,
+    k: usize,
+    proper: bool,
+    /// +1 for an even permutation (i, j, k) of (x, y, z), −1 for odd.
+    sign: f64,
+}
+
+impl EulerSequence {
+    pub(crate) fn plan(self) -> Plan {
+        // The method is stated for extrinsic sequences; an intrinsic one is
+        // the reversed extrinsic sequence with the angles reversed.
+        let ext = if self.intrinsic { self.reversed() } else { self };
+        let [i, j, k0] = ext.axes;
+        let proper = i == k0;
+        let k = if proper { 3 - i - j } else { k0 };
+        let sign = ((i as i32 - j as i32) * (j as i32 - k as i32) * (k as i32 - i as i32) / 2) as f64;
+        Plan {
+            axes: self.axes,
+            intrinsic: self.intrinsic,
+            i,
+            j,
+            k,
+            proper,
+            sign,
+        }
+    }
 }
 
 /// The rotation given by Euler angles `angles` (radians, in sequence order)
@@ -202,10 +235,75 @@ fn elemental(axis: usize, angle: f64) -> DQuat {
 /// assert!((y - 0.6532814824381883).abs() < 1e-15 && (z - 0.2705980500730985).abs() < 1e-15);
 /// ```
 pub fn from_euler(seq: EulerSequence, angles: [f64; 3]) -> Result<Rotation, Error> {
+    let q = euler_product(seq, angles)?;
+    let [x, y, z, w] = unit_canonical(q);
+    Ok(Rotation::from_unit(DQuat::from_xyzw(x, y, z, w)))
+}
+
+/// The quaternion product of the three elemental rotations, as computed
+/// (unit to rounding, sign not made canonical), `[x, y, z, w]`.
+///
+/// # Errors
+/// [`Error::NonFinite`] naming `angles`.
+pub(crate) fn euler_product(seq: EulerSequence, angles: [f64; 3]) -> Result<[f64; 4], Error> {
     ensure_finite("angles", &angles)?;
-    let [a, b, c] = [0, 1, 2].map(|n| elemental(seq.axes[n], angles[n]));
-    let q = if seq.intrinsic { a * b * c } else { c * b * a };
-    Ok(Rotation::from_unit(q.normalize()))
+    Ok(elementals_product(
+        &seq.plan(),
+        angles.map(|a| kernels::sin_cos_f64(0.5 * a)),
+    ))
+}
+
+/// `q_A · q_B · q_C` (intrinsic) or `q_C · q_B · q_A` (extrinsic) from the
+/// sines and cosines of the half angles, `[x, y, z, w]`.
+#[inline(always)]
+pub(crate) fn elementals_product<L: Lanes>(plan: &Plan, half: [(L, L); 3]) -> [L; 4] {
+    let zero = L::splat(0.0);
+    let elemental = |n: usize| {
+        let (s, c) = half[n];
+        let mut q = [zero, zero, zero, c];
+        q[plan.axes[n]] = s;
+        q
+    };
+    let [a, b, c] = [elemental(0), elemental(1), elemental(2)];
+    if plan.intrinsic {
+        hamilton(hamilton(a, b), c)
+    } else {
+        hamilton(hamilton(c, b), a)
+    }
+}
+
+/// Hamilton product of `[x, y, z, w]` quaternions.
+#[inline(always)]
+pub(crate) fn hamilton<L: Lanes>(p: [L; 4], q: [L; 4]) -> [L; 4] {
+    let [px, py, pz, pw] = p;
+    let [qx, qy, qz, qw] = q;
+    [
+        pw * qx + px * qw + py * qz - pz * qy,
+        pw * qy - px * qz + py * qw + pz * qx,
+        pw * qz + px * qy - py * qx + pz * qw,
+        pw * qw - px * qx - py * qy - pz * qz,
+    ]
+}
+
+/// Normalizes a quaternion that is already unit to within rounding and
+/// makes its sign canonical (w > 0, or where w = 0 the first non-zero of
+/// x, y, z positive); −0 becomes +0.
+#[inline(always)]
+pub(crate) fn unit_canonical<L: Lanes>(q: [L; 4]) -> [L; 4] {
+    let [x, y, z, w] = q;
+    let n = (x * x + y * y + z * z + w * w).sqrt();
+    let zero = L::splat(0.0);
+    let neg = |v: L| v.lt(zero);
+    let is0 = |v: L| v.eq(zero);
+    let flip = L::or(
+        neg(w),
+        L::and(
+            is0(w),
+            L::or(neg(x), L::and(is0(x), L::or(neg(y), L::and(is0(y), neg(z))))),
+        ),
+    );
+    let s = L::select(flip, -n, n);
+    [x / s + zero, y / s + zero, z / s + zero, w / s + zero]
 }
 
 /// The Euler angles of `r` in convention `seq` (radians, sequence order),
@@ -224,81 +322,61 @@ pub fn from_euler(seq: EulerSequence, angles: [f64; 3]) -> Result<Rotation, Erro
 /// assert_eq!((format!("{yaw:.3}"), pitch, roll), ("45.078".to_string(), 90.0, 0.0));
 /// ```
 pub fn to_euler(r: Rotation, seq: EulerSequence) -> EulerAngles {
-    euler_from_quaternion(r.quat(), seq)
+    let q = r.quat();
+    let (angles, gimbal_lock) = quaternion_to_euler(&seq.plan(), [q.x, q.y, q.z, q.w]);
+    EulerAngles { angles, gimbal_lock }
 }
 
-/// Bernardes & Viollet's algorithm on any non-zero quaternion (it is
-/// invariant to scale, so the input need not be normalized).
-pub(crate) fn euler_from_quaternion(q: DQuat, seq: EulerSequence) -> EulerAngles {
-    // The method is stated for extrinsic sequences; an intrinsic one is the
-    // reversed extrinsic sequence with the angles reversed.
-    let ext = if seq.intrinsic { seq.reversed() } else { seq };
-    let [i, j, k0] = ext.axes;
-    let proper = i == k0;
-    let k = if proper { 3 - i - j } else { k0 };
-    // +1 for an even permutation (i, j, k) of (x, y, z), −1 for an odd one.
-    let sign = ((i as i32 - j as i32) * (j as i32 - k as i32) * (k as i32 - i as i32) / 2) as f64;
-    let qv = [q.x, q.y, q.z];
-    let (a, b, c, d) = if proper {
-        (q.w, qv[i], qv[j], qv[k] * sign)
+/// Bernardes & Viollet's algorithm on `[x, y, z, w]` lanes. The method is
+/// invariant to scale, so the quaternions need not be normalized, only
+/// non-zero with components within 1e±150 (so that squares stay finite and
+/// normal).
+#[inline(always)]
+pub(crate) fn quaternion_to_euler<L: Lanes>(p: &Plan, q: [L; 4]) -> ([L; 3], L::Mask) {
+    let w = q[3];
+    let (qi, qj) = (q[p.i], q[p.j]);
+    let qk = q[p.k] * L::splat(p.sign);
+    let (a, b, c, d) = if p.proper {
+        (w, qi, qj, qk)
     } else {
         // Tait-Bryan: rotate the quaternion by 45° about axis j, which turns
         // the sequence into a proper one (the common factor 1/√2 cancels).
-        (
-            q.w - qv[j],
-            qv[i] + qv[k] * sign,
-            qv[j] + q.w,
-            qv[k] * sign - qv[i],
-        )
+        (w - qj, qi + qk, qj + w, qk - qi)
     };
-    let mut middle = 2.0 * norm_n(&[c, d]).atan2(norm_n(&[a, b]));
-    let half_sum = b.atan2(a);
-    let half_diff = d.atan2(c);
-    let near_zero = middle.abs() <= GIMBAL_LOCK_TOLERANCE;
-    let near_pi = (middle - PI).abs() <= GIMBAL_LOCK_TOLERANCE;
-    let gimbal_lock = near_zero || near_pi;
-    // Angles in the extrinsic frame: first, middle, last.
-    let (mut first, mut last) = if !gimbal_lock {
-        (half_sum - half_diff, half_sum + half_diff)
+    let two = L::splat(2.0);
+    let middle = two * kernels::atan2(kernels::hypot(c, d), kernels::hypot(a, b));
+    let half_sum = kernels::atan2(b, a);
+    let half_diff = kernels::atan2(d, c);
+    let tol = L::splat(GIMBAL_LOCK_TOLERANCE);
+    let near_zero = middle.abs().le(tol);
+    let near_pi = (middle - L::splat(PI)).abs().le(tol);
+    let lock = L::or(near_zero, near_pi);
+    // At the lock only the sum (middle ≈ 0) or the difference (middle ≈ π)
+    // of first and last is determined. The angle returned third is set to
+    // 0; in the extrinsic frame that is `last` for extrinsic sequences and
+    // `first` for intrinsic ones (which are swapped back below).
+    let free = wrap(L::select(near_zero, two * half_sum, two * half_diff));
+    let zero = L::splat(0.0);
+    let (lock_first, lock_last) = if p.intrinsic {
+        (zero, free)
     } else {
-        // Only the sum (middle ≈ 0) or the difference (middle ≈ π) of first
-        // and last is determined. The angle returned third is set to 0; in
-        // the extrinsic frame that is `last` for extrinsic sequences and
-        // `first` for intrinsic ones (which are reversed back below).
-        let free = if near_zero {
-            2.0 * half_sum
-        } else {
-            2.0 * half_diff
-        };
-        if seq.intrinsic {
-            (0.0, free)
-        } else if near_zero {
-            (free, 0.0)
-        } else {
-            (-free, 0.0)
-        }
+        (L::select(near_zero, free, -free), zero)
     };
-    if !proper {
-        last *= sign;
-        middle -= FRAC_PI_2;
+    let first = L::select(lock, lock_first, wrap(half_sum - half_diff));
+    let mut last = L::select(lock, lock_last, wrap(half_sum + half_diff));
+    let mut middle = middle;
+    if !p.proper {
+        last = last * L::splat(p.sign);
+        middle = middle - L::splat(FRAC_PI_2);
     }
-    if seq.intrinsic {
-        std::mem::swap(&mut first, &mut last);
-    }
-    EulerAngles {
-        // `+ 0.0` turns a −0 (from `0 · sign`) into +0.
-        angles: [wrap(first) + 0.0, middle + 0.0, wrap(last) + 0.0],
-        gimbal_lock,
-    }
+    let (first, last) = if p.intrinsic { (last, first) } else { (first, last) };
+    // `+ 0` turns a −0 (from `0 · sign`) into +0.
+    ([first + zero, middle + zero, last + zero], lock)
 }
 
 /// Brings an angle from `[-2π, 2π]` into `[-π, π]`.
-fn wrap(a: f64) -> f64 {
-    if a > PI {
-        a - 2.0 * PI
-    } else if a < -PI {
-        a + 2.0 * PI
-    } else {
-        a
-    }
+#[inline(always)]
+fn wrap<L: Lanes>(a: L) -> L {
+    let (pi, two_pi) = (L::splat(PI), L::splat(2.0 * PI));
+    L::select(pi.lt(a), a - two_pi, L::select(a.lt(-pi), a + two_pi, a))
 }

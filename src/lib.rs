@@ -33,6 +33,8 @@ pub mod axis_angle;
 pub mod directx;
 pub mod error;
 pub mod euler;
+mod kernels;
+mod lanes;
 pub mod matrix;
 pub mod quaternion;
 pub mod rotation;
@@ -42,13 +44,9 @@ pub mod rotation;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
-pub use axis_angle::{
-    from_axis_angle, from_rotation_vector, to_axis_angle, to_rotation_vector, AxisAngle,
-};
+pub use axis_angle::{from_axis_angle, from_rotation_vector, to_axis_angle, to_rotation_vector, AxisAngle};
 pub use error::Error;
 pub use euler::{from_euler, to_euler, EulerAngles, EulerSequence, GIMBAL_LOCK_TOLERANCE};
-pub use matrix::{
-    analyze_matrix, from_matrix, to_matrix, MatrixAnalysis, ORTHONORMALITY_TOLERANCE,
-};
+pub use matrix::{analyze_matrix, from_matrix, to_matrix, MatrixAnalysis, ORTHONORMALITY_TOLERANCE};
 pub use quaternion::Quaternion;
 pub use rotation::Rotation;

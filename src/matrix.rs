@@ -7,7 +7,7 @@
 use glam::{DMat3, DQuat};
 
 use crate::error::{ensure_finite, Error};
-use crate::quaternion::normalize4;
+use crate::quaternion::{norm_n, normalize4};
 use crate::rotation::Rotation;
 
 /// How far from orthonormal a matrix may be, as `‖MᵀM − I‖_F`, and still be
@@ -65,14 +65,14 @@ pub struct MatrixAnalysis {
 pub fn analyze_matrix(m: [f64; 9]) -> Result<MatrixAnalysis, Error> {
     ensure_finite("m", &m)?;
     let mm = from_row_major(m);
-    let (determinant, orthonormality_error) = measure(mm);
+    let measures = measure(mm);
     let distance = match nearest_rotation(mm) {
         Some(r) => frobenius(mm - r),
         None => f64::NAN,
     };
     Ok(MatrixAnalysis {
-        determinant,
-        orthonormality_error,
+        determinant: measures.determinant,
+        orthonormality_error: measures.orthonormality_error,
         distance,
     })
 }
@@ -103,16 +103,18 @@ pub fn analyze_matrix(m: [f64; 9]) -> Result<MatrixAnalysis, Error> {
 pub fn from_matrix(m: [f64; 9], orthonormalize: bool) -> Result<Rotation, Error> {
     ensure_finite("m", &m)?;
     let mm = from_row_major(m);
-    let (determinant, orthonormality_error) = measure(mm);
+    let Measures {
+        positive,
+        determinant,
+        orthonormality_error,
+    } = measure(mm);
     let refuse = Error::NotRotation {
         param: "m",
         determinant,
         orthonormality_error,
+        positive_determinant: positive,
     };
-    if determinant.is_nan()
-        || determinant <= 0.0
-        || (!orthonormalize && orthonormality_error > ORTHONORMALITY_TOLERANCE)
-    {
+    if !positive || (!orthonormalize && orthonormality_error > ORTHONORMALITY_TOLERANCE) {
         return Err(refuse);
     }
     // Exactly orthonormal input (to rounding) needs no projection, and
@@ -127,36 +129,48 @@ pub fn from_matrix(m: [f64; 9], orthonormalize: bool) -> Result<Rotation, Error>
 
 /// The largest absolute entry.
 fn max_entry(m: DMat3) -> f64 {
-    m.to_cols_array()
-        .iter()
-        .fold(0.0_f64, |a, v| a.max(v.abs()))
+    m.to_cols_array().iter().fold(0.0_f64, |a, v| a.max(v.abs()))
 }
 
-/// `(det M, ‖MᵀM − I‖_F)` for a finite matrix, without overflow turning
-/// either into NaN: the determinant's sign comes from the matrix scaled to
-/// unit largest entry (its magnitude may round to ±∞), and an error that
-/// overflows is +∞.
-fn measure(m: DMat3) -> (f64, f64) {
+/// `m` divided by its largest absolute entry (`None` for the zero matrix).
+/// Rotation-related properties that ignore a positive scale — the sign of
+/// the determinant, the polar factor — are computed on it, out of reach of
+/// overflow and underflow.
+fn unit_scaled(m: DMat3) -> Option<DMat3> {
     let scale = max_entry(m);
-    let determinant = if scale == 0.0 {
+    (scale > 0.0).then(|| DMat3::from_cols_array(&m.to_cols_array().map(|v| v / scale)))
+}
+
+/// What the checks need to know about a finite matrix.
+struct Measures {
+    /// Whether `det M > 0`, decided on the scaled matrix so that neither
+    /// `1e-300 · I` nor `1e300 · I` loses its sign.
+    positive: bool,
+    /// `det M` itself (it may round to 0 or ±∞; only reported).
+    determinant: f64,
+    /// `‖MᵀM − I‖_F`; +∞ where it overflows.
+    orthonormality_error: f64,
+}
+
+fn measure(m: DMat3) -> Measures {
+    let scale = max_entry(m);
+    let scaled_det = unit_scaled(m).map_or(0.0, |u| u.determinant());
+    let determinant = if scaled_det == 0.0 {
         0.0
     } else {
-        let d = (m * (1.0 / scale)).determinant();
-        if d == 0.0 {
-            0.0
-        } else {
-            d * scale * scale * scale
-        }
+        scaled_det * scale * scale * scale
     };
     let error = frobenius(m.transpose() * m - DMat3::IDENTITY);
-    (
+    Measures {
+        positive: scaled_det > 0.0,
         determinant,
-        if error.is_nan() { f64::INFINITY } else { error },
-    )
+        orthonormality_error: if error.is_nan() { f64::INFINITY } else { error },
+    }
 }
 
+/// Frobenius norm, without overflow or underflow.
 fn frobenius(m: DMat3) -> f64 {
-    m.to_cols_array().iter().map(|v| v * v).sum::<f64>().sqrt()
+    norm_n(&m.to_cols_array())
 }
 
 /// The orthogonal polar factor of `m` — the rotation nearest to it in the
@@ -164,13 +178,8 @@ fn frobenius(m: DMat3) -> f64 {
 /// `X ← (γX + (γX)⁻ᵀ)/2`, which converges quadratically for any nonsingular
 /// matrix. `None` where `det m ≤ 0` (then the polar factor is no rotation).
 fn nearest_rotation(m: DMat3) -> Option<DMat3> {
-    // The polar factor does not depend on a positive scale; scaling to
-    // unit largest entry keeps cofactors and determinants in range.
-    let scale = max_entry(m);
-    if scale == 0.0 {
-        return None;
-    }
-    let mut x = m * (1.0 / scale);
+    // The polar factor does not depend on a positive scale.
+    let mut x = unit_scaled(m)?;
     if x.determinant().is_nan() || x.determinant() <= 0.0 {
         return None;
     }
@@ -183,11 +192,7 @@ fn nearest_rotation(m: DMat3) -> Option<DMat3> {
         // Higham's Frobenius-norm scaling, dropped near convergence where it
         // is ≈ 1 and would only add rounding.
         let gamma = (frobenius(inv_t) / frobenius(x)).sqrt();
-        let gamma = if (gamma - 1.0).abs() < 1e-3 {
-            1.0
-        } else {
-            gamma
-        };
+        let gamma = if (gamma - 1.0).abs() < 1e-3 { 1.0 } else { gamma };
         let next = (x * gamma + inv_t * (1.0 / gamma)) * 0.5;
         let step = frobenius(next - x);
         x = next;

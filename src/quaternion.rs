@@ -209,10 +209,7 @@ pub(crate) fn norm4(a: [f64; 4]) -> f64 {
 ///
 /// # Errors
 /// [`Error::NonFinite`] or [`Error::ZeroNorm`], naming `param`.
-pub(crate) fn normalize_n<const N: usize>(
-    param: &'static str,
-    a: [f64; N],
-) -> Result<[f64; N], Error> {
+pub(crate) fn normalize_n<const N: usize>(param: &'static str, a: [f64; N]) -> Result<[f64; N], Error> {
     ensure_finite(param, &a)?;
     let m = max_abs(&a);
     if m == 0.0 {
@@ -248,9 +245,7 @@ mod tests {
         );
         assert_eq!(Quaternion::new(1e-300, 0.0, 0.0, 0.0).norm(), 1e-300);
         assert_eq!(Quaternion::new(5e-324, 0.0, 0.0, 0.0).norm(), 5e-324);
-        let n = Quaternion::new(1e300, 0.0, 0.0, 1e300)
-            .normalize("q")
-            .unwrap();
+        let n = Quaternion::new(1e300, 0.0, 0.0, 1e300).normalize("q").unwrap();
         assert!((n.0.x - std::f64::consts::FRAC_1_SQRT_2).abs() < 2e-16);
         assert_eq!(
             Quaternion::new(5e-324, 0.0, 0.0, 0.0)

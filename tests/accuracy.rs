@@ -7,8 +7,8 @@
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use rotkit::{
-    from_axis_angle, from_euler, from_matrix, from_rotation_vector, to_axis_angle, to_euler,
-    to_matrix, to_rotation_vector, EulerSequence, Rotation, GIMBAL_LOCK_TOLERANCE,
+    from_axis_angle, from_euler, from_matrix, from_rotation_vector, to_axis_angle, to_euler, to_matrix,
+    to_rotation_vector, EulerSequence, Rotation, GIMBAL_LOCK_TOLERANCE,
 };
 
 /// splitmix64: a tiny seeded generator, so every run tests the same cases.
@@ -188,9 +188,7 @@ fn round_trip_toward_gimbal_lock() {
             }
         }
     }
-    println!(
-        "worst near-lock error: {worst_outside:e} rad outside the band, {worst_inside:e} inside"
-    );
+    println!("worst near-lock error: {worst_outside:e} rad outside the band, {worst_inside:e} inside");
 }
 
 #[test]
@@ -287,8 +285,7 @@ fn matrix_round_trip_and_exact_half_turns() {
     for a in axes {
         let len = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
         let n = a.map(|c| c / len);
-        let m = [0, 1, 2]
-            .map(|i| [0, 1, 2].map(|j| 2.0 * n[i] * n[j] - if i == j { 1.0 } else { 0.0 }));
+        let m = [0, 1, 2].map(|i| [0, 1, 2].map(|j| 2.0 * n[i] * n[j] - if i == j { 1.0 } else { 0.0 }));
         let got = from_matrix(flat(m), false).unwrap();
         let expected = Rotation::from_quaternion([n[0], n[1], n[2], 0.0], false).unwrap();
         let err = angle_between(expected, got);
@@ -353,16 +350,10 @@ fn axis_angle_and_rotation_vector() {
     for t in [1e-3, 1e-5, 1e-8, 1e-10, 1e-15, 1e-20, 1e-300] {
         let v = to_rotation_vector(from_rotation_vector([t, -2.0 * t, 0.5 * t]).unwrap());
         for (got, want) in v.iter().zip([t, -2.0 * t, 0.5 * t]) {
-            assert!(
-                ((got - want) / want).abs() <= 4.0 * f64::EPSILON,
-                "{t:e}: {v:?}"
-            );
+            assert!(((got - want) / want).abs() <= 4.0 * f64::EPSILON, "{t:e}: {v:?}");
         }
         let aa = to_axis_angle(from_axis_angle([0.0, 0.0, 1.0], t).unwrap());
-        assert!(
-            ((aa.angle - t) / t).abs() <= 4.0 * f64::EPSILON,
-            "{t:e}: {aa:?}"
-        );
+        assert!(((aa.angle - t) / t).abs() <= 4.0 * f64::EPSILON, "{t:e}: {aa:?}");
     }
     // Zero axis: only with a zero angle.
     assert_eq!(from_axis_angle([0.0; 3], 0.0).unwrap(), Rotation::IDENTITY);

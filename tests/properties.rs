@@ -7,8 +7,8 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use proptest::prelude::*;
 use rotkit::{
-    analyze_matrix, from_axis_angle, from_euler, from_matrix, from_rotation_vector, to_axis_angle,
-    to_euler, to_matrix, to_rotation_vector, EulerSequence, Quaternion, Rotation,
+    analyze_matrix, from_axis_angle, from_euler, from_matrix, from_rotation_vector, to_axis_angle, to_euler,
+    to_matrix, to_rotation_vector, EulerSequence, Quaternion, Rotation,
 };
 
 /// Any f64 at all, from its bits.

@@ -36,19 +36,13 @@ fn error_of(e: JsValue) -> (String, String) {
 fn assert_type_error<T>(r: Result<T, JsValue>, param: &str) {
     let (name, message) = error_of(r.err().expect("an error"));
     assert_eq!(name, "TypeError", "{message}");
-    assert!(
-        message.starts_with(param),
-        "{message:?} should name {param}"
-    );
+    assert!(message.starts_with(param), "{message:?} should name {param}");
 }
 
 fn assert_range_error<T>(r: Result<T, JsValue>, param: &str) {
     let (name, message) = error_of(r.err().expect("an error"));
     assert_eq!(name, "RangeError", "{message}");
-    assert!(
-        message.starts_with(param),
-        "{message:?} should name {param}"
-    );
+    assert!(message.starts_with(param), "{message:?} should name {param}");
 }
 
 #[wasm_bindgen_test]
@@ -58,9 +52,7 @@ fn seed_quaternion_to_zyx_degrees() {
         &opts("scalarFirst", true.into()),
     )
     .unwrap();
-    let e = r
-        .to_euler(&"ZYX".into(), &opts("degrees", true.into()))
-        .unwrap();
+    let e = r.to_euler(&"ZYX".into(), &opts("degrees", true.into())).unwrap();
     let angles: Vec<f64> = Array::from(&Reflect::get(&e, &"angles".into()).unwrap())
         .iter()
         .map(|v| v.as_f64().unwrap())
@@ -68,10 +60,7 @@ fn seed_quaternion_to_zyx_degrees() {
     assert_eq!(format!("{:.3}", angles[0]), "45.078");
     assert_eq!(angles[1], 90.0);
     assert_eq!(angles[2], 0.0);
-    assert_eq!(
-        Reflect::get(&e, &"gimbalLock".into()).unwrap(),
-        JsValue::TRUE
-    );
+    assert_eq!(Reflect::get(&e, &"gimbalLock".into()).unwrap(), JsValue::TRUE);
 }
 
 #[wasm_bindgen_test]
@@ -98,10 +87,7 @@ fn typed_arrays_and_nested_rows_are_accepted() {
 
 #[wasm_bindgen_test]
 fn wrong_types_and_lengths_are_type_errors() {
-    assert_type_error(
-        JsRotation::from_quaternion(&arr(&[1.0, 2.0, 3.0]), &none()),
-        "q",
-    );
+    assert_type_error(JsRotation::from_quaternion(&arr(&[1.0, 2.0, 3.0]), &none()), "q");
     assert_type_error(JsRotation::from_quaternion(&JsValue::NULL, &none()), "q");
     assert_type_error(JsRotation::from_quaternion(&"1,2,3,4".into(), &none()), "q");
     let mixed: JsValue = [
@@ -122,10 +108,7 @@ fn wrong_types_and_lengths_are_type_errors() {
         JsRotation::from_quaternion(&arr(&[0.0, 0.0, 0.0, 1.0]), &opts("scalarFirst", 1.into())),
         "opts.scalarFirst",
     );
-    assert_type_error(
-        JsRotation::from_euler(&5.into(), &arr(&[0.0; 3]), &none()),
-        "seq",
-    );
+    assert_type_error(JsRotation::from_euler(&5.into(), &arr(&[0.0; 3]), &none()), "seq");
     assert_type_error(
         JsRotation::from_euler(&"ZYX".into(), &arr(&[0.0; 2]), &none()),
         "angles",

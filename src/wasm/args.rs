@@ -27,9 +27,7 @@ fn type_name(v: &JsValue) -> String {
     } else if Array::is_array(v) {
         "an array".into()
     } else {
-        v.js_typeof()
-            .as_string()
-            .unwrap_or_else(|| "unknown".into())
+        v.js_typeof().as_string().unwrap_or_else(|| "unknown".into())
     }
 }
 
@@ -53,11 +51,7 @@ fn elements(v: &JsValue) -> Option<Vec<JsValue>> {
     }
     if ArrayBuffer::is_view(v) && !v.is_instance_of::<js_sys::DataView>() {
         let len = Reflect::get(v, &"length".into()).ok()?.as_f64()? as u32;
-        return Some(
-            (0..len)
-                .filter_map(|i| Reflect::get_u32(v, i).ok())
-                .collect(),
-        );
+        return Some((0..len).filter_map(|i| Reflect::get_u32(v, i).ok()).collect());
     }
     None
 }
@@ -121,12 +115,9 @@ pub(crate) fn flag(opts: &JsValue, key: &str) -> Result<bool, JsValue> {
     if value.is_undefined() {
         return Ok(false);
     }
-    value.as_bool().ok_or_else(|| {
-        type_error(format!(
-            "opts.{key} must be a boolean, got {}",
-            type_name(&value)
-        ))
-    })
+    value
+        .as_bool()
+        .ok_or_else(|| type_error(format!("opts.{key} must be a boolean, got {}", type_name(&value))))
 }
 
 /// An optional number: `default` when undefined.

@@ -29,9 +29,8 @@ fn xm_matrix(m: &JsValue) -> Result<[f64; 9], JsValue> {
             full[0], full[1], full[2], full[4], full[5], full[6], full[8], full[9], full[10],
         ]);
     }
-    numbers::<9>(m, "m").map_err(|_| {
-        type_error("m must be 16 numbers (an XMMATRIX, row-major) or 9 (its upper 3×3)".into())
-    })
+    numbers::<9>(m, "m")
+        .map_err(|_| type_error("m must be 16 numbers (an XMMATRIX, row-major) or 9 (its upper 3×3)".into()))
 }
 
 fn angles(pitch: &JsValue, yaw: &JsValue, roll: &JsValue) -> Result<(f64, f64, f64), JsValue> {
@@ -52,8 +51,7 @@ impl DirectX {
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q1: &JsValue,
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q2: &JsValue,
     ) -> Result<Vec<f64>, JsValue> {
-        let r =
-            dx::quaternion_multiply(numbers(q1, "q1")?, numbers(q2, "q2")?).map_err(core_error)?;
+        let r = dx::quaternion_multiply(numbers(q1, "q1")?, numbers(q2, "q2")?).map_err(core_error)?;
         Ok(r.to_vec())
     }
 
@@ -126,8 +124,8 @@ impl DirectX {
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] axis: &JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] angle: &JsValue,
     ) -> Result<Vec<f64>, JsValue> {
-        let m = dx::matrix_rotation_axis(numbers(axis, "axis")?, number(angle, "angle")?)
-            .map_err(core_error)?;
+        let m =
+            dx::matrix_rotation_axis(numbers(axis, "axis")?, number(angle, "angle")?).map_err(core_error)?;
         Ok(m.to_vec())
     }
 

@@ -42,13 +42,12 @@ impl JsQuaternion {
         #[wasm_bindgen(unchecked_param_type = "number")] z: &JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] w: &JsValue,
     ) -> Result<JsQuaternion, JsValue> {
-        let values = [
-            number(x, "x")?,
-            number(y, "y")?,
-            number(z, "z")?,
-            number(w, "w")?,
-        ];
-        Ok(JsQuaternion(checked(values, "q")?))
+        let mut values = [0.0; 4];
+        for (slot, (v, name)) in values.iter_mut().zip([(x, "x"), (y, "y"), (z, "z"), (w, "w")]) {
+            *slot = number(v, name)?;
+            crate::error::ensure_finite(name, &[*slot]).map_err(core_error)?;
+        }
+        Ok(JsQuaternion(Quaternion::from_array(values, false)))
     }
 
     /// From `[x, y, z, w]`, or `[w, x, y, z]` with `{ scalarFirst: true }`.
@@ -136,9 +135,7 @@ impl JsQuaternion {
         if d.is_finite() {
             Ok(d)
         } else {
-            Err(range_error(
-                "dot: the result overflows the range of f64".into(),
-            ))
+            Err(range_error("dot: the result overflows the range of f64".into()))
         }
     }
 

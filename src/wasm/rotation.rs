@@ -4,13 +4,12 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::args::{
-    core_error, flag, from_radians, matrix3, number, numbers, optional_number, string, to_js,
-    to_radians,
+    core_error, flag, from_radians, matrix3, number, numbers, optional_number, string, to_js, to_radians,
 };
 use crate::euler::EulerSequence;
 use crate::{
-    analyze_matrix, from_axis_angle, from_euler, from_matrix, from_rotation_vector, to_axis_angle,
-    to_euler, to_matrix, to_rotation_vector, Rotation,
+    analyze_matrix, from_axis_angle, from_euler, from_matrix, from_rotation_vector, to_axis_angle, to_euler,
+    to_matrix, to_rotation_vector, Rotation,
 };
 
 /// A 3D rotation. Immutable: every method returns a new object. Call
@@ -113,8 +112,7 @@ impl JsRotation {
     /// @example Rotation.fromMatrix([[1, 0, 0], [0, 0, -1], [0, 1, 0]]) // 90° about x
     #[wasm_bindgen(js_name = fromMatrix)]
     pub fn from_matrix(
-        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number> | ArrayLike<number>[]")]
-        m: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number> | ArrayLike<number>[]")] m: &JsValue,
         #[wasm_bindgen(unchecked_param_type = "{ orthonormalize?: boolean }")] opts: &JsValue,
     ) -> Result<JsRotation, JsValue> {
         let orthonormalize = flag(opts, "orthonormalize")?;
@@ -140,9 +138,7 @@ impl JsRotation {
         let degrees = flag(opts, "degrees")?;
         let axis = numbers::<3>(axis, "axis")?;
         let angle = to_radians(number(angle, "angle")?, degrees);
-        from_axis_angle(axis, angle)
-            .map(JsRotation)
-            .map_err(core_error)
+        from_axis_angle(axis, angle).map(JsRotation).map_err(core_error)
     }
 
     /// From a rotation vector: direction = axis, length = angle (radians,

@@ -1,0 +1,219 @@
+//! Arithmetic on one f64 or on two at once (wasm SIMD `f64x2`), behind one
+//! trait, so that every kernel is written once and runs identically — same
+//! operations, same rounding, no fused multiply-add — whether it converts a
+//! single rotation or two lanes of a batch.
+
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// One or more f64 lanes with IEEE arithmetic and lane-wise selection.
+pub(crate) trait Lanes:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
+{
+    /// A lane-wise boolean.
+    type Mask: Copy;
+    fn splat(x: f64) -> Self;
+    fn sqrt(self) -> Self;
+    fn abs(self) -> Self;
+    fn floor(self) -> Self;
+    /// Round to the nearest integer, ties to even.
+    fn round_even(self) -> Self;
+    fn lt(self, o: Self) -> Self::Mask;
+    fn le(self, o: Self) -> Self::Mask;
+    fn eq(self, o: Self) -> Self::Mask;
+    /// Lanes whose sign bit is set (−0 included).
+    fn sign_negative(self) -> Self::Mask;
+    /// `self` with the sign bit of `sign`.
+    fn copysign(self, sign: Self) -> Self;
+    fn and(a: Self::Mask, b: Self::Mask) -> Self::Mask;
+    fn or(a: Self::Mask, b: Self::Mask) -> Self::Mask;
+    /// Lane-wise `m ? a : b`.
+    fn select(m: Self::Mask, a: Self, b: Self) -> Self;
+}
+
+impl Lanes for f64 {
+    type Mask = bool;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn floor(self) -> Self {
+        f64::floor(self)
+    }
+    #[inline(always)]
+    fn round_even(self) -> Self {
+        f64::round_ties_even(self)
+    }
+    #[inline(always)]
+    fn lt(self, o: Self) -> bool {
+        self < o
+    }
+    #[inline(always)]
+    fn le(self, o: Self) -> bool {
+        self <= o
+    }
+    #[inline(always)]
+    fn eq(self, o: Self) -> bool {
+        self == o
+    }
+    #[inline(always)]
+    fn sign_negative(self) -> bool {
+        self.is_sign_negative()
+    }
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        f64::copysign(self, sign)
+    }
+    #[inline(always)]
+    fn and(a: bool, b: bool) -> bool {
+        a & b
+    }
+    #[inline(always)]
+    fn or(a: bool, b: bool) -> bool {
+        a | b
+    }
+    #[inline(always)]
+    fn select(m: bool, a: Self, b: Self) -> Self {
+        if m {
+            a
+        } else {
+            b
+        }
+    }
+}
+
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+pub(crate) use simd::F64x2;
+
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+mod simd {
+    use std::arch::wasm32::*;
+    use std::ops::{Add, Div, Mul, Neg, Sub};
+
+    use super::Lanes;
+
+    /// Two f64 lanes in one wasm `v128`.
+    #[derive(Clone, Copy)]
+    pub(crate) struct F64x2(pub v128);
+
+    impl F64x2 {
+        #[inline(always)]
+        pub(crate) fn new(a: f64, b: f64) -> Self {
+            F64x2(f64x2(a, b))
+        }
+        #[inline(always)]
+        pub(crate) fn lane0(self) -> f64 {
+            f64x2_extract_lane::<0>(self.0)
+        }
+        #[inline(always)]
+        pub(crate) fn lane1(self) -> f64 {
+            f64x2_extract_lane::<1>(self.0)
+        }
+        /// Whether any lane of a mask is set.
+        #[inline(always)]
+        pub(crate) fn any(m: v128) -> bool {
+            v128_any_true(m)
+        }
+    }
+
+    impl Add for F64x2 {
+        type Output = Self;
+        #[inline(always)]
+        fn add(self, o: Self) -> Self {
+            F64x2(f64x2_add(self.0, o.0))
+        }
+    }
+    impl Sub for F64x2 {
+        type Output = Self;
+        #[inline(always)]
+        fn sub(self, o: Self) -> Self {
+            F64x2(f64x2_sub(self.0, o.0))
+        }
+    }
+    impl Mul for F64x2 {
+        type Output = Self;
+        #[inline(always)]
+        fn mul(self, o: Self) -> Self {
+            F64x2(f64x2_mul(self.0, o.0))
+        }
+    }
+    impl Div for F64x2 {
+        type Output = Self;
+        #[inline(always)]
+        fn div(self, o: Self) -> Self {
+            F64x2(f64x2_div(self.0, o.0))
+        }
+    }
+    impl Neg for F64x2 {
+        type Output = Self;
+        #[inline(always)]
+        fn neg(self) -> Self {
+            F64x2(f64x2_neg(self.0))
+        }
+    }
+
+    impl Lanes for F64x2 {
+        type Mask = v128;
+        #[inline(always)]
+        fn splat(x: f64) -> Self {
+            F64x2(f64x2_splat(x))
+        }
+        #[inline(always)]
+        fn sqrt(self) -> Self {
+            F64x2(f64x2_sqrt(self.0))
+        }
+        #[inline(always)]
+        fn abs(self) -> Self {
+            F64x2(f64x2_abs(self.0))
+        }
+        #[inline(always)]
+        fn floor(self) -> Self {
+            F64x2(f64x2_floor(self.0))
+        }
+        #[inline(always)]
+        fn round_even(self) -> Self {
+            F64x2(f64x2_nearest(self.0))
+        }
+        #[inline(always)]
+        fn lt(self, o: Self) -> v128 {
+            f64x2_lt(self.0, o.0)
+        }
+        #[inline(always)]
+        fn le(self, o: Self) -> v128 {
+            f64x2_le(self.0, o.0)
+        }
+        #[inline(always)]
+        fn eq(self, o: Self) -> v128 {
+            f64x2_eq(self.0, o.0)
+        }
+        #[inline(always)]
+        fn sign_negative(self) -> v128 {
+            i64x2_lt(self.0, i64x2_splat(0))
+        }
+        #[inline(always)]
+        fn copysign(self, sign: Self) -> Self {
+            let bit = i64x2_splat(i64::MIN);
+            F64x2(v128_bitselect(sign.0, self.0, bit))
+        }
+        #[inline(always)]
+        fn and(a: v128, b: v128) -> v128 {
+            v128_and(a, b)
+        }
+        #[inline(always)]
+        fn or(a: v128, b: v128) -> v128 {
+            v128_or(a, b)
+        }
+        #[inline(always)]
+        fn select(m: v128, a: Self, b: Self) -> Self {
+            F64x2(v128_bitselect(a.0, b.0, m))
+        }
+    }
+}
