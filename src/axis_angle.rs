@@ -6,11 +6,13 @@
 //! `2·acos(w)` would lose half the digits (and glam's `to_axis_angle` drops
 //! angles below 2e-8 altogether).
 
-use glam::{DQuat, DVec3};
+use glam::DQuat;
 
 use crate::error::{ensure_finite, Error};
-use crate::quaternion::{norm3, normalize_n};
-use crate::rotation::Rotation;
+use crate::kernels::{self, sin_cos_f64};
+use crate::lanes::Lanes;
+use crate::quaternion::{norm3_lanes, normalize_n};
+use crate::rotation::{canonical_sign, Rotation};
 
 /// An axis (unit length) and an angle in radians.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -47,54 +49,39 @@ pub fn from_axis_angle(axis: [f64; 3], angle: f64) -> Result<Rotation, Error> {
         };
     }
     let n = normalize_n("axis", axis)?;
-    let (s, c) = (0.5 * angle).sin_cos();
-    Ok(Rotation::from_unit(DQuat::from_xyzw(
-        n[0] * s,
-        n[1] * s,
-        n[2] * s,
-        c,
-    )))
+    let [x, y, z, w] = axis_angle_to_quaternion(n, sin_cos_f64(0.5 * angle));
+    Ok(Rotation::from_unit(DQuat::from_xyzw(x, y, z, w)))
+}
+
+/// The quaternion of a unit axis and the sine and cosine of half the angle.
+#[inline(always)]
+pub(crate) fn axis_angle_to_quaternion<L: Lanes>(axis: [L; 3], half: (L, L)) -> [L; 4] {
+    let (s, c) = half;
+    [axis[0] * s, axis[1] * s, axis[2] * s, c]
 }
 
 /// The axis and angle of `r`, angle in `[0, π]`. At exactly π the axis is
 /// the one whose first non-zero component is positive.
 pub fn to_axis_angle(r: Rotation) -> AxisAngle {
     let q = r.quat();
-    let v = DVec3::new(q.x, q.y, q.z);
-    let s = norm3(v);
-    if s == 0.0 {
-        return AxisAngle {
-            axis: [1.0, 0.0, 0.0],
-            angle: 0.0,
-        };
-    }
-    AxisAngle {
-        axis: (v / s).to_array(),
-        angle: 2.0 * s.atan2(q.w),
-    }
+    let (axis, angle) = quaternion_to_axis_angle([q.x, q.y, q.z, q.w]);
+    AxisAngle { axis, angle }
 }
 
-/// `sin(θ/2)/θ`, with its series `1/2 − θ²/48 + θ⁴/3840` near zero, where the
-/// quotient is 0/0.
-fn half_sin_over(theta: f64) -> f64 {
-    if theta < 1e-4 {
-        let t2 = theta * theta;
-        0.5 - t2 / 48.0 + t2 * t2 / 3840.0
-    } else {
-        (0.5 * theta).sin() / theta
-    }
-}
-
-/// `θ / sin(θ/2)` from `s = sin(θ/2)` and `w = cos(θ/2)`: the factor that
-/// turns a quaternion's vector part into the rotation vector. `2·atan2(s, w)/s`
-/// keeps full relative precision for every `s > 0` (atan2 does), so only
-/// `s = 0` needs its limit, 2 (w = 1 there).
-fn angle_over_half_sin(s: f64, w: f64) -> f64 {
-    if s == 0.0 {
-        2.0
-    } else {
-        2.0 * s.atan2(w) / s
-    }
+/// Axis and angle of unit quaternion lanes `[x, y, z, w]` (any sign).
+#[inline(always)]
+pub(crate) fn quaternion_to_axis_angle<L: Lanes>(q: [L; 4]) -> ([L; 3], L) {
+    let [x, y, z, w] = canonical_sign(q);
+    let s = norm3_lanes([x, y, z]);
+    let zero = L::splat(0.0);
+    let none = s.eq(zero);
+    let angle = L::splat(2.0) * kernels::atan2(s, w);
+    let axis = [
+        L::select(none, L::splat(1.0), x / s),
+        L::select(none, zero, y / s),
+        L::select(none, zero, z / s),
+    ];
+    (axis, angle)
 }
 
 /// The rotation whose axis is the direction of `v` and whose angle is `|v|`
@@ -110,17 +97,43 @@ fn angle_over_half_sin(s: f64, w: f64) -> f64 {
 /// ```
 pub fn from_rotation_vector(v: [f64; 3]) -> Result<Rotation, Error> {
     ensure_finite("v", &v)?;
-    let theta = norm3(DVec3::from_array(v));
-    let k = half_sin_over(theta);
-    let q = DQuat::from_xyzw(v[0] * k, v[1] * k, v[2] * k, (0.5 * theta).cos());
-    // sin and cos are each correctly rounded to within an ulp; one
-    // normalization makes the pair exactly unit again.
-    Ok(Rotation::from_unit(q.normalize()))
+    let theta = norm3_lanes(v);
+    let q = rotation_vector_to_quaternion(v, theta, sin_cos_f64(0.5 * theta));
+    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    let [x, y, z, w] = q.map(|c| c / n);
+    Ok(Rotation::from_unit(DQuat::from_xyzw(x, y, z, w)))
+}
+
+/// The quaternion (unit to rounding) of rotation vector lanes `v` with
+/// length `theta` and `half = (sin θ/2, cos θ/2)`. The vector part is
+/// `v · sin(θ/2)/θ`, with the series `1/2 − θ²/48 + θ⁴/3840` below 1e-4,
+/// where the quotient is 0/0 or loses precision.
+#[inline(always)]
+pub(crate) fn rotation_vector_to_quaternion<L: Lanes>(v: [L; 3], theta: L, half: (L, L)) -> [L; 4] {
+    let (s, c) = half;
+    let t2 = theta * theta;
+    let series = L::splat(0.5) - t2 / L::splat(48.0) + t2 * t2 / L::splat(3840.0);
+    let k = L::select(theta.lt(L::splat(1e-4)), series, s / theta);
+    [v[0] * k, v[1] * k, v[2] * k, c]
 }
 
 /// The rotation vector of `r`: unit axis times angle, the angle in `[0, π]`.
 pub fn to_rotation_vector(r: Rotation) -> [f64; 3] {
     let q = r.quat();
-    let v = DVec3::new(q.x, q.y, q.z);
-    (v * angle_over_half_sin(norm3(v), q.w)).to_array()
+    quaternion_to_rotation_vector([q.x, q.y, q.z, q.w])
+}
+
+/// The rotation vector of unit quaternion lanes (any sign): the vector part
+/// times `θ / sin(θ/2) = 2·atan2(s, w)/s`, which keeps full relative
+/// precision for every `s > 0` (atan2 does); at `s = 0` its limit is 2.
+#[inline(always)]
+pub(crate) fn quaternion_to_rotation_vector<L: Lanes>(q: [L; 4]) -> [L; 3] {
+    let [x, y, z, w] = canonical_sign(q);
+    let s = norm3_lanes([x, y, z]);
+    let f = L::select(
+        s.eq(L::splat(0.0)),
+        L::splat(2.0),
+        L::splat(2.0) * kernels::atan2(s, w) / s,
+    );
+    [x * f, y * f, z * f]
 }

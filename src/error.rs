@@ -13,6 +13,14 @@ use std::fmt;
 pub enum Error {
     /// A component is NaN or ±Infinity.
     NonFinite { param: &'static str },
+    /// A flat array has the wrong length: not a whole number of items of
+    /// `expected` numbers (`multiple`), or not exactly `expected` long.
+    Length {
+        param: &'static str,
+        len: usize,
+        expected: usize,
+        multiple: bool,
+    },
     /// A quaternion (or vector that must be normalized) is zero.
     ZeroNorm { param: &'static str },
     /// An axis of zero length was given with a non-zero angle.
@@ -41,6 +49,7 @@ impl Error {
     pub fn param(&self) -> &'static str {
         match self {
             Error::NonFinite { param }
+            | Error::Length { param, .. }
             | Error::ZeroNorm { param }
             | Error::ZeroAxis { param }
             | Error::InvalidSequence { param, .. }
@@ -58,6 +67,21 @@ impl fmt::Display for Error {
                     "{param}: every component must be finite (found NaN or ±Infinity)"
                 )
             }
+            Error::Length {
+                param,
+                len,
+                expected,
+                multiple,
+            } => {
+                if *multiple {
+                    write!(
+                        f,
+                        "{param}: length {len} is not a multiple of {expected}, the numbers per item"
+                    )
+                } else {
+                    write!(f, "{param}: length must be {expected}, got {len}")
+                }
+            }
             Error::ZeroNorm { param } => {
                 write!(
                     f,
@@ -70,7 +94,7 @@ impl fmt::Display for Error {
             ),
             Error::InvalidSequence { param, seq, reason } => write!(
                 f,
-                "{param}: {seq:?} is not an Euler sequence ({reason}); use three of x, y, z with no \
+                "{param}: '{seq}' is not an Euler sequence ({reason}); use three of x, y, z with no \
                  two neighbours equal, all UPPERCASE for intrinsic (e.g. 'ZYX') or all lowercase \
                  for extrinsic (e.g. 'xyz')"
             ),
@@ -103,14 +127,54 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
-/// A number as a reader wants it in a message: plain where that is short,
-/// exponent notation where it is very large or small.
-fn short(x: f64) -> String {
-    if x == 0.0 || (1e-4..1e6).contains(&x.abs()) {
-        format!("{}", (x * 1e6).round() / 1e6)
-    } else {
-        format!("{x:.3e}")
+/// A number as a reader wants it in a message, to 4 significant digits:
+/// plain where that is short, `1.234e-9` where it is very large or small.
+/// Written with integer formatting only, because Rust's float formatting
+/// adds about 15 KB to the wasm build.
+pub(crate) fn short(x: f64) -> String {
+    if x.is_nan() {
+        return "NaN".into();
     }
+    let mut out = String::from(if x < 0.0 { "-" } else { "" });
+    let a = x.abs();
+    if a.is_infinite() || a == 0.0 {
+        out.push_str(if a == 0.0 { "0" } else { "Infinity" });
+        return out;
+    }
+    let mut exp = a.log10().floor() as i32;
+    let mut digits = (a / 10f64.powi(exp - 3)).round() as u32;
+    if digits >= 10_000 {
+        digits = (digits + 5) / 10;
+        exp += 1;
+    }
+    // The four significant digits, most significant first.
+    let d =
+        [digits / 1000, digits / 100 % 10, digits / 10 % 10, digits % 10].map(|v| char::from(b'0' + v as u8));
+    let significant = d.iter().rposition(|c| *c != '0').unwrap_or(0) + 1;
+    if (-4..6).contains(&exp) {
+        if exp < 0 {
+            out.push_str("0.");
+            out.extend(std::iter::repeat_n('0', (-exp - 1) as usize));
+            out.extend(&d[..significant]);
+        } else {
+            let int_digits = exp as usize + 1;
+            out.extend(d.iter().take(int_digits));
+            out.extend(std::iter::repeat_n('0', int_digits.saturating_sub(4)));
+            if significant > int_digits {
+                out.push('.');
+                out.extend(&d[int_digits..significant]);
+            }
+        }
+    } else {
+        out.push(d[0]);
+        if significant > 1 {
+            out.push('.');
+            out.extend(&d[1..significant]);
+        }
+        out.push('e');
+        out.push_str(&exp.to_string());
+    }
+    out
 }
 
 /// Checks that every value is finite, naming `param` if not.
@@ -119,5 +183,33 @@ pub(crate) fn ensure_finite(param: &'static str, values: &[f64]) -> Result<(), E
         Ok(())
     } else {
         Err(Error::NonFinite { param })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::short;
+
+    #[test]
+    fn short_numbers() {
+        for (x, s) in [
+            (0.0, "0"),
+            (-1.0, "-1"),
+            (2.0, "2"),
+            (3.0, "3"),
+            (0.01, "0.01"),
+            (0.999956, "1"),
+            (0.99956, "0.9996"),
+            (1234.5678, "1235"),
+            (123456.0, "123500"),
+            (0.00012345, "0.0001235"),
+            (1e-20, "1e-20"),
+            (-2.5e300, "-2.5e300"),
+            (9.99999, "10"),
+            (f64::INFINITY, "Infinity"),
+            (f64::NAN, "NaN"),
+        ] {
+            assert_eq!(short(x), s, "{x}");
+        }
     }
 }

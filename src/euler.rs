@@ -26,7 +26,7 @@ use glam::DQuat;
 use crate::error::{ensure_finite, Error};
 use crate::kernels;
 use crate::lanes::Lanes;
-use crate::rotation::Rotation;
+use crate::rotation::{canonical_sign, Rotation};
 
 /// Where the middle angle is within this many radians of its singular value
 /// (±π/2 for Tait-Bryan, 0 or π for proper sequences), [`to_euler`] reports
@@ -292,18 +292,7 @@ pub(crate) fn hamilton<L: Lanes>(p: [L; 4], q: [L; 4]) -> [L; 4] {
 pub(crate) fn unit_canonical<L: Lanes>(q: [L; 4]) -> [L; 4] {
     let [x, y, z, w] = q;
     let n = (x * x + y * y + z * z + w * w).sqrt();
-    let zero = L::splat(0.0);
-    let neg = |v: L| v.lt(zero);
-    let is0 = |v: L| v.eq(zero);
-    let flip = L::or(
-        neg(w),
-        L::and(
-            is0(w),
-            L::or(neg(x), L::and(is0(x), L::or(neg(y), L::and(is0(y), neg(z))))),
-        ),
-    );
-    let s = L::select(flip, -n, n);
-    [x / s + zero, y / s + zero, z / s + zero, w / s + zero]
+    canonical_sign(q.map(|c| c / n))
 }
 
 /// The Euler angles of `r` in convention `seq` (radians, sequence order),

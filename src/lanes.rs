@@ -11,7 +11,17 @@ pub(crate) trait Lanes:
 {
     /// A lane-wise boolean.
     type Mask: Copy;
+    /// How many f64 lanes.
+    const LANES: usize;
     fn splat(x: f64) -> Self;
+    /// Lane `i` from `f(i)`.
+    fn from_fn(f: impl Fn(usize) -> f64) -> Self;
+    /// The value of lane `i`.
+    fn lane(self, i: usize) -> f64;
+    /// Whether any lane of the mask is set.
+    fn any(m: Self::Mask) -> bool;
+    /// Whether every lane of the mask is set.
+    fn all(m: Self::Mask) -> bool;
     fn sqrt(self) -> Self;
     fn abs(self) -> Self;
     fn floor(self) -> Self;
@@ -32,9 +42,26 @@ pub(crate) trait Lanes:
 
 impl Lanes for f64 {
     type Mask = bool;
+    const LANES: usize = 1;
     #[inline(always)]
     fn splat(x: f64) -> Self {
         x
+    }
+    #[inline(always)]
+    fn from_fn(f: impl Fn(usize) -> f64) -> Self {
+        f(0)
+    }
+    #[inline(always)]
+    fn lane(self, _: usize) -> f64 {
+        self
+    }
+    #[inline(always)]
+    fn any(m: bool) -> bool {
+        m
+    }
+    #[inline(always)]
+    fn all(m: bool) -> bool {
+        m
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
@@ -104,26 +131,6 @@ mod simd {
     #[derive(Clone, Copy)]
     pub(crate) struct F64x2(pub v128);
 
-    impl F64x2 {
-        #[inline(always)]
-        pub(crate) fn new(a: f64, b: f64) -> Self {
-            F64x2(f64x2(a, b))
-        }
-        #[inline(always)]
-        pub(crate) fn lane0(self) -> f64 {
-            f64x2_extract_lane::<0>(self.0)
-        }
-        #[inline(always)]
-        pub(crate) fn lane1(self) -> f64 {
-            f64x2_extract_lane::<1>(self.0)
-        }
-        /// Whether any lane of a mask is set.
-        #[inline(always)]
-        pub(crate) fn any(m: v128) -> bool {
-            v128_any_true(m)
-        }
-    }
-
     impl Add for F64x2 {
         type Output = Self;
         #[inline(always)]
@@ -162,9 +169,30 @@ mod simd {
 
     impl Lanes for F64x2 {
         type Mask = v128;
+        const LANES: usize = 2;
         #[inline(always)]
         fn splat(x: f64) -> Self {
             F64x2(f64x2_splat(x))
+        }
+        #[inline(always)]
+        fn from_fn(f: impl Fn(usize) -> f64) -> Self {
+            F64x2(f64x2(f(0), f(1)))
+        }
+        #[inline(always)]
+        fn lane(self, i: usize) -> f64 {
+            if i == 0 {
+                f64x2_extract_lane::<0>(self.0)
+            } else {
+                f64x2_extract_lane::<1>(self.0)
+            }
+        }
+        #[inline(always)]
+        fn any(m: v128) -> bool {
+            v128_any_true(m)
+        }
+        #[inline(always)]
+        fn all(m: v128) -> bool {
+            i64x2_all_true(m)
         }
         #[inline(always)]
         fn sqrt(self) -> Self {

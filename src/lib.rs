@@ -30,6 +30,7 @@
 //! functions and exists only in the wasm32 build.
 
 pub mod axis_angle;
+pub mod batch;
 pub mod directx;
 pub mod error;
 pub mod euler;

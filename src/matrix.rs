@@ -7,6 +7,7 @@
 use glam::{DMat3, DQuat};
 
 use crate::error::{ensure_finite, Error};
+use crate::lanes::Lanes;
 use crate::quaternion::{norm_n, normalize4};
 use crate::rotation::Rotation;
 
@@ -30,19 +31,27 @@ fn to_row_major(m: DMat3) -> [f64; 9] {
 /// The rotation matrix of `r`, 9 numbers row-major, for column vectors.
 pub fn to_matrix(r: Rotation) -> [f64; 9] {
     let DQuat { x, y, z, w } = r.quat();
+    quaternion_to_matrix([x, y, z, w])
+}
+
+/// The matrix of unit quaternion lanes `[x, y, z, w]`, row-major.
+#[inline(always)]
+pub(crate) fn quaternion_to_matrix<L: Lanes>(q: [L; 4]) -> [L; 9] {
+    let [x, y, z, w] = q;
+    let (one, two) = (L::splat(1.0), L::splat(2.0));
     let (xx, yy, zz) = (x * x, y * y, z * z);
     let (xy, xz, yz) = (x * y, x * z, y * z);
     let (wx, wy, wz) = (w * x, w * y, w * z);
     [
-        1.0 - 2.0 * (yy + zz),
-        2.0 * (xy - wz),
-        2.0 * (xz + wy),
-        2.0 * (xy + wz),
-        1.0 - 2.0 * (xx + zz),
-        2.0 * (yz - wx),
-        2.0 * (xz - wy),
-        2.0 * (yz + wx),
-        1.0 - 2.0 * (xx + yy),
+        one - two * (yy + zz),
+        two * (xy - wz),
+        two * (xz + wy),
+        two * (xy + wz),
+        one - two * (xx + zz),
+        two * (yz - wx),
+        two * (xz - wy),
+        two * (yz + wx),
+        one - two * (xx + yy),
     ]
 }
 

@@ -9,6 +9,7 @@
 use glam::{DQuat, DVec3};
 
 use crate::error::{ensure_finite, Error};
+use crate::lanes::Lanes;
 
 /// A quaternion `w + x i + y j + z k` with f64 components.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -201,6 +202,26 @@ pub(crate) fn norm3(v: DVec3) -> f64 {
     norm_n(&[v.x, v.y, v.z])
 }
 
+/// `|v|` of 3-vector lanes, exactly as [`norm_n`] computes it: plain where
+/// every lane is within 1e±150, scaled by the largest component otherwise.
+#[inline(always)]
+pub(crate) fn norm3_lanes<L: Lanes>(v: [L; 3]) -> L {
+    let [x, y, z] = v;
+    let plain = (x * x + y * y + z * z).sqrt();
+    let m = L::select(x.abs().lt(y.abs()), y.abs(), x.abs());
+    let m = L::select(m.lt(z.abs()), z.abs(), m);
+    let out_of_range = L::and(
+        L::splat(0.0).lt(m),
+        L::or(m.lt(L::splat(1e-150)), L::splat(1e150).le(m)),
+    );
+    if !L::any(out_of_range) {
+        return plain;
+    }
+    let (sx, sy, sz) = (x / m, y / m, z / m);
+    let scaled = m * (sx * sx + sy * sy + sz * sz).sqrt();
+    L::select(out_of_range, scaled, plain)
+}
+
 pub(crate) fn norm4(a: [f64; 4]) -> f64 {
     norm_n(&a)
 }
@@ -214,6 +235,12 @@ pub(crate) fn normalize_n<const N: usize>(param: &'static str, a: [f64; N]) -> R
     let m = max_abs(&a);
     if m == 0.0 {
         return Err(Error::ZeroNorm { param });
+    }
+    // In range, one division by the norm (the batch kernels do the same);
+    // outside it, scale by the largest component first.
+    if (1e-150..1e150).contains(&m) {
+        let n = norm_n(&a);
+        return Ok(a.map(|v| v / n));
     }
     let scaled = a.map(|v| v / m);
     let n = norm_n(&scaled);

@@ -9,6 +9,7 @@
 use glam::{DQuat, DVec3};
 
 use crate::error::{ensure_finite, Error};
+use crate::lanes::Lanes;
 use crate::quaternion::{norm3, normalize4, Quaternion};
 
 /// A rotation of 3D space. Always holds a unit quaternion in canonical form:
@@ -132,12 +133,25 @@ impl Rotation {
 /// Makes the sign unique: `w > 0`, or where `w = 0` the first non-zero of
 /// `x, y, z` positive. Also turns `-0.0` components into `+0.0`.
 pub(crate) fn canonical(q: DQuat) -> DQuat {
-    let first_nonzero = [q.w, q.x, q.y, q.z]
-        .into_iter()
-        .find(|c| *c != 0.0)
-        .unwrap_or(1.0);
-    let q = if first_nonzero < 0.0 { -q } else { q };
-    DQuat::from_xyzw(q.x + 0.0, q.y + 0.0, q.z + 0.0, q.w + 0.0)
+    let [x, y, z, w] = canonical_sign([q.x, q.y, q.z, q.w]);
+    DQuat::from_xyzw(x, y, z, w)
+}
+
+/// [`canonical`] on `[x, y, z, w]` lanes.
+#[inline(always)]
+pub(crate) fn canonical_sign<L: Lanes>(q: [L; 4]) -> [L; 4] {
+    let [x, y, z, w] = q;
+    let zero = L::splat(0.0);
+    let neg = |v: L| v.lt(zero);
+    let is0 = |v: L| v.eq(zero);
+    let flip = L::or(
+        neg(w),
+        L::and(
+            is0(w),
+            L::or(neg(x), L::and(is0(x), L::or(neg(y), L::and(is0(y), neg(z))))),
+        ),
+    );
+    q.map(|c| L::select(flip, -c, c) + zero)
 }
 
 #[cfg(test)]

@@ -147,8 +147,23 @@ pub(crate) fn from_radians(x: f64, degrees: bool) -> f64 {
     }
 }
 
-/// A Rust value as a plain JavaScript object (serde, field names as given
-/// by the type's serde attributes).
-pub(crate) fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsValue> {
-    serde_wasm_bindgen::to_value(value).map_err(|e| type_error(e.to_string()))
+/// A plain JavaScript object with the given fields. (Built by hand rather
+/// than with serde-wasm-bindgen, which adds a string cache and a hash map to
+/// the wasm for three small result shapes.)
+pub(crate) fn object(fields: &[(&str, JsValue)]) -> JsValue {
+    let o = js_sys::Object::new();
+    for (key, value) in fields {
+        // Setting a data property on a fresh plain object cannot fail.
+        let _ = Reflect::set(&o, &JsValue::from_str(key), value);
+    }
+    o.into()
+}
+
+/// A JavaScript array of numbers.
+pub(crate) fn array(values: &[f64]) -> JsValue {
+    values
+        .iter()
+        .map(|v| JsValue::from_f64(*v))
+        .collect::<Array>()
+        .into()
 }

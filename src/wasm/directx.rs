@@ -1,10 +1,9 @@
 //! `directx`: the DirectXMath functions the seed program calls, as static
 //! methods (see [`crate::directx`] for their conventions).
 
-use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use super::args::{core_error, number, numbers, type_error};
+use super::args::{array, core_error, number, numbers, object, type_error};
 use crate::directx as dx;
 
 /// DirectXMath's rotation functions with DirectXMath's conventions:
@@ -15,12 +14,6 @@ use crate::directx as dx;
 /// pitch, then yaw. Radians.
 #[wasm_bindgen(js_name = directx)]
 pub struct DirectX;
-
-#[derive(Serialize)]
-struct AxisAngleResult {
-    axis: [f64; 3],
-    angle: f64,
-}
 
 /// The upper-left 3×3 of an `XMMATRIX` (16 numbers) or 9 numbers.
 fn xm_matrix(m: &JsValue) -> Result<[f64; 9], JsValue> {
@@ -112,10 +105,7 @@ impl DirectX {
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: &JsValue,
     ) -> Result<JsValue, JsValue> {
         let aa = dx::quaternion_to_axis_angle(numbers(q, "q")?).map_err(core_error)?;
-        super::args::to_js(&AxisAngleResult {
-            axis: aa.axis,
-            angle: aa.angle,
-        })
+        Ok(object(&[("axis", array(&aa.axis)), ("angle", aa.angle.into())]))
     }
 
     /// `XMMatrixRotationAxis(axis, angle)`: 16 numbers.

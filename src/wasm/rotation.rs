@@ -1,10 +1,10 @@
 //! The JavaScript `Rotation` class and `analyzeMatrix`.
 
-use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::args::{
-    core_error, flag, from_radians, matrix3, number, numbers, optional_number, string, to_js, to_radians,
+    array, core_error, flag, from_radians, matrix3, number, numbers, object, optional_number, string,
+    to_radians,
 };
 use crate::euler::EulerSequence;
 use crate::{
@@ -22,27 +22,6 @@ use crate::{
 /// `{ degrees: true }`.
 #[wasm_bindgen(js_name = Rotation)]
 pub struct JsRotation(pub(crate) Rotation);
-
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct EulerResult {
-    angles: [f64; 3],
-    gimbal_lock: bool,
-}
-
-#[derive(Serialize)]
-struct AxisAngleResult {
-    axis: [f64; 3],
-    angle: f64,
-}
-
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct MatrixReport {
-    determinant: f64,
-    orthonormality_error: f64,
-    distance: f64,
-}
 
 fn sequence(seq: &JsValue) -> Result<EulerSequence, JsValue> {
     EulerSequence::parse("seq", &string(seq, "seq")?).map_err(core_error)
@@ -190,10 +169,10 @@ impl JsRotation {
     ) -> Result<JsValue, JsValue> {
         let degrees = flag(opts, "degrees")?;
         let e = to_euler(self.0, sequence(seq)?);
-        to_js(&EulerResult {
-            angles: e.angles.map(|a| from_radians(a, degrees)),
-            gimbal_lock: e.gimbal_lock,
-        })
+        Ok(object(&[
+            ("angles", array(&e.angles.map(|a| from_radians(a, degrees)))),
+            ("gimbalLock", e.gimbal_lock.into()),
+        ]))
     }
 
     /// The rotation matrix for column vectors, 9 numbers row-major.
@@ -211,10 +190,10 @@ impl JsRotation {
     ) -> Result<JsValue, JsValue> {
         let degrees = flag(opts, "degrees")?;
         let aa = to_axis_angle(self.0);
-        to_js(&AxisAngleResult {
-            axis: aa.axis,
-            angle: from_radians(aa.angle, degrees),
-        })
+        Ok(object(&[
+            ("axis", array(&aa.axis)),
+            ("angle", from_radians(aa.angle, degrees).into()),
+        ]))
     }
 
     /// Axis times angle (angle in [0, π]), radians or `{ degrees: true }`.
@@ -288,7 +267,8 @@ impl JsRotation {
         let tol = optional_number(tol, "tol", 1e-12)?;
         if tol.is_nan() || tol < 0.0 {
             return Err(super::args::range_error(format!(
-                "tol must be a number ≥ 0, got {tol}"
+                "tol must be a number ≥ 0, got {}",
+                crate::error::short(tol)
             )));
         }
         Ok(self.0.approx_eq(other.0, tol))
@@ -309,9 +289,9 @@ pub fn analyze_matrix_js(
     #[wasm_bindgen(unchecked_param_type = "ArrayLike<number> | ArrayLike<number>[]")] m: &JsValue,
 ) -> Result<JsValue, JsValue> {
     let a = analyze_matrix(matrix3(m, "m")?).map_err(core_error)?;
-    to_js(&MatrixReport {
-        determinant: a.determinant,
-        orthonormality_error: a.orthonormality_error,
-        distance: a.distance,
-    })
+    Ok(object(&[
+        ("determinant", a.determinant.into()),
+        ("orthonormalityError", a.orthonormality_error.into()),
+        ("distance", a.distance.into()),
+    ]))
 }

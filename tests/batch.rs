@@ -1,0 +1,296 @@
+//! Batch conversions agree with the single-rotation functions for every
+//! pair of representations, in native builds (one lane) and in wasm
+//! (`wasm-pack test --node`: two SIMD lanes), and refuse what they refuse.
+//! Measured as rotation angles (atan2) or component differences.
+
+use std::f64::consts::PI;
+
+use rotkit::batch::{apply_rotations, compose_rotations, convert, BatchOptions, Representation};
+use rotkit::{
+    from_axis_angle, from_euler, from_matrix, from_rotation_vector, to_axis_angle, to_euler, to_matrix,
+    to_rotation_vector, EulerSequence, Rotation,
+};
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+struct Rng(u64);
+impl Rng {
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
+    }
+    fn rotation(&mut self) -> Rotation {
+        let q = [0; 4].map(|_| self.uniform(-1.0, 1.0));
+        Rotation::from_quaternion(q, false).unwrap()
+    }
+}
+
+fn representations() -> Vec<Representation> {
+    let mut all = vec![
+        Representation::Quaternion,
+        Representation::Matrix,
+        Representation::AxisAngle,
+        Representation::RotationVector,
+    ];
+    all.extend(EulerSequence::all().map(Representation::Euler));
+    all
+}
+
+/// The single-rotation encoding of `r` in `rep` (angles in degrees if asked).
+fn encode(r: Rotation, rep: Representation, opts: BatchOptions) -> (Vec<f64>, bool) {
+    let deg = |x: f64| if opts.degrees { x.to_degrees() } else { x };
+    match rep {
+        Representation::Quaternion => (r.to_quaternion(opts.scalar_first).to_vec(), false),
+        Representation::Euler(seq) => {
+            let e = to_euler(r, seq);
+            (e.angles.map(deg).to_vec(), e.gimbal_lock)
+        }
+        Representation::Matrix => (to_matrix(r).to_vec(), false),
+        Representation::AxisAngle => {
+            let aa = to_axis_angle(r);
+            (vec![aa.axis[0], aa.axis[1], aa.axis[2], deg(aa.angle)], false)
+        }
+        Representation::RotationVector => (to_rotation_vector(r).map(deg).to_vec(), false),
+    }
+}
+
+/// The rotation an encoded item stands for, through the single functions.
+fn decode(item: &[f64], rep: Representation, opts: BatchOptions) -> Rotation {
+    let rad = |x: f64| if opts.degrees { x.to_radians() } else { x };
+    match rep {
+        Representation::Quaternion => {
+            Rotation::from_quaternion([item[0], item[1], item[2], item[3]], opts.scalar_first).unwrap()
+        }
+        Representation::Euler(seq) => from_euler(seq, [rad(item[0]), rad(item[1]), rad(item[2])]).unwrap(),
+        Representation::Matrix => from_matrix(item.try_into().unwrap(), false).unwrap(),
+        Representation::AxisAngle => from_axis_angle([item[0], item[1], item[2]], rad(item[3])).unwrap(),
+        Representation::RotationVector => {
+            from_rotation_vector([rad(item[0]), rad(item[1]), rad(item[2])]).unwrap()
+        }
+    }
+}
+
+#[test]
+fn every_pair_agrees_with_the_single_functions() {
+    let mut rng = Rng(7);
+    let n = 41; // odd: the last item takes the one-lane path in wasm
+    for opts in [
+        BatchOptions::default(),
+        BatchOptions {
+            degrees: true,
+            scalar_first: true,
+            ..BatchOptions::default()
+        },
+    ] {
+        let rotations: Vec<Rotation> = (0..n).map(|_| rng.rotation()).collect();
+        for from in representations() {
+            let input: Vec<f64> = rotations.iter().flat_map(|r| encode(*r, from, opts).0).collect();
+            for to in representations() {
+                let mut out = vec![0.0; n * to.stride()];
+                let mut flags = vec![7u8; n];
+                convert(from, to, &input, &mut out, Some(&mut flags), opts).unwrap();
+                for i in 0..n {
+                    let item = &input[i * from.stride()..(i + 1) * from.stride()];
+                    let (want, lock) = encode(decode(item, from, opts), to, opts);
+                    let got = &out[i * to.stride()..(i + 1) * to.stride()];
+                    let err = decode(got, to, opts).angle_to(decode(&want, to, opts));
+                    assert!(
+                        err <= 4e-15,
+                        "{from:?} → {to:?} item {i}: {got:?} vs {want:?} ({err:e} rad)"
+                    );
+                    assert_eq!(flags[i], u8::from(lock), "{from:?} → {to:?} item {i}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn gimbal_lock_flags_and_zero_third_angle() {
+    let zyx = EulerSequence::parse("seq", "ZYX").unwrap();
+    let quats: Vec<f64> = [
+        0.653, -0.271, 0.653, 0.271, 0.0, 0.0, 0.0, 1.0, 0.9, 0.1, 0.2, 0.3,
+    ]
+    .to_vec();
+    let mut out = vec![0.0; 9];
+    let mut flags = vec![0u8; 3];
+    let opts = BatchOptions {
+        degrees: true,
+        scalar_first: true,
+        ..BatchOptions::default()
+    };
+    convert(
+        Representation::Quaternion,
+        Representation::Euler(zyx),
+        &quats,
+        &mut out,
+        Some(&mut flags),
+        opts,
+    )
+    .unwrap();
+    assert_eq!(flags, [1, 0, 0]);
+    assert_eq!(out[1], 90.0);
+    assert_eq!(out[2], 0.0);
+    assert!((out[0] - 45.078).abs() < 5e-4);
+}
+
+#[test]
+fn invalid_items_are_errors_naming_the_index_or_nan() {
+    let mut rng = Rng(9);
+    let mut quats: Vec<f64> = (0..6).flat_map(|_| rng.rotation().to_quaternion(false)).collect();
+    quats[4 * 3..4 * 4].copy_from_slice(&[0.0, 0.0, 0.0, 0.0]);
+    quats[4 * 5] = f64::NAN;
+    let mut out = vec![0.0; 6 * 9];
+    let err = convert(
+        Representation::Quaternion,
+        Representation::Matrix,
+        &quats,
+        &mut out,
+        None,
+        BatchOptions::default(),
+    )
+    .unwrap_err();
+    assert_eq!(err.index, 3);
+    assert_eq!(err.error.param(), "q");
+    let nan = BatchOptions {
+        invalid_as_nan: true,
+        ..BatchOptions::default()
+    };
+    convert(
+        Representation::Quaternion,
+        Representation::Matrix,
+        &quats,
+        &mut out,
+        None,
+        nan,
+    )
+    .unwrap();
+    for i in 0..6 {
+        let item = &out[9 * i..9 * i + 9];
+        assert_eq!(
+            item.iter().all(|v| v.is_nan()),
+            i == 3 || i == 5,
+            "item {i}: {item:?}"
+        );
+    }
+    // Tiny and huge quaternions are valid rotations (the exact path takes them).
+    let extreme = [1e300, 0.0, 0.0, 1e300, 1e-300, 0.0, 0.0, 0.0];
+    let mut q = vec![0.0; 8];
+    convert(
+        Representation::Quaternion,
+        Representation::Quaternion,
+        &extreme,
+        &mut q,
+        None,
+        BatchOptions::default(),
+    )
+    .unwrap();
+    assert!((q[0] - 0.5f64.sqrt()).abs() < 2e-16 && q[4] == 1.0, "{q:?}");
+    // Reflections are refused like fromMatrix refuses them.
+    let reflection = [-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    let mut qq = vec![0.0; 4];
+    let err = convert(
+        Representation::Matrix,
+        Representation::Quaternion,
+        &reflection,
+        &mut qq,
+        None,
+        BatchOptions::default(),
+    )
+    .unwrap_err();
+    assert_eq!((err.index, err.error.param()), (0, "m"));
+}
+
+#[test]
+fn lengths_are_checked() {
+    let mut out = vec![0.0; 3];
+    let err = convert(
+        Representation::Quaternion,
+        Representation::RotationVector,
+        &[0.0; 5],
+        &mut out,
+        None,
+        BatchOptions::default(),
+    )
+    .unwrap_err();
+    assert_eq!(err.error.param(), "input");
+    let err = convert(
+        Representation::Quaternion,
+        Representation::RotationVector,
+        &[0.0, 0.0, 0.0, 1.0],
+        &mut [0.0; 4],
+        None,
+        BatchOptions::default(),
+    )
+    .unwrap_err();
+    assert_eq!(err.error.param(), "out");
+    let err = convert(
+        Representation::Quaternion,
+        Representation::RotationVector,
+        &[0.0, 0.0, 0.0, 1.0],
+        &mut out,
+        Some(&mut [0u8; 2]),
+        BatchOptions::default(),
+    )
+    .unwrap_err();
+    assert_eq!(err.error.param(), "gimbalLock");
+}
+
+#[test]
+fn apply_and_compose() {
+    let mut rng = Rng(11);
+    let rs: Vec<Rotation> = (0..9).map(|_| rng.rotation()).collect();
+    let quats: Vec<f64> = rs.iter().flat_map(|r| r.to_quaternion(false)).collect();
+    let vectors: Vec<f64> = (0..27).map(|_| rng.uniform(-5.0, 5.0)).collect();
+    let mut out = vec![0.0; 27];
+    apply_rotations(&quats, &vectors, &mut out, BatchOptions::default()).unwrap();
+    for i in 0..9 {
+        let want = rs[i]
+            .apply([vectors[3 * i], vectors[3 * i + 1], vectors[3 * i + 2]])
+            .unwrap();
+        for k in 0..3 {
+            assert!((out[3 * i + k] - want[k]).abs() < 1e-14);
+        }
+    }
+    // One quaternion for all vectors.
+    apply_rotations(&quats[..4], &vectors, &mut out, BatchOptions::default()).unwrap();
+    let want = rs[0].apply([vectors[24], vectors[25], vectors[26]]).unwrap();
+    assert!((out[24] - want[0]).abs() < 1e-14);
+    let mut composed = vec![0.0; 36];
+    compose_rotations(&quats, &quats[..4], &mut composed, BatchOptions::default()).unwrap();
+    for i in 0..9 {
+        let want = rs[i].multiply(rs[0]);
+        let got = Rotation::from_quaternion(composed[4 * i..4 * i + 4].try_into().unwrap(), false).unwrap();
+        assert!(got.angle_to(want) <= 4e-16 * 4.0);
+    }
+    assert_eq!(
+        apply_rotations(&quats[..8], &vectors, &mut out, BatchOptions::default())
+            .unwrap_err()
+            .error
+            .param(),
+        "quaternions"
+    );
+}
+
+#[test]
+fn large_angles_take_the_exact_path() {
+    let zyx = EulerSequence::parse("seq", "ZYX").unwrap();
+    let angles = [1e7, 2.0 * PI * 1e6 + 0.5, -3e9, 0.1, 0.2, 0.3];
+    let mut out = vec![0.0; 8];
+    convert(
+        Representation::Euler(zyx),
+        Representation::Quaternion,
+        &angles,
+        &mut out,
+        None,
+        BatchOptions::default(),
+    )
+    .unwrap();
+    let want = from_euler(zyx, [1e7, 2.0 * PI * 1e6 + 0.5, -3e9]).unwrap();
+    let got = Rotation::from_quaternion(out[..4].try_into().unwrap(), false).unwrap();
+    assert!(got.angle_to(want) <= 1e-15);
+}
