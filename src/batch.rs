@@ -193,12 +193,12 @@ fn quaternion_slot(k: usize, scalar_first: bool) -> usize {
     }
 }
 
-/// Lanes that are finite (NaN and ±∞ fail `x − x == 0`).
+/// Lanes that are finite (NaN and ±∞ fail `x · 0 == 0`).
 #[inline(always)]
 fn finite<L: Lanes>(values: &[L]) -> L::Mask {
     let zero = L::splat(0.0);
-    values[1..].iter().fold((values[0] - values[0]).eq(zero), |m, v| {
-        L::and(m, (*v - *v).eq(zero))
+    values[1..].iter().fold((values[0] * zero).eq(zero), |m, v| {
+        L::and(m, (*v * zero).eq(zero))
     })
 }
 
