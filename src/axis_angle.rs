@@ -11,7 +11,7 @@ use glam::DQuat;
 use crate::error::{ensure_finite, Error};
 use crate::kernels::{self, sin_cos_f64};
 use crate::lanes::Lanes;
-use crate::quaternion::{norm3_lanes, normalize_n};
+use crate::quaternion::{norm3_lanes, normalize_n, unit_lanes};
 use crate::rotation::{canonical_sign, Rotation};
 
 /// An axis (unit length) and an angle in radians.
@@ -99,8 +99,7 @@ pub fn from_rotation_vector(v: [f64; 3]) -> Result<Rotation, Error> {
     ensure_finite("v", &v)?;
     let theta = norm3_lanes(v);
     let q = rotation_vector_to_quaternion(v, theta, sin_cos_f64(0.5 * theta));
-    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
-    let [x, y, z, w] = q.map(|c| c / n);
+    let [x, y, z, w] = unit_lanes(q);
     Ok(Rotation::from_unit(DQuat::from_xyzw(x, y, z, w)))
 }
 

@@ -32,7 +32,7 @@ use crate::euler::{elementals_product, quaternion_to_euler, EulerSequence, Plan}
 use crate::kernels::{self, SIN_COS_LIMIT};
 use crate::lanes::Lanes;
 use crate::matrix::quaternion_to_matrix;
-use crate::quaternion::norm3_lanes;
+use crate::quaternion::{norm3_lanes, unit_lanes};
 use crate::rotation::Rotation;
 use crate::{
     from_axis_angle, from_euler, from_matrix, from_rotation_vector, to_axis_angle, to_euler, to_matrix,
@@ -258,11 +258,6 @@ impl Job {
     /// a lane needs the exact single-rotation path.
     #[inline(always)]
     fn decode<L: Lanes>(&self, at: &impl Fn(usize) -> L) -> Option<[L; 4]> {
-        let unit = |q: [L; 4]| {
-            let [x, y, z, w] = q;
-            let n = (x * x + y * y + z * z + w * w).sqrt();
-            q.map(|c| c / n)
-        };
         let limit = L::splat(SIN_COS_LIMIT);
         let rad = L::splat(self.to_radians);
         let half = L::splat(0.5);
@@ -280,7 +275,7 @@ impl Job {
                 Some(if matches!(self.to, Representation::Euler(_)) {
                     q
                 } else {
-                    unit(q)
+                    unit_lanes(q)
                 })
             }
             Representation::Euler(_) => {
@@ -292,7 +287,7 @@ impl Job {
                     return None;
                 }
                 let plan = self.from_plan.as_ref()?;
-                Some(unit(elementals_product(plan, h.map(kernels::sin_cos))))
+                Some(unit_lanes(elementals_product(plan, h.map(kernels::sin_cos))))
             }
             Representation::AxisAngle => {
                 let axis = [at(0), at(1), at(2)];
@@ -314,7 +309,7 @@ impl Job {
                 if !L::all(L::and(finite(&v), (theta * half).le(limit))) {
                     return None;
                 }
-                Some(unit(rotation_vector_to_quaternion(
+                Some(unit_lanes(rotation_vector_to_quaternion(
                     v,
                     theta,
                     kernels::sin_cos(theta * half),

@@ -26,6 +26,7 @@ use glam::DQuat;
 use crate::error::{ensure_finite, Error};
 use crate::kernels;
 use crate::lanes::Lanes;
+use crate::quaternion::unit_lanes;
 use crate::rotation::{canonical_sign, Rotation};
 
 /// Where the middle angle is within this many radians of its singular value
@@ -290,9 +291,7 @@ pub(crate) fn hamilton<L: Lanes>(p: [L; 4], q: [L; 4]) -> [L; 4] {
 /// x, y, z positive); −0 becomes +0.
 #[inline(always)]
 pub(crate) fn unit_canonical<L: Lanes>(q: [L; 4]) -> [L; 4] {
-    let [x, y, z, w] = q;
-    let n = (x * x + y * y + z * z + w * w).sqrt();
-    canonical_sign(q.map(|c| c / n))
+    canonical_sign(unit_lanes(q))
 }
 
 /// The Euler angles of `r` in convention `seq` (radians, sequence order),

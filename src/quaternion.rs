@@ -202,6 +202,18 @@ pub(crate) fn norm3(v: DVec3) -> f64 {
     norm_n(&[v.x, v.y, v.z])
 }
 
+/// `a / |a|` for lanes within 1e±150, except that a vector already unit to
+/// rounding (`|a|²` within 4 ulp of 1) is returned unchanged: dividing it
+/// by its norm would only move it by an ulp, so normalizing a normalized
+/// quaternion would not give it back.
+#[inline(always)]
+pub(crate) fn unit_lanes<L: Lanes, const N: usize>(a: [L; N]) -> [L; N] {
+    let n2 = a[1..].iter().fold(a[0] * a[0], |s, v| s + *v * *v);
+    let unit = (n2 - L::splat(1.0)).abs().le(L::splat(4.0 * f64::EPSILON));
+    let n = n2.sqrt();
+    a.map(|v| L::select(unit, v, v / n))
+}
+
 /// `|v|` of 3-vector lanes, exactly as [`norm_n`] computes it: plain where
 /// every lane is within 1e±150, scaled by the largest component otherwise.
 #[inline(always)]
@@ -236,11 +248,10 @@ pub(crate) fn normalize_n<const N: usize>(param: &'static str, a: [f64; N]) -> R
     if m == 0.0 {
         return Err(Error::ZeroNorm { param });
     }
-    // In range, one division by the norm (the batch kernels do the same);
-    // outside it, scale by the largest component first.
+    // In range, as the batch kernels do it; outside, scale by the largest
+    // component first.
     if (1e-150..1e150).contains(&m) {
-        let n = norm_n(&a);
-        return Ok(a.map(|v| v / n));
+        return Ok(unit_lanes(a));
     }
     let scaled = a.map(|v| v / m);
     let n = norm_n(&scaled);

@@ -9,8 +9,9 @@
 use glam::{DQuat, DVec3};
 
 use crate::error::{ensure_finite, Error};
+use crate::euler::hamilton;
 use crate::lanes::Lanes;
-use crate::quaternion::{norm3, normalize4, Quaternion};
+use crate::quaternion::{norm3, normalize4, unit_lanes, Quaternion};
 
 /// A rotation of 3D space. Always holds a unit quaternion in canonical form:
 /// `w > 0`, or where `w = 0`, the first non-zero of `x, y, z` positive, so
@@ -72,9 +73,9 @@ impl Rotation {
     pub fn multiply(self, other: Rotation) -> Rotation {
         // A product of unit quaternions drifts from unit norm by a few ulps;
         // renormalizing keeps long chains of products exact.
-        let p = self.q.mul_quat(other.q);
-        let n = p.length();
-        Rotation::from_unit(p / n)
+        let q = |r: Rotation| [r.q.x, r.q.y, r.q.z, r.q.w];
+        let [x, y, z, w] = unit_lanes(hamilton(q(self), q(other)));
+        Rotation::from_unit(DQuat::from_xyzw(x, y, z, w))
     }
 
     /// The rotation that undoes this one.

@@ -192,6 +192,20 @@ fn round_trip_toward_gimbal_lock() {
 }
 
 #[test]
+fn normalizing_a_normalized_quaternion_gives_it_back() {
+    // The calculator's links store toQuaternion(); opening one must restore
+    // the rotation bit for bit.
+    let mut rng = Rng(8);
+    for _ in 0..100_000 {
+        let r = rng.rotation();
+        for scalar_first in [false, true] {
+            let again = Rotation::from_quaternion(r.to_quaternion(scalar_first), scalar_first).unwrap();
+            assert_eq!(again, r);
+        }
+    }
+}
+
+#[test]
 fn seed_values() {
     let zyx = EulerSequence::parse("seq", "ZYX").unwrap();
     // Intrinsic ZYX (45°, 90°, 0°) ↔ (w, x, y, z) = (0.6533, -0.2706, 0.6533, 0.2706).
