@@ -1,0 +1,152 @@
+// Batch conversion: CSV in, one rotation per line; bad lines are reported by number and the
+// rest still convert; the result downloads as CSV at full precision.
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { startServer, launchBrowser, openPage, assertClean, screenshot, eulerToQuat, quatDistance, OUT } from './helpers.mjs';
+
+let server, browser;
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+});
+after(async () => {
+  await browser?.close();
+  await server?.stop();
+});
+
+const CSV = [
+  'w,x,y,z',
+  '0.653, -0.271, 0.653, 0.271',
+  '1, 0, 0, 0',
+  '0.5; 0.5; abc; 0.5',
+  '',
+  '0.7071067811865476\t0.7071067811865476\t0\t0',
+  '0, 0, 0, 0',
+  '2 0 0 0',
+  '1, 2, 3',
+].join('\n');
+
+test('CSV batch: quaternions to ZYX Euler, bad lines reported by number, the rest converted and downloadable', async () => {
+  const s = await openPage(browser, server.url);
+  const { page } = s;
+  try {
+    await page.fill('#batch-input', CSV);
+    await page.check('#batch-header');
+    await page.selectOption('#batch-from', 'quat-wxyz');
+    await page.selectOption('#batch-to', 'euler');
+    await page.selectOption('#batch-to-seq', 'ZYX');
+    await page.selectOption('#batch-to-units', 'deg');
+    await page.click('#batch-convert');
+
+    const summary = await page.$eval('#batch-summary', (el) => el.textContent);
+    assert.match(summary, /4 of 7 lines converted/);
+    assert.match(summary, /header/);
+    const errors = await page.$$eval('#batch-errors li', (lis) => lis.map((li) => li.textContent));
+    assert.equal(errors.length, 3);
+    assert.match(errors[0], /^Line 4: column 3: “abc” is not a number/);
+    assert.match(errors[1], /^Line 7: .*zero/);
+    assert.match(errors[2], /^Line 9: expected 4 numbers, found 3/);
+
+    const head = await page.$$eval('#batch-preview thead th', (ths) => ths.map((t) => t.textContent));
+    assert.deepEqual(head, ['line', 'angle1_Z_deg', 'angle2_Y_deg', 'angle3_X_deg', 'gimbal_lock']);
+    const rows = await page.$$eval('#batch-preview tbody tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
+    assert.equal(rows.length, 4);
+    assert.deepEqual(rows[0], ['2', '45.078', '90.000', '0.000', 'true']);
+    assert.deepEqual(rows.map((r) => r[0]), ['2', '3', '6', '8']);
+    assert.match(summary, /2 quaternions were not unit/);
+
+    await screenshot(page, 'batch.png', { fullPage: true });
+
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#batch-download')]);
+    const file = path.join(OUT, 'batch-result.csv');
+    fs.mkdirSync(OUT, { recursive: true });
+    await download.saveAs(file);
+    const lines = fs.readFileSync(file, 'utf8').trim().split('\n');
+    assert.equal(lines[0], 'line,angle1_Z_deg,angle2_Y_deg,angle3_X_deg,gimbal_lock');
+    assert.equal(lines.length, 5);
+    const [ln, a, b, c, lock] = lines[1].split(',');
+    assert.equal(ln, '2');
+    assert.equal(lock, 'true');
+    assert.ok(Math.abs(Number(a) - 45.0776) < 1e-3 && Number(b) === 90 && Number(c) === 0, lines[1]);
+    // Full precision in the file: more digits than the preview.
+    assert.ok(a.length > 10, a);
+    // Line 6 (90° about x) converted exactly.
+    const six = lines.find((l) => l.startsWith('6,')).split(',').map(Number);
+    assert.ok(Math.abs(six[3] - 90) < 1e-12 && Math.abs(six[1]) < 1e-12 && Math.abs(six[2]) < 1e-12, String(six));
+    assertClean(s.problems);
+  } finally {
+    await s.context.close();
+  }
+});
+
+test('CSV batch: Euler in, matrices and quaternions out; upload a file', async () => {
+  const s = await openPage(browser, server.url);
+  const { page } = s;
+  try {
+    const text = '10, 20, 30\n-45, 0, 90\n0, 90, 0\n';
+    const file = path.join(OUT, 'batch-upload.csv');
+    fs.mkdirSync(OUT, { recursive: true });
+    fs.writeFileSync(file, text);
+    await page.selectOption('#batch-from', 'euler');
+    await page.selectOption('#batch-from-seq', 'zxz');
+    await page.selectOption('#batch-from-units', 'deg');
+    await page.selectOption('#batch-to', 'quat-xyzw');
+    await page.uncheck('#batch-linenos');
+    await page.setInputFiles('#batch-file', file);
+    await page.waitForFunction(() => /converted/.test(document.getElementById('batch-summary').textContent));
+    assert.match(await page.$eval('#batch-summary', (el) => el.textContent), /3 of 3 lines converted/);
+    assert.equal(await page.$$eval('#batch-errors li', (l) => l.length), 0);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#batch-download')]);
+    const out = path.join(OUT, 'batch-result-quat.csv');
+    await download.saveAs(out);
+    const lines = fs.readFileSync(out, 'utf8').trim().split('\n');
+    assert.equal(lines[0], 'x,y,z,w');
+    const input = text.trim().split('\n').map((l) => l.split(',').map((v) => Number(v) * Math.PI / 180));
+    lines.slice(1).forEach((l, i) => {
+      const [x, y, z, w] = l.split(',').map(Number);
+      const ref = eulerToQuat('zxz', input[i]);
+      assert.ok(quatDistance([w, x, y, z], ref) < 1e-14, `row ${i + 1}`);
+    });
+    // Matrices in: a reflection is refused by line number, the rest convert.
+    await page.selectOption('#batch-from', 'matrix');
+    await page.selectOption('#batch-to', 'axisangle');
+    await page.fill('#batch-input', '1 0 0 0 1 0 0 0 1\n-1 0 0 0 1 0 0 0 1\n0 -1 0 1 0 0 0 0 1\n');
+    await page.click('#batch-convert');
+    const errs = await page.$$eval('#batch-errors li', (l) => l.map((x) => x.textContent));
+    assert.equal(errs.length, 1);
+    assert.match(errs[0], /^Line 2: .*reflection/);
+    const rows = await page.$$eval('#batch-preview tbody tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
+    assert.deepEqual(rows[1], ['0.000', '0.000', '1.000', '90.000']);
+    assertClean(s.problems);
+  } finally {
+    await s.context.close();
+  }
+});
+
+test('CSV batch with exactly one bad line: it is reported by number, every other line converts', async () => {
+  const s = await openPage(browser, server.url);
+  const { page } = s;
+  try {
+    await page.selectOption('#batch-from', 'rotvec');
+    await page.selectOption('#batch-from-units', 'rad');
+    await page.selectOption('#batch-to', 'quat-wxyz');
+    await page.fill('#batch-input', '0 0 0\n3.141592653589793 0 0\n0, 1.5707963267948966, x\n0 0 1.5707963267948966\n');
+    await page.click('#batch-convert');
+    assert.match(await page.$eval('#batch-summary', (el) => el.textContent), /3 of 4 lines converted; 1 could not be read/);
+    const errs = await page.$$eval('#batch-errors li', (l) => l.map((x) => x.textContent));
+    assert.deepEqual(errs, ['Line 3: column 3: “x” is not a number.']);
+    const rows = await page.$$eval('#batch-preview tbody tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
+    assert.deepEqual(rows, [
+      ['1', '1.000', '0.000', '0.000', '0.000'],
+      ['2', '0.000', '1.000', '0.000', '0.000'],
+      ['4', '0.707', '0.000', '0.000', '0.707'],
+    ]);
+    assert.equal(await page.$eval('#batch-download', (b) => b.disabled), false);
+    assertClean(s.problems);
+  } finally {
+    await s.context.close();
+  }
+});

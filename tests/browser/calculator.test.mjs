@@ -1,0 +1,436 @@
+// The rotation calculator page, in a real browser (Debian's Chromium via playwright-core),
+// served by the project's own server. Every test also asserts: no console error, no uncaught
+// exception, no request outside the page's origin.
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import {
+  startServer, launchBrowser, openPage, assertClean, screenshot, fill, values,
+  QUAT, EULER, MATRIX, AXIS, ROTVEC, ALL_FIELDS, eulerToQuat, quatDistance,
+} from './helpers.mjs';
+
+let server, browser;
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+});
+after(async () => {
+  await browser?.close();
+  await server?.stop();
+});
+
+async function withPage(opts, fn) {
+  const s = await openPage(browser, server.url, opts);
+  try {
+    await fn(s);
+    assertClean(s.problems);
+  } finally {
+    await s.context.close();
+  }
+}
+
+const SEED = { 'quat-w': '0.653', 'quat-x': '-0.271', 'quat-y': '0.653', 'quat-z': '0.271' };
+
+async function errorFor(page, id) {
+  return page.evaluate((id) => {
+    const el = document.getElementById(id);
+    const ids = (el.getAttribute('aria-describedby') || '').split(/\s+/).filter(Boolean);
+    return {
+      invalid: el.getAttribute('aria-invalid'),
+      text: ids.map((i) => document.getElementById(i)?.textContent ?? '').join(' ').trim(),
+      visible: ids.some((i) => { const e = document.getElementById(i); return !!e && e.offsetParent !== null && e.textContent.trim() !== ''; }),
+    };
+  }, id);
+}
+
+/** The page's quaternion as [w, x, y, z] numbers (set precision to full first for exactness). */
+async function pageQuat(page) {
+  return (await values(page, QUAT)).map(Number);
+}
+
+test('starts at the identity, every field labelled', async () => {
+  await withPage({}, async ({ page }) => {
+    assert.deepEqual(await values(page, QUAT), ['1.000', '0.000', '0.000', '0.000']);
+    assert.deepEqual(await values(page, EULER), ['0.000', '0.000', '0.000']);
+    assert.deepEqual(await values(page, MATRIX), ['1.000', '0.000', '0.000', '0.000', '1.000', '0.000', '0.000', '0.000', '1.000']);
+    assert.equal(await page.$eval('#euler-seq', (s) => s.value), 'ZYX');
+    assert.equal(await page.$eval('#euler-units', (s) => s.value), 'deg');
+    assert.equal(await page.$eval('#gimbal-lock', (g) => g.hidden), true);
+    assert.ok(await page.$('#view3d canvas'), 'the 3D view has a canvas');
+    const unlabelled = await page.evaluate(() => [...document.querySelectorAll('input, select, textarea')]
+      .filter((el) => el.type !== 'hidden' && el.type !== 'radio' && !(el.labels && el.labels.length) && !el.getAttribute('aria-label'))
+      .map((el) => el.id || el.name));
+    assert.deepEqual(unlabelled, [], 'every field has a label');
+    const csp = await page.$eval('meta[http-equiv="Content-Security-Policy"]', (m) => m.content);
+    assert.match(csp, /script-src 'self' 'wasm-unsafe-eval'(;|$)/);
+    assert.equal(await page.$$eval('script:not([src])', (s) => s.length), 0, 'no inline scripts');
+  });
+});
+
+test("seed case: W 0.653, X -0.271, Y 0.653, Z 0.271 gives ZYX 45.078, 90.000, 0.000 with the gimbal-lock notice", async () => {
+  await withPage({}, async ({ page }) => {
+    await fill(page, SEED);
+    await page.click('#quat-apply');
+    // Fields in sequence order, each labelled with its axis letter: Z, Y, X.
+    const labels = await page.evaluate(() => [1, 2, 3].map((i) => document.querySelector(`label[for="euler-${i}"] .axis-letter`).textContent));
+    assert.deepEqual(labels, ['Z', 'Y', 'X']);
+    assert.deepEqual(await values(page, EULER), ['45.078', '90.000', '0.000']);
+    const g = await page.$eval('#gimbal-lock', (el) => ({ hidden: el.hidden, text: el.textContent, shown: el.offsetParent !== null }));
+    assert.equal(g.hidden, false);
+    assert.ok(g.shown, 'gimbal-lock notice is visible');
+    assert.match(g.text, /gimbal lock/i);
+    assert.match(g.text, /X, was set to 0/);
+    assert.match(g.text, /degree of freedom/);
+    // The typed quaternion was not unit: the page says so, with its norm.
+    const n = await page.$eval('#quat-notice', (el) => el.textContent);
+    assert.match(n, /norm 0\.9998/);
+    assert.match(n, /normalized/i);
+    // Every representation is updated from the same rotation.
+    assert.deepEqual(await values(page, QUAT), ['0.653', '-0.271', '0.653', '0.271']);
+    assert.deepEqual(await values(page, ['m31', 'm32', 'm33']), ['-1.000', '0.000', '0.000']);
+    await screenshot(page, 'seed-desktop.png', { fullPage: true });
+  });
+});
+
+test('Enter applies a panel', async () => {
+  await withPage({}, async ({ page }) => {
+    await fill(page, SEED);
+    await page.press('#quat-z', 'Enter');
+    assert.deepEqual(await values(page, EULER), ['45.078', '90.000', '0.000']);
+  });
+});
+
+test('Euler to quaternion: ZYX (90°, 0, 0) and XYZ (30°, 89.8°, 40°) exactly', async () => {
+  await withPage({}, async ({ page }) => {
+    await fill(page, { 'euler-1': '90', 'euler-2': '0', 'euler-3': '0' });
+    await page.click('#euler-apply');
+    assert.deepEqual(await values(page, QUAT), ['0.707', '0.000', '0.000', '0.707']);
+    assert.deepEqual(await values(page, AXIS), ['0.000', '0.000', '1.000', '90.000']);
+    assert.deepEqual(await values(page, MATRIX), ['0.000', '-1.000', '0.000', '1.000', '0.000', '0.000', '0.000', '0.000', '1.000']);
+    assert.deepEqual(await values(page, ROTVEC), ['0.000', '0.000', '90.000']);
+
+    // Near gimbal lock (the case another converter gets 0.14° wrong): exact round trip.
+    await page.selectOption('#precision', 'full');
+    await page.selectOption('#euler-seq', 'XYZ');
+    await fill(page, { 'euler-1': '30', 'euler-2': '89.8', 'euler-3': '40' });
+    await page.click('#euler-apply');
+    const e = (await values(page, EULER)).map(Number);
+    [30, 89.8, 40].forEach((v, i) => assert.ok(Math.abs(e[i] - v) < 1e-9, `angle ${i + 1}: ${e[i]} vs ${v}`));
+    const q = await pageQuat(page);
+    const ref = eulerToQuat('XYZ', [30, 89.8, 40].map((d) => d * Math.PI / 180));
+    assert.ok(quatDistance(q, ref) < 1e-14, `quaternion ${q} vs ${ref}`);
+    assert.equal(await page.$eval('#gimbal-lock', (g) => g.hidden), true);
+  });
+});
+
+test('all 24 Euler orders re-express one rotation consistently', async () => {
+  await withPage({}, async ({ page }) => {
+    await page.selectOption('#precision', 'full');
+    await fill(page, { 'quat-w': '0.8', 'quat-x': '0.2', 'quat-y': '-0.4', 'quat-z': '0.3' });
+    await page.click('#quat-apply');
+    let q0 = await pageQuat(page);
+    const seqs = await page.$$eval('#euler-seq option', (os) => os.map((o) => o.value));
+    assert.equal(seqs.length, 24);
+    assert.equal(new Set(seqs).size, 24);
+    for (const s of ['ZYX', 'XYZ', 'ZXZ', 'ZYZ', 'xyz', 'zyx', 'zxz', 'yxy']) assert.ok(seqs.includes(s), s);
+    const groups = await page.$$eval('#euler-seq optgroup', (gs) => gs.map((g) => g.label));
+    assert.equal(groups.length, 4);
+    const zyxText = await page.$eval('#euler-seq option[value="ZYX"]', (o) => o.textContent);
+    assert.match(zyxText, /ZYX intrinsic \(yaw-pitch-roll\)/);
+
+    for (const units of ['deg', 'rad']) {
+      await page.selectOption('#euler-units', units);
+      for (const seq of seqs) {
+        await page.selectOption('#euler-seq', seq);
+        const labels = await page.evaluate(() => [1, 2, 3].map((i) => document.querySelector(`label[for="euler-${i}"] .axis-letter`).textContent));
+        assert.deepEqual(labels, [...seq.toUpperCase()], `labels for ${seq}`);
+        const a = (await values(page, EULER)).map(Number);
+        const rad = units === 'deg' ? a.map((d) => d * Math.PI / 180) : a;
+        const q = eulerToQuat(seq, rad);
+        assert.ok(quatDistance(q, q0) < 1e-13, `${seq} ${units}: ${a} → ${q} vs ${q0}`);
+        // Changing the order re-expresses, never changes, the rotation.
+        const now = await pageQuat(page);
+        assert.deepEqual(now, q0, `${seq}: quaternion unchanged`);
+        // Applying the shown angles gives back the same rotation.
+        if (seq === 'zxz' || seq === 'YZX') {
+          await page.click('#euler-apply');
+          const q1 = await pageQuat(page);
+          assert.ok(quatDistance(q1, q0) < 1e-14, `${seq}: applying the shown angles keeps the rotation`);
+          q0 = q1;
+        }
+      }
+    }
+  });
+});
+
+test('gimbal lock in a proper sequence (ZXZ with middle angle 0) is explained', async () => {
+  await withPage({}, async ({ page }) => {
+    await page.selectOption('#euler-seq', 'ZXZ');
+    await fill(page, { 'euler-1': '10', 'euler-2': '0', 'euler-3': '20' });
+    await page.click('#euler-apply');
+    assert.deepEqual(await values(page, EULER), ['30.000', '0.000', '0.000']);
+    const g = await page.$eval('#gimbal-lock', (el) => ({ hidden: el.hidden, text: el.textContent }));
+    assert.equal(g.hidden, false);
+    assert.match(g.text, /same axis/);
+    assert.match(g.text, /sum/);
+    // Moving away from the lock hides the notice again.
+    await fill(page, { 'euler-1': '10', 'euler-2': '5', 'euler-3': '20' });
+    await page.click('#euler-apply');
+    assert.equal(await page.$eval('#gimbal-lock', (el) => el.hidden), true);
+  });
+});
+
+test('bad input is marked, explained beside the field, and keeps the last valid rotation', async () => {
+  await withPage({}, async ({ page }) => {
+    await fill(page, { 'euler-1': '30', 'euler-2': '20', 'euler-3': '10' });
+    await page.click('#euler-apply');
+    const before = await values(page, ALL_FIELDS);
+
+    const cases = [
+      ['', /empty/i],
+      ['abc', /“abc” is not a number/],
+      ['1e999', /too large/],
+      ['NaN', /NaN is not a number/],
+    ];
+    for (const [text, re] of cases) {
+      for (const [id, apply, panel] of [['quat-x', '#quat-apply', QUAT], ['euler-2', '#euler-apply', EULER], ['m22', '#matrix-apply', MATRIX], ['axis-angle', '#axis-apply', AXIS], ['rotvec-y', '#rotvec-apply', ROTVEC]]) {
+        const typed = await values(page, panel);
+        await page.fill('#' + id, text);
+        await page.click(apply);
+        const err = await errorFor(page, id);
+        assert.equal(err.invalid, 'true', `${id} "${text}" is marked invalid`);
+        assert.match(err.text, re, `${id} "${text}" is explained`);
+        assert.ok(err.visible, `${id}: the explanation is visible`);
+        // Every other panel keeps the last valid rotation.
+        const now = await values(page, ALL_FIELDS);
+        for (let i = 0; i < ALL_FIELDS.length; i++) {
+          if (panel.includes(ALL_FIELDS[i])) continue;
+          assert.equal(now[i], before[i], `${ALL_FIELDS[i]} unchanged after bad ${id}`);
+        }
+        // Restore the field; fixing it clears the mark.
+        await page.fill('#' + id, typed[panel.indexOf(id)]);
+        assert.equal(await page.$eval('#' + id, (el) => el.getAttribute('aria-invalid')), null, `${id} is no longer invalid once fixed`);
+      }
+    }
+
+    // A zero quaternion.
+    await fill(page, { 'quat-w': '0', 'quat-x': '0', 'quat-y': '0', 'quat-z': '0' });
+    await page.click('#quat-apply');
+    for (const id of QUAT) {
+      const err = await errorFor(page, id);
+      assert.equal(err.invalid, 'true');
+      assert.match(err.text, /zero quaternion/);
+    }
+    // A zero axis with a non-zero angle.
+    await fill(page, { 'axis-x': '0', 'axis-y': '0', 'axis-z': '0', 'axis-angle': '45' });
+    await page.click('#axis-apply');
+    const ax = await errorFor(page, 'axis-x');
+    assert.equal(ax.invalid, 'true');
+    assert.match(ax.text, /no direction/);
+    // …while a zero axis with a zero angle is simply the identity? No: we did not apply it; state is intact.
+    const now = await values(page, [...EULER, ...MATRIX]);
+    assert.deepEqual(now, before.slice(QUAT.length, QUAT.length + EULER.length + MATRIX.length));
+
+    // Markup typed into a field stays text.
+    await page.fill('#quat-w', '<img src=x onerror="window.__pwned=1">');
+    await page.click('#quat-apply');
+    const inj = await page.evaluate(() => ({ imgs: document.querySelectorAll('img[src="x"]').length, pwned: window.__pwned }));
+    assert.deepEqual(inj, { imgs: 0, pwned: undefined });
+    assert.match((await errorFor(page, 'quat-w')).text, /<img src=x/);
+    await screenshot(page, 'bad-input.png', { fullPage: true });
+  });
+});
+
+test('matrices: reflections and far matrices are rejected, near ones orthonormalized with how far', async () => {
+  await withPage({}, async ({ page }) => {
+    const set = (m) => fill(page, Object.fromEntries(MATRIX.map((id, i) => [id, m[i]])));
+    // Start somewhere that is not the identity, so "never silently identity" is visible.
+    await fill(page, { 'euler-1': '30', 'euler-2': '20', 'euler-3': '10' });
+    await page.click('#euler-apply');
+    const q = await values(page, QUAT);
+
+    await set([-1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    await page.click('#matrix-apply');
+    let t = await page.$eval('#matrix-notice', (el) => el.textContent);
+    assert.match(t, /reflection/);
+    assert.equal((await errorFor(page, 'm11')).invalid, 'true');
+    assert.deepEqual(await values(page, QUAT), q, 'a reflection changes nothing');
+
+    await set([2, 0, 0, 0, 1, 0, 0, 0, 1]);
+    await page.click('#matrix-apply');
+    t = await page.$eval('#matrix-notice', (el) => el.textContent);
+    assert.match(t, /not a rotation/);
+    assert.match(t, /nearest rotation is 1 away/);
+    assert.deepEqual(await values(page, QUAT), q, 'diag(2,1,1) changes nothing');
+    // …unless asked for explicitly.
+    assert.equal(await page.$eval('#matrix-force', (b) => b.hidden), false);
+    await page.click('#matrix-force');
+    assert.deepEqual(await values(page, QUAT), ['1.000', '0.000', '0.000', '0.000']);
+    assert.match(await page.$eval('#matrix-notice', (el) => el.textContent), /nearest rotation/);
+
+    // A rounded rotation matrix (3 decimals) is within tolerance: used, and the page says how far.
+    await set(['0.000', '-1.000', '0.000', '1.000', '0.000', '0.000', '0.000', '0.000', '1.000']);
+    await page.click('#matrix-apply');
+    assert.deepEqual(await values(page, AXIS), ['0.000', '0.000', '1.000', '90.000']);
+    await set(['0.866', '-0.5', '0', '0.5', '0.866', '0', '0', '0', '1']);
+    await page.click('#matrix-apply');
+    t = await page.$eval('#matrix-notice', (el) => el.textContent);
+    assert.match(t, /Orthonormalized/);
+    assert.match(t, /away from the nearest rotation/);
+    const angle = Number(await page.$eval('#axis-angle', (el) => el.value));
+    assert.ok(Math.abs(angle - 30) < 0.01, `about 30°: ${angle}`);
+  });
+});
+
+test('display precision changes only what is shown', async () => {
+  await withPage({}, async ({ page }) => {
+    await fill(page, { 'euler-1': '12.3456789', 'euler-2': '-7.654321', 'euler-3': '100.000001' });
+    await page.click('#euler-apply');
+    assert.deepEqual(await values(page, EULER), ['12.346', '-7.654', '100.000']);
+    await page.selectOption('#precision', '6');
+    assert.deepEqual(await values(page, EULER), ['12.345679', '-7.654321', '100.000001']);
+    await page.selectOption('#precision', '1');
+    await page.selectOption('#precision', 'full');
+    const e = (await values(page, EULER)).map(Number);
+    [12.3456789, -7.654321, 100.000001].forEach((v, i) => assert.ok(Math.abs(e[i] - v) < 1e-10));
+  });
+});
+
+test('URL round trip restores the exact rotation and settings', async () => {
+  let url, shown;
+  await withPage({}, async ({ page }) => {
+    await page.selectOption('#euler-seq', 'zxz');
+    await page.selectOption('#euler-units', 'rad');
+    await fill(page, { 'euler-1': '0.1', 'euler-2': '2.5', 'euler-3': '-1.2345678901234' });
+    await page.click('#euler-apply');
+    await page.selectOption('#precision', 'full');
+    await page.selectOption('#quat-order', 'xyzw');
+    url = page.url();
+    shown = await values(page, ALL_FIELDS);
+    assert.match(url, /#.*wxyz=/);
+    assert.match(url, /seq=zxz/);
+    assert.match(url, /units=rad/);
+    assert.match(url, /prec=full/);
+  });
+  for (let i = 0; i < 2; i++) {
+    // Open the link in a fresh browser context, twice (a restored page re-links identically).
+    await withPage({ hash: new URL(url).hash }, async ({ page }) => {
+      assert.equal(await page.$eval('#euler-seq', (s) => s.value), 'zxz');
+      assert.equal(await page.$eval('#euler-units', (s) => s.value), 'rad');
+      assert.equal(await page.$eval('#precision', (s) => s.value), 'full');
+      assert.equal(await page.$eval('#quat-order', (s) => s.value), 'xyzw');
+      assert.deepEqual(await values(page, ALL_FIELDS), shown, 'every field restored exactly');
+      const order = await page.$$eval('#quat-fields input', (is) => is.map((i) => i.id));
+      assert.deepEqual(order, ['quat-x', 'quat-y', 'quat-z', 'quat-w']);
+      assert.equal(page.url(), url);
+    });
+  }
+  // A broken link says so and does not throw.
+  await withPage({ hash: '#wxyz=1,abc,0,0&seq=QQQ' }, async ({ page }) => {
+    const t = await page.$eval('#page-notice', (el) => (el.hidden ? '' : el.textContent));
+    assert.match(t, /could not be read/);
+    assert.deepEqual(await values(page, QUAT), ['1.000', '0.000', '0.000', '0.000']);
+  });
+});
+
+test('dragging on the 3D view changes the quaternion, live, and reset returns to identity', async () => {
+  await withPage({}, async ({ page }) => {
+    const canvas = await page.$('#view3d canvas');
+    const box = await canvas.boundingBox();
+    const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+    const hash0 = new URL(page.url()).hash;
+    await page.mouse.move(cx, cy);
+    await page.mouse.down();
+    await page.mouse.move(cx + box.width * 0.1, cy, { steps: 4 });
+    const mid = await values(page, QUAT);
+    assert.notEqual(mid[0], '1.000', 'panels follow during the drag');
+    await page.mouse.move(cx + box.width * 0.2, cy + box.height * 0.05, { steps: 4 });
+    await page.mouse.up();
+    const q = (await values(page, QUAT)).map(Number);
+    assert.ok(q[0] < 0.999, `w changed: ${q}`);
+    assert.ok(Math.abs(Math.hypot(...q) - 1) < 2e-3, 'still a unit quaternion');
+    assert.notEqual(new URL(page.url()).hash, hash0, 'the link follows the drag');
+    const e = await values(page, EULER);
+    assert.notDeepEqual(e, ['0.000', '0.000', '0.000']);
+    // Keyboard: arrow keys on the focused view rotate too.
+    await page.focus('#view3d');
+    const before = await values(page, QUAT);
+    await page.keyboard.press('ArrowRight');
+    assert.notDeepEqual(await values(page, QUAT), before);
+    await page.click('#reset');
+    assert.deepEqual(await values(page, QUAT), ['1.000', '0.000', '0.000', '0.000']);
+  });
+});
+
+test('copy buttons copy plain arrays; code snippets match the rotation', async () => {
+  await withPage({ permissions: ['clipboard-read', 'clipboard-write'] }, async ({ page }) => {
+    await page.selectOption('#euler-seq', 'XYZ');
+    await fill(page, { 'euler-1': '90', 'euler-2': '0', 'euler-3': '0' });
+    await page.click('#euler-apply');
+    await page.click('#quat-copy');
+    await page.waitForFunction(() => /Copied/.test(document.getElementById('status').textContent));
+    const clip = await page.evaluate(() => navigator.clipboard.readText());
+    const arr = JSON.parse(clip);
+    assert.equal(arr.length, 4);
+    assert.ok(Math.abs(arr[0] - Math.SQRT1_2) < 1e-15 && Math.abs(arr[1] - Math.SQRT1_2) < 1e-15, clip);
+    await page.click('#matrix-copy');
+    await page.waitForFunction(() => /matrix/.test(document.getElementById('status').textContent));
+    const m = JSON.parse(await page.evaluate(() => navigator.clipboard.readText()));
+    assert.equal(m.length, 3);
+    assert.ok(Math.abs(m[1][2] + 1) < 1e-15, 'r23 = -1 for 90° about x');
+
+    // Snippets: rotkit, SciPy and three.js all carry the quaternion in x, y, z, w order.
+    const code = async (lang) => {
+      await page.click(`label:has(> input[name="code-lang"][value="${lang}"])`);
+      return page.$eval('#code-snippet', (el) => el.textContent);
+    };
+    const rk = await code('rotkit');
+    assert.match(rk, /Rotation\.fromQuaternion\(\[0\.707106781186547\d*, 0, 0, 0\.707106781186547\d*\]\)/);
+    assert.match(rk, /fromEuler\('XYZ', \[90, 0, 0\], \{ degrees: true \}\)/);
+    const py = await code('scipy');
+    assert.match(py, /Rotation\.from_quat\(\[0\.707\d*, 0, 0, 0\.707\d*\]\)/);
+    assert.match(py, /from_euler\('XYZ', \[90, 0, 0\], degrees=True\)/);
+    const three = await code('three');
+    assert.match(three, /new THREE\.Quaternion\(0\.707\d*, 0, 0, 0\.707\d*\)/);
+    assert.match(three, /new THREE\.Euler\(1\.57079632679489\d*, 0, 0, 'XYZ'\)/);
+  });
+});
+
+test('three.js snippet: THREE.Euler built from the snippet equals the page quaternion', async () => {
+  const THREE = await import('three');
+  await withPage({}, async ({ page }) => {
+    await page.selectOption('#precision', 'full');
+    await page.click('label:has(> input[name="code-lang"][value="three"])');
+    for (const seq of ['ZYX', 'xyz', 'YXZ', 'zxy']) {
+      await page.selectOption('#euler-seq', seq);
+      await fill(page, { 'euler-1': '25', 'euler-2': '-40', 'euler-3': '70' });
+      await page.click('#euler-apply');
+      const text = await page.$eval('#code-snippet', (el) => el.textContent);
+      const m = /new THREE\.Euler\(([^,]+), ([^,]+), ([^,]+), '([XYZ]{3})'\)/.exec(text);
+      assert.ok(m, text);
+      const e = new THREE.Euler(Number(m[1]), Number(m[2]), Number(m[3]), m[4]);
+      const tq = new THREE.Quaternion().setFromEuler(e);
+      const q = (await values(page, QUAT)).map(Number);
+      assert.ok(quatDistance([tq.w, tq.x, tq.y, tq.z], q) < 1e-12, `${seq}: three ${tq.toArray()} vs page ${q}`);
+    }
+  });
+});
+
+test('light and dark, desktop and 360 px: screenshots, and nothing overflows', async () => {
+  const shots = [
+    { name: 'seed-desktop-dark.png', colorScheme: 'dark', viewport: { width: 1366, height: 900 } },
+    { name: 'seed-mobile-360.png', colorScheme: 'light', viewport: { width: 360, height: 780 } },
+    { name: 'seed-mobile-360-dark.png', colorScheme: 'dark', viewport: { width: 360, height: 780 } },
+  ];
+  for (const s of shots) {
+    await withPage({ colorScheme: s.colorScheme, viewport: s.viewport }, async ({ page }) => {
+      await fill(page, SEED);
+      await page.click('#quat-apply');
+      const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+      assert.ok(overflow <= 0, `no horizontal scrolling (${overflow}px) at ${s.viewport.width}px`);
+      const bg = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
+      if (s.colorScheme === 'dark') assert.match(bg, /rgb\(1\d, 1\d, 2\d\)/, 'dark background');
+      await screenshot(page, s.name, { fullPage: true });
+    });
+  }
+});

@@ -1,0 +1,824 @@
+// rotkit rotation calculator: one current Rotation, shown in every representation at once.
+// All numbers stay in double precision; the "Decimals" setting changes only what is shown.
+// User input reaches the DOM only through textContent / value, never as HTML.
+
+import * as rk from './pkg/rotkit.js';
+import { parseNumber, fmt, full, prose, splitLine } from './numparse.js';
+import { ALL_SEQS, fillSeqSelect, isProper, isIntrinsic, seqDescription } from './conventions.js';
+import { REPS, convertBatch, toCsv } from './batch.js';
+
+const $ = (id) => document.getElementById(id);
+const DEG = Math.PI / 180;
+
+const state = {
+  rot: null, // the current rotkit Rotation (owned here; freed when replaced)
+  linkQ: [0, 0, 0, 1], // the quaternion the link holds; state.rot === fromQuaternion(linkQ)
+  seq: 'ZYX',
+  units: 'deg',
+  prec: 3,
+  qorder: 'wxyz',
+  lang: 'rotkit',
+};
+let Rotation;
+let view = { setQuaternion() {}, setTheme() {} };
+
+// ------------------------------------------------------------------------------------------
+// Field validation and messages
+
+const PANELS = {
+  quat: ['quat-w', 'quat-x', 'quat-y', 'quat-z'],
+  euler: ['euler-1', 'euler-2', 'euler-3'],
+  matrix: ['m11', 'm12', 'm13', 'm21', 'm22', 'm23', 'm31', 'm32', 'm33'],
+  axis: ['axis-x', 'axis-y', 'axis-z', 'axis-angle'],
+  rotvec: ['rotvec-x', 'rotvec-y', 'rotvec-z'],
+};
+
+function markInvalid(id, message, describedBy) {
+  const input = $(id);
+  input.setAttribute('aria-invalid', 'true');
+  const err = $(id + '-error');
+  if (message) err.textContent = message;
+  input.setAttribute('aria-describedby', describedBy || err.id);
+}
+
+function clearInvalid(id) {
+  const input = $(id);
+  input.removeAttribute('aria-invalid');
+  input.removeAttribute('aria-describedby');
+  $(id + '-error').textContent = '';
+}
+
+/** Read and validate a panel's fields. Marks every bad field; returns numbers or null. */
+function readPanel(panel) {
+  const ids = PANELS[panel];
+  const values = [];
+  let ok = true;
+  for (const id of ids) {
+    const p = parseNumber($(id).value);
+    if (p.ok) {
+      clearInvalid(id);
+      values.push(p.value);
+    } else {
+      markInvalid(id, p.message);
+      values.push(NaN);
+      ok = false;
+    }
+  }
+  if (!ok) focusFirstInvalid(panel);
+  return ok ? values : null;
+}
+
+function focusFirstInvalid(panel) {
+  const form = $(panel + '-form');
+  const bad = form.querySelector('input[aria-invalid="true"]');
+  if (bad) bad.focus({ preventScroll: false });
+}
+
+/** Notices: [{kind: 'info'|'warn'|'error', text, id?}] shown in the panel's notice area. */
+function setNotices(panel, list = []) {
+  const box = $(panel + '-notice');
+  box.replaceChildren();
+  for (const n of list) {
+    const p = document.createElement('p');
+    p.className = 'notice ' + (n.kind || 'info');
+    if (n.id) p.id = n.id;
+    if (n.title) {
+      const b = document.createElement('strong');
+      b.textContent = n.title + ' ';
+      p.append(b);
+    }
+    p.append(document.createTextNode(n.text));
+    box.append(p);
+  }
+  if (panel === 'matrix') $('matrix-force').hidden = !list.some((n) => n.force);
+}
+
+/** A problem with the panel as a whole (all fields parse but together are not a rotation). */
+function panelProblem(panel, title, text, fieldIds, extra = {}) {
+  const id = panel + '-problem';
+  setNotices(panel, [{ kind: 'error', title, text, id, ...extra }]);
+  for (const f of fieldIds) markInvalid(f, '', id);
+  focusFirstInvalid(panel);
+}
+
+function clearAllErrors() {
+  for (const ids of Object.values(PANELS)) for (const id of ids) clearInvalid(id);
+}
+
+function clearAllNotices() {
+  for (const p of Object.keys(PANELS)) setNotices(p, []);
+}
+
+function errText(e) {
+  return e && typeof e.message === 'string' ? e.message : String(e);
+}
+
+// ------------------------------------------------------------------------------------------
+// The current rotation
+
+/**
+ * Make r the current rotation. It is passed once through fromQuaternion(r.toQuaternion()),
+ * the very path a link takes when it is opened, so that opening a link to this state
+ * restores it bit for bit (normalizing is not idempotent to the last bit).
+ */
+function adopt(r) {
+  const q = Array.from(r.toQuaternion());
+  const canon = Rotation.fromQuaternion(q);
+  r.free();
+  if (state.rot) state.rot.free();
+  state.rot = canon;
+  state.linkQ = q; // [x, y, z, w]: the link holds this input, not the output
+}
+
+function setRotation(r, { notices = null, source = null, updateUrl = true } = {}) {
+  adopt(r);
+  if (notices) {
+    clearAllNotices();
+    if (source) setNotices(source, notices);
+  }
+  clearAllErrors();
+  renderAll();
+  if (updateUrl) writeHash();
+}
+
+const degrees = () => state.units === 'deg';
+const unitSym = () => (degrees() ? '°' : ' rad');
+
+function show(id, v) { $(id).value = fmt(v, state.prec); }
+
+function renderQuat() {
+  const q = state.rot.toQuaternion(); // [x, y, z, w], canonical w >= 0
+  show('quat-x', q[0]); show('quat-y', q[1]); show('quat-z', q[2]); show('quat-w', q[3]);
+  view.setQuaternion(q);
+  return q;
+}
+
+function renderEuler() {
+  const seq = state.seq;
+  const letters = [...seq.toUpperCase()];
+  const primes = isIntrinsic(seq) ? ['', '′', '″'] : ['', '', ''];
+  for (let i = 0; i < 3; i++) {
+    const lab = $(`euler-${i + 1}-label`);
+    lab.replaceChildren();
+    const sr = document.createElement('span');
+    sr.className = 'sr-only';
+    sr.textContent = `Angle ${i + 1}, about `;
+    const ax = document.createElement('span');
+    ax.className = 'axis-letter c' + letters[i].toLowerCase();
+    ax.textContent = letters[i];
+    const pr = document.createElement('span');
+    pr.className = 'prime';
+    pr.setAttribute('aria-hidden', 'true');
+    pr.textContent = primes[i];
+    lab.append(sr, ax, pr);
+  }
+  $('euler-desc').textContent = seqDescription(seq);
+  const e = state.rot.toEuler(seq, { degrees: degrees() });
+  e.angles.forEach((a, i) => show(`euler-${i + 1}`, a));
+  const g = $('gimbal-lock');
+  if (e.gimbalLock) {
+    g.replaceChildren();
+    const b = document.createElement('strong');
+    b.textContent = 'Gimbal lock. ';
+    g.append(b, document.createTextNode(gimbalText(seq, e.angles)));
+    g.hidden = false;
+  } else {
+    g.hidden = true;
+    g.textContent = '';
+  }
+  return e;
+}
+
+/** Explain the lost degree of freedom, in words. */
+function gimbalText(seq, angles) {
+  const L = [...seq.toUpperCase()];
+  const mid = angles[1];
+  const midText = degrees() ? `${prose(mid, 6)}°` : `${prose(mid, 6)} rad`;
+  // Which combination of the first and third angles is still determined? Try it.
+  const toRad = degrees() ? DEG : 1;
+  const a = angles.map((x) => x * toRad);
+  let combo = 'sum';
+  try {
+    const moved = Rotation.fromEuler(seq, [a[0] + 0.25, a[1], a[2] + 0.25]);
+    const m1 = moved.toMatrix(), m0 = state.rot.toMatrix();
+    combo = m1.every((v, i) => Math.abs(v - m0[i]) < 1e-4) ? 'difference' : 'sum';
+    moved.free();
+  } catch { /* keep the default wording */ }
+  const what = combo === 'sum' ? `${L[0]} + ${L[2]}` : `${L[0]} − ${L[2]}`;
+  const why = isProper(seq)
+    ? `the middle angle ${L[1]} is ${midText}, so the first and third rotations are about the same axis`
+    : `the middle angle ${L[1]} is ${midText}, so the third axis has turned onto the first one`;
+  return `${why[0].toUpperCase()}${why.slice(1)}: only their ${combo} (${what}) is determined and one degree of freedom is lost. ` +
+    `The third angle, ${L[2]}, was set to 0 and ${L[0]} carries the whole turn. Other pairs with the same ${combo} describe the same rotation.`;
+}
+
+function renderMatrix() {
+  const m = state.rot.toMatrix();
+  PANELS.matrix.forEach((id, i) => show(id, m[i]));
+  return m;
+}
+
+function renderAxis() {
+  const a = state.rot.toAxisAngle({ degrees: degrees() });
+  show('axis-x', a.axis[0]); show('axis-y', a.axis[1]); show('axis-z', a.axis[2]); show('axis-angle', a.angle);
+  $('axis-angle-label').textContent = `Angle (${degrees() ? '°' : 'rad'})`;
+  $('axis-meta').textContent = a.angle === 0 ? 'identity: any axis will do' : `unit axis, angle in ${degrees() ? 'degrees' : 'radians'}`;
+  return a;
+}
+
+function renderRotvec() {
+  const v = state.rot.toRotationVector({ degrees: degrees() });
+  show('rotvec-x', v[0]); show('rotvec-y', v[1]); show('rotvec-z', v[2]);
+  $('rotvec-meta').textContent = `axis × angle, in ${degrees() ? 'degrees' : 'radians'}`;
+  return v;
+}
+
+function renderAll() {
+  if (state.prec === 'full' || state.prec > 6) document.documentElement.dataset.long = '';
+  else delete document.documentElement.dataset.long;
+  renderQuat();
+  renderEuler();
+  renderMatrix();
+  renderAxis();
+  renderRotvec();
+  renderCode();
+}
+
+// ------------------------------------------------------------------------------------------
+// Applying panels
+
+function applyQuat() {
+  const v = readPanel('quat'); // [w, x, y, z] by id order
+  if (!v) return;
+  const [w, x, y, z] = v;
+  const n = Math.hypot(w, x, y, z);
+  if (n === 0) {
+    panelProblem('quat', 'Not a rotation.', 'All four components are 0: a zero quaternion has no direction, so it is not a rotation. Nothing was changed.', PANELS.quat);
+    return;
+  }
+  let r;
+  try {
+    r = Rotation.fromQuaternion([x, y, z, w]);
+  } catch (e) {
+    panelProblem('quat', 'Rejected.', errText(e), PANELS.quat);
+    return;
+  }
+  const notices = [];
+  if (Math.abs(n - 1) > 1e-12) {
+    notices.push({ kind: 'info', title: 'Normalized.', text: `The quaternion you entered has norm ${prose(n, 8)}, not 1, so it was divided by its norm (only unit quaternions are rotations).` });
+  }
+  setRotation(r, { notices, source: 'quat' });
+  const c = state.rot.toQuaternion();
+  if (c[0] * x + c[1] * y + c[2] * z + c[3] * w < 0) {
+    notices.push({ kind: 'info', title: 'Sign flipped.', text: 'Shown as −q, with W ≥ 0: q and −q are the same rotation.' });
+    setNotices('quat', notices);
+  }
+}
+
+function applyEuler() {
+  const v = readPanel('euler');
+  if (!v) return;
+  let r;
+  try {
+    r = Rotation.fromEuler(state.seq, v, { degrees: degrees() });
+  } catch (e) {
+    panelProblem('euler', 'Rejected.', errText(e), PANELS.euler);
+    return;
+  }
+  setRotation(r, { notices: [], source: 'euler' });
+  // Say so when the angles shown differ from the ones typed (another triple, same rotation).
+  const e = state.rot.toEuler(state.seq, { degrees: degrees() });
+  const tol = degrees() ? 1e-9 : 1e-11;
+  if (!e.gimbalLock && e.angles.some((a, i) => Math.abs(a - v[i]) > tol)) {
+    const mid = isProper(state.seq) ? (degrees() ? '[0°, 180°]' : '[0, π]') : (degrees() ? '[−90°, 90°]' : '[−π/2, π/2]');
+    const outer = degrees() ? '(−180°, 180°]' : '(−π, π]';
+    setNotices('euler', [{ kind: 'info', title: 'Re-expressed.', text: `The same rotation is shown with the first and third angles in ${outer} and the middle one in ${mid}.` }]);
+  }
+}
+
+function applyMatrix(force = false) {
+  const v = readPanel('matrix');
+  if (!v) return;
+  let a = null;
+  if (typeof rk.analyzeMatrix === 'function') {
+    try { a = rk.analyzeMatrix(v); } catch { a = null; }
+  }
+  const notices = [];
+  if (a) {
+    const d = a.determinant;
+    if (d < 0) {
+      panelProblem('matrix', 'Rejected: a reflection.', `The determinant is ${prose(d, 4)} < 0, so this matrix mirrors space; no rotation matches it. Nothing was changed.`, PANELS.matrix);
+      return;
+    }
+    if (!(d > 0)) {
+      panelProblem('matrix', 'Rejected: singular.', 'The determinant is 0, so this matrix flattens space; it is not a rotation. Nothing was changed.', PANELS.matrix);
+      return;
+    }
+    if (a.orthonormalityError > 1e-2 && !force) {
+      panelProblem('matrix', 'Rejected: not a rotation.',
+        `Its columns are not orthonormal: ‖MᵀM − I‖ = ${prose(a.orthonormalityError, 4)}, more than the 0.01 allowed for rounding. ` +
+        `The nearest rotation is ${prose(a.distance, 4)} away (Frobenius norm). Nothing was changed.`, PANELS.matrix, { force: true });
+      return;
+    }
+  }
+  let r;
+  try {
+    r = Rotation.fromMatrix(v, force ? { orthonormalize: true } : undefined);
+  } catch (e) {
+    panelProblem('matrix', 'Rejected.', errText(e), PANELS.matrix);
+    return;
+  }
+  if (a && a.distance > 1e-12) {
+    notices.push({
+      kind: force ? 'warn' : 'info',
+      title: force ? 'Replaced by the nearest rotation.' : 'Orthonormalized.',
+      text: `The matrix you entered is ${prose(a.distance, 4)} away from the nearest rotation (Frobenius norm; ‖MᵀM − I‖ = ${prose(a.orthonormalityError, 4)}), which is what is used and shown.`,
+    });
+  }
+  setRotation(r, { notices, source: 'matrix' });
+}
+
+function applyAxis() {
+  const v = readPanel('axis');
+  if (!v) return;
+  const axis = v.slice(0, 3);
+  const angle = v[3];
+  const len = Math.hypot(...axis);
+  if (len === 0 && angle !== 0) {
+    panelProblem('axis', 'No axis.', 'The axis is (0, 0, 0): with a non-zero angle it has no direction to turn about. Nothing was changed.', ['axis-x', 'axis-y', 'axis-z']);
+    return;
+  }
+  let r;
+  try {
+    r = Rotation.fromAxisAngle(axis, angle, { degrees: degrees() });
+  } catch (e) {
+    panelProblem('axis', 'Rejected.', errText(e), PANELS.axis);
+    return;
+  }
+  const notices = [];
+  if (len === 0) notices.push({ kind: 'info', title: 'Identity.', text: 'A zero angle is no rotation at all, whatever the axis.' });
+  else if (Math.abs(len - 1) > 1e-12) notices.push({ kind: 'info', title: 'Axis normalized.', text: `The axis you entered has length ${prose(len, 8)}; only its direction counts.` });
+  const half = degrees() ? 180 : Math.PI;
+  if (len !== 0 && (angle < 0 || angle > half)) {
+    notices.push({ kind: 'info', title: 'Re-expressed.', text: `The same rotation is shown with an angle between 0 and ${degrees() ? '180°' : 'π'} (turning the other way about the opposite axis when needed).` });
+  }
+  setRotation(r, { notices, source: 'axis' });
+}
+
+function applyRotvec() {
+  const v = readPanel('rotvec');
+  if (!v) return;
+  let r;
+  try {
+    r = Rotation.fromRotationVector(v, { degrees: degrees() });
+  } catch (e) {
+    panelProblem('rotvec', 'Rejected.', errText(e), PANELS.rotvec);
+    return;
+  }
+  const len = Math.hypot(...v);
+  const notices = [];
+  if (len > (degrees() ? 180 : Math.PI) * (1 + 1e-12)) {
+    notices.push({ kind: 'info', title: 'Re-expressed.', text: `Its length, ${prose(len, 6)}${unitSym()}, is more than half a turn; the same rotation is shown as the shorter one.` });
+  }
+  setRotation(r, { notices, source: 'rotvec' });
+}
+
+// ------------------------------------------------------------------------------------------
+// URL state: #wxyz=w,x,y,z&seq=ZYX&units=deg&prec=3&qorder=wxyz (quaternion at full precision)
+
+function writeHash() {
+  const q = state.linkQ;
+  const p = new URLSearchParams();
+  p.set('wxyz', [q[3], q[0], q[1], q[2]].map(full).join(','));
+  p.set('seq', state.seq);
+  p.set('units', state.units);
+  p.set('prec', String(state.prec));
+  if (state.qorder !== 'wxyz') p.set('qorder', state.qorder);
+  const hash = '#' + p.toString().replace(/%2C/g, ',');
+  if (location.hash !== hash) history.replaceState(null, '', hash);
+}
+
+function pageNotice(text) {
+  const el = $('page-notice');
+  el.textContent = text || '';
+  el.hidden = !text;
+}
+
+/** Restore settings and rotation from the hash. Returns true when a rotation was read. */
+function readHash() {
+  const h = location.hash.replace(/^#/, '');
+  if (!h) return false;
+  const p = new URLSearchParams(h);
+  const problems = [];
+  const seq = p.get('seq');
+  if (seq !== null) { if (ALL_SEQS.includes(seq)) state.seq = seq; else problems.push(`unknown Euler convention “${seq.slice(0, 12)}”`); }
+  const units = p.get('units');
+  if (units !== null) { if (units === 'deg' || units === 'rad') state.units = units; else problems.push('units must be deg or rad'); }
+  const prec = p.get('prec');
+  if (prec !== null) {
+    if (prec === 'full') state.prec = 'full';
+    else if (/^\d{1,2}$/.test(prec) && Number(prec) <= 20) state.prec = Number(prec);
+    else problems.push('bad precision');
+  }
+  const qo = p.get('qorder');
+  if (qo === 'xyzw' || qo === 'wxyz') state.qorder = qo;
+  let got = false;
+  const raw = p.get('wxyz') ?? p.get('q');
+  if (raw !== null) {
+    const toks = splitLine(raw);
+    const nums = toks.map((t) => parseNumber(t));
+    if (nums.length !== 4 || nums.some((n) => !n.ok)) {
+      problems.push('the quaternion in the link is not 4 numbers');
+    } else {
+      const [w, x, y, z] = nums.map((n) => n.value);
+      try {
+        const r = Rotation.fromQuaternion([x, y, z, w]);
+        if (state.rot) state.rot.free();
+        state.rot = r;
+        state.linkQ = [x, y, z, w];
+        got = true;
+      } catch (e) {
+        problems.push(errText(e));
+      }
+    }
+  }
+  pageNotice(problems.length ? `This link could not be read completely (${problems.join('; ')}); the rest was restored.` : '');
+  return got;
+}
+
+function syncControls() {
+  $('euler-seq').value = state.seq;
+  $('euler-units').value = state.units;
+  $('precision').value = String(state.prec);
+  if ($('precision').value !== String(state.prec)) {
+    // A precision that is not in the list (from a link): add it.
+    const o = document.createElement('option');
+    o.value = String(state.prec);
+    o.textContent = String(state.prec);
+    $('precision').append(o);
+    $('precision').value = String(state.prec);
+  }
+  $('quat-order').value = state.qorder;
+  orderQuatFields();
+}
+
+function orderQuatFields() {
+  const box = $('quat-fields');
+  const order = state.qorder === 'xyzw' ? ['x', 'y', 'z', 'w'] : ['w', 'x', 'y', 'z'];
+  for (const c of order) box.append(box.querySelector(`[data-comp="${c}"]`));
+}
+
+// ------------------------------------------------------------------------------------------
+// Copy buttons, code snippets
+
+let statusTimer = 0;
+function status(text) {
+  const el = $('status');
+  el.textContent = text;
+  clearTimeout(statusTimer);
+  statusTimer = setTimeout(() => { el.textContent = ''; }, 4000);
+}
+
+async function copyText(text, what) {
+  let ok = false;
+  try {
+    if (navigator.clipboard && window.isSecureContext) {
+      await navigator.clipboard.writeText(text);
+      ok = true;
+    }
+  } catch { ok = false; }
+  if (!ok) {
+    const ta = document.createElement('textarea');
+    ta.value = text;
+    ta.setAttribute('readonly', '');
+    ta.className = 'offscreen';
+    document.body.append(ta);
+    ta.select();
+    try { ok = document.execCommand('copy'); } catch { ok = false; }
+    ta.remove();
+  }
+  status(ok ? `Copied ${what}.` : `Could not copy ${what}: your browser blocked the clipboard.`);
+  return ok;
+}
+
+const arr = (a) => '[' + Array.from(a, full).join(', ') + ']';
+
+function panelArray(panel) {
+  const r = state.rot;
+  switch (panel) {
+    case 'quat': {
+      const q = r.toQuaternion();
+      return state.qorder === 'xyzw' ? arr(q) : arr([q[3], q[0], q[1], q[2]]);
+    }
+    case 'euler': return arr(r.toEuler(state.seq, { degrees: degrees() }).angles);
+    case 'matrix': {
+      const m = r.toMatrix();
+      return '[' + [0, 3, 6].map((i) => arr(m.slice(i, i + 3))).join(', ') + ']';
+    }
+    case 'axis': { const a = r.toAxisAngle({ degrees: degrees() }); return arr([...a.axis, a.angle]); }
+    case 'rotvec': return arr(r.toRotationVector({ degrees: degrees() }));
+    default: return '';
+  }
+}
+
+const PANEL_NAMES = { quat: 'the quaternion', euler: 'the Euler angles', matrix: 'the matrix', axis: 'the axis-angle', rotvec: 'the rotation vector' };
+
+function codeText() {
+  const r = state.rot;
+  const q = r.toQuaternion();
+  const [x, y, z, w] = Array.from(q, full);
+  const seq = state.seq;
+  const deg = degrees();
+  const e = r.toEuler(seq, { degrees: deg });
+  const ang = arr(e.angles);
+  const m = r.toMatrix();
+  const lock = e.gimbalLock ? '  (gimbal lock: third angle set to 0)' : '';
+  if (state.lang === 'scipy') {
+    return [
+      'from scipy.spatial.transform import Rotation',
+      '',
+      `r = Rotation.from_quat([${x}, ${y}, ${z}, ${w}])  # scalar-last: x, y, z, w`,
+      `# the same rotation as ${isIntrinsic(seq) ? 'intrinsic' : 'extrinsic'} ${seq} Euler angles${lock ? ' (gimbal lock)' : ''}:`,
+      `r = Rotation.from_euler('${seq}', ${ang}${deg ? ', degrees=True' : ''})`,
+      `r.as_euler('${seq}'${deg ? ', degrees=True' : ''})`,
+      `r.as_matrix()  # [${[0, 3, 6].map((i) => arr(m.slice(i, i + 3))).join(', ')}]`,
+    ].join('\n');
+  }
+  if (state.lang === 'three') {
+    const lines = [
+      "import * as THREE from 'three';",
+      '',
+      `const q = new THREE.Quaternion(${x}, ${y}, ${z}, ${w});  // x, y, z, w`,
+      'object.quaternion.copy(q);',
+    ];
+    if (isProper(seq)) {
+      lines.push('', `// THREE.Euler has only the 6 Tait-Bryan orders; a proper sequence such as ${seq}`, '// has no THREE.Euler form: use the quaternion.');
+    } else {
+      // three.js orders are intrinsic, angles given per axis (x, y, z), in radians.
+      // An extrinsic sequence is the intrinsic one read backwards.
+      const order = isIntrinsic(seq) ? seq : [...seq.toUpperCase()].reverse().join('');
+      const ea = r.toEuler(order, { degrees: false });
+      const byAxis = { X: 0, Y: 0, Z: 0 };
+      [...order].forEach((a, i) => { byAxis[a] = ea.angles[i]; });
+      lines.push('', `// the same rotation as a THREE.Euler (radians, one angle per axis, order '${order}'${isIntrinsic(seq) ? '' : ` = extrinsic ${seq}`}):`,
+        `const e = new THREE.Euler(${full(byAxis.X)}, ${full(byAxis.Y)}, ${full(byAxis.Z)}, '${order}');${ea.gimbalLock ? '  // gimbal lock' : ''}`);
+    }
+    return lines.join('\n');
+  }
+  return [
+    "import init, { Rotation } from 'rotkit';",
+    'await init();',
+    '',
+    `const r = Rotation.fromQuaternion([${x}, ${y}, ${z}, ${w}]);  // x, y, z, w`,
+    `// the same rotation as ${isIntrinsic(seq) ? 'intrinsic' : 'extrinsic'} ${seq} Euler angles:`,
+    `const r2 = Rotation.fromEuler('${seq}', ${ang}${deg ? ', { degrees: true }' : ''});`,
+    `r.toEuler('${seq}'${deg ? ', { degrees: true }' : ''});  // { angles: ${ang}, gimbalLock: ${e.gimbalLock} }`,
+    'r.toMatrix();  // 9 numbers, row-major, v′ = R v',
+  ].join('\n');
+}
+
+function renderCode() {
+  $('code-snippet').textContent = codeText();
+}
+
+// ------------------------------------------------------------------------------------------
+// Batch
+
+let batchResult = null;
+
+function batchOptions() {
+  return {
+    from: $('batch-from').value, fromSeq: $('batch-from-seq').value, fromUnits: $('batch-from-units').value,
+    to: $('batch-to').value, toSeq: $('batch-to-seq').value, toUnits: $('batch-to-units').value,
+    header: $('batch-header').checked, lineNumbers: $('batch-linenos').checked,
+  };
+}
+
+function syncBatchControls() {
+  for (const side of ['from', 'to']) {
+    const rep = $(`batch-${side}`).value;
+    const fs = $(`batch-${side}`).closest('fieldset');
+    fs.querySelector('.seq-only').hidden = rep !== 'euler';
+    fs.querySelector('.units-only').hidden = !['euler', 'axisangle', 'rotvec'].includes(rep);
+  }
+}
+
+function runBatch() {
+  const text = $('batch-input').value;
+  const res = convertBatch(rk, text, batchOptions());
+  batchResult = res;
+  const sum = $('batch-summary');
+  const n = res.rows.length;
+  const parts = [];
+  if (res.total === 0) parts.push('Nothing to convert: paste rotations, one per line, or open a CSV file.');
+  else parts.push(`${n} of ${res.total} line${res.total === 1 ? '' : 's'} converted${res.errors.length ? `; ${res.errors.length} could not be read (listed below, by line number)` : ''}.`);
+  if (res.notes.headerSkipped) parts.push('The first line was skipped as a header.');
+  if (res.notes.normalized) parts.push(`${res.notes.normalized} quaternion${res.notes.normalized === 1 ? ' was' : 's were'} not unit and ${res.notes.normalized === 1 ? 'was' : 'were'} normalized.`);
+  if (res.notes.orthonormalized) parts.push(`${res.notes.orthonormalized} matri${res.notes.orthonormalized === 1 ? 'x was' : 'ces were'} orthonormalized (the farthest was ${prose(res.notes.maxDistance, 3)} from a rotation).`);
+  sum.textContent = parts.join(' ');
+  sum.className = 'batch-summary' + (res.errors.length ? ' has-errors' : '');
+
+  const ul = $('batch-errors');
+  ul.replaceChildren();
+  for (const e of res.errors.slice(0, 200)) {
+    const li = document.createElement('li');
+    const b = document.createElement('strong');
+    b.textContent = `Line ${e.line}: `;
+    li.append(b, document.createTextNode(e.message));
+    ul.append(li);
+  }
+  if (res.errors.length > 200) {
+    const li = document.createElement('li');
+    li.textContent = `… and ${res.errors.length - 200} more.`;
+    ul.append(li);
+  }
+
+  const table = $('batch-preview');
+  const thead = table.tHead, tbody = table.tBodies[0];
+  thead.replaceChildren(); tbody.replaceChildren();
+  const hr = document.createElement('tr');
+  for (const h of res.header) { const th = document.createElement('th'); th.scope = 'col'; th.textContent = h; hr.append(th); }
+  thead.append(hr);
+  const shown = res.rows.slice(0, 10);
+  for (const row of shown) {
+    const tr = document.createElement('tr');
+    row.forEach((c, i) => {
+      const td = document.createElement('td');
+      const num = Number(c);
+      const isLineNo = i === 0 && res.header[0] === 'line';
+      td.textContent = !isLineNo && c !== '' && Number.isFinite(num) ? fmt(num, state.prec) : c;
+      td.title = c;
+      tr.append(td);
+    });
+    tbody.append(tr);
+  }
+  table.caption.textContent = n > shown.length ? `Preview: first ${shown.length} of ${n} rows (the download has full precision)` : `Preview (the download has full precision)`;
+  $('batch-preview-wrap').hidden = n === 0;
+  $('batch-download').disabled = n === 0;
+}
+
+function downloadBatch() {
+  if (!batchResult || batchResult.rows.length === 0) return;
+  const csv = toCsv(batchResult.header, batchResult.rows);
+  const blob = new Blob([csv], { type: 'text/csv' });
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = `rotations-${$('batch-to').value}.csv`;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10000);
+}
+
+// ------------------------------------------------------------------------------------------
+// Wiring
+
+function wire() {
+  const forms = { quat: applyQuat, euler: applyEuler, matrix: () => applyMatrix(false), axis: applyAxis, rotvec: applyRotvec };
+  for (const [panel, fn] of Object.entries(forms)) {
+    const form = $(panel + '-form');
+    form.addEventListener('submit', (ev) => {
+      ev.preventDefault();
+      try { fn(); } catch (e) { setNotices(panel, [{ kind: 'error', title: 'Unexpected error.', text: errText(e) }]); }
+    });
+    // Re-validate a marked field as the user fixes it.
+    for (const id of PANELS[panel]) {
+      const input = $(id);
+      input.addEventListener('input', () => {
+        if (input.getAttribute('aria-invalid') === 'true' && input.getAttribute('aria-describedby') === id + '-error' && parseNumber(input.value).ok) clearInvalid(id);
+      });
+      // Pasting a whole array into one field fills the panel.
+      input.addEventListener('paste', (ev) => {
+        const text = ev.clipboardData?.getData('text') ?? '';
+        const toks = splitLine(text.replace(/\n/g, ' '));
+        const fields = [...form.querySelectorAll('input[type="text"]')];
+        if (toks.length === fields.length && toks.length > 1 && toks.every((t) => parseNumber(t).ok)) {
+          ev.preventDefault();
+          fields.forEach((f, i) => { f.value = toks[i]; clearInvalid(f.id); });
+          status(`Pasted ${toks.length} numbers; press Apply Rotation.`);
+        }
+      });
+    }
+  }
+  $('matrix-force').addEventListener('click', () => applyMatrix(true));
+
+  $('euler-seq').addEventListener('change', () => {
+    state.seq = $('euler-seq').value;
+    setNotices('euler', []);
+    for (const id of PANELS.euler) clearInvalid(id);
+    renderEuler(); renderCode(); writeHash();
+  });
+  $('euler-units').addEventListener('change', () => {
+    state.units = $('euler-units').value;
+    for (const p of ['euler', 'axis', 'rotvec']) { setNotices(p, []); for (const id of PANELS[p]) clearInvalid(id); }
+    renderEuler(); renderAxis(); renderRotvec(); renderCode(); writeHash();
+  });
+  $('precision').addEventListener('change', () => {
+    const v = $('precision').value;
+    state.prec = v === 'full' ? 'full' : Number(v);
+    clearAllErrors();
+    renderAll(); writeHash();
+  });
+  $('quat-order').addEventListener('change', () => {
+    state.qorder = $('quat-order').value;
+    orderQuatFields(); writeHash();
+  });
+  $('reset').addEventListener('click', () => setRotation(Rotation.identity(), { notices: [] }));
+  $('copy-link').addEventListener('click', () => { writeHash(); copyText(location.href, 'the link'); });
+  for (const b of document.querySelectorAll('button[data-copy]')) {
+    b.addEventListener('click', () => {
+      const p = b.dataset.copy;
+      const what = p === 'quat' ? `the quaternion as [${state.qorder.split('').join(', ')}]` : PANEL_NAMES[p];
+      copyText(panelArray(p), what);
+    });
+  }
+  $('code-copy').addEventListener('click', () => copyText(codeText(), 'the code'));
+  for (const r of document.querySelectorAll('input[name="code-lang"]')) {
+    r.addEventListener('change', () => { if (r.checked) { state.lang = r.value; renderCode(); } });
+  }
+  window.addEventListener('hashchange', () => {
+    if (readHash()) { syncControls(); clearAllNotices(); clearAllErrors(); renderAll(); }
+    else { syncControls(); renderAll(); }
+  });
+
+  // Batch
+  for (const id of ['batch-from', 'batch-to']) {
+    const sel = $(id);
+    for (const r of REPS) { const o = document.createElement('option'); o.value = r.value; o.textContent = r.label; sel.append(o); }
+  }
+  $('batch-from').value = 'quat-wxyz';
+  $('batch-to').value = 'euler';
+  fillSeqSelect($('batch-from-seq'), 'ZYX');
+  fillSeqSelect($('batch-to-seq'), 'ZYX');
+  syncBatchControls();
+  for (const id of ['batch-from', 'batch-to']) $(id).addEventListener('change', syncBatchControls);
+  $('batch-convert').addEventListener('click', runBatch);
+  $('batch-download').addEventListener('click', downloadBatch);
+  $('batch-file').addEventListener('change', async () => {
+    const f = $('batch-file').files[0];
+    if (!f) return;
+    if (f.size > 20 * 1024 * 1024) { $('batch-summary').textContent = 'That file is larger than 20 MB; split it first.'; return; }
+    try {
+      $('batch-input').value = await f.text();
+      runBatch();
+    } catch (e) {
+      $('batch-summary').textContent = `Could not read ${f.name}: ${errText(e)}`;
+    }
+  });
+}
+
+async function loadView() {
+  try {
+    const { createView } = await import('./view3d.js');
+    view = createView($('view3d'), {
+      onRotate(axis, angle) {
+        const d = Rotation.fromAxisAngle(axis, angle);
+        const next = d.multiply(state.rot);
+        d.free();
+        setRotation(next, { notices: [], updateUrl: false });
+      },
+      onRotateEnd() { writeHash(); },
+    });
+    const mq = window.matchMedia('(prefers-color-scheme: dark)');
+    view.setTheme(mq.matches);
+    mq.addEventListener('change', () => view.setTheme(mq.matches));
+    view.setQuaternion(state.rot.toQuaternion());
+  } catch (e) {
+    const p = document.createElement('p');
+    p.className = 'view-fallback';
+    p.textContent = `The 3D view could not start (${errText(e)}). Every conversion still works.`;
+    $('view3d').append(p);
+  }
+}
+
+async function main() {
+  try {
+    await rk.default();
+  } catch (e) {
+    pageNotice(`The rotkit WebAssembly module could not be loaded (${errText(e)}). The calculator cannot work without it.`);
+    document.documentElement.dataset.ready = 'error';
+    return;
+  }
+  try {
+    Rotation = rk.Rotation;
+    fillSeqSelect($('euler-seq'), state.seq);
+    wire();
+    if (!readHash()) adopt(Rotation.identity());
+    syncControls();
+    renderAll();
+    writeHash();
+  } catch (e) {
+    pageNotice(`The calculator failed to start: ${errText(e)}`);
+    document.documentElement.dataset.ready = 'error';
+    return;
+  }
+  await loadView();
+  document.documentElement.dataset.ready = 'true';
+}
+
+// A bug anywhere should at least be visible on the page, not only in the console.
+window.addEventListener('error', (e) => pageNotice(`Unexpected error: ${e.message}. Please report it; the last valid rotation is kept.`));
+window.addEventListener('unhandledrejection', (e) => pageNotice(`Unexpected error: ${errText(e.reason)}. Please report it; the last valid rotation is kept.`));
+
+main();

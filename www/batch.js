@@ -1,0 +1,126 @@
+// Batch conversion of CSV text: one rotation per line. Pure logic; the page wires the UI.
+
+import { parseNumber, splitLine, full, prose } from './numparse.js';
+
+export const REPS = [
+  { value: 'quat-wxyz', label: 'Quaternion w, x, y, z', n: 4 },
+  { value: 'quat-xyzw', label: 'Quaternion x, y, z, w', n: 4 },
+  { value: 'euler', label: 'Euler angles (3)', n: 3 },
+  { value: 'matrix', label: 'Matrix, 9 numbers row-major', n: 9 },
+  { value: 'axisangle', label: 'Axis-angle x, y, z, angle', n: 4 },
+  { value: 'rotvec', label: 'Rotation vector x, y, z', n: 3 },
+];
+
+export function columns(rep, seq, units) {
+  const u = units === 'rad' ? 'rad' : 'deg';
+  switch (rep) {
+    case 'quat-wxyz': return ['w', 'x', 'y', 'z'];
+    case 'quat-xyzw': return ['x', 'y', 'z', 'w'];
+    case 'euler': return [...seq].map((a, i) => `angle${i + 1}_${a}_${u}`).concat(['gimbal_lock']);
+    case 'matrix': return ['r11', 'r12', 'r13', 'r21', 'r22', 'r23', 'r31', 'r32', 'r33'];
+    case 'axisangle': return ['axis_x', 'axis_y', 'axis_z', `angle_${u}`];
+    case 'rotvec': return [`x_${u}`, `y_${u}`, `z_${u}`];
+    default: throw new Error('unknown representation ' + rep);
+  }
+}
+
+function norm(a) { return Math.hypot(...a); }
+
+/** Build a Rotation from numbers; throws Error with a readable message. */
+function fromNumbers(rk, rep, v, seq, degrees, notes) {
+  const { Rotation, analyzeMatrix } = rk;
+  switch (rep) {
+    case 'quat-wxyz':
+    case 'quat-xyzw': {
+      const q = rep === 'quat-wxyz' ? [v[1], v[2], v[3], v[0]] : v;
+      const n = norm(q);
+      if (n === 0) throw new Error('the quaternion is zero, which is not a rotation');
+      if (Math.abs(n - 1) > 1e-12) notes.normalized++;
+      return Rotation.fromQuaternion(q);
+    }
+    case 'euler': return Rotation.fromEuler(seq, v, { degrees });
+    case 'matrix': {
+      const a = analyzeMatrix(v);
+      if (!(a.determinant > 0)) {
+        throw new Error(a.determinant < 0
+          ? `determinant ${prose(a.determinant, 4)} < 0: a reflection, not a rotation`
+          : 'determinant 0: a singular matrix, not a rotation');
+      }
+      if (a.orthonormalityError > 1e-2) throw new Error(`too far from a rotation (‖MᵀM − I‖ = ${prose(a.orthonormalityError, 3)} > 0.01)`);
+      if (a.distance > 1e-12) { notes.orthonormalized++; notes.maxDistance = Math.max(notes.maxDistance, a.distance); }
+      return Rotation.fromMatrix(v);
+    }
+    case 'axisangle': {
+      const axis = v.slice(0, 3);
+      if (norm(axis) === 0 && v[3] !== 0) throw new Error('zero axis with a non-zero angle: the axis has no direction');
+      return Rotation.fromAxisAngle(axis, v[3], { degrees });
+    }
+    case 'rotvec': return Rotation.fromRotationVector(v, { degrees });
+    default: throw new Error('unknown representation ' + rep);
+  }
+}
+
+function toNumbers(r, rep, seq, degrees) {
+  switch (rep) {
+    case 'quat-wxyz': return Array.from(r.toQuaternion({ scalarFirst: true }));
+    case 'quat-xyzw': return Array.from(r.toQuaternion());
+    case 'euler': { const e = r.toEuler(seq, { degrees }); return [...e.angles, e.gimbalLock]; }
+    case 'matrix': return Array.from(r.toMatrix());
+    case 'axisangle': { const a = r.toAxisAngle({ degrees }); return [...a.axis, a.angle]; }
+    case 'rotvec': return Array.from(r.toRotationVector({ degrees }));
+    default: throw new Error('unknown representation ' + rep);
+  }
+}
+
+/**
+ * Convert CSV text.
+ * opts: { from, fromSeq, fromUnits, to, toSeq, toUnits, header, lineNumbers }
+ * returns { header: string[], rows: (string[])[], errors: {line, message}[], notes, total }
+ */
+export function convertBatch(rk, text, opts) {
+  const lines = String(text).split(/\r\n|\n|\r/);
+  const rep = REPS.find((r) => r.value === opts.from);
+  const outCols = columns(opts.to, opts.toSeq, opts.toUnits);
+  const header = (opts.lineNumbers ? ['line'] : []).concat(outCols);
+  const rows = [];
+  const errors = [];
+  const notes = { normalized: 0, orthonormalized: 0, maxDistance: 0, headerSkipped: false, blank: 0 };
+  let total = 0;
+  lines.forEach((line, i) => {
+    const lineNo = i + 1;
+    if (line.trim() === '' || /^\s*#/.test(line)) { notes.blank++; return; }
+    if (opts.header && !notes.headerSkipped) { notes.headerSkipped = true; return; }
+    total++;
+    const toks = splitLine(line);
+    if (toks.length !== rep.n) {
+      errors.push({ line: lineNo, message: `expected ${rep.n} numbers, found ${toks.length}` });
+      return;
+    }
+    const vals = [];
+    for (let c = 0; c < toks.length; c++) {
+      const p = parseNumber(toks[c]);
+      if (!p.ok) {
+        const header = errors.length === 0 && rows.length === 0 && !opts.header && toks.every((t) => /[a-z_]/i.test(t) && !parseNumber(t).ok);
+        errors.push({ line: lineNo, message: header ? 'this looks like a header: tick “First line is a header”' : `column ${c + 1}: ${p.message}` });
+        return;
+      }
+      vals.push(p.value);
+    }
+    let r = null;
+    try {
+      r = fromNumbers(rk, opts.from, vals, opts.fromSeq, opts.fromUnits === 'deg', notes);
+      const out = toNumbers(r, opts.to, opts.toSeq, opts.toUnits === 'deg');
+      const cells = out.map((x) => (typeof x === 'boolean' ? String(x) : full(x)));
+      rows.push(opts.lineNumbers ? [String(lineNo), ...cells] : cells);
+    } catch (e) {
+      errors.push({ line: lineNo, message: e && e.message ? e.message : String(e) });
+    } finally {
+      r?.free();
+    }
+  });
+  return { header, rows, errors, notes, total };
+}
+
+export function toCsv(header, rows) {
+  return [header, ...rows].map((r) => r.join(',')).join('\n') + '\n';
+}
