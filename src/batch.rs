@@ -122,15 +122,35 @@ pub fn convert(
         fits(flags.len(), n, "gimbalLock")?;
     }
     let job = Job::new(from, to, opts);
-    let mut i = 0;
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-    while i + 2 <= n {
-        job.run::<crate::lanes::F64x2>(i, input, output, &mut gimbal_lock)?;
-        i += 2;
+    {
+        use crate::lanes::F64x2;
+        let mut i = 0;
+        while i + 2 <= n {
+            job.run::<F64x2>(i, input, output, &mut gimbal_lock)?;
+            i += 2;
+        }
+        if i < n {
+            // The last odd item runs as a pair with a copy of itself, so the
+            // wasm build carries one instance of the pipeline, not two.
+            let (si, so) = (from.stride(), to.stride());
+            let mut pair_in = [0.0; 18];
+            pair_in[..si].copy_from_slice(&input[i * si..]);
+            pair_in[si..2 * si].copy_from_slice(&input[i * si..]);
+            let mut pair_out = [0.0; 18];
+            let mut pair_flags = [0u8; 2];
+            let mut flags = gimbal_lock.is_some().then_some(&mut pair_flags[..]);
+            job.run::<F64x2>(0, &pair_in[..2 * si], &mut pair_out[..2 * so], &mut flags)
+                .map_err(|e| BatchError { index: i, ..e })?;
+            output[i * so..].copy_from_slice(&pair_out[..so]);
+            if let Some(all) = gimbal_lock.as_deref_mut() {
+                all[i] = pair_flags[0];
+            }
+        }
     }
-    while i < n {
+    #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+    for i in 0..n {
         job.run::<f64>(i, input, output, &mut gimbal_lock)?;
-        i += 1;
     }
     Ok(())
 }

@@ -5,6 +5,7 @@
 //! opaque "RuntimeError: unreachable".
 
 mod args;
+mod batch;
 mod directx;
 mod quaternion;
 mod rotation;

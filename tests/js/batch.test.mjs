@@ -1,0 +1,168 @@
+// The batch API as Node users call it: convert, applyRotations,
+// composeRotations and Batch, against the single-rotation API, with every
+// option and every refusal.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { createRequire } from 'node:module';
+
+const require = createRequire(import.meta.url);
+const { Rotation, convert, applyRotations, composeRotations, Batch } = require('../../pkg');
+
+/** Seeded PRNG (mulberry32). */
+function rng(seed) {
+  return () => {
+    seed = (seed + 0x6d2b79f5) | 0;
+    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
+    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+function randomQuaternions(n, seed) {
+  const r = rng(seed);
+  const q = new Float64Array(4 * n);
+  for (let i = 0; i < 4 * n; i++) q[i] = 2 * r() - 1;
+  return q;
+}
+
+const angleBetween = (a, b) => a.angleTo(b);
+const rot = (q, i) => Rotation.fromQuaternion(q.subarray(4 * i, 4 * i + 4));
+
+test('convert: quaternion → every representation → quaternion matches the single API', () => {
+  const n = 101;
+  const q = randomQuaternions(n, 1);
+  const targets = [
+    { to: 'euler', seq: 'ZYX' },
+    { to: 'euler', seq: 'zxz' },
+    { to: 'matrix' },
+    { to: 'axisAngle' },
+    { to: 'rotationVector' },
+    { to: 'quaternion' },
+  ];
+  for (const t of targets) {
+    for (const degrees of [false, true]) {
+      const out = convert(q, { from: 'quaternion', degrees, ...t });
+      const back = convert(out, { from: t.to, to: 'quaternion', seq: t.seq, degrees });
+      for (let i = 0; i < n; i++) {
+        const r = rot(q, i);
+        assert.ok(angleBetween(r, rot(back, i)) <= 4e-15, `${t.to} ${t.seq ?? ''} item ${i}`);
+      }
+      if (t.to === 'euler') {
+        const single = rot(q, 7).toEuler(t.seq, { degrees }).angles;
+        for (let k = 0; k < 3; k++) assert.ok(Math.abs(out[21 + k] - single[k]) <= 1e-13, `${t.seq} angle ${k}`);
+      }
+    }
+  }
+});
+
+test('convert: Float32Array input, scalarFirst, out and gimbalLock options', () => {
+  const q32 = new Float32Array([0.653, -0.271, 0.653, 0.271, 1, 0, 0, 0]);
+  const flags = new Uint8Array(2);
+  const out = new Float64Array(6);
+  const got = convert(q32, { from: 'quaternion', to: 'euler', seq: 'ZYX', degrees: true, scalarFirst: true, out, gimbalLock: flags });
+  assert.equal(got, out);
+  assert.deepEqual(Array.from(flags), [1, 0]);
+  assert.equal(out[1], 90);
+  assert.equal(out[2], 0);
+  assert.deepEqual(Array.from(out.subarray(3)), [0, 0, 0]);
+  const wxyz = convert(new Float64Array([1, 0, 0, 1]), { from: 'quaternion', to: 'quaternion', scalarFirst: true });
+  assert.ok(Math.abs(wxyz[0] - Math.SQRT1_2) < 2e-16 && Math.abs(wxyz[3] - Math.SQRT1_2) < 2e-16 && wxyz[1] === 0);
+});
+
+test('convert: Euler to Euler between sequences, and matrices with orthonormalize', () => {
+  const angles = new Float64Array([30, 20, 10]);
+  const xyz = convert(angles, { from: 'euler', to: 'euler', fromSeq: 'ZYX', toSeq: 'xyz', degrees: true });
+  assert.ok(Math.abs(xyz[0] - 10) < 1e-12 && Math.abs(xyz[1] - 20) < 1e-12 && Math.abs(xyz[2] - 30) < 1e-12, `${xyz}`);
+  const scaled = new Float64Array([2, 0, 0, 0, 1, 0, 0, 0, 1]);
+  assert.throws(() => convert(scaled, { from: 'matrix', to: 'quaternion' }), (e) => e instanceof RangeError && /input item 0: m:/.test(e.message));
+  assert.deepEqual(Array.from(convert(scaled, { from: 'matrix', to: 'quaternion', orthonormalize: true })), [0, 0, 0, 1]);
+});
+
+test('convert: bad items name their index; invalid: "nan" marks them instead', () => {
+  const q = randomQuaternions(5, 2);
+  q.set([0, 0, 0, 0], 8);
+  q[16] = Infinity;
+  assert.throws(() => convert(q, { from: 'quaternion', to: 'matrix' }), (e) => e instanceof RangeError && /^input item 2: q:/.test(e.message));
+  const m = convert(q, { from: 'quaternion', to: 'matrix', invalid: 'nan' });
+  for (let i = 0; i < 5; i++) {
+    const bad = i === 2 || i === 4;
+    assert.equal(m.subarray(9 * i, 9 * i + 9).every(Number.isNaN), bad, `item ${i}`);
+  }
+  // Rotations after a bad item still convert (the module is intact).
+  assert.equal(convert(new Float64Array([0, 0, 0, 1]), { from: 'quaternion', to: 'matrix' })[0], 1);
+});
+
+test('convert: wrong types and lengths', () => {
+  const q = new Float64Array([0, 0, 0, 1]);
+  const cases = [
+    [() => convert([0, 0, 0, 1], { from: 'quaternion', to: 'matrix' }), TypeError, /^input/],
+    [() => convert(new Int32Array(4), { from: 'quaternion', to: 'matrix' }), TypeError, /^input/],
+    [() => convert(q), TypeError, /opts\.from/],
+    [() => convert(q, 'quaternion'), TypeError, /^opts/],
+    [() => convert(q, { from: 'quaternion' }), TypeError, /opts\.to/],
+    [() => convert(q, { from: 'quat', to: 'matrix' }), RangeError, /opts\.from/],
+    [() => convert(q, { from: 'quaternion', to: 'euler' }), TypeError, /opts\.seq/],
+    [() => convert(q, { from: 'quaternion', to: 'euler', seq: 'XyZ' }), RangeError, /^seq/],
+    [() => convert(q, { from: 'quaternion', to: 'matrix', degrees: 'yes' }), TypeError, /opts\.degrees/],
+    [() => convert(q, { from: 'quaternion', to: 'matrix', invalid: 'skip' }), RangeError, /opts\.invalid/],
+    [() => convert(new Float64Array(5), { from: 'quaternion', to: 'matrix' }), RangeError, /^input: length 5 is not a multiple of 4/],
+    [() => convert(q, { from: 'quaternion', to: 'matrix', out: new Float64Array(8) }), RangeError, /opts\.out/],
+    [() => convert(q, { from: 'quaternion', to: 'matrix', out: [] }), TypeError, /opts\.out/],
+    [() => convert(q, { from: 'quaternion', to: 'euler', seq: 'ZYX', gimbalLock: new Uint8Array(2) }), RangeError, /gimbalLock/],
+    [() => applyRotations(new Float64Array(8), new Float64Array(9)), RangeError, /quaternions/],
+    [() => composeRotations(new Float64Array([0, 0, 0, 0]), q), RangeError, /item 0/],
+  ];
+  for (const [f, Kind, message] of cases) {
+    assert.throws(f, (e) => e instanceof Kind && message.test(e.message), String(f));
+  }
+});
+
+test('applyRotations and composeRotations match Rotation.apply and multiply', () => {
+  const q = randomQuaternions(10, 3);
+  const r = rng(4);
+  const v = new Float64Array(30).map(() => 10 * r() - 5);
+  const rotated = applyRotations(q, v);
+  const composed = composeRotations(q, q.subarray(0, 4));
+  for (let i = 0; i < 10; i++) {
+    const want = rot(q, i).apply(v.subarray(3 * i, 3 * i + 3));
+    for (let k = 0; k < 3; k++) assert.ok(Math.abs(rotated[3 * i + k] - want[k]) < 1e-14);
+    assert.ok(rot(composed, i).angleTo(rot(q, i).multiply(rot(q, 0))) <= 1e-15);
+  }
+});
+
+test('Batch: zero-copy views, partial runs, capacity 1 as the single-call path', () => {
+  const n = 1000;
+  const q = randomQuaternions(n, 5);
+  const b = new Batch(n, { from: 'quaternion', to: 'euler', seq: 'ZYX' });
+  assert.equal(b.capacity, n);
+  assert.equal(b.input.length, 4 * n);
+  assert.equal(b.output.length, 3 * n);
+  b.input.set(q);
+  b.run();
+  const copied = convert(q, { from: 'quaternion', to: 'euler', seq: 'ZYX' });
+  assert.deepEqual(Array.from(b.output), Array.from(copied));
+  // Partial runs leave the rest of the output alone.
+  const before = b.output[3 * 10];
+  b.input.set([0, 0, 0, 1]);
+  b.run(1);
+  assert.deepEqual(Array.from(b.output.subarray(0, 3)), [0, 0, 0]);
+  assert.equal(b.output[3 * 10], before);
+  b.free();
+  // One rotation at a time through a capacity-1 batch.
+  const one = new Batch(1, { from: 'quaternion', to: 'euler', seq: 'ZYX', degrees: true });
+  const input = one.input;
+  const output = one.output;
+  input.set([-0.271, 0.653, 0.271, 0.653]);
+  one.run(1);
+  assert.equal(output[1], 90);
+  assert.equal(one.gimbalLock[0], 1);
+  one.free();
+  assert.throws(() => new Batch(1.5, { from: 'quaternion', to: 'matrix' }), RangeError);
+  assert.throws(() => new Batch('10', { from: 'quaternion', to: 'matrix' }), TypeError);
+  const small = new Batch(2, { from: 'quaternion', to: 'matrix' });
+  assert.throws(() => small.run(3), RangeError);
+  small.input.set([0, 0, 0, 0, 0, 0, 0, 1]);
+  assert.throws(() => small.run(), (e) => e instanceof RangeError && /input item 0/.test(e.message));
+  small.free();
+  assert.throws(() => small.run(), TypeError);
+});
