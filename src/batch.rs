@@ -143,7 +143,7 @@ pub fn convert(
             job.run::<F64x2>(0, &pair_in[..2 * si], &mut pair_out[..2 * so], &mut flags)
                 .map_err(|e| BatchError { index: i, ..e })?;
             output[i * so..].copy_from_slice(&pair_out[..so]);
-            if let Some(all) = gimbal_lock.as_deref_mut() {
+            if let Some(all) = gimbal_lock {
                 all[i] = pair_flags[0];
             }
         }
