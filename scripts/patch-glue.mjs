@@ -6,6 +6,7 @@
 // - a call on an object after free() throws a plain Error "null pointer
 //   passed to rust"; here it becomes a TypeError that says what happened,
 //   naming the parameter where the freed object is an argument.
+// - in the TypeScript declarations, optional parameters become optional.
 // Each replacement must match, so a wasm-bindgen upgrade that changes the
 // glue fails the build instead of silently dropping the fix.
 import { readFileSync, writeFileSync } from 'node:fs';
@@ -43,3 +44,20 @@ replace(
   'the wasm-bindgen throw import',
 );
 writeFileSync(file, glue);
+
+// TypeScript: wasm-bindgen writes every parameter as required, but an
+// options object whose fields are all optional may be left out, as may
+// `equals(other, tol)`'s tol and `Batch.run(count)`'s count.
+const dts = file.replace(/\.js$/, '.d.ts');
+let types = readFileSync(dts, 'utf8');
+const before = types;
+types = types.replace(/\bopts: (\{[^}]*\})/g, (all, fields) =>
+  fields.split(',').every((f) => f.includes('?:')) ? `opts?: ${fields}` : all,
+);
+types = types.replace(/equals\(other: Rotation, tol: number\)/, 'equals(other: Rotation, tol?: number)');
+types = types.replace(/run\(count: number\)/, 'run(count?: number)');
+if (types === before) {
+  console.error(`patch-glue: no optional parameters found in ${dts}; update scripts/patch-glue.mjs`);
+  process.exit(1);
+}
+writeFileSync(dts, types);
