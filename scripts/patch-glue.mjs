@@ -54,6 +54,10 @@ const before = types;
 types = types.replace(/\bopts: (\{[^}]*\})/g, (all, fields) =>
   fields.split(',').every((f) => f.includes('?:')) ? `opts?: ${fields}` : all,
 );
+// `[Symbol.dispose]` (for `using`) needs TypeScript's esnext.disposable lib;
+// declared, it breaks every consumer that targets ES2022 without
+// skipLibCheck. The method is still there at run time.
+types = types.replace(/^\s*\[Symbol\.dispose\]\(\): void;\n/gm, '');
 types = types.replace(/equals\(other: Rotation, tol: number\)/, 'equals(other: Rotation, tol?: number)');
 types = types.replace(/run\(count: number\)/, 'run(count?: number)');
 if (types === before) {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Every test rotkit has, in the order a failure is cheapest to find:
-# the pure Rust core natively, the binding inside wasm, the built Node
-# package from JavaScript, then the calculator page in headless Chromium.
+# Every test rotkit has, in the order a failure is cheapest to find: the pure
+# Rust core natively (and its docs), the binding inside wasm, the built
+# package from Node, the packed package in fresh projects (Node, TypeScript,
+# Vite, plain HTML), then the calculator page in headless Chromium.
 # Run it as `npm test`, which bootstraps first and puts wasm-opt on PATH.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,15 +12,20 @@ step() { printf '\n== %s\n' "$*"; }
 step "cargo test: the pure Rust core"
 cargo test --quiet
 
+step "cargo doc: the Rust API documentation builds without warnings"
+RUSTDOCFLAGS="-D warnings" cargo doc --quiet --no-deps
+
 step "wasm-pack test --node: the JavaScript binding inside wasm"
 wasm-pack test --node
 
+step "build: the npm package (pkg/) and the calculator (www/)"
+bash scripts/build.sh web
+
 step "node --test tests/js: the built package as Node users call it"
-bash scripts/build.sh node
 node --test tests/js/
 
-if [ -d tests/browser ] && ls tests/browser/*.test.mjs >/dev/null 2>&1; then
-  step "node --test tests/browser: the calculator in headless Chromium"
-  bash scripts/build.sh web
-  node --test --test-concurrency=1 tests/browser/
-fi
+step "node --test tests/consumers: the packed package in fresh projects"
+node --test --test-concurrency=1 tests/consumers/
+
+step "node --test tests/browser: the calculator in headless Chromium"
+node --test --test-concurrency=1 tests/browser/
