@@ -1,0 +1,80 @@
+// The README's "coming from three.js / gl-matrix" mappings, proven against
+// the peers themselves (installed from npm): quaternion order, Euler order
+// spellings and angle order, matrix layout.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { createRequire } from 'node:module';
+import * as THREE from 'three';
+import { quat, mat3, vec3 } from 'gl-matrix';
+
+const require = createRequire(import.meta.url);
+const { Rotation } = require('../../pkg');
+
+function rng(seed) {
+  return () => {
+    seed = (seed + 0x6d2b79f5) | 0;
+    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
+    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+const ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
+/** Angles given by axis (x, y, z) put in the order of `seq`'s letters. */
+const bySequence = (seq, xyz) => [...seq.toLowerCase()].map((c) => xyz['xyz'.indexOf(c)]);
+/** A 3×3 stored column-major (three.js, gl-matrix) read row-major. */
+const rowMajor = (m, stride = 3) => [0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => m[c * stride + r]));
+
+test('three.js: Quaternion(x, y, z, w) is fromQuaternion([x, y, z, w]); Euler(x, y, z, "ABC") is fromEuler("ABC", angles by axis)', () => {
+  const r = rng(1);
+  for (let i = 0; i < 200; i++) {
+    const xyz = [r(), r(), r()].map((v) => (v - 0.5) * 2 * Math.PI);
+    for (const order of ORDERS) {
+      const tq = new THREE.Quaternion().setFromEuler(new THREE.Euler(...xyz, order));
+      const ours = Rotation.fromEuler(order, bySequence(order, xyz));
+      assert.ok(ours.angleTo(Rotation.fromQuaternion([tq.x, tq.y, tq.z, tq.w])) < 1e-14, order);
+      // And back: three's setFromQuaternion agrees with toEuler away from the lock.
+      const te = new THREE.Euler().setFromQuaternion(tq, order);
+      const { angles, gimbalLock } = ours.toEuler(order);
+      if (!gimbalLock && Math.abs(Math.abs(angles[1]) - Math.PI / 2) > 1e-3) {
+        const back = bySequence(order, [te.x, te.y, te.z]);
+        for (let k = 0; k < 3; k++) assert.ok(Math.abs(back[k] - angles[k]) < 1e-9, `${order} angle ${k}: ${back} vs ${angles}`);
+      }
+    }
+  }
+});
+
+test('three.js: Matrix4.elements is column-major, so its upper 3×3 read row-major is toMatrix()', () => {
+  const r = rng(2);
+  for (let i = 0; i < 100; i++) {
+    const q = [r() - 0.5, r() - 0.5, r() - 0.5, r() - 0.5];
+    const ours = Rotation.fromQuaternion(q);
+    const [x, y, z, w] = ours.toQuaternion();
+    const m = new THREE.Matrix4().makeRotationFromQuaternion(new THREE.Quaternion(x, y, z, w));
+    const mine = ours.toMatrix();
+    rowMajor(m.elements, 4).forEach((v, k) => assert.ok(Math.abs(v - mine[k]) < 1e-15));
+    const v = new THREE.Vector3(1, 2, 3).applyQuaternion(new THREE.Quaternion(x, y, z, w));
+    const applied = ours.apply([1, 2, 3]);
+    assert.ok(Math.abs(v.x - applied[0]) + Math.abs(v.y - applied[1]) + Math.abs(v.z - applied[2]) < 1e-14);
+  }
+});
+
+test('gl-matrix: quat is [x, y, z, w]; fromEuler(x, y, z, "abc") (degrees) is fromEuler("ABC", angles by axis); mat3 is column-major', () => {
+  const r = rng(3);
+  for (let i = 0; i < 200; i++) {
+    const xyz = [r(), r(), r()].map((v) => (v - 0.5) * 360);
+    for (const order of ORDERS) {
+      // gl-matrix allocates Float32Array by default; a Float64Array keeps f64 precision.
+      const gq = quat.fromEuler(new Float64Array(4), ...xyz, order.toLowerCase());
+      const ours = Rotation.fromEuler(order, bySequence(order, xyz), { degrees: true });
+      assert.ok(ours.angleTo(Rotation.fromQuaternion(gq)) < 1e-14, order);
+      const m = mat3.fromQuat(new Float64Array(9), ours.toQuaternion());
+      const mine = ours.toMatrix();
+      rowMajor(m).forEach((v, k) => assert.ok(Math.abs(v - mine[k]) < 1e-15));
+      const back = quat.fromMat3(new Float64Array(4), m);
+      assert.ok(ours.angleTo(Rotation.fromQuaternion(back)) < 1e-14);
+      const v = vec3.transformQuat(new Float64Array(3), [1, 2, 3], ours.toQuaternion());
+      const applied = ours.apply([1, 2, 3]);
+      v.forEach((c, k) => assert.ok(Math.abs(c - applied[k]) < 1e-14));
+    }
+  }
+});
