@@ -30,7 +30,7 @@ use crate::axis_angle::{
 use crate::error::Error;
 use crate::euler::{elementals_product, quaternion_to_euler, EulerSequence, Plan};
 use crate::kernels::{self, SIN_COS_LIMIT};
-use crate::lanes::Lanes;
+use crate::lanes::{build, each, Lanes};
 use crate::matrix::quaternion_to_matrix;
 use crate::quaternion::{norm3_lanes, unit_lanes};
 use crate::rotation::Rotation;
@@ -122,35 +122,22 @@ pub fn convert(
         fits(flags.len(), n, "gimbalLock")?;
     }
     let job = Job::new(from, to, opts);
-    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-    {
-        use crate::lanes::F64x2;
-        let mut i = 0;
-        while i + 2 <= n {
-            job.run::<F64x2>(i, input, output, &mut gimbal_lock)?;
-            i += 2;
+    let (si, so) = (from.stride(), to.stride());
+    // Chunks of items go through two tight loops, decode into unit
+    // quaternions then encode, each specialized for its representation.
+    let mut quaternions = [0.0; 4 * CHUNK];
+    let mut exact = [false; CHUNK];
+    for start in (0..n).step_by(CHUNK) {
+        let m = CHUNK.min(n - start);
+        let (q, ex) = (&mut quaternions[..4 * m], &mut exact[..m]);
+        job.decode(&input[start * si..(start + m) * si], q, ex);
+        let flags = gimbal_lock.as_deref_mut().map(|f| &mut f[start..start + m]);
+        job.encode(q, &mut output[start * so..(start + m) * so], flags);
+        // Items the fast loops cannot take go one by one through the exact
+        // single-rotation functions, with their checks and errors.
+        for (k, _) in ex.iter().enumerate().filter(|(_, e)| **e) {
+            job.exact(start + k, input, output, &mut gimbal_lock)?;
         }
-        if i < n {
-            // The last odd item runs as a pair with a copy of itself, so the
-            // wasm build carries one instance of the pipeline, not two.
-            let (si, so) = (from.stride(), to.stride());
-            let mut pair_in = [0.0; 18];
-            pair_in[..si].copy_from_slice(&input[i * si..]);
-            pair_in[si..2 * si].copy_from_slice(&input[i * si..]);
-            let mut pair_out = [0.0; 18];
-            let mut pair_flags = [0u8; 2];
-            let mut flags = gimbal_lock.is_some().then_some(&mut pair_flags[..]);
-            job.run::<F64x2>(0, &pair_in[..2 * si], &mut pair_out[..2 * so], &mut flags)
-                .map_err(|e| BatchError { index: i, ..e })?;
-            output[i * so..].copy_from_slice(&pair_out[..so]);
-            if let Some(all) = gimbal_lock {
-                all[i] = pair_flags[0];
-            }
-        }
-    }
-    #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
-    for i in 0..n {
-        job.run::<f64>(i, input, output, &mut gimbal_lock)?;
     }
     Ok(())
 }
@@ -190,13 +177,179 @@ fn fits(len: usize, expected: usize, param: &'static str) -> Result<(), BatchErr
     }
 }
 
+/// Items per chunk: the quaternions in between stay in L1 cache.
+const CHUNK: usize = 256;
+
+/// The widest lanes this build has: two f64 per wasm SIMD instruction, or
+/// one.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+type Lane = crate::lanes::F64x2;
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+type Lane = f64;
+
+/// Runs `f` over the items of `input` (`I` numbers each), `Lane::LANES` at
+/// a time, writing `O` numbers per item to `output`. `f` returns the output
+/// lanes and a lane that is 0 where its item must take the exact path
+/// (`flag[i]` is set there). An odd last item runs as a pair with a copy of
+/// itself, so the pipeline exists once per build.
+#[inline(always)]
+fn each_item<const I: usize, const O: usize>(
+    input: &[f64],
+    output: &mut [f64],
+    flag: &mut [bool],
+    f: impl Fn([Lane; I]) -> ([Lane; O], Lane),
+) {
+    const L: usize = Lane::LANES;
+    let n = flag.len();
+    let run = |item: &[f64], out: &mut [f64], flags: &mut [bool], lanes: usize| {
+        let (values, ok) = f(build(|k| Lane::from_fn(|lane| item[lane * I + k])));
+        for lane in 0..lanes {
+            for k in 0..O {
+                out[lane * O + k] = values[k].lane(lane);
+            }
+            flags[lane] = ok.lane(lane) == 0.0;
+        }
+    };
+    let whole = n / L * L;
+    let mut p = 0;
+    while p < whole {
+        run(
+            &input[p * I..(p + L) * I],
+            &mut output[p * O..(p + L) * O],
+            &mut flag[p..p + L],
+            L,
+        );
+        p += L;
+    }
+    if whole < n {
+        let mut item = [0.0; 2 * 9];
+        for lane in 0..L {
+            item[lane * I..(lane + 1) * I].copy_from_slice(&input[whole * I..(whole + 1) * I]);
+        }
+        let mut out = [0.0; 2 * 9];
+        let mut flags = [false; 2];
+        run(&item[..L * I], &mut out[..L * O], &mut flags[..L], 1);
+        output[whole * O..].copy_from_slice(&out[..O]);
+        flag[whole] = flags[0];
+    }
+}
+
+/// 1 where every value is finite and `ok` holds, else 0.
+#[inline(always)]
+fn valid(values: &[Lane], ok: <Lane as Lanes>::Mask) -> Lane {
+    Lane::select(Lane::and(finite(values), ok), Lane::splat(1.0), Lane::splat(0.0))
+}
+
+#[inline(always)]
+fn decode_quaternion(a: [Lane; 4], scalar_first: bool, unit: bool) -> ([Lane; 4], Lane) {
+    let q: [Lane; 4] = build(|k| a[quaternion_slot(k, scalar_first)]);
+    // The sum of magnitudes is NaN or ∞ for a non-finite component, and
+    // within a factor 4 of the largest one otherwise.
+    let s = q[0].abs() + q[1].abs() + q[2].abs() + q[3].abs();
+    let in_range = Lane::and(Lane::splat(1e-150).le(s), s.lt(Lane::splat(1e150)));
+    // Euler angles are invariant to scale: no need to normalize for them.
+    let ok = Lane::select(in_range, Lane::splat(1.0), Lane::splat(0.0));
+    (if unit { unit_lanes(q) } else { q }, ok)
+}
+
+/// Shepperd's method on matrices that are orthonormal to rounding
+/// (‖MᵀM − I‖_F ≤ 8ε, det > 0: the exact path would not project them
+/// either), without branches: all four candidate columns are formed and the
+/// one for the largest of 4w², 4x², 4y², 4z² is selected.
+#[inline(always)]
+fn decode_matrix(m: [Lane; 9]) -> ([Lane; 4], Lane) {
+    let [r11, r12, r13, r21, r22, r23, r31, r32, r33] = m;
+    let one = Lane::splat(1.0);
+    // MᵀM − I, column dot products.
+    let dot = |a: usize, b: usize| m[a] * m[b] + m[a + 3] * m[b + 3] + m[a + 6] * m[b + 6];
+    let (d11, d22, d33) = (dot(0, 0) - one, dot(1, 1) - one, dot(2, 2) - one);
+    let (d12, d13, d23) = (dot(0, 1), dot(0, 2), dot(1, 2));
+    let error2 = d11 * d11 + d22 * d22 + d33 * d33 + Lane::splat(2.0) * (d12 * d12 + d13 * d13 + d23 * d23);
+    let det = r11 * (r22 * r33 - r23 * r32) - r12 * (r21 * r33 - r23 * r31) + r13 * (r21 * r32 - r22 * r31);
+    let tol = 8.0 * f64::EPSILON;
+    let ok = Lane::and(error2.le(Lane::splat(tol * tol)), Lane::splat(0.0).lt(det));
+    let t = [
+        one + r11 + r22 + r33,
+        one + r11 - r22 - r33,
+        one - r11 + r22 - r33,
+        one - r11 - r22 + r33,
+    ];
+    let (sx, sy, sz) = (r32 - r23, r13 - r31, r21 - r12);
+    let (pxy, pxz, pyz) = (r12 + r21, r13 + r31, r23 + r32);
+    let columns = [
+        [sx, sy, sz, t[0]],
+        [t[1], pxy, pxz, sx],
+        [pxy, t[2], pyz, sy],
+        [pxz, pyz, t[3], sz],
+    ];
+    // The scalar path prefers w, then x, then y, then z on ties.
+    let w_max = Lane::and(Lane::and(t[1].le(t[0]), t[2].le(t[0])), t[3].le(t[0]));
+    let x_max = Lane::and(t[2].le(t[1]), t[3].le(t[1]));
+    let y_max = t[3].le(t[2]);
+    let q: [Lane; 4] = build(|k| {
+        Lane::select(
+            w_max,
+            columns[0][k],
+            Lane::select(
+                x_max,
+                columns[1][k],
+                Lane::select(y_max, columns[2][k], columns[3][k]),
+            ),
+        )
+    });
+    (unit_lanes(q), valid(&m, ok))
+}
+
+#[inline(always)]
+fn decode_euler(plan: &Plan, a: [Lane; 3], to_radians: f64) -> ([Lane; 4], Lane) {
+    let (rad, half, limit) = (
+        Lane::splat(to_radians),
+        Lane::splat(0.5),
+        Lane::splat(SIN_COS_LIMIT),
+    );
+    let h = each(a, |x| x * rad * half);
+    let small = Lane::and(
+        Lane::and(h[0].abs().le(limit), h[1].abs().le(limit)),
+        h[2].abs().le(limit),
+    );
+    let sc = [
+        kernels::sin_cos(h[0]),
+        kernels::sin_cos(h[1]),
+        kernels::sin_cos(h[2]),
+    ];
+    (unit_lanes(elementals_product(plan, sc)), valid(&h, small))
+}
+
+#[inline(always)]
+fn decode_axis_angle(a: [Lane; 4], to_radians: f64) -> ([Lane; 4], Lane) {
+    let axis = [a[0], a[1], a[2]];
+    let h = a[3] * Lane::splat(to_radians * 0.5);
+    let len = norm3_lanes(axis);
+    let ok = Lane::and(Lane::splat(0.0).lt(len), h.abs().le(Lane::splat(SIN_COS_LIMIT)));
+    (
+        axis_angle_to_quaternion(each(axis, |c| c / len), kernels::sin_cos(h)),
+        valid(&a, ok),
+    )
+}
+
+#[inline(always)]
+fn decode_rotation_vector(a: [Lane; 3], to_radians: f64) -> ([Lane; 4], Lane) {
+    let rad = Lane::splat(to_radians);
+    let v = each(a, |c| c * rad);
+    let theta = norm3_lanes(v);
+    let half = theta * Lane::splat(0.5);
+    let ok = half.le(Lane::splat(SIN_COS_LIMIT));
+    (
+        unit_lanes(rotation_vector_to_quaternion(v, theta, kernels::sin_cos(half))),
+        valid(&v, ok),
+    )
+}
+
 /// A conversion with everything that does not depend on the item worked
 /// out once.
 struct Job {
     from: Representation,
     to: Representation,
-    from_plan: Option<Plan>,
-    to_plan: Option<Plan>,
     opts: BatchOptions,
     /// Multiplier from input angles to radians, and from radians to output
     /// angles (the constants of `f64::to_radians` / `to_degrees`).
@@ -224,10 +377,6 @@ fn finite<L: Lanes>(values: &[L]) -> L::Mask {
 
 impl Job {
     fn new(from: Representation, to: Representation, opts: BatchOptions) -> Self {
-        let plan = |r| match r {
-            Representation::Euler(seq) => Some(seq.plan()),
-            _ => None,
-        };
         let (to_radians, from_radians) = if opts.degrees {
             (1f64.to_radians(), 1f64.to_degrees())
         } else {
@@ -236,147 +385,90 @@ impl Job {
         Job {
             from,
             to,
-            from_plan: plan(from),
-            to_plan: plan(to),
             opts,
             to_radians,
             from_radians,
         }
     }
 
-    /// Converts the `L::LANES` items starting at item `i`.
-    #[inline(always)]
-    fn run<L: Lanes>(
-        &self,
-        i: usize,
-        input: &[f64],
-        output: &mut [f64],
-        flags: &mut Option<&mut [u8]>,
-    ) -> Result<(), BatchError> {
-        let (si, so) = (self.from.stride(), self.to.stride());
-        let at = |k: usize| L::from_fn(|lane| input[(i + lane) * si + k]);
-        let Some(q) = self.decode::<L>(&at) else {
-            for lane in 0..L::LANES {
-                self.exact(i + lane, input, output, flags)?;
-            }
-            return Ok(());
-        };
-        let (values, lock) = self.encode(q);
-        for lane in 0..L::LANES {
-            let item = &mut output[(i + lane) * so..(i + lane + 1) * so];
-            for (slot, v) in item.iter_mut().zip(&values) {
-                *slot = v.lane(lane);
-            }
-            if let Some(flags) = flags.as_deref_mut() {
-                flags[i + lane] = u8::from(lock.lane(lane) != 0.0);
-            }
-        }
-        Ok(())
-    }
-
-    /// The item's unit quaternion `[x, y, z, w]` (any sign), or `None` where
-    /// a lane needs the exact single-rotation path.
-    #[inline(always)]
-    fn decode<L: Lanes>(&self, at: &impl Fn(usize) -> L) -> Option<[L; 4]> {
-        let limit = L::splat(SIN_COS_LIMIT);
-        let rad = L::splat(self.to_radians);
-        let half = L::splat(0.5);
+    /// Decodes the items of `input` into unit quaternions `[x, y, z, w]`
+    /// (any sign) in `q`, setting `exact[i]` for items only the exact path
+    /// can take (their quaternion is left undefined).
+    fn decode(&self, input: &[f64], q: &mut [f64], exact: &mut [bool]) {
+        let rad = self.to_radians;
         match self.from {
             Representation::Quaternion => {
-                let q = [0, 1, 2, 3].map(|k| at(quaternion_slot(k, self.opts.scalar_first)));
-                let m = q[1..]
-                    .iter()
-                    .fold(q[0].abs(), |m, c| L::select(m.lt(c.abs()), c.abs(), m));
-                let in_range = L::and(L::splat(1e-150).le(m), m.lt(L::splat(1e150)));
-                if !L::all(L::and(finite(&q), in_range)) {
-                    return None;
-                }
-                // Euler angles are invariant to scale: no need to normalize.
-                Some(if matches!(self.to, Representation::Euler(_)) {
-                    q
-                } else {
-                    unit_lanes(q)
-                })
+                let sf = self.opts.scalar_first;
+                let unit = !matches!(self.to, Representation::Euler(_));
+                each_item::<4, 4>(input, q, exact, |a: [Lane; 4]| decode_quaternion(a, sf, unit))
             }
-            Representation::Euler(_) => {
-                let h = [0, 1, 2].map(|k| at(k) * rad * half);
-                let small = h
-                    .iter()
-                    .fold(L::splat(0.0).le(limit), |m, a| L::and(m, a.abs().le(limit)));
-                if !L::all(L::and(finite(&h), small)) {
-                    return None;
-                }
-                let plan = self.from_plan.as_ref()?;
-                Some(unit_lanes(elementals_product(plan, h.map(kernels::sin_cos))))
+            Representation::Euler(seq) => {
+                let plan = seq.plan();
+                each_item::<3, 4>(input, q, exact, |a: [Lane; 3]| decode_euler(&plan, a, rad))
             }
             Representation::AxisAngle => {
-                let axis = [at(0), at(1), at(2)];
-                let h = at(3) * rad * half;
-                let len = norm3_lanes(axis);
-                let ok = L::and(
-                    L::and(finite(&[axis[0], axis[1], axis[2], h]), L::splat(0.0).lt(len)),
-                    h.abs().le(limit),
-                );
-                if !L::all(ok) {
-                    return None;
-                }
-                let q = axis_angle_to_quaternion(axis.map(|c| c / len), kernels::sin_cos(h));
-                Some(q)
+                each_item::<4, 4>(input, q, exact, |a: [Lane; 4]| decode_axis_angle(a, rad))
             }
             Representation::RotationVector => {
-                let v = [at(0), at(1), at(2)].map(|c| c * rad);
-                let theta = norm3_lanes(v);
-                if !L::all(L::and(finite(&v), (theta * half).le(limit))) {
-                    return None;
-                }
-                Some(unit_lanes(rotation_vector_to_quaternion(
-                    v,
-                    theta,
-                    kernels::sin_cos(theta * half),
-                )))
+                each_item::<3, 4>(input, q, exact, |a: [Lane; 3]| decode_rotation_vector(a, rad))
             }
-            Representation::Matrix => None,
+            Representation::Matrix => each_item::<9, 4>(input, q, exact, decode_matrix),
         }
     }
 
-    /// The output numbers for unit quaternion lanes, and 1/0 lanes for
-    /// gimbal lock.
-    #[inline(always)]
-    fn encode<L: Lanes>(&self, q: [L; 4]) -> ([L; 9], L) {
-        let zero = L::splat(0.0);
-        let mut out = [zero; 9];
-        let mut lock = zero;
-        let deg = L::splat(self.from_radians);
+    /// Encodes unit quaternions `q` into `output`, and gimbal-lock flags.
+    fn encode(&self, q: &[f64], output: &mut [f64], flags: Option<&mut [u8]>) {
+        let deg = self.from_radians;
+        let none = &mut [false; CHUNK][..q.len() / 4];
         match self.to {
             Representation::Quaternion => {
-                let c = crate::rotation::canonical_sign(q);
-                for (k, v) in c.into_iter().enumerate() {
-                    out[quaternion_slot(k, self.opts.scalar_first)] = v;
-                }
+                let sf = self.opts.scalar_first;
+                each_item::<4, 4>(q, output, none, |a: [Lane; 4]| {
+                    let c = crate::rotation::canonical_sign(a);
+                    (build(|k| c[if sf { (k + 3) % 4 } else { k }]), Lane::splat(1.0))
+                })
             }
-            Representation::Euler(_) => {
-                if let Some(plan) = self.to_plan.as_ref() {
-                    let (angles, locked) = quaternion_to_euler(plan, q);
-                    for (slot, a) in out.iter_mut().zip(angles) {
-                        *slot = a * deg;
+            Representation::Euler(seq) => {
+                let plan = seq.plan();
+                // The "valid" lane output carries the gimbal-lock flag here.
+                let mut locks = [false; CHUNK];
+                let locks = &mut locks[..q.len() / 4];
+                each_item::<4, 3>(q, output, locks, |a: [Lane; 4]| {
+                    let (angles, lock) = quaternion_to_euler(&plan, a);
+                    let d = Lane::splat(deg);
+                    (
+                        each(angles, |x| x * d),
+                        Lane::select(lock, Lane::splat(0.0), Lane::splat(1.0)),
+                    )
+                });
+                if let Some(flags) = flags {
+                    for (f, l) in flags.iter_mut().zip(locks.iter()) {
+                        *f = u8::from(*l);
                     }
-                    lock = L::select(locked, L::splat(1.0), zero);
                 }
+                return;
             }
-            Representation::Matrix => out = quaternion_to_matrix(q),
-            Representation::AxisAngle => {
-                let (axis, angle) = quaternion_to_axis_angle(q);
-                out[..3].copy_from_slice(&axis);
-                out[3] = angle * deg;
-            }
-            Representation::RotationVector => {
-                let v = quaternion_to_rotation_vector(q);
-                for (slot, c) in out.iter_mut().zip(v) {
-                    *slot = c * deg;
-                }
-            }
+            Representation::Matrix => each_item::<4, 9>(q, output, none, |a: [Lane; 4]| {
+                (quaternion_to_matrix(a), Lane::splat(1.0))
+            }),
+            Representation::AxisAngle => each_item::<4, 4>(q, output, none, |a: [Lane; 4]| {
+                let (axis, angle) = quaternion_to_axis_angle(a);
+                (
+                    [axis[0], axis[1], axis[2], angle * Lane::splat(deg)],
+                    Lane::splat(1.0),
+                )
+            }),
+            Representation::RotationVector => each_item::<4, 3>(q, output, none, |a: [Lane; 4]| {
+                let d = Lane::splat(deg);
+                (
+                    each(quaternion_to_rotation_vector(a), |x| x * d),
+                    Lane::splat(1.0),
+                )
+            }),
         }
-        (out, lock)
+        if let Some(flags) = flags {
+            flags.fill(0);
+        }
     }
 
     /// Item `index` through the single-rotation functions, with their

@@ -20,8 +20,6 @@ pub(crate) trait Lanes:
     fn lane(self, i: usize) -> f64;
     /// Whether any lane of the mask is set.
     fn any(m: Self::Mask) -> bool;
-    /// Whether every lane of the mask is set.
-    fn all(m: Self::Mask) -> bool;
     fn sqrt(self) -> Self;
     fn abs(self) -> Self;
     fn floor(self) -> Self;
@@ -38,6 +36,27 @@ pub(crate) trait Lanes:
     fn or(a: Self::Mask, b: Self::Mask) -> Self::Mask;
     /// Lane-wise `m ? a : b`.
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
+}
+
+/// `[f(a[0]), f(a[1]), …]`, always inlined: `<[T; N]>::map` on SIMD lanes
+/// is left as an out-of-line call in the wasm build, which cost a third of
+/// a batch conversion's time.
+#[inline(always)]
+pub(crate) fn each<L: Copy, const N: usize>(mut a: [L; N], f: impl Fn(L) -> L) -> [L; N] {
+    for v in a.iter_mut() {
+        *v = f(*v);
+    }
+    a
+}
+
+/// `[f(0), f(1), …, f(N − 1)]`, always inlined (see [`each`]).
+#[inline(always)]
+pub(crate) fn build<L: Lanes, const N: usize>(f: impl Fn(usize) -> L) -> [L; N] {
+    let mut a = [L::splat(0.0); N];
+    for (k, v) in a.iter_mut().enumerate() {
+        *v = f(k);
+    }
+    a
 }
 
 impl Lanes for f64 {
@@ -57,10 +76,6 @@ impl Lanes for f64 {
     }
     #[inline(always)]
     fn any(m: bool) -> bool {
-        m
-    }
-    #[inline(always)]
-    fn all(m: bool) -> bool {
         m
     }
     #[inline(always)]
@@ -189,10 +204,6 @@ mod simd {
         #[inline(always)]
         fn any(m: v128) -> bool {
             v128_any_true(m)
-        }
-        #[inline(always)]
-        fn all(m: v128) -> bool {
-            i64x2_all_true(m)
         }
         #[inline(always)]
         fn sqrt(self) -> Self {

@@ -9,7 +9,7 @@
 use glam::{DQuat, DVec3};
 
 use crate::error::{ensure_finite, Error};
-use crate::lanes::Lanes;
+use crate::lanes::{each, Lanes};
 
 /// A quaternion `w + x i + y j + z k` with f64 components.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -211,7 +211,7 @@ pub(crate) fn unit_lanes<L: Lanes, const N: usize>(a: [L; N]) -> [L; N] {
     let n2 = a[1..].iter().fold(a[0] * a[0], |s, v| s + *v * *v);
     let unit = (n2 - L::splat(1.0)).abs().le(L::splat(4.0 * f64::EPSILON));
     let n = n2.sqrt();
-    a.map(|v| L::select(unit, v, v / n))
+    each(a, |v| L::select(unit, v, v / n))
 }
 
 /// `|v|` of 3-vector lanes, exactly as [`norm_n`] computes it: plain where

@@ -10,7 +10,7 @@ use glam::{DQuat, DVec3};
 
 use crate::error::{ensure_finite, Error};
 use crate::euler::hamilton;
-use crate::lanes::Lanes;
+use crate::lanes::{each, Lanes};
 use crate::quaternion::{norm3, normalize4, unit_lanes, Quaternion};
 
 /// A rotation of 3D space. Always holds a unit quaternion in canonical form:
@@ -152,7 +152,7 @@ pub(crate) fn canonical_sign<L: Lanes>(q: [L; 4]) -> [L; 4] {
             L::or(neg(x), L::and(is0(x), L::or(neg(y), L::and(is0(y), neg(z))))),
         ),
     );
-    q.map(|c| L::select(flip, -c, c) + zero)
+    each(q, |c| L::select(flip, -c, c) + zero)
 }
 
 #[cfg(test)]

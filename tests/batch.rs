@@ -294,3 +294,36 @@ fn large_angles_take_the_exact_path() {
     let got = Rotation::from_quaternion(out[..4].try_into().unwrap(), false).unwrap();
     assert!(got.angle_to(want) <= 1e-15);
 }
+
+#[test]
+fn matrices_fast_and_exact_paths_agree_with_from_matrix() {
+    // Exactly orthonormal ones take the branch-free Shepperd path; typed,
+    // float32-rounded and half-turn ones the exact path with projection.
+    let mut rng = Rng(13);
+    let mut mats: Vec<f64> = Vec::new();
+    for i in 0..40 {
+        let m = to_matrix(rng.rotation());
+        match i % 4 {
+            0 => mats.extend(m),
+            1 => mats.extend(m.map(|v| (v * 1000.0).round() / 1000.0)),
+            2 => mats.extend(m.map(|v| v as f32 as f64)),
+            _ => mats.extend([1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0]),
+        }
+    }
+    let mut out = vec![0.0; 40 * 4];
+    convert(
+        Representation::Matrix,
+        Representation::Quaternion,
+        &mats,
+        &mut out,
+        None,
+        BatchOptions::default(),
+    )
+    .unwrap();
+    for i in 0..40 {
+        let want = from_matrix(mats[9 * i..9 * i + 9].try_into().unwrap(), false).unwrap();
+        let got = Rotation::from_quaternion(out[4 * i..4 * i + 4].try_into().unwrap(), false).unwrap();
+        assert!(got.angle_to(want) <= 1e-15, "item {i}");
+        assert_eq!(&out[4 * i..4 * i + 4], &want.to_quaternion(false), "item {i}");
+    }
+}
