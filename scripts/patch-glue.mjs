@@ -43,6 +43,27 @@ replace(
             throw new TypeError(message === 'null pointer passed to rust' ? 'an object used here (this, or an argument) was freed by free() and cannot be used any more' : message);`,
   'the wasm-bindgen throw import',
 );
+// A method called on a freed object (or on an object of another class, via
+// call()) would enter wasm with a null or foreign pointer; wasm-bindgen's
+// own error there leaks a slot of its externref table each time, and after
+// about a thousand the module is broken for good. Check in JS first.
+const classes = { rotation: 'Rotation', quaternion: 'Quaternion', batch: 'Batch' };
+replace(/wasm\.(rotation|quaternion|batch)_(\w+)\(this\.__wbg_ptr/g, (all, prefix, name) =>
+  `wasm.${prefix}_${name}(_live(this, ${classes[prefix]})`, 'method calls on this.__wbg_ptr');
+replace(/(const ptr = this\.__destroy_into_raw\(\);\n\s*)(wasm\.__wbg_\w+_free\(ptr, 0\);)/g, '$1if (ptr) $2',
+  'free() bodies');
+replace(/\nfunction _assertClass\(/, `
+function _live(self, klass) {
+    if (!(self instanceof klass)) {
+        throw new TypeError(\`this must be a \${klass.name}\`);
+    }
+    if (!self.__wbg_ptr) {
+        throw new TypeError(\`this \${klass.name} was freed by free() and cannot be used any more\`);
+    }
+    return self.__wbg_ptr;
+}
+
+function _assertClass(`, 'the place for _live');
 writeFileSync(file, glue);
 
 // TypeScript: wasm-bindgen writes every parameter as required, but an

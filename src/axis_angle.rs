@@ -11,7 +11,7 @@ use glam::DQuat;
 use crate::error::{ensure_finite, Error};
 use crate::kernels::{self, sin_cos_f64};
 use crate::lanes::Lanes;
-use crate::quaternion::{norm3_lanes, normalize_n, unit_lanes};
+use crate::quaternion::{norm3_lanes, normalize_n, unit3_lanes, unit_lanes};
 use crate::rotation::{canonical_sign, Rotation};
 
 /// An axis (unit length) and an angle in radians.
@@ -72,14 +72,14 @@ pub fn to_axis_angle(r: Rotation) -> AxisAngle {
 #[inline(always)]
 pub(crate) fn quaternion_to_axis_angle<L: Lanes>(q: [L; 4]) -> ([L; 3], L) {
     let [x, y, z, w] = canonical_sign(q);
-    let s = norm3_lanes([x, y, z]);
+    let (dir, s) = unit3_lanes([x, y, z]);
     let zero = L::splat(0.0);
     let none = s.eq(zero);
     let angle = L::splat(2.0) * kernels::atan2(s, w);
     let axis = [
-        L::select(none, L::splat(1.0), x / s),
-        L::select(none, zero, y / s),
-        L::select(none, zero, z / s),
+        L::select(none, L::splat(1.0), dir[0]),
+        L::select(none, zero, dir[1]),
+        L::select(none, zero, dir[2]),
     ];
     (axis, angle)
 }
@@ -88,7 +88,8 @@ pub(crate) fn quaternion_to_axis_angle<L: Lanes>(q: [L; 4]) -> ([L; 3], L) {
 /// radians. Tiny vectors keep full relative precision (series expansion).
 ///
 /// # Errors
-/// [`Error::NonFinite`] naming `v`.
+/// [`Error::NonFinite`] naming `v`; [`Error::Overflow`] when `|v|` exceeds
+/// f64::MAX.
 ///
 /// ```
 /// use rotkit::{from_rotation_vector, to_rotation_vector};
@@ -98,6 +99,9 @@ pub(crate) fn quaternion_to_axis_angle<L: Lanes>(q: [L; 4]) -> ([L; 3], L) {
 pub fn from_rotation_vector(v: [f64; 3]) -> Result<Rotation, Error> {
     ensure_finite("v", &v)?;
     let theta = norm3_lanes(v);
+    if theta.is_infinite() {
+        return Err(Error::Overflow { param: "v" });
+    }
     let q = rotation_vector_to_quaternion(v, theta, sin_cos_f64(0.5 * theta));
     let [x, y, z, w] = unit_lanes(q);
     Ok(Rotation::from_unit(DQuat::from_xyzw(x, y, z, w)))

@@ -30,7 +30,7 @@ use crate::axis_angle::{
 use crate::error::Error;
 use crate::euler::{elementals_product, quaternion_to_euler, EulerSequence, Plan};
 use crate::kernels::{self, SIN_COS_LIMIT};
-use crate::lanes::{build, each, Lanes};
+use crate::lanes::{build, each, from_scalar_first, to_scalar_last, Lanes};
 use crate::matrix::quaternion_to_matrix;
 use crate::quaternion::{norm3_lanes, unit_lanes};
 use crate::rotation::Rotation;
@@ -113,7 +113,7 @@ pub fn convert(
     to: Representation,
     input: &[f64],
     output: &mut [f64],
-    mut gimbal_lock: Option<&mut [u8]>,
+    gimbal_lock: Option<&mut [u8]>,
     opts: BatchOptions,
 ) -> Result<(), BatchError> {
     let n = items(input, from.stride(), "input")?;
@@ -122,24 +122,13 @@ pub fn convert(
         fits(flags.len(), n, "gimbalLock")?;
     }
     let job = Job::new(from, to, opts);
-    let (si, so) = (from.stride(), to.stride());
-    // Chunks of items go through two tight loops, decode into unit
-    // quaternions then encode, each specialized for its representation.
-    let mut quaternions = [0.0; 4 * CHUNK];
-    let mut exact = [false; CHUNK];
-    for start in (0..n).step_by(CHUNK) {
-        let m = CHUNK.min(n - start);
-        let (q, ex) = (&mut quaternions[..4 * m], &mut exact[..m]);
-        job.decode(&input[start * si..(start + m) * si], q, ex);
-        let flags = gimbal_lock.as_deref_mut().map(|f| &mut f[start..start + m]);
-        job.encode(q, &mut output[start * so..(start + m) * so], flags);
-        // Items the fast loops cannot take go one by one through the exact
-        // single-rotation functions, with their checks and errors.
-        for (k, _) in ex.iter().enumerate().filter(|(_, e)| **e) {
-            job.exact(start + k, input, output, &mut gimbal_lock)?;
-        }
+    // Small batches (one rotation at a time, above all) should not pay for
+    // clearing chunk-sized scratch arrays.
+    if n <= 8 {
+        job.chunks::<8>(input, output, gimbal_lock)
+    } else {
+        job.chunks::<CHUNK>(input, output, gimbal_lock)
     }
-    Ok(())
 }
 
 /// An error about the whole batch rather than one item.
@@ -201,19 +190,11 @@ fn each_item<const I: usize, const O: usize>(
 ) {
     const L: usize = Lane::LANES;
     let n = flag.len();
-    let run = |item: &[f64], out: &mut [f64], flags: &mut [bool], lanes: usize| {
-        let (values, ok) = f(build(|k| Lane::from_fn(|lane| item[lane * I + k])));
-        for lane in 0..lanes {
-            for k in 0..O {
-                out[lane * O + k] = values[k].lane(lane);
-            }
-            flags[lane] = ok.lane(lane) == 0.0;
-        }
-    };
     let whole = n / L * L;
     let mut p = 0;
     while p < whole {
-        run(
+        run_items(
+            &f,
             &input[p * I..(p + L) * I],
             &mut output[p * O..(p + L) * O],
             &mut flag[p..p + L],
@@ -228,9 +209,27 @@ fn each_item<const I: usize, const O: usize>(
         }
         let mut out = [0.0; 2 * 9];
         let mut flags = [false; 2];
-        run(&item[..L * I], &mut out[..L * O], &mut flags[..L], 1);
+        run_items(&f, &item[..L * I], &mut out[..L * O], &mut flags[..L], 1);
         output[whole * O..].copy_from_slice(&out[..O]);
         flag[whole] = flags[0];
+    }
+}
+
+/// One step of [`each_item`]: the first `lanes` of `Lane::LANES` items.
+#[inline(always)]
+fn run_items<const I: usize, const O: usize>(
+    f: &impl Fn([Lane; I]) -> ([Lane; O], Lane),
+    item: &[f64],
+    out: &mut [f64],
+    flags: &mut [bool],
+    lanes: usize,
+) {
+    let (values, ok) = f(build(|k| Lane::from_fn(|lane| item[lane * I + k])));
+    for lane in 0..lanes {
+        for k in 0..O {
+            out[lane * O + k] = values[k].lane(lane);
+        }
+        flags[lane] = ok.lane(lane) == 0.0;
     }
 }
 
@@ -242,7 +241,7 @@ fn valid(values: &[Lane], ok: <Lane as Lanes>::Mask) -> Lane {
 
 #[inline(always)]
 fn decode_quaternion(a: [Lane; 4], scalar_first: bool, unit: bool) -> ([Lane; 4], Lane) {
-    let q: [Lane; 4] = build(|k| a[quaternion_slot(k, scalar_first)]);
+    let q = to_scalar_last(a, scalar_first);
     // The sum of magnitudes is NaN or ∞ for a non-finite component, and
     // within a factor 4 of the largest one otherwise.
     let s = q[0].abs() + q[1].abs() + q[2].abs() + q[3].abs();
@@ -357,15 +356,6 @@ struct Job {
     from_radians: f64,
 }
 
-/// Where quaternion component `k` (0..4 = x, y, z, w) sits in an item.
-fn quaternion_slot(k: usize, scalar_first: bool) -> usize {
-    if scalar_first {
-        (k + 1) % 4
-    } else {
-        k
-    }
-}
-
 /// Lanes that are finite (NaN and ±∞ fail `x · 0 == 0`).
 #[inline(always)]
 fn finite<L: Lanes>(values: &[L]) -> L::Mask {
@@ -389,6 +379,41 @@ impl Job {
             to_radians,
             from_radians,
         }
+    }
+
+    /// Converts all items, `C` at a time: a loop made for the input
+    /// representation decodes them into unit quaternions, one made for the
+    /// output representation encodes those.
+    fn chunks<const C: usize>(
+        &self,
+        input: &[f64],
+        output: &mut [f64],
+        mut gimbal_lock: Option<&mut [u8]>,
+    ) -> Result<(), BatchError> {
+        let (si, so) = (self.from.stride(), self.to.stride());
+        let n = input.len() / si;
+        let mut quaternions = [[0.0; 4]; C];
+        let mut exact = [false; C];
+        let mut scratch = [false; C];
+        for start in (0..n).step_by(C) {
+            let m = C.min(n - start);
+            let q = quaternions[..m].as_flattened_mut();
+            let ex = &mut exact[..m];
+            self.decode(&input[start * si..(start + m) * si], q, ex);
+            let flags = gimbal_lock.as_deref_mut().map(|f| &mut f[start..start + m]);
+            self.encode(
+                q,
+                &mut output[start * so..(start + m) * so],
+                flags,
+                &mut scratch[..m],
+            );
+            // Items the fast loops cannot take go one by one through the
+            // exact single-rotation functions, with their checks and errors.
+            for (k, _) in ex.iter().enumerate().filter(|(_, e)| **e) {
+                self.exact(start + k, input, output, &mut gimbal_lock)?;
+            }
+        }
+        Ok(())
     }
 
     /// Decodes the items of `input` into unit quaternions `[x, y, z, w]`
@@ -416,23 +441,22 @@ impl Job {
         }
     }
 
-    /// Encodes unit quaternions `q` into `output`, and gimbal-lock flags.
-    fn encode(&self, q: &[f64], output: &mut [f64], flags: Option<&mut [u8]>) {
+    /// Encodes unit quaternions `q` into `output`, and gimbal-lock flags;
+    /// `scratch` holds one bool per item.
+    fn encode(&self, q: &[f64], output: &mut [f64], flags: Option<&mut [u8]>, scratch: &mut [bool]) {
         let deg = self.from_radians;
-        let none = &mut [false; CHUNK][..q.len() / 4];
         match self.to {
             Representation::Quaternion => {
                 let sf = self.opts.scalar_first;
-                each_item::<4, 4>(q, output, none, |a: [Lane; 4]| {
+                each_item::<4, 4>(q, output, scratch, |a: [Lane; 4]| {
                     let c = crate::rotation::canonical_sign(a);
-                    (build(|k| c[if sf { (k + 3) % 4 } else { k }]), Lane::splat(1.0))
+                    (from_scalar_first(c, sf), Lane::splat(1.0))
                 })
             }
             Representation::Euler(seq) => {
                 let plan = seq.plan();
                 // The "valid" lane output carries the gimbal-lock flag here.
-                let mut locks = [false; CHUNK];
-                let locks = &mut locks[..q.len() / 4];
+                let locks = scratch;
                 each_item::<4, 3>(q, output, locks, |a: [Lane; 4]| {
                     let (angles, lock) = quaternion_to_euler(&plan, a);
                     let d = Lane::splat(deg);
@@ -448,17 +472,17 @@ impl Job {
                 }
                 return;
             }
-            Representation::Matrix => each_item::<4, 9>(q, output, none, |a: [Lane; 4]| {
+            Representation::Matrix => each_item::<4, 9>(q, output, scratch, |a: [Lane; 4]| {
                 (quaternion_to_matrix(a), Lane::splat(1.0))
             }),
-            Representation::AxisAngle => each_item::<4, 4>(q, output, none, |a: [Lane; 4]| {
+            Representation::AxisAngle => each_item::<4, 4>(q, output, scratch, |a: [Lane; 4]| {
                 let (axis, angle) = quaternion_to_axis_angle(a);
                 (
                     [axis[0], axis[1], axis[2], angle * Lane::splat(deg)],
                     Lane::splat(1.0),
                 )
             }),
-            Representation::RotationVector => each_item::<4, 3>(q, output, none, |a: [Lane; 4]| {
+            Representation::RotationVector => each_item::<4, 3>(q, output, scratch, |a: [Lane; 4]| {
                 let d = Lane::splat(deg);
                 (
                     each(quaternion_to_rotation_vector(a), |x| x * d),

@@ -22,7 +22,7 @@ use crate::error::{ensure_finite, Error};
 use crate::euler::{euler_product, EulerSequence};
 use crate::kernels::sin_cos_f64;
 use crate::matrix::{from_matrix, to_matrix, transpose};
-use crate::quaternion::{norm3, Quaternion};
+use crate::quaternion::{unit3_lanes, Quaternion};
 use crate::rotation::Rotation;
 
 /// DirectX's roll-pitch-yaw: roll (z) first, then pitch (x), then yaw (y),
@@ -41,7 +41,8 @@ fn to_xm_matrix(m: [f64; 9]) -> [f64; 16] {
 /// rotation `q1` followed by `q2`. General quaternions, no normalization.
 ///
 /// # Errors
-/// [`Error::NonFinite`] naming `q1` or `q2`.
+/// [`Error::NonFinite`] naming `q1` or `q2`; [`Error::Overflow`] when the
+/// product does not fit in f64.
 pub fn quaternion_multiply(q1: [f64; 4], q2: [f64; 4]) -> Result<[f64; 4], Error> {
     ensure_finite("q1", &q1)?;
     ensure_finite("q2", &q2)?;
@@ -49,7 +50,9 @@ pub fn quaternion_multiply(q1: [f64; 4], q2: [f64; 4]) -> Result<[f64; 4], Error
         Quaternion::from_array(q1, false),
         Quaternion::from_array(q2, false),
     );
-    Ok((b * a).to_array(false))
+    let p = (b * a).to_array(false);
+    ensure_finite("q1·q2", &p).map_err(|_| Error::Overflow { param: "q1·q2" })?;
+    Ok(p)
 }
 
 /// `XMQuaternionRotationMatrix(m)`: the unit quaternion of a DirectX matrix,
@@ -132,12 +135,8 @@ pub fn matrix_rotation_roll_pitch_yaw(pitch: f64, yaw: f64, roll: f64) -> Result
 pub fn quaternion_to_axis_angle(q: [f64; 4]) -> Result<AxisAngle, Error> {
     let q = Quaternion::from_array(q, false).normalize("q")?;
     let v = q.vector();
-    let s = norm3(v);
-    let axis = if s == 0.0 {
-        [1.0, 0.0, 0.0]
-    } else {
-        (v / s).to_array()
-    };
+    let (dir, s) = unit3_lanes([v.x, v.y, v.z]);
+    let axis = if s == 0.0 { [1.0, 0.0, 0.0] } else { dir };
     Ok(AxisAngle {
         axis,
         angle: 2.0 * s.atan2(q.scalar()),

@@ -21,6 +21,10 @@ pub enum Error {
         expected: usize,
         multiple: bool,
     },
+    /// Finite input whose result does not fit in an f64 (a rotation vector
+    /// longer than 1.8e308 rad, a vector near f64::MAX rotated, a product of
+    /// huge quaternions).
+    Overflow { param: &'static str },
     /// A quaternion (or vector that must be normalized) is zero.
     ZeroNorm { param: &'static str },
     /// An axis of zero length was given with a non-zero angle.
@@ -49,6 +53,7 @@ impl Error {
     pub fn param(&self) -> &'static str {
         match self {
             Error::NonFinite { param }
+            | Error::Overflow { param }
             | Error::Length { param, .. }
             | Error::ZeroNorm { param }
             | Error::ZeroAxis { param }
@@ -81,6 +86,9 @@ impl fmt::Display for Error {
                 } else {
                     write!(f, "{param}: length must be {expected}, got {len}")
                 }
+            }
+            Error::Overflow { param } => {
+                write!(f, "{param}: the result does not fit in an f64 (it overflows)")
             }
             Error::ZeroNorm { param } => {
                 write!(

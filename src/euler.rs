@@ -25,7 +25,7 @@ use glam::DQuat;
 
 use crate::error::{ensure_finite, Error};
 use crate::kernels;
-use crate::lanes::Lanes;
+use crate::lanes::{pick, Lanes};
 use crate::quaternion::unit_lanes;
 use crate::rotation::{canonical_sign, Rotation};
 
@@ -261,9 +261,11 @@ pub(crate) fn elementals_product<L: Lanes>(plan: &Plan, half: [(L, L); 3]) -> [L
     let zero = L::splat(0.0);
     let elemental = |n: usize| {
         let (s, c) = half[n];
-        let mut q = [zero, zero, zero, c];
-        q[plan.axes[n]] = s;
-        q
+        match plan.axes[n] {
+            0 => [s, zero, zero, c],
+            1 => [zero, s, zero, c],
+            _ => [zero, zero, s, c],
+        }
     };
     let [a, b, c] = [elemental(0), elemental(1), elemental(2)];
     if plan.intrinsic {
@@ -322,8 +324,8 @@ pub fn to_euler(r: Rotation, seq: EulerSequence) -> EulerAngles {
 #[inline(always)]
 pub(crate) fn quaternion_to_euler<L: Lanes>(p: &Plan, q: [L; 4]) -> ([L; 3], L::Mask) {
     let w = q[3];
-    let (qi, qj) = (q[p.i], q[p.j]);
-    let qk = q[p.k] * L::splat(p.sign);
+    let (qi, qj) = (pick(&q, p.i), pick(&q, p.j));
+    let qk = pick(&q, p.k) * L::splat(p.sign);
     let (a, b, c, d) = if p.proper {
         (w, qi, qj, qk)
     } else {

@@ -51,7 +51,7 @@ fn horner<L: Lanes>(z: L, c: &[f64]) -> L {
 
 /// `atan2(y, x)` for finite `x`, `y`, with std's signed-zero conventions
 /// (`atan2(±0, −0) = ±π`, `atan2(±0, +0) = ±0`).
-#[inline(never)]
+#[inline(always)]
 pub(crate) fn atan2<L: Lanes>(y: L, x: L) -> L {
     let (ay, ax) = (y.abs(), x.abs());
     // Only the ratio matters: scale by a power of two (exactly) so that the
@@ -122,7 +122,7 @@ const PIO2_3: f64 = 2.0222662487111665e-21;
 const PIO2_3T: f64 = 8.4784276603689e-32;
 
 /// `(sin x, cos x)` for finite `|x| ≤` [`SIN_COS_LIMIT`].
-#[inline(never)]
+#[inline(always)]
 pub(crate) fn sin_cos<L: Lanes>(x: L) -> (L, L) {
     let n = (x * L::splat(FRAC_2_PI)).round_even();
     let r =

@@ -49,6 +49,40 @@ pub(crate) fn each<L: Copy, const N: usize>(mut a: [L; N], f: impl Fn(L) -> L) -
     a
 }
 
+/// `v[i]` for an index known only at run time, without indexing: an array
+/// of SIMD lanes indexed dynamically is spilled to linear memory in wasm,
+/// which made the batch loops several times slower.
+#[inline(always)]
+pub(crate) fn pick<L: Copy>(v: &[L; 4], i: usize) -> L {
+    match i {
+        0 => v[0],
+        1 => v[1],
+        2 => v[2],
+        _ => v[3],
+    }
+}
+
+/// `[x, y, z, w]` from an item stored `[x, y, z, w]`, or `[w, x, y, z]`
+/// when `scalar_first` ([`from_scalar_first`] is the way back).
+#[inline(always)]
+pub(crate) fn to_scalar_last<L: Copy>(a: [L; 4], scalar_first: bool) -> [L; 4] {
+    if scalar_first {
+        [a[1], a[2], a[3], a[0]]
+    } else {
+        a
+    }
+}
+
+/// `[x, y, z, w]` laid out for storage, `[w, x, y, z]` when `scalar_first`.
+#[inline(always)]
+pub(crate) fn from_scalar_first<L: Copy>(q: [L; 4], scalar_first: bool) -> [L; 4] {
+    if scalar_first {
+        [q[3], q[0], q[1], q[2]]
+    } else {
+        q
+    }
+}
+
 /// `[f(0), f(1), …, f(N − 1)]`, always inlined (see [`each`]).
 #[inline(always)]
 pub(crate) fn build<L: Lanes, const N: usize>(f: impl Fn(usize) -> L) -> [L; N] {

@@ -68,16 +68,22 @@ pub struct MatrixAnalysis {
 }
 
 /// Measures how far `m` (row-major) is from a rotation, without converting.
+/// The determinant and `‖MᵀM − I‖` of a huge matrix may overflow to ±∞.
 ///
 /// # Errors
-/// [`Error::NonFinite`] naming `m`.
+/// [`Error::NonFinite`] naming `m`; [`Error::Overflow`] for a matrix with
+/// positive determinant too ill-conditioned for its nearest rotation to be
+/// computed in f64.
 pub fn analyze_matrix(m: [f64; 9]) -> Result<MatrixAnalysis, Error> {
     ensure_finite("m", &m)?;
     let mm = from_row_major(m);
     let measures = measure(mm);
     let distance = match nearest_rotation(mm) {
         Some(r) => frobenius(mm - r),
-        None => f64::NAN,
+        None if !measures.positive => f64::NAN,
+        // det > 0, but so ill-conditioned (entries hundreds of orders of
+        // magnitude apart) that the polar iteration cannot proceed in f64.
+        None => return Err(Error::Overflow { param: "m" }),
     };
     Ok(MatrixAnalysis {
         determinant: measures.determinant,
@@ -152,8 +158,9 @@ fn unit_scaled(m: DMat3) -> Option<DMat3> {
 
 /// What the checks need to know about a finite matrix.
 struct Measures {
-    /// Whether `det M > 0`, decided on the scaled matrix so that neither
-    /// `1e-300 · I` nor `1e300 · I` loses its sign.
+    /// Whether `det M > 0`, decided without overflow or underflow (see
+    /// [`determinant`]), so that neither `1e-300 · I` nor
+    /// `diag(1e308, 1, 1)` loses its sign.
     positive: bool,
     /// `det M` itself (it may round to 0 or ±∞; only reported).
     determinant: f64,
@@ -161,17 +168,66 @@ struct Measures {
     orthonormality_error: f64,
 }
 
-fn measure(m: DMat3) -> Measures {
-    let scale = max_entry(m);
-    let scaled_det = unit_scaled(m).map_or(0.0, |u| u.determinant());
-    let determinant = if scaled_det == 0.0 {
-        0.0
+/// `x = m · 2^e` with `0.5 ≤ |m| < 1` (or `(0, 0)`), for finite `x`.
+fn split_exponent(x: f64) -> (f64, i32) {
+    if x == 0.0 {
+        return (0.0, 0);
+    }
+    // Subnormals first become normal: multiply by 2^64 exactly.
+    let (x, bias) = if x.abs() < f64::MIN_POSITIVE {
+        (x * 2f64.powi(64), -64)
     } else {
-        scaled_det * scale * scale * scale
+        (x, 0)
     };
+    let e = ((x.to_bits() >> 52) & 0x7ff) as i32 - 1022;
+    let m = f64::from_bits((x.to_bits() & !(0x7ff << 52)) | (1022 << 52));
+    (m, e + bias)
+}
+
+/// `m · 2^e` for any `e`, multiplied in two steps so that it rounds to ±∞
+/// or 0 only when the result does (`2^e` alone may not be representable).
+fn scale2(m: f64, e: i32) -> f64 {
+    let half = e / 2;
+    m * 2f64.powi(half) * 2f64.powi(e - half)
+}
+
+/// `(det M, det M > 0)`. The six products of the Leibniz formula are formed
+/// with mantissas and exponents apart and summed at a common exponent, so
+/// the sign is right and the value within rounding of the true one (or ±∞
+/// or 0 where that does not fit in f64) however the entries are scaled.
+fn determinant(m: DMat3) -> (f64, bool) {
+    let a = m.transpose().to_cols_array(); // row-major
+    let terms = [
+        (0, 4, 8, 1.0),
+        (1, 5, 6, 1.0),
+        (2, 3, 7, 1.0),
+        (2, 4, 6, -1.0),
+        (1, 3, 8, -1.0),
+        (0, 5, 7, -1.0),
+    ];
+    let parts = terms.map(|(i, j, k, sign)| {
+        let ((mi, ei), (mj, ej), (mk, ek)) =
+            (split_exponent(a[i]), split_exponent(a[j]), split_exponent(a[k]));
+        (sign * mi * mj * mk, ei + ej + ek)
+    });
+    let Some(top) = parts.iter().filter(|(m, _)| *m != 0.0).map(|(_, e)| *e).max() else {
+        return (0.0, false);
+    };
+    // Terms more than 200 binary orders below the largest cannot change it.
+    let sum: f64 = parts
+        .iter()
+        .filter(|(m, e)| *m != 0.0 && top - e < 200)
+        .map(|(m, e)| m * 2f64.powi(e - top))
+        .sum();
+    let (ms, es) = split_exponent(sum);
+    (scale2(ms, es + top), sum > 0.0)
+}
+
+fn measure(m: DMat3) -> Measures {
+    let (determinant, positive) = determinant(m);
     let error = frobenius(m.transpose() * m - DMat3::IDENTITY);
     Measures {
-        positive: scaled_det > 0.0,
+        positive,
         determinant,
         orthonormality_error: if error.is_nan() { f64::INFINITY } else { error },
     }
@@ -189,20 +245,47 @@ fn frobenius(m: DMat3) -> f64 {
 fn nearest_rotation(m: DMat3) -> Option<DMat3> {
     // The polar factor does not depend on a positive scale.
     let mut x = unit_scaled(m)?;
-    if x.determinant().is_nan() || x.determinant() <= 0.0 {
-        return None;
-    }
     for _ in 0..100 {
-        let det = x.determinant();
-        if !det.is_finite() || det <= 0.0 {
+        // Each step may grow or shrink the scale (X ← γX/2 + X⁻ᵀ/2γ); bring
+        // it back before the determinant or inverse can overflow.
+        if !(1e-100..1e100).contains(&max_entry(x)) {
+            x = unit_scaled(x)?;
+        }
+        // X⁻ᵀ from the column-scaled Y = X D⁻¹ (D = diag of the columns'
+        // largest entries c_j): X⁻ᵀ = Y⁻ᵀ D⁻¹ = cof(Y) D⁻¹ / det Y. It is
+        // carried as κX⁻ᵀ with κ = min c_j, and Higham's Frobenius-norm
+        // scaling γ = √(‖X⁻¹‖/‖X‖) only as γ and κγ, so that neither a
+        // determinant like 1e-616 (diag(1, 1e-308, 1e-308)) nor 1/c_j
+        // is ever formed.
+        let cols = [x.x_axis, x.y_axis, x.z_axis];
+        let c = cols.map(|col| col.abs().max_element());
+        if c.iter().any(|v| v.is_nan() || *v <= 0.0) {
             return None;
         }
-        let inv_t = x.inverse().transpose();
-        // Higham's Frobenius-norm scaling, dropped near convergence where it
-        // is ≈ 1 and would only add rounding.
-        let gamma = (frobenius(inv_t) / frobenius(x)).sqrt();
-        let gamma = if (gamma - 1.0).abs() < 1e-3 { 1.0 } else { gamma };
-        let next = (x * gamma + inv_t * (1.0 / gamma)) * 0.5;
+        let y = DMat3::from_cols(cols[0] / c[0], cols[1] / c[1], cols[2] / c[2]);
+        let det_y = y.determinant();
+        if det_y.is_nan() || det_y <= 0.0 {
+            return None;
+        }
+        let kappa = c[0].min(c[1]).min(c[2]);
+        let k = [0, 1, 2].map(|j| kappa / c[j] / det_y);
+        let inv_t_k = DMat3::from_cols(
+            y.y_axis.cross(y.z_axis) * k[0],
+            y.z_axis.cross(y.x_axis) * k[1],
+            y.x_axis.cross(y.y_axis) * k[2],
+        );
+        let ratio = (frobenius(inv_t_k) / frobenius(x)).sqrt();
+        let root_kappa = kappa.sqrt();
+        // Near convergence γ ≈ 1; dropping it there only saves rounding.
+        let (gamma, kappa_gamma) = if (ratio / root_kappa - 1.0).abs() < 1e-3 {
+            (1.0, kappa)
+        } else {
+            (ratio / root_kappa, ratio * root_kappa)
+        };
+        if !(gamma.is_finite() && kappa_gamma.is_finite() && kappa_gamma > 0.0) {
+            return None;
+        }
+        let next = (x * gamma + inv_t_k * (1.0 / kappa_gamma)) * 0.5;
         let step = frobenius(next - x);
         x = next;
         if step <= 4.0 * f64::EPSILON {
@@ -238,4 +321,23 @@ fn shepperd(m: DMat3) -> Result<Rotation, Error> {
 /// The transpose of a row-major 3×3 (used by the DirectX layer).
 pub(crate) fn transpose(m: [f64; 9]) -> [f64; 9] {
     to_row_major(from_row_major(m).transpose())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn determinant_keeps_sign_and_value_at_any_scale() {
+        let diag = |a: f64, b: f64, c: f64| DMat3::from_diagonal(glam::DVec3::new(a, b, c));
+        assert_eq!(determinant(diag(1e308, 1.0, 1.0)), (1e308, true));
+        assert!(determinant(diag(1.0, 1e-308, 1e-308)).1);
+        assert_eq!(determinant(diag(-1.0, 5e-324, 1.0)), (-5e-324, false));
+        assert_eq!(determinant(diag(1e200, 1e200, 1.0)), (f64::INFINITY, true));
+        assert_eq!(determinant(DMat3::ZERO), (0.0, false));
+        // Ordinary matrices: the same value as glam's to rounding.
+        let m = DMat3::from_cols_array(&[0.3, -1.2, 0.5, 2.0, 0.1, -0.7, 0.4, 0.9, 1.1]);
+        let (d, positive) = determinant(m);
+        assert!((d - m.determinant()).abs() <= 4.0 * f64::EPSILON * d.abs() && positive == (d > 0.0));
+    }
 }

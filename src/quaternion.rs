@@ -113,23 +113,26 @@ impl Quaternion {
     /// [`Error::ZeroNorm`] for zero (its logarithm is −∞), [`Error::NonFinite`]
     /// for NaN or infinite components.
     pub fn log(self, param: &'static str) -> Result<Self, Error> {
-        ensure_finite(param, &self.to_array(false))?;
-        let n = self.norm();
-        if n == 0.0 {
+        let a = self.to_array(false);
+        ensure_finite(param, &a)?;
+        let m = max_abs(&a);
+        if m == 0.0 {
             return Err(Error::ZeroNorm { param });
         }
-        let v = self.vector();
-        let s = norm3(v);
+        // ln|q| as ln(m) + ln|q/m|, so that it stays finite where |q| itself
+        // overflows (four components of 1e308).
+        let ln_norm = m.ln() + norm_n(&a.map(|c| c / m)).ln();
+        let (dir, s) = unit3_lanes([a[0], a[1], a[2]]);
         let v = if s == 0.0 {
             if self.0.w < 0.0 {
-                DVec3::new(std::f64::consts::PI, 0.0, 0.0)
+                [std::f64::consts::PI, 0.0, 0.0]
             } else {
-                DVec3::ZERO
+                [0.0; 3]
             }
         } else {
-            v * (s.atan2(self.0.w) / s)
+            dir.map(|d| d * s.atan2(self.0.w))
         };
-        Ok(Self::new(v.x, v.y, v.z, n.ln()))
+        Ok(Self::new(v[0], v[1], v[2], ln_norm))
     }
 }
 
@@ -214,10 +217,13 @@ pub(crate) fn unit_lanes<L: Lanes, const N: usize>(a: [L; N]) -> [L; N] {
     each(a, |v| L::select(unit, v, v / n))
 }
 
-/// `|v|` of 3-vector lanes, exactly as [`norm_n`] computes it: plain where
-/// every lane is within 1e±150, scaled by the largest component otherwise.
+/// `(v / |v|, |v|)` of 3-vector lanes, with `|v|` exactly as [`norm_n`]
+/// computes it: plain where every lane is within 1e±150, scaled by the
+/// largest component otherwise — and there the direction, too, is taken
+/// from the scaled vector, since dividing subnormal components by their
+/// subnormal norm is not accurate. A zero vector gives NaN directions.
 #[inline(always)]
-pub(crate) fn norm3_lanes<L: Lanes>(v: [L; 3]) -> L {
+pub(crate) fn unit3_lanes<L: Lanes>(v: [L; 3]) -> ([L; 3], L) {
     let [x, y, z] = v;
     let plain = (x * x + y * y + z * z).sqrt();
     let m = L::select(x.abs().lt(y.abs()), y.abs(), x.abs());
@@ -227,11 +233,25 @@ pub(crate) fn norm3_lanes<L: Lanes>(v: [L; 3]) -> L {
         L::or(m.lt(L::splat(1e-150)), L::splat(1e150).le(m)),
     );
     if !L::any(out_of_range) {
-        return plain;
+        return ([x / plain, y / plain, z / plain], plain);
     }
-    let (sx, sy, sz) = (x / m, y / m, z / m);
-    let scaled = m * (sx * sx + sy * sy + sz * sz).sqrt();
-    L::select(out_of_range, scaled, plain)
+    let u = [x / m, y / m, z / m];
+    let n = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
+    let pick = |scaled: L, direct: L| L::select(out_of_range, scaled, direct);
+    (
+        [
+            pick(u[0] / n, x / plain),
+            pick(u[1] / n, y / plain),
+            pick(u[2] / n, z / plain),
+        ],
+        pick(m * n, plain),
+    )
+}
+
+/// `|v|` of 3-vector lanes (see [`unit3_lanes`]).
+#[inline(always)]
+pub(crate) fn norm3_lanes<L: Lanes>(v: [L; 3]) -> L {
+    unit3_lanes(v).1
 }
 
 pub(crate) fn norm4(a: [f64; 4]) -> f64 {

@@ -86,10 +86,21 @@ impl Rotation {
     /// Rotates the vector `v` (`R v`).
     ///
     /// # Errors
-    /// [`Error::NonFinite`] naming `v`.
+    /// [`Error::NonFinite`] naming `v`; [`Error::Overflow`] when a component
+    /// of the result exceeds f64::MAX.
     pub fn apply(self, v: [f64; 3]) -> Result<[f64; 3], Error> {
         ensure_finite("v", &v)?;
-        Ok(self.q.mul_vec3(DVec3::from_array(v)).to_array())
+        // Rotating keeps the length, but the intermediate products of a
+        // vector near f64::MAX overflow: rotate it scaled down by a power of
+        // two (exactly) and scale back.
+        let big = v.iter().any(|c| c.abs() > 1e300);
+        let scale = if big { 2f64.powi(-600) } else { 1.0 };
+        let r = self.q.mul_vec3(DVec3::from_array(v) * scale) / scale;
+        if r.is_finite() {
+            Ok(r.to_array())
+        } else {
+            Err(Error::Overflow { param: "v" })
+        }
     }
 
     /// The angle of the rotation `self⁻¹ · other`, in `[0, π]`, computed as
@@ -108,7 +119,8 @@ impl Rotation {
     /// divides by almost zero.
     ///
     /// # Errors
-    /// [`Error::NonFinite`] naming `t`.
+    /// [`Error::NonFinite`] naming `t`; [`Error::Overflow`] for a `t` so
+    /// large that the angle overflows.
     pub fn slerp(self, other: Rotation, t: f64) -> Result<Rotation, Error> {
         ensure_finite("t", &[t])?;
         let d = canonical(self.q.conjugate().mul_quat(other.q));
@@ -118,7 +130,10 @@ impl Rotation {
             return Ok(self);
         }
         let half = s.atan2(d.w) * t;
-        let (sin, cos) = half.sin_cos();
+        if !half.is_finite() {
+            return Err(Error::Overflow { param: "t" });
+        }
+        let (sin, cos) = crate::kernels::sin_cos_f64(half);
         let step = v * (sin / s);
         let step = DQuat::from_xyzw(step.x, step.y, step.z, cos);
         Ok(self.multiply(Rotation::from_unit(step)))

@@ -347,6 +347,35 @@ impl JsBatch {
         unsafe { Uint8Array::view_mut_raw(self.flags.as_mut_ptr(), self.flags.len()) }
     }
 
+    /// Converts item 0 only and returns its gimbal-lock flag: the cheapest
+    /// call there is (no arguments to check), for converting one rotation
+    /// at a time through a capacity-1 batch in a hot loop.
+    ///
+    /// Throws `RangeError` for a batch of capacity 0 or an item that cannot
+    /// be converted (unless `invalid: 'nan'`).
+    ///
+    /// @example
+    /// const one = new Batch(1, { from: 'quaternion', to: 'euler', seq: 'ZYX' });
+    /// const input = one.input, output = one.output;   // take the views once
+    /// for (const q of quaternions) { input.set(q); one.runOne(); use(output[0], output[1], output[2]); }
+    #[wasm_bindgen(js_name = runOne)]
+    pub fn run_one(&mut self) -> Result<bool, JsValue> {
+        if self.flags.is_empty() {
+            return Err(range_error("runOne needs a batch of capacity 1 or more".into()));
+        }
+        let (si, so) = (self.from.stride(), self.to.stride());
+        batch::convert(
+            self.from,
+            self.to,
+            &self.input[..si],
+            &mut self.output[..so],
+            Some(&mut self.flags[..1]),
+            self.options,
+        )
+        .map_err(|e| batch_error("input", e))?;
+        Ok(self.flags[0] == 1)
+    }
+
     /// Converts the first `count` items (default: all) from `input` into
     /// `output`. Throws `RangeError` for a count beyond the capacity or an
     /// item that cannot be converted (unless `invalid: 'nan'`).

@@ -120,8 +120,15 @@ impl JsQuaternion {
     }
 
     /// Euclidean norm, without overflow or underflow.
-    pub fn norm(&self) -> f64 {
-        self.0.norm()
+    ///
+    /// Throws `RangeError` where the norm exceeds f64::MAX.
+    pub fn norm(&self) -> Result<f64, JsValue> {
+        let n = self.0.norm();
+        if n.is_finite() {
+            Ok(n)
+        } else {
+            Err(range_error("norm: the result overflows the range of f64".into()))
+        }
     }
 
     /// This quaternion scaled to norm 1. Throws `RangeError` for zero.
