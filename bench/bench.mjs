@@ -184,6 +184,7 @@ const overhead = {};
   const M = 1e6;
   const loopRun0 = () => { for (let i = 0; i < M; i++) b.run(0); };
   const loopRun1 = () => { for (let i = 0; i < M; i++) b.run(1); };
+  const loopRunOne = () => { for (let i = 0; i < M; i++) b.runOne(); };
   let sink = 0;
   const loopGetter = () => { for (let i = 0; i < M; i++) sink += b.input.length; };
   const loopCapacity = () => { for (let i = 0; i < M; i++) sink += b.capacity; };
@@ -197,6 +198,7 @@ const overhead = {};
     b.input.set([0, 0, 0, 1]);
     overhead.run0 = measure(loopRun0);
     overhead.run1 = measure(loopRun1);
+    overhead.runOne = measure(loopRunOne);
     overhead.getter = measure(loopGetter);
     overhead.capacity = measure(loopCapacity);
   } catch (err) {
@@ -385,7 +387,7 @@ What each row times:
 - **Batch.run (zero-copy)**: \`batch.run(n)\` only, over a \`Batch(n)\` whose \`input\` view was filled once beforehand; outputs stay in wasm memory.
 - **↳ fill** / **↳ read**: \`batch.input.set(data)\` and \`out.set(batch.output)\` alone (what a caller pays to get data into and out of the views).
 - **convert(…, { out })**: \`convert(data, { …, out })\` into a preallocated Float64Array, copies included; **convert(…) new array** lets it allocate the result.
-- **single-call**: a JS loop over the items, each written into a capacity-1 Batch's \`input\` view, \`run(1)\`, and read back from \`output\` (views taken once per loop).
+- **single-call**: a JS loop over the items, each written into a capacity-1 Batch's \`input\` view, \`runOne()\`, and read back from \`output\` (views taken once per loop).
 - **Rotation objects**: \`Rotation.fromQuaternion/fromEuler/fromMatrix(t)\` then \`toEuler('ZYX')/toQuaternion()/toMatrix()\` and \`free()\` per item, ${Math.round(N * 0.1)} items a call (scaled per item).
 - **three.js**: one reused \`Quaternion\`, \`Euler\` (order 'ZYX', angles (roll, pitch, yaw)) and \`Matrix4\`; \`Euler.setFromQuaternion\`, \`Quaternion.setFromEuler\`, \`Matrix4.makeRotationFromQuaternion\` (9 of its 16 column-major elements read out), \`Quaternion.setFromRotationMatrix\` (the 3×3 written straight into \`elements\`); data read from and written to Float64Arrays.
 - **gl-matrix**: reused Float64Array(4)/(9) scratch (its own \`create()\` gives Float32Array); \`quat.fromEuler(q, roll°, pitch°, yaw°, '${glOrder.value}')\` (it takes degrees: radians × 180/π inline), \`mat3.fromQuat\`, \`quat.fromMat3\` (column-major, transposed in and out). It has no quaternion → Euler.
@@ -407,7 +409,7 @@ ${mdTable(['goal', 'zero-copy Batch', 'convert({ out })', 'verdict'], goals, [':
 
 ${mdTable(whereHead, where)}
 
-Per-call costs of a capacity-1 quaternion → ZYX Batch (JS loop of 1e6 calls, median of 7): the \`capacity\` getter (a bare JS → wasm call) ${fx(overhead.capacity, 1)} ns, \`run(0)\` ${fx(overhead.run0, 1)} ns, \`run(1)\` ${fx(overhead.run1, 1)} ns, the \`input\` getter (creates a view) ${fx(overhead.getter, 1)} ns. The batch pipeline with no conversion in it, a quaternion → quaternion \`Batch.run\` (checks, normalization, canonical sign): ${fx(overhead.q2qBatch, 1)} ns per item, against ${fx(overhead.q2qPlain, 1)} ns for a plain-JS normalize loop.${overhead.error ? ` (Diagnostics error: ${overhead.error})` : ''}
+Per-call costs of a capacity-1 quaternion → ZYX Batch (JS loop of 1e6 calls, median of 7): the \`capacity\` getter (a bare JS → wasm call) ${fx(overhead.capacity, 1)} ns, \`run(0)\` ${fx(overhead.run0, 1)} ns, \`run(1)\` ${fx(overhead.run1, 1)} ns, \`runOne()\` ${fx(overhead.runOne, 1)} ns, the \`input\` getter (creates a view) ${fx(overhead.getter, 1)} ns. The batch pipeline with no conversion in it, a quaternion → quaternion \`Batch.run\` (checks, normalization, canonical sign): ${fx(overhead.q2qBatch, 1)} ns per item, against ${fx(overhead.q2qPlain, 1)} ns for a plain-JS normalize loop.${overhead.error ? ` (Diagnostics error: ${overhead.error})` : ''}
 
 ## Accuracy (same run)
 
@@ -443,7 +445,7 @@ log();
 log(textTable(['goal', 'zero-copy Batch', 'convert({ out })', 'verdict'], goals));
 log();
 log(textTable(whereHead, where));
-log(`capacity-1 Batch per call: capacity getter ${fx(overhead.capacity, 1)} ns, run(0) ${fx(overhead.run0, 1)} ns, run(1) ${fx(overhead.run1, 1)} ns, input getter ${fx(overhead.getter, 1)} ns`);
+log(`capacity-1 Batch per call: capacity getter ${fx(overhead.capacity, 1)} ns, run(0) ${fx(overhead.run0, 1)} ns, run(1) ${fx(overhead.run1, 1)} ns, runOne() ${fx(overhead.runOne, 1)} ns, input getter ${fx(overhead.getter, 1)} ns`);
 log(`quaternion → quaternion Batch.run ${fx(overhead.q2qBatch, 1)} ns/item; plain-JS normalize ${fx(overhead.q2qPlain, 1)} ns/item`);
 log();
 log('round trip q → ZYX → q (rad)');

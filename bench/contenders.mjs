@@ -103,14 +103,14 @@ function rkConvertAlloc(conv) {
   };
 }
 
-/** One rotation per wasm call through a reused capacity-1 Batch. */
+/** One rotation per wasm call through a reused capacity-1 Batch and its runOne(). */
 const rkSingleLoops = {
   q2e(b, src, dst, n) {
     const inp = b.input, out = b.output;
     for (let i = 0; i < n; i++) {
       const s = 4 * i, d = 3 * i;
       inp[0] = src[s]; inp[1] = src[s + 1]; inp[2] = src[s + 2]; inp[3] = src[s + 3];
-      b.run(1);
+      b.runOne();
       dst[d] = out[0]; dst[d + 1] = out[1]; dst[d + 2] = out[2];
     }
   },
@@ -119,7 +119,7 @@ const rkSingleLoops = {
     for (let i = 0; i < n; i++) {
       const s = 3 * i, d = 4 * i;
       inp[0] = src[s]; inp[1] = src[s + 1]; inp[2] = src[s + 2];
-      b.run(1);
+      b.runOne();
       dst[d] = out[0]; dst[d + 1] = out[1]; dst[d + 2] = out[2]; dst[d + 3] = out[3];
     }
   },
@@ -128,7 +128,7 @@ const rkSingleLoops = {
     for (let i = 0; i < n; i++) {
       const s = 4 * i, d = 9 * i;
       inp[0] = src[s]; inp[1] = src[s + 1]; inp[2] = src[s + 2]; inp[3] = src[s + 3];
-      b.run(1);
+      b.runOne();
       for (let k = 0; k < 9; k++) dst[d + k] = out[k];
     }
   },
@@ -137,7 +137,7 @@ const rkSingleLoops = {
     for (let i = 0; i < n; i++) {
       const s = 9 * i, d = 4 * i;
       for (let k = 0; k < 9; k++) inp[k] = src[s + k];
-      b.run(1);
+      b.runOne();
       dst[d] = out[0]; dst[d + 1] = out[1]; dst[d + 2] = out[2]; dst[d + 3] = out[3];
     }
   },
@@ -152,7 +152,7 @@ function rkSingle(conv) {
     let src;
     return {
       load(input) { src = input; },
-      // The views are taken once per call of exec (run(1) does not allocate).
+      // The views are taken once per call of exec (runOne does not allocate).
       exec(n) { loop(b, src, dst, n); },
       result(n) { return dst.slice(0, n * so); },
       free() { b.free(); },

@@ -31,11 +31,13 @@ function checkExpected(actual, expectedText, where) {
   const got = leaves(actual);
   const want = leaves(expected);
   assert.deepEqual(got.map((l) => l.path), want.map((l) => l.path), `${where}: shape of ${expectedText}`);
-  const places = decimals(expectedText.replace(/[a-zA-Z_]\w*(?=\s*:)/g, ''));
+  const places = decimals(expectedText.replace(/[a-zA-Z_]\w*(?=\s*:)|NaN/g, ''));
   let n = 0;
   for (const [i, w] of want.entries()) {
     const g = got[i].value;
-    if (typeof w.value === 'number') {
+    if (typeof w.value === 'number' && Number.isNaN(w.value)) {
+      assert.ok(Number.isNaN(g), `${where}: ${w.path} is ${g}, README says NaN`);
+    } else if (typeof w.value === 'number') {
       const tol = 0.5 * 10 ** -places[n++] + 1e-12;
       assert.ok(Math.abs(g - w.value) <= tol, `${where}: ${w.path} is ${g}, README says ${w.value}`);
     } else {
