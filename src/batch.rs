@@ -131,6 +131,27 @@ pub fn convert(
     }
 }
 
+/// Converts the single item `input` (one item's numbers) into `output`
+/// through the single-rotation functions, skipping the batch machinery:
+/// the cheapest path for one rotation at a time. Returns the gimbal-lock
+/// flag.
+///
+/// # Errors
+/// As [`convert`] for its one item (index 0).
+pub fn convert_one(
+    from: Representation,
+    to: Representation,
+    input: &[f64],
+    output: &mut [f64],
+    opts: BatchOptions,
+) -> Result<bool, BatchError> {
+    fits(input.len(), from.stride(), "input")?;
+    fits(output.len(), to.stride(), "out")?;
+    let mut flag = [0u8];
+    Job::new(from, to, opts).exact(0, input, output, &mut Some(&mut flag[..]))?;
+    Ok(flag[0] == 1)
+}
+
 /// An error about the whole batch rather than one item.
 fn whole(error: Error) -> BatchError {
     BatchError {

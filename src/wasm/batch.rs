@@ -71,17 +71,20 @@ fn representation(
 }
 
 /// Everything a conversion needs from `opts`.
+/// `opts.invalid`: 'throw' (the default) or 'nan'.
+fn invalid_as_nan(opts: &JsValue) -> Result<bool, JsValue> {
+    match text_option(opts, "invalid")?.as_deref() {
+        None | Some("throw") => Ok(false),
+        Some("nan") => Ok(true),
+        Some(other) => Err(range_error(format!(
+            "opts.invalid: '{other}' is not 'throw' or 'nan'"
+        ))),
+    }
+}
+
 fn conversion(opts: &JsValue) -> Result<(Representation, Representation, BatchOptions), JsValue> {
     flag(opts, "degrees")?; // also checks that opts is an object
-    let invalid_as_nan = match text_option(opts, "invalid")?.as_deref() {
-        None | Some("throw") => false,
-        Some("nan") => true,
-        Some(other) => {
-            return Err(range_error(format!(
-                "opts.invalid: '{other}' is not 'throw' or 'nan'"
-            )))
-        }
-    };
+    let invalid_as_nan = invalid_as_nan(opts)?;
     Ok((
         representation(opts, "from", "fromSeq")?,
         representation(opts, "to", "toSeq")?,
@@ -154,31 +157,16 @@ pub fn convert_js(
     let (from, to, options) = conversion(opts)?;
     let data = typed_numbers(input, "input")?;
     let n = data.len() / from.stride();
-    let out: Option<Float64Array> = out_option(opts, "out", "Float64Array")?;
     let lock: Option<Uint8Array> = out_option(opts, "gimbalLock", "Uint8Array")?;
     let mut result = vec![0.0; n * to.stride()];
-    if let Some(o) = &out {
-        if o.length() as usize != result.len() && data.len() % from.stride() == 0 {
-            return Err(range_error(format!(
-                "opts.out: length must be {}, got {}",
-                result.len(),
-                o.length()
-            )));
-        }
-    }
     let mut flags = lock.as_ref().map(|l| vec![0u8; l.length() as usize]);
     batch::convert(from, to, &data, &mut result, flags.as_deref_mut(), options)
         .map_err(|e| batch_error("input", e))?;
+    let result = into_out(opts, result)?;
     if let (Some(l), Some(f)) = (&lock, &flags) {
         l.copy_from(f);
     }
-    Ok(match out {
-        Some(o) => {
-            o.copy_from(&result);
-            o
-        }
-        None => Float64Array::from(&result[..]),
-    })
+    Ok(result)
 }
 
 /// Rotates many 3-vectors: `vectors` (3 numbers each) by `quaternions` (4
@@ -226,18 +214,9 @@ pub fn compose_rotations_js(
 }
 
 fn simple_options(opts: &JsValue) -> Result<BatchOptions, JsValue> {
-    let invalid_as_nan = match text_option(opts, "invalid")?.as_deref() {
-        None | Some("throw") => false,
-        Some("nan") => true,
-        Some(other) => {
-            return Err(range_error(format!(
-                "opts.invalid: '{other}' is not 'throw' or 'nan'"
-            )))
-        }
-    };
     Ok(BatchOptions {
         scalar_first: flag(opts, "scalarFirst")?,
-        invalid_as_nan,
+        invalid_as_nan: invalid_as_nan(opts)?,
         ..BatchOptions::default()
     })
 }
@@ -364,16 +343,16 @@ impl JsBatch {
             return Err(range_error("runOne needs a batch of capacity 1 or more".into()));
         }
         let (si, so) = (self.from.stride(), self.to.stride());
-        batch::convert(
+        let lock = batch::convert_one(
             self.from,
             self.to,
             &self.input[..si],
             &mut self.output[..so],
-            Some(&mut self.flags[..1]),
             self.options,
         )
         .map_err(|e| batch_error("input", e))?;
-        Ok(self.flags[0] == 1)
+        self.flags[0] = u8::from(lock);
+        Ok(lock)
     }
 
     /// Converts the first `count` items (default: all) from `input` into

@@ -64,18 +64,22 @@ impl JsQuaternion {
         Ok(JsQuaternion(Quaternion::from_array(a, scalar_first)))
     }
 
+    /// The i component.
     #[wasm_bindgen(getter)]
     pub fn x(&self) -> f64 {
         self.0 .0.x
     }
+    /// The j component.
     #[wasm_bindgen(getter)]
     pub fn y(&self) -> f64 {
         self.0 .0.y
     }
+    /// The k component.
     #[wasm_bindgen(getter)]
     pub fn z(&self) -> f64 {
         self.0 .0.z
     }
+    /// The scalar (real) part.
     #[wasm_bindgen(getter)]
     pub fn w(&self) -> f64 {
         self.0 .0.w
