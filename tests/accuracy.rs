@@ -127,7 +127,7 @@ fn intrinsic_zyx_is_extrinsic_xyz_reversed() {
     let xyz = EulerSequence::parse("seq", "xyz").unwrap();
     let a = from_euler(zyx, [0.3, -0.5, 1.1]).unwrap();
     let b = from_euler(xyz, [1.1, -0.5, 0.3]).unwrap();
-    assert!(angle_between(a, b) <= 2e-16);
+    assert_eq!(a, b, "the same product, so the same bits");
 }
 
 #[test]
