@@ -99,25 +99,30 @@ pub(crate) fn matrix3(v: &JsValue, param: &str) -> Result<[f64; 9], JsValue> {
     })
 }
 
-/// A boolean option `opts[key]`; `opts` may be undefined or null (all
-/// options off) or an object; a missing key is `false`.
-pub(crate) fn flag(opts: &JsValue, key: &str) -> Result<bool, JsValue> {
+/// `opts[key]`, or `None` where it is absent. `opts` may be undefined or
+/// null (every option absent) or an object; anything else is a TypeError.
+pub(crate) fn option(opts: &JsValue, key: &str) -> Result<Option<JsValue>, JsValue> {
     if opts.is_undefined() || opts.is_null() {
-        return Ok(false);
+        return Ok(None);
     }
     if !opts.is_object() || Array::is_array(opts) {
         return Err(type_error(format!(
-            "opts must be an object such as {{ {key}: true }}, got {}",
+            "opts must be an object such as {{ {key}: … }}, got {}",
             type_name(opts)
         )));
     }
     let value = Reflect::get(opts, &key.into()).unwrap_or(JsValue::UNDEFINED);
-    if value.is_undefined() {
-        return Ok(false);
+    Ok((!value.is_undefined()).then_some(value))
+}
+
+/// A boolean option `opts[key]`; absent is `false`.
+pub(crate) fn flag(opts: &JsValue, key: &str) -> Result<bool, JsValue> {
+    match option(opts, key)? {
+        None => Ok(false),
+        Some(value) => value
+            .as_bool()
+            .ok_or_else(|| type_error(format!("opts.{key} must be a boolean, got {}", type_name(&value)))),
     }
-    value
-        .as_bool()
-        .ok_or_else(|| type_error(format!("opts.{key} must be a boolean, got {}", type_name(&value))))
 }
 
 /// An optional number: `default` when undefined.

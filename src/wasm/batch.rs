@@ -3,11 +3,11 @@
 //! memory, filled and read through views without copies), plus
 //! `applyRotations` and `composeRotations`.
 
-use js_sys::{Float32Array, Float64Array, Reflect, Uint8Array};
+use js_sys::{Float32Array, Float64Array, Uint8Array};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
-use super::args::{core_error, flag, number, range_error, type_error};
+use super::args::{core_error, flag, number, option, range_error, type_error};
 use crate::batch::{self, BatchError, BatchOptions, Representation};
 use crate::EulerSequence;
 
@@ -25,16 +25,12 @@ fn batch_error(param: &str, e: BatchError) -> JsValue {
 
 /// `opts[key]` as a string, or `None` when absent.
 fn text_option(opts: &JsValue, key: &str) -> Result<Option<String>, JsValue> {
-    if opts.is_undefined() || opts.is_null() {
-        return Ok(None);
-    }
-    let v = Reflect::get(opts, &key.into()).unwrap_or(JsValue::UNDEFINED);
-    if v.is_undefined() {
-        return Ok(None);
-    }
-    v.as_string()
-        .map(Some)
-        .ok_or_else(|| type_error(format!("opts.{key} must be a string")))
+    option(opts, key)?
+        .map(|v| {
+            v.as_string()
+                .ok_or_else(|| type_error(format!("opts.{key} must be a string")))
+        })
+        .transpose()
 }
 
 /// `opts.from` or `opts.to`, with the Euler sequence from `opts.fromSeq` /
@@ -83,7 +79,6 @@ fn invalid_as_nan(opts: &JsValue) -> Result<bool, JsValue> {
 }
 
 fn conversion(opts: &JsValue) -> Result<(Representation, Representation, BatchOptions), JsValue> {
-    flag(opts, "degrees")?; // also checks that opts is an object
     let invalid_as_nan = invalid_as_nan(opts)?;
     Ok((
         representation(opts, "from", "fromSeq")?,
@@ -112,16 +107,12 @@ fn typed_numbers(v: &JsValue, param: &str) -> Result<Vec<f64>, JsValue> {
 
 /// `opts[key]` if it is given: it must be a typed array of the given type.
 fn out_option<T: JsCast>(opts: &JsValue, key: &str, what: &str) -> Result<Option<T>, JsValue> {
-    if opts.is_undefined() || opts.is_null() {
-        return Ok(None);
-    }
-    let v = Reflect::get(opts, &key.into()).unwrap_or(JsValue::UNDEFINED);
-    if v.is_undefined() {
-        return Ok(None);
-    }
-    v.dyn_into::<T>()
-        .map(Some)
-        .map_err(|_| type_error(format!("opts.{key} must be a {what}")))
+    option(opts, key)?
+        .map(|v| {
+            v.dyn_into::<T>()
+                .map_err(|_| type_error(format!("opts.{key} must be a {what}")))
+        })
+        .transpose()
 }
 
 /// Converts many rotations at once. `input` is a Float64Array (or
