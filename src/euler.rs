@@ -26,7 +26,7 @@ use glam::DQuat;
 use crate::error::{ensure_finite, Error};
 use crate::kernels;
 use crate::lanes::{pick, Lanes};
-use crate::quaternion::unit_lanes;
+use crate::quaternion::{hamilton, unit_lanes};
 use crate::rotation::{canonical_sign, Rotation};
 
 /// Where the middle angle is within this many radians of its singular value
@@ -273,19 +273,6 @@ pub(crate) fn elementals_product<L: Lanes>(plan: &Plan, half: [(L, L); 3]) -> [L
     } else {
         hamilton(hamilton(c, b), a)
     }
-}
-
-/// Hamilton product of `[x, y, z, w]` quaternions.
-#[inline(always)]
-pub(crate) fn hamilton<L: Lanes>(p: [L; 4], q: [L; 4]) -> [L; 4] {
-    let [px, py, pz, pw] = p;
-    let [qx, qy, qz, qw] = q;
-    [
-        pw * qx + px * qw + py * qz - pz * qy,
-        pw * qy - px * qz + py * qw + pz * qx,
-        pw * qz + px * qy - py * qx + pz * qw,
-        pw * qw - px * qx - py * qy - pz * qz,
-    ]
 }
 
 /// Normalizes a quaternion that is already unit to within rounding and

@@ -205,6 +205,19 @@ pub(crate) fn norm3(v: DVec3) -> f64 {
     norm_n(&[v.x, v.y, v.z])
 }
 
+/// Hamilton product of `[x, y, z, w]` quaternions.
+#[inline(always)]
+pub(crate) fn hamilton<L: Lanes>(p: [L; 4], q: [L; 4]) -> [L; 4] {
+    let [px, py, pz, pw] = p;
+    let [qx, qy, qz, qw] = q;
+    [
+        pw * qx + px * qw + py * qz - pz * qy,
+        pw * qy - px * qz + py * qw + pz * qx,
+        pw * qz + px * qy - py * qx + pz * qw,
+        pw * qw - px * qx - py * qy - pz * qz,
+    ]
+}
+
 /// `a / |a|` for lanes within 1e±150, except that a vector already unit to
 /// rounding (`|a|²` within 4 ulp of 1) is returned unchanged: dividing it
 /// by its norm would only move it by an ulp, so normalizing a normalized

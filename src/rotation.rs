@@ -9,9 +9,8 @@
 use glam::{DQuat, DVec3};
 
 use crate::error::{ensure_finite, Error};
-use crate::euler::hamilton;
 use crate::lanes::{each, Lanes};
-use crate::quaternion::{norm3, normalize4, unit_lanes, Quaternion};
+use crate::quaternion::{hamilton, norm3, normalize4, unit_lanes, Quaternion};
 
 /// A rotation of 3D space. Always holds a unit quaternion in canonical form:
 /// `w > 0`, or where `w = 0`, the first non-zero of `x, y, z` positive, so

@@ -4,19 +4,11 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
+import { mulberry32 as rng } from './reference.test.mjs';
 
 const require = createRequire(import.meta.url);
 const { Rotation, convert, applyRotations, composeRotations, Batch } = require('../../pkg');
 
-/** Seeded PRNG (mulberry32). */
-function rng(seed) {
-  return () => {
-    seed = (seed + 0x6d2b79f5) | 0;
-    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 function randomQuaternions(n, seed) {
   const r = rng(seed);

@@ -4,20 +4,13 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
+import { mulberry32 as rng } from './reference.test.mjs';
 import * as THREE from 'three';
 import { quat, mat3, vec3 } from 'gl-matrix';
 
 const require = createRequire(import.meta.url);
 const { Rotation } = require('../../pkg');
 
-function rng(seed) {
-  return () => {
-    seed = (seed + 0x6d2b79f5) | 0;
-    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 const ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
 /** Angles given by axis (x, y, z) put in the order of `seq`'s letters. */
 const bySequence = (seq, xyz) => [...seq.toLowerCase()].map((c) => xyz['xyz'.indexOf(c)]);
