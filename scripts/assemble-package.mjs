@@ -1,35 +1,51 @@
-// Assembles the npm package from wasm-pack's two builds:
-//   pkg/node/rotkit.cjs  CommonJS for Node (loads the .wasm synchronously,
-//                        so there is no init call)
+// Assembles the npm package from the optimized wasm and the hand-written
+// JavaScript layer in js/:
+//   pkg/node/rotkit.cjs  CommonJS for Node: js/rotkit.js plus js/load-node.cjs
+//                        (loads the .wasm synchronously: no init call)
 //   pkg/node/rotkit.mjs  ES module for Node: the same exports by name
-//   pkg/web/rotkit.js    ES module for browsers and bundlers: await init()
-//                        (fetches rotkit_bg.wasm next to it) or initSync(bytes)
+//   pkg/web/rotkit.js    ES module for browsers and bundlers: js/rotkit.js
+//                        plus js/load-web.js (await init() fetches
+//                        rotkit_bg.wasm next to it, or initSync(bytes))
 // and one package.json whose exports map sends each environment to its
-// build. Usage: node scripts/assemble-package.mjs <wasm-pack builds> <out>
+// build. Usage: node scripts/assemble-package.mjs <rotkit_bg.wasm> <out>
 import { copyFileSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
 import { join, resolve } from 'node:path';
 
-const [builds, out] = process.argv.slice(2).map((p) => resolve(p));
+const [wasmFile, out] = process.argv.slice(2).map((p) => resolve(p));
 const root = resolve(import.meta.dirname, '..');
 const meta = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8'));
+const source = (file) => readFileSync(join(root, 'js', file), 'utf8');
+
+// The API module may only export declarations (`export class X`,
+// `export function f`), so that the CommonJS build can drop the keyword and
+// list the names; anything else fails the build.
+const api = source('rotkit.js');
+const names = [...api.matchAll(/^export (?:class|function) (\w+)/gm)].map((m) => m[1]).sort();
+const otherExports = api.split('\n').filter((l) => /^\s*export\b/.test(l) && !/^export (class|function) \w+/.test(l));
+if (otherExports.length) {
+  console.error(`assemble-package: js/rotkit.js: unsupported export form:\n${otherExports.join('\n')}`);
+  process.exit(1);
+}
 
 mkdirSync(join(out, 'node'), { recursive: true });
 mkdirSync(join(out, 'web'), { recursive: true });
-const copy = (from, to) => copyFileSync(join(builds, from), join(out, to));
-copy('node/rotkit.js', 'node/rotkit.cjs');
-copy('node/rotkit_bg.wasm', 'node/rotkit_bg.wasm');
-copy('node/rotkit.d.ts', 'node/rotkit.d.ts');
-copy('web/rotkit.js', 'web/rotkit.js');
-copy('web/rotkit_bg.wasm', 'web/rotkit_bg.wasm');
-copy('web/rotkit.d.ts', 'web/rotkit.d.ts');
+writeFileSync(
+  join(out, 'node/rotkit.cjs'),
+  `'use strict';\n${api.replace(/^export (class|function) /gm, '$1 ')}\n${source('load-node.cjs')}\n` +
+    `module.exports = { ${names.join(', ')} };\n`,
+);
+writeFileSync(join(out, 'web/rotkit.js'), `${api}\n${source('load-web.js')}`);
+const types = source('rotkit.d.ts');
+writeFileSync(join(out, 'node/rotkit.d.ts'), types);
+writeFileSync(join(out, 'web/rotkit.d.ts'), types + source('load-web.d.ts'));
+copyFileSync(wasmFile, join(out, 'node/rotkit_bg.wasm'));
+copyFileSync(wasmFile, join(out, 'web/rotkit_bg.wasm'));
 for (const file of ['README.md', 'CHANGELOG.md', 'LICENSE-MIT', 'LICENSE-APACHE']) {
   copyFileSync(join(root, file), join(out, file));
 }
 
 // The ESM wrapper names every export of the CommonJS build, so
 // `import { Rotation } from 'rotkit'` works in Node without an init call.
-const names = Object.keys(createRequire(import.meta.url)(join(out, 'node/rotkit.cjs'))).sort();
 writeFileSync(
   join(out, 'node/rotkit.mjs'),
   `// Node ES module entry: the CommonJS build's exports by name.\n` +

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds rotkit's JavaScript package with wasm-pack.
+# Builds rotkit's JavaScript package: the wasm core plus the JavaScript layer.
 #   (default)  pkg/      the npm package: node/ (CommonJS + an ESM wrapper, no
 #                        init call) and web/ (ES module with init()/initSync()
 #                        for browsers and bundlers), one package.json whose
@@ -12,19 +12,20 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-wasm_pack() {
-  local target="$1" out="$2"
-  wasm-pack --quiet build --release --target "$target" --out-dir "$out" --out-name rotkit --no-pack
-  # TypeErrors that name the parameter where wasm-bindgen throws plain Errors,
-  # and optional parameters in the TypeScript declarations.
-  node scripts/patch-glue.mjs "$out/rotkit.js"
+# The wasm core: cargo's release build, then binaryen's wasm-opt (the npm
+# binaryen devDependency) for speed and size, debug info stripped.
+wasm() {
+  cargo build --quiet --release --lib --target wasm32-unknown-unknown
+  mkdir -p target/js
+  wasm-opt -O3 --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+    --enable-mutable-globals --enable-multivalue --strip-debug --strip-producers \
+    target/wasm32-unknown-unknown/release/rotkit.wasm -o target/js/rotkit_bg.wasm
 }
 
 package() {
-  rm -rf pkg target/js
-  wasm_pack nodejs target/js/node
-  wasm_pack web target/js/web
-  node scripts/assemble-package.mjs target/js pkg
+  rm -rf pkg
+  wasm
+  node scripts/assemble-package.mjs target/js/rotkit_bg.wasm pkg
 }
 
 case "${1:-package}" in

@@ -120,6 +120,22 @@ impl EulerSequence {
         })
     }
 
+    /// The sequence's place in [`EulerSequence::all`], 0 to 23: a compact
+    /// code for it (the JavaScript binding passes sequences this way).
+    pub fn index(self) -> usize {
+        let pattern = AXIS_PATTERNS.iter().position(|&p| p == self.axes).unwrap_or(0);
+        pattern + if self.intrinsic { 0 } else { AXIS_PATTERNS.len() }
+    }
+
+    /// The sequence with [`EulerSequence::index`] `i`, or `None` beyond 23.
+    pub fn from_index(i: usize) -> Option<Self> {
+        let axes = *AXIS_PATTERNS.get(i % AXIS_PATTERNS.len())?;
+        (i < 2 * AXIS_PATTERNS.len()).then_some(EulerSequence {
+            axes,
+            intrinsic: i < AXIS_PATTERNS.len(),
+        })
+    }
+
     /// For sequences fixed in the code; `axes` must be a valid pattern.
     pub(crate) const fn from_valid_axes(axes: [usize; 3], intrinsic: bool) -> Self {
         EulerSequence { axes, intrinsic }

@@ -378,3 +378,14 @@ fn axis_angle_and_rotation_vector() {
     assert_eq!(aa.axis, [0.0, 1.0, 0.0]);
     assert_eq!(aa.angle, PI);
 }
+
+/// The compact codes the JavaScript binding passes sequences by.
+#[test]
+fn sequence_index_round_trips() {
+    for (i, seq) in EulerSequence::all().enumerate() {
+        assert_eq!(seq.index(), i);
+        assert_eq!(EulerSequence::from_index(i), Some(seq));
+    }
+    assert_eq!(EulerSequence::from_index(24), None);
+    assert_eq!(EulerSequence::from_index(usize::MAX), None);
+}

@@ -1,186 +1,153 @@
-//! The JavaScript binding, tested inside wasm (`wasm-pack test --node`):
-//! the same calls a JavaScript user makes, with JavaScript values, checking
-//! results and that every bad argument becomes a TypeError or RangeError
-//! naming the parameter — never a panic.
+//! The wasm core's exports (`src/wasm/`), called inside wasm as the
+//! JavaScript layer calls them (`wasm-pack test --node`): numbers in and
+//! out through the scratch area, a status, the message of a refusal, batch
+//! buffers from `rk_alloc`, and no panic for any code or value. (The
+//! JavaScript layer itself is tested from Node in tests/js.)
 #![cfg(target_arch = "wasm32")]
 
-use js_sys::{Array, Float32Array, Float64Array, Object, Reflect};
-use rotkit::wasm::{analyze_matrix_js, JsQuaternion, JsRotation};
-use wasm_bindgen::{JsCast, JsValue};
-use wasm_bindgen_test::wasm_bindgen_test;
+use rotkit::wasm::batch::{rk_compose_rotations, rk_convert, rk_convert_one};
+use rotkit::wasm::directx::rk_directx;
+use rotkit::wasm::quaternion::rk_quaternion;
+use rotkit::wasm::rotation::{
+    rk_apply, rk_equals, rk_from_euler, rk_from_matrix, rk_from_quaternion, rk_multiply, rk_to_euler,
+    rk_to_matrix,
+};
+use rotkit::wasm::{
+    rk_alloc, rk_free, rk_message, rk_message_len, rk_parse_sequence, rk_scratch, rk_text, FAILED,
+    SCRATCH_LEN, TEXT_LEN,
+};
+use rotkit::{EulerSequence, Rotation};
+use wasm_bindgen_test::wasm_bindgen_test as test;
 
-fn arr(values: &[f64]) -> JsValue {
-    values
-        .iter()
-        .map(|v| JsValue::from_f64(*v))
-        .collect::<Array>()
-        .into()
+fn scratch() -> &'static mut [f64] {
+    // SAFETY: the test thread is the only user of the scratch area.
+    unsafe { std::slice::from_raw_parts_mut(rk_scratch(), SCRATCH_LEN) }
 }
 
-fn opts(key: &str, value: JsValue) -> JsValue {
-    let o = Object::new();
-    Reflect::set(&o, &key.into(), &value).unwrap();
-    o.into()
+fn message() -> String {
+    // SAFETY: rk_message/rk_message_len describe the last message.
+    let bytes = unsafe { std::slice::from_raw_parts(rk_message(), rk_message_len()) };
+    String::from_utf8(bytes.to_vec()).unwrap()
 }
 
-fn none() -> JsValue {
-    JsValue::UNDEFINED
+fn parse(seq: &str) -> i32 {
+    // SAFETY: the text area holds TEXT_LEN bytes.
+    let text = unsafe { std::slice::from_raw_parts_mut(rk_text(), TEXT_LEN) };
+    text[..seq.len()].copy_from_slice(seq.as_bytes());
+    rk_parse_sequence(seq.len())
 }
 
-/// The error's class name and message.
-fn error_of(e: JsValue) -> (String, String) {
-    let e: js_sys::Error = e.dyn_into().expect("an Error object");
-    (e.name().into(), e.message().into())
-}
-
-fn assert_type_error<T>(r: Result<T, JsValue>, param: &str) {
-    let (name, message) = error_of(r.err().expect("an error"));
-    assert_eq!(name, "TypeError", "{message}");
-    assert!(message.starts_with(param), "{message:?} should name {param}");
-}
-
-fn assert_range_error<T>(r: Result<T, JsValue>, param: &str) {
-    let (name, message) = error_of(r.err().expect("an error"));
-    assert_eq!(name, "RangeError", "{message}");
-    assert!(message.starts_with(param), "{message:?} should name {param}");
-}
-
-#[wasm_bindgen_test]
-fn seed_quaternion_to_zyx_degrees() {
-    let r = JsRotation::from_quaternion(
-        &arr(&[0.653, -0.271, 0.653, 0.271]),
-        &opts("scalarFirst", true.into()),
-    )
-    .unwrap();
-    let e = r.to_euler(&"ZYX".into(), &opts("degrees", true.into())).unwrap();
-    let angles: Vec<f64> = Array::from(&Reflect::get(&e, &"angles".into()).unwrap())
-        .iter()
-        .map(|v| v.as_f64().unwrap())
-        .collect();
-    assert_eq!(format!("{:.3}", angles[0]), "45.078");
-    assert_eq!(angles[1], 90.0);
-    assert_eq!(angles[2], 0.0);
-    assert_eq!(Reflect::get(&e, &"gimbalLock".into()).unwrap(), JsValue::TRUE);
-}
-
-#[wasm_bindgen_test]
-fn typed_arrays_and_nested_rows_are_accepted() {
-    let q = Float32Array::new_with_length(4);
-    q.set_index(3, 1.0);
-    let r = JsRotation::from_quaternion(&q.into(), &none()).unwrap();
-    assert_eq!(r.to_quaternion(&none()).unwrap(), vec![0.0, 0.0, 0.0, 1.0]);
-    let rows: JsValue = [
-        arr(&[1.0, 0.0, 0.0]),
-        arr(&[0.0, 0.0, -1.0]),
-        arr(&[0.0, 1.0, 0.0]),
-    ]
-    .into_iter()
-    .collect::<Array>()
-    .into();
-    let r = JsRotation::from_matrix(&rows, &none()).unwrap();
-    let flat = Float64Array::from(&[1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0][..]);
-    let r2 = JsRotation::from_matrix(&flat.into(), &none()).unwrap();
-    assert!(r.angle_to(&r2) < 1e-16);
-    let [x, _, _, w] = <[f64; 4]>::try_from(r.to_quaternion(&none()).unwrap()).unwrap();
-    assert!((x - 0.5f64.sqrt()).abs() < 2e-16 && (w - 0.5f64.sqrt()).abs() < 2e-16);
-}
-
-#[wasm_bindgen_test]
-fn wrong_types_and_lengths_are_type_errors() {
-    assert_type_error(JsRotation::from_quaternion(&arr(&[1.0, 2.0, 3.0]), &none()), "q");
-    assert_type_error(JsRotation::from_quaternion(&JsValue::NULL, &none()), "q");
-    assert_type_error(JsRotation::from_quaternion(&"1,2,3,4".into(), &none()), "q");
-    let mixed: JsValue = [
-        JsValue::from(1),
-        JsValue::from("2"),
-        JsValue::from(3),
-        JsValue::from(4),
-    ]
-    .into_iter()
-    .collect::<Array>()
-    .into();
-    assert_type_error(JsRotation::from_quaternion(&mixed, &none()), "q[1]");
-    assert_type_error(
-        JsRotation::from_quaternion(&arr(&[0.0, 0.0, 0.0, 1.0]), &"yes".into()),
-        "opts",
-    );
-    assert_type_error(
-        JsRotation::from_quaternion(&arr(&[0.0, 0.0, 0.0, 1.0]), &opts("scalarFirst", 1.into())),
-        "opts.scalarFirst",
-    );
-    assert_type_error(JsRotation::from_euler(&5.into(), &arr(&[0.0; 3]), &none()), "seq");
-    assert_type_error(
-        JsRotation::from_euler(&"ZYX".into(), &arr(&[0.0; 2]), &none()),
-        "angles",
-    );
-    assert_type_error(JsRotation::from_matrix(&arr(&[1.0; 8]), &none()), "m");
-    assert_type_error(
-        JsRotation::from_axis_angle(&arr(&[0.0, 0.0, 1.0]), &"1".into(), &none()),
-        "angle",
-    );
-    assert_type_error(
-        JsRotation::from_rotation_vector(&JsValue::UNDEFINED, &none()),
-        "v",
-    );
-    assert_type_error(
-        JsQuaternion::new(&1.into(), &2.into(), &JsValue::NULL, &4.into()),
-        "z",
-    );
-}
-
-#[wasm_bindgen_test]
-fn bad_values_are_range_errors() {
-    assert_range_error(JsRotation::from_quaternion(&arr(&[0.0; 4]), &none()), "q");
-    assert_range_error(
-        JsRotation::from_quaternion(&arr(&[f64::NAN, 0.0, 0.0, 1.0]), &none()),
-        "q",
-    );
-    assert_range_error(
-        JsRotation::from_quaternion(&arr(&[f64::INFINITY, 0.0, 0.0, 1.0]), &none()),
-        "q",
-    );
-    for seq in ["XyZ", "XXY", "abc", "", "ZYXZ"] {
-        assert_range_error(
-            JsRotation::from_euler(&seq.into(), &arr(&[0.0; 3]), &none()),
-            "seq",
-        );
+#[test]
+fn sequence_codes_are_the_index_in_all() {
+    for (i, seq) in EulerSequence::all().enumerate() {
+        assert_eq!(parse(&seq.to_string()), i as i32, "{seq}");
     }
-    assert_range_error(
-        JsRotation::from_euler(&"ZYX".into(), &arr(&[0.0, f64::NAN, 0.0]), &none()),
-        "angles",
-    );
-    assert_range_error(
-        JsRotation::from_axis_angle(&arr(&[0.0; 3]), &1.into(), &none()),
-        "axis",
-    );
-    let reflection = arr(&[-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
-    assert_range_error(JsRotation::from_matrix(&reflection, &none()), "m");
-    assert_range_error(
-        JsRotation::from_matrix(&reflection, &opts("orthonormalize", true.into())),
-        "m",
-    );
-    let scaling = arr(&[2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
-    assert_range_error(JsRotation::from_matrix(&scaling, &none()), "m");
-    let r = JsRotation::from_matrix(&scaling, &opts("orthonormalize", true.into())).unwrap();
-    assert!(r.angle_to(&JsRotation::identity()) == 0.0);
-    assert_range_error(
-        JsQuaternion::new(&0.into(), &0.into(), &0.into(), &0.into())
-            .unwrap()
-            .normalize(),
-        "q",
-    );
-    let big = JsQuaternion::new(&1e308.into(), &0.into(), &0.into(), &0.into()).unwrap();
-    assert_range_error(big.add(&big), "add");
-    // The module keeps working after every error.
-    let r = JsRotation::from_euler(&"zxz".into(), &arr(&[0.1, 0.2, 0.3]), &none()).unwrap();
-    assert!(r.angle_to(&JsRotation::identity()) > 0.0);
+    assert_eq!(parse("XyZ"), FAILED);
+    assert!(message().starts_with("seq: 'XyZ' is not an Euler sequence"), "{}", message());
 }
 
-#[wasm_bindgen_test]
-fn analyze_matrix_reports_distance() {
-    let report = analyze_matrix_js(&arr(&[2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0])).unwrap();
-    let get = |k: &str| Reflect::get(&report, &k.into()).unwrap().as_f64().unwrap();
-    assert_eq!(get("determinant"), 2.0);
-    assert_eq!(get("orthonormalityError"), 3.0);
-    assert!((get("distance") - 1.0).abs() < 1e-15);
+#[test]
+fn seed_quaternion_to_zyx_degrees() {
+    scratch()[..4].copy_from_slice(&[0.653, -0.271, 0.653, 0.271]);
+    assert_eq!(rk_from_quaternion(1), 0);
+    let zyx = parse("ZYX") as u32;
+    assert_eq!(rk_to_euler(zyx, 1), 1, "gimbal lock");
+    let a = &scratch()[..3];
+    assert!((a[0] - 45.078).abs() < 5e-4 && a[1] == 90.0 && a[2] == 0.0, "{a:?}");
+}
+
+#[test]
+fn euler_round_trip_and_matrix_agree_with_the_core() {
+    let seq = parse("zxz") as u32;
+    scratch()[..3].copy_from_slice(&[0.3, 1.2, -2.5]);
+    assert_eq!(rk_from_euler(seq, 0), 0);
+    let q: [f64; 4] = scratch()[..4].try_into().unwrap();
+    let core = rotkit::from_euler("zxz".parse().unwrap(), [0.3, 1.2, -2.5]).unwrap();
+    assert_eq!(q, core.to_quaternion(false));
+    assert_eq!(rk_to_matrix(), 0);
+    assert_eq!(scratch()[..9], rotkit::to_matrix(core));
+    assert_eq!(rk_from_matrix(0), 0);
+    let back = Rotation::from_quaternion(scratch()[..4].try_into().unwrap(), false).unwrap();
+    assert!(back.angle_to(core) < 1e-15);
+}
+
+#[test]
+fn products_and_vectors_use_two_operands() {
+    let half = 0.5f64.sqrt();
+    scratch()[..8].copy_from_slice(&[0.0, 0.0, half, half, half, 0.0, 0.0, half]);
+    assert_eq!(rk_multiply(), 0);
+    assert_eq!(rk_equals(1e-12), 0);
+    let s = scratch();
+    let want = [0.5, 0.5, 0.5, 0.5];
+    assert!(s[..4].iter().zip(want).all(|(a, b)| (a - b).abs() <= 2.3e-16), "{:?}", &s[..4]);
+    s[..7].copy_from_slice(&[0.0, 0.0, half, half, 1.0, 0.0, 0.0]);
+    assert_eq!(rk_apply(), 0);
+    assert!((s[1] - 1.0).abs() < 1e-15 && s[0].abs() < 1e-15, "{:?}", &s[..3]);
+}
+
+#[test]
+fn refusals_report_a_message_naming_the_parameter() {
+    scratch()[..4].fill(0.0);
+    assert_eq!(rk_from_quaternion(0), FAILED);
+    assert!(message().starts_with("q: is zero"), "{}", message());
+    scratch()[..9].copy_from_slice(&[-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
+    assert_eq!(rk_from_matrix(1), FAILED);
+    assert!(message().starts_with("m: not a rotation"), "{}", message());
+    scratch()[..8].copy_from_slice(&[1e308, 0.0, 0.0, 0.0, 1e308, 0.0, 0.0, 0.0]);
+    assert_eq!(rk_quaternion(2, 0.0), FAILED, "1e308 + 1e308 overflows");
+    assert!(message().starts_with("add"), "{}", message());
+}
+
+#[test]
+fn unknown_codes_are_refused_or_fall_back_without_a_panic() {
+    assert_eq!(rk_quaternion(13, 0.0), FAILED);
+    assert_eq!(rk_directx(10), FAILED);
+    scratch()[..4].copy_from_slice(&[0.0, 0.0, 0.0, 1.0]);
+    assert_eq!(rk_to_euler(999, 0), 0);
+    assert_eq!(rk_from_euler(u32::MAX, 1), 0);
+}
+
+#[test]
+fn batch_buffers_convert_and_report_the_item() {
+    let n = 5;
+    let bytes = n * 8 * (4 + 3) + n;
+    let base = rk_alloc(bytes);
+    assert!(!base.is_null());
+    // SAFETY: the buffer holds n quaternions, n Euler triples and n flags.
+    let (input, output, lock) = unsafe {
+        let input = base.cast::<f64>();
+        let output = input.add(4 * n);
+        let lock = output.add(3 * n).cast::<u8>();
+        (input, output, lock)
+    };
+    let quats: Vec<f64> = (0..n).flat_map(|i| [0.1 * i as f64, 0.2, -0.3, 0.9]).collect();
+    // SAFETY: input has 4n numbers.
+    unsafe { std::ptr::copy_nonoverlapping(quats.as_ptr(), input, 4 * n) };
+    let zyx = parse("ZYX") as u32;
+    // SAFETY: as allocated above.
+    let status = unsafe { rk_convert(0, 0, 1, zyx, 0, input, 4 * n, output, 3 * n, lock, n) };
+    assert_eq!(status, 0);
+    for i in 0..n {
+        let r = Rotation::from_quaternion(quats[4 * i..4 * i + 4].try_into().unwrap(), false).unwrap();
+        let want = rotkit::to_euler(r, "ZYX".parse().unwrap()).angles;
+        // SAFETY: output has 3n numbers.
+        let got = unsafe { std::slice::from_raw_parts(output.add(3 * i), 3) };
+        assert!(got.iter().zip(want).all(|(a, b)| (a - b).abs() < 4e-15), "item {i}: {got:?} vs {want:?}");
+    }
+    // SAFETY: as above; one item.
+    assert_eq!(unsafe { rk_convert_one(0, 0, 1, zyx, 0, input, output, lock) }, 0);
+    // Item 3 zeroed: refused, by index.
+    // SAFETY: input has 4n numbers.
+    unsafe { std::slice::from_raw_parts_mut(input.add(12), 4).fill(0.0) };
+    // SAFETY: as above.
+    let status = unsafe { rk_convert(0, 0, 1, zyx, 0, input, 4 * n, output, 3 * n, lock, n) };
+    assert_eq!(status, FAILED);
+    assert!(message().starts_with("input item 3: q: is zero"), "{}", message());
+    // A length that is not a whole number of items.
+    // SAFETY: as above, shorter.
+    let status = unsafe { rk_compose_rotations(0, input, 7, input, 4, output, 4) };
+    assert_eq!(status, FAILED);
+    assert!(message().starts_with("a: length 7 is not a multiple of 4"), "{}", message());
+    // SAFETY: allocated above with the same size.
+    unsafe { rk_free(base, bytes) };
 }

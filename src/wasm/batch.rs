@@ -1,379 +1,184 @@
-//! The JavaScript batch API: `convert` (typed arrays in, typed array out)
-//! and `Batch` (a prepared conversion whose input and output live in wasm
-//! memory, filled and read through views without copies), plus
-//! `applyRotations` and `composeRotations`.
+//! Exports behind JavaScript's `convert`, `applyRotations`,
+//! `composeRotations` and `Batch`: conversions over buffers from
+//! [`super::rk_alloc`], given as address and length in numbers.
 
-use js_sys::{Float32Array, Float64Array, Uint8Array};
-use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
+use std::slice;
 
-use super::args::{core_error, flag, number, option, range_error, type_error};
+use super::{fail, sequence};
 use crate::batch::{self, BatchError, BatchOptions, Representation};
-use crate::EulerSequence;
 
-/// The largest `Batch` capacity (items); 2^24 items of 9 + 9 numbers is
-/// 2.4 GiB, about what wasm32 memory allows.
-const MAX_CAPACITY: f64 = 16_777_216.0;
+/// Bits of the `options` argument.
+const DEGREES: u32 = 1;
+const SCALAR_FIRST: u32 = 2;
+const ORTHONORMALIZE: u32 = 4;
+const INVALID_AS_NAN: u32 = 8;
 
-fn batch_error(param: &str, e: BatchError) -> JsValue {
+fn options(bits: u32) -> BatchOptions {
+    BatchOptions {
+        degrees: bits & DEGREES != 0,
+        scalar_first: bits & SCALAR_FIRST != 0,
+        orthonormalize: bits & ORTHONORMALIZE != 0,
+        invalid_as_nan: bits & INVALID_AS_NAN != 0,
+    }
+}
+
+/// Representation `code` (0 quaternion, 1 Euler angles in sequence `seq`,
+/// 2 matrix, 3 axis-angle, 4 rotation vector).
+fn representation(code: u32, seq: u32) -> Representation {
+    match code {
+        1 => Representation::Euler(sequence(seq)),
+        2 => Representation::Matrix,
+        3 => Representation::AxisAngle,
+        4 => Representation::RotationVector,
+        _ => Representation::Quaternion,
+    }
+}
+
+/// The slice at `ptr` of `len` elements; empty for a null `ptr`.
+///
+/// # Safety
+/// A non-null `ptr` must point at `len` initialized elements that nothing
+/// else uses during the call.
+unsafe fn view<'a, T>(ptr: *const T, len: usize) -> &'a [T] {
+    if ptr.is_null() {
+        &[]
+    } else {
+        // SAFETY: the caller's contract.
+        unsafe { slice::from_raw_parts(ptr, len) }
+    }
+}
+
+/// As [`view`], mutable.
+///
+/// # Safety
+/// As [`view`].
+unsafe fn view_mut<'a, T>(ptr: *mut T, len: usize) -> &'a mut [T] {
+    if ptr.is_null() {
+        &mut []
+    } else {
+        // SAFETY: the caller's contract.
+        unsafe { slice::from_raw_parts_mut(ptr, len) }
+    }
+}
+
+/// The message for a batch error: about the whole of `param`, or about
+/// one of its items.
+fn batch_failed(param: &str, e: BatchError) -> i32 {
     if e.index == usize::MAX {
-        core_error(e.error)
+        fail(e.error)
     } else {
-        range_error(format!("{param} item {}: {}", e.index, e.error))
+        fail(format_args!("{param} item {}: {}", e.index, e.error))
     }
 }
 
-/// `opts[key]` as a string, or `None` when absent.
-fn text_option(opts: &JsValue, key: &str) -> Result<Option<String>, JsValue> {
-    option(opts, key)?
-        .map(|v| {
-            v.as_string()
-                .ok_or_else(|| type_error(format!("opts.{key} must be a string")))
-        })
-        .transpose()
+fn status(result: Result<(), BatchError>, param: &str) -> i32 {
+    match result {
+        Ok(()) => 0,
+        Err(e) => batch_failed(param, e),
+    }
 }
 
-/// `opts.from` or `opts.to`, with the Euler sequence from `opts.fromSeq` /
-/// `opts.toSeq` or else `opts.seq`.
-fn representation(
-    opts: &JsValue,
-    key: &'static str,
-    seq_key: &'static str,
-) -> Result<Representation, JsValue> {
-    let name = text_option(opts, key)?.ok_or_else(|| {
-        type_error(format!(
-            "opts.{key} is required: 'quaternion', 'euler', 'matrix', 'axisAngle' or 'rotationVector'"
-        ))
-    })?;
-    Ok(match name.as_str() {
-        "quaternion" => Representation::Quaternion,
-        "matrix" => Representation::Matrix,
-        "axisAngle" => Representation::AxisAngle,
-        "rotationVector" => Representation::RotationVector,
-        "euler" => {
-            let seq = match text_option(opts, seq_key)? {
-                Some(s) => s,
-                None => text_option(opts, "seq")?
-                    .ok_or_else(|| type_error(format!("opts.seq (or opts.{seq_key}) is required for Euler angles")))?,
-            };
-            Representation::Euler(EulerSequence::parse("seq", &seq).map_err(core_error)?)
+/// Converts `input_len` numbers at `input` from representation `from` to
+/// `to` into `output_len` numbers at `output`, with gimbal-lock flags to
+/// `lock` (`lock_len` bytes; null for none). See [`batch::convert`].
+///
+/// # Safety
+/// Every pointer is null or a live [`super::rk_alloc`] buffer of at least
+/// the given length, and they do not overlap.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn rk_convert(
+    from: u32,
+    from_seq: u32,
+    to: u32,
+    to_seq: u32,
+    bits: u32,
+    input: *const f64,
+    input_len: usize,
+    output: *mut f64,
+    output_len: usize,
+    lock: *mut u8,
+    lock_len: usize,
+) -> i32 {
+    // SAFETY: the caller's contract.
+    let (input, output) = unsafe { (view(input, input_len), view_mut(output, output_len)) };
+    let lock = (!lock.is_null()).then(|| unsafe { view_mut(lock, lock_len) });
+    let (from, to) = (representation(from, from_seq), representation(to, to_seq));
+    status(batch::convert(from, to, input, output, lock, options(bits)), "input")
+}
+
+/// Converts the one item at `input` into `output` (see
+/// [`batch::convert_one`]); returns its gimbal-lock flag, also written to
+/// the byte at `lock`.
+///
+/// # Safety
+/// As [`rk_convert`].
+#[no_mangle]
+pub unsafe extern "C" fn rk_convert_one(
+    from: u32,
+    from_seq: u32,
+    to: u32,
+    to_seq: u32,
+    bits: u32,
+    input: *const f64,
+    output: *mut f64,
+    lock: *mut u8,
+) -> i32 {
+    let (from, to) = (representation(from, from_seq), representation(to, to_seq));
+    // SAFETY: the caller's contract, with the strides of one item.
+    let (input, output, flag) =
+        unsafe { (view(input, from.stride()), view_mut(output, to.stride()), view_mut(lock, 1)) };
+    match batch::convert_one(from, to, input, output, options(bits)) {
+        Ok(locked) => {
+            flag.fill(u8::from(locked));
+            i32::from(locked)
         }
-        _ => {
-            return Err(range_error(format!(
-                "opts.{key}: '{name}' is not one of 'quaternion', 'euler', 'matrix', 'axisAngle', 'rotationVector'"
-            )))
-        }
-    })
-}
-
-/// Everything a conversion needs from `opts`.
-/// `opts.invalid`: 'throw' (the default) or 'nan'.
-fn invalid_as_nan(opts: &JsValue) -> Result<bool, JsValue> {
-    match text_option(opts, "invalid")?.as_deref() {
-        None | Some("throw") => Ok(false),
-        Some("nan") => Ok(true),
-        Some(other) => Err(range_error(format!(
-            "opts.invalid: '{other}' is not 'throw' or 'nan'"
-        ))),
+        Err(e) => batch_failed("input", e),
     }
 }
 
-fn conversion(opts: &JsValue) -> Result<(Representation, Representation, BatchOptions), JsValue> {
-    let invalid_as_nan = invalid_as_nan(opts)?;
-    Ok((
-        representation(opts, "from", "fromSeq")?,
-        representation(opts, "to", "toSeq")?,
-        BatchOptions {
-            degrees: flag(opts, "degrees")?,
-            scalar_first: flag(opts, "scalarFirst")?,
-            orthonormalize: flag(opts, "orthonormalize")?,
-            invalid_as_nan,
-        },
-    ))
-}
-
-/// The numbers of a Float64Array or Float32Array.
-fn typed_numbers(v: &JsValue, param: &str) -> Result<Vec<f64>, JsValue> {
-    if let Some(a) = v.dyn_ref::<Float64Array>() {
-        Ok(a.to_vec())
-    } else if let Some(a) = v.dyn_ref::<Float32Array>() {
-        Ok(a.to_vec().into_iter().map(f64::from).collect())
-    } else {
-        Err(type_error(format!(
-            "{param} must be a Float64Array or Float32Array"
-        )))
-    }
-}
-
-/// `opts[key]` if it is given: it must be a typed array of the given type.
-fn out_option<T: JsCast>(opts: &JsValue, key: &str, what: &str) -> Result<Option<T>, JsValue> {
-    option(opts, key)?
-        .map(|v| {
-            v.dyn_into::<T>()
-                .map_err(|_| type_error(format!("opts.{key} must be a {what}")))
-        })
-        .transpose()
-}
-
-/// Converts many rotations at once. `input` is a Float64Array (or
-/// Float32Array) of items laid end to end: quaternion 4 numbers
-/// (`[x, y, z, w]`, or `[w, x, y, z]` with `scalarFirst`), euler 3 (in
-/// sequence order), matrix 9 (row-major), axisAngle 4 (axis then angle),
-/// rotationVector 3. The result is a new Float64Array, or `opts.out` filled
-/// in place. Conventions and checks are those of `Rotation`.
+/// Rotates `vectors` by `quaternions` into `output` (see
+/// [`batch::apply_rotations`]).
 ///
-/// Options: `from`, `to` (required: 'quaternion', 'euler', 'matrix',
-/// 'axisAngle', 'rotationVector'); `seq` for Euler angles (or `fromSeq`,
-/// `toSeq` when both sides are Euler); `degrees`; `scalarFirst`;
-/// `orthonormalize`; `invalid`: 'throw' (default) or 'nan' (an item that
-/// cannot be converted becomes NaNs); `out`: a Float64Array of exactly the
-/// output length; `gimbalLock`: a Uint8Array with one entry per item,
-/// set to 1 where an Euler result is at gimbal lock.
-///
-/// Throws `TypeError` for wrong types, `RangeError` for a length that is
-/// not a whole number of items (naming `input`), a wrong `out` or
-/// `gimbalLock` length, or an item that cannot be converted (naming its
-/// index, e.g. `input item 3: q: is zero …`).
-///
-/// @example convert(new Float64Array([0, 0, 0, 1, 0, 0, Math.SQRT1_2, Math.SQRT1_2]), { from: 'quaternion', to: 'euler', seq: 'ZYX', degrees: true })
-/// // Float64Array [0, 0, 0, 90, 0, 0]
-#[wasm_bindgen(js_name = convert)]
-pub fn convert_js(
-    #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] input: &JsValue,
-    #[wasm_bindgen(
-        unchecked_param_type = "{ from: 'quaternion' | 'euler' | 'matrix' | 'axisAngle' | 'rotationVector', to: 'quaternion' | 'euler' | 'matrix' | 'axisAngle' | 'rotationVector', seq?: string, fromSeq?: string, toSeq?: string, degrees?: boolean, scalarFirst?: boolean, orthonormalize?: boolean, invalid?: 'throw' | 'nan', out?: Float64Array, gimbalLock?: Uint8Array }"
-    )]
-    opts: &JsValue,
-) -> Result<Float64Array, JsValue> {
-    let (from, to, options) = conversion(opts)?;
-    let data = typed_numbers(input, "input")?;
-    let n = data.len() / from.stride();
-    let lock: Option<Uint8Array> = out_option(opts, "gimbalLock", "Uint8Array")?;
-    let mut result = vec![0.0; n * to.stride()];
-    let mut flags = lock.as_ref().map(|l| vec![0u8; l.length() as usize]);
-    batch::convert(from, to, &data, &mut result, flags.as_deref_mut(), options)
-        .map_err(|e| batch_error("input", e))?;
-    let result = into_out(opts, result)?;
-    if let (Some(l), Some(f)) = (&lock, &flags) {
-        l.copy_from(f);
-    }
-    Ok(result)
-}
-
-/// Rotates many 3-vectors: `vectors` (3 numbers each) by `quaternions` (4
-/// each; one quaternion rotates them all). Returns a new Float64Array or
-/// fills `opts.out`. Options `scalarFirst`, `invalid` ('throw' | 'nan'),
-/// `out`.
-///
-/// Throws as `convert`.
-#[wasm_bindgen(js_name = applyRotations)]
-pub fn apply_rotations_js(
-    #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] quaternions: &JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] vectors: &JsValue,
-    #[wasm_bindgen(
-        unchecked_param_type = "{ scalarFirst?: boolean, invalid?: 'throw' | 'nan', out?: Float64Array }"
-    )]
-    opts: &JsValue,
-) -> Result<Float64Array, JsValue> {
-    let options = simple_options(opts)?;
-    let q = typed_numbers(quaternions, "quaternions")?;
-    let v = typed_numbers(vectors, "vectors")?;
-    let mut result = vec![0.0; v.len() - v.len() % 3];
-    batch::apply_rotations(&q, &v, &mut result, options).map_err(|e| batch_error("vectors", e))?;
-    into_out(opts, result)
-}
-
-/// The products `a[i]·b[i]` (b applied first) of two Float64Arrays of
-/// quaternions, either of which may hold a single one; canonical unit
-/// quaternions. Options `scalarFirst`, `invalid`, `out`.
-///
-/// Throws as `convert`.
-#[wasm_bindgen(js_name = composeRotations)]
-pub fn compose_rotations_js(
-    #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] a: &JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] b: &JsValue,
-    #[wasm_bindgen(
-        unchecked_param_type = "{ scalarFirst?: boolean, invalid?: 'throw' | 'nan', out?: Float64Array }"
-    )]
-    opts: &JsValue,
-) -> Result<Float64Array, JsValue> {
-    let options = simple_options(opts)?;
-    let (a, b) = (typed_numbers(a, "a")?, typed_numbers(b, "b")?);
-    let mut result = vec![0.0; 4 * (a.len() / 4).max(b.len() / 4)];
-    batch::compose_rotations(&a, &b, &mut result, options).map_err(|e| batch_error("a·b", e))?;
-    into_out(opts, result)
-}
-
-fn simple_options(opts: &JsValue) -> Result<BatchOptions, JsValue> {
-    Ok(BatchOptions {
-        scalar_first: flag(opts, "scalarFirst")?,
-        invalid_as_nan: invalid_as_nan(opts)?,
-        ..BatchOptions::default()
-    })
-}
-
-fn into_out(opts: &JsValue, result: Vec<f64>) -> Result<Float64Array, JsValue> {
-    match out_option::<Float64Array>(opts, "out", "Float64Array")? {
-        Some(o) if o.length() as usize == result.len() => {
-            o.copy_from(&result);
-            Ok(o)
-        }
-        Some(o) => Err(range_error(format!(
-            "opts.out: length must be {}, got {}",
-            result.len(),
-            o.length()
-        ))),
-        None => Ok(Float64Array::from(&result[..])),
-    }
-}
-
-/// A prepared batch conversion whose input and output buffers live in wasm
-/// memory: fill `batch.input`, call `batch.run(count)`, read
-/// `batch.output` (and `batch.gimbalLock`), with no copies across the
-/// boundary. With capacity 1 it is also the cheapest way to convert one
-/// rotation at a time in a hot loop.
-///
-/// `input`, `output` and `gimbalLock` are views on wasm memory: get them
-/// again after anything that may allocate in wasm (creating rotkit objects,
-/// other conversions), because growing the memory detaches old views (they
-/// then have length 0). Call `free()` when done; a FinalizationRegistry
-/// frees a forgotten batch eventually.
-///
-/// @example
-/// const b = new Batch(1000, { from: 'quaternion', to: 'euler', seq: 'ZYX' });
-/// b.input.set(myQuaternions);      // 4 numbers per item
-/// b.run(1000);
-/// const angles = b.output;         // 3 numbers per item
-#[wasm_bindgen(js_name = Batch)]
-pub struct JsBatch {
-    from: Representation,
-    to: Representation,
-    options: BatchOptions,
-    input: Vec<f64>,
-    output: Vec<f64>,
-    flags: Vec<u8>,
-}
-
-#[wasm_bindgen(js_class = Batch)]
-impl JsBatch {
-    /// A conversion of up to `capacity` items, with the options of
-    /// `convert` (except `out` and `gimbalLock`, which are the batch's own
-    /// buffers).
-    ///
-    /// Throws `TypeError` for wrong types, `RangeError` for a capacity that
-    /// is not a whole number from 0 to 2^24.
-    #[wasm_bindgen(constructor)]
-    pub fn new(
-        #[wasm_bindgen(unchecked_param_type = "number")] capacity: &JsValue,
-        #[wasm_bindgen(
-            unchecked_param_type = "{ from: 'quaternion' | 'euler' | 'matrix' | 'axisAngle' | 'rotationVector', to: 'quaternion' | 'euler' | 'matrix' | 'axisAngle' | 'rotationVector', seq?: string, fromSeq?: string, toSeq?: string, degrees?: boolean, scalarFirst?: boolean, orthonormalize?: boolean, invalid?: 'throw' | 'nan' }"
-        )]
-        opts: &JsValue,
-    ) -> Result<JsBatch, JsValue> {
-        let c = number(capacity, "capacity")?;
-        if !(c.fract() == 0.0 && (0.0..=MAX_CAPACITY).contains(&c)) {
-            return Err(range_error(
-                "capacity must be a whole number from 0 to 16777216".into(),
-            ));
-        }
-        let (from, to, options) = conversion(opts)?;
-        let n = c as usize;
-        Ok(JsBatch {
-            from,
-            to,
-            options,
-            input: vec![0.0; n * from.stride()],
-            output: vec![0.0; n * to.stride()],
-            flags: vec![0; n],
-        })
-    }
-
-    /// How many items the buffers hold.
-    #[wasm_bindgen(getter)]
-    pub fn capacity(&self) -> usize {
-        self.flags.len()
-    }
-
-    /// The input buffer (capacity × numbers per input item), a view on wasm
-    /// memory.
-    #[wasm_bindgen(getter)]
-    pub fn input(&mut self) -> Float64Array {
-        // SAFETY: the view aliases `self.input`, which lives as long as the
-        // batch; JS may only use it until the wasm memory grows (documented).
-        unsafe { Float64Array::view_mut_raw(self.input.as_mut_ptr(), self.input.len()) }
-    }
-
-    /// The output buffer (capacity × numbers per output item), a view.
-    #[wasm_bindgen(getter)]
-    pub fn output(&mut self) -> Float64Array {
-        // SAFETY: as for `input`.
-        unsafe { Float64Array::view_mut_raw(self.output.as_mut_ptr(), self.output.len()) }
-    }
-
-    /// One entry per item: 1 where the Euler result is at gimbal lock.
-    #[wasm_bindgen(getter, js_name = gimbalLock)]
-    pub fn gimbal_lock(&mut self) -> Uint8Array {
-        // SAFETY: as for `input`.
-        unsafe { Uint8Array::view_mut_raw(self.flags.as_mut_ptr(), self.flags.len()) }
-    }
-
-    /// Converts item 0 only and returns its gimbal-lock flag: the cheapest
-    /// call there is (no arguments to check), for converting one rotation
-    /// at a time through a capacity-1 batch in a hot loop.
-    ///
-    /// Throws `RangeError` for a batch of capacity 0 or an item that cannot
-    /// be converted (unless `invalid: 'nan'`).
-    ///
-    /// @example
-    /// const one = new Batch(1, { from: 'quaternion', to: 'euler', seq: 'ZYX' });
-    /// const input = one.input, output = one.output;   // take the views once
-    /// for (const q of quaternions) { input.set(q); one.runOne(); use(output[0], output[1], output[2]); }
-    #[wasm_bindgen(js_name = runOne)]
-    pub fn run_one(&mut self) -> Result<bool, JsValue> {
-        if self.flags.is_empty() {
-            return Err(range_error("runOne needs a batch of capacity 1 or more".into()));
-        }
-        let (si, so) = (self.from.stride(), self.to.stride());
-        let lock = batch::convert_one(
-            self.from,
-            self.to,
-            &self.input[..si],
-            &mut self.output[..so],
-            self.options,
+/// # Safety
+/// As [`rk_convert`].
+#[no_mangle]
+pub unsafe extern "C" fn rk_apply_rotations(
+    bits: u32,
+    quaternions: *const f64,
+    quaternions_len: usize,
+    vectors: *const f64,
+    vectors_len: usize,
+    output: *mut f64,
+    output_len: usize,
+) -> i32 {
+    // SAFETY: the caller's contract.
+    let (q, v, out) = unsafe {
+        (
+            view(quaternions, quaternions_len),
+            view(vectors, vectors_len),
+            view_mut(output, output_len),
         )
-        .map_err(|e| batch_error("input", e))?;
-        self.flags[0] = u8::from(lock);
-        Ok(lock)
-    }
+    };
+    status(batch::apply_rotations(q, v, out, options(bits)), "vectors")
+}
 
-    /// Converts the first `count` items (default: all) from `input` into
-    /// `output`. Throws `RangeError` for a count beyond the capacity or an
-    /// item that cannot be converted (unless `invalid: 'nan'`).
-    pub fn run(
-        &mut self,
-        #[wasm_bindgen(unchecked_param_type = "number")] count: &JsValue,
-    ) -> Result<(), JsValue> {
-        let n = if count.is_undefined() {
-            self.flags.len()
-        } else {
-            let c = number(count, "count")?;
-            if !(c.fract() == 0.0 && c >= 0.0 && c <= self.flags.len() as f64) {
-                return Err(range_error(format!(
-                    "count must be a whole number from 0 to the capacity {}",
-                    self.flags.len()
-                )));
-            }
-            c as usize
-        };
-        let (si, so) = (self.from.stride(), self.to.stride());
-        batch::convert(
-            self.from,
-            self.to,
-            &self.input[..n * si],
-            &mut self.output[..n * so],
-            Some(&mut self.flags[..n]),
-            self.options,
-        )
-        .map_err(|e| batch_error("input", e))
-    }
+/// The products `a[i] · b[i]` into `output` (see
+/// [`batch::compose_rotations`]).
+///
+/// # Safety
+/// As [`rk_convert`].
+#[no_mangle]
+pub unsafe extern "C" fn rk_compose_rotations(
+    bits: u32,
+    a: *const f64,
+    a_len: usize,
+    b: *const f64,
+    b_len: usize,
+    output: *mut f64,
+    output_len: usize,
+) -> i32 {
+    // SAFETY: the caller's contract.
+    let (a, b, out) = unsafe { (view(a, a_len), view(b, b_len), view_mut(output, output_len)) };
+    status(batch::compose_rotations(a, b, out, options(bits)), "a·b")
 }

@@ -1,297 +1,139 @@
-//! The JavaScript `Rotation` class and `analyzeMatrix`.
+//! Exports behind JavaScript's `Rotation` class and `analyzeMatrix`.
+//!
+//! A JavaScript `Rotation` holds the canonical unit quaternion `[x, y, z, w]`
+//! these functions return; methods pass it back in scratch slots 0–3 (and
+//! a second rotation in 4–7). Flags are 0 or 1.
 
-use wasm_bindgen::prelude::*;
+use glam::DQuat;
 
-use super::args::{
-    array, core_error, flag, from_radians, matrix3, number, numbers, object, optional_number, string,
-    to_radians,
-};
-use crate::euler::EulerSequence;
+use super::{degrees_of, fail, radians, read, report, scratch, sequence, write};
 use crate::{
     analyze_matrix, from_axis_angle, from_euler, from_matrix, from_rotation_vector, to_axis_angle, to_euler,
     to_matrix, to_rotation_vector, Rotation,
 };
 
-/// A 3D rotation. Immutable: every method returns a new object. Call
-/// `free()` when done with many of them (a FinalizationRegistry frees
-/// forgotten ones eventually).
-///
-/// Conventions: active, right-handed rotations; quaternions `[x, y, z, w]`
-/// (`{ scalarFirst: true }` for `[w, x, y, z]`); matrices for column
-/// vectors (`v' = R v`), 9 numbers row-major; radians unless
-/// `{ degrees: true }`.
-#[wasm_bindgen(js_name = Rotation)]
-pub struct JsRotation(pub(crate) Rotation);
-
-fn sequence(seq: &JsValue) -> Result<EulerSequence, JsValue> {
-    EulerSequence::parse("seq", &string(seq, "seq")?).map_err(core_error)
+/// The rotation whose canonical quaternion is in slots `at..at + 4`.
+fn rotation_at(at: usize) -> Rotation {
+    let [x, y, z, w] = read::<4>(at);
+    Rotation::from_unit(DQuat::from_xyzw(x, y, z, w))
 }
 
-#[wasm_bindgen(js_class = Rotation)]
-impl JsRotation {
-    /// The rotation that changes nothing.
-    pub fn identity() -> JsRotation {
-        JsRotation(Rotation::IDENTITY)
-    }
+/// Writes `r`'s canonical quaternion to slots 0–3; status 0.
+fn give(r: Rotation) -> i32 {
+    write(&r.to_quaternion(false));
+    0
+}
 
-    /// From a quaternion `[x, y, z, w]` (or `[w, x, y, z]` with
-    /// `{ scalarFirst: true }`), normalized first: any non-zero finite
-    /// quaternion is accepted, `[1e300, 0, 0, 1e300]` and `[1e-300, 0, 0, 0]`
-    /// included.
-    ///
-    /// Throws `TypeError` unless `q` is 4 numbers, `RangeError` for a zero,
-    /// NaN or infinite quaternion.
-    ///
-    /// @example Rotation.fromQuaternion([0, 0, Math.SQRT1_2, Math.SQRT1_2]) // 90° about z
-    #[wasm_bindgen(js_name = fromQuaternion)]
-    pub fn from_quaternion(
-        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: &JsValue,
-        #[wasm_bindgen(unchecked_param_type = "{ scalarFirst?: boolean }")] opts: &JsValue,
-    ) -> Result<JsRotation, JsValue> {
-        let scalar_first = flag(opts, "scalarFirst")?;
-        let q = numbers::<4>(q, "q")?;
-        Rotation::from_quaternion(q, scalar_first)
-            .map(JsRotation)
-            .map_err(core_error)
-    }
+/// Any non-zero finite quaternion in slots 0–3 (`[w, x, y, z]` where
+/// `scalar_first`) → its rotation.
+#[no_mangle]
+pub extern "C" fn rk_from_quaternion(scalar_first: u32) -> i32 {
+    report(Rotation::from_quaternion(read(0), scalar_first != 0).map(|r| r.to_quaternion(false)))
+}
 
-    /// From Euler angles in sequence order. `seq` is three of x, y, z with
-    /// no two neighbours equal: UPPERCASE intrinsic (`'ZYX'` =
-    /// yaw-pitch-roll about the body's axes), lowercase extrinsic (`'xyz'`,
-    /// fixed axes); proper sequences like `'ZXZ'` too. Intrinsic `'ZYX'`
-    /// `[a, b, c]` equals extrinsic `'xyz'` `[c, b, a]`.
-    ///
-    /// Throws `TypeError` for a non-string `seq` or `angles` not 3 numbers,
-    /// `RangeError` for an unknown or mixed-case sequence or a non-finite
-    /// angle.
-    ///
-    /// @example Rotation.fromEuler('ZYX', [45, 90, 0], { degrees: true })
-    #[wasm_bindgen(js_name = fromEuler)]
-    pub fn from_euler(
-        #[wasm_bindgen(unchecked_param_type = "string")] seq: &JsValue,
-        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] angles: &JsValue,
-        #[wasm_bindgen(unchecked_param_type = "{ degrees?: boolean }")] opts: &JsValue,
-    ) -> Result<JsRotation, JsValue> {
-        let degrees = flag(opts, "degrees")?;
-        let seq = sequence(seq)?;
-        let angles = numbers::<3>(angles, "angles")?.map(|a| to_radians(a, degrees));
-        from_euler(seq, angles).map(JsRotation).map_err(core_error)
-    }
+/// Angles in slots 0–2, in the order of sequence `seq` → rotation.
+#[no_mangle]
+pub extern "C" fn rk_from_euler(seq: u32, degrees: u32) -> i32 {
+    let angles = read::<3>(0).map(|a| radians(a, degrees));
+    report(from_euler(sequence(seq), angles).map(|r| r.to_quaternion(false)))
+}
 
-    /// From a rotation matrix for column vectors: 9 numbers row-major or 3
-    /// rows of 3. A matrix within 1e-2 of orthonormal (‖MᵀM − I‖_F) is
-    /// projected to the nearest rotation; `{ orthonormalize: true }` accepts
-    /// any matrix with positive determinant and returns its nearest
-    /// rotation.
-    ///
-    /// Throws `TypeError` for a wrong shape, `RangeError` for non-finite
-    /// entries, a reflection or singular matrix (det ≤ 0), or a matrix too
-    /// far from a rotation.
-    ///
-    /// @example Rotation.fromMatrix([[1, 0, 0], [0, 0, -1], [0, 1, 0]]) // 90° about x
-    #[wasm_bindgen(js_name = fromMatrix)]
-    pub fn from_matrix(
-        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number> | ArrayLike<number>[]")] m: &JsValue,
-        #[wasm_bindgen(unchecked_param_type = "{ orthonormalize?: boolean }")] opts: &JsValue,
-    ) -> Result<JsRotation, JsValue> {
-        let orthonormalize = flag(opts, "orthonormalize")?;
-        from_matrix(matrix3(m, "m")?, orthonormalize)
-            .map(JsRotation)
-            .map_err(core_error)
-    }
+/// A row-major 3×3 matrix in slots 0–8 → rotation.
+#[no_mangle]
+pub extern "C" fn rk_from_matrix(orthonormalize: u32) -> i32 {
+    report(from_matrix(read(0), orthonormalize != 0).map(|r| r.to_quaternion(false)))
+}
 
-    /// From an axis (any non-zero length) and an angle, right-handed. A
-    /// zero axis is allowed only with angle 0.
-    ///
-    /// Throws `TypeError` unless `axis` is 3 numbers and `angle` a number,
-    /// `RangeError` for non-finite values or a zero axis with a non-zero
-    /// angle.
-    ///
-    /// @example Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true })
-    #[wasm_bindgen(js_name = fromAxisAngle)]
-    pub fn from_axis_angle(
-        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] axis: &JsValue,
-        #[wasm_bindgen(unchecked_param_type = "number")] angle: &JsValue,
-        #[wasm_bindgen(unchecked_param_type = "{ degrees?: boolean }")] opts: &JsValue,
-    ) -> Result<JsRotation, JsValue> {
-        let degrees = flag(opts, "degrees")?;
-        let axis = numbers::<3>(axis, "axis")?;
-        let angle = to_radians(number(angle, "angle")?, degrees);
-        from_axis_angle(axis, angle).map(JsRotation).map_err(core_error)
-    }
+/// Axis in slots 0–2, angle in slot 3 → rotation.
+#[no_mangle]
+pub extern "C" fn rk_from_axis_angle(degrees: u32) -> i32 {
+    let [x, y, z, angle] = read::<4>(0);
+    report(from_axis_angle([x, y, z], radians(angle, degrees)).map(|r| r.to_quaternion(false)))
+}
 
-    /// From a rotation vector: direction = axis, length = angle (radians,
-    /// or degrees with `{ degrees: true }`). Tiny vectors keep full
-    /// relative precision.
-    ///
-    /// Throws `TypeError` unless `v` is 3 numbers, `RangeError` for
-    /// non-finite values.
-    ///
-    /// @example Rotation.fromRotationVector([Math.PI / 2, 0, 0]) // 90° about x
-    #[wasm_bindgen(js_name = fromRotationVector)]
-    pub fn from_rotation_vector(
-        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] v: &JsValue,
-        #[wasm_bindgen(unchecked_param_type = "{ degrees?: boolean }")] opts: &JsValue,
-    ) -> Result<JsRotation, JsValue> {
-        let degrees = flag(opts, "degrees")?;
-        let v = numbers::<3>(v, "v")?.map(|c| to_radians(c, degrees));
-        from_rotation_vector(v).map(JsRotation).map_err(core_error)
-    }
+/// A rotation vector in slots 0–2 → rotation.
+#[no_mangle]
+pub extern "C" fn rk_from_rotation_vector(degrees: u32) -> i32 {
+    let v = read::<3>(0).map(|c| radians(c, degrees));
+    report(from_rotation_vector(v).map(|r| r.to_quaternion(false)))
+}
 
-    /// The canonical unit quaternion `[x, y, z, w]` (`[w, x, y, z]` with
-    /// `{ scalarFirst: true }`): w > 0, or where w = 0 the first non-zero
-    /// of x, y, z positive.
-    #[wasm_bindgen(js_name = toQuaternion)]
-    pub fn to_quaternion(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "{ scalarFirst?: boolean }")] opts: &JsValue,
-    ) -> Result<Vec<f64>, JsValue> {
-        Ok(self.0.to_quaternion(flag(opts, "scalarFirst")?).to_vec())
-    }
+/// Euler angles of the rotation in slots 0–3, written to slots 0–2;
+/// returns the gimbal-lock flag.
+#[no_mangle]
+pub extern "C" fn rk_to_euler(seq: u32, degrees: u32) -> i32 {
+    let e = to_euler(rotation_at(0), sequence(seq));
+    write(&e.angles.map(|a| degrees_of(a, degrees)));
+    i32::from(e.gimbal_lock)
+}
 
-    /// Euler angles in sequence `seq` (see `fromEuler`), in sequence order.
-    /// First and third in [-π, π], middle in [-π/2, π/2] (Tait-Bryan) or
-    /// [0, π] (proper). Within 1e-7 rad of gimbal lock the third angle is
-    /// set to 0, the whole remaining rotation goes into the first, and
-    /// `gimbalLock` is true. Computed directly from the quaternion
-    /// (Bernardes & Viollet 2022), accurate to ~1e-15 rad up to the lock.
-    ///
-    /// Throws `TypeError` for a non-string `seq`, `RangeError` for an
-    /// unknown or mixed-case sequence.
-    ///
-    /// @example Rotation.fromQuaternion([-0.271, 0.653, 0.271, 0.653]).toEuler('ZYX', { degrees: true })
-    /// // { angles: [45.078…, 90, 0], gimbalLock: true }
-    #[wasm_bindgen(js_name = toEuler, unchecked_return_type = "{ angles: [number, number, number], gimbalLock: boolean }")]
-    pub fn to_euler(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "string")] seq: &JsValue,
-        #[wasm_bindgen(unchecked_param_type = "{ degrees?: boolean }")] opts: &JsValue,
-    ) -> Result<JsValue, JsValue> {
-        let degrees = flag(opts, "degrees")?;
-        let e = to_euler(self.0, sequence(seq)?);
-        Ok(object(&[
-            ("angles", array(&e.angles.map(|a| from_radians(a, degrees)))),
-            ("gimbalLock", e.gimbal_lock.into()),
-        ]))
-    }
+/// The row-major matrix of the rotation in slots 0–3, to slots 0–8.
+#[no_mangle]
+pub extern "C" fn rk_to_matrix() -> i32 {
+    write(&to_matrix(rotation_at(0)));
+    0
+}
 
-    /// The rotation matrix for column vectors, 9 numbers row-major.
-    #[wasm_bindgen(js_name = toMatrix)]
-    pub fn to_matrix(&self) -> Vec<f64> {
-        to_matrix(self.0).to_vec()
-    }
+/// Axis (slots 0–2) and angle (slot 3) of the rotation in slots 0–3.
+#[no_mangle]
+pub extern "C" fn rk_to_axis_angle(degrees: u32) -> i32 {
+    let aa = to_axis_angle(rotation_at(0));
+    let [x, y, z] = aa.axis;
+    write(&[x, y, z, degrees_of(aa.angle, degrees)]);
+    0
+}
 
-    /// Unit axis and angle in [0, π]; the identity gives axis [1, 0, 0],
-    /// angle 0.
-    #[wasm_bindgen(js_name = toAxisAngle, unchecked_return_type = "{ axis: [number, number, number], angle: number }")]
-    pub fn to_axis_angle(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "{ degrees?: boolean }")] opts: &JsValue,
-    ) -> Result<JsValue, JsValue> {
-        let degrees = flag(opts, "degrees")?;
-        let aa = to_axis_angle(self.0);
-        Ok(object(&[
-            ("axis", array(&aa.axis)),
-            ("angle", from_radians(aa.angle, degrees).into()),
-        ]))
-    }
+/// The rotation vector of the rotation in slots 0–3, to slots 0–2.
+#[no_mangle]
+pub extern "C" fn rk_to_rotation_vector(degrees: u32) -> i32 {
+    write(&to_rotation_vector(rotation_at(0)).map(|c| degrees_of(c, degrees)));
+    0
+}
 
-    /// Axis times angle (angle in [0, π]), radians or `{ degrees: true }`.
-    #[wasm_bindgen(js_name = toRotationVector)]
-    pub fn to_rotation_vector(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "{ degrees?: boolean }")] opts: &JsValue,
-    ) -> Result<Vec<f64>, JsValue> {
-        let degrees = flag(opts, "degrees")?;
-        Ok(to_rotation_vector(self.0)
-            .map(|c| from_radians(c, degrees))
-            .to_vec())
-    }
+/// `a · b` for `a` in slots 0–3 and `b` in 4–7.
+#[no_mangle]
+pub extern "C" fn rk_multiply() -> i32 {
+    give(rotation_at(0).multiply(rotation_at(4)))
+}
 
-    /// `this · other`: applies `other` first, then `this` (the matrix
-    /// product `R_this R_other`).
-    pub fn multiply(&self, other: &JsRotation) -> JsRotation {
-        JsRotation(self.0.multiply(other.0))
-    }
+/// The inverse of the rotation in slots 0–3.
+#[no_mangle]
+pub extern "C" fn rk_inverse() -> i32 {
+    give(rotation_at(0).inverse())
+}
 
-    /// The rotation that undoes this one.
-    pub fn inverse(&self) -> JsRotation {
-        JsRotation(self.0.inverse())
-    }
+/// The rotation in slots 0–3 applied to the vector in 4–6, to slots 0–2.
+#[no_mangle]
+pub extern "C" fn rk_apply() -> i32 {
+    let v = read::<3>(4);
+    report(rotation_at(0).apply(v))
+}
 
-    /// Rotates the vector `v` (`R v`).
-    ///
-    /// Throws `TypeError` unless `v` is 3 numbers, `RangeError` for
-    /// non-finite values.
-    ///
-    /// @example Rotation.fromAxisAngle([0, 0, 1], Math.PI / 2).apply([1, 0, 0]) // ≈ [0, 1, 0]
-    pub fn apply(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] v: &JsValue,
-    ) -> Result<Vec<f64>, JsValue> {
-        let v = numbers::<3>(v, "v")?;
-        Ok(self.0.apply(v).map_err(core_error)?.to_vec())
-    }
+/// The angle from the rotation in slots 0–3 to the one in 4–7, to slot 0.
+#[no_mangle]
+pub extern "C" fn rk_angle_to() -> i32 {
+    scratch()[0] = rotation_at(0).angle_to(rotation_at(4));
+    0
+}
 
-    /// The angle of the rotation taking `this` to `other`, in [0, π]
-    /// radians (atan2-based: exact for tiny angles).
-    #[wasm_bindgen(js_name = angleTo)]
-    pub fn angle_to(&self, other: &JsRotation) -> f64 {
-        self.0.angle_to(other.0)
-    }
-
-    /// Spherical linear interpolation along the shorter arc: `t = 0` gives
-    /// `this`, `t = 1` gives `other`.
-    ///
-    /// Throws `TypeError` for a non-number `t`, `RangeError` for a
-    /// non-finite one.
-    pub fn slerp(
-        &self,
-        other: &JsRotation,
-        #[wasm_bindgen(unchecked_param_type = "number")] t: &JsValue,
-    ) -> Result<JsRotation, JsValue> {
-        let t = number(t, "t")?;
-        self.0.slerp(other.0, t).map(JsRotation).map_err(core_error)
-    }
-
-    /// Whether `other` is within `tol` radians (default 1e-12) of this
-    /// rotation; `q` and `−q` are the same rotation.
-    ///
-    /// Throws `TypeError` for a non-number `tol`, `RangeError` for a
-    /// negative or NaN one.
-    pub fn equals(
-        &self,
-        other: &JsRotation,
-        #[wasm_bindgen(unchecked_param_type = "number")] tol: &JsValue,
-    ) -> Result<bool, JsValue> {
-        let tol = optional_number(tol, "tol", 1e-12)?;
-        if tol.is_nan() || tol < 0.0 {
-            return Err(super::args::range_error(format!(
-                "tol must be a number ≥ 0, got {}",
-                crate::error::short(tol)
-            )));
-        }
-        Ok(self.0.approx_eq(other.0, tol))
+/// Slerp from slots 0–3 to 4–7 by `t`.
+#[no_mangle]
+pub extern "C" fn rk_slerp(t: f64) -> i32 {
+    match rotation_at(0).slerp(rotation_at(4), t) {
+        Ok(r) => give(r),
+        Err(e) => fail(e),
     }
 }
 
-/// How far a 3×3 matrix (9 numbers row-major or 3 rows) is from a
-/// rotation: `determinant` (+1 for a rotation, −1 for a reflection),
-/// `orthonormalityError` = ‖MᵀM − I‖_F, and `distance`, the Frobenius
-/// distance to the nearest rotation (NaN when det ≤ 0).
-///
-/// Throws `TypeError` for a wrong shape, `RangeError` for non-finite
-/// entries.
-///
-/// @example analyzeMatrix([2, 0, 0, 0, 1, 0, 0, 0, 1]) // { determinant: 2, orthonormalityError: 3, distance: 1 }
-#[wasm_bindgen(js_name = analyzeMatrix, unchecked_return_type = "{ determinant: number, orthonormalityError: number, distance: number }")]
-pub fn analyze_matrix_js(
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number> | ArrayLike<number>[]")] m: &JsValue,
-) -> Result<JsValue, JsValue> {
-    let a = analyze_matrix(matrix3(m, "m")?).map_err(core_error)?;
-    Ok(object(&[
-        ("determinant", a.determinant.into()),
-        ("orthonormalityError", a.orthonormality_error.into()),
-        ("distance", a.distance.into()),
-    ]))
+/// Whether slots 0–3 and 4–7 are within `tol` radians: 1 or 0.
+#[no_mangle]
+pub extern "C" fn rk_equals(tol: f64) -> i32 {
+    i32::from(rotation_at(0).approx_eq(rotation_at(4), tol))
+}
+
+/// Determinant, orthonormality error and distance to the nearest rotation
+/// of the row-major matrix in slots 0–8, to slots 0–2.
+#[no_mangle]
+pub extern "C" fn rk_analyze_matrix() -> i32 {
+    report(analyze_matrix(read(0)).map(|a| [a.determinant, a.orthonormality_error, a.distance]))
 }

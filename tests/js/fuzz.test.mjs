@@ -594,7 +594,7 @@ function otherOf(kind) {
   if (r < 0.86) return selfOf('batch');
   if (r < 0.88) return kind === 'rot' ? [0, 0, 0, 1] : [1, 2, 3, 4];
   if (r < 0.9) return { __wbg_ptr: 8 };
-  if (r < 0.92) return new directx();
+  if (r < 0.92) return Object.create(directx.prototype);
   return pick(WRONG)();
 }
 
@@ -902,11 +902,6 @@ const OPS = [
     : axisAngleProblem(res.axis, res.angle / 2, false, 'quaternionToAxisAngle (angle/2)')))],
   [3, () => M(directx, 'matrixRotationAxis', arity([list(3, 0.2), anyNumber()]), (m) => xmMatrixProblem(m, 'matrixRotationAxis'))],
   ...['matrixRotationX', 'matrixRotationY', 'matrixRotationZ'].map((name) => [2, () => M(directx, name, arity([anyNumber()]), (m) => xmMatrixProblem(m, name))]),
-  [1, () => {
-    const d = new directx();
-    recipes.set(d, 'new directx()');
-    return M(d, 'free', arity([]), () => null);
-  }],
   // ----- convert
   [12, () => {
     const o = batchOpts('convert');
@@ -1178,7 +1173,7 @@ test(`fuzz: ${CALLS} seeded calls of the whole API (seed ${SEED}) return well-fo
 
   // Every function, method and getter must have been exercised, and each
   // public one must have succeeded at least once (the fuzz is not all noise).
-  const never = [...perOp].filter(([n, o]) => o.returns === 0 && !/Quaternion\.call|Rotation\.new|directx\.free/.test(n)).map(([n]) => n);
+  const never = [...perOp].filter(([n, o]) => o.returns === 0 && !/Quaternion\.call|Rotation\.new/.test(n)).map(([n]) => n);
   const report = [...violations].map(([k, v]) => `  ${k} ×${v.count} (first at call ${v.index})\n    ${v.detail}\n    repro: ${v.repro}`);
   if (never.length) t.diagnostic(`never returned successfully: ${never.join(', ')}`);
   assert.ok(violations.size === 0, `${counts.violations} calls violated the contract (${violations.size} kinds):\n${report.join('\n')}`);
@@ -1268,22 +1263,22 @@ test('fuzz: 5,000 calls on freed objects each throw a TypeError and leave the mo
 
 // Methods called with an object of another rotkit class as `this` (e.g.
 // `Batch.prototype.run.call(rotation)`, a method detached from its object):
-// wasm-bindgen's glue passes the other object's pointer straight to Rust,
-// so this is checked separately and last, once the module is no longer
-// needed (a confused call may corrupt wasm memory).
+// each class's private fields reject a foreign object before anything
+// reaches wasm. Checked separately and last, once the module is no longer
+// needed, in case a confused call corrupted wasm memory.
 test('fuzz: methods called on an object of another rotkit class throw a TypeError or return a well-formed result', () => {
   load(true);
   const make = {
     Rotation: () => keep(Rotation.fromEuler('ZYX', [0.1, 0.2, 0.3])),
     Quaternion: () => keep(new Quaternion(1, 2, 3, 4)),
     Batch: () => keep(new Batch(2, { from: 'euler', to: 'quaternion', seq: 'ZYX' })),
-    directx: () => new directx(),
+    directx: () => Object.create(directx.prototype),
   };
   const recipe = {
     Rotation: "Rotation.fromEuler('ZYX', [0.1, 0.2, 0.3])",
     Quaternion: 'new Quaternion(1, 2, 3, 4)',
     Batch: "new Batch(2, { from: 'euler', to: 'quaternion', seq: 'ZYX' })",
-    directx: 'new directx()',
+    directx: 'Object.create(directx.prototype)',
   };
   const methods = [
     ['Rotation', 'toQuaternion', [], (q) => unitQuatProblem(q, 'toQuaternion', true)],

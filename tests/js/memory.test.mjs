@@ -1,35 +1,33 @@
 // Memory (issue 5, "Hardened against bad input"): a million
 // create/convert/discard cycles keep the wasm memory under a stated bound,
 // once calling free() on every object and once never calling it, relying on
-// the FinalizationRegistry that wasm-bindgen's glue installs.
+// the FinalizationRegistry that frees a forgotten Batch's buffers.
+//
+// Rotation and Quaternion are plain JavaScript objects (their quaternion
+// lives in JS); what lives in wasm memory is each Batch's buffers and, for
+// the length of one call, convert()'s copies. So the child also checks that
+// creating 50,000 Rotations does not grow the wasm memory at all.
 //
 // Each mode runs in its own child process (`node --expose-gc`), so that each
 // starts from a fresh wasm instance (wasm memory never shrinks: it is a
 // high-water mark) and the two run in parallel. The child measures the wasm
 // memory through a Batch view: `batch.input.buffer` is the ArrayBuffer of the
-// whole wasm memory (the package exposes no other handle to it).
+// whole wasm memory.
 //
 // One cycle is one of: Rotation.fromEuler(...).multiply(...).toQuaternion()
 // / toMatrix() / toEuler(); Quaternion algebra (mul, normalize, toRotation,
 // toArray); a small Batch (capacity 4) created, filled, run and read; a
-// convert() call. Two wasm objects per cycle on average (3, 4, 1 and 0),
-// besides the result buffers that cross the boundary.
+// convert() call.
 //
-// The bound, 64 MiB, for both modes: the memory starts near 1 MiB. Leaking
-// every object would take about 1,750,000 Rotations/Quaternions × 55 bytes
-// (measured) + 250,000 Batches × ≈ 250 bytes ≈ 150 MiB, so 64 MiB fails
-// any leak of most of the objects, while leaving room for the garbage that
-// waits for the next major GC when free() is never called (V8 does not see
-// the wasm memory behind the small JS wrappers, so it collects them late:
-// about 40 MiB is normal here).
-//
-// Two tighter checks catch smaller leaks: with free() the memory may not
-// grow by more than 2 MiB at all (nothing is left behind); without it, after
-// gc() has let the FinalizationRegistry free everything, live Rotations
+// The bound, 32 MiB, for both modes: the memory starts near 1 MiB (5.5 MiB
+// after calibration), and leaking the 250,000 Batches would take 250,000 ×
+// their measured size (229 bytes) ≈ 55 MiB more; without free(), Batches
+// waiting for the next GC took it to 14.7 MiB here. Two tighter checks catch smaller leaks: with
+// free() the memory may not grow by more than 2 MiB at all; without it,
+// after gc() has let the FinalizationRegistry free everything, live Batches
 // filling 95% of what the run added must fit in the freed space (growing
-// the memory by at most 3% of it + 1 MiB; a leak of more than about 8% of
-// it fails), since the memory itself is a high-water mark that never
-// shrinks.
+// the memory by at most 3% of it + 1 MiB), since the memory itself is a
+// high-water mark that never shrinks.
 
 import test from 'node:test';
 import assert from 'node:assert/strict';
@@ -39,7 +37,7 @@ import { createRequire } from 'node:module';
 const require = createRequire(import.meta.url);
 const CYCLES = Number(process.env.ROTKIT_MEMORY_CYCLES ?? 1_000_000);
 const MiB = 1024 * 1024;
-const BOUND = 64 * MiB;
+const BOUND = 32 * MiB;
 const FREE_GROWTH_BOUND = 2 * MiB;
 
 // Runs in the child: node --expose-gc -e CHILD <package path> <mode> <cycles>.
@@ -94,13 +92,19 @@ function cycle(i) {
 
 (async () => {
   const t0 = Date.now();
-  // Calibration: the wasm memory one Rotation takes (its allocation with the
-  // allocator's overhead), from 50,000 of them, freed again.
+  const newBatch = () => new Batch(4, { from: 'euler', to: 'quaternion', seq: 'ZYX' });
+  // Rotations take no wasm memory.
   const initial = memory();
+  const rotations = [];
+  for (let i = 0; i < 50000; i++) rotations.push(Rotation.fromEuler('ZYX', [i, 0, 0]));
+  const rotationGrowth = memory() - initial;
+  rotations.length = 0;
+  // Calibration: the wasm memory one Batch(4) takes (its buffers with the
+  // allocator's overhead), from 20,000 of them, freed again.
   const tmp = [];
-  for (let i = 0; i < 50000; i++) tmp.push(Rotation.identity());
-  const perRotation = (memory() - initial) / 50000;
-  for (const r of tmp) r.free();
+  for (let i = 0; i < 20000; i++) tmp.push(newBatch());
+  const perBatch = (memory() - initial) / 20000;
+  for (const b of tmp) b.free();
   tmp.length = 0;
 
   const start = memory();
@@ -121,18 +125,18 @@ function cycle(i) {
   }
   const afterGc = memory();
   // Proof that they were freed (the memory is a high-water mark and never
-  // shrinks): live Rotations filling 95% of what the run added must fit in
+  // shrinks): live Batches filling 95% of what the run added must fit in
   // the freed space without growing the memory much.
-  const refillCount = Math.floor(0.95 * Math.max(0, afterGc - start) / perRotation);
+  const refillCount = Math.floor(0.95 * Math.max(0, afterGc - start) / perBatch);
   const hold = [];
-  for (let i = 0; i < refillCount; i++) hold.push(Rotation.identity());
+  for (let i = 0; i < refillCount; i++) hold.push(newBatch());
   const afterRefill = memory();
-  for (const r of hold) r.free();
+  for (const b of hold) b.free();
   hold.length = 0;
   // The module still converts correctly.
   const q = Rotation.fromEuler('ZYX', [45, 90, 0], { degrees: true }).toQuaternion({ scalarFirst: true });
   console.log(JSON.stringify({
-    mode, cycles, perRotation, initial, start, half, end, afterGc, refillCount, afterRefill,
+    mode, cycles, rotationGrowth, perBatch, initial, start, half, end, afterGc, refillCount, afterRefill,
     ms: Date.now() - t0, check, q: Array.from(q),
   }));
 })().catch((e) => {
@@ -180,8 +184,9 @@ for (const [mode, label] of [
     const r = await runs[mode];
     const line = `memory (${label}): ${r.cycles} cycles in ${(r.ms / 1000).toFixed(1)} s; wasm memory `
       + `${mib(r.initial)} initially, ${mib(r.start)} at start (after calibration), ${mib(r.half)} at half, ${mib(r.end)} at the end, ${mib(r.afterGc)} after gc(); `
-      + `${r.refillCount} live Rotations (${r.perRotation.toFixed(1)} bytes each) then took it to ${mib(r.afterRefill)}`;
+      + `${r.refillCount} live Batch(4)s (${r.perBatch.toFixed(1)} bytes each) then took it to ${mib(r.afterRefill)}; 50,000 Rotations grew it by ${r.rotationGrowth} bytes`;
     t.diagnostic(line);
+    assert.equal(r.rotationGrowth, 0, 'creating Rotations grew the wasm memory');
     assert.ok(r.end <= BOUND && r.afterGc <= BOUND, `wasm memory ${mib(Math.max(r.end, r.afterGc))} exceeds ${mib(BOUND)}`);
     if (mode === 'free') {
       assert.ok(r.end - r.start <= FREE_GROWTH_BOUND,
@@ -189,7 +194,7 @@ for (const [mode, label] of [
     }
     const grown = r.afterRefill - r.afterGc;
     assert.ok(grown <= 0.03 * (r.afterGc - r.start) + MiB,
-      `the memory of the discarded objects was not freed: ${r.refillCount} Rotations filling 95% of the `
+      `the memory of the discarded objects was not freed: ${r.refillCount} Batches filling 95% of the `
       + `${mib(r.afterGc - r.start)} the run added grew the memory by ${mib(grown)}`);
     assert.ok(Number.isFinite(r.check), 'the cycles computed finite numbers');
     const expected = [0.6532814824381883, -0.2705980500730985, 0.6532814824381883, 0.2705980500730985];
