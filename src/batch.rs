@@ -201,7 +201,7 @@ type Lane = f64;
 /// a time, writing `O` numbers per item to `output`. `f` returns the output
 /// lanes and a lane that is 0 where its item must take the exact path
 /// (`flag[i]` is set there). An odd last item runs as a pair with a copy of
-/// itself, so the pipeline exists once per build.
+/// itself, through the same call of `f`, so each kernel is inlined once.
 #[inline(always)]
 fn each_item<const I: usize, const O: usize>(
     input: &[f64],
@@ -211,46 +211,25 @@ fn each_item<const I: usize, const O: usize>(
 ) {
     const L: usize = Lane::LANES;
     let n = flag.len();
-    let whole = n / L * L;
     let mut p = 0;
-    while p < whole {
-        run_items(
-            &f,
-            &input[p * I..(p + L) * I],
-            &mut output[p * O..(p + L) * O],
-            &mut flag[p..p + L],
-            L,
-        );
-        p += L;
-    }
-    if whole < n {
+    while p < n {
+        let whole = p + L <= n;
         let mut item = [0.0; 2 * 9];
-        for lane in 0..L {
-            item[lane * I..(lane + 1) * I].copy_from_slice(&input[whole * I..(whole + 1) * I]);
+        if !whole {
+            for lane in 0..L {
+                item[lane * I..(lane + 1) * I].copy_from_slice(&input[p * I..(p + 1) * I]);
+            }
         }
-        let mut out = [0.0; 2 * 9];
-        let mut flags = [false; 2];
-        run_items(&f, &item[..L * I], &mut out[..L * O], &mut flags[..L], 1);
-        output[whole * O..].copy_from_slice(&out[..O]);
-        flag[whole] = flags[0];
-    }
-}
-
-/// One step of [`each_item`]: the first `lanes` of `Lane::LANES` items.
-#[inline(always)]
-fn run_items<const I: usize, const O: usize>(
-    f: &impl Fn([Lane; I]) -> ([Lane; O], Lane),
-    item: &[f64],
-    out: &mut [f64],
-    flags: &mut [bool],
-    lanes: usize,
-) {
-    let (values, ok) = f(build(|k| Lane::from_fn(|lane| item[lane * I + k])));
-    for lane in 0..lanes {
-        for k in 0..O {
-            out[lane * O + k] = values[k].lane(lane);
+        let src = if whole { &input[p * I..(p + L) * I] } else { &item[..L * I] };
+        let (values, ok) = f(build(|k| Lane::from_fn(|lane| src[lane * I + k])));
+        let lanes = if whole { L } else { 1 };
+        for lane in 0..lanes {
+            for k in 0..O {
+                output[(p + lane) * O + k] = values[k].lane(lane);
+            }
+            flag[p + lane] = ok.lane(lane) == 0.0;
         }
-        flags[lane] = ok.lane(lane) == 0.0;
+        p += L;
     }
 }
 
