@@ -201,35 +201,47 @@ type Lane = f64;
 /// a time, writing `O` numbers per item to `output`. `f` returns the output
 /// lanes and a lane that is 0 where its item must take the exact path
 /// (`flag[i]` is set there). An odd last item runs as a pair with a copy of
-/// itself, through the same call of `f`, so each kernel is inlined once.
+/// itself, through the same loop, so each kernel is compiled once.
 #[inline(always)]
-fn each_item<const I: usize, const O: usize>(
-    input: &[f64],
-    output: &mut [f64],
-    flag: &mut [bool],
-    f: impl Fn([Lane; I]) -> ([Lane; O], Lane),
-) {
+fn each_item<const I: usize, const O: usize, F>(input: &[f64], output: &mut [f64], flag: &mut [bool], f: F)
+where
+    F: Fn([Lane; I]) -> ([Lane; O], Lane),
+{
     const L: usize = Lane::LANES;
-    let n = flag.len();
-    let mut p = 0;
-    while p < n {
-        let whole = p + L <= n;
+    let whole = flag.len() / L * L;
+    let (input, tail_in) = input.split_at(whole * I);
+    let (output, tail_out) = output.split_at_mut(whole * O);
+    let (flag, tail_flag) = flag.split_at_mut(whole);
+    whole_items(input, output, flag, &f);
+    if let [last_flag] = tail_flag {
         let mut item = [0.0; 2 * 9];
-        if !whole {
-            for lane in 0..L {
-                item[lane * I..(lane + 1) * I].copy_from_slice(&input[p * I..(p + 1) * I]);
-            }
+        for lane in 0..L {
+            item[lane * I..(lane + 1) * I].copy_from_slice(tail_in);
         }
-        let src = if whole { &input[p * I..(p + L) * I] } else { &item[..L * I] };
+        let (mut out, mut flags) = ([0.0; 2 * 9], [false; 2]);
+        whole_items(&item[..L * I], &mut out[..L * O], &mut flags[..L], &f);
+        tail_out.copy_from_slice(&out[..O]);
+        *last_flag = flags[0];
+    }
+}
+
+/// [`each_item`] over a whole number of `Lane::LANES` items: fixed-size
+/// chunks, so the loads and stores need no bounds checks.
+#[inline(never)]
+fn whole_items<const I: usize, const O: usize, F>(input: &[f64], output: &mut [f64], flag: &mut [bool], f: &F)
+where
+    F: Fn([Lane; I]) -> ([Lane; O], Lane),
+{
+    const L: usize = Lane::LANES;
+    let items = input.chunks_exact(L * I).zip(output.chunks_exact_mut(L * O));
+    for ((src, dst), flags) in items.zip(flag.chunks_exact_mut(L)) {
         let (values, ok) = f(build(|k| Lane::from_fn(|lane| src[lane * I + k])));
-        let lanes = if whole { L } else { 1 };
-        for lane in 0..lanes {
+        for lane in 0..L {
             for k in 0..O {
-                output[(p + lane) * O + k] = values[k].lane(lane);
+                dst[lane * O + k] = values[k].lane(lane);
             }
-            flag[p + lane] = ok.lane(lane) == 0.0;
+            flags[lane] = ok.lane(lane) == 0.0;
         }
-        p += L;
     }
 }
 
@@ -425,19 +437,19 @@ impl Job {
             Representation::Quaternion => {
                 let sf = self.opts.scalar_first;
                 let unit = !matches!(self.to, Representation::Euler(_));
-                each_item::<4, 4>(input, q, exact, |a: [Lane; 4]| decode_quaternion(a, sf, unit))
+                each_item::<4, 4, _>(input, q, exact, |a: [Lane; 4]| decode_quaternion(a, sf, unit))
             }
             Representation::Euler(seq) => {
                 let plan = seq.plan();
-                each_item::<3, 4>(input, q, exact, |a: [Lane; 3]| decode_euler(&plan, a, rad))
+                each_item::<3, 4, _>(input, q, exact, |a: [Lane; 3]| decode_euler(&plan, a, rad))
             }
             Representation::AxisAngle => {
-                each_item::<4, 4>(input, q, exact, |a: [Lane; 4]| decode_axis_angle(a, rad))
+                each_item::<4, 4, _>(input, q, exact, |a: [Lane; 4]| decode_axis_angle(a, rad))
             }
             Representation::RotationVector => {
-                each_item::<3, 4>(input, q, exact, |a: [Lane; 3]| decode_rotation_vector(a, rad))
+                each_item::<3, 4, _>(input, q, exact, |a: [Lane; 3]| decode_rotation_vector(a, rad))
             }
-            Representation::Matrix => each_item::<9, 4>(input, q, exact, decode_matrix),
+            Representation::Matrix => each_item::<9, 4, _>(input, q, exact, decode_matrix),
         }
     }
 
@@ -448,7 +460,7 @@ impl Job {
         match self.to {
             Representation::Quaternion => {
                 let sf = self.opts.scalar_first;
-                each_item::<4, 4>(q, output, scratch, |a: [Lane; 4]| {
+                each_item::<4, 4, _>(q, output, scratch, |a: [Lane; 4]| {
                     let c = crate::rotation::canonical_sign(a);
                     (from_scalar_first(c, sf), Lane::splat(1.0))
                 })
@@ -457,7 +469,7 @@ impl Job {
                 let plan = seq.plan();
                 // The "valid" lane output carries the gimbal-lock flag here.
                 let locks = scratch;
-                each_item::<4, 3>(q, output, locks, |a: [Lane; 4]| {
+                each_item::<4, 3, _>(q, output, locks, |a: [Lane; 4]| {
                     let (angles, lock) = quaternion_to_euler(&plan, a);
                     let d = Lane::splat(deg);
                     (
@@ -472,17 +484,17 @@ impl Job {
                 }
                 return;
             }
-            Representation::Matrix => each_item::<4, 9>(q, output, scratch, |a: [Lane; 4]| {
+            Representation::Matrix => each_item::<4, 9, _>(q, output, scratch, |a: [Lane; 4]| {
                 (quaternion_to_matrix(a), Lane::splat(1.0))
             }),
-            Representation::AxisAngle => each_item::<4, 4>(q, output, scratch, |a: [Lane; 4]| {
+            Representation::AxisAngle => each_item::<4, 4, _>(q, output, scratch, |a: [Lane; 4]| {
                 let (axis, angle) = quaternion_to_axis_angle(a);
                 (
                     [axis[0], axis[1], axis[2], angle * Lane::splat(deg)],
                     Lane::splat(1.0),
                 )
             }),
-            Representation::RotationVector => each_item::<4, 3>(q, output, scratch, |a: [Lane; 4]| {
+            Representation::RotationVector => each_item::<4, 3, _>(q, output, scratch, |a: [Lane; 4]| {
                 let d = Lane::splat(deg);
                 (
                     each(quaternion_to_rotation_vector(a), |x| x * d),
