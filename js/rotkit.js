@@ -35,15 +35,63 @@ function scratch() {
   return scratchView;
 }
 
-/** The RangeError for the core's last refusal. */
-function refusal() {
-  const bytes = new Uint8Array(wasm.memory.buffer, wasm.rk_message(), wasm.rk_message_len());
-  return new RangeError(decoder.decode(bytes));
+/** A number as a message shows it: 4 significant digits. */
+function short(x) {
+  return String(Number(x.toPrecision(4)));
 }
 
-/** A core call's status, or its error thrown. */
-function ok(status) {
-  if (status < 0) throw refusal();
+/**
+ * The RangeError for the core's last refusal, which it described in the
+ * scratch and text areas (src/wasm/mod.rs, `fail`). The messages are those
+ * of the Rust core's `Display for Error` (src/error.rs); keep the two in
+ * step. A refusal about one item of a batch is prefixed with `prefix` and
+ * the item.
+ */
+function refusal(prefix) {
+  const s = scratch();
+  const text = new Uint8Array(wasm.memory.buffer, wasm.rk_text(), s[2] + s[3]);
+  const param = decoder.decode(text.subarray(0, s[2]));
+  const reason = decoder.decode(text.subarray(s[2]));
+  let message;
+  switch (s[0]) {
+    case 0:
+      message = `${param}: every component must be finite (found NaN or ±Infinity)`;
+      break;
+    case 1:
+      message = s[6]
+        ? `${param}: length ${s[4]} is not a multiple of ${s[5]}, the numbers per item`
+        : `${param}: length must be ${s[5]}, got ${s[4]}`;
+      break;
+    case 2:
+      message = `${param}: the result does not fit in an f64 (it overflows)`;
+      break;
+    case 3:
+      message = `${param}: is zero (norm 0), which gives no direction and no rotation`;
+      break;
+    case 4:
+      message = `${param}: the axis is zero but the angle is not; a rotation needs a direction`;
+      break;
+    case 5:
+      message =
+        `${param}: '${lastSequence}' is not an Euler sequence (${reason}); use three of x, y, z with no two ` +
+        `neighbours equal, all UPPERCASE for intrinsic (e.g. 'ZYX') or all lowercase for extrinsic (e.g. 'xyz')`;
+      break;
+    case 6:
+      message = s[6]
+        ? `${param}: not a rotation: ‖MᵀM − I‖ = ${short(s[5])} exceeds the tolerance ${short(s[7])}; ` +
+          'pass { orthonormalize: true } to use the nearest rotation'
+        : `${param}: not a rotation: its determinant is ${short(s[4])} (a rotation has +1; a value <= 0 ` +
+          'means a reflection or a singular matrix, which no rotation can represent)';
+      break;
+    default:
+      message = param;
+  }
+  return new RangeError(s[1] >= 0 ? `${prefix} item ${s[1]}: ${message}` : message);
+}
+
+/** A core call's status, or its refusal thrown (`prefix` names a batch's items). */
+function ok(status, prefix = 'input') {
+  if (status < 0) throw refusal(prefix);
   return status;
 }
 
@@ -118,6 +166,8 @@ function textOption(opts, key) {
 
 /** Codes of the sequences parsed so far (at most the 24 valid ones). */
 const sequenceCodes = new Map();
+/** The sequence being parsed, for the core's refusal of it. */
+let lastSequence = '';
 
 /** The core's code for the Euler sequence `seq`, parsed by the core. */
 function sequence(seq, param = 'seq') {
@@ -126,6 +176,7 @@ function sequence(seq, param = 'seq') {
   if (code === undefined) {
     scratch();
     const text = new Uint8Array(wasm.memory.buffer, wasm.rk_text(), TEXT_LEN);
+    lastSequence = seq;
     code = ok(wasm.rk_parse_sequence(encoder.encodeInto(seq, text).written));
     sequenceCodes.set(seq, code);
   }
@@ -636,9 +687,9 @@ function allocate(bytes, what) {
  * Runs `call(pointers…)` over wasm copies of the Float64Array/Float32Array
  * `inputs`, with an output of `outLen` numbers and, if `lock` is given, a
  * byte per item for gimbal-lock flags; returns the output in `out` or a new
- * Float64Array.
+ * Float64Array. A refused item is reported as `${prefix} item i`.
  */
-function withBuffers(inputs, outLen, out, lock, call) {
+function withBuffers(inputs, outLen, out, lock, prefix, call) {
   const lens = inputs.map((a) => a.length);
   const total = lens.reduce((a, b) => a + b, 0) + outLen;
   const lockLen = lock ? lock.length : 0;
@@ -655,7 +706,7 @@ function withBuffers(inputs, outLen, out, lock, call) {
     });
     const outPtr = at;
     const lockPtr = lock ? outPtr + 8 * outLen : 0;
-    ok(call(...ptrs, outPtr, outLen, lockPtr, lockLen));
+    ok(call(...ptrs, outPtr, outLen, lockPtr, lockLen), prefix);
     const result = new Float64Array(wasm.memory.buffer, outPtr, outLen);
     if (lock) lock.set(new Uint8Array(wasm.memory.buffer, lockPtr, lockLen));
     if (out) {
@@ -664,7 +715,7 @@ function withBuffers(inputs, outLen, out, lock, call) {
     }
     return result.slice();
   } finally {
-    wasm.rk_free(ptr, bytes);
+    wasm.rk_free(ptr);
   }
 }
 
@@ -682,7 +733,7 @@ export function convert(input, opts) {
   const n = Math.floor(input.length / STRIDES[from]);
   const outLen = n * STRIDES[to];
   const out = outOption(opts, outLen, input.length % STRIDES[from] === 0);
-  return withBuffers([input], outLen, out, lock, (inPtr, inLen, outPtr, len, lockPtr, lockLen) =>
+  return withBuffers([input], outLen, out, lock, 'input', (inPtr, inLen, outPtr, len, lockPtr, lockLen) =>
     wasm.rk_convert(from, fromSeq, to, toSeq, bits, inPtr, inLen, outPtr, len, lockPtr, lockLen),
   );
 }
@@ -693,7 +744,7 @@ export function applyRotations(quaternions, vectors, opts) {
   typedNumbers(vectors, 'vectors');
   const outLen = vectors.length - (vectors.length % 3);
   const out = outOption(opts, outLen, vectors.length % 3 === 0);
-  return withBuffers([quaternions, vectors], outLen, out, null, (q, nq, v, nv, outPtr, len) =>
+  return withBuffers([quaternions, vectors], outLen, out, null, 'vectors', (q, nq, v, nv, outPtr, len) =>
     wasm.rk_apply_rotations(bits, q, nq, v, nv, outPtr, len),
   );
 }
@@ -704,7 +755,7 @@ export function composeRotations(a, b, opts) {
   typedNumbers(b, 'b');
   const outLen = 4 * Math.max(Math.floor(a.length / 4), Math.floor(b.length / 4));
   const out = outOption(opts, outLen, a.length % 4 === 0 && b.length % 4 === 0);
-  return withBuffers([a, b], outLen, out, null, (pa, na, pb, nb, outPtr, len) =>
+  return withBuffers([a, b], outLen, out, null, 'a·b', (pa, na, pb, nb, outPtr, len) =>
     wasm.rk_compose_rotations(bits, pa, na, pb, nb, outPtr, len),
   );
 }
@@ -712,7 +763,7 @@ export function composeRotations(a, b, opts) {
 /** Releases a forgotten Batch's buffers. */
 const batchBuffers =
   typeof FinalizationRegistry === 'function'
-    ? new FinalizationRegistry(({ ptr, bytes }) => wasm.rk_free(ptr, bytes))
+    ? new FinalizationRegistry((ptr) => wasm.rk_free(ptr))
     : { register() {}, unregister() {} };
 
 export class Batch {
@@ -741,7 +792,7 @@ export class Batch {
     this.#out = this.#ptr + 8 * capacity * si;
     this.#lock = this.#out + 8 * capacity * so;
     this.#capacity = capacity;
-    batchBuffers.register(this, { ptr: this.#ptr, bytes: this.#bytes }, this);
+    batchBuffers.register(this, this.#ptr, this);
   }
 
   /** This batch's buffer address, checking `this`. */
@@ -797,7 +848,7 @@ export class Batch {
   free() {
     if (!(#ptr in this) || this.#ptr === 0) return;
     batchBuffers.unregister(this);
-    wasm.rk_free(this.#ptr, this.#bytes);
+    wasm.rk_free(this.#ptr);
     this.#ptr = 0;
   }
 }

@@ -5,11 +5,14 @@
 //   pkg/node/rotkit.mjs  ES module for Node: the same exports by name
 //   pkg/web/rotkit.js    ES module for browsers and bundlers: js/rotkit.js
 //                        plus js/load-web.js (await init() fetches
-//                        rotkit_bg.wasm next to it, or initSync(bytes))
+//                        rotkit_bg.wasm next to it, or initSync(bytes)),
+//                        minified (by rolldown's oxc minifier), since
+//                        browsers download it
 // and one package.json whose exports map sends each environment to its
 // build. Usage: node scripts/assemble-package.mjs <rotkit_bg.wasm> <out>
 import { copyFileSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
+import { minifySync } from 'rolldown/experimental';
 
 const [wasmFile, out] = process.argv.slice(2).map((p) => resolve(p));
 const root = resolve(import.meta.dirname, '..');
@@ -34,7 +37,12 @@ writeFileSync(
   `'use strict';\n${api.replace(/^export (class|function) /gm, '$1 ')}\n${source('load-node.cjs')}\n` +
     `module.exports = { ${names.join(', ')} };\n`,
 );
-writeFileSync(join(out, 'web/rotkit.js'), `${api}\n${source('load-web.js')}`);
+const web = minifySync('rotkit.js', `${api}\n${source('load-web.js')}`, { module: true, compress: true, mangle: true });
+if (web.errors.length) {
+  console.error(`assemble-package: minifying the web build failed: ${web.errors.map((e) => e.message).join('; ')}`);
+  process.exit(1);
+}
+writeFileSync(join(out, 'web/rotkit.js'), `/* rotkit ${meta.version} | MIT OR Apache-2.0 | source: js/rotkit.js */\n${web.code}`);
 const types = source('rotkit.d.ts');
 writeFileSync(join(out, 'node/rotkit.d.ts'), types);
 writeFileSync(join(out, 'web/rotkit.d.ts'), types + source('load-web.d.ts'));

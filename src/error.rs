@@ -9,7 +9,11 @@ use std::fmt;
 
 /// Why a conversion refused its input. `param` is the argument's name as the
 /// caller knows it (`"q"`, `"seq"`, `"angles"`, `"m"`, `"axis"`, ...).
-#[derive(Debug, Clone, PartialEq)]
+///
+/// `Copy`, and free of allocations (the caller has the text of a refused
+/// sequence), so that refusing costs nothing and the wasm build needs no
+/// heap for it.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Error {
     /// A component is NaN or ±Infinity.
     NonFinite { param: &'static str },
@@ -32,7 +36,6 @@ pub enum Error {
     /// The text is not one of the 24 Euler sequences; `reason` says why.
     InvalidSequence {
         param: &'static str,
-        seq: String,
         reason: &'static str,
     },
     /// The matrix is not a rotation: a reflection or singular matrix
@@ -100,9 +103,9 @@ impl fmt::Display for Error {
                 f,
                 "{param}: the axis is zero but the angle is not; a rotation needs a direction"
             ),
-            Error::InvalidSequence { param, seq, reason } => write!(
+            Error::InvalidSequence { param, reason } => write!(
                 f,
-                "{param}: '{seq}' is not an Euler sequence ({reason}); use three of x, y, z with no \
+                "{param}: not an Euler sequence ({reason}); use three of x, y, z with no \
                  two neighbours equal, all UPPERCASE for intrinsic (e.g. 'ZYX') or all lowercase \
                  for extrinsic (e.g. 'xyz')"
             ),

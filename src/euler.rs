@@ -86,11 +86,7 @@ impl EulerSequence {
     /// assert!(EulerSequence::parse("seq", "XyZ").is_err());
     /// ```
     pub fn parse(param: &'static str, text: &str) -> Result<Self, Error> {
-        let invalid = |reason| Error::InvalidSequence {
-            param,
-            seq: text.to_string(),
-            reason,
-        };
+        let invalid = |reason| Error::InvalidSequence { param, reason };
         let bytes = text.as_bytes();
         if bytes.len() != 3 {
             return Err(invalid("it must have exactly 3 letters"));

@@ -149,14 +149,110 @@ pub(crate) fn sin_cos<L: Lanes>(x: L) -> (L, L) {
     (L::select(sin_neg, -s, s), L::select(cos_neg, -c, c))
 }
 
-/// `(sin x, cos x)` for one finite f64 of any size: the kernel where its
-/// reduction is exact, std's full Payne–Hanek reduction beyond.
+/// `(sin x, cos x)` for one f64 of any size: the kernel where its
+/// reduction is exact, a Payne–Hanek reduction ([`reduce_large`]) beyond;
+/// NaNs for NaN and ±∞.
 pub(crate) fn sin_cos_f64(x: f64) -> (f64, f64) {
     if x.abs() <= SIN_COS_LIMIT {
-        sin_cos(x)
-    } else {
-        x.sin_cos()
+        return sin_cos(x);
     }
+    if !x.is_finite() {
+        return (f64::NAN, f64::NAN);
+    }
+    let (n, r) = reduce_large(x.abs());
+    let (s, c) = sin_cos(r);
+    let (s, c) = match n {
+        0 => (s, c),
+        1 => (c, -s),
+        2 => (-s, -c),
+        _ => (-c, s),
+    };
+    (if x < 0.0 { -s } else { s }, c)
+}
+
+/// 2/π to 1216 bits: bit `i` of the fraction (`2/π = Σ b_i 2^-i`) is bit
+/// `63 − (i − 1) % 64` of word `(i − 1) / 64`. (Computed with Machin's
+/// formula in exact integer arithmetic; fdlibm's table starts the same.)
+const TWO_OVER_PI: [u64; 19] = [
+    0xa2f9836e4e441529,
+    0xfc2757d1f534ddc0,
+    0xdb6295993c439041,
+    0xfe5163abdebbc561,
+    0xb7246e3a424dd2e0,
+    0x06492eea09d1921c,
+    0xfe1deb1cb129a73e,
+    0xe88235f52ebb4484,
+    0xe99c7026b45f7e41,
+    0x3991d639835339f4,
+    0x9c845f8bbdf9283b,
+    0x1ff897ffde05980f,
+    0xef2f118b5a0a6d1f,
+    0x6d367ecf27cb09b7,
+    0x4f463f669e5fea2d,
+    0x7527bac7ebe5f17b,
+    0x3d0739f78a5292ea,
+    0x6bfb5fb11f8d5d08,
+    0x56033046fc7b6bab,
+];
+
+/// Payne–Hanek reduction of a finite `x > SIN_COS_LIMIT`: the quadrant
+/// `n mod 4` and `r = x − n·π/2` in `[−π/4, π/4]`, `r` correct to about
+/// 2⁻¹⁰⁰ relative before its final rounding.
+///
+/// With `x = m·2^e` (`m` the 53-bit significand), `x·2/π mod 4` only
+/// depends on the bits of 2/π from `e − 1` on (the earlier ones give
+/// multiples of 4): 192 of them, times `m`, give two integer bits and at
+/// least 126 bits of fraction, more than the 61 leading zeros of the worst
+/// case among all doubles (Muller, "Elementary Functions", ch. 11) plus a
+/// full significand.
+fn reduce_large(x: f64) -> (u32, f64) {
+    let bits = x.to_bits();
+    let e = ((bits >> 52) & 0x7ff) as i32 - 1075;
+    let m = u128::from((bits & ((1 << 52) - 1)) | (1 << 52));
+    // The window of 2/π: bits first .. first + 192 (1-based), and where
+    // x·2/π's binary point falls in m·window.
+    let first = (e - 1).max(1) as usize;
+    let point = (first as i32 + 191 - e) as usize;
+    let word = |k: usize| TWO_OVER_PI.get(k).copied().unwrap_or(0);
+    let (k, sh) = ((first - 1) / 64, (first - 1) % 64);
+    let at = |k: usize| if sh == 0 { word(k) } else { (word(k) << sh) | (word(k + 1) >> (64 - sh)) };
+    let (w0, w1, w2) = (u128::from(at(k)), u128::from(at(k + 1)), u128::from(at(k + 2)));
+    // m · (w0, w1, w2): 256 bits as hi·2^128 + lo.
+    let mut acc = m * w2;
+    let p3 = acc as u64;
+    acc = (acc >> 64) + m * w1;
+    let p2 = acc as u64;
+    acc = (acc >> 64) + m * w0;
+    let (hi, lo) = (acc, (u128::from(p2) << 64) | u128::from(p3));
+    // 128 bits from bit point − 126: 2 integer bits, 126 of fraction.
+    let s0 = point - 126;
+    let window = (hi << (128 - s0)) | (lo >> s0);
+    let mut n = (window >> 126) as u32;
+    let mut f = (window & ((1 << 126) - 1)) as i128;
+    if f >= 1 << 125 {
+        f -= 1 << 126;
+        n += 1;
+    }
+    // f·2^-126 as a double-double, times π/2 as a double-double.
+    let f_hi = f as f64;
+    let f_lo = (f - f_hi as i128) as f64;
+    let scale = 2f64.powi(-126);
+    let (f_hi, f_lo) = (f_hi * scale, f_lo * scale);
+    let (p, e) = two_product(f_hi, FRAC_PI_2);
+    let r = p + (e + (f_hi * FRAC_PI_2_LO + f_lo * FRAC_PI_2));
+    (n & 3, r)
+}
+
+/// `a·b` as `p + e` exactly (Dekker's product, no fused multiply-add).
+fn two_product(a: f64, b: f64) -> (f64, f64) {
+    let split = |v: f64| {
+        let t = v * 134217729.0; // 2^27 + 1
+        let hi = t - (t - v);
+        (hi, v - hi)
+    };
+    let p = a * b;
+    let ((ah, al), (bh, bl)) = (split(a), split(b));
+    (p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
 }
 
 #[cfg(test)]
@@ -273,5 +369,41 @@ mod tests {
             check(x);
         }
         println!("sin_cos: worst {worst} ulp");
+    }
+
+    #[test]
+    fn sin_cos_beyond_the_kernel_within_2_ulp_of_std() {
+        let mut rng = Rng(0x5eed_1234_abcd_0042);
+        let mut worst: f64 = 0.0;
+        let mut check = |x: f64| {
+            let (s, c) = sin_cos_f64(x);
+            let (ws, wc) = x.sin_cos();
+            let (es, ec) = (ulps(s, ws), ulps(c, wc));
+            assert!(
+                es <= 2.0 && ec <= 2.0,
+                "sin_cos_f64({x:e}) = ({s:e}, {c:e}), std ({ws:e}, {wc:e}): {es}, {ec} ulp"
+            );
+            worst = worst.max(es).max(ec);
+        };
+        // Every binade from the kernel's limit to f64::MAX, both signs.
+        for binade in 19..1024 {
+            for _ in 0..300 {
+                let x = rng.uniform(1.0, 2.0) * 2f64.powi(binade);
+                check(x);
+                check(-x);
+            }
+        }
+        // Just past the limit, and the largest doubles.
+        for x in [SIN_COS_LIMIT * (1.0 + f64::EPSILON), 8.3e5, 1e6, 1e22, f64::MAX, -f64::MAX] {
+            check(x);
+        }
+        println!("sin_cos_f64 beyond the kernel: worst {worst} ulp");
+        // The double closest to a multiple of π/2 (Muller, "Elementary
+        // Functions", table 11.1): x = 6381956970095103·2^797 is within
+        // 4.687e-19 of an odd multiple, so cos x = −sin r. r from a 500-digit
+        // decimal reduction: 4.6871659242546276111e-19 (glibc's cos is 8 ulp
+        // off here; V8's Math.cos agrees with this).
+        let (s, c) = sin_cos_f64(6381956970095103.0 * 2f64.powi(797));
+        assert_eq!((s, c), (1.0, -4.687165924254628e-19));
     }
 }

@@ -34,6 +34,8 @@ pub mod batch;
 pub mod directx;
 pub mod error;
 pub mod euler;
+#[cfg(any(target_arch = "wasm32", test))]
+mod heap;
 mod kernels;
 mod lanes;
 pub mod matrix;

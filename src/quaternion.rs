@@ -9,6 +9,7 @@
 use glam::{DQuat, DVec3};
 
 use crate::error::{ensure_finite, Error};
+use crate::kernels;
 use crate::lanes::{each, Lanes};
 
 /// A quaternion `w + x i + y j + z k` with f64 components.
@@ -102,8 +103,17 @@ impl Quaternion {
         let v = self.vector();
         let t = norm3(v);
         let ew = self.0.w.exp();
-        let v = v * (ew * sinc(t));
-        Self::new(v.x, v.y, v.z, ew * t.cos())
+        let (sin_t, cos_t) = kernels::sin_cos_f64(t);
+        // sin(t)/t, with its Taylor series where the quotient would lose
+        // precision (and at t = 0, where it is 0/0).
+        let sinc = if t < 1e-4 {
+            let t2 = t * t;
+            1.0 - t2 / 6.0 + t2 * t2 / 120.0
+        } else {
+            sin_t / t
+        };
+        let v = v * (ew * sinc);
+        Self::new(v.x, v.y, v.z, ew * cos_t)
     }
 
     /// Natural logarithm `ln|q| + v̂ atan2(|v|, w)`. For a real negative `q`
@@ -130,7 +140,7 @@ impl Quaternion {
                 [0.0; 3]
             }
         } else {
-            dir.map(|d| d * s.atan2(self.0.w))
+            dir.map(|d| d * kernels::atan2(s, self.0.w))
         };
         Ok(Self::new(v[0], v[1], v[2], ln_norm))
     }
@@ -165,17 +175,6 @@ impl std::ops::Mul<f64> for Quaternion {
     /// Every component times `s`.
     fn mul(self, s: f64) -> Self {
         Quaternion(self.0 * s)
-    }
-}
-
-/// `sin(t)/t`, with its Taylor series where the quotient would lose precision
-/// (and at t = 0, where it is 0/0).
-pub(crate) fn sinc(t: f64) -> f64 {
-    if t.abs() < 1e-4 {
-        let t2 = t * t;
-        1.0 - t2 / 6.0 + t2 * t2 / 120.0
-    } else {
-        t.sin() / t
     }
 }
 

@@ -9,6 +9,7 @@
 use glam::{DQuat, DVec3};
 
 use crate::error::{ensure_finite, Error};
+use crate::kernels;
 use crate::lanes::{each, Lanes};
 use crate::quaternion::{hamilton, norm3, normalize4, unit_lanes, Quaternion};
 
@@ -107,7 +108,7 @@ impl Rotation {
     /// `2·acos(w)` formula loses half the digits near 0).
     pub fn angle_to(self, other: Rotation) -> f64 {
         let d = self.q.conjugate().mul_quat(other.q);
-        2.0 * norm3(DVec3::new(d.x, d.y, d.z)).atan2(d.w.abs())
+        2.0 * kernels::atan2(norm3(DVec3::new(d.x, d.y, d.z)), d.w.abs())
     }
 
     /// The rotation a fraction `t` of the way from `self` to `other` along
@@ -128,11 +129,11 @@ impl Rotation {
         if s == 0.0 {
             return Ok(self);
         }
-        let half = s.atan2(d.w) * t;
+        let half = kernels::atan2(s, d.w) * t;
         if !half.is_finite() {
             return Err(Error::Overflow { param: "t" });
         }
-        let (sin, cos) = crate::kernels::sin_cos_f64(half);
+        let (sin, cos) = kernels::sin_cos_f64(half);
         let step = v * (sin / s);
         let step = DQuat::from_xyzw(step.x, step.y, step.z, cos);
         Ok(self.multiply(Rotation::from_unit(step)))

@@ -1,8 +1,9 @@
 //! The wasm core's exports (`src/wasm/`), called inside wasm as the
 //! JavaScript layer calls them (`wasm-pack test --node`): numbers in and
-//! out through the scratch area, a status, the message of a refusal, batch
-//! buffers from `rk_alloc`, and no panic for any code or value. (The
-//! JavaScript layer itself is tested from Node in tests/js.)
+//! out through the scratch area, a status, the description of a refusal,
+//! batch buffers from `rk_alloc`, and no panic for any code or value. (The
+//! JavaScript layer itself, which writes the messages, is tested from Node
+//! in tests/js.)
 #![cfg(target_arch = "wasm32")]
 
 use rotkit::wasm::batch::{rk_compose_rotations, rk_convert, rk_convert_one};
@@ -13,8 +14,7 @@ use rotkit::wasm::rotation::{
     rk_to_matrix,
 };
 use rotkit::wasm::{
-    rk_alloc, rk_free, rk_message, rk_message_len, rk_parse_sequence, rk_scratch, rk_text, FAILED,
-    SCRATCH_LEN, TEXT_LEN,
+    rk_alloc, rk_free, rk_parse_sequence, rk_scratch, rk_text, FAILED, SCRATCH_LEN, TEXT_LEN,
 };
 use rotkit::{EulerSequence, Rotation};
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -24,10 +24,15 @@ fn scratch() -> &'static mut [f64] {
     unsafe { std::slice::from_raw_parts_mut(rk_scratch(), SCRATCH_LEN) }
 }
 
-fn message() -> String {
-    // SAFETY: rk_message/rk_message_len describe the last message.
-    let bytes = unsafe { std::slice::from_raw_parts(rk_message(), rk_message_len()) };
-    String::from_utf8(bytes.to_vec()).unwrap()
+/// The last refusal: kind, batch item (−1 for none), parameter, reason,
+/// numbers.
+fn refusal() -> (f64, f64, String, String, [f64; 4]) {
+    let s = scratch();
+    let (p, r) = (s[2] as usize, s[3] as usize);
+    // SAFETY: the text area holds the parameter then the reason.
+    let text = unsafe { std::slice::from_raw_parts(rk_text(), p + r) };
+    let utf8 = |b: &[u8]| String::from_utf8(b.to_vec()).unwrap();
+    (s[0], s[1], utf8(&text[..p]), utf8(&text[p..]), s[4..8].try_into().unwrap())
 }
 
 fn parse(seq: &str) -> i32 {
@@ -43,7 +48,9 @@ fn sequence_codes_are_the_index_in_all() {
         assert_eq!(parse(&seq.to_string()), i as i32, "{seq}");
     }
     assert_eq!(parse("XyZ"), FAILED);
-    assert!(message().starts_with("seq: 'XyZ' is not an Euler sequence"), "{}", message());
+    let (kind, item, param, reason, _) = refusal();
+    assert_eq!((kind, item, param.as_str()), (5.0, -1.0, "seq"));
+    assert!(reason.starts_with("mixed case"), "{reason}");
 }
 
 #[test]
@@ -89,19 +96,24 @@ fn products_and_vectors_use_two_operands() {
 fn refusals_report_a_message_naming_the_parameter() {
     scratch()[..4].fill(0.0);
     assert_eq!(rk_from_quaternion(0), FAILED);
-    assert!(message().starts_with("q: is zero"), "{}", message());
+    assert_eq!(refusal().0, 3.0, "zero norm");
+    assert_eq!(refusal().2, "q");
     scratch()[..9].copy_from_slice(&[-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
     assert_eq!(rk_from_matrix(1), FAILED);
-    assert!(message().starts_with("m: not a rotation"), "{}", message());
+    let (kind, _, param, _, numbers) = refusal();
+    assert_eq!((kind, param.as_str()), (6.0, "m"), "not a rotation");
+    assert_eq!(numbers[..3], [-1.0, 0.0, 0.0], "determinant −1, not positive");
     scratch()[..8].copy_from_slice(&[1e308, 0.0, 0.0, 0.0, 1e308, 0.0, 0.0, 0.0]);
     assert_eq!(rk_quaternion(2, 0.0), FAILED, "1e308 + 1e308 overflows");
-    assert!(message().starts_with("add"), "{}", message());
+    assert_eq!((refusal().0, refusal().2.as_str()), (2.0, "add"));
 }
 
 #[test]
 fn unknown_codes_are_refused_or_fall_back_without_a_panic() {
     assert_eq!(rk_quaternion(13, 0.0), FAILED);
+    assert_eq!(refusal().0, 7.0);
     assert_eq!(rk_directx(10), FAILED);
+    assert_eq!(refusal().0, 7.0);
     scratch()[..4].copy_from_slice(&[0.0, 0.0, 0.0, 1.0]);
     assert_eq!(rk_to_euler(999, 0), 0);
     assert_eq!(rk_from_euler(u32::MAX, 1), 0);
@@ -142,12 +154,15 @@ fn batch_buffers_convert_and_report_the_item() {
     // SAFETY: as above.
     let status = unsafe { rk_convert(0, 0, 1, zyx, 0, input, 4 * n, output, 3 * n, lock, n) };
     assert_eq!(status, FAILED);
-    assert!(message().starts_with("input item 3: q: is zero"), "{}", message());
+    let (kind, item, param, _, _) = refusal();
+    assert_eq!((kind, item, param.as_str()), (3.0, 3.0, "q"), "item 3 is zero");
     // A length that is not a whole number of items.
     // SAFETY: as above, shorter.
     let status = unsafe { rk_compose_rotations(0, input, 7, input, 4, output, 4) };
     assert_eq!(status, FAILED);
-    assert!(message().starts_with("a: length 7 is not a multiple of 4"), "{}", message());
-    // SAFETY: allocated above with the same size.
-    unsafe { rk_free(base, bytes) };
+    let (kind, item, param, _, numbers) = refusal();
+    assert_eq!((kind, item, param.as_str()), (1.0, -1.0, "a"));
+    assert_eq!(numbers[..3], [7.0, 4.0, 1.0], "length 7, not a multiple of 4");
+    // SAFETY: allocated above.
+    unsafe { rk_free(base) };
 }

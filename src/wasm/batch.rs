@@ -61,21 +61,13 @@ unsafe fn view_mut<'a, T>(ptr: *mut T, len: usize) -> &'a mut [T] {
     }
 }
 
-/// The message for a batch error: about the whole of `param`, or about
-/// one of its items.
-fn batch_failed(param: &str, e: BatchError) -> i32 {
-    if e.index == usize::MAX {
-        fail(e.error)
-    } else {
-        fail(format_args!("{param} item {}: {}", e.index, e.error))
-    }
+/// Describes a batch error: about the whole batch, or about one item.
+fn batch_failed(e: BatchError) -> i32 {
+    fail(&e.error, (e.index != usize::MAX).then_some(e.index))
 }
 
-fn status(result: Result<(), BatchError>, param: &str) -> i32 {
-    match result {
-        Ok(()) => 0,
-        Err(e) => batch_failed(param, e),
-    }
+fn status(result: Result<(), BatchError>) -> i32 {
+    result.map_or_else(batch_failed, |()| 0)
 }
 
 /// Converts `input_len` numbers at `input` from representation `from` to
@@ -104,7 +96,7 @@ pub unsafe extern "C" fn rk_convert(
     let (input, output) = unsafe { (view(input, input_len), view_mut(output, output_len)) };
     let lock = (!lock.is_null()).then(|| unsafe { view_mut(lock, lock_len) });
     let (from, to) = (representation(from, from_seq), representation(to, to_seq));
-    status(batch::convert(from, to, input, output, lock, options(bits)), "input")
+    status(batch::convert(from, to, input, output, lock, options(bits)))
 }
 
 /// Converts the one item at `input` into `output` (see
@@ -133,7 +125,7 @@ pub unsafe extern "C" fn rk_convert_one(
             flag.fill(u8::from(locked));
             i32::from(locked)
         }
-        Err(e) => batch_failed("input", e),
+        Err(e) => batch_failed(e),
     }
 }
 
@@ -160,7 +152,7 @@ pub unsafe extern "C" fn rk_apply_rotations(
             view_mut(output, output_len),
         )
     };
-    status(batch::apply_rotations(q, v, out, options(bits)), "vectors")
+    status(batch::apply_rotations(q, v, out, options(bits)))
 }
 
 /// The products `a[i] · b[i]` into `output` (see
@@ -180,5 +172,5 @@ pub unsafe extern "C" fn rk_compose_rotations(
 ) -> i32 {
     // SAFETY: the caller's contract.
     let (a, b, out) = unsafe { (view(a, a_len), view(b, b_len), view_mut(output, output_len)) };
-    status(batch::compose_rotations(a, b, out, options(bits)), "a·b")
+    status(batch::compose_rotations(a, b, out, options(bits)))
 }

@@ -46,7 +46,7 @@ const FUNCTIONS: [Function; 10] = [
 #[no_mangle]
 pub extern "C" fn rk_directx(f: u32) -> i32 {
     let Some(&f) = FUNCTIONS.get(f as usize) else {
-        return super::fail("rk_directx: unknown function");
+        return super::fail_internal("rk_directx: unknown function");
     };
     let [a, b, c, d] = read::<4>(0);
     match f {
@@ -61,7 +61,7 @@ pub extern "C" fn rk_directx(f: u32) -> i32 {
                 scratch()[..4].copy_from_slice(&[x, y, z, aa.angle]);
                 0
             }
-            Err(e) => super::fail(e),
+            Err(e) => super::fail(&e, None),
         },
         Function::MatrixRotationAxis => report(dx::matrix_rotation_axis([a, b, c], d)),
         Function::MatrixRotationX => report(dx::matrix_rotation_x(a)),

@@ -20,9 +20,12 @@
 //!   [`rk_parse_sequence`].
 //! - A function returns a non-negative status (0, or a result such as the
 //!   gimbal-lock flag) on success and [`FAILED`] when the core refused its
-//!   input; the message, which names the parameter, is then at
-//!   [`rk_message`] ([`rk_message_len`] bytes of UTF-8) and JavaScript
-//!   throws it as a `RangeError`.
+//!   input. The refusal is then described in the scratch area (see
+//!   [`fail`]: the [`Error`] variant, the batch item, the numbers) and the
+//!   text area (the parameter's name, the reason), and JavaScript writes
+//!   the message and throws it as a `RangeError`. Formatting messages in
+//!   JavaScript keeps Rust's formatting machinery (about 4 KB gzip) out of
+//!   the wasm.
 //! - Batch buffers are allocated with [`rk_alloc`] and released with
 //!   [`rk_free`].
 //!
@@ -34,11 +37,12 @@ pub mod directx;
 pub mod quaternion;
 pub mod rotation;
 
-use std::alloc::{alloc_zeroed, dealloc, Layout};
 use std::cell::UnsafeCell;
-use std::fmt::Write;
 
+use crate::error::Error;
 use crate::euler::EulerSequence;
+use crate::heap::{Heap, PAGE};
+use crate::matrix::ORTHONORMALITY_TOLERANCE;
 
 /// Numbers in the scratch area: enough for the largest call, a DirectX
 /// 4×4 matrix result or two 3×3 matrices.
@@ -56,7 +60,38 @@ unsafe impl<T> Sync for Shared<T> {}
 
 static SCRATCH: Shared<[f64; SCRATCH_LEN]> = Shared(UnsafeCell::new([0.0; SCRATCH_LEN]));
 static TEXT: Shared<[u8; TEXT_LEN]> = Shared(UnsafeCell::new([0; TEXT_LEN]));
-static MESSAGE: Shared<String> = Shared(UnsafeCell::new(String::new()));
+/// The batch buffers' heap, on pages of its own from `memory.grow`; also
+/// the global allocator, for whatever else allocates (a panic's message),
+/// so that std's dlmalloc (7 KB) is not linked.
+static HEAP: Shared<Heap<Grow>> = Shared(UnsafeCell::new(Heap::new(grow)));
+
+type Grow = fn(usize) -> Option<usize>;
+
+struct GlobalHeap;
+
+// SAFETY: one thread; `alloc` returns 8-aligned blocks of at least the
+// size asked for, and refuses stricter alignments (nothing in rotkit asks).
+unsafe impl std::alloc::GlobalAlloc for GlobalHeap {
+    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+        if layout.align() > 8 {
+            return std::ptr::null_mut();
+        }
+        rk_alloc(layout.size())
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, _: std::alloc::Layout) {
+        // SAFETY: `ptr` came from `alloc`.
+        unsafe { rk_free(ptr) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: GlobalHeap = GlobalHeap;
+
+fn grow(pages: usize) -> Option<usize> {
+    let old = core::arch::wasm32::memory_grow(0, pages);
+    (old != usize::MAX).then(|| old * PAGE)
+}
 
 /// The scratch area, for the duration of one export call.
 fn scratch() -> &'static mut [f64; SCRATCH_LEN] {
@@ -77,25 +112,79 @@ fn write(values: &[f64]) {
     scratch()[..values.len()].copy_from_slice(values);
 }
 
-/// Records `error` as the message JavaScript will throw; returns [`FAILED`].
-fn fail(error: impl std::fmt::Display) -> i32 {
+/// Describes a refusal for JavaScript and returns [`FAILED`]. Scratch slots:
+/// 0 the kind (0 non-finite, 1 length, 2 overflow, 3 zero norm, 4 zero
+/// axis, 5 not a sequence, 6 not a rotation, 7 internal), 1 the batch item
+/// or −1, 2 and 3 the byte lengths of the parameter's name and of the
+/// reason, written one after the other to the text area, then the numbers:
+/// for a length, the length, the numbers expected and 1 where a multiple
+/// is expected; for a matrix, its determinant, its orthonormality error,
+/// 1 where the determinant is positive, and the tolerance.
+#[inline(never)]
+fn fail(error: &Error, item: Option<usize>) -> i32 {
+    let (kind, reason, numbers) = match *error {
+        Error::NonFinite { .. } => (0, "", [0.0; 4]),
+        Error::Length {
+            len,
+            expected,
+            multiple,
+            ..
+        } => (1, "", [len as f64, expected as f64, f64::from(u8::from(multiple)), 0.0]),
+        Error::Overflow { .. } => (2, "", [0.0; 4]),
+        Error::ZeroNorm { .. } => (3, "", [0.0; 4]),
+        Error::ZeroAxis { .. } => (4, "", [0.0; 4]),
+        Error::InvalidSequence { reason, .. } => (5, reason, [0.0; 4]),
+        Error::NotRotation {
+            determinant,
+            orthonormality_error,
+            positive_determinant,
+            ..
+        } => (
+            6,
+            "",
+            [
+                determinant,
+                orthonormality_error,
+                f64::from(u8::from(positive_determinant)),
+                ORTHONORMALITY_TOLERANCE,
+            ],
+        ),
+    };
+    describe(kind, item, error.param(), reason, numbers)
+}
+
+/// A refusal that only a caller other than rotkit's JavaScript layer can
+/// cause (an unknown operation code): kind 7, `what` as the message.
+fn fail_internal(what: &'static str) -> i32 {
+    describe(7, None, what, "", [0.0; 4])
+}
+
+#[inline(never)]
+fn describe(kind: u8, item: Option<usize>, param: &str, reason: &str, numbers: [f64; 4]) -> i32 {
     // SAFETY: as for `scratch`.
-    let message = unsafe { &mut *MESSAGE.0.get() };
-    message.clear();
-    // Writing into a String cannot fail.
-    let _ = write!(message, "{error}");
+    let text = unsafe { &mut *TEXT.0.get() };
+    let p = param.len().min(TEXT_LEN);
+    let r = reason.len().min(TEXT_LEN - p);
+    text[..p].copy_from_slice(&param.as_bytes()[..p]);
+    text[p..p + r].copy_from_slice(&reason.as_bytes()[..r]);
+    let s = scratch();
+    s[0] = f64::from(kind);
+    s[1] = item.map_or(-1.0, |i| i as f64);
+    s[2] = p as f64;
+    s[3] = r as f64;
+    s[4..8].copy_from_slice(&numbers);
     FAILED
 }
 
 /// Writes an `Ok` result's numbers to the scratch area (status 0), or
-/// records the error.
-fn report<const N: usize, E: std::fmt::Display>(result: Result<[f64; N], E>) -> i32 {
+/// describes the error.
+fn report<const N: usize>(result: Result<[f64; N], Error>) -> i32 {
     match result {
         Ok(values) => {
             write(&values);
             0
         }
-        Err(e) => fail(e),
+        Err(e) => fail(&e, None),
     }
 }
 
@@ -135,59 +224,40 @@ pub extern "C" fn rk_text() -> *mut u8 {
     TEXT.0.get().cast()
 }
 
-/// The address of the last error message (UTF-8).
-#[no_mangle]
-pub extern "C" fn rk_message() -> *const u8 {
-    // SAFETY: as for `scratch`.
-    unsafe { (&*MESSAGE.0.get()).as_ptr() }
-}
-
-/// The length in bytes of the last error message.
-#[no_mangle]
-pub extern "C" fn rk_message_len() -> usize {
-    // SAFETY: as for `scratch`.
-    unsafe { (&*MESSAGE.0.get()).len() }
-}
-
-/// Parses the `len` bytes of the text area as an Euler sequence (see
-/// [`EulerSequence::parse`]): returns its code, or [`FAILED`] with a
-/// message naming `seq`.
+/// Parses the `len` bytes of the text area (UTF-8) as an Euler sequence
+/// (see [`EulerSequence::parse`]): returns its code, or [`FAILED`] naming
+/// `seq`.
 #[no_mangle]
 pub extern "C" fn rk_parse_sequence(len: usize) -> i32 {
     // SAFETY: as for `scratch`.
     let bytes = unsafe { &(&*TEXT.0.get())[..len.min(TEXT_LEN)] };
-    let text = String::from_utf8_lossy(bytes);
-    match EulerSequence::parse("seq", &text) {
+    // Bytes that are not UTF-8 are no sequence either; parse says why.
+    let text = std::str::from_utf8(bytes).unwrap_or("\u{fffd}");
+    match EulerSequence::parse("seq", text) {
         Ok(seq) => seq.index() as i32,
-        Err(e) => fail(e),
+        Err(e) => fail(&e, None),
     }
 }
 
-/// The layout of a buffer of `bytes` bytes, 8-aligned for f64s; `None` for
-/// a size wasm32 cannot hold.
-fn layout(bytes: usize) -> Option<Layout> {
-    Layout::from_size_align(bytes.max(8), 8).ok()
-}
-
-/// A zeroed buffer of `bytes` bytes, 8-aligned, or 0 where memory is
+/// A zeroed, 8-aligned buffer of `bytes` bytes, or 0 where memory is
 /// exhausted (JavaScript reports that as a `RangeError`).
 #[no_mangle]
 pub extern "C" fn rk_alloc(bytes: usize) -> *mut u8 {
-    match layout(bytes) {
-        // SAFETY: the layout has a non-zero size.
-        Some(l) => unsafe { alloc_zeroed(l) },
+    // SAFETY: one thread; the heap owns the pages it grew.
+    match unsafe { (*HEAP.0.get()).alloc(bytes) } {
+        Some(p) => p as *mut u8,
         None => std::ptr::null_mut(),
     }
 }
 
-/// Releases a buffer from [`rk_alloc`] of the same size.
+/// Releases a buffer from [`rk_alloc`].
 ///
 /// # Safety
-/// `ptr` must come from `rk_alloc(bytes)` and not have been freed.
+/// `ptr` must come from `rk_alloc` and not have been freed.
 #[no_mangle]
-pub unsafe extern "C" fn rk_free(ptr: *mut u8, bytes: usize) {
-    if let (false, Some(l)) = (ptr.is_null(), layout(bytes)) {
+pub unsafe extern "C" fn rk_free(ptr: *mut u8) {
+    if !ptr.is_null() {
         // SAFETY: the caller's contract.
-        unsafe { dealloc(ptr, l) }
+        unsafe { (*HEAP.0.get()).free(ptr as usize) }
     }
 }

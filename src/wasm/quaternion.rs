@@ -2,7 +2,7 @@
 //! `[x, y, z, w]` in scratch slots 0–3 (a second one in 4–7), results to
 //! slots 0–3 (or slot 0 for a number).
 
-use super::{fail, read, report, scratch};
+use super::{fail, fail_internal, read, report, scratch};
 use crate::error::{ensure_finite, Error};
 use crate::{Quaternion, Rotation};
 
@@ -64,7 +64,7 @@ fn quaternion_at(at: usize) -> Quaternion {
 #[no_mangle]
 pub extern "C" fn rk_quaternion(op: u32, s: f64) -> i32 {
     let Some(&op) = OPS.get(op as usize) else {
-        return fail("rk_quaternion: unknown operation");
+        return fail_internal("rk_quaternion: unknown operation");
     };
     let (a, b) = (quaternion_at(0), quaternion_at(4));
     let q = |r: Quaternion| r.to_array(false);
@@ -72,7 +72,7 @@ pub extern "C" fn rk_quaternion(op: u32, s: f64) -> i32 {
         Op::New => {
             for (i, name) in ["x", "y", "z", "w"].into_iter().enumerate() {
                 if let Err(e) = ensure_finite(name, &scratch()[i..i + 1]) {
-                    return fail(e);
+                    return fail(&e, None);
                 }
             }
             0

@@ -121,7 +121,7 @@ pub extern "C" fn rk_angle_to() -> i32 {
 pub extern "C" fn rk_slerp(t: f64) -> i32 {
     match rotation_at(0).slerp(rotation_at(4), t) {
         Ok(r) => give(r),
-        Err(e) => fail(e),
+        Err(e) => fail(&e, None),
     }
 }
 

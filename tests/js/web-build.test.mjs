@@ -1,0 +1,47 @@
+// The browser build (pkg/web/rotkit.js, minified) is a separate artifact
+// from the Node build the other tests use: load it here with initSync and
+// check that it gives the Node build's results, bit for bit, and throws
+// the same errors.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+
+const node = createRequire(import.meta.url)('../../pkg');
+const web = await import('../../pkg/web/rotkit.js');
+
+test('web build: init before use, then the same results as the Node build', () => {
+  assert.throws(() => web.Rotation.fromEuler('ZYX', [0.1, 0.2, 0.3]), /init\(\)/);
+  const exports = web.initSync({ module: readFileSync(new URL('../../pkg/web/rotkit_bg.wasm', import.meta.url)) });
+  assert.ok(exports.memory instanceof WebAssembly.Memory);
+  assert.equal(web.initSync(new Uint8Array(0)), exports, 'a second initSync returns the first instance');
+  for (const lib of [node, web]) assert.deepEqual(Object.keys(lib).filter((k) => !/^(default|initSync)$/.test(k)).sort(),
+    ['Batch', 'Quaternion', 'Rotation', 'analyzeMatrix', 'applyRotations', 'composeRotations', 'convert', 'directx']);
+  const same = (f) => assert.deepEqual(f(web), f(node));
+  same((r) => r.Rotation.fromEuler('ZYX', [45, 90, 0], { degrees: true }).toQuaternion());
+  same((r) => r.Rotation.fromQuaternion([0.653, -0.271, 0.653, 0.271], { scalarFirst: true }).toEuler('ZYX', { degrees: true }));
+  same((r) => r.Rotation.fromMatrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]]).toAxisAngle());
+  same((r) => new r.Quaternion(1, 2, 3, 4).mul(new r.Quaternion(4, 3, 2, 1)).log().toArray());
+  same((r) => Array.from(r.convert(new Float64Array([0.1, 0.2, 0.3, 1, 2, 3]), { from: 'rotationVector', to: 'matrix' })));
+  same((r) => r.directx.quaternionRotationRollPitchYaw(0.1, 0.2, 0.3));
+  same((r) => {
+    const b = new r.Batch(3, { from: 'euler', to: 'quaternion', seq: 'xyz' });
+    b.input.set([1, 2, 3, 4, 5, 6, 7, 8, 9]);
+    b.run();
+    const out = Array.from(b.output);
+    b.free();
+    return out;
+  });
+  const error = (r, f) => { try { f(r); } catch (e) { return [e.constructor.name, e.message]; } return null; };
+  for (const f of [
+    (r) => r.Rotation.fromQuaternion([0, 0, 0, 0]),
+    (r) => r.Rotation.fromEuler('XyZ', [0, 0, 0]),
+    (r) => r.Rotation.fromMatrix([-1, 0, 0, 0, 1, 0, 0, 0, 1]),
+    (r) => r.convert(new Float64Array([0, 0, 0, 0]), { from: 'quaternion', to: 'matrix' }),
+    (r) => r.Rotation.identity().multiply({}),
+  ]) {
+    const e = error(web, f);
+    assert.ok(e, 'throws');
+    assert.deepEqual(e, error(node, f));
+  }
+});
