@@ -147,9 +147,9 @@ pub fn convert_one(
 ) -> Result<bool, BatchError> {
     fits(input.len(), from.stride(), "input")?;
     fits(output.len(), to.stride(), "out")?;
-    let mut flag = [0u8];
-    Job::new(from, to, opts).exact(0, input, output, &mut Some(&mut flag[..]))?;
-    Ok(flag[0] == 1)
+    let mut flag = 0;
+    Job::new(from, to, opts).exact(0, read(input, 0), output, 0, Some(&mut flag))?;
+    Ok(flag == 1)
 }
 
 /// An error about the whole batch rather than one item.
@@ -187,6 +187,27 @@ fn fits(len: usize, expected: usize, param: &'static str) -> Result<(), BatchErr
     }
 }
 
+/// The `N` numbers of `data` from index `at` (zeros past its end, which the
+/// callers have ruled out by checking lengths). Copies by zipping, so that
+/// no path can panic: a panic would put Rust's formatting machinery into
+/// the wasm (a few KB) and be an opaque "unreachable" in JavaScript.
+#[inline(always)]
+fn read<const N: usize>(data: &[f64], at: usize) -> [f64; N] {
+    let mut out = [0.0; N];
+    for (o, v) in out.iter_mut().zip(data.iter().skip(at)) {
+        *o = *v;
+    }
+    out
+}
+
+/// Writes `values` into `data` from index `at`, as [`read`].
+#[inline(always)]
+fn write(data: &mut [f64], at: usize, values: &[f64]) {
+    for (d, v) in data.iter_mut().skip(at).zip(values) {
+        *d = *v;
+    }
+}
+
 /// Items per chunk: the quaternions in between stay in L1 cache.
 const CHUNK: usize = 256;
 
@@ -209,18 +230,23 @@ where
 {
     const L: usize = Lane::LANES;
     let whole = flag.len() / L * L;
-    let (input, tail_in) = input.split_at(whole * I);
-    let (output, tail_out) = output.split_at_mut(whole * O);
-    let (flag, tail_flag) = flag.split_at_mut(whole);
+    let (Some((input, tail_in)), Some((output, tail_out)), Some((flag, tail_flag))) = (
+        input.split_at_checked(whole * I),
+        output.split_at_mut_checked(whole * O),
+        flag.split_at_mut_checked(whole),
+    ) else {
+        return;
+    };
     whole_items(input, output, flag, &f);
     if let [last_flag] = tail_flag {
+        // Room for two items of the largest stride (a matrix).
         let mut item = [0.0; 2 * 9];
         for lane in 0..L {
-            item[lane * I..(lane + 1) * I].copy_from_slice(tail_in);
+            write(&mut item, lane * I, tail_in);
         }
-        let (mut out, mut flags) = ([0.0; 2 * 9], [false; 2]);
-        whole_items(&item[..L * I], &mut out[..L * O], &mut flags[..L], &f);
-        tail_out.copy_from_slice(&out[..O]);
+        let (mut out, mut flags) = ([0.0; 2 * 9], [false; L]);
+        whole_items(&item[..L * I], &mut out[..L * O], &mut flags, &f);
+        write(tail_out, 0, &out[..O]);
         *last_flag = flags[0];
     }
 }
@@ -403,26 +429,29 @@ impl Job {
         mut gimbal_lock: Option<&mut [u8]>,
     ) -> Result<(), BatchError> {
         let (si, so) = (self.from.stride(), self.to.stride());
-        let n = input.len() / si;
         let mut quaternions = [[0.0; 4]; C];
         let mut exact = [false; C];
         let mut scratch = [false; C];
-        for start in (0..n).step_by(C) {
-            let m = C.min(n - start);
-            let q = quaternions[..m].as_flattened_mut();
-            let ex = &mut exact[..m];
-            self.decode(&input[start * si..(start + m) * si], q, ex);
-            let flags = gimbal_lock.as_deref_mut().map(|f| &mut f[start..start + m]);
-            self.encode(
-                q,
-                &mut output[start * so..(start + m) * so],
-                flags,
+        let mut no_flags = [0u8; C];
+        let chunks = input.chunks(C * si).zip(output.chunks_mut(C * so));
+        for (c, (items, outs)) in chunks.enumerate() {
+            let m = (items.len() / si).min(C);
+            let (q, ex, sc) = (
+                &mut quaternions.as_flattened_mut()[..4 * m],
+                &mut exact[..m],
                 &mut scratch[..m],
             );
+            self.decode(items, q, ex);
+            let flags = match gimbal_lock.as_deref_mut().and_then(|f| f.chunks_mut(C).nth(c)) {
+                Some(f) => f,
+                None => &mut no_flags[..m],
+            };
+            self.encode(q, outs, flags, sc);
             // Items the fast loops cannot take go one by one through the
             // exact single-rotation functions, with their checks and errors.
             for (k, _) in ex.iter().enumerate().filter(|(_, e)| **e) {
-                self.exact(start + k, input, output, &mut gimbal_lock)?;
+                let flag = flags.get_mut(k);
+                self.exact(c * C + k, read::<9>(items, k * si), outs, k * so, flag)?;
             }
         }
         Ok(())
@@ -455,7 +484,7 @@ impl Job {
 
     /// Encodes unit quaternions `q` into `output`, and gimbal-lock flags;
     /// `scratch` holds one bool per item.
-    fn encode(&self, q: &[f64], output: &mut [f64], flags: Option<&mut [u8]>, scratch: &mut [bool]) {
+    fn encode(&self, q: &[f64], output: &mut [f64], flags: &mut [u8], scratch: &mut [bool]) {
         let deg = self.from_radians;
         match self.to {
             Representation::Quaternion => {
@@ -477,10 +506,8 @@ impl Job {
                         Lane::select(lock, Lane::splat(0.0), Lane::splat(1.0)),
                     )
                 });
-                if let Some(flags) = flags {
-                    for (f, l) in flags.iter_mut().zip(locks.iter()) {
-                        *f = u8::from(*l);
-                    }
+                for (f, l) in flags.iter_mut().zip(locks.iter()) {
+                    *f = u8::from(*l);
                 }
                 return;
             }
@@ -502,72 +529,63 @@ impl Job {
                 )
             }),
         }
-        if let Some(flags) = flags {
-            flags.fill(0);
-        }
+        flags.fill(0);
     }
 
-    /// Item `index` through the single-rotation functions, with their
-    /// checks and errors.
+    /// Item `index` (its numbers `item`) through the single-rotation
+    /// functions, with their checks and errors, into `output` from `at`.
     fn exact(
         &self,
         index: usize,
-        input: &[f64],
+        item: [f64; 9],
         output: &mut [f64],
-        flags: &mut Option<&mut [u8]>,
+        at: usize,
+        flag: Option<&mut u8>,
     ) -> Result<(), BatchError> {
-        let (si, so) = (self.from.stride(), self.to.stride());
-        let item = &input[index * si..(index + 1) * si];
-        let out = &mut output[index * so..(index + 1) * so];
+        let so = self.to.stride();
         let rad = |x: f64| x * self.to_radians;
+        let [a, b, c, d, ..] = item;
         let rotation = match self.from {
-            Representation::Quaternion => {
-                Rotation::from_quaternion([item[0], item[1], item[2], item[3]], self.opts.scalar_first)
-            }
-            Representation::Euler(seq) => from_euler(seq, [rad(item[0]), rad(item[1]), rad(item[2])]),
-            Representation::Matrix => from_matrix(
-                [
-                    item[0], item[1], item[2], item[3], item[4], item[5], item[6], item[7], item[8],
-                ],
-                self.opts.orthonormalize,
-            ),
-            Representation::AxisAngle => from_axis_angle([item[0], item[1], item[2]], rad(item[3])),
-            Representation::RotationVector => {
-                from_rotation_vector([rad(item[0]), rad(item[1]), rad(item[2])])
-            }
+            Representation::Quaternion => Rotation::from_quaternion([a, b, c, d], self.opts.scalar_first),
+            Representation::Euler(seq) => from_euler(seq, [rad(a), rad(b), rad(c)]),
+            Representation::Matrix => from_matrix(item, self.opts.orthonormalize),
+            Representation::AxisAngle => from_axis_angle([a, b, c], rad(d)),
+            Representation::RotationVector => from_rotation_vector([rad(a), rad(b), rad(c)]),
         };
-        let r = match rotation {
-            Ok(r) => r,
+        let (values, locked) = match rotation {
+            Ok(r) => self.outputs(r),
             Err(error) if !self.opts.invalid_as_nan => return Err(BatchError { index, error }),
-            Err(_) => {
-                out.fill(f64::NAN);
-                if let Some(flags) = flags.as_deref_mut() {
-                    flags[index] = 0;
-                }
-                return Ok(());
-            }
+            Err(_) => ([f64::NAN; 9], false),
         };
-        let deg = |x: f64| x * self.from_radians;
-        let mut locked = false;
-        match self.to {
-            Representation::Quaternion => out.copy_from_slice(&r.to_quaternion(self.opts.scalar_first)),
-            Representation::Euler(seq) => {
-                let e = to_euler(r, seq);
-                out.copy_from_slice(&e.angles.map(deg));
-                locked = e.gimbal_lock;
-            }
-            Representation::Matrix => out.copy_from_slice(&to_matrix(r)),
-            Representation::AxisAngle => {
-                let aa = to_axis_angle(r);
-                out[..3].copy_from_slice(&aa.axis);
-                out[3] = deg(aa.angle);
-            }
-            Representation::RotationVector => out.copy_from_slice(&to_rotation_vector(r).map(deg)),
-        }
-        if let Some(flags) = flags.as_deref_mut() {
-            flags[index] = u8::from(locked);
+        write(output, at, &values[..so]);
+        if let Some(flag) = flag {
+            *flag = u8::from(locked);
         }
         Ok(())
+    }
+
+    /// `r` in the output representation (the first `stride` numbers), and
+    /// its gimbal-lock flag.
+    fn outputs(&self, r: Rotation) -> ([f64; 9], bool) {
+        let deg = |x: f64| x * self.from_radians;
+        let mut out = [0.0; 9];
+        let mut locked = false;
+        match self.to {
+            Representation::Quaternion => write(&mut out, 0, &r.to_quaternion(self.opts.scalar_first)),
+            Representation::Euler(seq) => {
+                let e = to_euler(r, seq);
+                write(&mut out, 0, &e.angles.map(deg));
+                locked = e.gimbal_lock;
+            }
+            Representation::Matrix => out = to_matrix(r),
+            Representation::AxisAngle => {
+                let aa = to_axis_angle(r);
+                let [x, y, z] = aa.axis;
+                write(&mut out, 0, &[x, y, z, deg(aa.angle)]);
+            }
+            Representation::RotationVector => write(&mut out, 0, &to_rotation_vector(r).map(deg)),
+        }
+        (out, locked)
     }
 }
 
@@ -593,16 +611,13 @@ pub fn apply_rotations(
     fits(output.len(), 3 * n, "out")?;
     let q_at = |i: usize| if nq == 1 { 0 } else { i };
     for i in 0..n {
-        let qi = &quaternions[4 * q_at(i)..4 * q_at(i) + 4];
-        let result =
-            Rotation::from_quaternion([qi[0], qi[1], qi[2], qi[3]], opts.scalar_first).and_then(|r| {
-                r.apply([vectors[3 * i], vectors[3 * i + 1], vectors[3 * i + 2]])
-                    .map_err(|_| Error::NonFinite { param: "vectors" })
-            });
+        let result = Rotation::from_quaternion(read(quaternions, 4 * q_at(i)), opts.scalar_first)
+            .map_err(|e| e.renamed("quaternions"))
+            .and_then(|r| r.apply(read(vectors, 3 * i)).map_err(|e| e.renamed("vectors")));
         match result {
-            Ok(v) => output[3 * i..3 * i + 3].copy_from_slice(&v),
+            Ok(v) => write(output, 3 * i, &v),
             Err(error) if !opts.invalid_as_nan => return Err(BatchError { index: i, error }),
-            Err(_) => output[3 * i..3 * i + 3].fill(f64::NAN),
+            Err(_) => write(output, 3 * i, &[f64::NAN; 3]),
         }
     }
     Ok(())
@@ -631,18 +646,14 @@ pub fn compose_rotations(
     fits(output.len(), 4 * n, "out")?;
     let quat = |data: &[f64], count: usize, i: usize, param: &'static str| {
         let j = if count == 1 { 0 } else { i };
-        Rotation::from_quaternion(
-            [data[4 * j], data[4 * j + 1], data[4 * j + 2], data[4 * j + 3]],
-            opts.scalar_first,
-        )
-        .map_err(|_| Error::ZeroNorm { param })
+        Rotation::from_quaternion(read(data, 4 * j), opts.scalar_first).map_err(|e| e.renamed(param))
     };
     for i in 0..n {
         let product = quat(a, na, i, "a").and_then(|ra| quat(b, nb, i, "b").map(|rb| ra.multiply(rb)));
         match product {
-            Ok(r) => output[4 * i..4 * i + 4].copy_from_slice(&r.to_quaternion(opts.scalar_first)),
+            Ok(r) => write(output, 4 * i, &r.to_quaternion(opts.scalar_first)),
             Err(error) if !opts.invalid_as_nan => return Err(BatchError { index: i, error }),
-            Err(_) => output[4 * i..4 * i + 4].fill(f64::NAN),
+            Err(_) => write(output, 4 * i, &[f64::NAN; 4]),
         }
     }
     Ok(())

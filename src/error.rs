@@ -66,6 +66,24 @@ impl Error {
     }
 }
 
+impl Error {
+    /// The same refusal about another parameter: a batch function reports
+    /// the single-rotation function's error under its own argument's name.
+    pub(crate) fn renamed(self, name: &'static str) -> Error {
+        let mut e = self;
+        match &mut e {
+            Error::NonFinite { param }
+            | Error::Overflow { param }
+            | Error::Length { param, .. }
+            | Error::ZeroNorm { param }
+            | Error::ZeroAxis { param }
+            | Error::InvalidSequence { param, .. }
+            | Error::NotRotation { param, .. } => *param = name,
+        }
+        e
+    }
+}
+
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {

@@ -215,7 +215,13 @@ fn reduce_large(x: f64) -> (u32, f64) {
     let point = (first as i32 + 191 - e) as usize;
     let word = |k: usize| TWO_OVER_PI.get(k).copied().unwrap_or(0);
     let (k, sh) = ((first - 1) / 64, (first - 1) % 64);
-    let at = |k: usize| if sh == 0 { word(k) } else { (word(k) << sh) | (word(k + 1) >> (64 - sh)) };
+    let at = |k: usize| {
+        if sh == 0 {
+            word(k)
+        } else {
+            (word(k) << sh) | (word(k + 1) >> (64 - sh))
+        }
+    };
     let (w0, w1, w2) = (u128::from(at(k)), u128::from(at(k + 1)), u128::from(at(k + 2)));
     // m · (w0, w1, w2): 256 bits as hi·2^128 + lo.
     let mut acc = m * w2;
@@ -394,7 +400,14 @@ mod tests {
             }
         }
         // Just past the limit, and the largest doubles.
-        for x in [SIN_COS_LIMIT * (1.0 + f64::EPSILON), 8.3e5, 1e6, 1e22, f64::MAX, -f64::MAX] {
+        for x in [
+            SIN_COS_LIMIT * (1.0 + f64::EPSILON),
+            8.3e5,
+            1e6,
+            1e22,
+            f64::MAX,
+            -f64::MAX,
+        ] {
             check(x);
         }
         println!("sin_cos_f64 beyond the kernel: worst {worst} ulp");

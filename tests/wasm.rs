@@ -32,7 +32,13 @@ fn refusal() -> (f64, f64, String, String, [f64; 4]) {
     // SAFETY: the text area holds the parameter then the reason.
     let text = unsafe { std::slice::from_raw_parts(rk_text(), p + r) };
     let utf8 = |b: &[u8]| String::from_utf8(b.to_vec()).unwrap();
-    (s[0], s[1], utf8(&text[..p]), utf8(&text[p..]), s[4..8].try_into().unwrap())
+    (
+        s[0],
+        s[1],
+        utf8(&text[..p]),
+        utf8(&text[p..]),
+        s[4..8].try_into().unwrap(),
+    )
 }
 
 fn parse(seq: &str) -> i32 {
@@ -60,7 +66,10 @@ fn seed_quaternion_to_zyx_degrees() {
     let zyx = parse("ZYX") as u32;
     assert_eq!(rk_to_euler(zyx, 1), 1, "gimbal lock");
     let a = &scratch()[..3];
-    assert!((a[0] - 45.078).abs() < 5e-4 && a[1] == 90.0 && a[2] == 0.0, "{a:?}");
+    assert!(
+        (a[0] - 45.078).abs() < 5e-4 && a[1] == 90.0 && a[2] == 0.0,
+        "{a:?}"
+    );
 }
 
 #[test]
@@ -86,7 +95,11 @@ fn products_and_vectors_use_two_operands() {
     assert_eq!(rk_equals(1e-12), 0);
     let s = scratch();
     let want = [0.5, 0.5, 0.5, 0.5];
-    assert!(s[..4].iter().zip(want).all(|(a, b)| (a - b).abs() <= 2.3e-16), "{:?}", &s[..4]);
+    assert!(
+        s[..4].iter().zip(want).all(|(a, b)| (a - b).abs() <= 2.3e-16),
+        "{:?}",
+        &s[..4]
+    );
     s[..7].copy_from_slice(&[0.0, 0.0, half, half, 1.0, 0.0, 0.0]);
     assert_eq!(rk_apply(), 0);
     assert!((s[1] - 1.0).abs() < 1e-15 && s[0].abs() < 1e-15, "{:?}", &s[..3]);
@@ -144,7 +157,10 @@ fn batch_buffers_convert_and_report_the_item() {
         let want = rotkit::to_euler(r, "ZYX".parse().unwrap()).angles;
         // SAFETY: output has 3n numbers.
         let got = unsafe { std::slice::from_raw_parts(output.add(3 * i), 3) };
-        assert!(got.iter().zip(want).all(|(a, b)| (a - b).abs() < 4e-15), "item {i}: {got:?} vs {want:?}");
+        assert!(
+            got.iter().zip(want).all(|(a, b)| (a - b).abs() < 4e-15),
+            "item {i}: {got:?} vs {want:?}"
+        );
     }
     // SAFETY: as above; one item.
     assert_eq!(unsafe { rk_convert_one(0, 0, 1, zyx, 0, input, output, lock) }, 0);

@@ -118,8 +118,13 @@ pub unsafe extern "C" fn rk_convert_one(
 ) -> i32 {
     let (from, to) = (representation(from, from_seq), representation(to, to_seq));
     // SAFETY: the caller's contract, with the strides of one item.
-    let (input, output, flag) =
-        unsafe { (view(input, from.stride()), view_mut(output, to.stride()), view_mut(lock, 1)) };
+    let (input, output, flag) = unsafe {
+        (
+            view(input, from.stride()),
+            view_mut(output, to.stride()),
+            view_mut(lock, 1),
+        )
+    };
     match batch::convert_one(from, to, input, output, options(bits)) {
         Ok(locked) => {
             flag.fill(u8::from(locked));

@@ -129,7 +129,11 @@ fn fail(error: &Error, item: Option<usize>) -> i32 {
             expected,
             multiple,
             ..
-        } => (1, "", [len as f64, expected as f64, f64::from(u8::from(multiple)), 0.0]),
+        } => (
+            1,
+            "",
+            [len as f64, expected as f64, f64::from(u8::from(multiple)), 0.0],
+        ),
         Error::Overflow { .. } => (2, "", [0.0; 4]),
         Error::ZeroNorm { .. } => (3, "", [0.0; 4]),
         Error::ZeroAxis { .. } => (4, "", [0.0; 4]),
