@@ -160,7 +160,7 @@ function rkSingle(conv) {
   };
 }
 
-/** The single-rotation API: a Rotation object per item, freed right away. */
+/** The single-rotation API: a Rotation object per item (plain JS objects: nothing to free). */
 const rkObjectLoops = {
   q2e(src, dst, n, t) {
     for (let i = 0; i < n; i++) {
@@ -168,7 +168,6 @@ const rkObjectLoops = {
       t[0] = src[s]; t[1] = src[s + 1]; t[2] = src[s + 2]; t[3] = src[s + 3];
       const r = Rotation.fromQuaternion(t);
       const a = r.toEuler('ZYX').angles;
-      r.free();
       dst[d] = a[0]; dst[d + 1] = a[1]; dst[d + 2] = a[2];
     }
   },
@@ -178,7 +177,6 @@ const rkObjectLoops = {
       t[0] = src[s]; t[1] = src[s + 1]; t[2] = src[s + 2];
       const r = Rotation.fromEuler('ZYX', t);
       const q = r.toQuaternion();
-      r.free();
       dst[d] = q[0]; dst[d + 1] = q[1]; dst[d + 2] = q[2]; dst[d + 3] = q[3];
     }
   },
@@ -188,7 +186,6 @@ const rkObjectLoops = {
       t[0] = src[s]; t[1] = src[s + 1]; t[2] = src[s + 2]; t[3] = src[s + 3];
       const r = Rotation.fromQuaternion(t);
       const m = r.toMatrix();
-      r.free();
       dst.set(m, d);
     }
   },
@@ -198,7 +195,6 @@ const rkObjectLoops = {
       for (let k = 0; k < 9; k++) t[k] = src[s + k];
       const r = Rotation.fromMatrix(t);
       const q = r.toQuaternion();
-      r.free();
       dst[d] = q[0]; dst[d + 1] = q[1]; dst[d + 2] = q[2]; dst[d + 3] = q[3];
     }
   },
@@ -456,7 +452,7 @@ export function contendersOf(conv) {
     { id: 'convert', name: 'rotkit convert(…, { out })', kind: 'rotkit', make: rkConvertOut(conv) },
     { id: 'convertAlloc', name: 'rotkit convert(…) new array', kind: 'rotkit', make: rkConvertAlloc(conv) },
     { id: 'single', name: 'rotkit single-call (capacity-1 Batch)', kind: 'rotkit', make: rkSingle(conv) },
-    { id: 'objects', name: 'rotkit Rotation objects', kind: 'rotkit', make: rkObjects(conv), fewer: 0.1 },
+    { id: 'objects', name: 'rotkit Rotation objects', kind: 'rotkit', make: rkObjects(conv) },
     { id: 'three', name: 'three.js 0.187', kind: 'peer', make: three(conv) },
   ];
   if (glLoops[conv]) list.push({ id: 'gl', name: 'gl-matrix 3.4.4', kind: 'peer', make: gl(conv) });
