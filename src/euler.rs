@@ -86,8 +86,13 @@ impl EulerSequence {
     /// assert!(EulerSequence::parse("seq", "XyZ").is_err());
     /// ```
     pub fn parse(param: &'static str, text: &str) -> Result<Self, Error> {
+        Self::parse_bytes(param, text.as_bytes())
+    }
+
+    /// [`EulerSequence::parse`] of UTF-8 bytes (which need not be valid
+    /// UTF-8: anything but the six ASCII letters is refused anyway).
+    pub(crate) fn parse_bytes(param: &'static str, bytes: &[u8]) -> Result<Self, Error> {
         let invalid = |reason| Error::InvalidSequence { param, reason };
-        let bytes = text.as_bytes();
         if bytes.len() != 3 {
             return Err(invalid("it must have exactly 3 letters"));
         }

@@ -235,9 +235,7 @@ pub extern "C" fn rk_text() -> *mut u8 {
 pub extern "C" fn rk_parse_sequence(len: usize) -> i32 {
     // SAFETY: as for `scratch`.
     let bytes = unsafe { &(&*TEXT.0.get())[..len.min(TEXT_LEN)] };
-    // Bytes that are not UTF-8 are no sequence either; parse says why.
-    let text = std::str::from_utf8(bytes).unwrap_or("\u{fffd}");
-    match EulerSequence::parse("seq", text) {
+    match EulerSequence::parse_bytes("seq", bytes) {
         Ok(seq) => seq.index() as i32,
         Err(e) => fail(&e, None),
     }
