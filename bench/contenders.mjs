@@ -161,6 +161,7 @@ function rkSingle(conv) {
 }
 
 /** The single-rotation API: a Rotation object per item (plain JS objects: nothing to free). */
+const m9 = new Float64Array(9);
 const rkObjectLoops = {
   q2e(src, dst, n, t) {
     for (let i = 0; i < n; i++) {
@@ -184,9 +185,10 @@ const rkObjectLoops = {
     for (let i = 0; i < n; i++) {
       const s = 4 * i, d = 9 * i;
       t[0] = src[s]; t[1] = src[s + 1]; t[2] = src[s + 2]; t[3] = src[s + 3];
-      const r = Rotation.fromQuaternion(t);
-      const m = r.toMatrix();
-      dst.set(m, d);
+      // toMatrix(out): a new 9-number Float64Array is a V8 off-heap
+      // allocation (about 0.7 µs); hot loops pass their own.
+      Rotation.fromQuaternion(t).toMatrix(m9);
+      dst.set(m9, d);
     }
   },
   m2q(src, dst, n, t) {

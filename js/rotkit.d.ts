@@ -320,9 +320,17 @@ export class Rotation {
      */
     toEuler(seq: string, opts?: { degrees?: boolean }): { angles: [number, number, number], gimbalLock: boolean };
     /**
-     * The rotation matrix for column vectors, 9 numbers row-major.
+     * The rotation matrix for column vectors, 9 numbers row-major: a new
+     * Float64Array, or written into `out` (9 numbers, returned). In a hot
+     * loop pass `out`: V8 allocates typed arrays over 64 bytes outside its
+     * heap, so a new 9-number Float64Array costs about 0.7 µs, filling
+     * `out` about 20 ns.
+     *
+     * Throws `TypeError` unless `out` is an array or typed array of 9.
+     *
+     * @example const m = new Float64Array(9); r.toMatrix(m);
      */
-    toMatrix(): Float64Array;
+    toMatrix<T extends Float64Array | Float32Array | number[] = Float64Array>(out?: T): T;
     /**
      * The canonical unit quaternion `[x, y, z, w]` (`[w, x, y, z]` with
      * `{ scalarFirst: true }`): w > 0, or where w = 0 the first non-zero

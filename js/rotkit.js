@@ -283,10 +283,15 @@ export class Rotation {
     return { angles: [s[0], s[1], s[2]], gimbalLock: lock === 1 };
   }
 
-  toMatrix() {
+  toMatrix(out) {
+    if (out !== undefined && !(isList(out) && out.length === 9)) {
+      throw new TypeError(`out must be an array or typed array of 9 numbers, got ${isList(out) ? `${out.length} items` : typeName(out)}`);
+    }
     const s = Rotation.#put(this, 'this', 0);
     wasm.rk_to_matrix();
-    return s.slice(0, 9);
+    if (out === undefined) return s.slice(0, 9);
+    for (let i = 0; i < 9; i++) out[i] = s[i];
+    return out;
   }
 
   toAxisAngle(opts) {

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Installs what building and testing rotkit needs, and only what is missing,
-# so a second run takes about a second. `--browser` also makes sure Debian's
-# Chromium is there for the browser tests.
+# so a second run takes about a second. Building needs the wasm target and
+# the npm devDependencies (wasm-opt, the minifier); `--test` adds what only
+# the tests need: wasm-pack and the wasm-bindgen CLI, which run the Rust
+# tests inside wasm (wasm-bindgen-test), and Debian's Chromium for the
+# browser tests.
 #
 # Facts about this kind of machine that shape it: the npm `wasm-pack` package
 # downloads a binary from GitHub and fails, so wasm-pack comes from crates.io;
@@ -20,20 +23,26 @@ if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   rustup target add wasm32-unknown-unknown
 fi
 
-if ! command -v wasm-pack >/dev/null 2>&1; then
+testing=false
+if [ "${1:-}" = "--test" ]; then testing=true; fi
+
+if $testing && ! command -v wasm-pack >/dev/null 2>&1; then
   say "installing wasm-pack from crates.io (a few minutes, once)"
   cargo install wasm-pack
 fi
 
-# The version of the wasm-bindgen crate that Cargo.lock pins.
-bindgen_version=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock)
-if [ -z "$bindgen_version" ]; then
-  say "Cargo.lock names no wasm-bindgen version" >&2
-  exit 1
-fi
-if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$bindgen_version" ]; then
-  say "installing wasm-bindgen-cli $bindgen_version (a few minutes, once)"
-  cargo install wasm-bindgen-cli --version "=$bindgen_version" --force
+if $testing; then
+  # The version of the wasm-bindgen crate that Cargo.lock pins (through
+  # wasm-bindgen-test).
+  bindgen_version=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock)
+  if [ -z "$bindgen_version" ]; then
+    say "Cargo.lock names no wasm-bindgen version" >&2
+    exit 1
+  fi
+  if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$bindgen_version" ]; then
+    say "installing wasm-bindgen-cli $bindgen_version (a few minutes, once)"
+    cargo install wasm-bindgen-cli --version "=$bindgen_version" --force
+  fi
 fi
 
 # npm dependencies: reinstall only when package-lock.json changed since the
@@ -43,7 +52,7 @@ if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modu
   npm ci --no-audit --no-fund
 fi
 
-if [ "${1:-}" = "--browser" ] && [ ! -x /usr/bin/chromium ]; then
+if $testing && [ ! -x /usr/bin/chromium ]; then
   say "installing Debian's chromium for the browser tests"
   if [ "$(id -u)" = 0 ]; then sudo=""; else sudo="sudo"; fi
   $sudo apt-get update -qq

@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Copy the built page (www/, with www/pkg from wasm-pack and www/vendor from vendor.mjs)
+// Copy the built page (www/, with www/pkg from scripts/build.sh and www/vendor from vendor.mjs)
 // into dist/ as plain static files. Every path in the page is relative, so dist/ works
 // from any sub-path of any static host, and from `python3 -m http.server`.
 import fs from 'node:fs';

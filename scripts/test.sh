@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every test rotkit has, in the order a failure is cheapest to find: the pure
-# Rust core natively (and its docs), the binding inside wasm, the built
+# Rust core natively (and its docs), the wasm exports inside wasm, the built
 # package from Node, the packed package in fresh projects (Node, TypeScript,
 # Vite, plain HTML), then the calculator page in headless Chromium.
 # Run it as `npm test`, which bootstraps first and puts wasm-opt on PATH.
@@ -15,7 +15,7 @@ cargo test --quiet
 step "cargo doc: the Rust API documentation builds without warnings"
 RUSTDOCFLAGS="-D warnings" cargo doc --quiet --no-deps
 
-step "wasm-pack test --node: the JavaScript binding inside wasm"
+step "wasm-pack test --node: the wasm exports and the SIMD batch path inside wasm"
 wasm-pack test --node
 
 step "build: the npm package (pkg/) and the calculator (www/)"

@@ -120,6 +120,20 @@ test('returned arrays are copies (mutating them does not change the rotation)', 
   assert.notEqual(r.toMatrix()[0], 42);
 });
 
+test('toMatrix(out) fills out (any array or typed array of 9) with the same numbers and returns it', () => {
+  const r = Rotation.fromEuler('zxz', [0.3, 1.1, -2.2]);
+  const want = Array.from(r.toMatrix());
+  for (const out of [new Float64Array(9), new Array(9).fill(0)]) {
+    assert.equal(r.toMatrix(out), out);
+    assert.deepEqual(Array.from(out), want);
+  }
+  const f32 = r.toMatrix(new Float32Array(9));
+  assert.deepEqual(Array.from(f32), Array.from(Float32Array.from(want)));
+  for (const bad of [new Float64Array(8), [], {}, null, 'm', new Float64Array(16)]) {
+    assert.throws(() => r.toMatrix(bad), (e) => e instanceof TypeError && /^out must be/.test(e.message), String(bad));
+  }
+});
+
 test('multiply is this·other: other is applied first', () => {
   const a = Rotation.fromAxisAngle([0, 0, 1], PI / 2); // 90° about z
   const b = Rotation.fromAxisAngle([1, 0, 0], PI / 2); // 90° about x
