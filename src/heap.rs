@@ -5,7 +5,7 @@
 //! stack), so the buffers JavaScript asks for through `rk_alloc` are the
 //! whole heap: a few long-lived `Batch` buffers and one short-lived buffer
 //! per `convert` call. For that, a list walk is as fast as any allocator,
-//! and it is about 600 bytes of wasm where std's dlmalloc is 7 KB.
+//! and it is about 800 bytes of wasm where std's dlmalloc is 7 KB.
 //!
 //! Memory comes from `grow(pages)` (wasm's `memory.grow`), which returns
 //! the byte address of new pages or `None`. Blocks are 8-aligned, with an

@@ -61,8 +61,8 @@ unsafe impl<T> Sync for Shared<T> {}
 static SCRATCH: Shared<[f64; SCRATCH_LEN]> = Shared(UnsafeCell::new([0.0; SCRATCH_LEN]));
 static TEXT: Shared<[u8; TEXT_LEN]> = Shared(UnsafeCell::new([0; TEXT_LEN]));
 /// The batch buffers' heap, on pages of its own from `memory.grow`; also
-/// the global allocator, for whatever else allocates (a panic's message),
-/// so that std's dlmalloc (7 KB) is not linked.
+/// the global allocator (nothing else in rotkit allocates today), so that
+/// std's dlmalloc (7 KB) is not linked.
 static HEAP: Shared<Heap<Grow>> = Shared(UnsafeCell::new(Heap::new(grow)));
 
 type Grow = fn(usize) -> Option<usize>;
