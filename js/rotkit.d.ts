@@ -10,9 +10,10 @@
  * rotation at a time in a hot loop.
  *
  * `input`, `output` and `gimbalLock` are views on wasm memory: get them
- * again after anything that may allocate in wasm (creating rotkit objects,
- * other conversions), because growing the memory detaches old views (they
- * then have length 0). Call `free()` when done; a FinalizationRegistry
+ * again after anything that allocates in wasm (creating another `Batch`,
+ * a `convert`, `applyRotations` or `composeRotations` call), because
+ * growing the memory detaches old views (they then have length 0).
+ * `Rotation` and `Quaternion` objects allocate nothing in wasm. Call `free()` when done; a FinalizationRegistry
  * frees a forgotten batch eventually.
  *
  * @example
