@@ -17,8 +17,12 @@ cd "$(dirname "$0")/.."
 wasm() {
   cargo build --quiet --release --lib --target wasm32-unknown-unknown
   mkdir -p target/js
-  wasm-opt -O3 --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
-    --enable-mutable-globals --enable-multivalue --strip-debug --strip-producers \
+  # --converge repeats the passes while they still shrink the module;
+  # --low-memory-unused lets it fold small constant addresses into loads
+  # (Rust's stack grows down from 1 MiB and never reaches the first 1 KB).
+  wasm-opt -O3 --converge --low-memory-unused --enable-simd --enable-bulk-memory \
+    --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals --enable-multivalue \
+    --strip-debug --strip-producers \
     target/wasm32-unknown-unknown/release/rotkit.wasm -o target/js/rotkit_bg.wasm
 }
 

@@ -31,7 +31,9 @@ use crate::error::Error;
 use crate::euler::{elementals_product, quaternion_to_euler, EulerSequence, Plan};
 use crate::kernels::{self, SIN_COS_LIMIT};
 use crate::lanes::{build, each, from_scalar_first, to_scalar_last, Lanes};
-use crate::matrix::quaternion_to_matrix;
+use crate::matrix::{
+    newton_polar, orthonormality, quaternion_to_matrix, NEWTON_LIMIT, ORTHONORMAL_TO_ROUNDING,
+};
 use crate::quaternion::{norm3_lanes, unit_lanes};
 use crate::rotation::Rotation;
 use crate::{
@@ -289,22 +291,30 @@ fn decode_quaternion(a: [Lane; 4], scalar_first: bool, unit: bool) -> ([Lane; 4]
     (if unit { unit_lanes(q) } else { q }, ok)
 }
 
-/// Shepperd's method on matrices that are orthonormal to rounding
-/// (‖MᵀM − I‖_F ≤ 8ε, det > 0: the exact path would not project them
-/// either), without branches: all four candidate columns are formed and the
-/// one for the largest of 4w², 4x², 4y², 4z² is selected.
+/// Shepperd's method, without branches (all four candidate columns are
+/// formed and the one for the largest of 4w², 4x², 4y², 4z² is selected),
+/// on matrices that are orthonormal to rounding, or after three Newton
+/// steps on nearly orthonormal ones (float32 data): the choices
+/// [`from_matrix`] makes, decided the same way. Farther matrices take the
+/// exact path.
 #[inline(always)]
 fn decode_matrix(m: [Lane; 9]) -> ([Lane; 4], Lane) {
-    let [r11, r12, r13, r21, r22, r23, r31, r32, r33] = m;
     let one = Lane::splat(1.0);
-    // MᵀM − I, column dot products.
-    let dot = |a: usize, b: usize| m[a] * m[b] + m[a + 3] * m[b + 3] + m[a + 6] * m[b + 6];
-    let (d11, d22, d33) = (dot(0, 0) - one, dot(1, 1) - one, dot(2, 2) - one);
-    let (d12, d13, d23) = (dot(0, 1), dot(0, 2), dot(1, 2));
-    let error2 = d11 * d11 + d22 * d22 + d33 * d33 + Lane::splat(2.0) * (d12 * d12 + d13 * d13 + d23 * d23);
-    let det = r11 * (r22 * r33 - r23 * r32) - r12 * (r21 * r33 - r23 * r31) + r13 * (r21 * r32 - r22 * r31);
-    let tol = 8.0 * f64::EPSILON;
-    let ok = Lane::and(error2.le(Lane::splat(tol * tol)), Lane::splat(0.0).lt(det));
+    let (error2, det) = orthonormality(&m);
+    let positive = Lane::splat(0.0).lt(det);
+    let limit = |t: f64| Lane::and(error2.le(Lane::splat(t * t)), positive);
+    let (exact, near) = (limit(ORTHONORMAL_TO_ROUNDING), limit(NEWTON_LIMIT));
+    // Most data is orthonormal to rounding: only a pair with a nearly
+    // orthonormal matrix in it pays for the Newton steps.
+    let rounding = Lane::splat(ORTHONORMAL_TO_ROUNDING * ORTHONORMAL_TO_ROUNDING);
+    let m = if Lane::any(Lane::and(near, rounding.lt(error2))) {
+        let projected = newton_polar(m);
+        build(|k| Lane::select(exact, m[k], projected[k]))
+    } else {
+        m
+    };
+    let [r11, r12, r13, r21, r22, r23, r31, r32, r33] = m;
+    let ok = near;
     let t = [
         one + r11 + r22 + r33,
         one + r11 - r22 - r33,

@@ -20,7 +20,7 @@
 use crate::axis_angle::{from_axis_angle, AxisAngle};
 use crate::error::{ensure_finite, Error};
 use crate::euler::{euler_product, EulerSequence};
-use crate::kernels::{atan2, sin_cos_f64};
+use crate::kernels::{atan2_f64, sin_cos_f64};
 use crate::matrix::{from_matrix, to_matrix, transpose};
 use crate::quaternion::{unit3_lanes, Quaternion};
 use crate::rotation::Rotation;
@@ -139,7 +139,7 @@ pub fn quaternion_to_axis_angle(q: [f64; 4]) -> Result<AxisAngle, Error> {
     let axis = if s == 0.0 { [1.0, 0.0, 0.0] } else { dir };
     Ok(AxisAngle {
         axis,
-        angle: 2.0 * atan2(s, q.scalar()),
+        angle: 2.0 * atan2_f64(s, q.scalar()),
     })
 }
 

@@ -149,6 +149,14 @@ pub(crate) fn sin_cos<L: Lanes>(x: L) -> (L, L) {
     (L::select(sin_neg, -s, s), L::select(cos_neg, -c, c))
 }
 
+/// [`atan2`] on one f64, not inlined: for the single-rotation functions
+/// off the hot paths (angles between rotations, slerp, logarithms), so
+/// the wasm holds one copy of the kernel for all of them.
+#[inline(never)]
+pub(crate) fn atan2_f64(y: f64, x: f64) -> f64 {
+    atan2(y, x)
+}
+
 /// `(sin x, cos x)` for one f64 of any size: the kernel where its
 /// reduction is exact, a Payne–Hanek reduction ([`reduce_large`]) beyond;
 /// NaNs for NaN and ±∞.

@@ -19,6 +19,64 @@ use crate::rotation::Rotation;
 /// positive determinant.
 pub const ORTHONORMALITY_TOLERANCE: f64 = 1e-2;
 
+/// Up to this `‖MᵀM − I‖_F` a matrix counts as orthonormal to rounding and
+/// is used as it is: projecting it would only move it by rounding errors.
+pub(crate) const ORTHONORMAL_TO_ROUNDING: f64 = 8.0 * f64::EPSILON;
+
+/// Up to this `‖MᵀM − I‖_F` (a float32 matrix is about 1e-7 off) three
+/// plain Newton steps reach the nearest rotation: each squares the distance
+/// of every singular value from 1 (5e-4 → 1.3e-7 → 8e-15 → rounding).
+/// Farther matrices take Higham's scaled iteration ([`nearest_rotation`]).
+pub(crate) const NEWTON_LIMIT: f64 = 1e-3;
+
+/// `‖MᵀM − I‖²_F` and `det M` of a row-major matrix, in plain arithmetic:
+/// how [`from_matrix`] and the batch decide, identically, which matrices
+/// are orthonormal to rounding or near enough for [`newton_polar`]. (For
+/// the tolerance and the messages, [`measure`] computes both safely at any
+/// scale.)
+#[inline(always)]
+pub(crate) fn orthonormality<L: Lanes>(m: &[L; 9]) -> (L, L) {
+    let one = L::splat(1.0);
+    // MᵀM − I, column dot products.
+    let dot = |a: usize, b: usize| m[a] * m[b] + m[a + 3] * m[b + 3] + m[a + 6] * m[b + 6];
+    let (d11, d22, d33) = (dot(0, 0) - one, dot(1, 1) - one, dot(2, 2) - one);
+    let (d12, d13, d23) = (dot(0, 1), dot(0, 2), dot(1, 2));
+    let error2 = d11 * d11 + d22 * d22 + d33 * d33 + L::splat(2.0) * (d12 * d12 + d13 * d13 + d23 * d23);
+    let [r11, r12, r13, r21, r22, r23, r31, r32, r33] = *m;
+    let det = r11 * (r22 * r33 - r23 * r32) - r12 * (r21 * r33 - r23 * r31) + r13 * (r21 * r32 - r22 * r31);
+    (error2, det)
+}
+
+/// The nearest rotation of a row-major matrix within [`NEWTON_LIMIT`] of
+/// orthonormal with positive determinant: three Newton steps
+/// `X ← (X + X⁻ᵀ)/2` (the polar iteration unscaled, which near the answer
+/// converges as fast as Higham's scaled one), `X⁻ᵀ = cof(X)/det X`.
+#[inline(always)]
+pub(crate) fn newton_polar<L: Lanes>(m: [L; 9]) -> [L; 9] {
+    newton_step(newton_step(newton_step(m)))
+}
+
+/// One step of [`newton_polar`]; not inlined, to keep the wasm small.
+#[inline(never)]
+fn newton_step<L: Lanes>(x: [L; 9]) -> [L; 9] {
+    let half = L::splat(0.5);
+    let [a, b, c, d, e, f, g, h, i] = x;
+    // Cofactor rows: the cross products of the other two rows.
+    let cof = [
+        e * i - f * h,
+        f * g - d * i,
+        d * h - e * g,
+        h * c - i * b,
+        i * a - g * c,
+        g * b - h * a,
+        b * f - c * e,
+        c * d - a * f,
+        a * e - b * d,
+    ];
+    let k = half / (a * cof[0] + b * cof[1] + c * cof[2]);
+    std::array::from_fn(|j| half * x[j] + k * cof[j])
+}
+
 /// Row-major 9 numbers → glam matrix (glam stores columns).
 fn from_row_major(m: [f64; 9]) -> DMat3 {
     DMat3::from_cols_array(&m).transpose()
@@ -133,9 +191,13 @@ pub fn from_matrix(m: [f64; 9], orthonormalize: bool) -> Result<Rotation, Error>
         return Err(refuse);
     }
     // Exactly orthonormal input (to rounding) needs no projection, and
-    // skipping it keeps such matrices to the last bit.
-    let rotation = if orthonormality_error <= 8.0 * f64::EPSILON {
+    // skipping it keeps such matrices to the last bit; nearly orthonormal
+    // input needs three Newton steps. Decided as the batch decides.
+    let (error2, det) = orthonormality(&m);
+    let rotation = if error2 <= ORTHONORMAL_TO_ROUNDING * ORTHONORMAL_TO_ROUNDING && det > 0.0 {
         mm
+    } else if error2 <= NEWTON_LIMIT * NEWTON_LIMIT && det > 0.0 {
+        from_row_major(newton_polar(m))
     } else {
         nearest_rotation(mm).ok_or(refuse)?
     };
@@ -326,6 +388,42 @@ pub(crate) fn transpose(m: [f64; 9]) -> [f64; 9] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn newton_steps_reach_the_nearest_rotation_up_to_their_limit() {
+        // Rotations disturbed by up to `d` per entry, from rounding noise
+        // to float32 data to the limit: three Newton steps give Higham's
+        // converged polar factor, to rounding.
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut uniform = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let mut worst: f64 = 0.0;
+        for d in [1e-15, 1e-12, 1e-9, 6e-8, 1e-6, 1e-5, 1.5e-4] {
+            for _ in 0..2000 {
+                let q = [uniform(), uniform(), uniform(), uniform()];
+                let r = to_matrix(Rotation::from_quaternion(q, false).unwrap());
+                let m = r.map(|v| v + d * uniform());
+                let (error2, det) = orthonormality(&m);
+                if !(error2 <= NEWTON_LIMIT * NEWTON_LIMIT && det > 0.0) {
+                    continue;
+                }
+                let newton = from_row_major(newton_polar(m));
+                let higham = nearest_rotation(from_row_major(m)).unwrap();
+                let diff = frobenius(newton - higham);
+                let orth = frobenius(newton.transpose() * newton - DMat3::IDENTITY);
+                assert!(
+                    diff <= 4.0 * f64::EPSILON && orth <= 4.0 * f64::EPSILON,
+                    "d {d}: {diff:e} {orth:e}"
+                );
+                worst = worst.max(diff);
+            }
+        }
+        println!("Newton vs Higham: worst {worst:e}");
+    }
 
     #[test]
     fn determinant_keeps_sign_and_value_at_any_scale() {

@@ -140,7 +140,7 @@ impl Quaternion {
                 [0.0; 3]
             }
         } else {
-            dir.map(|d| d * kernels::atan2(s, self.0.w))
+            dir.map(|d| d * kernels::atan2_f64(s, self.0.w))
         };
         Ok(Self::new(v[0], v[1], v[2], ln_norm))
     }

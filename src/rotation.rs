@@ -108,7 +108,7 @@ impl Rotation {
     /// `2·acos(w)` formula loses half the digits near 0).
     pub fn angle_to(self, other: Rotation) -> f64 {
         let d = self.q.conjugate().mul_quat(other.q);
-        2.0 * kernels::atan2(norm3(DVec3::new(d.x, d.y, d.z)), d.w.abs())
+        2.0 * kernels::atan2_f64(norm3(DVec3::new(d.x, d.y, d.z)), d.w.abs())
     }
 
     /// The rotation a fraction `t` of the way from `self` to `other` along
@@ -129,7 +129,7 @@ impl Rotation {
         if s == 0.0 {
             return Ok(self);
         }
-        let half = kernels::atan2(s, d.w) * t;
+        let half = kernels::atan2_f64(s, d.w) * t;
         if !half.is_finite() {
             return Err(Error::Overflow { param: "t" });
         }
