@@ -176,6 +176,19 @@ pub fn analyze_matrix(m: [f64; 9]) -> Result<MatrixAnalysis, Error> {
 pub fn from_matrix(m: [f64; 9], orthonormalize: bool) -> Result<Rotation, Error> {
     ensure_finite("m", &m)?;
     let mm = from_row_major(m);
+    // Exactly orthonormal input (to rounding) needs no projection, and
+    // skipping it keeps such matrices to the last bit; nearly orthonormal
+    // input needs three Newton steps. Decided as the batch decides. Such
+    // a matrix has entries of order 1, so these plain sums are accurate
+    // and it is a rotation whatever `orthonormalize` says: the careful
+    // measures below are for the others.
+    let (error2, det) = orthonormality(&m);
+    if det > 0.0 && error2 <= ORTHONORMAL_TO_ROUNDING * ORTHONORMAL_TO_ROUNDING {
+        return shepperd(mm);
+    }
+    if det > 0.0 && error2 <= NEWTON_LIMIT * NEWTON_LIMIT {
+        return shepperd(from_row_major(newton_polar(m)));
+    }
     let Measures {
         positive,
         determinant,
@@ -190,18 +203,7 @@ pub fn from_matrix(m: [f64; 9], orthonormalize: bool) -> Result<Rotation, Error>
     if !positive || (!orthonormalize && orthonormality_error > ORTHONORMALITY_TOLERANCE) {
         return Err(refuse);
     }
-    // Exactly orthonormal input (to rounding) needs no projection, and
-    // skipping it keeps such matrices to the last bit; nearly orthonormal
-    // input needs three Newton steps. Decided as the batch decides.
-    let (error2, det) = orthonormality(&m);
-    let rotation = if error2 <= ORTHONORMAL_TO_ROUNDING * ORTHONORMAL_TO_ROUNDING && det > 0.0 {
-        mm
-    } else if error2 <= NEWTON_LIMIT * NEWTON_LIMIT && det > 0.0 {
-        from_row_major(newton_polar(m))
-    } else {
-        nearest_rotation(mm).ok_or(refuse)?
-    };
-    shepperd(rotation)
+    shepperd(nearest_rotation(mm).ok_or(refuse)?)
 }
 
 /// The largest absolute entry.
