@@ -36,7 +36,7 @@ try {
   console.error('bench: cannot load rotkit (pkg/), three or gl-matrix:', err);
   process.exit(1);
 }
-const { CONVERSIONS, contendersOf, glOrder, glFromEuler, rotkit } = mod;
+const { CONVERSIONS, contendersOf, factories, glOrder, glFromEuler, rotkit } = mod;
 const { accuracy } = await import('./accuracy.mjs');
 
 // ------------------------------------------------------------ environment ---
@@ -229,6 +229,27 @@ const overhead = {};
     overhead.q2qBatch = perItem(() => bq.run(N));
     overhead.q2qPlain = perItem(plainNormalize);
     bq.free();
+    // Matrix → quaternion on float32 data (motion capture, IMU logs): the
+    // same matrices rounded to float32, about 1e-7 from orthonormal, which
+    // rotkit projects to the nearest rotation first; three.js on the same.
+    // Rounds interleaved, as in the main tables.
+    const m32 = Float64Array.from(Float32Array.from(inputs.m2q));
+    const bm = new Batch(N, { from: 'matrix', to: 'quaternion' });
+    bm.input.set(m32);
+    const t3 = factories.three('m2q')(N);
+    t3.load(m32);
+    const [tb, tt] = [[], []];
+    for (let r = -2; r < ROUNDS; r++) {
+      for (const [f, ts] of [[() => bm.run(N), tb], [() => t3.exec(N), tt]]) {
+        const t0 = performance.now();
+        f();
+        if (r >= 0) ts.push(performance.now() - t0);
+      }
+    }
+    overhead.m32Batch = (median(tb) * 1e6) / N;
+    overhead.m32Three = (median(tt) * 1e6) / N;
+    bm.free();
+    t3.free();
   } catch (err) {
     overhead.error = String(err);
   }
@@ -409,7 +430,7 @@ ${mdTable(['goal', 'zero-copy Batch', 'convert({ out })', 'verdict'], goals, [':
 
 ${mdTable(whereHead, where)}
 
-Per-call costs of a capacity-1 quaternion → ZYX Batch (JS loop of 1e6 calls, median of 7): the \`capacity\` getter (a bare JS → wasm call) ${fx(overhead.capacity, 1)} ns, \`run(0)\` ${fx(overhead.run0, 1)} ns, \`run(1)\` ${fx(overhead.run1, 1)} ns, \`runOne()\` ${fx(overhead.runOne, 1)} ns, the \`input\` getter (creates a view) ${fx(overhead.getter, 1)} ns. The batch pipeline with no conversion in it, a quaternion → quaternion \`Batch.run\` (checks, normalization, canonical sign): ${fx(overhead.q2qBatch, 1)} ns per item, against ${fx(overhead.q2qPlain, 1)} ns for a plain-JS normalize loop.${overhead.error ? ` (Diagnostics error: ${overhead.error})` : ''}
+Per-call costs of a capacity-1 quaternion → ZYX Batch (JS loop of 1e6 calls, median of 7): the \`capacity\` getter (a bare JS → wasm call) ${fx(overhead.capacity, 1)} ns, \`run(0)\` ${fx(overhead.run0, 1)} ns, \`run(1)\` ${fx(overhead.run1, 1)} ns, \`runOne()\` ${fx(overhead.runOne, 1)} ns, the \`input\` getter (creates a view) ${fx(overhead.getter, 1)} ns. The batch pipeline with no conversion in it, a quaternion → quaternion \`Batch.run\` (checks, normalization, canonical sign): ${fx(overhead.q2qBatch, 1)} ns per item, against ${fx(overhead.q2qPlain, 1)} ns for a plain-JS normalize loop. Matrix → quaternion on the same matrices rounded to float32 (about 1e-7 from orthonormal, projected to the nearest rotation first; ${ROUNDS} interleaved rounds, medians): rotkit \`Batch.run\` ${fx(1e3 / overhead.m32Batch, 2)} Mops/s, three.js ${fx(1e3 / overhead.m32Three, 2)} Mops/s.${overhead.error ? ` (Diagnostics error: ${overhead.error})` : ''}
 
 ## Accuracy (same run)
 
@@ -447,6 +468,7 @@ log();
 log(textTable(whereHead, where));
 log(`capacity-1 Batch per call: capacity getter ${fx(overhead.capacity, 1)} ns, run(0) ${fx(overhead.run0, 1)} ns, run(1) ${fx(overhead.run1, 1)} ns, runOne() ${fx(overhead.runOne, 1)} ns, input getter ${fx(overhead.getter, 1)} ns`);
 log(`quaternion → quaternion Batch.run ${fx(overhead.q2qBatch, 1)} ns/item; plain-JS normalize ${fx(overhead.q2qPlain, 1)} ns/item`);
+log(`float32-rounded matrices → quaternion: rotkit Batch.run ${fx(1e3 / overhead.m32Batch, 2)} Mops/s, three.js ${fx(1e3 / overhead.m32Three, 2)} Mops/s`);
 log();
 log('round trip q → ZYX → q (rad)');
 log(textTable(accHead, accRows));
