@@ -169,8 +169,14 @@ const sequenceCodes = new Map();
 /** The sequence being parsed, for the core's refusal of it. */
 let lastSequence = '';
 
+/** The last sequence looked up and its code: most code uses one sequence.
+ * (Starts as an object no argument can be identical to.) */
+let recentSequence = {};
+let recentCode = -1;
+
 /** The core's code for the Euler sequence `seq`, parsed by the core. */
 function sequence(seq, param = 'seq') {
+  if (seq === recentSequence) return recentCode;
   if (typeof seq !== 'string') throw new TypeError(`${param} must be a string, got ${typeName(seq)}`);
   let code = sequenceCodes.get(seq);
   if (code === undefined) {
@@ -180,6 +186,8 @@ function sequence(seq, param = 'seq') {
     code = ok(wasm.rk_parse_sequence(encoder.encodeInto(seq, text).written));
     sequenceCodes.set(seq, code);
   }
+  recentSequence = seq;
+  recentCode = code;
   return code;
 }
 

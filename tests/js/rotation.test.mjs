@@ -300,3 +300,16 @@ test('objects can be freed; other objects keep working', () => {
   // many short-lived objects
   for (let i = 0; i < 10000; i++) Rotation.fromAxisAngle(randomUnit(mulberry32(i)), 0.1).free();
 });
+
+test('sequence lookups are cached without letting a bad sequence through after a good one', () => {
+  const r = Rotation.fromEuler('ZYX', [0.1, 0.2, 0.3]);
+  for (const bad of ['', 'XyZ', 'ZYZY']) {
+    r.toEuler('ZYX');
+    assert.throws(() => r.toEuler(bad), RangeError, JSON.stringify(bad));
+  }
+  for (const bad of [null, undefined, {}]) {
+    r.toEuler('ZYX');
+    assert.throws(() => r.toEuler(bad), TypeError, String(bad));
+  }
+  assert.deepEqual(r.toEuler('ZYX').angles.map((a) => Number(a.toFixed(12))), [0.1, 0.2, 0.3]);
+});
