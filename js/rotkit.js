@@ -781,7 +781,6 @@ const batchBuffers =
 
 export class Batch {
   #ptr = 0;
-  #bytes = 0;
   #capacity = 0;
   #from;
   #fromSeq;
@@ -800,8 +799,7 @@ export class Batch {
     [this.#from, this.#fromSeq, this.#to, this.#toSeq, this.#bits] = conversion(opts);
     const si = STRIDES[this.#from];
     const so = STRIDES[this.#to];
-    this.#bytes = 8 * capacity * (si + so) + capacity;
-    this.#ptr = allocate(this.#bytes, `Batch(${capacity})`);
+    this.#ptr = allocate(8 * capacity * (si + so) + capacity, `Batch(${capacity})`);
     this.#out = this.#ptr + 8 * capacity * si;
     this.#lock = this.#out + 8 * capacity * so;
     this.#capacity = capacity;
