@@ -54,6 +54,18 @@ pub enum Error {
 impl Error {
     /// The name of the argument that was refused.
     pub fn param(&self) -> &'static str {
+        let mut copy = *self;
+        *copy.param_mut()
+    }
+
+    /// The same refusal about another parameter: a batch function reports
+    /// the single-rotation function's error under its own argument's name.
+    pub(crate) fn renamed(mut self, name: &'static str) -> Error {
+        *self.param_mut() = name;
+        self
+    }
+
+    fn param_mut(&mut self) -> &mut &'static str {
         match self {
             Error::NonFinite { param }
             | Error::Overflow { param }
@@ -63,24 +75,6 @@ impl Error {
             | Error::InvalidSequence { param, .. }
             | Error::NotRotation { param, .. } => param,
         }
-    }
-}
-
-impl Error {
-    /// The same refusal about another parameter: a batch function reports
-    /// the single-rotation function's error under its own argument's name.
-    pub(crate) fn renamed(self, name: &'static str) -> Error {
-        let mut e = self;
-        match &mut e {
-            Error::NonFinite { param }
-            | Error::Overflow { param }
-            | Error::Length { param, .. }
-            | Error::ZeroNorm { param }
-            | Error::ZeroAxis { param }
-            | Error::InvalidSequence { param, .. }
-            | Error::NotRotation { param, .. } => *param = name,
-        }
-        e
     }
 }
 
