@@ -55,7 +55,7 @@ impl Error {
     /// The name of the argument that was refused.
     pub fn param(&self) -> &'static str {
         let mut copy = *self;
-        *copy.param_mut()
+        copy.param_mut()
     }
 
     /// The same refusal about another parameter: a batch function reports
