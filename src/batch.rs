@@ -276,7 +276,13 @@ where
 /// 1 where every value is finite and `ok` holds, else 0.
 #[inline(always)]
 fn valid(values: &[Lane], ok: <Lane as Lanes>::Mask) -> Lane {
-    Lane::select(Lane::and(finite(values), ok), Lane::splat(1.0), Lane::splat(0.0))
+    accepted(Lane::and(finite(values), ok))
+}
+
+/// 1 where `ok` holds, else 0: for checks that already fail on NaN and ±∞.
+#[inline(always)]
+fn accepted(ok: <Lane as Lanes>::Mask) -> Lane {
+    Lane::select(ok, Lane::splat(1.0), Lane::splat(0.0))
 }
 
 #[inline(always)]
@@ -344,7 +350,8 @@ fn decode_matrix(m: [Lane; 9]) -> ([Lane; 4], Lane) {
             ),
         )
     });
-    (unit_lanes(q), valid(&m, ok))
+    // `ok` bounds ‖MᵀM − I‖, which is NaN or ∞ unless every entry is finite.
+    (unit_lanes(q), accepted(ok))
 }
 
 #[inline(always)]
@@ -364,7 +371,8 @@ fn decode_euler(plan: &Plan, a: [Lane; 3], to_radians: f64) -> ([Lane; 4], Lane)
         kernels::sin_cos(h[1]),
         kernels::sin_cos(h[2]),
     ];
-    (unit_lanes(elementals_product(plan, sc)), valid(&h, small))
+    // `small` bounds every angle, so it fails on NaN and ±∞.
+    (unit_lanes(elementals_product(plan, sc)), accepted(small))
 }
 
 #[inline(always)]
