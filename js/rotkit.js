@@ -703,6 +703,16 @@ function allocate(bytes, what) {
  * Float64Array. A refused item is reported as `${prefix} item i`.
  */
 function withBuffers(inputs, outLen, out, lock, prefix, call) {
+  // Views on rotkit's own memory (a Batch's input or output) would be
+  // detached if the allocation below grows it: inputs are copied first,
+  // and outputs there are refused.
+  scratch();
+  inputs = inputs.map((a) => (a.buffer === wasm.memory.buffer ? a.slice() : a));
+  for (const [view, name] of [[out, 'opts.out'], [lock, 'opts.gimbalLock']]) {
+    if (view && view.buffer === wasm.memory.buffer) {
+      throw new TypeError(`${name} must not be a view on rotkit's wasm memory (a Batch's buffers): this call may grow that memory and detach it`);
+    }
+  }
   const lens = inputs.map((a) => a.length);
   const total = lens.reduce((a, b) => a + b, 0) + outLen;
   const lockLen = lock ? lock.length : 0;

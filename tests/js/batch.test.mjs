@@ -158,3 +158,22 @@ test('Batch: zero-copy views, partial runs, capacity 1 as the single-call path',
   small.free();
   assert.throws(() => small.run(), TypeError);
 });
+
+test('convert reads a Batch view as input correctly even when it grows the wasm memory; refuses one as out', () => {
+  const n = 300000;
+  const b = new Batch(n, { from: 'quaternion', to: 'quaternion' });
+  const view = b.input;
+  for (let i = 0; i < n; i++) view[4 * i + 3] = 1;
+  view.set([0, 0, 3, 3], 4);
+  const before = view.buffer.byteLength;
+  // The copies convert makes do not fit in the memory the batch left: it grows.
+  const out = convert(view, { from: 'quaternion', to: 'euler', seq: 'ZYX', degrees: true });
+  assert.ok(b.input.buffer.byteLength > before, 'the memory grew during the call');
+  assert.equal(view.length, 0, 'the old view is detached');
+  assert.equal(out.length, 3 * n);
+  assert.deepEqual(Array.from(out.subarray(0, 6)).map((x) => Math.round(x * 1e9) / 1e9), [0, 0, 0, 90, 0, 0]);
+  assert.ok(out.subarray(6).every((x) => x === 0), 'identities give zero angles');
+  assert.throws(() => convert(new Float64Array([0, 0, 0, 1]), { from: 'quaternion', to: 'quaternion', out: b.output.subarray(0, 4) }),
+    (e) => e instanceof TypeError && /^opts\.out must not be a view/.test(e.message));
+  b.free();
+});
