@@ -104,6 +104,12 @@ function typeName(v) {
   return typeof v;
 }
 
+/** What a message calls the object passed where a rotkit class belongs. */
+function kindOf(v) {
+  if (v === null || typeof v !== 'object') return typeName(v);
+  return (v.constructor && v.constructor.name) || 'object';
+}
+
 function number(v, param) {
   if (typeof v !== 'number') throw new TypeError(`${param} must be a number, got ${typeName(v)}`);
   return v;
@@ -175,9 +181,9 @@ let recentSequence = {};
 let recentCode = -1;
 
 /** The core's code for the Euler sequence `seq`, parsed by the core. */
-function sequence(seq, param = 'seq') {
+function sequence(seq) {
   if (seq === recentSequence) return recentCode;
-  if (typeof seq !== 'string') throw new TypeError(`${param} must be a string, got ${typeName(seq)}`);
+  if (typeof seq !== 'string') throw new TypeError(`seq must be a string, got ${typeName(seq)}`);
   let code = sequenceCodes.get(seq);
   if (code === undefined) {
     scratch();
@@ -222,8 +228,7 @@ export class Rotation {
   /** Writes `r`'s quaternion to scratch slot `at`, checking it is a live Rotation. */
   static #put(r, param, at) {
     if (typeof r !== 'object' || r === null || !(#w in r)) {
-      const got = r === null || typeof r !== 'object' ? typeName(r) : (r.constructor && r.constructor.name) || 'object';
-      throw new TypeError(param === 'this' ? 'this must be a Rotation' : `${param} must be a Rotation, got ${got}`);
+      throw new TypeError(param === 'this' ? 'this must be a Rotation' : `${param} must be a Rotation, got ${kindOf(r)}`);
     }
     if (Number.isNaN(r.#w)) {
       throw new TypeError(`${param === 'this' ? 'this' : `${param}: this`} Rotation was freed by free() and cannot be used any more`);
@@ -370,6 +375,7 @@ if (disposeSymbol) Rotation.prototype[disposeSymbol] = Rotation.prototype.free;
 const Q = { new: 0, fromArray: 1, add: 2, sub: 3, mul: 4, scale: 5, inverse: 6, norm: 7, normalize: 8, dot: 9, exp: 10, log: 11, toRotation: 12 };
 
 export class Quaternion {
+  // Always finite (the core checks every result); w is NaN after free().
   #x;
   #y;
   #z;
@@ -398,10 +404,9 @@ export class Quaternion {
   /** `q`, checked to be a live Quaternion. */
   static #live(q, param) {
     if (typeof q !== 'object' || q === null || !(#w in q)) {
-      const got = q === null || typeof q !== 'object' ? typeName(q) : (q.constructor && q.constructor.name) || 'object';
-      throw new TypeError(param === 'this' ? 'this must be a Quaternion' : `${param} must be a Quaternion, got ${got}`);
+      throw new TypeError(param === 'this' ? 'this must be a Quaternion' : `${param} must be a Quaternion, got ${kindOf(q)}`);
     }
-    if (q.#x === undefined) {
+    if (Number.isNaN(q.#w)) {
       throw new TypeError(`${param === 'this' ? 'this' : `${param}: this`} Quaternion was freed by free() and cannot be used any more`);
     }
     return q;
@@ -508,7 +513,7 @@ export class Quaternion {
   }
 
   free() {
-    if (#w in this) this.#x = undefined;
+    if (#w in this) this.#w = NaN;
   }
 }
 if (disposeSymbol) Quaternion.prototype[disposeSymbol] = Quaternion.prototype.free;
