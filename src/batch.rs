@@ -194,7 +194,7 @@ fn fits(len: usize, expected: usize, param: &'static str) -> Result<(), BatchErr
 /// no path can panic: a panic would put Rust's formatting machinery into
 /// the wasm (a few KB) and be an opaque "unreachable" in JavaScript.
 #[inline(always)]
-fn read<const N: usize>(data: &[f64], at: usize) -> [f64; N] {
+pub(crate) fn read<const N: usize>(data: &[f64], at: usize) -> [f64; N] {
     let mut out = [0.0; N];
     for (o, v) in out.iter_mut().zip(data.iter().skip(at)) {
         *o = *v;
@@ -204,7 +204,7 @@ fn read<const N: usize>(data: &[f64], at: usize) -> [f64; N] {
 
 /// Writes `values` into `data` from index `at`, as [`read`].
 #[inline(always)]
-fn write(data: &mut [f64], at: usize, values: &[f64]) {
+pub(crate) fn write(data: &mut [f64], at: usize, values: &[f64]) {
     for (d, v) in data.iter_mut().skip(at).zip(values) {
         *d = *v;
     }
@@ -307,15 +307,20 @@ fn decode_quaternion(a: [Lane; 4], scalar_first: bool, unit: bool) -> ([Lane; 4]
 fn decode_matrix(m: [Lane; 9]) -> ([Lane; 4], Lane) {
     let one = Lane::splat(1.0);
     let (error2, det) = orthonormality(&m);
-    let positive = Lane::splat(0.0).lt(det);
-    let limit = |t: f64| Lane::and(error2.le(Lane::splat(t * t)), positive);
-    let (exact, near) = (limit(ORTHONORMAL_TO_ROUNDING), limit(NEWTON_LIMIT));
-    // Most data is orthonormal to rounding: only a pair with a nearly
-    // orthonormal matrix in it pays for the Newton steps.
-    let rounding = Lane::splat(ORTHONORMAL_TO_ROUNDING * ORTHONORMAL_TO_ROUNDING);
-    let m = if Lane::any(Lane::and(near, rounding.lt(error2))) {
+    let near = Lane::and(
+        error2.le(Lane::splat(NEWTON_LIMIT * NEWTON_LIMIT)),
+        Lane::splat(0.0).lt(det),
+    );
+    // Near but not orthonormal to rounding: these need the Newton steps.
+    // Most data is orthonormal to rounding, so only a pair with such a
+    // matrix in it pays for them.
+    let rough = Lane::and(
+        near,
+        Lane::splat(ORTHONORMAL_TO_ROUNDING * ORTHONORMAL_TO_ROUNDING).lt(error2),
+    );
+    let m = if Lane::any(rough) {
         let projected = newton_polar(m);
-        build(|k| Lane::select(exact, m[k], projected[k]))
+        build(|k| Lane::select(rough, projected[k], m[k]))
     } else {
         m
     };

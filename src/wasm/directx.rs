@@ -3,7 +3,7 @@
 //! quaternions 4 numbers, `XMMATRIX` results 16, `quaternionToAxisAngle`
 //! axis then angle.
 
-use super::{read, report, scratch};
+use super::{read, report, write};
 use crate::directx as dx;
 
 /// Which DirectXMath function [`rk_directx`] runs and what it reads.
@@ -58,7 +58,7 @@ pub extern "C" fn rk_directx(f: u32) -> i32 {
         Function::QuaternionToAxisAngle => match dx::quaternion_to_axis_angle(read(0)) {
             Ok(aa) => {
                 let [x, y, z] = aa.axis;
-                scratch()[..4].copy_from_slice(&[x, y, z, aa.angle]);
+                write(&[x, y, z, aa.angle]);
                 0
             }
             Err(e) => super::fail(&e, None),

@@ -102,14 +102,12 @@ fn scratch() -> &'static mut [f64; SCRATCH_LEN] {
 
 /// `N` numbers from the scratch area, starting at slot `at`.
 fn read<const N: usize>(at: usize) -> [f64; N] {
-    let mut out = [0.0; N];
-    out.copy_from_slice(&scratch()[at..at + N]);
-    out
+    crate::batch::read(scratch(), at)
 }
 
 /// Writes `values` to the scratch area from slot 0.
 fn write(values: &[f64]) {
-    scratch()[..values.len()].copy_from_slice(values);
+    crate::batch::write(scratch(), 0, values);
 }
 
 /// Describes a refusal for JavaScript and returns [`FAILED`]. Scratch slots:
@@ -176,7 +174,7 @@ fn describe(kind: u8, item: Option<usize>, param: &str, reason: &str, numbers: [
     s[1] = item.map_or(-1.0, |i| i as f64);
     s[2] = p as f64;
     s[3] = r as f64;
-    s[4..8].copy_from_slice(&numbers);
+    crate::batch::write(s, 4, &numbers);
     FAILED
 }
 
