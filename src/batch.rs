@@ -28,13 +28,13 @@ use crate::axis_angle::{
     rotation_vector_to_quaternion,
 };
 use crate::error::Error;
-use crate::euler::{elementals_product, quaternion_to_euler, EulerSequence, Plan};
+use crate::euler::{elementals_product, wide_to_euler, EulerSequence, Plan};
 use crate::kernels::{self, SIN_COS_LIMIT};
-use crate::lanes::{build, each, from_scalar_first, to_scalar_last, Lanes};
+use crate::lanes::{build, each, from_scalar_first, to_scalar_last, Lanes, Wide};
 use crate::matrix::{
     newton_polar, orthonormality, quaternion_to_matrix, NEWTON_LIMIT, ORTHONORMAL_TO_ROUNDING,
 };
-use crate::quaternion::{norm3_lanes, unit_lanes};
+use crate::quaternion::{is_unit, norm3_lanes, unit_lanes};
 use crate::rotation::Rotation;
 use crate::{
     from_axis_angle, from_euler, from_matrix, from_rotation_vector, to_axis_angle, to_euler, to_matrix,
@@ -149,8 +149,14 @@ pub fn convert_one(
 ) -> Result<bool, BatchError> {
     fits(input.len(), from.stride(), "input")?;
     fits(output.len(), to.stride(), "out")?;
+    let job = Job::new(from, to, opts);
+    let (mut q, mut decoded, mut status) = ([0.0; 4], [EXACT], [EXACT]);
+    job.fast(input, output, &mut q, &mut decoded, &mut status);
+    if status[0] != EXACT {
+        return Ok(status[0] == LOCKED);
+    }
     let mut flag = 0;
-    Job::new(from, to, opts).exact(0, read(input, 0), output, 0, Some(&mut flag))?;
+    job.exact(0, read(input, 0), output, 0, Some(&mut flag))?;
     Ok(flag == 1)
 }
 
@@ -213,62 +219,37 @@ pub(crate) fn write(data: &mut [f64], at: usize, values: &[f64]) {
 /// Items per chunk: the quaternions in between stay in L1 cache.
 const CHUNK: usize = 256;
 
-/// The widest lanes this build has: two f64 per wasm SIMD instruction, or
-/// one.
-#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-type Lane = crate::lanes::F64x2;
-#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
-type Lane = f64;
+/// The lanes the fast loops run on.
+type Lane = Wide;
+
+/// Item status from the fast loops: the exact path must take the item.
+const EXACT: u8 = 0;
+/// Item status: converted, at gimbal lock.
+const LOCKED: u8 = 2;
 
 /// Runs `f` over the items of `input` (`I` numbers each), `Lane::LANES` at
-/// a time, writing `O` numbers per item to `output`. `f` returns the output
-/// lanes and a lane that is 0 where its item must take the exact path
-/// (`flag[i]` is set there). An odd last item runs as a pair with a copy of
-/// itself, through the same loop, so each kernel is compiled once.
-#[inline(always)]
-fn each_item<const I: usize, const O: usize, F>(input: &[f64], output: &mut [f64], flag: &mut [bool], f: F)
-where
-    F: Fn([Lane; I]) -> ([Lane; O], Lane),
-{
-    const L: usize = Lane::LANES;
-    let whole = flag.len() / L * L;
-    let (Some((input, tail_in)), Some((output, tail_out)), Some((flag, tail_flag))) = (
-        input.split_at_checked(whole * I),
-        output.split_at_mut_checked(whole * O),
-        flag.split_at_mut_checked(whole),
-    ) else {
-        return;
-    };
-    whole_items(input, output, flag, &f);
-    if let [last_flag] = tail_flag {
-        // Room for two items of the largest stride (a matrix).
-        let mut item = [0.0; 2 * 9];
-        for lane in 0..L {
-            write(&mut item, lane * I, tail_in);
-        }
-        let (mut out, mut flags) = ([0.0; 2 * 9], [false; L]);
-        whole_items(&item[..L * I], &mut out[..L * O], &mut flags, &f);
-        write(tail_out, 0, &out[..O]);
-        *last_flag = flags[0];
-    }
-}
-
-/// [`each_item`] over a whole number of `Lane::LANES` items: fixed-size
-/// chunks, so the loads and stores need no bounds checks.
+/// a time (any items beyond a whole number of those are left), writing
+/// `O` numbers per item to `output`. `f` returns the output lanes and a
+/// status lane per item, written to `status`: [`EXACT`] (0), 1 (converted)
+/// or [`LOCKED`] (2). Fixed-size chunks, so the loads and stores need no
+/// bounds checks.
 #[inline(never)]
-fn whole_items<const I: usize, const O: usize, F>(input: &[f64], output: &mut [f64], flag: &mut [bool], f: &F)
+fn each_item<const I: usize, const O: usize, F>(input: &[f64], output: &mut [f64], status: &mut [u8], f: F)
 where
     F: Fn([Lane; I]) -> ([Lane; O], Lane),
 {
     const L: usize = Lane::LANES;
     let items = input.chunks_exact(L * I).zip(output.chunks_exact_mut(L * O));
-    for ((src, dst), flags) in items.zip(flag.chunks_exact_mut(L)) {
-        let (values, ok) = f(build(|k| Lane::from_fn(|lane| src[lane * I + k])));
+    for ((src, dst), statuses) in items.zip(status.chunks_exact_mut(L)) {
+        let (values, done) = f(build(|k| Lane::from_fn(|lane| src[lane * I + k])));
         for lane in 0..L {
             for k in 0..O {
                 dst[lane * O + k] = values[k].lane(lane);
             }
-            flags[lane] = ok.lane(lane) == 0.0;
+            // Comparisons, not `as u8`, whose saturating conversion V8
+            // compiles to some twenty instructions.
+            let d = done.lane(lane);
+            statuses[lane] = u8::from(d > 0.0) + u8::from(d > 1.0);
         }
     }
 }
@@ -288,6 +269,11 @@ fn accepted(ok: <Lane as Lanes>::Mask) -> Lane {
 #[inline(always)]
 fn decode_quaternion(a: [Lane; 4], scalar_first: bool, unit: bool) -> ([Lane; 4], Lane) {
     let q = to_scalar_last(a, scalar_first);
+    // Unit to rounding is also finite and in range: the common case needs
+    // no more checks.
+    if unit && Lane::all(is_unit(&q)) {
+        return (q, Lane::splat(1.0));
+    }
     // The sum of magnitudes is NaN or ∞ for a non-finite component, and
     // within a factor 4 of the largest one otherwise.
     let s = q[0].abs() + q[1].abs() + q[2].abs() + q[3].abs();
@@ -442,9 +428,13 @@ impl Job {
         }
     }
 
-    /// Converts all items, `C` at a time: a loop made for the input
-    /// representation decodes them into unit quaternions, one made for the
-    /// output representation encodes those.
+    /// Converts all items, `C` at a time. Each fast loop is made for one
+    /// representation and has the quaternion on its other side: one decodes
+    /// into (canonical) quaternions, the other encodes quaternions. A
+    /// conversion to or from quaternions is one loop over input and output;
+    /// any other goes through a chunk of quaternions. (Decoding and encoding
+    /// quaternions in passes of their own measured 1.3–2.3× slower on 1e6
+    /// matrices, its loads and stores apart.)
     fn chunks<const C: usize>(
         &self,
         input: &[f64],
@@ -453,106 +443,140 @@ impl Job {
     ) -> Result<(), BatchError> {
         let (si, so) = (self.from.stride(), self.to.stride());
         let mut quaternions = [[0.0; 4]; C];
-        let mut exact = [false; C];
-        let mut scratch = [false; C];
-        let mut no_flags = [0u8; C];
+        let (mut decoded, mut encoded) = ([EXACT; C], [EXACT; C]);
         let chunks = input.chunks(C * si).zip(output.chunks_mut(C * so));
         for (c, (items, outs)) in chunks.enumerate() {
             let m = (items.len() / si).min(C);
-            let (q, ex, sc) = (
+            let (q, dec, enc) = (
                 &mut quaternions.as_flattened_mut()[..4 * m],
-                &mut exact[..m],
-                &mut scratch[..m],
+                &mut decoded[..m],
+                &mut encoded[..m],
             );
-            self.decode(items, q, ex);
-            let flags = match gimbal_lock.as_deref_mut().and_then(|f| f.chunks_mut(C).nth(c)) {
-                Some(f) => f,
-                None => &mut no_flags[..m],
-            };
-            self.encode(q, outs, flags, sc);
+            self.fast(items, outs, q, dec, enc);
+            if let Some(flags) = gimbal_lock.as_deref_mut().and_then(|f| f.chunks_mut(C).nth(c)) {
+                for (f, e) in flags.iter_mut().zip(enc.iter()) {
+                    *f = u8::from(*e == LOCKED);
+                }
+            }
             // Items the fast loops cannot take go one by one through the
             // exact single-rotation functions, with their checks and errors.
-            for (k, _) in ex.iter().enumerate().filter(|(_, e)| **e) {
-                let flag = flags.get_mut(k);
+            for (k, _) in enc.iter().enumerate().filter(|(_, e)| **e == EXACT) {
+                let flag = gimbal_lock.as_deref_mut().and_then(|f| f.get_mut(c * C + k));
                 self.exact(c * C + k, read::<9>(items, k * si), outs, k * so, flag)?;
             }
         }
         Ok(())
     }
 
-    /// Decodes the items of `input` into unit quaternions `[x, y, z, w]`
-    /// (any sign) in `q`, setting `exact[i]` for items only the exact path
-    /// can take (their quaternion is left undefined).
-    fn decode(&self, input: &[f64], q: &mut [f64], exact: &mut [bool]) {
-        let rad = self.to_radians;
-        match self.from {
-            Representation::Quaternion => {
-                let sf = self.opts.scalar_first;
-                let unit = !matches!(self.to, Representation::Euler(_));
-                each_item::<4, 4, _>(input, q, exact, |a: [Lane; 4]| decode_quaternion(a, sf, unit))
+    /// The fast loops over `input` into `output`, with each item's status
+    /// in `status` (`q` and `decoded` hold as many items, for the first of
+    /// two loops).
+    fn fast(&self, input: &[f64], output: &mut [f64], q: &mut [f64], decoded: &mut [u8], status: &mut [u8]) {
+        const L: usize = Lane::LANES;
+        let (si, so) = (self.from.stride(), self.to.stride());
+        let whole = status.len() / L * L;
+        let (Some((input, tail_in)), Some((output, tail_out)), Some((status, tail_status))) = (
+            input.split_at_checked(whole * si),
+            output.split_at_mut_checked(whole * so),
+            status.split_at_mut_checked(whole),
+        ) else {
+            return;
+        };
+        self.pairs(input, output, q, decoded, status);
+        // An odd last item runs as a pair with a copy of itself, through
+        // the same loops, so each kernel is compiled once.
+        if let [last] = tail_status {
+            let mut item = [0.0; L * 9];
+            for lane in 0..L {
+                write(&mut item, lane * si, tail_in);
             }
-            Representation::Euler(seq) => {
-                let plan = seq.plan();
-                each_item::<3, 4, _>(input, q, exact, |a: [Lane; 3]| decode_euler(&plan, a, rad))
+            let (mut out, mut q, mut decoded, mut statuses) = ([0.0; L * 9], [0.0; L * 4], [EXACT; L], [EXACT; L]);
+            if let (Some((item, _)), Some((out, _))) = (item.split_at_checked(L * si), out.split_at_mut_checked(L * so)) {
+                self.pairs(item, out, &mut q, &mut decoded, &mut statuses);
+                write(tail_out, 0, out);
             }
-            Representation::AxisAngle => {
-                each_item::<4, 4, _>(input, q, exact, |a: [Lane; 4]| decode_axis_angle(a, rad))
-            }
-            Representation::RotationVector => {
-                each_item::<3, 4, _>(input, q, exact, |a: [Lane; 3]| decode_rotation_vector(a, rad))
-            }
-            Representation::Matrix => each_item::<9, 4, _>(input, q, exact, decode_matrix),
+            *last = statuses[0];
         }
     }
 
-    /// Encodes unit quaternions `q` into `output`, and gimbal-lock flags;
-    /// `scratch` holds one bool per item.
-    fn encode(&self, q: &[f64], output: &mut [f64], flags: &mut [u8], scratch: &mut [bool]) {
-        let deg = self.from_radians;
-        match self.to {
+    /// [`Job::fast`] over a whole number of `Lane::LANES` items.
+    fn pairs(&self, input: &[f64], output: &mut [f64], q: &mut [f64], decoded: &mut [u8], status: &mut [u8]) {
+        let sf = self.opts.scalar_first;
+        match (self.from, self.to) {
+            (Representation::Quaternion, _) => self.encode(input, sf, output, status),
+            (_, Representation::Quaternion) => self.decode(input, output, sf, status),
+            _ => {
+                self.decode(input, q, false, decoded);
+                self.encode(q, false, output, status);
+                for (e, d) in status.iter_mut().zip(decoded.iter()) {
+                    *e = if *d == EXACT { EXACT } else { *e };
+                }
+            }
+        }
+    }
+
+    /// Decodes the items of `input` into canonical unit quaternions in `q`
+    /// (`[w, x, y, z]` where `scalar_first`), with each item's status.
+    fn decode(&self, input: &[f64], q: &mut [f64], scalar_first: bool, status: &mut [u8]) {
+        let rad = self.to_radians;
+        let quaternion = |(q, ok): ([Lane; 4], Lane)| {
+            (from_scalar_first(crate::rotation::canonical_sign(q), scalar_first), ok)
+        };
+        match self.from {
             Representation::Quaternion => {
                 let sf = self.opts.scalar_first;
-                each_item::<4, 4, _>(q, output, scratch, |a: [Lane; 4]| {
-                    let c = crate::rotation::canonical_sign(a);
-                    (from_scalar_first(c, sf), Lane::splat(1.0))
-                })
+                each_item::<4, 4, _>(input, q, status, |a: [Lane; 4]| quaternion(decode_quaternion(a, sf, true)))
             }
             Representation::Euler(seq) => {
                 let plan = seq.plan();
-                // The "valid" lane output carries the gimbal-lock flag here.
-                let locks = scratch;
-                each_item::<4, 3, _>(q, output, locks, |a: [Lane; 4]| {
-                    let (angles, lock) = quaternion_to_euler(&plan, a);
-                    let d = Lane::splat(deg);
-                    (
-                        each(angles, |x| x * d),
-                        Lane::select(lock, Lane::splat(0.0), Lane::splat(1.0)),
-                    )
-                });
-                for (f, l) in flags.iter_mut().zip(locks.iter()) {
-                    *f = u8::from(*l);
-                }
-                return;
+                each_item::<3, 4, _>(input, q, status, |a: [Lane; 3]| quaternion(decode_euler(&plan, a, rad)))
             }
-            Representation::Matrix => each_item::<4, 9, _>(q, output, scratch, |a: [Lane; 4]| {
-                (quaternion_to_matrix(a), Lane::splat(1.0))
+            Representation::AxisAngle => {
+                each_item::<4, 4, _>(input, q, status, |a: [Lane; 4]| quaternion(decode_axis_angle(a, rad)))
+            }
+            Representation::RotationVector => each_item::<3, 4, _>(input, q, status, |a: [Lane; 3]| {
+                quaternion(decode_rotation_vector(a, rad))
             }),
-            Representation::AxisAngle => each_item::<4, 4, _>(q, output, scratch, |a: [Lane; 4]| {
-                let (axis, angle) = quaternion_to_axis_angle(a);
-                (
-                    [axis[0], axis[1], axis[2], angle * Lane::splat(deg)],
-                    Lane::splat(1.0),
-                )
+            Representation::Matrix => {
+                each_item::<9, 4, _>(input, q, status, |a: [Lane; 9]| quaternion(decode_matrix(a)))
+            }
+        }
+    }
+
+    /// Encodes the quaternions `q` (`[w, x, y, z]` where `scalar_first`;
+    /// any norm) into `output`, with each item's status.
+    fn encode(&self, q: &[f64], scalar_first: bool, output: &mut [f64], status: &mut [u8]) {
+        let deg = Lane::splat(self.from_radians);
+        let decode = |a: [Lane; 4]| decode_quaternion(a, scalar_first, true);
+        match self.to {
+            Representation::Quaternion => each_item::<4, 4, _>(q, output, status, |a: [Lane; 4]| {
+                let (q, ok) = decode(a);
+                (from_scalar_first(crate::rotation::canonical_sign(q), self.opts.scalar_first), ok)
             }),
-            Representation::RotationVector => each_item::<4, 3, _>(q, output, scratch, |a: [Lane; 4]| {
-                let d = Lane::splat(deg);
-                (
-                    each(quaternion_to_rotation_vector(a), |x| x * d),
-                    Lane::splat(1.0),
-                )
+            Representation::Euler(seq) => {
+                let plan = seq.plan();
+                let locked = Lane::splat(f64::from(LOCKED));
+                each_item::<4, 3, _>(q, output, status, |a: [Lane; 4]| {
+                    // Euler angles are invariant to scale: no need to normalize.
+                    let (q, ok) = decode_quaternion(a, scalar_first, false);
+                    let (angles, lock) = wide_to_euler(&plan, q);
+                    (each(angles, |x| x * deg), Lane::select(lock, ok * locked, ok))
+                })
+            }
+            Representation::Matrix => each_item::<4, 9, _>(q, output, status, |a: [Lane; 4]| {
+                let (q, ok) = decode(a);
+                (quaternion_to_matrix(q), ok)
+            }),
+            Representation::AxisAngle => each_item::<4, 4, _>(q, output, status, |a: [Lane; 4]| {
+                let (q, ok) = decode(a);
+                let (axis, angle) = quaternion_to_axis_angle(q);
+                ([axis[0], axis[1], axis[2], angle * deg], ok)
+            }),
+            Representation::RotationVector => each_item::<4, 3, _>(q, output, status, |a: [Lane; 4]| {
+                let (q, ok) = decode(a);
+                (each(quaternion_to_rotation_vector(q), |x| x * deg), ok)
             }),
         }
-        flags.fill(0);
     }
 
     /// Item `index` (its numbers `item`) through the single-rotation

@@ -25,7 +25,7 @@ use glam::DQuat;
 
 use crate::error::{ensure_finite, Error};
 use crate::kernels;
-use crate::lanes::{pick, Lanes};
+use crate::lanes::{build, pick, Lanes, Wide};
 use crate::quaternion::{hamilton, unit_lanes};
 use crate::rotation::{canonical_sign, Rotation};
 
@@ -317,8 +317,21 @@ pub(crate) fn unit_canonical<L: Lanes>(q: [L; 4]) -> [L; 4] {
 /// ```
 pub fn to_euler(r: Rotation, seq: EulerSequence) -> EulerAngles {
     let q = r.quat();
-    let (angles, gimbal_lock) = quaternion_to_euler(&seq.plan(), [q.x, q.y, q.z, q.w]);
-    EulerAngles { angles, gimbal_lock }
+    let c = [q.x, q.y, q.z, q.w];
+    let (angles, lock) = wide_to_euler(&seq.plan(), build(|k| Wide::splat(c[k])));
+    EulerAngles {
+        angles: [angles[0].lane(0), angles[1].lane(0), angles[2].lane(0)],
+        gimbal_lock: Wide::any(lock),
+    }
+}
+
+/// [`quaternion_to_euler`] on the widest lanes, compiled once for the batch
+/// loops (two rotations at a time) and [`to_euler`] (one, in every lane).
+/// In wasm that makes one rotation branch-free too: V8 compiles a scalar
+/// `select` to a branch, which random rotations mispredict.
+#[cfg_attr(all(target_arch = "wasm32", target_feature = "simd128"), inline(never))]
+pub(crate) fn wide_to_euler(p: &Plan, q: [Wide; 4]) -> ([Wide; 3], <Wide as Lanes>::Mask) {
+    quaternion_to_euler(p, q)
 }
 
 /// Bernardes & Viollet's algorithm on `[x, y, z, w]` lanes. The method is

@@ -20,6 +20,8 @@ pub(crate) trait Lanes:
     fn lane(self, i: usize) -> f64;
     /// Whether any lane of the mask is set.
     fn any(m: Self::Mask) -> bool;
+    /// Whether every lane of the mask is set.
+    fn all(m: Self::Mask) -> bool;
     fn sqrt(self) -> Self;
     fn abs(self) -> Self;
     fn floor(self) -> Self;
@@ -113,6 +115,10 @@ impl Lanes for f64 {
         m
     }
     #[inline(always)]
+    fn all(m: bool) -> bool {
+        m
+    }
+    #[inline(always)]
     fn sqrt(self) -> Self {
         f64::sqrt(self)
     }
@@ -168,6 +174,13 @@ impl Lanes for f64 {
 
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 pub(crate) use simd::F64x2;
+
+/// The widest lanes this build has: two f64 per wasm SIMD instruction, or
+/// one.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+pub(crate) type Wide = F64x2;
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+pub(crate) type Wide = f64;
 
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 mod simd {
@@ -238,6 +251,10 @@ mod simd {
         #[inline(always)]
         fn any(m: v128) -> bool {
             v128_any_true(m)
+        }
+        #[inline(always)]
+        fn all(m: v128) -> bool {
+            i64x2_all_true(m)
         }
         #[inline(always)]
         fn sqrt(self) -> Self {
