@@ -42,21 +42,20 @@ const ATAN_Q: [f64; 5] = [
     194.5506571482614,
 ];
 
-#[inline(always)]
-fn horner<L: Lanes>(z: L, c: &[f64]) -> L {
-    c[1..]
-        .iter()
-        .fold(L::splat(c[0]), |acc, &k| acc * z + L::splat(k))
-}
-
 /// `atan2(y, x)` for finite `x`, `y`, with std's signed-zero conventions
 /// (`atan2(±0, −0) = ±π`, `atan2(±0, +0) = ±0`).
+///
+/// Written for latency, since a single rotation's Euler angles wait on it:
+/// the polynomials are evaluated by Estrin's scheme (depth 3 instead of 5),
+/// the quadrant of `x < 0` is folded into the constants added at the end,
+/// and the rescaling of extreme arguments is a branch the common case does
+/// not take.
 #[inline(always)]
 pub(crate) fn atan2<L: Lanes>(y: L, x: L) -> L {
     let (ay, ax) = (y.abs(), x.abs());
-    // Only the ratio matters: scale by a power of two (exactly) so that the
-    // threshold products below neither round in the subnormal range nor
-    // overflow near f64::MAX.
+    // Only the ratio matters: where the threshold products below would
+    // round in the subnormal range or overflow near f64::MAX, scale both by
+    // a power of two (exactly) first.
     let m = L::select(ax.lt(ay), ay, ax);
     let scale = L::select(
         m.lt(L::splat(1e-290)),
@@ -72,6 +71,9 @@ pub(crate) fn atan2<L: Lanes>(y: L, x: L) -> L {
     let den = L::select(big, ay, L::select(mid, ay + ax, ax));
     let zero = L::splat(0.0);
     let t = L::select(den.eq(zero), zero, num / den);
+    // For x < 0 the angle is π − atan(ay/ax): the constants become π − base
+    // (exact for base 0, π/4 and π/2) and the low part π_lo − more.
+    let negative = x.sign_negative();
     let base = L::select(
         big,
         L::splat(FRAC_PI_2),
@@ -82,12 +84,18 @@ pub(crate) fn atan2<L: Lanes>(y: L, x: L) -> L {
         L::splat(FRAC_PI_2_LO),
         L::select(mid, L::splat(0.5 * FRAC_PI_2_LO), zero),
     );
+    let base = L::select(negative, L::splat(PI) - base, base);
+    let more = L::select(negative, L::splat(PI_LO) - more, more);
+    let st = L::select(negative, -t, t);
     let z = t * t;
-    let r =
-        z * horner(z, &ATAN_P) / (horner(z, &[1.0, ATAN_Q[0], ATAN_Q[1], ATAN_Q[2], ATAN_Q[3], ATAN_Q[4]]));
-    let a = base + (t + (t * r + more));
-    let a = L::select(x.sign_negative(), (L::splat(PI) - a) + L::splat(PI_LO), a);
-    a.copysign(y)
+    let (z2, c) = (z * z, |k: f64| L::splat(k));
+    let z4 = z2 * z2;
+    let [p0, p1, p2, p3, p4] = ATAN_P;
+    let [q0, q1, q2, q3, q4] = ATAN_Q;
+    let p = (c(p4) + c(p3) * z) + z2 * (c(p2) + c(p1) * z) + z4 * c(p0);
+    let q = (c(q4) + c(q3) * z) + z2 * (c(q2) + c(q1) * z) + z4 * (c(q0) + z);
+    let r = z * p / q;
+    (base + (st + (st * r + more))).copysign(y)
 }
 
 /// `√(a² + b²)`; callers keep `|a|, |b| ≤ 1e150` so nothing overflows.
