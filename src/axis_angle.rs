@@ -10,7 +10,7 @@ use glam::DQuat;
 
 use crate::error::{ensure_finite, Error};
 use crate::kernels::{self, sin_cos_f64};
-use crate::lanes::Lanes;
+use crate::lanes::{on_wide, Lanes, Wide};
 use crate::quaternion::{norm3_lanes, normalize_n, unit3_lanes, unit_lanes};
 use crate::rotation::{canonical_sign, Rotation};
 
@@ -64,22 +64,27 @@ pub(crate) fn axis_angle_to_quaternion<L: Lanes>(axis: [L; 3], half: (L, L)) -> 
 /// the one whose first non-zero component is positive.
 pub fn to_axis_angle(r: Rotation) -> AxisAngle {
     let q = r.quat();
-    let (axis, angle) = quaternion_to_axis_angle([q.x, q.y, q.z, q.w]);
-    AxisAngle { axis, angle }
+    let (axis, angle) = wide_axis_angle([q.x, q.y, q.z, q.w].map(Wide::splat));
+    AxisAngle {
+        axis: axis.map(|c| c.lane(0)),
+        angle: angle.lane(0),
+    }
 }
 
-/// Axis and angle of unit quaternion lanes `[x, y, z, w]` (any sign).
-#[inline(always)]
-pub(crate) fn quaternion_to_axis_angle<L: Lanes>(q: [L; 4]) -> ([L; 3], L) {
+/// Axis and angle of unit quaternion lanes `[x, y, z, w]` (any sign), out
+/// of line: one copy for batches and single rotations, branch-free for
+/// both (as [`crate::lanes::on_wide`] explains).
+#[inline(never)]
+pub(crate) fn wide_axis_angle(q: [Wide; 4]) -> ([Wide; 3], Wide) {
     let [x, y, z, w] = canonical_sign(q);
     let (dir, s) = unit3_lanes([x, y, z]);
-    let zero = L::splat(0.0);
+    let zero = Wide::splat(0.0);
     let none = s.eq(zero);
-    let angle = L::splat(2.0) * kernels::atan2(s, w);
+    let angle = Wide::splat(2.0) * kernels::atan2_pair(s, w);
     let axis = [
-        L::select(none, L::splat(1.0), dir[0]),
-        L::select(none, zero, dir[1]),
-        L::select(none, zero, dir[2]),
+        Wide::select(none, Wide::splat(1.0), dir[0]),
+        Wide::select(none, zero, dir[1]),
+        Wide::select(none, zero, dir[2]),
     ];
     (axis, angle)
 }
@@ -123,20 +128,21 @@ pub(crate) fn rotation_vector_to_quaternion<L: Lanes>(v: [L; 3], theta: L, half:
 /// The rotation vector of `r`: unit axis times angle, the angle in `[0, π]`.
 pub fn to_rotation_vector(r: Rotation) -> [f64; 3] {
     let q = r.quat();
-    quaternion_to_rotation_vector([q.x, q.y, q.z, q.w])
+    on_wide([q.x, q.y, q.z, q.w], wide_rotation_vector)
 }
 
 /// The rotation vector of unit quaternion lanes (any sign): the vector part
 /// times `θ / sin(θ/2) = 2·atan2(s, w)/s`, which keeps full relative
-/// precision for every `s > 0` (atan2 does); at `s = 0` its limit is 2.
-#[inline(always)]
-pub(crate) fn quaternion_to_rotation_vector<L: Lanes>(q: [L; 4]) -> [L; 3] {
+/// precision for every `s > 0` (atan2 does); at `s = 0` its limit is 2. Out
+/// of line, as [`wide_axis_angle`].
+#[inline(never)]
+pub(crate) fn wide_rotation_vector(q: [Wide; 4]) -> [Wide; 3] {
     let [x, y, z, w] = canonical_sign(q);
     let s = norm3_lanes([x, y, z]);
-    let f = L::select(
-        s.eq(L::splat(0.0)),
-        L::splat(2.0),
-        L::splat(2.0) * kernels::atan2(s, w) / s,
+    let f = Wide::select(
+        s.eq(Wide::splat(0.0)),
+        Wide::splat(2.0),
+        Wide::splat(2.0) * kernels::atan2_pair(s, w) / s,
     );
     [x * f, y * f, z * f]
 }

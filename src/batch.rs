@@ -24,11 +24,10 @@
 use std::fmt;
 
 use crate::axis_angle::{
-    axis_angle_to_quaternion, quaternion_to_axis_angle, quaternion_to_rotation_vector,
-    rotation_vector_to_quaternion,
+    axis_angle_to_quaternion, rotation_vector_to_quaternion, wide_axis_angle, wide_rotation_vector,
 };
 use crate::error::Error;
-use crate::euler::{elementals_product, wide_to_euler, EulerSequence, Plan};
+use crate::euler::{elementals_product, one_to_euler, quaternion_to_euler, EulerSequence, Plan};
 use crate::kernels::{self, SIN_COS_LIMIT};
 use crate::lanes::{build, each, from_scalar_first, to_scalar_last, Lanes, Wide};
 use crate::matrix::{
@@ -150,6 +149,16 @@ pub fn convert_one(
     fits(input.len(), from.stride(), "input")?;
     fits(output.len(), to.stride(), "out")?;
     let job = Job::new(from, to, opts);
+    if let (Representation::Quaternion, Representation::Euler(seq)) = (from, to) {
+        // The commonest single conversion, and its angles are invariant to
+        // the quaternion's scale and sign: it goes to the kernel as it is.
+        let q = to_scalar_last(read(input, 0), opts.scalar_first);
+        if in_range(&q) {
+            let (angles, locked) = one_to_euler(&seq.plan(), q);
+            write(output, 0, &angles.map(|a| a * job.from_radians));
+            return Ok(locked);
+        }
+    }
     let (mut q, mut decoded, mut status) = ([0.0; 4], [EXACT], [EXACT]);
     job.fast(input, output, &mut q, &mut decoded, &mut status);
     if status[0] != EXACT {
@@ -196,11 +205,17 @@ fn fits(len: usize, expected: usize, param: &'static str) -> Result<(), BatchErr
 }
 
 /// The `N` numbers of `data` from index `at` (zeros past its end, which the
-/// callers have ruled out by checking lengths). Copies by zipping, so that
-/// no path can panic: a panic would put Rust's formatting machinery into
-/// the wasm (a few KB) and be an opaque "unreachable" in JavaScript.
+/// callers have ruled out by checking lengths). Copies without indexing, so
+/// that no path can panic: a panic would put Rust's formatting machinery
+/// into the wasm (a few KB) and be an opaque "unreachable" in JavaScript.
+/// The whole-array copy comes first: a copy of a length known only at run
+/// time is a `memory.copy`, which V8 runs out of line (a tenth of a single
+/// conversion's time).
 #[inline(always)]
 pub(crate) fn read<const N: usize>(data: &[f64], at: usize) -> [f64; N] {
+    if let Some(whole) = data.get(at..).and_then(|d| d.first_chunk::<N>()) {
+        return *whole;
+    }
     let mut out = [0.0; N];
     for (o, v) in out.iter_mut().zip(data.iter().skip(at)) {
         *o = *v;
@@ -211,6 +226,12 @@ pub(crate) fn read<const N: usize>(data: &[f64], at: usize) -> [f64; N] {
 /// Writes `values` into `data` from index `at`, as [`read`].
 #[inline(always)]
 pub(crate) fn write(data: &mut [f64], at: usize, values: &[f64]) {
+    if let Some(whole) = data.get_mut(at..).and_then(|d| d.get_mut(..values.len())) {
+        for (d, v) in whole.iter_mut().zip(values) {
+            *d = *v;
+        }
+        return;
+    }
     for (d, v) in data.iter_mut().skip(at).zip(values) {
         *d = *v;
     }
@@ -274,13 +295,17 @@ fn decode_quaternion(a: [Lane; 4], scalar_first: bool, unit: bool) -> ([Lane; 4]
     if unit && Lane::all(is_unit(&q)) {
         return (q, Lane::splat(1.0));
     }
-    // The sum of magnitudes is NaN or ∞ for a non-finite component, and
-    // within a factor 4 of the largest one otherwise.
+    (if unit { unit_lanes(q) } else { q }, accepted(in_range(&q)))
+}
+
+/// Lanes whose quaternion the kernels take as it is: components within
+/// 1e±150, so that squares stay finite and normal. (The sum of magnitudes
+/// is NaN or ∞ for a non-finite component, and within a factor 4 of the
+/// largest one otherwise.)
+#[inline(always)]
+fn in_range<L: Lanes>(q: &[L; 4]) -> L::Mask {
     let s = q[0].abs() + q[1].abs() + q[2].abs() + q[3].abs();
-    let in_range = Lane::and(Lane::splat(1e-150).le(s), s.lt(Lane::splat(1e150)));
-    // Euler angles are invariant to scale: no need to normalize for them.
-    let ok = Lane::select(in_range, Lane::splat(1.0), Lane::splat(0.0));
-    (if unit { unit_lanes(q) } else { q }, ok)
+    L::and(L::splat(1e-150).le(s), s.lt(L::splat(1e150)))
 }
 
 /// Shepperd's method, without branches (all four candidate columns are
@@ -373,7 +398,7 @@ fn decode_axis_angle(a: [Lane; 4], to_radians: f64) -> ([Lane; 4], Lane) {
     let len = norm3_lanes(axis);
     let ok = Lane::and(Lane::splat(0.0).lt(len), h.abs().le(Lane::splat(SIN_COS_LIMIT)));
     (
-        axis_angle_to_quaternion(each(axis, |c| c / len), kernels::sin_cos(h)),
+        axis_angle_to_quaternion(each(axis, |c| c / len), kernels::sin_cos_pair(h)),
         valid(&a, ok),
     )
 }
@@ -386,7 +411,11 @@ fn decode_rotation_vector(a: [Lane; 3], to_radians: f64) -> ([Lane; 4], Lane) {
     let half = theta * Lane::splat(0.5);
     let ok = half.le(Lane::splat(SIN_COS_LIMIT));
     (
-        unit_lanes(rotation_vector_to_quaternion(v, theta, kernels::sin_cos(half))),
+        unit_lanes(rotation_vector_to_quaternion(
+            v,
+            theta,
+            kernels::sin_cos_pair(half),
+        )),
         valid(&v, ok),
     )
 }
@@ -490,8 +519,11 @@ impl Job {
             for lane in 0..L {
                 write(&mut item, lane * si, tail_in);
             }
-            let (mut out, mut q, mut decoded, mut statuses) = ([0.0; L * 9], [0.0; L * 4], [EXACT; L], [EXACT; L]);
-            if let (Some((item, _)), Some((out, _))) = (item.split_at_checked(L * si), out.split_at_mut_checked(L * so)) {
+            let (mut out, mut q, mut decoded, mut statuses) =
+                ([0.0; L * 9], [0.0; L * 4], [EXACT; L], [EXACT; L]);
+            if let (Some((item, _)), Some((out, _))) =
+                (item.split_at_checked(L * si), out.split_at_mut_checked(L * so))
+            {
                 self.pairs(item, out, &mut q, &mut decoded, &mut statuses);
                 write(tail_out, 0, out);
             }
@@ -520,20 +552,27 @@ impl Job {
     fn decode(&self, input: &[f64], q: &mut [f64], scalar_first: bool, status: &mut [u8]) {
         let rad = self.to_radians;
         let quaternion = |(q, ok): ([Lane; 4], Lane)| {
-            (from_scalar_first(crate::rotation::canonical_sign(q), scalar_first), ok)
+            (
+                from_scalar_first(crate::rotation::canonical_sign(q), scalar_first),
+                ok,
+            )
         };
         match self.from {
             Representation::Quaternion => {
                 let sf = self.opts.scalar_first;
-                each_item::<4, 4, _>(input, q, status, |a: [Lane; 4]| quaternion(decode_quaternion(a, sf, true)))
+                each_item::<4, 4, _>(input, q, status, |a: [Lane; 4]| {
+                    quaternion(decode_quaternion(a, sf, true))
+                })
             }
             Representation::Euler(seq) => {
                 let plan = seq.plan();
-                each_item::<3, 4, _>(input, q, status, |a: [Lane; 3]| quaternion(decode_euler(&plan, a, rad)))
+                each_item::<3, 4, _>(input, q, status, |a: [Lane; 3]| {
+                    quaternion(decode_euler(&plan, a, rad))
+                })
             }
-            Representation::AxisAngle => {
-                each_item::<4, 4, _>(input, q, status, |a: [Lane; 4]| quaternion(decode_axis_angle(a, rad)))
-            }
+            Representation::AxisAngle => each_item::<4, 4, _>(input, q, status, |a: [Lane; 4]| {
+                quaternion(decode_axis_angle(a, rad))
+            }),
             Representation::RotationVector => each_item::<3, 4, _>(input, q, status, |a: [Lane; 3]| {
                 quaternion(decode_rotation_vector(a, rad))
             }),
@@ -551,7 +590,10 @@ impl Job {
         match self.to {
             Representation::Quaternion => each_item::<4, 4, _>(q, output, status, |a: [Lane; 4]| {
                 let (q, ok) = decode(a);
-                (from_scalar_first(crate::rotation::canonical_sign(q), self.opts.scalar_first), ok)
+                (
+                    from_scalar_first(crate::rotation::canonical_sign(q), self.opts.scalar_first),
+                    ok,
+                )
             }),
             Representation::Euler(seq) => {
                 let plan = seq.plan();
@@ -559,7 +601,7 @@ impl Job {
                 each_item::<4, 3, _>(q, output, status, |a: [Lane; 4]| {
                     // Euler angles are invariant to scale: no need to normalize.
                     let (q, ok) = decode_quaternion(a, scalar_first, false);
-                    let (angles, lock) = wide_to_euler(&plan, q);
+                    let (angles, lock) = quaternion_to_euler(&plan, q);
                     (each(angles, |x| x * deg), Lane::select(lock, ok * locked, ok))
                 })
             }
@@ -569,12 +611,12 @@ impl Job {
             }),
             Representation::AxisAngle => each_item::<4, 4, _>(q, output, status, |a: [Lane; 4]| {
                 let (q, ok) = decode(a);
-                let (axis, angle) = quaternion_to_axis_angle(q);
+                let (axis, angle) = wide_axis_angle(q);
                 ([axis[0], axis[1], axis[2], angle * deg], ok)
             }),
             Representation::RotationVector => each_item::<4, 3, _>(q, output, status, |a: [Lane; 4]| {
                 let (q, ok) = decode(a);
-                (each(quaternion_to_rotation_vector(q), |x| x * deg), ok)
+                (each(wide_rotation_vector(q), |x| x * deg), ok)
             }),
         }
     }

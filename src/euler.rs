@@ -25,7 +25,7 @@ use glam::DQuat;
 
 use crate::error::{ensure_finite, Error};
 use crate::kernels;
-use crate::lanes::{build, pick, Lanes, Wide};
+use crate::lanes::{pick, Lanes, Wide};
 use crate::quaternion::{hamilton, unit_lanes};
 use crate::rotation::{canonical_sign, Rotation};
 
@@ -317,21 +317,8 @@ pub(crate) fn unit_canonical<L: Lanes>(q: [L; 4]) -> [L; 4] {
 /// ```
 pub fn to_euler(r: Rotation, seq: EulerSequence) -> EulerAngles {
     let q = r.quat();
-    let c = [q.x, q.y, q.z, q.w];
-    let (angles, lock) = wide_to_euler(&seq.plan(), build(|k| Wide::splat(c[k])));
-    EulerAngles {
-        angles: [angles[0].lane(0), angles[1].lane(0), angles[2].lane(0)],
-        gimbal_lock: Wide::any(lock),
-    }
-}
-
-/// [`quaternion_to_euler`] on the widest lanes, compiled once for the batch
-/// loops (two rotations at a time) and [`to_euler`] (one, in every lane).
-/// In wasm that makes one rotation branch-free too: V8 compiles a scalar
-/// `select` to a branch, which random rotations mispredict.
-#[cfg_attr(all(target_arch = "wasm32", target_feature = "simd128"), inline(never))]
-pub(crate) fn wide_to_euler(p: &Plan, q: [Wide; 4]) -> ([Wide; 3], <Wide as Lanes>::Mask) {
-    quaternion_to_euler(p, q)
+    let (angles, gimbal_lock) = one_to_euler(&seq.plan(), [q.x, q.y, q.z, q.w]);
+    EulerAngles { angles, gimbal_lock }
 }
 
 /// Bernardes & Viollet's algorithm on `[x, y, z, w]` lanes. The method is
@@ -340,20 +327,56 @@ pub(crate) fn wide_to_euler(p: &Plan, q: [Wide; 4]) -> ([Wide; 3], <Wide as Lane
 /// normal).
 #[inline(always)]
 pub(crate) fn quaternion_to_euler<L: Lanes>(p: &Plan, q: [L; 4]) -> ([L; 3], L::Mask) {
+    let [a, b, c, d] = proper_quaternion(p, q);
+    let middle = L::splat(2.0) * kernels::atan2(kernels::hypot(c, d), kernels::hypot(a, b));
+    euler_angles(p, middle, kernels::atan2(b, a), kernels::atan2(d, c))
+}
+
+/// The quaternion `[a, b, c, d]` whose angles Bernardes & Viollet read off
+/// for the plan's (proper, extrinsic) sequence.
+#[inline(always)]
+fn proper_quaternion<L: Lanes>(p: &Plan, q: [L; 4]) -> [L; 4] {
     let w = q[3];
     let (qi, qj) = (pick(&q, p.i), pick(&q, p.j));
     let qk = pick(&q, p.k) * L::splat(p.sign);
-    let (a, b, c, d) = if p.proper {
-        (w, qi, qj, qk)
+    if p.proper {
+        [w, qi, qj, qk]
     } else {
         // Tait-Bryan: rotate the quaternion by 45° about axis j, which turns
         // the sequence into a proper one (the common factor 1/√2 cancels).
-        (w - qj, qi + qk, qj + w, qk - qi)
-    };
+        [w - qj, qi + qk, qj + w, qk - qi]
+    }
+}
+
+/// [`quaternion_to_euler`] for one rotation: its three `atan2` run as two
+/// on the widest lanes (the half sum and half difference side by side),
+/// since a single conversion waits on them (in wasm, 67 → 55 ns a call);
+/// branch-free, which matters too (V8 compiles a scalar `select` to a
+/// branch, which random rotations mispredict).
+pub(crate) fn one_to_euler(p: &Plan, q: [f64; 4]) -> ([f64; 3], bool) {
+    if Wide::LANES < 2 {
+        return quaternion_to_euler(p, q);
+    }
+    let [a, b, c, d] = proper_quaternion(p, q);
+    let pair = |x: f64, y: f64| Wide::from_fn(|lane| if lane == 0 { x } else { y });
+    let halves = kernels::atan2(pair(b, d), pair(a, c));
+    let h = pair(c * c + d * d, a * a + b * b).sqrt();
+    let (cd, ab) = (Wide::splat(h.lane(0)), Wide::splat(h.lane(Wide::LANES - 1)));
+    let middle = Wide::splat(2.0) * kernels::atan2(cd, ab);
+    let (angles, lock) = euler_angles(
+        p,
+        middle,
+        Wide::splat(halves.lane(0)),
+        Wide::splat(halves.lane(Wide::LANES - 1)),
+    );
+    (angles.map(|a| a.lane(0)), Wide::any(lock))
+}
+
+/// The angles in sequence order from Bernardes & Viollet's middle angle and
+/// half sum and difference of the outer ones, and the gimbal-lock lanes.
+#[inline(always)]
+fn euler_angles<L: Lanes>(p: &Plan, middle: L, half_sum: L, half_diff: L) -> ([L; 3], L::Mask) {
     let two = L::splat(2.0);
-    let middle = two * kernels::atan2(kernels::hypot(c, d), kernels::hypot(a, b));
-    let half_sum = kernels::atan2(b, a);
-    let half_diff = kernels::atan2(d, c);
     let tol = L::splat(GIMBAL_LOCK_TOLERANCE);
     let near_zero = middle.abs().le(tol);
     let near_pi = (middle - L::splat(PI)).abs().le(tol);

@@ -13,7 +13,7 @@
 
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, FRAC_PI_4, PI};
 
-use crate::lanes::Lanes;
+use crate::lanes::{Lanes, Wide};
 
 /// Largest `|x|` for which [`sin_cos`]'s reduction is exact (2^19 quadrants).
 pub(crate) const SIN_COS_LIMIT: f64 = 8.2e5;
@@ -160,23 +160,44 @@ pub(crate) fn sin_cos<L: Lanes>(x: L) -> (L, L) {
 /// [`atan2`] on one f64, not inlined: for the single-rotation functions
 /// off the hot paths (angles between rotations, slerp, logarithms), so
 /// the wasm holds one copy of the kernel for all of them.
-#[inline(never)]
 pub(crate) fn atan2_f64(y: f64, x: f64) -> f64 {
+    atan2_pair(Wide::splat(y), Wide::splat(x)).lane(0)
+}
+
+/// [`atan2`] on the widest lanes, not inlined: the copy that single
+/// rotations use, two `atan2` at a time where they can (see
+/// [`crate::euler::to_euler`]). In wasm it is branch-free, which matters
+/// for one rotation: V8 compiles a scalar `select` to a branch, and random
+/// rotations mispredict it.
+#[inline(never)]
+pub(crate) fn atan2_pair(y: Wide, x: Wide) -> Wide {
     atan2(y, x)
+}
+
+/// [`sin_cos`] on the widest lanes, not inlined: the copy that single
+/// rotations and the batch loops of axis-angles and rotation vectors share
+/// (branch-free, as [`atan2_pair`]).
+#[inline(never)]
+pub(crate) fn sin_cos_pair(x: Wide) -> (Wide, Wide) {
+    sin_cos(x)
 }
 
 /// `(sin x, cos x)` for one f64 of any size: the kernel where its
 /// reduction is exact, a Payne–Hanek reduction ([`reduce_large`]) beyond;
 /// NaNs for NaN and ±∞.
 pub(crate) fn sin_cos_f64(x: f64) -> (f64, f64) {
+    let kernel = |x: f64| {
+        let (s, c) = sin_cos_pair(Wide::splat(x));
+        (s.lane(0), c.lane(0))
+    };
     if x.abs() <= SIN_COS_LIMIT {
-        return sin_cos(x);
+        return kernel(x);
     }
     if !x.is_finite() {
         return (f64::NAN, f64::NAN);
     }
     let (n, r) = reduce_large(x.abs());
-    let (s, c) = sin_cos(r);
+    let (s, c) = kernel(r);
     let (s, c) = match n {
         0 => (s, c),
         1 => (c, -s),

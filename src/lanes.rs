@@ -85,6 +85,20 @@ pub(crate) fn from_scalar_first<L: Copy>(q: [L; 4], scalar_first: bool) -> [L; 4
     }
 }
 
+/// `f` on `a` in every lane of the widest lanes, and lane 0 of what it
+/// gives: how the single-rotation functions run a kernel branch-free (in
+/// wasm, V8 compiles a scalar `select` to a branch, which random rotations
+/// mispredict: `Rotation::from_quaternion` took 23 ns on one quaternion
+/// repeated and 63 ns on random ones).
+#[inline(always)]
+pub(crate) fn on_wide<const N: usize, const M: usize>(
+    a: [f64; N],
+    f: impl Fn([Wide; N]) -> [Wide; M],
+) -> [f64; M] {
+    let out = f(build(|k| Wide::splat(a[k])));
+    std::array::from_fn(|k| out[k].lane(0))
+}
+
 /// `[f(0), f(1), …, f(N − 1)]`, always inlined (see [`each`]).
 #[inline(always)]
 pub(crate) fn build<L: Lanes, const N: usize>(f: impl Fn(usize) -> L) -> [L; N] {

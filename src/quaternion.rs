@@ -10,7 +10,7 @@ use glam::{DQuat, DVec3};
 
 use crate::error::{ensure_finite, Error};
 use crate::kernels;
-use crate::lanes::{each, Lanes};
+use crate::lanes::{each, on_wide, Lanes};
 
 /// A quaternion `w + x i + y j + z k` with f64 components.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -288,14 +288,16 @@ pub(crate) fn norm4(a: [f64; 4]) -> f64 {
 /// [`Error::NonFinite`] or [`Error::ZeroNorm`], naming `param`.
 pub(crate) fn normalize_n<const N: usize>(param: &'static str, a: [f64; N]) -> Result<[f64; N], Error> {
     ensure_finite(param, &a)?;
+    // In range, as the batch kernels do it (the sum of magnitudes is within
+    // a factor N of the largest; no maximum, whose comparisons would be
+    // branches); outside, scale by the largest component first.
+    let s: f64 = a.iter().map(|v| v.abs()).sum();
+    if (1e-150..1e150).contains(&s) {
+        return Ok(on_wide(a, unit_lanes));
+    }
     let m = max_abs(&a);
     if m == 0.0 {
         return Err(Error::ZeroNorm { param });
-    }
-    // In range, as the batch kernels do it; outside, scale by the largest
-    // component first.
-    if (1e-150..1e150).contains(&m) {
-        return Ok(unit_lanes(a));
     }
     let scaled = a.map(|v| v / m);
     let n = norm_n(&scaled);

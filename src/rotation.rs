@@ -10,7 +10,7 @@ use glam::{DQuat, DVec3};
 
 use crate::error::{ensure_finite, Error};
 use crate::kernels;
-use crate::lanes::{each, Lanes};
+use crate::lanes::{each, on_wide, Lanes};
 use crate::quaternion::{hamilton, norm3, normalize4, unit_lanes, Quaternion};
 
 /// A rotation of 3D space. Always holds a unit quaternion in canonical form:
@@ -148,8 +148,9 @@ impl Rotation {
 
 /// Makes the sign unique: `w > 0`, or where `w = 0` the first non-zero of
 /// `x, y, z` positive. Also turns `-0.0` components into `+0.0`.
+#[inline(never)]
 pub(crate) fn canonical(q: DQuat) -> DQuat {
-    let [x, y, z, w] = canonical_sign([q.x, q.y, q.z, q.w]);
+    let [x, y, z, w] = on_wide([q.x, q.y, q.z, q.w], canonical_sign);
     DQuat::from_xyzw(x, y, z, w)
 }
 

@@ -2,7 +2,13 @@
 //! (2·atan2(|vec|, |w|) of q1⁻¹q2, never acos), against references computed
 //! independently of the code under test: elemental rotation matrices
 //! multiplied by hand, and exact 180° matrices 2nnᵀ − I.
-#![cfg(not(target_arch = "wasm32"))]
+//!
+//! The same tests run natively (`cargo test`: one f64 lane) and inside
+//! wasm (`wasm-pack test --node`), where single rotations take the SIMD
+//! kernels and their other branch-free paths.
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
