@@ -31,7 +31,7 @@ use crate::euler::{elementals_product, one_to_euler, quaternion_to_euler, EulerS
 use crate::kernels::{self, SIN_COS_LIMIT};
 use crate::lanes::{build, each, from_scalar_first, to_scalar_last, Lanes, Wide};
 use crate::matrix::{
-    newton_polar, orthonormality, quaternion_to_matrix, NEWTON_LIMIT, ORTHONORMAL_TO_ROUNDING,
+    newton_polar, orthonormality, quaternion_to_matrix, unit_column, NEWTON_LIMIT, ORTHONORMAL_TO_ROUNDING,
 };
 use crate::quaternion::{is_unit, norm3_lanes, unit_lanes};
 use crate::rotation::Rotation;
@@ -367,7 +367,7 @@ fn decode_matrix(m: [Lane; 9]) -> ([Lane; 4], Lane) {
         )
     });
     // `ok` bounds ‖MᵀM − I‖, which is NaN or ∞ unless every entry is finite.
-    (unit_lanes(q), accepted(ok))
+    (unit_column(q), accepted(ok))
 }
 
 #[inline(always)]

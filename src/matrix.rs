@@ -7,8 +7,8 @@
 use glam::{DMat3, DQuat};
 
 use crate::error::{ensure_finite, Error};
-use crate::lanes::Lanes;
-use crate::quaternion::{norm_n, normalize4};
+use crate::lanes::{each, Lanes};
+use crate::quaternion::norm_n;
 use crate::rotation::Rotation;
 
 /// How far from orthonormal a matrix may be, as `‖MᵀM − I‖_F`, and still be
@@ -378,8 +378,19 @@ fn shepperd(m: DMat3) -> Result<Rotation, Error> {
     } else {
         [r13 + r31, r23 + r32, four_z2, r21 - r12]
     };
-    let [x, y, z, w] = normalize4("m", q)?;
+    let [x, y, z, w] = unit_column(q);
     Ok(Rotation::from_unit(DQuat::from_xyzw(x, y, z, w)))
+}
+
+/// The unit quaternion of a Shepperd column `4·|q_max|·q` (never unit, and
+/// far from zero for the matrices [`shepperd`] and the batch take): one
+/// division by its norm and four products, in both, so that they agree to
+/// the bit. (Four divisions cost the batch 15%; the reciprocal rounds by
+/// at most an ulp more.)
+#[inline(always)]
+pub(crate) fn unit_column<L: Lanes>(q: [L; 4]) -> [L; 4] {
+    let inv = L::splat(1.0) / (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    each(q, |c| c * inv)
 }
 
 /// The transpose of a row-major 3×3 (used by the DirectX layer).
