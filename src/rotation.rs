@@ -37,6 +37,12 @@ impl Rotation {
         Rotation { q: canonical(q) }
     }
 
+    /// From a quaternion the caller guarantees is canonical and unit: one
+    /// this crate returned earlier (the JavaScript layer holds those).
+    pub(crate) fn from_canonical(q: DQuat) -> Self {
+        Rotation { q }
+    }
+
     /// From any non-zero finite quaternion, `[x, y, z, w]` or, with
     /// `scalar_first`, `[w, x, y, z]`; it is normalized without overflow or
     /// underflow, so `[1e300, 0, 0, 1e300]` and `[1e-300, 0, 0, 0]` are fine.

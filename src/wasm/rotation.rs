@@ -12,10 +12,11 @@ use crate::{
     to_matrix, to_rotation_vector, Rotation,
 };
 
-/// The rotation whose canonical quaternion is in slots `at..at + 4`.
+/// The rotation whose canonical quaternion is in slots `at..at + 4` (the
+/// JavaScript layer passes only quaternions these functions returned).
 fn rotation_at(at: usize) -> Rotation {
     let [x, y, z, w] = read::<4>(at);
-    Rotation::from_unit(DQuat::from_xyzw(x, y, z, w))
+    Rotation::from_canonical(DQuat::from_xyzw(x, y, z, w))
 }
 
 /// Writes `r`'s canonical quaternion to slots 0–3; status 0.
