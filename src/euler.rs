@@ -328,8 +328,13 @@ pub fn to_euler(r: Rotation, seq: EulerSequence) -> EulerAngles {
 #[inline(always)]
 pub(crate) fn quaternion_to_euler<L: Lanes>(p: &Plan, q: [L; 4]) -> ([L; 3], L::Mask) {
     let [a, b, c, d] = proper_quaternion(p, q);
-    let middle = L::splat(2.0) * kernels::atan2(kernels::hypot(c, d), kernels::hypot(a, b));
-    euler_angles(p, middle, kernels::atan2(b, a), kernels::atan2(d, c))
+    let middle = L::splat(2.0) * kernels::atan2_in_range(kernels::hypot(c, d), kernels::hypot(a, b));
+    euler_angles(
+        p,
+        middle,
+        kernels::atan2_in_range(b, a),
+        kernels::atan2_in_range(d, c),
+    )
 }
 
 /// The quaternion `[a, b, c, d]` whose angles Bernardes & Viollet read off
@@ -359,10 +364,10 @@ pub(crate) fn one_to_euler(p: &Plan, q: [f64; 4]) -> ([f64; 3], bool) {
     }
     let [a, b, c, d] = proper_quaternion(p, q);
     let pair = |x: f64, y: f64| Wide::from_fn(|lane| if lane == 0 { x } else { y });
-    let halves = kernels::atan2(pair(b, d), pair(a, c));
+    let halves = kernels::atan2_in_range(pair(b, d), pair(a, c));
     let h = pair(c * c + d * d, a * a + b * b).sqrt();
     let (cd, ab) = (Wide::splat(h.lane(0)), Wide::splat(h.lane(Wide::LANES - 1)));
-    let middle = Wide::splat(2.0) * kernels::atan2(cd, ab);
+    let middle = Wide::splat(2.0) * kernels::atan2_in_range(cd, ab);
     let (angles, lock) = euler_angles(
         p,
         middle,

@@ -46,23 +46,32 @@ const ATAN_Q: [f64; 5] = [
 /// (`atan2(±0, −0) = ±π`, `atan2(±0, +0) = ±0`).
 ///
 /// Written for latency, since a single rotation's Euler angles wait on it:
-/// the polynomials are evaluated by Estrin's scheme (depth 3 instead of 5),
-/// the quadrant of `x < 0` is folded into the constants added at the end,
-/// and the rescaling of extreme arguments is a branch the common case does
-/// not take.
+/// the polynomials are evaluated by Estrin's scheme (depth 3 instead of 5)
+/// and the quadrant of `x < 0` is folded into the constants added at the
+/// end.
 #[inline(always)]
 pub(crate) fn atan2<L: Lanes>(y: L, x: L) -> L {
-    let (ay, ax) = (y.abs(), x.abs());
-    // Only the ratio matters: where the threshold products below would
-    // round in the subnormal range or overflow near f64::MAX, scale both by
-    // a power of two (exactly) first.
-    let m = L::select(ax.lt(ay), ay, ax);
+    // Only the ratio matters: where the threshold products of
+    // [`atan2_in_range`] would round in the subnormal range or overflow near
+    // f64::MAX, scale both by a power of two (exactly) first.
+    let m = L::select(x.abs().lt(y.abs()), y.abs(), x.abs());
     let scale = L::select(
         m.lt(L::splat(1e-290)),
         L::splat(TWO_600),
         L::select(L::splat(1e300).lt(m), L::splat(1.0 / TWO_600), L::splat(1.0)),
     );
-    let (ay, ax) = (ay * scale, ax * scale);
+    atan2_in_range(y * scale, x * scale)
+}
+
+/// [`atan2`] for arguments whose larger magnitude lies within 1e-290 and
+/// 1e300 (or both zero), where no rescaling is needed: Bernardes–Viollet's
+/// arguments, from quaternions within 1e±150, whose rescaling would be on a
+/// single conversion's critical path. (Smaller ones only make its choice
+/// between reductions round, which costs no accuracy the tiny arguments
+/// still had.)
+#[inline(always)]
+pub(crate) fn atan2_in_range<L: Lanes>(y: L, x: L) -> L {
+    let (ay, ax) = (y.abs(), x.abs());
     // atan(ay/ax) in [0, π/2]: big ratios via π/2 − atan(ax/ay), middle ones
     // via π/4 + atan((ay − ax)/(ay + ax)); each branch divides only once.
     let big = (L::splat(TAN_3PI_8) * ax).lt(ay);
