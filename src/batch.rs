@@ -159,7 +159,7 @@ pub fn convert_one(
             return Ok(locked);
         }
     }
-    let (mut q, mut decoded, mut status) = ([0.0; 4], [EXACT], [EXACT]);
+    let (mut q, mut decoded, mut status) = ([0.0; 4], [CONVERTED], [CONVERTED]);
     job.fast(input, output, &mut q, &mut decoded, &mut status);
     if status[0] != EXACT {
         return Ok(status[0] == LOCKED);
@@ -245,21 +245,32 @@ type Lane = Wide;
 
 /// Item status from the fast loops: the exact path must take the item.
 const EXACT: u8 = 0;
+/// Item status: converted (what the status arrays hold unless a loop says
+/// otherwise).
+const CONVERTED: u8 = 1;
 /// Item status: converted, at gimbal lock.
 const LOCKED: u8 = 2;
 
 /// Runs `f` over the items of `input` (`I` numbers each), `Lane::LANES` at
 /// a time (any items beyond a whole number of those are left), writing
 /// `O` numbers per item to `output`. `f` returns the output lanes and a
-/// status lane per item, written to `status`: [`EXACT`] (0), 1 (converted)
-/// or [`LOCKED`] (2). Fixed-size chunks, so the loads and stores need no
-/// bounds checks.
+/// status lane per item: [`EXACT`] (0), [`CONVERTED`] (1) or [`LOCKED`]
+/// (2). Statuses other than `CONVERTED`, which `status` must hold already,
+/// are written to it, and the return value says whether there were any:
+/// writing every item's status measured 10% of a quaternion → matrix
+/// batch. Fixed-size chunks, so the loads and stores need no bounds checks.
 #[inline(never)]
-fn each_item<const I: usize, const O: usize, F>(input: &[f64], output: &mut [f64], status: &mut [u8], f: F)
+fn each_item<const I: usize, const O: usize, F>(
+    input: &[f64],
+    output: &mut [f64],
+    status: &mut [u8],
+    f: F,
+) -> bool
 where
     F: Fn([Lane; I]) -> ([Lane; O], Lane),
 {
     const L: usize = Lane::LANES;
+    let mut special = false;
     let items = input.chunks_exact(L * I).zip(output.chunks_exact_mut(L * O));
     for ((src, dst), statuses) in items.zip(status.chunks_exact_mut(L)) {
         let (values, done) = f(build(|k| Lane::from_fn(|lane| src[lane * I + k])));
@@ -267,12 +278,18 @@ where
             for k in 0..O {
                 dst[lane * O + k] = values[k].lane(lane);
             }
-            // Comparisons, not `as u8`, whose saturating conversion V8
-            // compiles to some twenty instructions.
-            let d = done.lane(lane);
-            statuses[lane] = u8::from(d > 0.0) + u8::from(d > 1.0);
+        }
+        if !Lane::all(done.eq(Lane::splat(1.0))) {
+            special = true;
+            for (lane, status) in statuses.iter_mut().enumerate() {
+                // Comparisons, not `as u8`, whose saturating conversion V8
+                // compiles to some twenty instructions.
+                let d = done.lane(lane);
+                *status = u8::from(d > 0.0) + u8::from(d > 1.0);
+            }
         }
     }
+    special
 }
 
 /// 1 where every value is finite and `ok` holds, else 0.
@@ -472,7 +489,7 @@ impl Job {
     ) -> Result<(), BatchError> {
         let (si, so) = (self.from.stride(), self.to.stride());
         let mut quaternions = [[0.0; 4]; C];
-        let (mut decoded, mut encoded) = ([EXACT; C], [EXACT; C]);
+        let (mut decoded, mut encoded) = ([CONVERTED; C], [CONVERTED; C]);
         let chunks = input.chunks(C * si).zip(output.chunks_mut(C * so));
         for (c, (items, outs)) in chunks.enumerate() {
             let m = (items.len() / si).min(C);
@@ -481,26 +498,39 @@ impl Job {
                 &mut decoded[..m],
                 &mut encoded[..m],
             );
-            self.fast(items, outs, q, dec, enc);
+            let special = self.fast(items, outs, q, dec, enc);
             if let Some(flags) = gimbal_lock.as_deref_mut().and_then(|f| f.chunks_mut(C).nth(c)) {
                 for (f, e) in flags.iter_mut().zip(enc.iter()) {
                     *f = u8::from(*e == LOCKED);
                 }
             }
-            // Items the fast loops cannot take go one by one through the
-            // exact single-rotation functions, with their checks and errors.
-            for (k, _) in enc.iter().enumerate().filter(|(_, e)| **e == EXACT) {
-                let flag = gimbal_lock.as_deref_mut().and_then(|f| f.get_mut(c * C + k));
-                self.exact(c * C + k, read::<9>(items, k * si), outs, k * so, flag)?;
+            if special {
+                // Items the fast loops cannot take go one by one through the
+                // exact single-rotation functions, with their checks and
+                // errors.
+                for (k, _) in enc.iter().enumerate().filter(|(_, e)| **e == EXACT) {
+                    let flag = gimbal_lock.as_deref_mut().and_then(|f| f.get_mut(c * C + k));
+                    self.exact(c * C + k, read::<9>(items, k * si), outs, k * so, flag)?;
+                }
+                dec.fill(CONVERTED);
+                enc.fill(CONVERTED);
             }
         }
         Ok(())
     }
 
-    /// The fast loops over `input` into `output`, with each item's status
-    /// in `status` (`q` and `decoded` hold as many items, for the first of
+    /// The fast loops over `input` into `output`, with the statuses other
+    /// than [`CONVERTED`] in `status`, and whether there were any (as
+    /// [`each_item`]; `q` and `decoded` hold as many items, for the first of
     /// two loops).
-    fn fast(&self, input: &[f64], output: &mut [f64], q: &mut [f64], decoded: &mut [u8], status: &mut [u8]) {
+    fn fast(
+        &self,
+        input: &[f64],
+        output: &mut [f64],
+        q: &mut [f64],
+        decoded: &mut [u8],
+        status: &mut [u8],
+    ) -> bool {
         const L: usize = Lane::LANES;
         let (si, so) = (self.from.stride(), self.to.stride());
         let whole = status.len() / L * L;
@@ -509,9 +539,9 @@ impl Job {
             output.split_at_mut_checked(whole * so),
             status.split_at_mut_checked(whole),
         ) else {
-            return;
+            return false;
         };
-        self.pairs(input, output, q, decoded, status);
+        let mut special = self.pairs(input, output, q, decoded, status);
         // An odd last item runs as a pair with a copy of itself, through
         // the same loops, so each kernel is compiled once.
         if let [last] = tail_status {
@@ -520,7 +550,7 @@ impl Job {
                 write(&mut item, lane * si, tail_in);
             }
             let (mut out, mut q, mut decoded, mut statuses) =
-                ([0.0; L * 9], [0.0; L * 4], [EXACT; L], [EXACT; L]);
+                ([0.0; L * 9], [0.0; L * 4], [CONVERTED; L], [CONVERTED; L]);
             if let (Some((item, _)), Some((out, _))) =
                 (item.split_at_checked(L * si), out.split_at_mut_checked(L * so))
             {
@@ -528,28 +558,40 @@ impl Job {
                 write(tail_out, 0, out);
             }
             *last = statuses[0];
+            special |= *last != CONVERTED;
         }
+        special
     }
 
     /// [`Job::fast`] over a whole number of `Lane::LANES` items.
-    fn pairs(&self, input: &[f64], output: &mut [f64], q: &mut [f64], decoded: &mut [u8], status: &mut [u8]) {
+    fn pairs(
+        &self,
+        input: &[f64],
+        output: &mut [f64],
+        q: &mut [f64],
+        decoded: &mut [u8],
+        status: &mut [u8],
+    ) -> bool {
         let sf = self.opts.scalar_first;
         match (self.from, self.to) {
             (Representation::Quaternion, _) => self.encode(input, sf, output, status),
             (_, Representation::Quaternion) => self.decode(input, output, sf, status),
             _ => {
-                self.decode(input, q, false, decoded);
-                self.encode(q, false, output, status);
-                for (e, d) in status.iter_mut().zip(decoded.iter()) {
-                    *e = if *d == EXACT { EXACT } else { *e };
+                let refused = self.decode(input, q, false, decoded);
+                let special = self.encode(q, false, output, status);
+                if refused {
+                    for (e, d) in status.iter_mut().zip(decoded.iter()) {
+                        *e = if *d == EXACT { EXACT } else { *e };
+                    }
                 }
+                refused || special
             }
         }
     }
 
     /// Decodes the items of `input` into canonical unit quaternions in `q`
-    /// (`[w, x, y, z]` where `scalar_first`), with each item's status.
-    fn decode(&self, input: &[f64], q: &mut [f64], scalar_first: bool, status: &mut [u8]) {
+    /// (`[w, x, y, z]` where `scalar_first`), with statuses as [`each_item`] writes them.
+    fn decode(&self, input: &[f64], q: &mut [f64], scalar_first: bool, status: &mut [u8]) -> bool {
         let rad = self.to_radians;
         let quaternion = |(q, ok): ([Lane; 4], Lane)| {
             (
@@ -583,8 +625,8 @@ impl Job {
     }
 
     /// Encodes the quaternions `q` (`[w, x, y, z]` where `scalar_first`;
-    /// any norm) into `output`, with each item's status.
-    fn encode(&self, q: &[f64], scalar_first: bool, output: &mut [f64], status: &mut [u8]) {
+    /// any norm) into `output`, with statuses as [`each_item`] writes them.
+    fn encode(&self, q: &[f64], scalar_first: bool, output: &mut [f64], status: &mut [u8]) -> bool {
         let deg = Lane::splat(self.from_radians);
         let decode = |a: [Lane; 4]| decode_quaternion(a, scalar_first, true);
         match self.to {

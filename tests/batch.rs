@@ -327,3 +327,67 @@ fn matrices_fast_and_exact_paths_agree_with_from_matrix() {
         assert_eq!(&out[4 * i..4 * i + 4], &want.to_quaternion(false), "item {i}");
     }
 }
+
+#[test]
+fn refusals_and_locks_in_many_chunks_are_each_reported() {
+    // A thousand items span several of the batch loops' chunks; refused,
+    // NaN-marked and gimbal-locked items in some of them must not leak into
+    // the items after them.
+    let zyx: EulerSequence = "ZYX".parse().unwrap();
+    let mut rng = Rng(21);
+    let n = 1000;
+    let mut rotations: Vec<Rotation> = (0..n).map(|_| rng.rotation()).collect();
+    let locked = [3, 300, 301, 777];
+    for &i in &locked {
+        rotations[i] = from_euler(zyx, [0.3, PI / 2.0, 0.1]).unwrap();
+    }
+    let quats: Vec<f64> = rotations.iter().flat_map(|r| r.to_quaternion(false)).collect();
+    let mut angles = vec![0.0; 3 * n];
+    let mut flags = vec![7u8; n];
+    let zyx_rep = Representation::Euler(zyx);
+    let opts = BatchOptions::default();
+    convert(
+        Representation::Quaternion,
+        zyx_rep,
+        &quats,
+        &mut angles,
+        Some(&mut flags),
+        opts,
+    )
+    .unwrap();
+    for (i, r) in rotations.iter().enumerate() {
+        let want = to_euler(*r, zyx);
+        assert_eq!(flags[i], u8::from(want.gimbal_lock), "item {i}");
+        assert_eq!(want.gimbal_lock, locked.contains(&i), "item {i}");
+    }
+    let refused = [5, 600];
+    angles[3 * 5] = f64::NAN;
+    angles[3 * 600 + 1] = f64::INFINITY;
+    let mut matrices = vec![0.0; 9 * n];
+    let err = convert(
+        zyx_rep,
+        Representation::Matrix,
+        &angles,
+        &mut matrices,
+        None,
+        opts,
+    )
+    .unwrap_err();
+    assert_eq!((err.index, err.error.param()), (5, "angles"));
+    let nan = BatchOptions {
+        invalid_as_nan: true,
+        ..opts
+    };
+    convert(zyx_rep, Representation::Matrix, &angles, &mut matrices, None, nan).unwrap();
+    for i in 0..n {
+        let got = &matrices[9 * i..9 * i + 9];
+        if refused.contains(&i) {
+            assert!(got.iter().all(|v| v.is_nan()), "item {i}: {got:?}");
+            continue;
+        }
+        let a = &angles[3 * i..3 * i + 3];
+        let want = from_euler(zyx, [a[0], a[1], a[2]]).unwrap();
+        let got = from_matrix(got.try_into().unwrap(), false).unwrap();
+        assert!(got.angle_to(want) <= 4e-15, "item {i}");
+    }
+}
