@@ -127,7 +127,11 @@ pub unsafe extern "C" fn rk_convert_one(
     };
     match batch::convert_one(from, to, input, output, options(bits)) {
         Ok(locked) => {
-            flag.fill(u8::from(locked));
+            // Not `fill`: on a slice of run-time length that is a
+            // `memory.fill`, which V8 runs out of line (10 ns a call).
+            if let Some(f) = flag.first_mut() {
+                *f = u8::from(locked);
+            }
             i32::from(locked)
         }
         Err(e) => batch_failed(e),
