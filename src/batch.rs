@@ -5,10 +5,11 @@
 //! input representation into a unit quaternion and *encode* that into the
 //! output one, using the same kernels as the single-rotation functions (so
 //! a batch gives the results [`crate::Rotation`] gives, to the last ulp or
-//! so). In wasm with SIMD the common cases run two items per instruction;
-//! items the fast path cannot take — non-finite or zero values, quaternions
-//! outside 1e±150, angles beyond the kernels' range, all matrices (whose
-//! checks branch) — go one at a time through the exact single-rotation code,
+//! so). In wasm with SIMD the common cases run two items per instruction,
+//! in one loop that does both steps; items the fast loops cannot take —
+//! non-finite or zero values, quaternions outside 1e±150, angles beyond the
+//! kernels' range, matrices farther than 1e-3 from orthonormal or not
+//! rotations — go one at a time through the exact single-rotation code,
 //! with its errors.
 //!
 //! ```
@@ -132,10 +133,11 @@ pub fn convert(
     }
 }
 
-/// Converts the single item `input` (one item's numbers) into `output`
-/// through the single-rotation functions, skipping the batch machinery:
-/// the cheapest path for one rotation at a time. Returns the gimbal-lock
-/// flag.
+/// Converts the single item `input` (one item's numbers) into `output`,
+/// the cheapest path for one rotation at a time: quaternion → Euler angles
+/// straight to the Euler kernel, other conversions through the batch loops
+/// (the item paired with itself), and what those cannot take through the
+/// single-rotation functions. Returns the gimbal-lock flag.
 ///
 /// # Errors
 /// As [`convert`] for its one item (index 0).
