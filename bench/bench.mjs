@@ -115,6 +115,9 @@ const inputs = {
 // ----------------------------------------------------------------- timing ---
 
 function timeOnce(inst, n) {
+  // Collect garbage first (node --expose-gc, as npm run bench runs it), so
+  // that one contender's allocations are not charged to the next.
+  globalThis.gc?.();
   const t0 = performance.now();
   inst.exec(n);
   return performance.now() - t0;
@@ -396,7 +399,7 @@ Written by \`${cmd}\` (\`${benchScript}\`)${env.knobs ? ` with ${env.knobs}` : '
 - Node ${env.node} (V8 ${env.v8}), ${env.os}
 - Machine: ${env.cpu}, ${env.cores} cores; load average ${env.load0} at the start, ${env.load1} at the end (1, 5, 15 min)
 - rotkit: git ${env.commit || '?'}${env.dirty ? ' with uncommitted changes in src/' : ''}, pkg/ built by the same command
-- ${N} items per conversion, the same seeded inputs for every contender; each contender's first call is checked against rotkit's output, then warm-up calls, then ${ROUNDS} timed rounds interleaved across contenders (${SLOW_ROUNDS} for contenders slower than ${SLOW_CALL_MS} ms a call); medians. Whole run: ${env.seconds} s.
+- ${N} items per conversion, the same seeded inputs for every contender; each contender's first call is checked against rotkit's output, then warm-up calls, then ${ROUNDS} timed rounds interleaved across contenders (${SLOW_ROUNDS} for contenders slower than ${SLOW_CALL_MS} ms a call), ${globalThis.gc ? 'garbage collected before each timed call' : 'without --expose-gc, so garbage is not collected between timed calls'}; medians. Whole run: ${env.seconds} s.
 
 Mops/s = million items per second (higher is better). One process, one thread, on a noisy 2-core machine: differences under ~10% are noise.
 
