@@ -30,7 +30,7 @@ use crate::axis_angle::{
 use crate::error::Error;
 use crate::euler::{elementals_product, one_to_euler, quaternion_to_euler, EulerSequence, Plan};
 use crate::kernels::{self, SIN_COS_LIMIT};
-use crate::lanes::{build, each, from_scalar_first, to_scalar_last, Lanes, Wide};
+use crate::lanes::{build, each, to_scalar_last, Lanes, Wide};
 use crate::matrix::{
     newton_polar, orthonormality, quaternion_to_matrix, unit_column, NEWTON_LIMIT, ORTHONORMAL_TO_ROUNDING,
 };
@@ -307,8 +307,7 @@ fn accepted(ok: <Lane as Lanes>::Mask) -> Lane {
 }
 
 #[inline(always)]
-fn decode_quaternion(a: [Lane; 4], scalar_first: bool, unit: bool) -> ([Lane; 4], Lane) {
-    let q = to_scalar_last(a, scalar_first);
+fn decode_quaternion(q: [Lane; 4], unit: bool) -> ([Lane; 4], Lane) {
     // Unit to rounding is also finite and in range: the common case needs
     // no more checks.
     if unit && Lane::all(is_unit(&q)) {
@@ -574,13 +573,26 @@ impl Job {
         decoded: &mut [u8],
         status: &mut [u8],
     ) -> bool {
+        // The loops take and give quaternions `[x, y, z, w]`; `[w, x, y, z]`
+        // ones are turned around before and after them (a select in every
+        // pair made a quaternion → matrix batch 6% slower).
         let sf = self.opts.scalar_first;
-        match (self.from, self.to) {
-            (Representation::Quaternion, _) => self.encode(input, sf, output, status),
-            (_, Representation::Quaternion) => self.decode(input, output, sf, status),
+        let special = match (self.from, self.to) {
+            (Representation::Quaternion, _) if sf => {
+                for (d, s) in q.chunks_exact_mut(4).zip(input.chunks_exact(4)) {
+                    let [w, x, y, z] = read::<4>(s, 0);
+                    write(d, 0, &[x, y, z, w]);
+                }
+                let Some((q, _)) = q.split_at_checked(input.len()) else {
+                    return false;
+                };
+                self.encode(q, output, status)
+            }
+            (Representation::Quaternion, _) => self.encode(input, output, status),
+            (_, Representation::Quaternion) => self.decode(input, output, status),
             _ => {
-                let refused = self.decode(input, q, false, decoded);
-                let special = self.encode(q, false, output, status);
+                let refused = self.decode(input, q, decoded);
+                let special = self.encode(q, output, status);
                 if refused {
                     for (e, d) in status.iter_mut().zip(decoded.iter()) {
                         *e = if *d == EXACT { EXACT } else { *e };
@@ -588,26 +600,24 @@ impl Job {
                 }
                 refused || special
             }
+        };
+        if sf && self.to == Representation::Quaternion {
+            for d in output.chunks_exact_mut(4) {
+                let [x, y, z, w] = read::<4>(d, 0);
+                write(d, 0, &[w, x, y, z]);
+            }
         }
+        special
     }
 
-    /// Decodes the items of `input` into canonical unit quaternions in `q`
-    /// (`[w, x, y, z]` where `scalar_first`), with statuses as [`each_item`] writes them.
-    fn decode(&self, input: &[f64], q: &mut [f64], scalar_first: bool, status: &mut [u8]) -> bool {
+    /// Decodes the items of `input` (not quaternions: [`Job::encode`] takes
+    /// those) into canonical unit quaternions `[x, y, z, w]` in `q`, with
+    /// statuses as [`each_item`] writes them.
+    fn decode(&self, input: &[f64], q: &mut [f64], status: &mut [u8]) -> bool {
         let rad = self.to_radians;
-        let quaternion = |(q, ok): ([Lane; 4], Lane)| {
-            (
-                from_scalar_first(crate::rotation::canonical_sign(q), scalar_first),
-                ok,
-            )
-        };
+        let quaternion = |(q, ok): ([Lane; 4], Lane)| (crate::rotation::canonical_sign(q), ok);
         match self.from {
-            Representation::Quaternion => {
-                let sf = self.opts.scalar_first;
-                each_item::<4, 4, _>(input, q, status, |a: [Lane; 4]| {
-                    quaternion(decode_quaternion(a, sf, true))
-                })
-            }
+            Representation::Quaternion => self.canonical_quaternions(input, q, status),
             Representation::Euler(seq) => {
                 let plan = seq.plan();
                 each_item::<3, 4, _>(input, q, status, |a: [Lane; 3]| {
@@ -626,25 +636,29 @@ impl Job {
         }
     }
 
-    /// Encodes the quaternions `q` (`[w, x, y, z]` where `scalar_first`;
-    /// any norm) into `output`, with statuses as [`each_item`] writes them.
-    fn encode(&self, q: &[f64], scalar_first: bool, output: &mut [f64], status: &mut [u8]) -> bool {
+    /// The quaternions `q` (`[x, y, z, w]`, any norm) as canonical unit
+    /// quaternions in `output`, with statuses as [`each_item`] writes them.
+    fn canonical_quaternions(&self, q: &[f64], output: &mut [f64], status: &mut [u8]) -> bool {
+        each_item::<4, 4, _>(q, output, status, |a: [Lane; 4]| {
+            let (q, ok) = decode_quaternion(a, true);
+            (crate::rotation::canonical_sign(q), ok)
+        })
+    }
+
+    /// Encodes the quaternions `q` (`[x, y, z, w]`, any norm) into `output`
+    /// (quaternions `[x, y, z, w]`), with statuses as [`each_item`] writes
+    /// them.
+    fn encode(&self, q: &[f64], output: &mut [f64], status: &mut [u8]) -> bool {
         let deg = Lane::splat(self.from_radians);
-        let decode = |a: [Lane; 4]| decode_quaternion(a, scalar_first, true);
+        let decode = |a: [Lane; 4]| decode_quaternion(a, true);
         match self.to {
-            Representation::Quaternion => each_item::<4, 4, _>(q, output, status, |a: [Lane; 4]| {
-                let (q, ok) = decode(a);
-                (
-                    from_scalar_first(crate::rotation::canonical_sign(q), self.opts.scalar_first),
-                    ok,
-                )
-            }),
+            Representation::Quaternion => self.canonical_quaternions(q, output, status),
             Representation::Euler(seq) => {
                 let plan = seq.plan();
                 let locked = Lane::splat(f64::from(LOCKED));
                 each_item::<4, 3, _>(q, output, status, |a: [Lane; 4]| {
                     // Euler angles are invariant to scale: no need to normalize.
-                    let (q, ok) = decode_quaternion(a, scalar_first, false);
+                    let (q, ok) = decode_quaternion(a, false);
                     let (angles, lock) = quaternion_to_euler(&plan, q);
                     (each(angles, |x| x * deg), Lane::select(lock, ok * locked, ok))
                 })

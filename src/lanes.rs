@@ -65,23 +65,13 @@ pub(crate) fn pick<L: Copy>(v: &[L; 4], i: usize) -> L {
 }
 
 /// `[x, y, z, w]` from an item stored `[x, y, z, w]`, or `[w, x, y, z]`
-/// when `scalar_first` ([`from_scalar_first`] is the way back).
+/// when `scalar_first`.
 #[inline(always)]
 pub(crate) fn to_scalar_last<L: Copy>(a: [L; 4], scalar_first: bool) -> [L; 4] {
     if scalar_first {
         [a[1], a[2], a[3], a[0]]
     } else {
         a
-    }
-}
-
-/// `[x, y, z, w]` laid out for storage, `[w, x, y, z]` when `scalar_first`.
-#[inline(always)]
-pub(crate) fn from_scalar_first<L: Copy>(q: [L; 4], scalar_first: bool) -> [L; 4] {
-    if scalar_first {
-        [q[3], q[0], q[1], q[2]]
-    } else {
-        q
     }
 }
 
