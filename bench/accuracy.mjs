@@ -33,14 +33,14 @@ function select(e, mask, want) {
 /** quaternion → ZYX Euler → quaternion, per contender. */
 export const ROUND_TRIP = [
   { name: 'rotkit Batch (SIMD kernels)', q2e: factories.rkBatch('q2e'), e2q: factories.rkBatch('e2q') },
-  { name: 'rotkit Rotation (scalar core)', q2e: factories.rkObjects('q2e'), e2q: factories.rkObjects('e2q') },
+  { name: 'rotkit Rotation (single-rotation core)', q2e: factories.rkObjects('q2e'), e2q: factories.rkObjects('e2q') },
   { name: 'three.js', q2e: factories.three('q2e'), e2q: factories.three('e2q') },
   { name: 'plain JS textbook', q2e: factories.plain('q2e'), e2q: factories.plain('e2q') },
 ];
 
 export const FROM_MATRIX = [
   { name: 'rotkit Batch', m2q: factories.rkBatch('m2q') },
-  { name: 'rotkit Rotation (scalar core)', m2q: factories.rkObjects('m2q') },
+  { name: 'rotkit Rotation (single-rotation core)', m2q: factories.rkObjects('m2q') },
   { name: 'three.js', m2q: factories.three('m2q') },
   { name: 'gl-matrix', m2q: factories.gl('m2q') },
   { name: 'plain JS textbook', m2q: factories.plain('m2q') },
