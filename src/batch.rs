@@ -259,8 +259,8 @@ const LOCKED: u8 = 2;
 /// status lane per item: [`EXACT`] (0), [`CONVERTED`] (1) or [`LOCKED`]
 /// (2). Statuses other than `CONVERTED`, which `status` must hold already,
 /// are written to it, and the return value says whether there were any:
-/// writing every item's status measured 10% of a quaternion → matrix
-/// batch. Fixed-size chunks, so the loads and stores need no bounds checks.
+/// writing every item's status cost the loops 8–35% of their time. Fixed-
+/// size chunks, so the loads and stores need no bounds checks.
 #[inline(never)]
 fn each_item<const I: usize, const O: usize, F>(
     input: &[f64],

@@ -166,17 +166,18 @@ pub(crate) fn sin_cos<L: Lanes>(x: L) -> (L, L) {
     (L::select(sin_neg, -s, s), L::select(cos_neg, -c, c))
 }
 
-/// [`atan2`] on one f64, not inlined: for the single-rotation functions
-/// off the hot paths (angles between rotations, slerp, logarithms), so
-/// the wasm holds one copy of the kernel for all of them.
+/// [`atan2`] on one f64, through the out-of-line [`atan2_pair`]: for the
+/// single-rotation functions off the hot paths (angles between rotations,
+/// slerp, logarithms).
 pub(crate) fn atan2_f64(y: f64, x: f64) -> f64 {
     atan2_pair(Wide::splat(y), Wide::splat(x)).lane(0)
 }
 
-/// [`atan2`] on the widest lanes, not inlined: the copy that single
-/// rotations use, two `atan2` at a time where they can (see
-/// [`crate::euler::to_euler`]). In wasm it is branch-free, which matters
-/// for one rotation: V8 compiles a scalar `select` to a branch, and random
+/// [`atan2`] on the widest lanes, not inlined: the one copy that every
+/// caller off the hot paths shares ([`atan2_f64`], and the axis-angle and
+/// rotation-vector encoders of single rotations and batches), so that the
+/// wasm stays small. In wasm it is branch-free, which matters for one
+/// rotation: V8 compiles a scalar `select` to a branch, and random
 /// rotations mispredict it.
 #[inline(never)]
 pub(crate) fn atan2_pair(y: Wide, x: Wide) -> Wide {

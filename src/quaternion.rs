@@ -233,7 +233,7 @@ pub(crate) fn is_unit<L: Lanes, const N: usize>(a: &[L; N]) -> L::Mask {
 pub(crate) fn unit_lanes<L: Lanes, const N: usize>(a: [L; N]) -> [L; N] {
     let unit = is_unit(&a);
     // Most data is unit already: skipping the square root and divisions
-    // when every lane is made a batch of quaternions → matrices 1.3× faster.
+    // when every lane is made a batch of quaternions → matrices 1.2× faster.
     if L::all(unit) {
         return a;
     }
