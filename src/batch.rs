@@ -34,7 +34,7 @@ use crate::lanes::{build, each, to_scalar_last, Lanes, Wide};
 use crate::matrix::{
     newton_polar, orthonormality, quaternion_to_matrix, unit_column, NEWTON_LIMIT, ORTHONORMAL_TO_ROUNDING,
 };
-use crate::quaternion::{is_unit, norm3_lanes, unit_lanes};
+use crate::quaternion::{in_range, is_unit, norm3_lanes, unit_lanes};
 use crate::rotation::Rotation;
 use crate::{
     from_axis_angle, from_euler, from_matrix, from_rotation_vector, to_axis_angle, to_euler, to_matrix,
@@ -314,16 +314,6 @@ fn decode_quaternion(q: [Lane; 4], unit: bool) -> ([Lane; 4], Lane) {
         return (q, Lane::splat(1.0));
     }
     (if unit { unit_lanes(q) } else { q }, accepted(in_range(&q)))
-}
-
-/// Lanes whose quaternion the kernels take as it is: components within
-/// 1e±150, so that squares stay finite and normal. (The sum of magnitudes
-/// is NaN or ∞ for a non-finite component, and within a factor 4 of the
-/// largest one otherwise.)
-#[inline(always)]
-fn in_range<L: Lanes>(q: &[L; 4]) -> L::Mask {
-    let s = q[0].abs() + q[1].abs() + q[2].abs() + q[3].abs();
-    L::and(L::splat(1e-150).le(s), s.lt(L::splat(1e150)))
 }
 
 /// Shepperd's method, without branches (all four candidate columns are

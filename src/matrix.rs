@@ -8,7 +8,7 @@ use glam::{DMat3, DQuat};
 
 use crate::error::{ensure_finite, Error};
 use crate::lanes::{each, Lanes};
-use crate::quaternion::norm_n;
+use crate::quaternion::{norm2, norm_n};
 use crate::rotation::Rotation;
 
 /// How far from orthonormal a matrix may be, as `‖MᵀM − I‖_F`, and still be
@@ -389,7 +389,7 @@ fn shepperd(m: DMat3) -> Result<Rotation, Error> {
 /// at most an ulp more.)
 #[inline(always)]
 pub(crate) fn unit_column<L: Lanes>(q: [L; 4]) -> [L; 4] {
-    let inv = L::splat(1.0) / (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    let inv = L::splat(1.0) / norm2(&q).sqrt();
     each(q, |c| c * inv)
 }
 

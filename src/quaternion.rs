@@ -217,12 +217,34 @@ pub(crate) fn hamilton<L: Lanes>(p: [L; 4], q: [L; 4]) -> [L; 4] {
     ]
 }
 
-/// Lanes where `a` is unit to rounding: `|a|²` within 4 ulp of 1 (never
+/// `|a|²`, summed in component order (every caller sums it so, for the
+/// same bits).
+#[inline(always)]
+pub(crate) fn norm2<L: Lanes, const N: usize>(a: &[L; N]) -> L {
+    a[1..].iter().fold(a[0] * a[0], |s, v| s + *v * *v)
+}
+
+/// Lanes where `|a|² = n2` is unit to rounding: within 4 ulp of 1 (never
 /// for a non-finite component).
 #[inline(always)]
-pub(crate) fn is_unit<L: Lanes, const N: usize>(a: &[L; N]) -> L::Mask {
-    let n2 = a[1..].iter().fold(a[0] * a[0], |s, v| s + *v * *v);
+fn unit_norm2<L: Lanes>(n2: L) -> L::Mask {
     (n2 - L::splat(1.0)).abs().le(L::splat(4.0 * f64::EPSILON))
+}
+
+/// Lanes where `a` is unit to rounding (see [`unit_norm2`]).
+#[inline(always)]
+pub(crate) fn is_unit<L: Lanes, const N: usize>(a: &[L; N]) -> L::Mask {
+    unit_norm2(norm2(a))
+}
+
+/// Lanes whose components the kernels take as they are: within 1e±150, so
+/// that squares stay finite and normal. The sum of magnitudes is NaN or ∞
+/// for a non-finite component and within a factor N of the largest one
+/// otherwise (a sum, not a maximum, whose comparisons would be branches).
+#[inline(always)]
+pub(crate) fn in_range<L: Lanes, const N: usize>(a: &[L; N]) -> L::Mask {
+    let s = a[1..].iter().fold(a[0].abs(), |s, v| s + v.abs());
+    L::and(L::splat(1e-150).le(s), s.lt(L::splat(1e150)))
 }
 
 /// `a / |a|` for lanes within 1e±150, except that a vector already unit to
@@ -231,13 +253,14 @@ pub(crate) fn is_unit<L: Lanes, const N: usize>(a: &[L; N]) -> L::Mask {
 /// would not give it back.
 #[inline(always)]
 pub(crate) fn unit_lanes<L: Lanes, const N: usize>(a: [L; N]) -> [L; N] {
-    let unit = is_unit(&a);
+    let n2 = norm2(&a);
+    let unit = unit_norm2(n2);
     // Most data is unit already: skipping the square root and divisions
     // when every lane is made a batch of quaternions → matrices 1.2× faster.
     if L::all(unit) {
         return a;
     }
-    let n = a[1..].iter().fold(a[0] * a[0], |s, v| s + *v * *v).sqrt();
+    let n = n2.sqrt();
     each(a, |v| L::select(unit, v, v / n))
 }
 
@@ -288,11 +311,9 @@ pub(crate) fn norm4(a: [f64; 4]) -> f64 {
 /// [`Error::NonFinite`] or [`Error::ZeroNorm`], naming `param`.
 pub(crate) fn normalize_n<const N: usize>(param: &'static str, a: [f64; N]) -> Result<[f64; N], Error> {
     ensure_finite(param, &a)?;
-    // In range, as the batch kernels do it (the sum of magnitudes is within
-    // a factor N of the largest; no maximum, whose comparisons would be
-    // branches); outside, scale by the largest component first.
-    let s: f64 = a.iter().map(|v| v.abs()).sum();
-    if (1e-150..1e150).contains(&s) {
+    // In range, as the batch kernels do it; outside, scale by the largest
+    // component first.
+    if in_range(&a) {
         return Ok(on_wide(a, unit_lanes));
     }
     let m = max_abs(&a);
