@@ -39,6 +39,7 @@ impl Rotation {
 
     /// From a quaternion the caller guarantees is canonical and unit: one
     /// this crate returned earlier (the JavaScript layer holds those).
+    #[cfg(target_arch = "wasm32")]
     pub(crate) fn from_canonical(q: DQuat) -> Self {
         Rotation { q }
     }
