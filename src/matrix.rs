@@ -92,24 +92,39 @@ pub fn to_matrix(r: Rotation) -> [f64; 9] {
     quaternion_to_matrix([x, y, z, w])
 }
 
-/// The matrix of unit quaternion lanes `[x, y, z, w]`, row-major.
+/// The matrix of unit quaternion lanes `[x, y, z, w]`, row-major: the
+/// one kernel of [`to_matrix`] and the batch, so both give the same bits.
+///
+/// A stored unit quaternion is unit only to rounding, and the textbook
+/// diagonal `1 − 2(y² + z²)` turns its norm error into a non-zero entry
+/// where the exact one is 0 (the quarter turn `[0, 0, 1, 1]/√2`, one ulp
+/// short of unit, gave `r11 = 2.2e-16`). Here the diagonal is
+/// `w² + x² − y² − z²` (and its permutations), so every entry is the
+/// homogeneous matrix of `q`, which is `|q|²` times the rotation's: zeros
+/// stay exact. Multiplying by `1/|q|²` then removes that factor, which
+/// would otherwise move the exact ±1 entries (`r33 = c² + s²` of every
+/// rotation about z) an ulp off 1. Measured on 200,000 integer quaternions
+/// against their exact rational matrices: largest entry error 7.8e-16 →
+/// 4.4e-16, exact zeros given non-zero 17 → 4, exact ±1 entries missed
+/// 17 → 0.
 #[inline(always)]
 pub(crate) fn quaternion_to_matrix<L: Lanes>(q: [L; 4]) -> [L; 9] {
     let [x, y, z, w] = q;
-    let (one, two) = (L::splat(1.0), L::splat(2.0));
-    let (xx, yy, zz) = (x * x, y * y, z * z);
+    let inv = L::splat(1.0) / norm2(&q);
+    let two = inv + inv;
+    let (xx, yy, zz, ww) = (x * x, y * y, z * z, w * w);
     let (xy, xz, yz) = (x * y, x * z, y * z);
     let (wx, wy, wz) = (w * x, w * y, w * z);
     [
-        one - two * (yy + zz),
+        ((ww + xx) - (yy + zz)) * inv,
         two * (xy - wz),
         two * (xz + wy),
         two * (xy + wz),
-        one - two * (xx + zz),
+        ((ww + yy) - (xx + zz)) * inv,
         two * (yz - wx),
         two * (xz - wy),
         two * (yz + wx),
-        one - two * (xx + yy),
+        ((ww + zz) - (xx + yy)) * inv,
     ]
 }
 
@@ -436,6 +451,54 @@ mod tests {
             }
         }
         println!("Newton vs Higham: worst {worst:e}");
+    }
+
+    #[test]
+    fn quarter_and_half_turns_have_exact_matrices() {
+        // [x, y, z, w] (normalized by from_quaternion, so one ulp off unit)
+        // and the exact matrix, row-major. The textbook diagonal gave
+        // 2.2e-16 for the zeros of the quarter turns and 0.9999999999999998
+        // for their ±1 entries.
+        let cases: [([f64; 4], [f64; 9]); 8] = [
+            (
+                [0.0, 0.0, 1.0, 1.0],
+                [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+            ),
+            (
+                [0.0, 0.0, -1.0, 1.0],
+                [0.0, 1.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+            ),
+            (
+                [1.0, 0.0, 0.0, 1.0],
+                [1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0],
+            ),
+            (
+                [0.0, 1.0, 0.0, 1.0],
+                [0.0, 0.0, 1.0, 0.0, 1.0, 0.0, -1.0, 0.0, 0.0],
+            ),
+            (
+                [0.0, 3.0, 0.0, -3.0],
+                [0.0, 0.0, -1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0],
+            ),
+            // 120° about (1, 1, 1): x → y → z → x.
+            (
+                [1.0, 1.0, 1.0, 1.0],
+                [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+            ),
+            // 180° about (1, 1, 0): 2nnᵀ − I.
+            (
+                [1.0, 1.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0],
+            ),
+            (
+                [0.0, 0.0, 0.0, 1.0],
+                [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
+            ),
+        ];
+        for (q, want) in cases {
+            let r = Rotation::from_quaternion(q, false).unwrap();
+            assert_eq!(to_matrix(r), want, "{q:?} (stored {:?})", r.to_quaternion(false));
+        }
     }
 
     #[test]

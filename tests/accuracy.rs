@@ -317,6 +317,56 @@ fn matrix_round_trip_and_exact_half_turns() {
 }
 
 #[test]
+fn to_matrix_against_exact_rational_matrices() {
+    // An integer quaternion (a, b, c, d), n = a² + b² + c² + d², has the
+    // matrix (integer entries)/n, each entry one correctly rounded division
+    // here. Every third component is zeroed half the time, so that many
+    // entries are exactly 0 or ±1. Measured: the `1 − 2(y² + z²)` diagonal
+    // was 7.8e-16 off at worst and missed 17 exact ±1 entries; the
+    // homogeneous diagonal times 1/|q|² is 4.4e-16 (2 ulp of 1) off and
+    // misses none.
+    let mut rng = Rng(12);
+    let (mut worst, mut missed_ones, mut ones) = (0.0f64, 0, 0);
+    for _ in 0..100_000 {
+        let mut q = [0; 4].map(|_| rng.uniform(-1000.0, 1000.0).round());
+        for c in q.iter_mut().skip(1) {
+            if rng.uniform(0.0, 1.0) < 0.5 {
+                *c = 0.0;
+            }
+        }
+        let [a, b, c, d] = q;
+        let n = a * a + b * b + c * c + d * d;
+        if n == 0.0 {
+            continue;
+        }
+        let exact = [
+            a * a + b * b - c * c - d * d,
+            2.0 * (b * c - a * d),
+            2.0 * (b * d + a * c),
+            2.0 * (b * c + a * d),
+            a * a - b * b + c * c - d * d,
+            2.0 * (c * d - a * b),
+            2.0 * (b * d - a * c),
+            2.0 * (c * d + a * b),
+            a * a - b * b - c * c + d * d,
+        ];
+        let got = to_matrix(Rotation::from_quaternion([b, c, d, a], false).unwrap());
+        for (g, e) in got.iter().zip(exact) {
+            worst = worst.max((g - e / n).abs());
+            if e.abs() == n {
+                ones += 1;
+                missed_ones += usize::from(g.abs() != 1.0);
+            }
+        }
+    }
+    println!(
+        "to_matrix vs exact: worst entry error {worst:e}, {missed_ones} of {ones} exact ±1 entries missed"
+    );
+    assert!(worst <= 2.0 * f64::EPSILON, "worst entry error {worst:e}");
+    assert_eq!(missed_ones, 0, "of {ones}");
+}
+
+#[test]
 fn matrices_that_are_not_rotations() {
     let reflection = [-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
     let scaling = [2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];

@@ -110,6 +110,61 @@ fn every_pair_agrees_with_the_single_functions() {
 }
 
 #[test]
+fn quaternion_to_matrix_batch_gives_the_bits_of_to_matrix() {
+    // Unit, not normalized, negated and exactly representable quarter-turn
+    // quaternions, an odd count (the last item is a pair with itself in
+    // wasm): the batch's kernel must give to_matrix's bits.
+    let mut rng = Rng(17);
+    let mut quats: Vec<f64> = vec![0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, -1.0];
+    for i in 0..60 {
+        let r = rng.rotation().to_quaternion(false);
+        match i % 3 {
+            0 => quats.extend(r),
+            1 => quats.extend(r.map(|c| -c)),
+            _ => quats.extend([0; 4].map(|_| rng.uniform(-3.0, 3.0))),
+        }
+    }
+    quats.extend([0.3, -0.1, 0.7, 0.2]);
+    let n = quats.len() / 4;
+    for scalar_first in [false, true] {
+        let opts = BatchOptions {
+            scalar_first,
+            ..BatchOptions::default()
+        };
+        let mut out = vec![0.0; 9 * n];
+        convert(
+            Representation::Quaternion,
+            Representation::Matrix,
+            &quats,
+            &mut out,
+            None,
+            opts,
+        )
+        .unwrap();
+        for i in 0..n {
+            let q: [f64; 4] = quats[4 * i..4 * i + 4].try_into().unwrap();
+            let want = to_matrix(Rotation::from_quaternion(q, scalar_first).unwrap());
+            // Bits, but +0 for −0: a negated quaternion, which the batch
+            // does not make canonical first, may give −0 where its
+            // canonical sign gives +0 (as `2(yz − wx)` of `[0, 0, −1, 0]`).
+            let bits = |m: &[f64]| m.iter().map(|v| (v + 0.0).to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&out[9 * i..9 * i + 9]), bits(&want), "item {i} {q:?}");
+        }
+    }
+    let mut out = [0.0; 9];
+    convert(
+        Representation::Quaternion,
+        Representation::Matrix,
+        &[0.0, 0.0, 1.0, 1.0],
+        &mut out,
+        None,
+        BatchOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(out, [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+}
+
+#[test]
 fn gimbal_lock_flags_and_zero_third_angle() {
     let zyx = EulerSequence::parse("seq", "ZYX").unwrap();
     let quats: Vec<f64> = [
