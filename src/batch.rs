@@ -761,11 +761,15 @@ pub fn apply_rotations(
 }
 
 /// The products `a[i] · b[i]` (b applied first) of two arrays of
-/// quaternions (either may hold a single one), canonical unit quaternions.
+/// quaternions, canonical unit quaternions. The arrays hold as many items,
+/// or one of them holds exactly one, which is paired with every item of the
+/// other, however many, zero included: one rotation composed with an empty
+/// array gives an empty array.
 ///
 /// # Errors
-/// [`Error::Length`] as in [`convert`]; a zero or non-finite quaternion at
-/// `index` (unless `invalid_as_nan`).
+/// [`Error::Length`] as in [`convert`] (different counts, neither 1,
+/// name the array with the other count: `(2, 3)` names `a`); a zero or
+/// non-finite quaternion at `index` (unless `invalid_as_nan`).
 pub fn compose_rotations(
     a: &[f64],
     b: &[f64],
@@ -773,7 +777,11 @@ pub fn compose_rotations(
     opts: BatchOptions,
 ) -> Result<(), BatchError> {
     let (na, nb) = (items(a, 4, "a")?, items(b, 4, "b")?);
-    let n = na.max(nb);
+    // A single item broadcasts against the other array's count, 0 too.
+    let n = match (na, nb) {
+        (1, n) | (n, 1) => n,
+        _ => na.max(nb),
+    };
     if na != 1 {
         fits(na, n, "a")?;
     }

@@ -332,6 +332,61 @@ fn apply_and_compose() {
 }
 
 #[test]
+fn compose_broadcasts_one_item_against_any_count() {
+    // Equal counts, or one side with exactly one item against any count
+    // (0 included); anything else is a length error naming the side whose
+    // count does not fit.
+    let mut rng = Rng(23);
+    let rs: Vec<Rotation> = (0..3).map(|_| rng.rotation()).collect();
+    let quats: Vec<f64> = rs.iter().flat_map(|r| r.to_quaternion(false)).collect();
+    let items = |n: usize| &quats[..4 * n];
+    let compose = |na: usize, nb: usize, out_items: usize| {
+        let mut out = vec![f64::NAN; 4 * out_items];
+        compose_rotations(items(na), items(nb), &mut out, BatchOptions::default()).map(|()| out)
+    };
+    for (na, nb, n) in [
+        (0, 1, 0),
+        (1, 0, 0),
+        (0, 0, 0),
+        (1, 1, 1),
+        (1, 3, 3),
+        (3, 1, 3),
+        (3, 3, 3),
+    ] {
+        let out = compose(na, nb, n).unwrap_or_else(|e| panic!("({na}, {nb}): {e}"));
+        assert_eq!(out.len(), 4 * n);
+        for i in 0..n {
+            let want = rs[if na == 1 { 0 } else { i }].multiply(rs[if nb == 1 { 0 } else { i }]);
+            assert_eq!(
+                &out[4 * i..4 * i + 4],
+                &want.to_quaternion(false),
+                "({na}, {nb}) item {i}"
+            );
+        }
+        // The output must fit the broadcast count exactly.
+        let err = compose(na, nb, n + 1).unwrap_err();
+        assert_eq!(
+            (err.index, err.error.param()),
+            (usize::MAX, "out"),
+            "({na}, {nb})"
+        );
+    }
+    for (na, nb, param) in [(0, 3, "a"), (3, 0, "b"), (2, 3, "a"), (3, 2, "b")] {
+        let err = compose(na, nb, na.max(nb)).unwrap_err();
+        assert_eq!(
+            err.error,
+            rotkit::Error::Length {
+                param,
+                len: na.min(nb),
+                expected: na.max(nb),
+                multiple: false
+            },
+            "({na}, {nb})"
+        );
+    }
+}
+
+#[test]
 fn large_angles_take_the_exact_path() {
     let zyx = EulerSequence::parse("seq", "ZYX").unwrap();
     let angles = [1e7, 2.0 * PI * 1e6 + 0.5, -3e9, 0.1, 0.2, 0.3];
