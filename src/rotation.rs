@@ -11,7 +11,7 @@ use glam::{DQuat, DVec3};
 use crate::error::{ensure_finite, Error};
 use crate::kernels;
 use crate::lanes::{each, on_wide, Lanes};
-use crate::quaternion::{hamilton, norm3, normalize4, unit_lanes, Quaternion};
+use crate::quaternion::{hamilton, norm3, norm_n, normalize4, unit_lanes, Quaternion};
 
 /// A rotation of 3D space. Always holds a unit quaternion in canonical form:
 /// `w > 0`, or where `w = 0`, the first non-zero of `x, y, z` positive, so
@@ -110,12 +110,43 @@ impl Rotation {
         }
     }
 
-    /// The angle of the rotation `self⁻¹ · other`, in `[0, π]`, computed as
-    /// `2·atan2(|vec|, |w|)` so that tiny angles keep full precision (the
-    /// `2·acos(w)` formula loses half the digits near 0).
+    /// The angle of the rotation `self⁻¹ · other`, in `[0, π]`: exactly 0
+    /// for the same rotation, and within a few ulps for tiny angles and
+    /// angles near π alike.
+    ///
+    /// Two unit quaternions `a`, `b` at the 4D angle `φ` have
+    /// `|a − b| = 2 sin(φ/2)` and `|a + b| = 2 cos(φ/2)`, and their
+    /// rotations differ by `2φ`: the angle is `4·atan2(|a − b|, |a + b|)`,
+    /// with `−b` for `b` where that is nearer (`q` and `−q` are one
+    /// rotation). The differences of nearly equal components are exact, so
+    /// nothing cancels, as it did in the product `a⁻¹b` (which left up to
+    /// 1.6e-16 rad in `angle_to(r, r)`, and a relative error of 1e-6 at
+    /// 1e-10 rad). Stored quaternions are unit only to rounding, though,
+    /// and `a − b` also holds the difference of their norms, along the
+    /// bisector `a + b`; that part, `(|a|² − |b|²)/|a + b|`, is removed,
+    /// or it would add a relative error of up to 1e-12 at 1e-10 rad.
     pub fn angle_to(self, other: Rotation) -> f64 {
-        let d = self.q.conjugate().mul_quat(other.q);
-        2.0 * kernels::atan2_f64(norm3(DVec3::new(d.x, d.y, d.z)), d.w.abs())
+        let (a, b) = (self.q.to_array(), other.q.to_array());
+        let minus: [f64; 4] = std::array::from_fn(|i| a[i] - b[i]);
+        let plus: [f64; 4] = std::array::from_fn(|i| a[i] + b[i]);
+        let (n_minus, n_plus) = (norm_n(&minus), norm_n(&plus));
+        let (d, s, n_s) = if n_minus <= n_plus {
+            (minus, plus, n_plus)
+        } else {
+            (plus, minus, n_minus)
+        };
+        // d scaled to a largest component of 1, so that its squares
+        // neither underflow nor lose digits.
+        let k = d.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        if k == 0.0 {
+            return 0.0;
+        }
+        let u = d.map(|v| v / k);
+        let along = u.iter().zip(s).map(|(u, s)| u * s).sum::<f64>() / n_s;
+        let across = (u.iter().map(|u| u * u).sum::<f64>() - along * along)
+            .max(0.0)
+            .sqrt();
+        (4.0 * kernels::atan2_f64(k * across, n_s)).min(std::f64::consts::PI)
     }
 
     /// The rotation a fraction `t` of the way from `self` to `other` along

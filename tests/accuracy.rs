@@ -54,6 +54,36 @@ fn angle_between(a: Rotation, b: Rotation) -> f64 {
     2.0 * (x * x + y * y + z * z).sqrt().atan2(w.abs())
 }
 
+/// `Σ x·y` over `terms`, as if in twice the working precision and then
+/// rounded (Ogita–Rump–Oishi Dot2: each product split exactly by a fused
+/// multiply-add, the sum compensated by TwoSum); off by about 1e-30 for
+/// terms of order 1.
+fn dot2(terms: [(f64, f64); 4]) -> f64 {
+    let (mut s, mut c) = (0.0f64, 0.0f64);
+    for (x, y) in terms {
+        let p = x * y;
+        let e = x.mul_add(y, -p);
+        let t = s + p;
+        let z = t - s;
+        c += ((s - (t - z)) + (p - z)) + e;
+        s = t;
+    }
+    s + c
+}
+
+/// The angle of q1⁻¹q2 from the stored quaternions, with q1⁻¹q2 computed
+/// in [`dot2`]'s doubled precision: a reference for angles so small (or so
+/// near π) that the plain product of [`angle_between`] loses digits.
+fn reference_angle(a: Rotation, b: Rotation) -> f64 {
+    let [x1, y1, z1, w1] = a.to_quaternion(false);
+    let [x2, y2, z2, w2] = b.to_quaternion(false);
+    let w = dot2([(w1, w2), (x1, x2), (y1, y2), (z1, z2)]);
+    let x = dot2([(w1, x2), (-x1, w2), (-y1, z2), (z1, y2)]);
+    let y = dot2([(w1, y2), (x1, z2), (-y1, w2), (-z1, x2)]);
+    let z = dot2([(w1, z2), (-x1, y2), (y1, x2), (-z1, w2)]);
+    2.0 * (x * x + y * y + z * z).sqrt().atan2(w.abs())
+}
+
 /// Elemental rotation matrix about axis 0/1/2, written out by hand.
 fn elemental_matrix(axis: usize, t: f64) -> [[f64; 3]; 3] {
     let (s, c) = t.sin_cos();
@@ -364,6 +394,56 @@ fn to_matrix_against_exact_rational_matrices() {
     );
     assert!(worst <= 2.0 * f64::EPSILON, "worst entry error {worst:e}");
     assert_eq!(missed_ones, 0, "of {ones}");
+}
+
+#[test]
+fn angle_to_is_zero_for_the_same_rotation_and_accurate_near_0_and_pi() {
+    let mut rng = Rng(14);
+    // The same rotation: exactly 0 (the product q⁻¹q left up to 1.6e-16 for
+    // 59% of random rotations, so approx_eq(r, r, 0) was false for them).
+    for _ in 0..10_000 {
+        let r = rng.rotation();
+        assert_eq!(r.angle_to(r), 0.0, "{r:?}");
+        assert!(r.approx_eq(r, 0.0), "{r:?}");
+        let again = Rotation::from_quaternion(r.to_quaternion(false).map(|c| -c), false).unwrap();
+        assert_eq!(r.angle_to(again), 0.0, "{r:?} as −q");
+    }
+    // A rotation by 1e-10 from the identity: the stored quaternion is
+    // (axis·sin 5e-11, 1), and the angle is 1e-10 to rounding.
+    let axis = [0.0, 0.6, 0.8];
+    let b = from_axis_angle(axis, 1e-10).unwrap();
+    let got = Rotation::IDENTITY.angle_to(b);
+    assert!((got - 1e-10).abs() <= 1e-15 * 1e-10, "{got:e}");
+    assert_eq!(b.angle_to(Rotation::IDENTITY), got);
+    // Small angles from random rotations, angles near π, and any angles,
+    // against the doubled-precision reference. Measured worst relative
+    // errors: before, 1.7e-6 at 1e-10 rad (the product's 1e-16 absolute);
+    // after, within 4 ulp everywhere.
+    let mut worst: f64 = 0.0;
+    for _ in 0..2000 {
+        let a = rng.rotation();
+        let axis = [0; 3].map(|_| rng.uniform(-1.0, 1.0));
+        for t in [1e-3, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14, 1.0, 2.0, 3.0] {
+            for angle in [t, PI - t] {
+                let b = a.multiply(from_axis_angle(axis, angle).unwrap());
+                let (got, want) = (a.angle_to(b), reference_angle(a, b));
+                let err = (got - want).abs() / want;
+                worst = worst.max(err);
+                assert!(
+                    err <= 4.0 * f64::EPSILON,
+                    "{a:?} by {angle:e}: {got:e} vs {want:e}"
+                );
+                assert!(
+                    (0.0..=PI).contains(&got) && got == b.angle_to(a),
+                    "{a:?} by {angle:e}"
+                );
+            }
+        }
+    }
+    println!("angle_to vs doubled-precision reference: worst relative error {worst:e}");
+    // Exact half turns: π.
+    let half = Rotation::from_quaternion([0.0, 0.6, 0.8, 0.0], false).unwrap();
+    assert_eq!(Rotation::IDENTITY.angle_to(half), PI);
 }
 
 #[test]
