@@ -150,31 +150,47 @@ impl Rotation {
     }
 
     /// The rotation a fraction `t` of the way from `self` to `other` along
-    /// the shorter great arc (`t = 0` gives `self`, `t = 1` gives `other`;
-    /// other `t` extrapolate). Computed as `self · (self⁻¹ other)^t` through
-    /// the axis and angle of the relative rotation, which stays accurate for
-    /// nearly equal rotations where the textbook `sin((1−t)θ)/sin θ` form
-    /// divides by almost zero.
+    /// the shorter great arc (`t = 0` gives `self` and `t = 1` gives
+    /// `other`, exactly, bit for bit; other `t` extrapolate). Computed as
+    /// `self · (self⁻¹ other)^t` through the axis and angle of the relative
+    /// rotation, which stays accurate for nearly equal rotations where the
+    /// textbook `sin((1−t)θ)/sin θ` form divides by almost zero; for
+    /// `t > 0.5` from the other end, `other · (other⁻¹ self)^(1−t)`, so
+    /// that neither end is approached by a long step whose rounding would
+    /// remain at the end. (Where the two arcs are equally short, a
+    /// relative half turn, both ends take the same one.)
     ///
     /// # Errors
     /// [`Error::NonFinite`] naming `t`; [`Error::Overflow`] for a `t` so
     /// large that the angle overflows.
     pub fn slerp(self, other: Rotation, t: f64) -> Result<Rotation, Error> {
         ensure_finite("t", &[t])?;
+        if t == 0.0 {
+            return Ok(self);
+        }
+        if t == 1.0 {
+            return Ok(other);
+        }
         let d = canonical(self.q.conjugate().mul_quat(other.q));
         let v = DVec3::new(d.x, d.y, d.z);
         let s = norm3(v);
         if s == 0.0 {
             return Ok(self);
         }
-        let half = kernels::atan2_f64(s, d.w) * t;
+        // other⁻¹ self is d⁻¹ = (−v, w): the same arc walked back.
+        let (from, axis, fraction) = if t <= 0.5 {
+            (self, v, t)
+        } else {
+            (other, -v, 1.0 - t)
+        };
+        let half = kernels::atan2_f64(s, d.w) * fraction;
         if !half.is_finite() {
             return Err(Error::Overflow { param: "t" });
         }
         let (sin, cos) = kernels::sin_cos_f64(half);
-        let step = v * (sin / s);
+        let step = axis * (sin / s);
         let step = DQuat::from_xyzw(step.x, step.y, step.z, cos);
-        Ok(self.multiply(Rotation::from_unit(step)))
+        Ok(from.multiply(Rotation::from_unit(step)))
     }
 
     /// Whether the two rotations differ by at most `tol` radians

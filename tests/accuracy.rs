@@ -447,6 +447,60 @@ fn angle_to_is_zero_for_the_same_rotation_and_accurate_near_0_and_pi() {
 }
 
 #[test]
+fn slerp_gives_its_ends_exactly_and_stays_on_the_arc() {
+    let mut rng = Rng(15);
+    let ts = [1e-12, 0.1, 0.3, 0.5, 0.7, 0.9, 1.0 - 1e-6, 1.0 - 1e-12, 1.5, -0.5];
+    let (mut worst, mut worst_near_1): (f64, f64) = (0.0, 0.0);
+    for i in 0..10_000 {
+        let a = rng.rotation();
+        let b = match i % 100 {
+            0 => a,
+            1 => a.multiply(Rotation::from_quaternion([0.0, 0.6, 0.8, 0.0], false).unwrap()),
+            _ => rng.rotation(),
+        };
+        // The ends, bit for bit (t = 1 gave b for 1% of random pairs).
+        assert_eq!(
+            a.slerp(b, 0.0).unwrap().to_quaternion(false),
+            a.to_quaternion(false)
+        );
+        assert_eq!(
+            a.slerp(b, 1.0).unwrap().to_quaternion(false),
+            b.to_quaternion(false),
+            "{a:?} {b:?}"
+        );
+        // In between and beyond: |t|θ from a and |1 − t|θ from b.
+        let theta = reference_angle(a, b);
+        for t in ts {
+            let r = a.slerp(b, t).unwrap();
+            let (from_a, from_b) = (reference_angle(a, r), reference_angle(b, r));
+            // Rotation angles are in [0, π]: 1.5π from a is 0.5π.
+            let wrap = |x: f64| if x <= PI { x } else { 2.0 * PI - x };
+            let (want_a, want_b) = (wrap(t.abs() * theta), wrap((1.0 - t).abs() * theta));
+            let err = (from_a - want_a).abs().max((from_b - want_b).abs());
+            worst = worst.max(err);
+            assert!(
+                err <= 2e-15,
+                "{a:?} {b:?} t {t}: {from_a:e}, {from_b:e} of {theta:e}"
+            );
+            if (0.9..1.0).contains(&t) {
+                worst_near_1 = worst_near_1.max((from_b - (1.0 - t) * theta).abs());
+            }
+        }
+    }
+    // Near t = 1 the step is taken from b: its distance from b was off by
+    // up to 8.1e-16 when the whole step was taken from a.
+    println!("slerp: worst {worst:e} rad off the arc, {worst_near_1:e} from b near t = 1");
+    assert!(worst_near_1 <= 5e-16, "{worst_near_1:e}");
+    // A relative half turn: both halves walk the same arc.
+    let half = Rotation::from_quaternion([0.0, 0.0, 1.0, 0.0], false).unwrap();
+    for t in [0.25, 0.5, 0.75] {
+        let r = Rotation::IDENTITY.slerp(half, t).unwrap();
+        let want = from_axis_angle([0.0, 0.0, 1.0], t * PI).unwrap();
+        assert!(r.angle_to(want) <= 1e-15, "t {t}: {r:?}");
+    }
+}
+
+#[test]
 fn matrices_that_are_not_rotations() {
     let reflection = [-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
     let scaling = [2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
