@@ -24,7 +24,7 @@ const PI_LO: f64 = 1.2246467991473532e-16;
 const FRAC_PI_2_LO: f64 = 6.123233995736766e-17;
 const TAN_3PI_8: f64 = 2.414_213_562_373_095;
 /// 2^600.
-const TWO_600: f64 = 4.149515568880993e180;
+pub(crate) const TWO_600: f64 = 4.149515568880993e180;
 
 /// Cephes atan numerator and denominator (leading 1 implicit).
 const ATAN_P: [f64; 5] = [

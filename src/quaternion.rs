@@ -1,15 +1,17 @@
 //! General quaternions (not only unit ones) and their algebra.
 //!
 //! Components are stored scalar-last, `(x, y, z, w)` = `w + x i + y j + z k`,
-//! in a glam [`DQuat`], which provides the Hamilton product. Norms and
-//! normalization are computed here, scaled by the largest component first, so
-//! that `[1e300, 0, 0, 1e300]` and `[1e-300, 0, 0, 0]` neither overflow nor
-//! underflow (glam's `length`/`normalize` do both).
+//! in a glam [`DQuat`], which provides the Hamilton product. Norms,
+//! normalization and inverses are computed here, on components scaled by a
+//! power of two (exactly) where their squares would overflow or underflow,
+//! so that `[1e300, 0, 0, 1e300]`, `[1e308; 4]` and `[1e-300, 0, 0, 0]` are
+//! as accurate as `[1, 0, 0, 1]` (glam's `length`/`normalize` overflow and
+//! underflow).
 
 use glam::{DQuat, DVec3};
 
 use crate::error::{ensure_finite, Error};
-use crate::kernels;
+use crate::kernels::{self, TWO_600};
 use crate::lanes::{each, on_wide, Lanes};
 
 /// A quaternion `w + x i + y j + z k` with f64 components.
@@ -51,7 +53,9 @@ impl Quaternion {
         self.0.w
     }
 
-    /// Euclidean norm `√(x² + y² + z² + w²)`, without overflow or underflow.
+    /// Euclidean norm `√(x² + y² + z² + w²)`, without overflow or underflow
+    /// on the way: +∞ only where the norm itself exceeds f64::MAX (four
+    /// components of 1e308).
     pub fn norm(self) -> f64 {
         norm4(self.to_array(false))
     }
@@ -76,24 +80,39 @@ impl Quaternion {
         self.0.dot(o.0)
     }
 
-    /// Multiplicative inverse `q* / |q|²`. Where `|q|²` is a normal f64 that
-    /// is one correctly rounded division per component; for tiny or huge
-    /// quaternions it is `(q*/|q|)/|q|`, which neither overflows nor
-    /// underflows.
+    /// Multiplicative inverse `q* / |q|²`: one correctly rounded division
+    /// per component (by the rounded `|q|²`). Where `|q|²` would overflow or
+    /// underflow, that is done on `u = q · 2^∓600`, exactly scaled, and
+    /// `q⁻¹ = 2^∓600 · u⁻¹` scaled back: as accurate wherever the inverse is
+    /// representable (`[1e308; 4]` has `[-2.5e-309, …, 2.5e-309]`, where
+    /// `|q|²` alone is +∞).
     ///
     /// # Errors
-    /// [`Error::ZeroNorm`] for zero, [`Error::NonFinite`] for NaN or infinite.
+    /// [`Error::ZeroNorm`] for zero, [`Error::NonFinite`] for NaN or
+    /// infinite, [`Error::Overflow`] where a component of the inverse
+    /// exceeds f64::MAX (quaternions shorter than about 5.6e-309, as
+    /// `[5e-324, 0, 0, 0]`); all name `param`. (No inverse underflows to
+    /// zero: its largest component is at least `1/(4·max|q_i|)`.)
     pub fn inverse(self, param: &'static str) -> Result<Self, Error> {
-        ensure_finite(param, &self.to_array(false))?;
+        let a = self.to_array(false);
+        ensure_finite(param, &a)?;
         let n2 = self.0.dot(self.0);
         if (1e-300..1e300).contains(&n2) {
             return Ok(Quaternion(self.0.conjugate() / n2));
         }
-        let n = self.norm();
-        if n == 0.0 {
+        let m = max_abs(&a);
+        if m == 0.0 {
             return Err(Error::ZeroNorm { param });
         }
-        Ok(Quaternion(self.0.conjugate() / n / n))
+        // q = u / s, so q⁻¹ = s · u⁻¹.
+        let s = range_scale(m);
+        let u = self.0 * s;
+        let inverse = u.conjugate() / u.dot(u) * s;
+        if inverse.is_finite() {
+            Ok(Quaternion(inverse))
+        } else {
+            Err(Error::Overflow { param })
+        }
     }
 
     /// Exponential `e^w (cos|v| + v̂ sin|v|)`; `v̂ sin|v|` is computed as
@@ -183,8 +202,23 @@ fn max_abs(a: &[f64]) -> f64 {
     a.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
 }
 
-/// Euclidean norm of any short vector, scaled by its largest component so it
-/// never overflows or underflows. NaN in, NaN out.
+/// The power of two, 2^-600 or 2^600, that brings a largest magnitude `m`
+/// (finite, non-zero) from beyond 1e±150 to within them, where squares are
+/// finite and normal: multiplying by it is exact, so a vector scaled by it
+/// keeps every bit (components 2^474 times smaller than the largest aside,
+/// which count for nothing in its norm).
+fn range_scale(m: f64) -> f64 {
+    if m < 1.0 {
+        TWO_600
+    } else {
+        1.0 / TWO_600
+    }
+}
+
+/// Euclidean norm of any short vector, never overflowing or underflowing on
+/// the way: outside 1e±150 it is computed on the vector scaled by
+/// [`range_scale`] and scaled back, so `norm(v · 2^k) = norm(v) · 2^k` to
+/// the bit wherever both are normal. NaN in, NaN out.
 pub(crate) fn norm_n(a: &[f64]) -> f64 {
     if a.iter().any(|v| v.is_nan()) {
         return f64::NAN;
@@ -197,7 +231,8 @@ pub(crate) fn norm_n(a: &[f64]) -> f64 {
     if (1e-150..1e150).contains(&m) {
         return a.iter().map(|v| v * v).sum::<f64>().sqrt();
     }
-    m * a.iter().map(|v| (v / m) * (v / m)).sum::<f64>().sqrt()
+    let s = range_scale(m);
+    a.iter().map(|v| (v * s) * (v * s)).sum::<f64>().sqrt() / s
 }
 
 pub(crate) fn norm3(v: DVec3) -> f64 {
@@ -264,11 +299,12 @@ pub(crate) fn unit_lanes<L: Lanes, const N: usize>(a: [L; N]) -> [L; N] {
     each(a, |v| L::select(unit, v, v / n))
 }
 
-/// `(v / |v|, |v|)` of 3-vector lanes, with `|v|` exactly as [`norm_n`]
-/// computes it: plain where every lane is within 1e±150, scaled by the
-/// largest component otherwise — and there the direction, too, is taken
-/// from the scaled vector, since dividing subnormal components by their
-/// subnormal norm is not accurate. A zero vector gives NaN directions.
+/// `(v / |v|, |v|)` of 3-vector lanes: plain where every lane is within
+/// 1e±150 (as [`norm_n`] computes it), scaled by the largest component
+/// otherwise — and there the direction, too, is taken from the scaled
+/// vector, since dividing subnormal components by their subnormal norm is
+/// not accurate. (There [`norm_n`] scales by a power of two instead, and
+/// may differ by an ulp.) A zero vector gives NaN directions.
 #[inline(always)]
 pub(crate) fn unit3_lanes<L: Lanes>(v: [L; 3]) -> ([L; 3], L) {
     let [x, y, z] = v;
@@ -305,14 +341,15 @@ pub(crate) fn norm4(a: [f64; 4]) -> f64 {
     norm_n(&a)
 }
 
-/// Divides `a` by its norm, scaling by the largest component first.
+/// Divides `a` by its norm: as the batch kernels do it where the
+/// components are within 1e±150, and outside on `a` scaled into that range
+/// by a power of two ([`range_scale`]), which changes no bit of the result:
+/// `normalize(v · 2^k) = normalize(v)` (for `v` not already unit).
 ///
 /// # Errors
 /// [`Error::NonFinite`] or [`Error::ZeroNorm`], naming `param`.
 pub(crate) fn normalize_n<const N: usize>(param: &'static str, a: [f64; N]) -> Result<[f64; N], Error> {
     ensure_finite(param, &a)?;
-    // In range, as the batch kernels do it; outside, scale by the largest
-    // component first.
     if in_range(&a) {
         return Ok(on_wide(a, unit_lanes));
     }
@@ -320,9 +357,10 @@ pub(crate) fn normalize_n<const N: usize>(param: &'static str, a: [f64; N]) -> R
     if m == 0.0 {
         return Err(Error::ZeroNorm { param });
     }
-    let scaled = a.map(|v| v / m);
-    let n = norm_n(&scaled);
-    Ok(scaled.map(|v| v / n))
+    // The scaled largest component lies within 2.6e-143 and 4.3e128: in
+    // range.
+    let s = range_scale(m);
+    Ok(on_wide(a.map(|v| v * s), unit_lanes))
 }
 
 pub(crate) fn normalize4(param: &'static str, a: [f64; 4]) -> Result<[f64; 4], Error> {
@@ -359,6 +397,104 @@ mod tests {
                 .to_array(false),
             [1.0, 0.0, 0.0, 0.0]
         );
+    }
+
+    /// `x · 2^k` where that is exact (no rounding in the subnormals, no
+    /// overflow), for `|k| ≤ 1000`.
+    fn scaled_exactly(x: f64, k: i32) -> Option<f64> {
+        let y = x * 2f64.powi(k);
+        (y.is_finite() && y * 2f64.powi(-k) == x).then_some(y)
+    }
+
+    #[test]
+    fn huge_and_tiny_quaternions_keep_every_bit() {
+        // q = c · 2^k, exactly, for ordinary c: the norm is norm(c) · 2^k,
+        // the unit quaternion that of c, and the inverse c⁻¹ · 2^-k, to the
+        // bit, wherever those are exact. Dividing by the largest component
+        // instead rounded the scaled components: the norm differed for 37%
+        // of these, the unit quaternion for 83%, the inverse for 92%.
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 6.0 - 3.0
+        };
+        let mut compared = [0; 3];
+        for _ in 0..5000 {
+            let c = [uniform(), uniform(), uniform(), uniform()];
+            let qc = Quaternion::from_array(c, false);
+            let (norm, unit, inverse) = (qc.norm(), qc.normalize("q").unwrap(), qc.inverse("q").unwrap());
+            for k in [-1000, -800, -600, 600, 800, 1000] {
+                let Some(q) = c
+                    .iter()
+                    .map(|v| scaled_exactly(*v, k))
+                    .collect::<Option<Vec<_>>>()
+                else {
+                    continue;
+                };
+                let q = Quaternion::new(q[0], q[1], q[2], q[3]);
+                if let Some(want) = scaled_exactly(norm, k) {
+                    assert_eq!(q.norm(), want, "{c:?} · 2^{k}");
+                    compared[0] += 1;
+                }
+                assert_eq!(q.normalize("q").unwrap(), unit, "{c:?} · 2^{k}");
+                compared[1] += 1;
+                let got = q.inverse("q").unwrap().to_array(false);
+                let want = inverse.to_array(false).map(|v| scaled_exactly(v, -k));
+                if want.iter().all(|v| v.is_some()) {
+                    assert_eq!(got, want.map(Option::unwrap), "{c:?} · 2^{k}");
+                    compared[2] += 1;
+                }
+            }
+        }
+        assert!(compared.iter().all(|n| *n > 20_000), "{compared:?}");
+    }
+
+    #[test]
+    fn inverse_of_huge_and_tiny_quaternions() {
+        // [1e308; 4]: |q|² = 4e616 is +∞, but q⁻¹ = q*/4e616 is 2.5e-309
+        // per component (it was the zero quaternion, and q·q⁻¹ = 0).
+        let q = Quaternion::new(1e308, 1e308, 1e308, 1e308);
+        let inv = q.inverse("q").unwrap().to_array(false);
+        let c = 0.25 / 1e308;
+        for (got, want) in inv.iter().zip([-c, -c, -c, c]) {
+            assert!((got - want).abs() <= 5e-324, "{inv:?}");
+        }
+        let p = (q * q.inverse("q").unwrap()).to_array(false);
+        assert!(
+            (p[3] - 1.0).abs() <= 1e-14 && p[..3].iter().all(|v| v.abs() <= 1e-14),
+            "{p:?}"
+        );
+        assert_eq!(q.norm(), f64::INFINITY, "2e308 does not fit in f64");
+        assert_eq!(q.normalize("q").unwrap().to_array(false), [0.5; 4]);
+        // Tiny but with a representable inverse: |q|² underflows to 0.
+        let q = Quaternion::new(3e-309, 0.0, 0.0, 4e-309);
+        let p = (q * q.inverse("q").unwrap()).to_array(false);
+        assert!(
+            (p[3] - 1.0).abs() <= 1e-15 && p[..3].iter().all(|v| *v == 0.0),
+            "{p:?}"
+        );
+        assert_eq!(
+            Quaternion::new(1e-300, 0.0, 0.0, 0.0)
+                .inverse("q")
+                .unwrap()
+                .to_array(false),
+            [-1e300, 0.0, 0.0, 0.0]
+        );
+        // Tiny with an inverse beyond f64::MAX (1/5e-324 = 2e323): refused,
+        // where it was infinite components.
+        for q in [[5e-324, 0.0, 0.0, 0.0], [1e-310, 2e-310, 3e-310, 4e-310]] {
+            assert_eq!(
+                Quaternion::from_array(q, false).inverse("q"),
+                Err(Error::Overflow { param: "q" }),
+                "{q:?}"
+            );
+        }
+        // Subnormal components: norm and unit quaternion exact.
+        let q = Quaternion::new(3e-320, 0.0, 0.0, 4e-320);
+        assert_eq!(q.norm(), 5e-320);
+        assert_eq!(q.normalize("q").unwrap().to_array(false), [0.6, 0.0, 0.0, 0.8]);
     }
 
     #[test]
