@@ -141,23 +141,36 @@ pub struct MatrixAnalysis {
 }
 
 /// Measures how far `m` (row-major) is from a rotation, without converting.
-/// The determinant and `‖MᵀM − I‖` of a huge matrix may overflow to ±∞.
+/// Every number of the report is finite, but for the `distance` of a matrix
+/// with `det M ≤ 0`, which is NaN: where one would overflow, the matrix is
+/// refused instead of reported with an infinity.
 ///
 /// # Errors
-/// [`Error::NonFinite`] naming `m`; [`Error::Overflow`] for a matrix with
-/// positive determinant too ill-conditioned for its nearest rotation to be
-/// computed in f64.
+/// [`Error::NonFinite`] naming `m`; [`Error::Overflow`] naming `m` where a
+/// number of the report does not fit in an f64 — the determinant (entries
+/// around 1e103 and beyond: `1e200 · I` has `det = 1e600`), `‖MᵀM − I‖`
+/// (entries around 1.3e154 and beyond, or a column that long), or the
+/// distance — and for a matrix with positive determinant too
+/// ill-conditioned for its nearest rotation to be computed in f64. (A
+/// determinant too small for f64 is reported as 0.)
 pub fn analyze_matrix(m: [f64; 9]) -> Result<MatrixAnalysis, Error> {
     ensure_finite("m", &m)?;
+    let overflow = Err(Error::Overflow { param: "m" });
     let mm = from_row_major(m);
     let measures = measure(mm);
+    if !(measures.determinant.is_finite() && measures.orthonormality_error.is_finite()) {
+        return overflow;
+    }
     let distance = match nearest_rotation(mm) {
         Some(r) => frobenius(mm - r),
         None if !measures.positive => f64::NAN,
         // det > 0, but so ill-conditioned (entries hundreds of orders of
         // magnitude apart) that the polar iteration cannot proceed in f64.
-        None => return Err(Error::Overflow { param: "m" }),
+        None => return overflow,
     };
+    if distance.is_infinite() {
+        return overflow;
+    }
     Ok(MatrixAnalysis {
         determinant: measures.determinant,
         orthonormality_error: measures.orthonormality_error,
@@ -499,6 +512,42 @@ mod tests {
             let r = Rotation::from_quaternion(q, false).unwrap();
             assert_eq!(to_matrix(r), want, "{q:?} (stored {:?})", r.to_quaternion(false));
         }
+    }
+
+    #[test]
+    fn analyze_matrix_refuses_what_it_cannot_report() {
+        let overflow = Err(Error::Overflow { param: "m" });
+        let diag = |a: f64, b: f64, c: f64| [a, 0.0, 0.0, 0.0, b, 0.0, 0.0, 0.0, c];
+        // 1e200·I: det = 1e600 and ‖MᵀM − I‖ ≈ √3·1e400 do not fit; both
+        // were reported as +∞.
+        assert_eq!(analyze_matrix(diag(1e200, 1e200, 1e200)), overflow);
+        // The determinant alone (1e360; ‖MᵀM − I‖ = √3·1e240 fits), also
+        // negative.
+        assert_eq!(analyze_matrix(diag(1e120, 1e120, 1e120)), overflow);
+        assert_eq!(analyze_matrix(diag(-1e120, 1e120, 1e120)), overflow);
+        // ‖MᵀM − I‖ alone (1e320; det = 1).
+        assert_eq!(analyze_matrix(diag(1e160, 1e-160, 1.0)), overflow);
+        // Columns whose products overflow with opposite signs (∞ − ∞).
+        assert_eq!(
+            analyze_matrix([1e200, 1e200, 0.0, 1e200, -1e200, 0.0, 0.0, 0.0, 1.0]),
+            overflow
+        );
+        // Up to the limits, the values themselves.
+        let close = |got: f64, want: f64| (got - want).abs() <= 4.0 * f64::EPSILON * want.abs();
+        let a = analyze_matrix(diag(1e100, 1e100, 1e100)).unwrap();
+        assert!(close(a.determinant, 1e300), "{a:?}");
+        assert!(close(a.orthonormality_error, 3f64.sqrt() * 1e200), "{a:?}");
+        assert!(close(a.distance, 3f64.sqrt() * 1e100), "{a:?}");
+        // A reflection: its documented NaN distance, finite measures.
+        let r = analyze_matrix(diag(-1.0, 1.0, 1.0)).unwrap();
+        assert!(r.determinant == -1.0 && r.orthonormality_error == 0.0 && r.distance.is_nan());
+        // Tiny: the determinant underflows to 0, the rest is finite.
+        let t = analyze_matrix(diag(1e-300, 1e-300, 1e-300)).unwrap();
+        assert!(
+            t.determinant == 0.0 && close(t.orthonormality_error, 3f64.sqrt()),
+            "{t:?}"
+        );
+        assert!(close(t.distance, 3f64.sqrt()), "{t:?}");
     }
 
     #[test]

@@ -85,8 +85,14 @@ proptest! {
         if let Ok(r) = from_matrix(m, ortho) {
             assert_well_formed(r);
         }
-        if let Ok(a) = analyze_matrix(m) {
-            prop_assert!(!a.orthonormality_error.is_nan());
+        // A report holds finite numbers, but for the NaN distance that
+        // det ≤ 0 documents; what would overflow is an error.
+        match analyze_matrix(m) {
+            Ok(a) => {
+                prop_assert!(a.determinant.is_finite() && a.orthonormality_error.is_finite(), "{:?}", a);
+                prop_assert!(a.distance.is_finite() || (a.distance.is_nan() && a.determinant <= 0.0), "{:?}", a);
+            }
+            Err(e) => prop_assert_eq!(e.param(), "m"),
         }
     }
 
