@@ -1,68 +1,74 @@
-// Assembles the npm package from the optimized wasm and the hand-written
-// JavaScript layer in js/:
-//   pkg/node/rotkit.cjs  CommonJS for Node: js/rotkit.js plus js/load-node.cjs
-//                        (loads the .wasm synchronously: no init call)
-//   pkg/node/rotkit.mjs  ES module for Node: the same exports by name
-//   pkg/web/rotkit.js    ES module for browsers and bundlers: js/rotkit.js
-//                        plus js/load-web.js (await init() fetches
-//                        rotkit_bg.wasm next to it, or initSync(bytes)),
-//                        minified (by rolldown's oxc minifier), since
-//                        browsers download it
-// and one package.json whose exports map sends each environment to its
-// build. Usage: node scripts/assemble-package.mjs <rotkit_bg.wasm> <out>
-import { copyFileSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+// Assembles the npm package from wasm-pack's two builds (the generated glue,
+// declarations and optimized wasm for `--target web` and `--target nodejs`)
+// and the façade js/index.js:
+//   pkg/web/rotkit.js    ES module for browsers, bundlers and workers: the
+//                        façade and the web glue in one file, minified
+//                        (rolldown); `await init()` fetches rotkit_bg.wasm
+//                        next to it
+//   pkg/node/rotkit.cjs  CommonJS for Node: the façade over the nodejs glue
+//                        (pkg/node/rotkit_raw.js), which loads the wasm
+//                        synchronously, so no init() is needed
+//   pkg/node/rotkit.mjs  ES module for Node: the CommonJS build's exports
+//                        by name (one instance for import and require)
+// and the declarations: tsc's from the façade's JSDoc (which it also
+// type-checks, strictly) and wasm-bindgen's from the Rust doc comments.
+// Usage: node scripts/assemble-package.mjs <wasm-pack out dir> <package dir>
+import { execFileSync } from 'node:child_process';
+import { copyFileSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
 import { join, resolve } from 'node:path';
-import { minifySync } from 'rolldown/experimental';
+import { rolldown } from 'rolldown';
 
-const [wasmFile, out] = process.argv.slice(2).map((p) => resolve(p));
+const [rawDir, out] = process.argv.slice(2).map((p) => resolve(p));
 const root = resolve(import.meta.dirname, '..');
 const meta = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8'));
-const source = (file) => readFileSync(join(root, 'js', file), 'utf8');
+const stage = join(root, 'build', 'stage');
+const tsc = join(root, 'node_modules', '.bin', 'tsc');
 
-// The API module may only export declarations (`export class X`,
-// `export function f`), so that the CommonJS build can drop the keyword and
-// list the names; anything else fails the build.
-const api = source('rotkit.js');
-const names = [...api.matchAll(/^export (?:class|function) (\w+)/gm)].map((m) => m[1]).sort();
-const otherExports = api.split('\n').filter((l) => /^\s*export\b/.test(l) && !/^export (class|function) \w+/.test(l));
-if (otherExports.length) {
-  console.error(`assemble-package: js/rotkit.js: unsupported export form:\n${otherExports.join('\n')}`);
-  process.exit(1);
+/** Stages the façade over wasm-pack's `target` glue and type-checks it, emitting declarations. */
+function staged(target) {
+  const dir = join(stage, target);
+  rmSync(dir, { recursive: true, force: true });
+  mkdirSync(dir, { recursive: true });
+  copyFileSync(join(root, 'js', 'index.js'), join(dir, 'rotkit.js'));
+  for (const [from, to] of [['rotkit.js', 'rotkit_raw.js'], ['rotkit.d.ts', 'rotkit_raw.d.ts']]) {
+    copyFileSync(join(rawDir, target, from), join(dir, to));
+  }
+  const types = join(dir, 'types');
+  try {
+    execFileSync(tsc, [
+      '--allowJs', '--checkJs', '--strict', '--declaration', '--emitDeclarationOnly', '--skipLibCheck',
+      '--target', 'es2022', '--module', 'esnext', '--moduleResolution', 'bundler',
+      '--lib', 'es2022,dom,esnext.disposable', '--outDir', types, join(dir, 'rotkit.js'),
+    ], { stdio: 'pipe', encoding: 'utf8' });
+  } catch (e) {
+    console.error(`assemble-package: js/index.js does not type-check against the ${target} glue:\n${e.stdout}${e.stderr}`);
+    process.exit(1);
+  }
+  return dir;
 }
 
-mkdirSync(join(out, 'node'), { recursive: true });
+const web = staged('web');
+const node = staged('nodejs');
+rmSync(out, { recursive: true, force: true });
 mkdirSync(join(out, 'web'), { recursive: true });
-writeFileSync(
-  join(out, 'node/rotkit.cjs'),
-  `'use strict';\n${api.replace(/^export (class|function) /gm, '$1 ')}\n${source('load-node.cjs')}\n` +
-    `module.exports = { ${names.join(', ')} };\n`,
-);
-const web = minifySync('rotkit.js', `${api}\n${source('load-web.js')}`, { module: true, compress: true, mangle: true });
-if (web.errors.length) {
-  console.error(`assemble-package: minifying the web build failed: ${web.errors.map((e) => e.message).join('; ')}`);
-  process.exit(1);
-}
-writeFileSync(join(out, 'web/rotkit.js'), `/* rotkit ${meta.version} | MIT OR Apache-2.0 | source: js/rotkit.js */\n${web.code}`);
-const types = source('rotkit.d.ts');
-writeFileSync(join(out, 'node/rotkit.d.ts'), types);
-writeFileSync(join(out, 'web/rotkit.d.ts'), types + source('load-web.d.ts'));
-copyFileSync(wasmFile, join(out, 'node/rotkit_bg.wasm'));
-copyFileSync(wasmFile, join(out, 'web/rotkit_bg.wasm'));
-for (const file of ['README.md', 'CHANGELOG.md', 'LICENSE-MIT', 'LICENSE-APACHE']) {
-  copyFileSync(join(root, file), join(out, file));
-}
+mkdirSync(join(out, 'node'), { recursive: true });
 
-// The ESM wrapper names every export of the CommonJS build, so
-// `import { Rotation } from 'rotkit'` works in Node without an init call.
-writeFileSync(
-  join(out, 'node/rotkit.mjs'),
-  `// Node ES module entry: the CommonJS build's exports by name.\n` +
-    `import { createRequire } from 'node:module';\n` +
-    `const rotkit = createRequire(import.meta.url)('./rotkit.cjs');\n` +
-    `export const { ${names.join(', ')} } = rotkit;\n` +
-    `export default rotkit;\n`,
-);
-writeFileSync(join(out, 'web/package.json'), JSON.stringify({ type: 'module' }, null, 2) + '\n');
+const banner = `/* rotkit ${meta.version} | MIT OR Apache-2.0 | source: js/index.js, src/wasm/ */`;
+const webBundle = await rolldown({ input: join(web, 'rotkit.js'), platform: 'browser', logLevel: 'warn' });
+await webBundle.write({ file: join(out, 'web', 'rotkit.js'), format: 'esm', minify: true, banner });
+const nodeBundle = await rolldown({ input: join(node, 'rotkit.js'), platform: 'node', external: (id) => /rotkit_raw\.js$/.test(id), logLevel: 'warn' });
+await nodeBundle.write({ file: join(out, 'node', 'rotkit.cjs'), format: 'cjs', banner, exports: 'named' });
+
+copyFileSync(join(rawDir, 'web', 'rotkit_bg.wasm'), join(out, 'web', 'rotkit_bg.wasm'));
+copyFileSync(join(rawDir, 'nodejs', 'rotkit_bg.wasm'), join(out, 'node', 'rotkit_bg.wasm'));
+copyFileSync(join(node, 'rotkit_raw.js'), join(out, 'node', 'rotkit_raw.js'));
+for (const [dir, target] of [[web, 'web'], [node, 'node']]) {
+  copyFileSync(join(dir, 'types', 'rotkit.d.ts'), join(out, target, 'rotkit.d.ts'));
+  copyFileSync(join(dir, 'rotkit_raw.d.ts'), join(out, target, 'rotkit_raw.d.ts'));
+}
+writeFileSync(join(out, 'web', 'package.json'), JSON.stringify({ type: 'module' }, null, 2) + '\n');
+for (const file of ['README.md', 'CHANGELOG.md', 'LICENSE-MIT', 'LICENSE-APACHE']) copyFileSync(join(root, file), join(out, file));
 
 const pkg = {
   name: meta.name,
@@ -79,19 +85,34 @@ const pkg = {
   exports: {
     '.': {
       node: {
-        types: './node/rotkit.d.ts',
-        import: './node/rotkit.mjs',
-        require: './node/rotkit.cjs',
+        import: { types: './web/rotkit.d.ts', default: './node/rotkit.mjs' },
+        require: { types: './node/rotkit.d.ts', default: './node/rotkit.cjs' },
       },
       types: './web/rotkit.d.ts',
       default: './web/rotkit.js',
     },
     './web': { types: './web/rotkit.d.ts', default: './web/rotkit.js' },
+    './rotkit_bg.wasm': './web/rotkit_bg.wasm',
     './web/rotkit_bg.wasm': './web/rotkit_bg.wasm',
     './package.json': './package.json',
   },
   files: ['node/', 'web/', 'README.md', 'CHANGELOG.md', 'LICENSE-MIT', 'LICENSE-APACHE'],
-  sideEffects: false,
-  engines: { node: '>=16.4' },
+  sideEffects: ['./node/rotkit_raw.js'],
+  engines: { node: '>=18' },
 };
 writeFileSync(join(out, 'package.json'), JSON.stringify(pkg, null, 2) + '\n');
+
+// The ESM entry names every export of the CommonJS build, so that import
+// and require share one wasm instance and one set of classes.
+const names = Object.keys(createRequire(import.meta.url)(join(out, 'node', 'rotkit.cjs')))
+  .filter((n) => n !== 'default' && n !== '__esModule')
+  .sort();
+writeFileSync(
+  join(out, 'node', 'rotkit.mjs'),
+  `// Node ES module entry: the CommonJS build's exports by name.\n` +
+    `import { createRequire } from 'node:module';\n` +
+    `const rotkit = createRequire(import.meta.url)('./rotkit.cjs');\n` +
+    `export const { ${names.join(', ')} } = rotkit;\n` +
+    `export default rotkit.default;\n`,
+);
+

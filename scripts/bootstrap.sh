@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Installs what building and testing rotkit needs, and only what is missing,
-# so a second run takes about a second. Building needs the wasm target and
-# the npm devDependencies (wasm-opt, the minifier); `--test` adds what only
-# the tests need: wasm-pack and the wasm-bindgen CLI, which run the Rust
-# tests inside wasm (wasm-bindgen-test), and Debian's Chromium for the
-# browser tests.
+# so a second run takes about a second. Building needs the wasm target,
+# wasm-pack, the wasm-bindgen CLI at the crate's exact version and the npm
+# devDependencies (binaryen's wasm-opt, tsc, rolldown); `--test` adds
+# Debian's Chromium for the browser tests. (`--build`, what
+# scripts/build.sh passes, is the default.)
 #
 # Facts about this kind of machine that shape it: the npm `wasm-pack` package
 # downloads a binary from GitHub and fails, so wasm-pack comes from crates.io;
@@ -26,23 +26,20 @@ fi
 testing=false
 if [ "${1:-}" = "--test" ]; then testing=true; fi
 
-if $testing && ! command -v wasm-pack >/dev/null 2>&1; then
+if ! command -v wasm-pack >/dev/null 2>&1; then
   say "installing wasm-pack from crates.io (a few minutes, once)"
   cargo install wasm-pack
 fi
 
-if $testing; then
-  # The version of the wasm-bindgen crate that Cargo.lock pins (through
-  # wasm-bindgen-test).
-  bindgen_version=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock)
-  if [ -z "$bindgen_version" ]; then
-    say "Cargo.lock names no wasm-bindgen version" >&2
-    exit 1
-  fi
-  if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$bindgen_version" ]; then
-    say "installing wasm-bindgen-cli $bindgen_version (a few minutes, once)"
-    cargo install wasm-bindgen-cli --version "=$bindgen_version" --force
-  fi
+# The version of the wasm-bindgen crate that Cargo.lock pins.
+bindgen_version=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock)
+if [ -z "$bindgen_version" ]; then
+  say "Cargo.lock names no wasm-bindgen version" >&2
+  exit 1
+fi
+if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$bindgen_version" ]; then
+  say "installing wasm-bindgen-cli $bindgen_version (a few minutes, once)"
+  cargo install wasm-bindgen-cli --version "=$bindgen_version" --force
 fi
 
 # npm dependencies: reinstall only when package-lock.json changed since the

@@ -18,7 +18,7 @@ RUSTDOCFLAGS="-D warnings" cargo doc --quiet --no-deps
 step "wasm-pack test --node: the wasm exports and the SIMD batch path inside wasm"
 wasm-pack test --node
 
-step "build: the npm package (pkg/) and the calculator (www/)"
+step "build: the npm package (pkg/, wasm-pack) and the calculator (www/)"
 bash scripts/build.sh web
 
 step "node --test tests/js: the built package as Node users call it"

@@ -78,82 +78,258 @@ impl Error {
     }
 }
 
-impl fmt::Display for Error {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl Error {
+    /// The id of this refusal's message in [`MESSAGES`].
+    pub fn message_id(&self) -> &'static str {
         match self {
-            Error::NonFinite { param } => {
-                write!(
-                    f,
-                    "{param}: every component must be finite (found NaN or ±Infinity)"
-                )
-            }
+            Error::NonFinite { .. } => "nonFinite",
+            Error::Length { multiple: true, .. } => "lengthMultiple",
+            Error::Length { .. } => "length",
+            Error::Overflow { .. } => "overflow",
+            Error::ZeroNorm { .. } => "zeroNorm",
+            Error::ZeroAxis { .. } => "zeroAxis",
+            Error::InvalidSequence { .. } => "invalidSequence",
+            Error::NotRotation {
+                positive_determinant: false,
+                ..
+            } => "notRotationDeterminant",
+            Error::NotRotation { .. } => "notRotationOrthonormality",
+        }
+    }
+
+    /// The message a user sees, with `subject` (the refused text of an
+    /// Euler sequence, when the caller has it) quoted in it. Built from
+    /// [`MESSAGES`] without Rust's formatting machinery, which would add
+    /// about 6 KB to the wasm build.
+    pub fn message(&self, subject: Option<&str>) -> String {
+        let mut len = String::new();
+        let mut expected = String::new();
+        let mut number = String::new();
+        let mut quoted = String::new();
+        let mut reason = "";
+        match *self {
             Error::Length {
-                param,
-                len,
-                expected,
-                multiple,
+                len: l, expected: e, ..
             } => {
-                if *multiple {
-                    write!(
-                        f,
-                        "{param}: length {len} is not a multiple of {expected}, the numbers per item"
-                    )
-                } else {
-                    write!(f, "{param}: length must be {expected}, got {len}")
+                push_uint(&mut len, l as u64);
+                push_uint(&mut expected, e as u64);
+            }
+            Error::InvalidSequence { reason: r, .. } => {
+                reason = r;
+                if let Some(text) = subject {
+                    quoted = quote(text);
+                    quoted.push_str(" is ");
                 }
             }
-            Error::Overflow { param } => {
-                write!(f, "{param}: the result does not fit in an f64 (it overflows)")
-            }
-            Error::ZeroNorm { param } => {
-                write!(
-                    f,
-                    "{param}: is zero (norm 0), which gives no direction and no rotation"
-                )
-            }
-            Error::ZeroAxis { param } => write!(
-                f,
-                "{param}: the axis is zero but the angle is not; a rotation needs a direction"
-            ),
-            Error::InvalidSequence { param, reason } => write!(
-                f,
-                "{param}: not an Euler sequence ({reason}); use three of x, y, z with no \
-                 two neighbours equal, all UPPERCASE for intrinsic (e.g. 'ZYX') or all lowercase \
-                 for extrinsic (e.g. 'xyz')"
-            ),
             Error::NotRotation {
-                param,
                 determinant,
                 orthonormality_error,
                 positive_determinant,
+                ..
             } => {
-                if !positive_determinant {
-                    write!(
-                        f,
-                        "{param}: not a rotation: its determinant is {} (a rotation has +1; \
-                         a value <= 0 means a reflection or a singular matrix, which no rotation can represent)",
-                        short(*determinant)
-                    )
+                number = short(if positive_determinant {
+                    orthonormality_error
                 } else {
-                    write!(
-                        f,
-                        "{param}: not a rotation: ‖MᵀM − I‖ = {} exceeds the tolerance {}; \
-                         pass {{ orthonormalize: true }} to use the nearest rotation",
-                        short(*orthonormality_error),
-                        short(crate::matrix::ORTHONORMALITY_TOLERANCE)
-                    )
-                }
+                    determinant
+                });
             }
+            _ => {}
         }
+        let tolerance = short(crate::matrix::ORTHONORMALITY_TOLERANCE);
+        fill(template(self.message_id()), &|name| match name {
+            "param" => self.param(),
+            "len" => &len,
+            "expected" => &expected,
+            "reason" => reason,
+            "subject" => &quoted,
+            "value" => &number,
+            "tolerance" => &tolerance,
+            _ => "",
+        })
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message(None))
     }
 }
 
 impl std::error::Error for Error {}
 
-/// A number as a reader wants it in a message, to 4 significant digits:
-/// plain where that is short, `1.234e-9` where it is very large or small.
-/// Written with integer formatting only, because Rust's float formatting
-/// adds about 15 KB to the wasm build.
+/// The JavaScript class a message is thrown as: a wrong type or shape is a
+/// `TypeError`, a wrong value a `RangeError`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ErrorClass {
+    TypeError,
+    RangeError,
+}
+
+impl ErrorClass {
+    /// The class's JavaScript name.
+    pub fn name(self) -> &'static str {
+        match self {
+            ErrorClass::TypeError => "TypeError",
+            ErrorClass::RangeError => "RangeError",
+        }
+    }
+}
+
+/// One message of rotkit's: an id, its class, and a template whose
+/// `{name}` fields are filled in by [`fill`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Message {
+    pub id: &'static str,
+    pub class: ErrorClass,
+    pub template: &'static str,
+}
+
+const fn range(id: &'static str, template: &'static str) -> Message {
+    Message {
+        id,
+        class: ErrorClass::RangeError,
+        template,
+    }
+}
+
+const fn type_error(id: &'static str, template: &'static str) -> Message {
+    Message {
+        id,
+        class: ErrorClass::TypeError,
+        template,
+    }
+}
+
+/// Every message rotkit shows, the only copy of their text: [`Error`]'s
+/// (`Display` and [`Error::message`]) and those of the JavaScript layer,
+/// which gets this table from the wasm and fills the same templates.
+pub const MESSAGES: &[Message] = &[
+    // The core's refusals (one per [`Error::message_id`]).
+    range("nonFinite", "{param}: every component must be finite (found NaN or ±Infinity)"),
+    range("length", "{param}: length must be {expected}, got {len}"),
+    range(
+        "lengthMultiple",
+        "{param}: length {len} is not a multiple of {expected}, the numbers per item",
+    ),
+    range("overflow", "{param}: the result does not fit in an f64 (it overflows)"),
+    range("zeroNorm", "{param}: is zero (norm 0), which gives no direction and no rotation"),
+    range(
+        "zeroAxis",
+        "{param}: the axis is zero but the angle is not; a rotation needs a direction",
+    ),
+    range(
+        "invalidSequence",
+        "{param}: {subject}not an Euler sequence ({reason}); use three of x, y, z with no two \
+         neighbours equal, all UPPERCASE for intrinsic (e.g. 'ZYX') or all lowercase for extrinsic (e.g. 'xyz')",
+    ),
+    range(
+        "notRotationDeterminant",
+        "{param}: not a rotation: its determinant is {value} (a rotation has +1; a value <= 0 means a \
+         reflection or a singular matrix, which no rotation can represent)",
+    ),
+    range(
+        "notRotationOrthonormality",
+        "{param}: not a rotation: ‖MᵀM − I‖ = {value} exceeds the tolerance {tolerance}; pass \
+         { orthonormalize: true } to use the nearest rotation",
+    ),
+    range("batchItem", "{param} item {item}: {message}"),
+    // The JavaScript layer's checks of types, shapes and options.
+    type_error("number", "{param} must be a number, got {got}"),
+    type_error("list", "{param} must be an array or typed array of {n} numbers, got {got}"),
+    type_error("count", "{param} must have {n} numbers, got {got}"),
+    type_error("matrix", "{param} must be 9 numbers (row-major) or 3 rows of 3 numbers, got {got}"),
+    type_error("directxMatrix", "{param} must be 16 numbers (an XMMATRIX, row-major) or 9 (its upper 3×3), got {got}"),
+    type_error("unreadable", "{param} could not be read: {reason}"),
+    type_error("typedArray", "{param} must be a Float64Array or Float32Array, got {got}"),
+    type_error("outArray", "{param} must be an Array, Float64Array or Float32Array of {n} numbers, got {got}"),
+    type_error("outTyped", "{param} must be a {type} (not a view on rotkit's own memory), got {got}"),
+    type_error("unwritable", "{param} could not be written: {reason}"),
+    type_error("string", "{param} must be a string, got {got}"),
+    type_error("options", "{param} must be an object of options ({keys}), got {got}"),
+    type_error("unknownOption", "{param}: unknown option '{key}'; the options here are {keys}"),
+    type_error(
+        "unknownOptionNear",
+        "{param}: unknown option '{key}'; did you mean '{near}'? (the options here are {keys})",
+    ),
+    type_error("optionType", "{param}.{key} must be {type}, got {got}"),
+    range("optionValue", "{param}.{key}: {value} is not one of {choices}"),
+    type_error("optionRequired", "{param}.{key} is required: one of {choices}"),
+    type_error("optionSequence", "{param}.seq (or {param}.{key}) is required for Euler angles"),
+    type_error("optionUnused", "{param}.{key} does nothing here: {why}"),
+    type_error("instance", "{param} must be a {class}, got {got}"),
+    type_error("freed", "{param}: this {class} was freed by free() and cannot be used any more"),
+    type_error(
+        "noConstructor",
+        "Rotation has no public constructor: use Rotation.identity(), fromQuaternion, fromEuler, fromMatrix, \
+         fromAxisAngle or fromRotationVector",
+    ),
+    type_error("namespace", "{class} is a namespace of static functions, not a class to construct"),
+    range("wholeNumber", "{param} must be a whole number from 0 to {max}, got {got}"),
+    range("tolerance", "{param} must be a number ≥ 0, got {got}"),
+    range("memory", "{param}: not enough wasm memory for {bytes} bytes"),
+    range("emptyBatch", "runOne needs a batch of capacity 1 or more"),
+    type_error("uninitialized", "rotkit: await init() (or call initSync()) before using it"),
+];
+
+/// The template of message `id` (empty for an unknown id).
+pub fn template(id: &str) -> &'static str {
+    MESSAGES.iter().find(|m| m.id == id).map_or("", |m| m.template)
+}
+
+/// `template` with each `{name}` replaced by `value(name)`. A brace not
+/// followed by a name and `}` is kept as it is. (Written without slicing
+/// that could panic: the wasm build has no panic path.)
+pub fn fill<'a>(template: &str, value: &dyn Fn(&str) -> &'a str) -> String {
+    let mut out = String::with_capacity(template.len() + 32);
+    let mut pieces = template.split('{');
+    if let Some(first) = pieces.next() {
+        out.push_str(first);
+    }
+    for piece in pieces {
+        match piece.split_once('}') {
+            Some((name, rest)) if !name.is_empty() && name.bytes().all(|b| b.is_ascii_alphanumeric()) => {
+                out.push_str(value(name));
+                out.push_str(rest);
+            }
+            _ => {
+                out.push('{');
+                out.push_str(piece);
+            }
+        }
+    }
+    out
+}
+
+/// `text` in single quotes as a message shows it: at most 24 characters,
+/// then an ellipsis, so that a huge argument is not echoed whole.
+pub fn quote(text: &str) -> String {
+    const SHOWN: usize = 24;
+    let mut out = String::from("'");
+    let mut chars = text.chars();
+    out.extend(chars.by_ref().take(SHOWN));
+    if chars.next().is_some() {
+        out.push('…');
+    }
+    out.push('\'');
+    out
+}
+
+/// Appends the decimal digits of `n`.
+pub(crate) fn push_uint(out: &mut String, n: u64) {
+    let mut scale = 1;
+    while n / scale >= 10 {
+        scale *= 10;
+    }
+    while scale > 0 {
+        out.push(char::from(b'0' + (n / scale % 10) as u8));
+        scale /= 10;
+    }
+}
+
+/// A number as a message shows it, to 4 significant digits, written as
+/// JavaScript writes `Number(x.toPrecision(4))` (the façade fills the same
+/// templates that way): plain from 1e-6 to below 1e21, else `1.234e-9`,
+/// `5e+21`. Integer arithmetic only, no float formatting machinery.
 pub(crate) fn short(x: f64) -> String {
     if x.is_nan() {
         return "NaN".into();
@@ -174,28 +350,30 @@ pub(crate) fn short(x: f64) -> String {
     let d =
         [digits / 1000, digits / 100 % 10, digits / 10 % 10, digits % 10].map(|v| char::from(b'0' + v as u8));
     let significant = d.iter().rposition(|c| *c != '0').unwrap_or(0) + 1;
-    if (-4..6).contains(&exp) {
+    let digits_in = |from: usize, to: usize| d.iter().take(to).skip(from);
+    if (-6..21).contains(&exp) {
         if exp < 0 {
             out.push_str("0.");
             out.extend(std::iter::repeat_n('0', (-exp - 1) as usize));
-            out.extend(&d[..significant]);
+            out.extend(digits_in(0, significant));
         } else {
             let int_digits = exp as usize + 1;
-            out.extend(d.iter().take(int_digits));
+            out.extend(digits_in(0, int_digits));
             out.extend(std::iter::repeat_n('0', int_digits.saturating_sub(4)));
             if significant > int_digits {
                 out.push('.');
-                out.extend(&d[int_digits..significant]);
+                out.extend(digits_in(int_digits, significant));
             }
         }
     } else {
-        out.push(d[0]);
+        out.extend(digits_in(0, 1));
         if significant > 1 {
             out.push('.');
-            out.extend(&d[1..significant]);
+            out.extend(digits_in(1, significant));
         }
         out.push('e');
-        out.push_str(&exp.to_string());
+        out.push(if exp < 0 { '-' } else { '+' });
+        push_uint(&mut out, u64::from(exp.unsigned_abs()));
     }
     out
 }
@@ -211,7 +389,75 @@ pub(crate) fn ensure_finite(param: &'static str, values: &[f64]) -> Result<(), E
 
 #[cfg(test)]
 mod tests {
-    use super::short;
+    use super::*;
+
+    #[test]
+    fn every_error_has_a_message_and_every_id_is_unique() {
+        let errors = [
+            Error::NonFinite { param: "q" },
+            Error::Length {
+                param: "input",
+                len: 7,
+                expected: 4,
+                multiple: true,
+            },
+            Error::Length {
+                param: "out",
+                len: 3,
+                expected: 9,
+                multiple: false,
+            },
+            Error::Overflow { param: "v" },
+            Error::ZeroNorm { param: "q" },
+            Error::ZeroAxis { param: "axis" },
+            Error::InvalidSequence {
+                param: "seq",
+                reason: "two neighbouring axes are equal",
+            },
+            Error::NotRotation {
+                param: "m",
+                determinant: -1.0,
+                orthonormality_error: 2.0,
+                positive_determinant: false,
+            },
+            Error::NotRotation {
+                param: "m",
+                determinant: 8.0,
+                orthonormality_error: 3.0,
+                positive_determinant: true,
+            },
+        ];
+        let texts: Vec<String> = errors.iter().map(|e| e.to_string()).collect();
+        assert_eq!(
+            texts,
+            [
+                "q: every component must be finite (found NaN or ±Infinity)",
+                "input: length 7 is not a multiple of 4, the numbers per item",
+                "out: length must be 9, got 3",
+                "v: the result does not fit in an f64 (it overflows)",
+                "q: is zero (norm 0), which gives no direction and no rotation",
+                "axis: the axis is zero but the angle is not; a rotation needs a direction",
+                "seq: not an Euler sequence (two neighbouring axes are equal); use three of x, y, z with no two \
+                 neighbours equal, all UPPERCASE for intrinsic (e.g. 'ZYX') or all lowercase for extrinsic (e.g. 'xyz')",
+                "m: not a rotation: its determinant is -1 (a rotation has +1; a value <= 0 means a reflection or a \
+                 singular matrix, which no rotation can represent)",
+                "m: not a rotation: ‖MᵀM − I‖ = 3 exceeds the tolerance 0.01; pass { orthonormalize: true } to use \
+                 the nearest rotation",
+            ]
+        );
+        assert!(errors[6].message(Some("ZYY")).starts_with("seq: 'ZYY' is not an Euler sequence"));
+        for (i, m) in MESSAGES.iter().enumerate() {
+            assert!(MESSAGES[..i].iter().all(|o| o.id != m.id), "{} twice", m.id);
+        }
+    }
+
+    #[test]
+    fn fill_and_quote() {
+        let value = |name: &str| if name == "a" { "1" } else { "?" };
+        assert_eq!(fill("{a} and {b}, { x } {", &value), "1 and ?, { x } {");
+        assert_eq!(quote("ZYX"), "'ZYX'");
+        assert_eq!(quote(&"x".repeat(1_000_000)), format!("'{}…'", "x".repeat(24)));
+    }
 
     #[test]
     fn short_numbers() {
@@ -226,11 +472,17 @@ mod tests {
             (1234.5678, "1235"),
             (123456.0, "123500"),
             (0.00012345, "0.0001235"),
+            (0.0000012345, "0.000001235"),
+            (1.5e-7, "1.5e-7"),
             (1e-20, "1e-20"),
-            (-2.5e300, "-2.5e300"),
+            (1.2345e20, "123500000000000000000"),
+            (1e21, "1e+21"),
+            (-2.5e300, "-2.5e+300"),
             (9.99999, "10"),
             (f64::INFINITY, "Infinity"),
             (f64::NAN, "NaN"),
+            (1.5e-300, "1.5e-300"),
+            (5e-324, "5e-324"),
         ] {
             assert_eq!(short(x), s, "{x}");
         }

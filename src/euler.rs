@@ -38,7 +38,7 @@ pub const GIMBAL_LOCK_TOLERANCE: f64 = 1e-7;
 
 /// The 12 axis patterns (0 = x, 1 = y, 2 = z); each exists intrinsic and
 /// extrinsic. Tait-Bryan first, then proper.
-const AXIS_PATTERNS: [[usize; 3]; 12] = [
+pub(crate) const AXIS_PATTERNS: [[usize; 3]; 12] = [
     [0, 1, 2],
     [0, 2, 1],
     [1, 0, 2],
@@ -169,13 +169,21 @@ impl EulerSequence {
     }
 }
 
+impl EulerSequence {
+    /// The sequence's name, `"ZYX"` or `"zxz"` (without the formatting
+    /// machinery, for the wasm build).
+    pub fn name(self) -> String {
+        let letters = if self.intrinsic { "XYZ" } else { "xyz" };
+        self.axes
+            .iter()
+            .filter_map(|&a| letters.get(a..a + 1))
+            .collect()
+    }
+}
+
 impl fmt::Display for EulerSequence {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let letters = if self.intrinsic { *b"XYZ" } else { *b"xyz" };
-        for &a in &self.axes {
-            write!(f, "{}", letters[a] as char)?;
-        }
-        Ok(())
+        f.write_str(&self.name())
     }
 }
 

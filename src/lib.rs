@@ -26,16 +26,15 @@
 //! assert!(!back.gimbal_lock);
 //! ```
 //!
-//! The JavaScript API (built with wasm-pack) is a thin layer over these
-//! functions and exists only in the wasm32 build.
+//! The JavaScript API exists only in the wasm32 build: wasm-bindgen
+//! exports in [`wasm`] (numbers in and out on the hot paths), built by
+//! wasm-pack, under a thin JavaScript façade (`js/`).
 
 pub mod axis_angle;
 pub mod batch;
 pub mod directx;
 pub mod error;
 pub mod euler;
-#[cfg(any(target_arch = "wasm32", test))]
-mod heap;
 mod kernels;
 mod lanes;
 pub mod matrix;

@@ -1,185 +1,198 @@
-//! Exports behind JavaScript's `convert`, `applyRotations`,
-//! `composeRotations` and `Batch`: conversions over buffers from
-//! [`super::rk_alloc`], given as address and length in numbers.
+//! Exports behind the façade's `convert`, `applyRotations`,
+//! `composeRotations` and `Batch`: [`Buffers`], Rust-owned memory for a
+//! batch's input, output and gimbal-lock flags, seen from JavaScript
+//! through typed-array views, and the conversions over them.
+//!
+//! Representations are codes (their place in
+//! [`super::tables::REPRESENTATIONS`]), Euler sequences
+//! [`super::parse_sequence`] codes.
 
-use std::slice;
+use js_sys::{Float64Array, Uint8Array};
+use wasm_bindgen::prelude::*;
 
+use super::tables::representation;
 use super::{fail, sequence};
 use crate::batch::{self, BatchError, BatchOptions, Representation};
+use crate::error::Error;
 
-/// Bits of the `options` argument.
-const DEGREES: u32 = 1;
-const SCALAR_FIRST: u32 = 2;
-const ORTHONORMALIZE: u32 = 4;
-const INVALID_AS_NAN: u32 = 8;
+/// A zeroed vector of `n` items, or `None` where memory is exhausted (or
+/// `n` items do not fit in the address space): never an abort.
+fn zeroed<T: Copy + Default>(n: usize) -> Option<Vec<T>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).ok()?;
+    // Not `resize`, whose own capacity check is a panic path.
+    for slot in v.spare_capacity_mut().iter_mut().take(n) {
+        slot.write(T::default());
+    }
+    // SAFETY: the first `n` items were just initialized, and the capacity
+    // is at least `n`.
+    unsafe { v.set_len(n) };
+    Some(v)
+}
 
-fn options(bits: u32) -> BatchOptions {
+fn options(degrees: bool, scalar_first: bool, orthonormalize: bool, invalid_as_nan: bool) -> BatchOptions {
     BatchOptions {
-        degrees: bits & DEGREES != 0,
-        scalar_first: bits & SCALAR_FIRST != 0,
-        orthonormalize: bits & ORTHONORMALIZE != 0,
-        invalid_as_nan: bits & INVALID_AS_NAN != 0,
+        degrees,
+        scalar_first,
+        orthonormalize,
+        invalid_as_nan,
     }
 }
 
-/// Representation `code` (0 quaternion, 1 Euler angles in sequence `seq`,
-/// 2 matrix, 3 axis-angle, 4 rotation vector).
-fn representation(code: u32, seq: u32) -> Representation {
-    match code {
-        1 => Representation::Euler(sequence(seq)),
-        2 => Representation::Matrix,
-        3 => Representation::AxisAngle,
-        4 => Representation::RotationVector,
-        _ => Representation::Quaternion,
-    }
+fn rep(code: u32, seq: u32) -> Representation {
+    representation(code, sequence(seq)).unwrap_or(Representation::Quaternion)
 }
 
-/// The slice at `ptr` of `len` elements; empty for a null `ptr`.
-///
-/// # Safety
-/// A non-null `ptr` must point at `len` initialized elements that nothing
-/// else uses during the call.
-unsafe fn view<'a, T>(ptr: *const T, len: usize) -> &'a [T] {
-    if ptr.is_null() {
-        &[]
-    } else {
-        // SAFETY: the caller's contract.
-        unsafe { slice::from_raw_parts(ptr, len) }
-    }
-}
-
-/// As [`view`], mutable.
-///
-/// # Safety
-/// As [`view`].
-unsafe fn view_mut<'a, T>(ptr: *mut T, len: usize) -> &'a mut [T] {
-    if ptr.is_null() {
-        &mut []
-    } else {
-        // SAFETY: the caller's contract.
-        unsafe { slice::from_raw_parts_mut(ptr, len) }
-    }
-}
-
-/// Describes a batch error: about the whole batch, or about one item.
+/// Records a batch error (about the whole batch, or one item).
 fn batch_failed(e: BatchError) -> i32 {
-    fail(&e.error, (e.index != usize::MAX).then_some(e.index))
+    fail(e.error, (e.index != usize::MAX).then_some(e.index))
 }
 
 fn status(result: Result<(), BatchError>) -> i32 {
     result.map_or_else(batch_failed, |()| 0)
 }
 
-/// Converts `input_len` numbers at `input` from representation `from` to
-/// `to` into `output_len` numbers at `output`, with gimbal-lock flags to
-/// `lock` (`lock_len` bytes; null for none). See [`batch::convert`].
-///
-/// # Safety
-/// Every pointer is null or a live [`super::rk_alloc`] buffer of at least
-/// the given length, and they do not overlap.
-#[no_mangle]
-#[allow(clippy::too_many_arguments)]
-pub unsafe extern "C" fn rk_convert(
-    from: u32,
-    from_seq: u32,
-    to: u32,
-    to_seq: u32,
-    bits: u32,
-    input: *const f64,
-    input_len: usize,
-    output: *mut f64,
-    output_len: usize,
-    lock: *mut u8,
-    lock_len: usize,
-) -> i32 {
-    // SAFETY: the caller's contract.
-    let (input, output) = unsafe { (view(input, input_len), view_mut(output, output_len)) };
-    let lock = (!lock.is_null()).then(|| unsafe { view_mut(lock, lock_len) });
-    let (from, to) = (representation(from, from_seq), representation(to, to_seq));
-    status(batch::convert(from, to, input, output, lock, options(bits)))
+/// The first `len` numbers of `data`, or a length refusal naming `param`.
+fn prefix<'a, T>(data: &'a mut [T], len: usize, param: &'static str) -> Result<&'a mut [T], i32> {
+    let have = data.len();
+    data.get_mut(..len).ok_or_else(|| {
+        fail(
+            Error::Length {
+                param,
+                len,
+                expected: have,
+                multiple: false,
+            },
+            None,
+        )
+    })
 }
 
-/// Converts the one item at `input` into `output` (see
-/// [`batch::convert_one`]); returns its gimbal-lock flag, also written to
-/// the byte at `lock`.
-///
-/// # Safety
-/// As [`rk_convert`].
-#[no_mangle]
-pub unsafe extern "C" fn rk_convert_one(
-    from: u32,
-    from_seq: u32,
-    to: u32,
-    to_seq: u32,
-    bits: u32,
-    input: *const f64,
-    output: *mut f64,
-    lock: *mut u8,
-) -> i32 {
-    let (from, to) = (representation(from, from_seq), representation(to, to_seq));
-    // SAFETY: the caller's contract, with the strides of one item.
-    let (input, output, flag) = unsafe {
-        (
-            view(input, from.stride()),
-            view_mut(output, to.stride()),
-            view_mut(lock, 1),
-        )
-    };
-    match batch::convert_one(from, to, input, output, options(bits)) {
-        Ok(locked) => {
-            // Not `fill`: on a slice of run-time length that is a
-            // `memory.fill`, which V8 runs out of line (10 ns a call).
-            if let Some(f) = flag.first_mut() {
-                *f = u8::from(locked);
-            }
-            i32::from(locked)
-        }
-        Err(e) => batch_failed(e),
+/// A batch's memory: input numbers, output numbers and one gimbal-lock
+/// byte per item, allocated once, zeroed, and owned by Rust.
+#[wasm_bindgen]
+pub struct Buffers {
+    input: Vec<f64>,
+    output: Vec<f64>,
+    lock: Vec<u8>,
+}
+
+#[wasm_bindgen]
+impl Buffers {
+    /// Buffers of the given lengths, or `undefined` where the wasm memory
+    /// cannot hold them.
+    pub fn allocate(input: usize, output: usize, lock: usize) -> Option<Buffers> {
+        Some(Buffers {
+            input: zeroed(input)?,
+            output: zeroed(output)?,
+            lock: zeroed(lock)?,
+        })
     }
-}
 
-/// Rotates `vectors` by `quaternions` into `output` (see
-/// [`batch::apply_rotations`]).
-///
-/// # Safety
-/// As [`rk_convert`].
-#[no_mangle]
-pub unsafe extern "C" fn rk_apply_rotations(
-    bits: u32,
-    quaternions: *const f64,
-    quaternions_len: usize,
-    vectors: *const f64,
-    vectors_len: usize,
-    output: *mut f64,
-    output_len: usize,
-) -> i32 {
-    // SAFETY: the caller's contract.
-    let (q, v, out) = unsafe {
-        (
-            view(quaternions, quaternions_len),
-            view(vectors, vectors_len),
-            view_mut(output, output_len),
-        )
-    };
-    status(batch::apply_rotations(q, v, out, options(bits)))
-}
+    /// A view of the input numbers. Like every view of wasm memory, it is
+    /// emptied (detached) when that memory grows.
+    pub fn input(&mut self) -> Float64Array {
+        // SAFETY: the view lives in JavaScript, where the façade keeps these
+        // buffers alive as long as any view of them is reachable.
+        unsafe { Float64Array::view_mut_raw(self.input.as_mut_ptr(), self.input.len()) }
+    }
 
-/// The products `a[i] · b[i]` into `output` (see
-/// [`batch::compose_rotations`]).
-///
-/// # Safety
-/// As [`rk_convert`].
-#[no_mangle]
-pub unsafe extern "C" fn rk_compose_rotations(
-    bits: u32,
-    a: *const f64,
-    a_len: usize,
-    b: *const f64,
-    b_len: usize,
-    output: *mut f64,
-    output_len: usize,
-) -> i32 {
-    // SAFETY: the caller's contract.
-    let (a, b, out) = unsafe { (view(a, a_len), view(b, b_len), view_mut(output, output_len)) };
-    status(batch::compose_rotations(a, b, out, options(bits)))
+    /// A view of the output numbers (see [`Buffers::input`]).
+    pub fn output(&mut self) -> Float64Array {
+        // SAFETY: as for `input`.
+        unsafe { Float64Array::view_mut_raw(self.output.as_mut_ptr(), self.output.len()) }
+    }
+
+    /// A view of the gimbal-lock bytes (see [`Buffers::input`]).
+    pub fn lock(&mut self) -> Uint8Array {
+        // SAFETY: as for `input`.
+        unsafe { Uint8Array::view_mut_raw(self.lock.as_mut_ptr(), self.lock.len()) }
+    }
+
+    /// Converts the first `count` items of the input from representation
+    /// `from` to `to` into the output (see [`batch::convert`]), with
+    /// gimbal-lock flags where the lock buffer has room for them.
+    #[allow(clippy::too_many_arguments)]
+    pub fn convert(
+        &mut self,
+        from: u32,
+        from_seq: u32,
+        to: u32,
+        to_seq: u32,
+        degrees: bool,
+        scalar_first: bool,
+        orthonormalize: bool,
+        invalid_as_nan: bool,
+        count: usize,
+    ) -> i32 {
+        let (from, to) = (rep(from, from_seq), rep(to, to_seq));
+        let (n_in, n_out) = (count.saturating_mul(from.stride()), count.saturating_mul(to.stride()));
+        let (input, output) = match (prefix(&mut self.input, n_in, "input"), prefix(&mut self.output, n_out, "out")) {
+            (Ok(i), Ok(o)) => (i, o),
+            (Err(e), _) | (_, Err(e)) => return e,
+        };
+        let lock = if self.lock.is_empty() {
+            None
+        } else {
+            match prefix(&mut self.lock, count, "gimbalLock") {
+                Ok(l) => Some(l),
+                Err(e) => return e,
+            }
+        };
+        let opts = options(degrees, scalar_first, orthonormalize, invalid_as_nan);
+        status(batch::convert(from, to, input, output, lock, opts))
+    }
+
+    /// Converts the first item (see [`batch::convert_one`]); returns its
+    /// gimbal-lock flag, also written to the first lock byte.
+    #[allow(clippy::too_many_arguments)]
+    pub fn convert_one(
+        &mut self,
+        from: u32,
+        from_seq: u32,
+        to: u32,
+        to_seq: u32,
+        degrees: bool,
+        scalar_first: bool,
+        orthonormalize: bool,
+        invalid_as_nan: bool,
+    ) -> i32 {
+        let (from, to) = (rep(from, from_seq), rep(to, to_seq));
+        let (input, output) = match (
+            prefix(&mut self.input, from.stride(), "input"),
+            prefix(&mut self.output, to.stride(), "out"),
+        ) {
+            (Ok(i), Ok(o)) => (i, o),
+            (Err(e), _) | (_, Err(e)) => return e,
+        };
+        let opts = options(degrees, scalar_first, orthonormalize, invalid_as_nan);
+        match batch::convert_one(from, to, input, output, opts) {
+            Ok(locked) => {
+                if let Some(f) = self.lock.first_mut() {
+                    *f = u8::from(locked);
+                }
+                i32::from(locked)
+            }
+            Err(e) => batch_failed(e),
+        }
+    }
+
+    /// Rotates vectors by quaternions (see [`batch::apply_rotations`]):
+    /// the input holds `quaternions` numbers of quaternions, then the
+    /// vectors.
+    pub fn apply_rotations(&mut self, quaternions: usize, scalar_first: bool, invalid_as_nan: bool) -> i32 {
+        let Some((q, v)) = self.input.split_at_checked(quaternions) else {
+            return fail(Error::Overflow { param: "quaternions" }, None);
+        };
+        status(batch::apply_rotations(q, v, &mut self.output, options(false, scalar_first, false, invalid_as_nan)))
+    }
+
+    /// The products `a[i] · b[i]` (see [`batch::compose_rotations`]): the
+    /// input holds `a_len` numbers of `a`, then `b`.
+    pub fn compose_rotations(&mut self, a_len: usize, scalar_first: bool, invalid_as_nan: bool) -> i32 {
+        let Some((a, b)) = self.input.split_at_checked(a_len) else {
+            return fail(Error::Overflow { param: "a" }, None);
+        };
+        status(batch::compose_rotations(a, b, &mut self.output, options(false, scalar_first, false, invalid_as_nan)))
+    }
 }

@@ -1,71 +1,87 @@
-//! Exports behind JavaScript's `directx` namespace (see [`crate::directx`]
-//! for the conventions). Inputs from scratch slot 0, results to slot 0:
-//! quaternions 4 numbers, `XMMATRIX` results 16, `quaternionToAxisAngle`
-//! axis then angle.
+//! Exports behind the façade's `directx` namespace (see [`crate::directx`]
+//! for the conventions): quaternion results (4 numbers) and `XMMATRIX`
+//! results (16, row-major) to the output area.
 
-use super::{read, report, write};
+use wasm_bindgen::prelude::*;
+
+use super::{fail, report, write};
 use crate::directx as dx;
 
-/// Which DirectXMath function [`rk_directx`] runs and what it reads.
-#[derive(Clone, Copy)]
-enum Function {
-    /// q1 in slots 0–3, q2 in 4–7.
-    QuaternionMultiply,
-    /// The upper 3×3 of an `XMMATRIX`, row-major, in slots 0–8.
-    QuaternionRotationMatrix,
-    /// q in slots 0–3.
-    MatrixRotationQuaternion,
-    /// pitch, yaw, roll in slots 0–2.
-    QuaternionRotationRollPitchYaw,
-    MatrixRotationRollPitchYaw,
-    /// q in slots 0–3.
-    QuaternionToAxisAngle,
-    /// Axis in slots 0–2, angle in 3.
-    MatrixRotationAxis,
-    /// The angle in slot 0.
-    MatrixRotationX,
-    MatrixRotationY,
-    MatrixRotationZ,
+/// `XMQuaternionMultiply(q1, q2)`: `q1` followed by `q2`.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn dx_quaternion_multiply(a: f64, b: f64, c: f64, d: f64, e: f64, f: f64, g: f64, h: f64) -> i32 {
+    report(dx::quaternion_multiply([a, b, c, d], [e, f, g, h]))
 }
 
-const FUNCTIONS: [Function; 10] = [
-    Function::QuaternionMultiply,
-    Function::QuaternionRotationMatrix,
-    Function::MatrixRotationQuaternion,
-    Function::QuaternionRotationRollPitchYaw,
-    Function::MatrixRotationRollPitchYaw,
-    Function::QuaternionToAxisAngle,
-    Function::MatrixRotationAxis,
-    Function::MatrixRotationX,
-    Function::MatrixRotationY,
-    Function::MatrixRotationZ,
-];
+/// `XMQuaternionRotationMatrix` of an `XMMATRIX`'s upper 3×3, row-major.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn dx_quaternion_rotation_matrix(
+    m0: f64,
+    m1: f64,
+    m2: f64,
+    m3: f64,
+    m4: f64,
+    m5: f64,
+    m6: f64,
+    m7: f64,
+    m8: f64,
+) -> i32 {
+    report(dx::quaternion_rotation_matrix([m0, m1, m2, m3, m4, m5, m6, m7, m8]))
+}
 
-/// Runs DirectXMath function number `f` (the order of the JavaScript
-/// layer's table, which is [`Function`]'s).
-#[no_mangle]
-pub extern "C" fn rk_directx(f: u32) -> i32 {
-    let Some(&f) = FUNCTIONS.get(f as usize) else {
-        return super::fail_internal("rk_directx: unknown function");
-    };
-    let [a, b, c, d] = read::<4>(0);
-    match f {
-        Function::QuaternionMultiply => report(dx::quaternion_multiply(read(0), read(4))),
-        Function::QuaternionRotationMatrix => report(dx::quaternion_rotation_matrix(read(0))),
-        Function::MatrixRotationQuaternion => report(dx::matrix_rotation_quaternion(read(0))),
-        Function::QuaternionRotationRollPitchYaw => report(dx::quaternion_rotation_roll_pitch_yaw(a, b, c)),
-        Function::MatrixRotationRollPitchYaw => report(dx::matrix_rotation_roll_pitch_yaw(a, b, c)),
-        Function::QuaternionToAxisAngle => match dx::quaternion_to_axis_angle(read(0)) {
-            Ok(aa) => {
-                let [x, y, z] = aa.axis;
-                write(&[x, y, z, aa.angle]);
-                0
-            }
-            Err(e) => super::fail(&e, None),
-        },
-        Function::MatrixRotationAxis => report(dx::matrix_rotation_axis([a, b, c], d)),
-        Function::MatrixRotationX => report(dx::matrix_rotation_x(a)),
-        Function::MatrixRotationY => report(dx::matrix_rotation_y(a)),
-        Function::MatrixRotationZ => report(dx::matrix_rotation_z(a)),
+/// `XMMatrixRotationQuaternion(q)`.
+#[wasm_bindgen]
+pub fn dx_matrix_rotation_quaternion(x: f64, y: f64, z: f64, w: f64) -> i32 {
+    report(dx::matrix_rotation_quaternion([x, y, z, w]))
+}
+
+/// `XMQuaternionRotationRollPitchYaw(pitch, yaw, roll)`.
+#[wasm_bindgen]
+pub fn dx_quaternion_rotation_roll_pitch_yaw(pitch: f64, yaw: f64, roll: f64) -> i32 {
+    report(dx::quaternion_rotation_roll_pitch_yaw(pitch, yaw, roll))
+}
+
+/// `XMMatrixRotationRollPitchYaw(pitch, yaw, roll)`.
+#[wasm_bindgen]
+pub fn dx_matrix_rotation_roll_pitch_yaw(pitch: f64, yaw: f64, roll: f64) -> i32 {
+    report(dx::matrix_rotation_roll_pitch_yaw(pitch, yaw, roll))
+}
+
+/// `XMQuaternionToAxisAngle(q)`: axis (3 numbers) then angle.
+#[wasm_bindgen]
+pub fn dx_quaternion_to_axis_angle(x: f64, y: f64, z: f64, w: f64) -> i32 {
+    match dx::quaternion_to_axis_angle([x, y, z, w]) {
+        Ok(aa) => {
+            let [ax, ay, az] = aa.axis;
+            write(&[ax, ay, az, aa.angle]);
+            0
+        }
+        Err(e) => fail(e, None),
     }
+}
+
+/// `XMMatrixRotationAxis(axis, angle)`.
+#[wasm_bindgen]
+pub fn dx_matrix_rotation_axis(x: f64, y: f64, z: f64, angle: f64) -> i32 {
+    report(dx::matrix_rotation_axis([x, y, z], angle))
+}
+
+/// `XMMatrixRotationX(angle)`.
+#[wasm_bindgen]
+pub fn dx_matrix_rotation_x(angle: f64) -> i32 {
+    report(dx::matrix_rotation_x(angle))
+}
+
+/// `XMMatrixRotationY(angle)`.
+#[wasm_bindgen]
+pub fn dx_matrix_rotation_y(angle: f64) -> i32 {
+    report(dx::matrix_rotation_y(angle))
+}
+
+/// `XMMatrixRotationZ(angle)`.
+#[wasm_bindgen]
+pub fn dx_matrix_rotation_z(angle: f64) -> i32 {
+    report(dx::matrix_rotation_z(angle))
 }

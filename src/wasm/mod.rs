@@ -1,54 +1,49 @@
-//! The wasm side of the JavaScript binding: plain functions of numbers,
-//! exported from the module, that the hand-written JavaScript layer
-//! (`js/rotkit.js`) calls. JavaScript checks argument types and shapes and
-//! builds the objects users see; these functions run the pure core and
-//! report its errors.
+//! The raw layer of the JavaScript binding: `#[wasm_bindgen]` exports that
+//! the thin façade in `js/api.js` calls. The façade checks types, shapes
+//! and options, and builds the objects users see; these exports run the
+//! pure core and report its refusals.
 //!
-//! Why numbers only: every export that takes or returns JavaScript values
-//! costs wasm-bindgen a shim of about 750 bytes and a boundary crossing of
-//! about 100 ns, which made rotkit's wasm twice the size goal and its
-//! single-rotation calls slower than three.js. Here a call is a plain wasm
-//! call (a few ns), and the module needs no imports at all.
-//!
-//! The protocol:
-//! - Small inputs and outputs go through a shared scratch area of
-//!   [`SCRATCH_LEN`] f64s ([`rk_scratch`]); each function documents which
-//!   slots it reads and writes. Outputs start at slot 0 unless stated.
-//! - Strings (an Euler sequence to parse) go through a byte area
-//!   ([`rk_text`], [`TEXT_LEN`] bytes).
-//! - Euler sequences are passed as [`EulerSequence::index`] codes, from
-//!   [`rk_parse_sequence`].
-//! - A function returns a non-negative status (0, or a result such as the
-//!   gimbal-lock flag) on success and [`FAILED`] when the core refused its
-//!   input. The refusal is then described in the scratch area (see
-//!   [`fail`]: the [`Error`] variant, the batch item, the numbers) and the
-//!   text area (the parameter's name, the reason), and JavaScript writes
-//!   the message and throws it as a `RangeError`. Formatting messages in
-//!   JavaScript keeps Rust's formatting machinery (about 4 KB gzip) out of
-//!   the wasm.
-//! - Batch buffers are allocated with [`rk_alloc`] and released with
-//!   [`rk_free`].
+//! The protocol, chosen for speed on the paths called once per rotation:
+//! - Inputs are plain `f64` / `u32` / `bool` arguments, which wasm-bindgen
+//!   passes straight through (no shim, no copy). The façade reads every
+//!   input into locals before the call, so no getter of the caller's can
+//!   run between a call's input and its output.
+//! - Results go to a small output area ([`out_ptr`], [`OUT_LEN`] numbers)
+//!   that the façade reads right after the call; an export's doc says what
+//!   it writes there.
+//! - An export returns a status: `>= 0` (0, or a result such as the
+//!   gimbal-lock flag) on success, [`FAILED`] when the core refused its
+//!   input; [`take_error`] then gives the refusal: its message id in
+//!   [`crate::error::MESSAGES`] and the fields, which the façade fills in.
+//!   No export called once per rotation returns `Result<_, JsValue>`
+//!   (30–60 ns a call).
+//! - Sequences, representations, options and messages are tables of the
+//!   core exported by [`tables`]; nothing is numbered by hand on both sides.
+//! - Batch buffers are [`batch::Buffers`] objects, owned by Rust (std's
+//!   allocator) and seen from JavaScript through `js_sys` typed-array views.
 //!
 //! Nothing here may panic (a panic is an opaque "RuntimeError:
-//! unreachable" in JavaScript): codes are checked, buffers are bounded.
+//! unreachable" in JavaScript): codes are checked, sizes are checked
+//! arithmetic, allocations are fallible.
 
 pub mod batch;
 pub mod directx;
 pub mod quaternion;
 pub mod rotation;
+pub mod tables;
 
 use std::cell::UnsafeCell;
 
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
 use crate::error::Error;
 use crate::euler::EulerSequence;
-use crate::heap::{Heap, PAGE};
 use crate::matrix::ORTHONORMALITY_TOLERANCE;
 
-/// Numbers in the scratch area: enough for the largest call, a DirectX
-/// 4×4 matrix result or two 3×3 matrices.
-pub const SCRATCH_LEN: usize = 32;
-/// Bytes in the text area.
-pub const TEXT_LEN: usize = 256;
+/// Numbers in the output area: enough for the largest result, a DirectX
+/// 4×4 matrix.
+pub const OUT_LEN: usize = 16;
 /// The status of a call whose input the core refused.
 pub const FAILED: i32 = -1;
 
@@ -58,147 +53,52 @@ struct Shared<T>(UnsafeCell<T>);
 // SAFETY: wasm32-unknown-unknown without the atomics feature has one thread.
 unsafe impl<T> Sync for Shared<T> {}
 
-static SCRATCH: Shared<[f64; SCRATCH_LEN]> = Shared(UnsafeCell::new([0.0; SCRATCH_LEN]));
-static TEXT: Shared<[u8; TEXT_LEN]> = Shared(UnsafeCell::new([0; TEXT_LEN]));
-/// The batch buffers' heap, on pages of its own from `memory.grow`; also
-/// the global allocator (nothing else in rotkit allocates today), so that
-/// std's dlmalloc (7 KB) is not linked.
-static HEAP: Shared<Heap<Grow>> = Shared(UnsafeCell::new(Heap::new(grow)));
+static OUT: Shared<[f64; OUT_LEN]> = Shared(UnsafeCell::new([0.0; OUT_LEN]));
 
-type Grow = fn(usize) -> Option<usize>;
-
-struct GlobalHeap;
-
-// SAFETY: one thread; `alloc` returns 8-aligned blocks of at least the
-// size asked for, and refuses stricter alignments (nothing in rotkit asks).
-unsafe impl std::alloc::GlobalAlloc for GlobalHeap {
-    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
-        if layout.align() > 8 {
-            return std::ptr::null_mut();
-        }
-        rk_alloc(layout.size())
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, _: std::alloc::Layout) {
-        // SAFETY: `ptr` came from `alloc`.
-        unsafe { rk_free(ptr) }
-    }
+/// The last refusal, until [`take_error`] takes it.
+struct Refusal {
+    error: Error,
+    item: Option<usize>,
 }
 
-#[global_allocator]
-static GLOBAL: GlobalHeap = GlobalHeap;
+static LAST_ERROR: Shared<Option<Refusal>> = Shared(UnsafeCell::new(None));
 
-fn grow(pages: usize) -> Option<usize> {
-    let old = core::arch::wasm32::memory_grow(0, pages);
-    (old != usize::MAX).then(|| old * PAGE)
-}
-
-/// The scratch area, for the duration of one export call.
-fn scratch() -> &'static mut [f64; SCRATCH_LEN] {
-    // SAFETY: one thread, and each export takes this once and drops it
-    // before returning.
-    unsafe { &mut *SCRATCH.0.get() }
-}
-
-/// `N` numbers from the scratch area, starting at slot `at`.
-fn read<const N: usize>(at: usize) -> [f64; N] {
-    crate::batch::read(scratch(), at)
-}
-
-/// Writes `values` to the scratch area from slot 0.
+/// Writes `values` to the output area from slot 0.
 fn write(values: &[f64]) {
-    crate::batch::write(scratch(), 0, values);
+    // SAFETY: one thread; no reference to OUT outlives this call.
+    let out = unsafe { &mut *OUT.0.get() };
+    crate::batch::write(out, 0, values);
 }
 
-/// Describes a refusal for JavaScript and returns [`FAILED`]. Scratch slots:
-/// 0 the kind (0 non-finite, 1 length, 2 overflow, 3 zero norm, 4 zero
-/// axis, 5 not a sequence, 6 not a rotation, 7 internal), 1 the batch item
-/// or −1, 2 and 3 the byte lengths of the parameter's name and of the
-/// reason, written one after the other to the text area, then the numbers:
-/// for a length, the length, the numbers expected and 1 where a multiple
-/// is expected; for a matrix, its determinant, its orthonormality error,
-/// 1 where the determinant is positive, and the tolerance.
+/// Records a refusal for [`take_error`] and returns [`FAILED`].
 #[inline(never)]
-fn fail(error: &Error, item: Option<usize>) -> i32 {
-    let (kind, reason, numbers) = match *error {
-        Error::NonFinite { .. } => (0, "", [0.0; 4]),
-        Error::Length {
-            len,
-            expected,
-            multiple,
-            ..
-        } => (
-            1,
-            "",
-            [len as f64, expected as f64, f64::from(u8::from(multiple)), 0.0],
-        ),
-        Error::Overflow { .. } => (2, "", [0.0; 4]),
-        Error::ZeroNorm { .. } => (3, "", [0.0; 4]),
-        Error::ZeroAxis { .. } => (4, "", [0.0; 4]),
-        Error::InvalidSequence { reason, .. } => (5, reason, [0.0; 4]),
-        Error::NotRotation {
-            determinant,
-            orthonormality_error,
-            positive_determinant,
-            ..
-        } => (
-            6,
-            "",
-            [
-                determinant,
-                orthonormality_error,
-                f64::from(u8::from(positive_determinant)),
-                ORTHONORMALITY_TOLERANCE,
-            ],
-        ),
-    };
-    describe(kind, item, error.param(), reason, numbers)
-}
-
-/// A refusal that only a caller other than rotkit's JavaScript layer can
-/// cause (an unknown operation code): kind 7, `what` as the message.
-fn fail_internal(what: &'static str) -> i32 {
-    describe(7, None, what, "", [0.0; 4])
-}
-
-#[inline(never)]
-fn describe(kind: u8, item: Option<usize>, param: &str, reason: &str, numbers: [f64; 4]) -> i32 {
-    // SAFETY: as for `scratch`.
-    let text = unsafe { &mut *TEXT.0.get() };
-    let p = param.len().min(TEXT_LEN);
-    let r = reason.len().min(TEXT_LEN - p);
-    text[..p].copy_from_slice(&param.as_bytes()[..p]);
-    text[p..p + r].copy_from_slice(&reason.as_bytes()[..r]);
-    let s = scratch();
-    s[0] = f64::from(kind);
-    s[1] = item.map_or(-1.0, |i| i as f64);
-    s[2] = p as f64;
-    s[3] = r as f64;
-    crate::batch::write(s, 4, &numbers);
+fn fail(error: Error, item: Option<usize>) -> i32 {
+    // SAFETY: as for `write`.
+    unsafe { *LAST_ERROR.0.get() = Some(Refusal { error, item }) };
     FAILED
 }
 
-/// Writes an `Ok` result's numbers to the scratch area (status 0), or
-/// describes the error.
+/// Writes an `Ok` result's numbers to the output area (status 0), or
+/// records the error.
 fn report<const N: usize>(result: Result<[f64; N], Error>) -> i32 {
     match result {
         Ok(values) => {
             write(&values);
             0
         }
-        Err(e) => fail(&e, None),
+        Err(e) => fail(e, None),
     }
 }
 
-/// The sequence with `code` from [`rk_parse_sequence`]; an unknown code
-/// (which the JavaScript layer never passes) falls back to intrinsic XYZ.
+/// The sequence with `code` from [`parse_sequence`]; an unknown code
+/// (which the façade never passes) falls back to intrinsic XYZ.
 fn sequence(code: u32) -> EulerSequence {
     EulerSequence::from_index(code as usize).unwrap_or(EulerSequence::from_valid_axes([0, 1, 2], true))
 }
 
 /// Radians from degrees where `degrees` is set.
-fn radians(x: f64, degrees: u32) -> f64 {
-    if degrees != 0 {
+fn radians(x: f64, degrees: bool) -> f64 {
+    if degrees {
         x.to_radians()
     } else {
         x
@@ -206,58 +106,104 @@ fn radians(x: f64, degrees: u32) -> f64 {
 }
 
 /// Degrees from radians where `degrees` is set.
-fn degrees_of(x: f64, degrees: u32) -> f64 {
-    if degrees != 0 {
+fn degrees_of(x: f64, degrees: bool) -> f64 {
+    if degrees {
         x.to_degrees()
     } else {
         x
     }
 }
 
-/// The address of the scratch area ([`SCRATCH_LEN`] f64s).
-#[no_mangle]
-pub extern "C" fn rk_scratch() -> *mut f64 {
-    SCRATCH.0.get().cast()
+/// The module's `WebAssembly.Memory`, whose buffer the output area and the
+/// batch buffers live in.
+#[wasm_bindgen]
+pub fn wasm_memory() -> JsValue {
+    wasm_bindgen::memory()
 }
 
-/// The address of the text area ([`TEXT_LEN`] bytes).
-#[no_mangle]
-pub extern "C" fn rk_text() -> *mut u8 {
-    TEXT.0.get().cast()
+/// The address of the output area ([`OUT_LEN`] f64s).
+#[wasm_bindgen]
+pub fn out_ptr() -> *const f64 {
+    OUT.0.get().cast()
 }
 
-/// Parses the `len` bytes of the text area (UTF-8) as an Euler sequence
-/// (see [`EulerSequence::parse`]): returns its code, or [`FAILED`] naming
-/// `seq`.
-#[no_mangle]
-pub extern "C" fn rk_parse_sequence(len: usize) -> i32 {
-    // SAFETY: as for `scratch`.
-    let bytes = unsafe { &(&*TEXT.0.get())[..len.min(TEXT_LEN)] };
-    match EulerSequence::parse_bytes("seq", bytes) {
+/// A refusal as the façade throws it: the message id and the fields its
+/// template takes (see [`crate::error::MESSAGES`]); the façade fills the
+/// template, as it does for its own messages, so the wasm carries no text
+/// formatting.
+#[derive(Serialize)]
+struct ErrorReport {
+    /// The message id.
+    kind: &'static str,
+    param: &'static str,
+    /// The batch item, or `None` (an f64: serde-wasm-bindgen's u64 path
+    /// links the formatting machinery for its range error).
+    item: Option<f64>,
+    /// A length: the one found and the one expected.
+    len: Option<f64>,
+    expected: Option<f64>,
+    /// Why a sequence was refused.
+    reason: Option<&'static str>,
+    /// A matrix's determinant or orthonormality error, and the tolerance.
+    value: Option<f64>,
+    tolerance: Option<f64>,
+}
+
+/// The last refusal (and forgets it) as `{ kind, param, item, … }`;
+/// `undefined` when there is none.
+#[wasm_bindgen]
+pub fn take_error() -> JsValue {
+    // SAFETY: as for `write`.
+    let Some(r) = (unsafe { (*LAST_ERROR.0.get()).take() }) else {
+        return JsValue::UNDEFINED;
+    };
+    let mut report = ErrorReport {
+        kind: r.error.message_id(),
+        param: r.error.param(),
+        item: r.item.map(|i| i as f64),
+        len: None,
+        expected: None,
+        reason: None,
+        value: None,
+        tolerance: None,
+    };
+    match r.error {
+        Error::Length { len, expected, .. } => {
+            report.len = Some(len as f64);
+            report.expected = Some(expected as f64);
+        }
+        Error::InvalidSequence { reason, .. } => report.reason = Some(reason),
+        Error::NotRotation {
+            determinant,
+            orthonormality_error,
+            positive_determinant,
+            ..
+        } => {
+            report.value = Some(if positive_determinant {
+                orthonormality_error
+            } else {
+                determinant
+            });
+            report.tolerance = Some(ORTHONORMALITY_TOLERANCE);
+        }
+        _ => {}
+    }
+    serde_wasm_bindgen::to_value(&report).unwrap_or(JsValue::UNDEFINED)
+}
+
+/// The code of the Euler sequence `text` (see [`EulerSequence::parse`]),
+/// or [`FAILED`] naming `seq`. The façade caches codes, so this runs once
+/// per distinct sequence.
+#[wasm_bindgen]
+pub fn parse_sequence(text: &str) -> i32 {
+    match EulerSequence::parse_bytes("seq", text.as_bytes()) {
         Ok(seq) => seq.index() as i32,
-        Err(e) => fail(&e, None),
+        Err(e) => fail(e, None),
     }
 }
 
-/// A zeroed, 8-aligned buffer of `bytes` bytes, or 0 where memory is
-/// exhausted (JavaScript reports that as a `RangeError`).
-#[no_mangle]
-pub extern "C" fn rk_alloc(bytes: usize) -> *mut u8 {
-    // SAFETY: one thread; the heap owns the pages it grew.
-    match unsafe { (*HEAP.0.get()).alloc(bytes) } {
-        Some(p) => p as *mut u8,
-        None => std::ptr::null_mut(),
-    }
-}
-
-/// Releases a buffer from [`rk_alloc`].
-///
-/// # Safety
-/// `ptr` must come from `rk_alloc` and not have been freed.
-#[no_mangle]
-pub unsafe extern "C" fn rk_free(ptr: *mut u8) {
-    if !ptr.is_null() {
-        // SAFETY: the caller's contract.
-        unsafe { (*HEAP.0.get()).free(ptr as usize) }
-    }
+/// The length of the output area in numbers.
+#[wasm_bindgen]
+pub fn out_len() -> usize {
+    OUT_LEN
 }

@@ -1,93 +1,120 @@
-//! Exports behind JavaScript's `Quaternion` class: general quaternions
-//! `[x, y, z, w]` in scratch slots 0–3 (a second one in 4–7), results to
-//! slots 0–3 (or slot 0 for a number).
+//! Exports behind the façade's `Quaternion` class: general quaternions
+//! `[x, y, z, w]` as the arguments `x, y, z, w` (a second one as
+//! `bx, by, bz, bw`), quaternion results to the output area, number
+//! results returned.
 
-use super::{fail, fail_internal, read, report, scratch};
+use wasm_bindgen::prelude::*;
+
+use super::{fail, report};
 use crate::error::{ensure_finite, Error};
-use crate::{Quaternion, Rotation};
-
-/// What [`rk_quaternion`] computes.
-#[derive(Clone, Copy)]
-enum Op {
-    /// Checks that `x, y, z, w` are finite, naming the one that is not.
-    New,
-    /// Checks that the four components of the array `a` are finite.
-    FromArray,
-    Add,
-    Sub,
-    Mul,
-    /// Times the number given as `s`.
-    Scale,
-    Inverse,
-    Norm,
-    Normalize,
-    Dot,
-    Exp,
-    Log,
-    /// The canonical unit quaternion of its rotation.
-    ToRotation,
-}
-
-const OPS: [Op; 13] = [
-    Op::New,
-    Op::FromArray,
-    Op::Add,
-    Op::Sub,
-    Op::Mul,
-    Op::Scale,
-    Op::Inverse,
-    Op::Norm,
-    Op::Normalize,
-    Op::Dot,
-    Op::Exp,
-    Op::Log,
-    Op::ToRotation,
-];
+use crate::Quaternion;
 
 /// Results of the algebra can overflow f64 (`1e308 + 1e308`); that is an
-/// error rather than an infinite quaternion.
-fn finite<const N: usize>(values: [f64; N], op: &'static str) -> Result<[f64; N], Error> {
+/// error naming the operation rather than an infinite quaternion.
+fn finite(q: Quaternion, op: &'static str) -> i32 {
+    let values = q.to_array(false);
     if values.iter().all(|c| c.is_finite()) {
-        Ok(values)
+        report(Ok(values))
     } else {
-        Err(Error::Overflow { param: op })
+        fail(Error::Overflow { param: op }, None)
     }
 }
 
-fn quaternion_at(at: usize) -> Quaternion {
-    Quaternion::from_array(read(at), false)
+fn quaternion(x: f64, y: f64, z: f64, w: f64) -> Quaternion {
+    Quaternion::new(x, y, z, w)
 }
 
-/// Runs operation `op` (the order of the JavaScript layer's table, which
-/// is [`Op`]'s) on the quaternion in slots 0–3, the second operand in 4–7
-/// and the number `s`.
-#[no_mangle]
-pub extern "C" fn rk_quaternion(op: u32, s: f64) -> i32 {
-    let Some(&op) = OPS.get(op as usize) else {
-        return fail_internal("rk_quaternion: unknown operation");
-    };
-    let (a, b) = (quaternion_at(0), quaternion_at(4));
-    let q = |r: Quaternion| r.to_array(false);
-    match op {
-        Op::New => {
-            for (i, name) in ["x", "y", "z", "w"].into_iter().enumerate() {
-                if let Err(e) = ensure_finite(name, &scratch()[i..i + 1]) {
-                    return fail(&e, None);
-                }
-            }
-            0
+/// Checks that the components are finite, naming the first that is not
+/// (`x`, `y`, `z`, `w`, or `a` for all four read from an array).
+#[wasm_bindgen]
+pub fn quaternion_check(x: f64, y: f64, z: f64, w: f64, from_array: bool) -> i32 {
+    let names = if from_array { ["a"; 4] } else { ["x", "y", "z", "w"] };
+    for (name, c) in names.into_iter().zip([x, y, z, w]) {
+        if let Err(e) = ensure_finite(name, &[c]) {
+            return fail(e, None);
         }
-        Op::FromArray => report(ensure_finite("a", &q(a)).map(|()| q(a))),
-        Op::Add => report(finite(q(a + b), "add")),
-        Op::Sub => report(finite(q(a - b), "sub")),
-        Op::Mul => report(finite(q(a * b), "mul")),
-        Op::Scale => report(ensure_finite("s", &[s]).and_then(|()| finite(q(a * s), "scale"))),
-        Op::Inverse => report(a.inverse("q").and_then(|r| finite(q(r), "inverse"))),
-        Op::Norm => report(finite([a.norm()], "norm")),
-        Op::Normalize => report(a.normalize("q").map(q)),
-        Op::Dot => report(finite([a.dot(b)], "dot")),
-        Op::Exp => report(finite(q(a.exp()), "exp")),
-        Op::Log => report(a.log("q").map(q)),
-        Op::ToRotation => report(Rotation::from_quaternion(q(a), false).map(|r| r.to_quaternion(false))),
     }
+    0
+}
+
+/// `a + b`.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn quaternion_add(x: f64, y: f64, z: f64, w: f64, bx: f64, by: f64, bz: f64, bw: f64) -> i32 {
+    finite(quaternion(x, y, z, w) + quaternion(bx, by, bz, bw), "add")
+}
+
+/// `a − b`.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn quaternion_sub(x: f64, y: f64, z: f64, w: f64, bx: f64, by: f64, bz: f64, bw: f64) -> i32 {
+    finite(quaternion(x, y, z, w) - quaternion(bx, by, bz, bw), "sub")
+}
+
+/// The Hamilton product `a · b`.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn quaternion_mul(x: f64, y: f64, z: f64, w: f64, bx: f64, by: f64, bz: f64, bw: f64) -> i32 {
+    finite(quaternion(x, y, z, w) * quaternion(bx, by, bz, bw), "mul")
+}
+
+/// `a · s` for the number `s`.
+#[wasm_bindgen]
+pub fn quaternion_scale(x: f64, y: f64, z: f64, w: f64, s: f64) -> i32 {
+    match ensure_finite("s", &[s]) {
+        Ok(()) => finite(quaternion(x, y, z, w) * s, "scale"),
+        Err(e) => fail(e, None),
+    }
+}
+
+/// `a⁻¹ = a* / |a|²`.
+#[wasm_bindgen]
+pub fn quaternion_inverse(x: f64, y: f64, z: f64, w: f64) -> i32 {
+    match quaternion(x, y, z, w).inverse("q") {
+        Ok(r) => finite(r, "inverse"),
+        Err(e) => fail(e, None),
+    }
+}
+
+/// `|a|`, or NaN where it overflows (then see [`super::take_error`]).
+#[wasm_bindgen]
+pub fn quaternion_norm(x: f64, y: f64, z: f64, w: f64) -> f64 {
+    let n = quaternion(x, y, z, w).norm();
+    if n.is_finite() {
+        n
+    } else {
+        fail(Error::Overflow { param: "norm" }, None);
+        f64::NAN
+    }
+}
+
+/// `a / |a|`.
+#[wasm_bindgen]
+pub fn quaternion_normalize(x: f64, y: f64, z: f64, w: f64) -> i32 {
+    report(quaternion(x, y, z, w).normalize("q").map(|q| q.to_array(false)))
+}
+
+/// The 4D dot product `a · b`, or NaN where it overflows.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn quaternion_dot(x: f64, y: f64, z: f64, w: f64, bx: f64, by: f64, bz: f64, bw: f64) -> f64 {
+    let d = quaternion(x, y, z, w).dot(quaternion(bx, by, bz, bw));
+    if d.is_finite() {
+        d
+    } else {
+        fail(Error::Overflow { param: "dot" }, None);
+        f64::NAN
+    }
+}
+
+/// The quaternion exponential.
+#[wasm_bindgen]
+pub fn quaternion_exp(x: f64, y: f64, z: f64, w: f64) -> i32 {
+    finite(quaternion(x, y, z, w).exp(), "exp")
+}
+
+/// The quaternion logarithm.
+#[wasm_bindgen]
+pub fn quaternion_log(x: f64, y: f64, z: f64, w: f64) -> i32 {
+    report(quaternion(x, y, z, w).log("q").map(|q| q.to_array(false)))
 }

@@ -1,140 +1,177 @@
-//! Exports behind JavaScript's `Rotation` class and `analyzeMatrix`.
+//! Exports behind the façade's `Rotation` class and `analyzeMatrix`.
 //!
 //! A JavaScript `Rotation` holds the canonical unit quaternion `[x, y, z, w]`
-//! these functions return; methods pass it back in scratch slots 0–3 (and
-//! a second rotation in 4–7). Flags are 0 or 1.
+//! these functions write to the output area; methods pass it back as the
+//! arguments `x, y, z, w` (and a second rotation as `bx, by, bz, bw`).
 
 use glam::DQuat;
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
 
-use super::{degrees_of, fail, radians, read, report, scratch, sequence, write};
-use crate::{
-    analyze_matrix, from_axis_angle, from_euler, from_matrix, from_rotation_vector, to_axis_angle, to_euler,
-    to_matrix, to_rotation_vector, Rotation,
-};
+use super::{degrees_of, fail, radians, report, sequence, write};
+use crate::{axis_angle, euler, matrix, Rotation};
 
-/// The rotation whose canonical quaternion is in slots `at..at + 4` (the
-/// JavaScript layer passes only quaternions these functions returned).
-fn rotation_at(at: usize) -> Rotation {
-    let [x, y, z, w] = read::<4>(at);
+/// The rotation whose canonical quaternion is `[x, y, z, w]` (the façade
+/// passes only quaternions these functions returned).
+fn held(x: f64, y: f64, z: f64, w: f64) -> Rotation {
     Rotation::from_canonical(DQuat::from_xyzw(x, y, z, w))
 }
 
-/// Writes `r`'s canonical quaternion to slots 0–3; status 0.
+/// Writes `r`'s canonical quaternion to the output area; status 0.
 fn give(r: Rotation) -> i32 {
     write(&r.to_quaternion(false));
     0
 }
 
-/// Any non-zero finite quaternion in slots 0–3 (`[w, x, y, z]` where
-/// `scalar_first`) → its rotation.
-#[no_mangle]
-pub extern "C" fn rk_from_quaternion(scalar_first: u32) -> i32 {
-    report(Rotation::from_quaternion(read(0), scalar_first != 0).map(|r| r.to_quaternion(false)))
+/// A rotation's quaternion to the output area, or the refusal.
+fn rotation(result: Result<Rotation, crate::Error>) -> i32 {
+    report(result.map(|r| r.to_quaternion(false)))
 }
 
-/// Angles in slots 0–2, in the order of sequence `seq` → rotation.
-#[no_mangle]
-pub extern "C" fn rk_from_euler(seq: u32, degrees: u32) -> i32 {
-    let angles = read::<3>(0).map(|a| radians(a, degrees));
-    report(from_euler(sequence(seq), angles).map(|r| r.to_quaternion(false)))
+/// Any non-zero finite quaternion `[x, y, z, w]` (`[w, x, y, z]` where
+/// `scalar_first`: the arguments in the order given) → the canonical unit
+/// quaternion of its rotation.
+#[wasm_bindgen]
+pub fn from_quaternion(a: f64, b: f64, c: f64, d: f64, scalar_first: bool) -> i32 {
+    rotation(Rotation::from_quaternion([a, b, c, d], scalar_first))
 }
 
-/// A row-major 3×3 matrix in slots 0–8 → rotation.
-#[no_mangle]
-pub extern "C" fn rk_from_matrix(orthonormalize: u32) -> i32 {
-    report(from_matrix(read(0), orthonormalize != 0).map(|r| r.to_quaternion(false)))
+/// Angles in the order of sequence `seq` (a [`super::parse_sequence`]
+/// code) → rotation.
+#[wasm_bindgen]
+pub fn from_euler(seq: u32, a: f64, b: f64, c: f64, degrees: bool) -> i32 {
+    let angles = [a, b, c].map(|x| radians(x, degrees));
+    rotation(euler::from_euler(sequence(seq), angles))
 }
 
-/// Axis in slots 0–2, angle in slot 3 → rotation.
-#[no_mangle]
-pub extern "C" fn rk_from_axis_angle(degrees: u32) -> i32 {
-    let [x, y, z, angle] = read::<4>(0);
-    report(from_axis_angle([x, y, z], radians(angle, degrees)).map(|r| r.to_quaternion(false)))
+/// A row-major 3×3 matrix → rotation.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn from_matrix(
+    m0: f64,
+    m1: f64,
+    m2: f64,
+    m3: f64,
+    m4: f64,
+    m5: f64,
+    m6: f64,
+    m7: f64,
+    m8: f64,
+    orthonormalize: bool,
+) -> i32 {
+    rotation(matrix::from_matrix([m0, m1, m2, m3, m4, m5, m6, m7, m8], orthonormalize))
 }
 
-/// A rotation vector in slots 0–2 → rotation.
-#[no_mangle]
-pub extern "C" fn rk_from_rotation_vector(degrees: u32) -> i32 {
-    let v = read::<3>(0).map(|c| radians(c, degrees));
-    report(from_rotation_vector(v).map(|r| r.to_quaternion(false)))
+/// Axis and angle → rotation.
+#[wasm_bindgen]
+pub fn from_axis_angle(x: f64, y: f64, z: f64, angle: f64, degrees: bool) -> i32 {
+    rotation(axis_angle::from_axis_angle([x, y, z], radians(angle, degrees)))
 }
 
-/// Euler angles of the rotation in slots 0–3, written to slots 0–2;
-/// returns the gimbal-lock flag.
-#[no_mangle]
-pub extern "C" fn rk_to_euler(seq: u32, degrees: u32) -> i32 {
-    let e = to_euler(rotation_at(0), sequence(seq));
+/// A rotation vector (axis × angle) → rotation.
+#[wasm_bindgen]
+pub fn from_rotation_vector(x: f64, y: f64, z: f64, degrees: bool) -> i32 {
+    rotation(axis_angle::from_rotation_vector([x, y, z].map(|c| radians(c, degrees))))
+}
+
+/// Euler angles in sequence `seq` to the output area; returns the
+/// gimbal-lock flag (0 or 1).
+#[wasm_bindgen]
+pub fn to_euler(seq: u32, x: f64, y: f64, z: f64, w: f64, degrees: bool) -> i32 {
+    let e = euler::to_euler(held(x, y, z, w), sequence(seq));
     write(&e.angles.map(|a| degrees_of(a, degrees)));
     i32::from(e.gimbal_lock)
 }
 
-/// The row-major matrix of the rotation in slots 0–3, to slots 0–8.
-#[no_mangle]
-pub extern "C" fn rk_to_matrix() -> i32 {
-    write(&to_matrix(rotation_at(0)));
-    0
+/// The row-major matrix, 9 numbers, to the output area.
+#[wasm_bindgen]
+pub fn to_matrix(x: f64, y: f64, z: f64, w: f64) {
+    write(&matrix::to_matrix(held(x, y, z, w)));
 }
 
-/// Axis (slots 0–2) and angle (slot 3) of the rotation in slots 0–3.
-#[no_mangle]
-pub extern "C" fn rk_to_axis_angle(degrees: u32) -> i32 {
-    let aa = to_axis_angle(rotation_at(0));
-    let [x, y, z] = aa.axis;
-    write(&[x, y, z, degrees_of(aa.angle, degrees)]);
-    0
+/// Axis (3 numbers) then angle, to the output area.
+#[wasm_bindgen]
+pub fn to_axis_angle(x: f64, y: f64, z: f64, w: f64, degrees: bool) {
+    let aa = axis_angle::to_axis_angle(held(x, y, z, w));
+    let [ax, ay, az] = aa.axis;
+    write(&[ax, ay, az, degrees_of(aa.angle, degrees)]);
 }
 
-/// The rotation vector of the rotation in slots 0–3, to slots 0–2.
-#[no_mangle]
-pub extern "C" fn rk_to_rotation_vector(degrees: u32) -> i32 {
-    write(&to_rotation_vector(rotation_at(0)).map(|c| degrees_of(c, degrees)));
-    0
+/// The rotation vector, 3 numbers, to the output area.
+#[wasm_bindgen]
+pub fn to_rotation_vector(x: f64, y: f64, z: f64, w: f64, degrees: bool) {
+    write(&axis_angle::to_rotation_vector(held(x, y, z, w)).map(|c| degrees_of(c, degrees)));
 }
 
-/// `a · b` for `a` in slots 0–3 and `b` in 4–7.
-#[no_mangle]
-pub extern "C" fn rk_multiply() -> i32 {
-    give(rotation_at(0).multiply(rotation_at(4)))
+/// `a · b` (b applied first), to the output area.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn multiply(x: f64, y: f64, z: f64, w: f64, bx: f64, by: f64, bz: f64, bw: f64) {
+    give(held(x, y, z, w).multiply(held(bx, by, bz, bw)));
 }
 
-/// The inverse of the rotation in slots 0–3.
-#[no_mangle]
-pub extern "C" fn rk_inverse() -> i32 {
-    give(rotation_at(0).inverse())
+/// The inverse, to the output area.
+#[wasm_bindgen]
+pub fn inverse(x: f64, y: f64, z: f64, w: f64) {
+    give(held(x, y, z, w).inverse());
 }
 
-/// The rotation in slots 0–3 applied to the vector in 4–6, to slots 0–2.
-#[no_mangle]
-pub extern "C" fn rk_apply() -> i32 {
-    let v = read::<3>(4);
-    report(rotation_at(0).apply(v))
+/// The vector `v` rotated, 3 numbers, to the output area.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn apply(x: f64, y: f64, z: f64, w: f64, vx: f64, vy: f64, vz: f64) -> i32 {
+    report(held(x, y, z, w).apply([vx, vy, vz]))
 }
 
-/// The angle from the rotation in slots 0–3 to the one in 4–7, to slot 0.
-#[no_mangle]
-pub extern "C" fn rk_angle_to() -> i32 {
-    scratch()[0] = rotation_at(0).angle_to(rotation_at(4));
-    0
+/// The angle in radians, in `[0, π]`, of the rotation from `a` to `b`.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn angle_to(x: f64, y: f64, z: f64, w: f64, bx: f64, by: f64, bz: f64, bw: f64) -> f64 {
+    held(x, y, z, w).angle_to(held(bx, by, bz, bw))
 }
 
-/// Slerp from slots 0–3 to 4–7 by `t`.
-#[no_mangle]
-pub extern "C" fn rk_slerp(t: f64) -> i32 {
-    match rotation_at(0).slerp(rotation_at(4), t) {
+/// Slerp from `a` to `b` by `t`, to the output area.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn slerp(x: f64, y: f64, z: f64, w: f64, bx: f64, by: f64, bz: f64, bw: f64, t: f64) -> i32 {
+    match held(x, y, z, w).slerp(held(bx, by, bz, bw), t) {
         Ok(r) => give(r),
-        Err(e) => fail(&e, None),
+        Err(e) => fail(e, None),
     }
 }
 
-/// Whether slots 0–3 and 4–7 are within `tol` radians: 1 or 0.
-#[no_mangle]
-pub extern "C" fn rk_equals(tol: f64) -> i32 {
-    i32::from(rotation_at(0).approx_eq(rotation_at(4), tol))
+/// Whether `a` and `b` are within `tol` radians of each other.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn approx_eq(x: f64, y: f64, z: f64, w: f64, bx: f64, by: f64, bz: f64, bw: f64, tol: f64) -> bool {
+    held(x, y, z, w).approx_eq(held(bx, by, bz, bw), tol)
 }
 
-/// Determinant, orthonormality error and distance to the nearest rotation
-/// of the row-major matrix in slots 0–8, to slots 0–2.
-#[no_mangle]
-pub extern "C" fn rk_analyze_matrix() -> i32 {
-    report(analyze_matrix(read(0)).map(|a| [a.determinant, a.orthonormality_error, a.distance]))
+/// [`crate::MatrixAnalysis`] as JavaScript sees it.
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct Analysis {
+    determinant: f64,
+    orthonormality_error: f64,
+    distance: f64,
+}
+
+/// The analysis of a row-major 3×3 matrix as `{ determinant,
+/// orthonormalityError, distance }`, or `null` when the core refused it
+/// (then see [`super::take_error`]).
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn analyze_matrix(m0: f64, m1: f64, m2: f64, m3: f64, m4: f64, m5: f64, m6: f64, m7: f64, m8: f64) -> JsValue {
+    match matrix::analyze_matrix([m0, m1, m2, m3, m4, m5, m6, m7, m8]) {
+        Ok(a) => serde_wasm_bindgen::to_value(&Analysis {
+            determinant: a.determinant,
+            orthonormality_error: a.orthonormality_error,
+            distance: a.distance,
+        })
+        .unwrap_or(JsValue::NULL),
+        Err(e) => {
+            fail(e, None);
+            JsValue::NULL
+        }
+    }
 }
