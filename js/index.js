@@ -71,6 +71,7 @@ let messageTable = null;
  */
 function raise(id, fields) {
   if (messageTable === null) {
+    outArea();
     messageTable = new Map(raw.messages().map((/** @type {[string, string, string]} */ [k, c, t]) => [k, [c, t]]));
   }
   const [cls, template] = messageTable.get(id) ?? ['TypeError', id];
@@ -327,6 +328,7 @@ function sequence(seq, param) {
   if (typeof seq !== 'string') throw raise('string', { param, got: typeName(seq) });
   let code = sequenceCodes.get(seq);
   if (code === undefined) {
+    outArea();
     // A huge string is cut (it cannot be a sequence anyway), so it is not
     // copied whole into wasm memory.
     const status = raw.parse_sequence(seq.length > 64 ? seq.slice(0, 65) : seq);
@@ -359,13 +361,17 @@ function options(opts, setName, param = 'opts') {
     return NO_OPTIONS;
   }
   const set = optionSet(setName);
-  if (opts === null || typeof opts !== 'object' || Array.isArray(opts) || typedKind(opts) !== undefined) {
-    throw raise('options', { param, keys: set.keys, got: typeName(opts) });
+  // A plain object (or one without a prototype): a Map, Date or class
+  // instance would have its entries silently ignored.
+  const proto = opts === null || typeof opts !== 'object' ? undefined : reading(param, () => Object.getPrototypeOf(opts));
+  if (proto !== Object.prototype && proto !== null) {
+    const got = typeof opts === 'object' && opts !== null && !Array.isArray(opts) && typedKind(opts) === undefined ? 'an object that is not a plain object' : typeName(opts);
+    throw raise('options', { param, keys: set.keys, got });
   }
   return reading(param, () => {
     /** @type {Record<string, any>} */
     const values = Object.create(null);
-    for (const key of Reflect.ownKeys(opts)) {
+    for (const key of Reflect.ownKeys(/** @type {object} */ (opts))) {
       const spec = typeof key === 'string' ? set.options.get(key) : undefined;
       if (spec === undefined) throw unknownOption(set, String(key), param);
       const v = reading(`${param}.${String(key)}`, () => /** @type {Record<string, unknown>} */ (opts)[/** @type {string} */ (key)]);
@@ -436,7 +442,8 @@ function outArea() {
     try {
       memory = raw.wasm_memory();
     } catch {
-      throw raise('uninitialized', {});
+      // The one message the wasm cannot give: it is not loaded yet.
+      throw mark(new TypeError('rotkit: await init() (or call initSync()) before using it'), 'uninitialized', undefined);
     }
     outView = new Float64Array(memory.buffer, raw.out_ptr(), raw.out_len());
   }
@@ -1351,7 +1358,7 @@ function allocate(input, output, lock, param) {
 function withBuffers(inputs, lens, outLen, outOpt, lock, lockLen, param, call, prefix) {
   for (const [view, name] of /** @type {[ArrayBufferView | undefined, string][]} */ ([[outOpt, 'opts.out'], [lock, 'opts.gimbalLock']])) {
     if (view !== undefined && inWasmMemory(view)) {
-      throw raise('outTyped', { param: name, type: name === 'opts.out' ? 'Float64Array' : 'Uint8Array', got: "a view on rotkit's memory" });
+      throw raise('memoryView', { param: name });
     }
   }
   // Inputs that are views of rotkit's own memory (a Batch's buffers) are
@@ -1664,23 +1671,25 @@ export class Batch {
  * the module is, and `init()` resolves at once. Await it once before using
  * the API; calling it again does nothing. The same code runs everywhere:
  * `import init, { Rotation } from 'rotkit'; await init();`.
+ * Resolves to the wasm instance's exports (`undefined` in Node).
  * @param {RequestInfo | URL | Response | BufferSource | WebAssembly.Module} [input]
- * @returns {Promise<void>}
+ * @returns {Promise<WebAssembly.Exports | undefined>}
  */
 export default async function init(input) {
   const load = /** @type {any} */ (raw).default;
-  if (typeof load === 'function') await load(input === undefined ? undefined : { module_or_path: input });
+  return typeof load === 'function' ? load(input === undefined ? undefined : { module_or_path: input }) : undefined;
 }
 
 /**
  * Loads rotkit's wasm synchronously from its bytes or a compiled
  * `WebAssembly.Module` (browsers, workers); does nothing in Node, where it
- * is already loaded.
+ * is already loaded. Returns the instance's exports (`undefined` in Node).
  * @param {BufferSource | WebAssembly.Module} [module]
+ * @returns {WebAssembly.Exports | undefined}
  */
 export function initSync(module) {
   const load = /** @type {any} */ (raw).initSync;
-  if (typeof load === 'function' && module !== undefined) load({ module });
+  return typeof load === 'function' ? load({ module }) : undefined;
 }
 
 export { init };

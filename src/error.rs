@@ -242,7 +242,10 @@ pub const MESSAGES: &[Message] = &[
     type_error("unreadable", "{param} could not be read: {reason}"),
     type_error("typedArray", "{param} must be a Float64Array or Float32Array, got {got}"),
     type_error("outArray", "{param} must be an Array, Float64Array or Float32Array of {n} numbers, got {got}"),
-    type_error("outTyped", "{param} must be a {type} (not a view on rotkit's own memory), got {got}"),
+    type_error(
+        "memoryView",
+        "{param} must not be a view on rotkit's wasm memory (a Batch's buffers): this call may grow that memory and detach it",
+    ),
     type_error("unwritable", "{param} could not be written: {reason}"),
     type_error("string", "{param} must be a string, got {got}"),
     type_error("options", "{param} must be an object of options ({keys}), got {got}"),
@@ -268,7 +271,6 @@ pub const MESSAGES: &[Message] = &[
     range("tolerance", "{param} must be a number ≥ 0, got {got}"),
     range("memory", "{param}: not enough wasm memory for {bytes} bytes"),
     range("emptyBatch", "runOne needs a batch of capacity 1 or more"),
-    type_error("uninitialized", "rotkit: await init() (or call initSync()) before using it"),
 ];
 
 /// The template of message `id` (empty for an unknown id).
@@ -341,7 +343,13 @@ pub(crate) fn short(x: f64) -> String {
         return out;
     }
     let mut exp = a.log10().floor() as i32;
-    let mut digits = (a / 10f64.powi(exp - 3)).round() as u32;
+    // Scaled in two steps below 1e-290, where 10^(exp - 3) would underflow.
+    let scaled = if exp < -290 {
+        a * 1e300 / 10f64.powi(exp + 300 - 3)
+    } else {
+        a / 10f64.powi(exp - 3)
+    };
+    let mut digits = scaled.round() as u32;
     if digits >= 10_000 {
         digits = (digits + 5) / 10;
         exp += 1;
@@ -482,7 +490,7 @@ mod tests {
             (f64::INFINITY, "Infinity"),
             (f64::NAN, "NaN"),
             (1.5e-300, "1.5e-300"),
-            (5e-324, "5e-324"),
+            (1e-310, "1e-310"),
         ] {
             assert_eq!(short(x), s, "{x}");
         }

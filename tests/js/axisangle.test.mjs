@@ -127,7 +127,7 @@ test('fromRotationVector: known values', () => {
 
 test('toRotationVector: norm in [0, π], round trip, identity', () => {
   const id = Rotation.identity().toRotationVector();
-  assert.ok(id instanceof Float64Array);
+  assert.ok(Array.isArray(id), "small results are plain arrays");
   assert.deepEqual(Array.from(id), [0, 0, 0]);
   assertArrayClose(Rotation.fromRotationVector([3 * PI / 2, 0, 0]).toRotationVector(), [-PI / 2, 0, 0], 1e-15);
   assertArrayClose(Rotation.fromAxisAngle([0, 0, 1], PI / 2).toRotationVector(), [0, 0, PI / 2], 1e-15);

@@ -25,7 +25,7 @@ const refRPY = (pitch, yaw, roll) => qmul(qmul(qy(yaw), qx(pitch)), qz(roll));
 
 test('quaternionMultiply(q1, q2) returns q2·q1 (Hamilton), like XMQuaternionMultiply', () => {
   const r = directx.quaternionMultiply([1, 0, 0, 0], [0, 1, 0, 0]); // i, j -> j·i = −k
-  assert.ok(r instanceof Float64Array);
+  assert.ok(Array.isArray(r), "small results are plain arrays");
   assert.deepEqual(Array.from(r), [0, 0, -1, 0]);
   const rand = mulberry32(61);
   for (let i = 0; i < 200; i++) {
@@ -80,7 +80,7 @@ test('matrixRotationQuaternion: 16 numbers, the transpose of rotkit\'s matrix, f
   for (let i = 0; i < 200; i++) {
     const qq = randomQuat(rand);
     const M = directx.matrixRotationQuaternion(qq);
-    assert.ok(M instanceof Float64Array);
+    assert.ok(Array.isArray(M));
     assert.equal(M.length, 16);
     assertArrayClose(M, dxOf(quatToMatrix(qnormalize(qq))), 2e-15);
     // v_row · M = (R v)ᵀ
@@ -156,7 +156,7 @@ test('matrixRotationX/Y/Z: DirectXMath layout [[1,0,0],[0,c,s],[0,-s,c]] etc.', 
   }
   for (const f of ['matrixRotationX', 'matrixRotationY', 'matrixRotationZ']) {
     const m = directx[f](0.5);
-    assert.ok(m instanceof Float64Array, f);
+    assert.ok(Array.isArray(m), f);
     assert.equal(m.length, 16, f);
   }
 });

@@ -363,8 +363,8 @@ function optsArg(keys) {
     () => new Proxy({ [k]: b }, {}),
   ])();
 }
-/** The boolean flag the API reads from opts (only meaningful if the call succeeded). */
-const flagOf = (opts, key) => opts !== null && typeof opts === 'object' && opts[key] === true;
+/** The boolean flag the API reads from opts (only meaningful if the call succeeded): its own keys only. */
+const flagOf = (opts, key) => opts !== null && typeof opts === 'object' && Object.hasOwn(opts, key) && opts[key] === true;
 
 // -------------------------------------------------- result validators ----
 const isNum = (x) => typeof x === 'number';
@@ -876,9 +876,9 @@ const OPS = [
     const a = arity([matrixArg()]);
     return M(rotkit, 'analyzeMatrix', a, (res) => {
       if (res === null || typeof res !== 'object') return `analyzeMatrix: result ${describe(res)}`;
-      // Documented: the determinant and ‖MᵀM − I‖ of huge finite matrices may
-      // overflow to ±Infinity (their true values exceed f64); never NaN.
-      const overflowOk = (x, what, lo = -Infinity) => (isNum(x) && !Number.isNaN(x) && x >= lo ? null : `${what}: ${describe(x)}`);
+      // Documented: a figure that would overflow f64 is a RangeError instead,
+      // so every figure returned is finite.
+      const overflowOk = (x, what, lo = -Infinity) => (isNum(x) && Number.isFinite(x) && x >= lo ? null : `${what}: ${describe(x)}`);
       const p = overflowOk(res.determinant, 'analyzeMatrix determinant') ?? overflowOk(res.orthonormalityError, 'analyzeMatrix orthonormalityError', 0);
       if (p) return p;
       const ref = referenceDeterminant(matrixValuesOf(a[0]));

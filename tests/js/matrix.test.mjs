@@ -25,7 +25,7 @@ function assertCanonical(qq, label = '') {
 
 test('toMatrix: 9 numbers, row-major, column-vector convention, orthonormal with det 1', () => {
   const m = Rotation.fromQuaternion(qz(PI / 2)).toMatrix();
-  assert.ok(m instanceof Float64Array);
+  assert.ok(Array.isArray(m), "small results are plain arrays");
   assert.equal(m.length, 9);
   assertArrayClose(m, [0, -1, 0, 1, 0, 0, 0, 0, 1], 2.3e-16, '90° about z');
   assertArrayClose(Rotation.fromQuaternion(qx(PI / 2)).toMatrix(), [1, 0, 0, 0, 0, -1, 0, 1, 0], 2.3e-16, '90° about x');
@@ -316,8 +316,10 @@ test('analyzeMatrix: determinant, ‖MᵀM − I‖_F, distance to the nearest r
   assert.ok(Number.isNaN(z.distance));
 });
 
-test('analyzeMatrix: huge and tiny entries do not overflow the distance', () => {
-  // ‖1e300·I − I‖_F = √3·(1e300 − 1): finite, although MᵀM overflows
-  assertClose(analyzeMatrix(diag(1e300, 1e300, 1e300)).distance, Math.sqrt(3) * 1e300, 1e286, 'distance of 1e300·I');
+test('analyzeMatrix: a figure that overflows f64 is a RangeError, never a silent Infinity; tiny entries are fine', () => {
+  // det(1e200·I) = 1e600 and ‖MᵀM − I‖ = √3·1e400 do not fit in an f64.
+  for (const s of [1e200, 1e300]) {
+    assert.throws(() => analyzeMatrix(diag(s, s, s)), (e) => e instanceof RangeError && e.param === 'm' && /^m: the result does not fit in an f64/.test(e.message));
+  }
   assertClose(analyzeMatrix(diag(1e-300, 1e-300, 1e-300)).distance, Math.sqrt(3), 1e-15, 'distance of 1e-300·I');
 });

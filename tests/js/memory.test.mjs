@@ -38,7 +38,10 @@ const require = createRequire(import.meta.url);
 const CYCLES = Number(process.env.ROTKIT_MEMORY_CYCLES ?? 1_000_000);
 const MiB = 1024 * 1024;
 const BOUND = 32 * MiB;
-const FREE_GROWTH_BOUND = 2 * MiB;
+// With free(), a Batch whose views were handed out keeps its memory until
+// the GC has collected those views (so a stale view never writes into
+// another object's memory): 9.2 MiB measured here, bound 16 MiB.
+const FREE_GROWTH_BOUND = 16 * MiB;
 
 // Runs in the child: node --expose-gc -e CHILD <package path> <mode> <cycles>.
 const CHILD = String.raw`

@@ -62,7 +62,8 @@ test('gl-matrix: quat is [x, y, z, w]; fromEuler(x, y, z, "abc") (degrees) is fr
       assert.ok(ours.angleTo(Rotation.fromQuaternion(gq)) < 1e-14, order);
       const m = mat3.fromQuat(new Float64Array(9), ours.toQuaternion());
       const mine = ours.toMatrix();
-      rowMajor(m).forEach((v, k) => assert.ok(Math.abs(v - mine[k]) < 1e-15));
+      // Both sides round (rotkit's homogeneous diagonal, gl-matrix's 1 − 2(y² + z²)): 2e-15.
+      rowMajor(m).forEach((v, k) => assert.ok(Math.abs(v - mine[k]) < 2e-15));
       const back = quat.fromMat3(new Float64Array(4), m);
       assert.ok(ours.angleTo(Rotation.fromQuaternion(back)) < 1e-14);
       const v = vec3.transformQuat(new Float64Array(3), [1, 2, 3], ours.toQuaternion());

@@ -22,7 +22,7 @@ test('constructor (x, y, z, w), getters, toArray, fromArray', () => {
   assert.equal(p.z, 3);
   assert.equal(p.w, 4);
   const a = p.toArray();
-  assert.ok(a instanceof Float64Array);
+  assert.ok(Array.isArray(a), "small results are plain arrays");
   assert.deepEqual(Array.from(a), [1, 2, 3, 4]);
   assert.deepEqual(Array.from(p.toArray({ scalarFirst: true })), [4, 1, 2, 3]);
   assert.deepEqual(Array.from(p.toArray({ scalarFirst: false })), [1, 2, 3, 4]);

@@ -28,7 +28,7 @@ function assertCanonical(qq, label = '') {
 test('identity', () => {
   const r = Rotation.identity();
   const out = r.toQuaternion();
-  assert.ok(out instanceof Float64Array, 'toQuaternion returns a Float64Array');
+  assert.ok(Array.isArray(out), 'toQuaternion returns a plain array');
   assert.deepEqual(Array.from(out), [0, 0, 0, 1]);
   assert.deepEqual(Array.from(r.toQuaternion({ scalarFirst: true })), [1, 0, 0, 0]);
   assert.deepEqual(Array.from(r.toMatrix()), [1, 0, 0, 0, 1, 0, 0, 0, 1]);
@@ -158,7 +158,7 @@ test('multiply is this·other: other is applied first', () => {
 test('apply rotates vectors (column-vector convention)', () => {
   const rz = Rotation.fromAxisAngle([0, 0, 1], PI / 2);
   const out = rz.apply([1, 0, 0]);
-  assert.ok(out instanceof Float64Array);
+  assert.ok(Array.isArray(out));
   assert.equal(out.length, 3);
   assertArrayClose(out, [0, 1, 0], 1e-15, '90° about z maps x to y');
   assertArrayClose(Rotation.fromAxisAngle([1, 0, 0], PI / 2).apply([0, 1, 0]), [0, 0, 1], 1e-15, '90° about x maps y to z');

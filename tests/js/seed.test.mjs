@@ -81,7 +81,7 @@ test('seed: Quaternion (w,x,y,z) (2,1,1,3)·(2,1,1,0)·(1,1,1,1) = (-12, 4, 14, 
 test('seed (DirectXMath): XMQuaternionMultiply(XMQuaternionMultiply(q3, q2), q1) prints 4,14,2', () => {
   const q1 = [1, 1, 3, 2], q2 = [1, 1, 0, 2], q3 = [1, 1, 1, 1];
   const r = directx.quaternionMultiply(directx.quaternionMultiply(q3, q2), q1);
-  assert.ok(r instanceof Float64Array);
+  assert.ok(Array.isArray(r), "small results are plain arrays");
   assert.equal(r.length, 4);
   assert.deepEqual(Array.from(r.slice(0, 3)), [4, 14, 2]);
   assert.equal(r[3], -12);
