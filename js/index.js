@@ -462,7 +462,6 @@ function instanceError(v, param, cls) {
 }
 
 const INSPECT = Symbol.for('nodejs.util.inspect.custom');
-const DISPOSE = /** @type {typeof Symbol.dispose} */ (Symbol.dispose ?? Symbol.for('Symbol.dispose'));
 /** Creates objects without the public checks (a module-private token). */
 const INTERNAL = Symbol('rotkit.internal');
 
@@ -836,7 +835,7 @@ export class Rotation {
   }
 
   /** Same as `free()`, for `using r = …`. */
-  [DISPOSE]() {
+  [Symbol.dispose]() {
     this.free();
   }
 
@@ -1078,7 +1077,7 @@ export class Quaternion {
   }
 
   /** Same as `free()`, for `using q = …`. */
-  [DISPOSE]() {
+  [Symbol.dispose]() {
     this.free();
   }
 
@@ -1657,7 +1656,7 @@ export class Batch {
   }
 
   /** Same as `free()`, for `using b = …`. */
-  [DISPOSE]() {
+  [Symbol.dispose]() {
     this.free();
   }
 }
@@ -1672,24 +1671,29 @@ export class Batch {
  * the API; calling it again does nothing. The same code runs everywhere:
  * `import init, { Rotation } from 'rotkit'; await init();`.
  * Resolves to the wasm instance's exports (`undefined` in Node).
- * @param {RequestInfo | URL | Response | BufferSource | WebAssembly.Module} [input]
+ * @param {RequestInfo | URL | Response | BufferSource | WebAssembly.Module | { module_or_path: RequestInfo | URL | Response | BufferSource | WebAssembly.Module }} [input]
  * @returns {Promise<WebAssembly.Exports | undefined>}
  */
 export default async function init(input) {
   const load = /** @type {any} */ (raw).default;
-  return typeof load === 'function' ? load(input === undefined ? undefined : { module_or_path: input }) : undefined;
+  if (typeof load !== 'function') return undefined;
+  // wasm-bindgen's own form, `{ module_or_path }`, is accepted too.
+  const wrapped = input !== null && typeof input === 'object' && hasOwn.call(input, 'module_or_path');
+  return load(input === undefined || wrapped ? input : { module_or_path: input });
 }
 
 /**
  * Loads rotkit's wasm synchronously from its bytes or a compiled
  * `WebAssembly.Module` (browsers, workers); does nothing in Node, where it
  * is already loaded. Returns the instance's exports (`undefined` in Node).
- * @param {BufferSource | WebAssembly.Module} [module]
+ * @param {BufferSource | WebAssembly.Module | { module: BufferSource | WebAssembly.Module }} [module]
  * @returns {WebAssembly.Exports | undefined}
  */
 export function initSync(module) {
   const load = /** @type {any} */ (raw).initSync;
-  return typeof load === 'function' ? load({ module }) : undefined;
+  if (typeof load !== 'function') return undefined;
+  const wrapped = module !== null && typeof module === 'object' && hasOwn.call(module, 'module');
+  return load(wrapped ? module : { module });
 }
 
 export { init };

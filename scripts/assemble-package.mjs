@@ -63,9 +63,14 @@ await nodeBundle.write({ file: join(out, 'node', 'rotkit.cjs'), format: 'cjs', b
 copyFileSync(join(rawDir, 'web', 'rotkit_bg.wasm'), join(out, 'web', 'rotkit_bg.wasm'));
 copyFileSync(join(rawDir, 'nodejs', 'rotkit_bg.wasm'), join(out, 'node', 'rotkit_bg.wasm'));
 copyFileSync(join(node, 'rotkit_raw.js'), join(out, 'node', 'rotkit_raw.js'));
+// Both declare `[Symbol.dispose]`, which TypeScript knows only with the
+// esnext.disposable lib: the directive brings it for every consumer (tsc
+// does not keep the façade's own directive in its output).
+const disposable = '/// <reference lib="esnext.disposable" />\n';
 for (const [dir, target] of [[web, 'web'], [node, 'node']]) {
-  copyFileSync(join(dir, 'types', 'rotkit.d.ts'), join(out, target, 'rotkit.d.ts'));
-  copyFileSync(join(dir, 'rotkit_raw.d.ts'), join(out, target, 'rotkit_raw.d.ts'));
+  for (const [from, to] of [[join(dir, 'types', 'rotkit.d.ts'), 'rotkit.d.ts'], [join(dir, 'rotkit_raw.d.ts'), 'rotkit_raw.d.ts']]) {
+    writeFileSync(join(out, target, to), disposable + readFileSync(from, 'utf8'));
+  }
 }
 writeFileSync(join(out, 'web', 'package.json'), JSON.stringify({ type: 'module' }, null, 2) + '\n');
 for (const file of ['README.md', 'CHANGELOG.md', 'LICENSE-MIT', 'LICENSE-APACHE']) copyFileSync(join(root, file), join(out, file));

@@ -1,5 +1,5 @@
 //! The wasm binding's exports (`src/wasm/`), called inside wasm as the
-//! JavaScript façade (`js/api.js`) calls them (`wasm-pack test --node`):
+//! JavaScript façade (`js/index.js`) calls them (`wasm-pack test --node`):
 //! plain numbers in, results in the output area (`out_ptr`, `out_len`), a
 //! status (`>= 0`, or `FAILED` with the refusal from `take_error` as
 //! `{ kind, param, item?, len?, expected?, reason?, value?, tolerance? }`),
@@ -15,7 +15,9 @@
 use js_sys::Reflect;
 use rotkit::directx as dx;
 use rotkit::wasm::batch::Buffers;
-use rotkit::wasm::directx::{dx_matrix_rotation_quaternion, dx_matrix_rotation_x, dx_quaternion_to_axis_angle};
+use rotkit::wasm::directx::{
+    dx_matrix_rotation_quaternion, dx_matrix_rotation_x, dx_quaternion_to_axis_angle,
+};
 use rotkit::wasm::quaternion::{
     quaternion_add, quaternion_check, quaternion_dot, quaternion_exp, quaternion_inverse, quaternion_mul,
     quaternion_norm, quaternion_scale, quaternion_sub,
@@ -48,7 +50,10 @@ fn same(got: &[f64], want: &[f64], what: &str) {
 
 fn close(got: &[f64], want: &[f64], tol: f64, what: &str) {
     assert_eq!(got.len(), want.len(), "{what}");
-    assert!(got.iter().zip(want).all(|(a, b)| (a - b).abs() <= tol), "{what}: {got:?} vs {want:?}");
+    assert!(
+        got.iter().zip(want).all(|(a, b)| (a - b).abs() <= tol),
+        "{what}: {got:?} vs {want:?}"
+    );
 }
 
 /// The code of sequence `name`.
@@ -69,11 +74,15 @@ fn field(error: &JsValue, key: &str) -> JsValue {
 }
 
 fn text(error: &JsValue, key: &str) -> String {
-    field(error, key).as_string().unwrap_or_else(|| panic!("{key} is not a string: {error:?}"))
+    field(error, key)
+        .as_string()
+        .unwrap_or_else(|| panic!("{key} is not a string: {error:?}"))
 }
 
 fn number(error: &JsValue, key: &str) -> f64 {
-    field(error, key).as_f64().unwrap_or_else(|| panic!("{key} is not a number: {error:?}"))
+    field(error, key)
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} is not a number: {error:?}"))
 }
 
 /// Takes the last refusal, checks its kind and parameter, and returns it
@@ -81,7 +90,10 @@ fn number(error: &JsValue, key: &str) -> f64 {
 fn refusal(kind: &str, param: &str) -> JsValue {
     let error = take_error();
     assert!(error.is_object(), "no refusal recorded: {error:?}");
-    assert_eq!((text(&error, "kind").as_str(), text(&error, "param").as_str()), (kind, param));
+    assert_eq!(
+        (text(&error, "kind").as_str(), text(&error, "param").as_str()),
+        (kind, param)
+    );
     assert!(take_error().is_undefined(), "take_error forgets the refusal");
     error
 }
@@ -128,7 +140,11 @@ fn sequence_codes_are_the_index_in_all() {
 
 #[test]
 fn from_quaternion_writes_the_canonical_unit_quaternion() {
-    let half = 0.5f64.sqrt();
+    // √½ as the core rounds it (2 / √8: one ulp below `0.5f64.sqrt()`).
+    let half = Rotation::from_quaternion([0.0, 0.0, 2.0, 2.0], false)
+        .unwrap()
+        .to_quaternion(false)[3];
+    assert!((half - 0.5f64.sqrt()).abs() <= f64::EPSILON / 2.0, "{half}");
     assert_eq!(from_quaternion(0.0, 0.0, 2.0, 2.0, false), 0);
     same(&out::<4>(), &[0.0, 0.0, half, half], "[0, 0, 2, 2]");
     // [w, x, y, z] in, [x, y, z, w] out; the sign made canonical (w >= 0).
@@ -137,7 +153,15 @@ fn from_quaternion_writes_the_canonical_unit_quaternion() {
     // Extremes are normalized without overflow or underflow.
     assert_eq!(from_quaternion(0.0, 0.0, 1e300, 1e300, false), 0);
     same(&out::<4>(), &[0.0, 0.0, half, half], "1e300");
-    for q in [[0.653, -0.271, 0.653, 0.271], [1e-300, 0.0, 0.0, 0.0], [0.1, -0.2, 0.3, -0.9]] {
+    assert_eq!(from_quaternion(0.0, 0.0, 1e-300, -1e-300, false), 0);
+    let core = Rotation::from_quaternion([0.0, 0.0, 1e-300, -1e-300], false).unwrap();
+    same(&out::<4>(), &core.to_quaternion(false), "1e-300");
+    close(&out::<4>(), &[0.0, 0.0, -half, half], f64::EPSILON, "1e-300");
+    for q in [
+        [0.653, -0.271, 0.653, 0.271],
+        [1e-300, 0.0, 0.0, 0.0],
+        [0.1, -0.2, 0.3, -0.9],
+    ] {
         let core = Rotation::from_quaternion(q, false).unwrap().to_quaternion(false);
         same(&held(q), &core, "as the core");
     }
@@ -152,15 +176,22 @@ fn euler_angles_by_code_in_degrees_and_radians() {
     let half = 0.5f64.sqrt();
     let zyx = code("ZYX");
     assert_eq!(from_euler(zyx, 90.0, 0.0, 0.0, true), 0);
-    close(&out::<4>(), &[0.0, 0.0, half, half], 1e-16, "90° about z");
+    close(&out::<4>(), &[0.0, 0.0, half, half], f64::EPSILON, "90° about z");
     for seq in EulerSequence::all() {
         let angles = [0.3, 1.2, -2.5];
-        assert_eq!(from_euler(seq.index() as u32, angles[0], angles[1], angles[2], false), 0);
+        assert_eq!(
+            from_euler(seq.index() as u32, angles[0], angles[1], angles[2], false),
+            0
+        );
         let q = out::<4>();
         let core = rotkit::from_euler(seq, angles).unwrap();
         same(&q, &core.to_quaternion(false), &seq.name());
         // And back, in degrees.
-        assert_eq!(to_euler(seq.index() as u32, q[0], q[1], q[2], q[3], true), 0, "{seq}: no lock");
+        assert_eq!(
+            to_euler(seq.index() as u32, q[0], q[1], q[2], q[3], true),
+            0,
+            "{seq}: no lock"
+        );
         let want = rotkit::to_euler(core, seq).angles.map(f64::to_degrees);
         same(&out::<3>(), &want, &seq.name());
     }
@@ -179,12 +210,20 @@ fn to_euler_returns_the_gimbal_lock_flag() {
     let [x, y, z, w] = out::<4>();
     assert_eq!(to_euler(zyx, x, y, z, w, true), 1, "pitch 90° locks ZYX");
     let a = out::<3>();
-    assert!((a[1] - 90.0).abs() < 1e-9 && (a[0] - 30.0).abs() < 1e-6 && a[2] == 0.0, "{a:?}");
-    // The seed quaternion from the README: yaw 45.078°, pitch 90°.
-    let [x, y, z, w] = held([0.653, -0.271, 0.653, 0.271]);
+    assert!(
+        (a[1] - 90.0).abs() < 1e-9 && (a[0] - 30.0).abs() < 1e-6 && a[2] == 0.0,
+        "{a:?}"
+    );
+    // The seed quaternion [w, x, y, z] from the README: yaw 45.078°,
+    // pitch 90°.
+    assert_eq!(from_quaternion(0.653, -0.271, 0.653, 0.271, true), 0);
+    let [x, y, z, w] = out::<4>();
     assert_eq!(to_euler(zyx, x, y, z, w, true), 1);
     let a = out::<3>();
-    assert!((a[0] - 45.078).abs() < 5e-4 && a[1] == 90.0 && a[2] == 0.0, "{a:?}");
+    assert!(
+        (a[0] - 45.078).abs() < 5e-4 && a[1] == 90.0 && a[2] == 0.0,
+        "{a:?}"
+    );
     // Off the lock, flag 0; radians.
     assert_eq!(from_euler(zyx, 0.1, 0.2, 0.3, false), 0);
     let [x, y, z, w] = out::<4>();
@@ -200,7 +239,10 @@ fn matrices_axis_angles_and_rotation_vectors() {
     to_matrix(x, y, z, w);
     let m = out::<9>();
     same(&m, &rotkit::to_matrix(core), "to_matrix");
-    assert_eq!(from_matrix(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], false), 0);
+    assert_eq!(
+        from_matrix(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], false),
+        0
+    );
     let core_back = rotkit::from_matrix(m, false).unwrap();
     same(&out::<4>(), &core_back.to_quaternion(false), "from_matrix");
     assert!(core_back.angle_to(core) < 1e-15);
@@ -210,7 +252,13 @@ fn matrices_axis_angles_and_rotation_vectors() {
     let [ax, ay, az] = aa.axis;
     same(&out::<4>(), &[ax, ay, az, aa.angle.to_degrees()], "to_axis_angle");
     assert_eq!(from_axis_angle(ax, ay, az, aa.angle, false), 0);
-    same(&out::<4>(), &rotkit::from_axis_angle(aa.axis, aa.angle).unwrap().to_quaternion(false), "from_axis_angle");
+    same(
+        &out::<4>(),
+        &rotkit::from_axis_angle(aa.axis, aa.angle)
+            .unwrap()
+            .to_quaternion(false),
+        "from_axis_angle",
+    );
     assert_eq!(from_axis_angle(0.0, 0.0, 0.0, 1.0, false), FAILED);
     refusal("zeroAxis", "axis");
 
@@ -218,17 +266,29 @@ fn matrices_axis_angles_and_rotation_vectors() {
     let v = out::<3>();
     same(&v, &rotkit::to_rotation_vector(core), "to_rotation_vector");
     assert_eq!(from_rotation_vector(v[0], v[1], v[2], false), 0);
-    same(&out::<4>(), &rotkit::from_rotation_vector(v).unwrap().to_quaternion(false), "from_rotation_vector");
+    same(
+        &out::<4>(),
+        &rotkit::from_rotation_vector(v).unwrap().to_quaternion(false),
+        "from_rotation_vector",
+    );
     assert_eq!(from_rotation_vector(0.0, 0.0, 90.0, true), 0);
     let half = 0.5f64.sqrt();
-    close(&out::<4>(), &[0.0, 0.0, half, half], 1e-16, "90° rotation vector");
+    close(
+        &out::<4>(),
+        &[0.0, 0.0, half, half],
+        f64::EPSILON,
+        "90° rotation vector",
+    );
 }
 
 #[test]
 fn matrices_that_are_not_rotations_are_refused_with_their_numbers() {
     // A reflection: determinant −1, refused even with orthonormalize.
     for orthonormalize in [false, true] {
-        assert_eq!(from_matrix(-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, orthonormalize), FAILED);
+        assert_eq!(
+            from_matrix(-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, orthonormalize),
+            FAILED
+        );
         let error = refusal("notRotationDeterminant", "m");
         assert_eq!(number(&error, "value"), -1.0, "the determinant");
         assert_eq!(number(&error, "tolerance"), rotkit::ORTHONORMALITY_TOLERANCE);
@@ -236,17 +296,31 @@ fn matrices_that_are_not_rotations_are_refused_with_their_numbers() {
     }
     // Positive determinant, far from orthonormal: refused, unless asked to
     // use the nearest rotation.
-    assert_eq!(from_matrix(2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, false), FAILED);
+    assert_eq!(
+        from_matrix(2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, false),
+        FAILED
+    );
     let error = refusal("notRotationOrthonormality", "m");
-    assert!(number(&error, "value") > rotkit::ORTHONORMALITY_TOLERANCE, "{error:?}");
+    assert!(
+        number(&error, "value") > rotkit::ORTHONORMALITY_TOLERANCE,
+        "{error:?}"
+    );
     assert_eq!(from_matrix(2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, true), 0);
-    same(&out::<4>(), &[0.0, 0.0, 0.0, 1.0], "nearest rotation of diag(2, 1, 1)");
+    same(
+        &out::<4>(),
+        &[0.0, 0.0, 0.0, 1.0],
+        "nearest rotation of diag(2, 1, 1)",
+    );
 
     let analysis = analyze_matrix(-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0);
     assert_eq!(number(&analysis, "determinant"), -1.0);
     assert_eq!(number(&analysis, "orthonormalityError"), 0.0);
     let core = rotkit::analyze_matrix([-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]).unwrap();
-    assert_eq!(number(&analysis, "distance"), core.distance);
+    assert_eq!(
+        number(&analysis, "distance").to_bits(),
+        core.distance.to_bits(),
+        "{analysis:?}"
+    );
     assert!(analyze_matrix(f64::NAN, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0).is_null());
     refusal("nonFinite", "m");
 }
@@ -255,7 +329,10 @@ fn matrices_that_are_not_rotations_are_refused_with_their_numbers() {
 fn products_inverses_vectors_and_interpolation() {
     let half = 0.5f64.sqrt();
     let (a, b) = ([0.0, 0.0, half, half], [half, 0.0, 0.0, half]);
-    let (ra, rb) = (Rotation::from_quaternion(a, false).unwrap(), Rotation::from_quaternion(b, false).unwrap());
+    let (ra, rb) = (
+        Rotation::from_quaternion(a, false).unwrap(),
+        Rotation::from_quaternion(b, false).unwrap(),
+    );
     multiply(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]);
     let ab = out::<4>();
     same(&ab, &ra.multiply(rb).to_quaternion(false), "multiply");
@@ -271,7 +348,10 @@ fn products_inverses_vectors_and_interpolation() {
     refusal("overflow", "v");
 
     assert_eq!(angle_to(a[0], a[1], a[2], a[3], a[0], a[1], a[2], a[3]), 0.0);
-    assert_eq!(angle_to(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]), ra.angle_to(rb));
+    assert_eq!(
+        angle_to(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]),
+        ra.angle_to(rb)
+    );
     assert!(approx_eq(a[0], a[1], a[2], a[3], a[0], a[1], a[2], a[3], 0.0));
     assert!(!approx_eq(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], 1e-3));
 
@@ -280,8 +360,15 @@ fn products_inverses_vectors_and_interpolation() {
     assert_eq!(slerp(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], 1.0), 0);
     same(&out::<4>(), &b, "t = 1 gives b");
     assert_eq!(slerp(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], 0.25), 0);
-    same(&out::<4>(), &ra.slerp(rb, 0.25).unwrap().to_quaternion(false), "t = 0.25");
-    assert_eq!(slerp(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], f64::NAN), FAILED);
+    same(
+        &out::<4>(),
+        &ra.slerp(rb, 0.25).unwrap().to_quaternion(false),
+        "t = 0.25",
+    );
+    assert_eq!(
+        slerp(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], f64::NAN),
+        FAILED
+    );
     refusal("nonFinite", "t");
 }
 
@@ -293,17 +380,42 @@ fn quaternion_algebra_refuses_overflow() {
     assert_eq!(quaternion_add(1.0, 2.0, 3.0, 4.0, 0.5, 0.5, 0.5, 0.5), 0);
     same(&out::<4>(), &[1.5, 2.5, 3.5, 4.5], "add");
     assert_eq!(quaternion_inverse(0.0, 0.0, 0.0, 2.0), 0);
-    same(&out::<4>(), &[0.0, 0.0, 0.0, 0.5], "inverse");
-    assert_eq!(quaternion_norm(3e300, 4e300, 0.0, 0.0), 5e300, "no overflow inside the norm");
+    same(
+        &out::<4>(),
+        &[-0.0, -0.0, -0.0, 0.5],
+        "inverse: the conjugate's signed zeros",
+    );
+    assert_eq!(quaternion_inverse(1.0, -2.0, 3.0, 4.0), 0);
+    let core = rotkit::Quaternion::new(1.0, -2.0, 3.0, 4.0)
+        .inverse("q")
+        .unwrap()
+        .to_array(false);
+    same(&out::<4>(), &core, "inverse as the core");
+    assert_eq!(
+        quaternion_norm(3e300, 4e300, 0.0, 0.0),
+        5e300,
+        "no overflow inside the norm"
+    );
 
-    for (status, op) in [
-        (quaternion_add(1e308, 0.0, 0.0, 0.0, 1e308, 0.0, 0.0, 0.0), "add"),
-        (quaternion_sub(-1e308, 0.0, 0.0, 0.0, 1e308, 0.0, 0.0, 0.0), "sub"),
-        (quaternion_mul(0.0, 0.0, 0.0, 1e200, 0.0, 0.0, 0.0, 1e200), "mul"),
-        (quaternion_scale(0.0, 0.0, 0.0, 1e300, 1e10), "scale"),
-        (quaternion_exp(0.0, 0.0, 0.0, 1000.0), "exp"),
-    ] {
-        assert_eq!(status, FAILED, "{op}");
+    type Call = fn() -> i32;
+    let overflows: [(Call, &str); 5] = [
+        (
+            || quaternion_add(1e308, 0.0, 0.0, 0.0, 1e308, 0.0, 0.0, 0.0),
+            "add",
+        ),
+        (
+            || quaternion_sub(-1e308, 0.0, 0.0, 0.0, 1e308, 0.0, 0.0, 0.0),
+            "sub",
+        ),
+        (
+            || quaternion_mul(0.0, 0.0, 0.0, 1e200, 0.0, 0.0, 0.0, 1e200),
+            "mul",
+        ),
+        (|| quaternion_scale(0.0, 0.0, 0.0, 1e300, 1e10), "scale"),
+        (|| quaternion_exp(0.0, 0.0, 0.0, 1000.0), "exp"),
+    ];
+    for (call, op) in overflows {
+        assert_eq!(call(), FAILED, "{op}");
         refusal("overflow", op);
     }
     assert!(quaternion_norm(f64::MAX, f64::MAX, 0.0, 0.0).is_nan());
@@ -325,14 +437,26 @@ fn quaternion_algebra_refuses_overflow() {
 #[test]
 fn directx_results_fill_the_output_area() {
     assert_eq!(dx_matrix_rotation_x(std::f64::consts::FRAC_PI_2), 0);
-    same(&out::<16>(), &dx::matrix_rotation_x(std::f64::consts::FRAC_PI_2).unwrap(), "XMMatrixRotationX");
+    same(
+        &out::<16>(),
+        &dx::matrix_rotation_x(std::f64::consts::FRAC_PI_2).unwrap(),
+        "XMMatrixRotationX",
+    );
     let half = 0.5f64.sqrt();
     assert_eq!(dx_matrix_rotation_quaternion(0.0, 0.0, half, half), 0);
-    same(&out::<16>(), &dx::matrix_rotation_quaternion([0.0, 0.0, half, half]).unwrap(), "XMMatrixRotationQuaternion");
+    same(
+        &out::<16>(),
+        &dx::matrix_rotation_quaternion([0.0, 0.0, half, half]).unwrap(),
+        "XMMatrixRotationQuaternion",
+    );
     assert_eq!(out::<16>()[15], 1.0);
     assert_eq!(dx_quaternion_to_axis_angle(0.0, 0.0, half, half), 0);
     let aa = dx::quaternion_to_axis_angle([0.0, 0.0, half, half]).unwrap();
-    same(&out::<4>(), &[aa.axis[0], aa.axis[1], aa.axis[2], aa.angle], "XMQuaternionToAxisAngle");
+    same(
+        &out::<4>(),
+        &[aa.axis[0], aa.axis[1], aa.axis[2], aa.angle],
+        "XMQuaternionToAxisAngle",
+    );
     assert_eq!(dx_matrix_rotation_x(f64::NAN), FAILED);
     assert!(take_error().is_object());
 }
@@ -355,113 +479,365 @@ fn unknown_codes_fall_back_without_a_panic() {
     // Batch representations and sequences: unknown codes are quaternions
     // and XYZ.
     let mut b = Buffers::allocate(4, 4, 1).unwrap();
-    b.input().copy_from(&[0.1, -0.2, 0.3, 0.9]);
+    b.input().copy_from(&q);
     assert_eq!(b.convert(99, 0, u32::MAX, 0, false, false, false, false, 1), 0);
-    same(&read(4, || b.output()), &q, "unknown → unknown: quaternion → quaternion");
+    same(
+        &read(4, || b.output()),
+        &q,
+        "unknown → unknown: quaternion → quaternion",
+    );
     assert_eq!(b.convert_one(5, 0, 1, 77, false, false, false, false), flag);
     let got = read(4, || b.output());
     same(&got[..3], &want, "unknown sequence: XYZ");
     assert!(take_error().is_undefined(), "nothing was refused");
 }
 
-/// Quaternions of `n` rotations, some at ZYX gimbal lock, one not unit.
+/// Quaternions of `n` rotations, not unit, some at ZYX gimbal lock.
 fn sample_quaternions(n: usize) -> Vec<f64> {
     let zyx: EulerSequence = "ZYX".parse().unwrap();
     (0..n)
         .flat_map(|i| {
             let t = i as f64;
-            if i % 5 == 2 {
+            let q = if i % 5 == 2 {
                 rotkit::from_euler(zyx, [0.3 * t, std::f64::consts::FRAC_PI_2, 0.0])
                     .unwrap()
                     .to_quaternion(false)
             } else {
-                [0.1 * t - 0.7, 0.2 + 0.01 * t, -0.3, 0.9 - 0.05 * t].map(|c| c * (1.0 + t))
-            }
+                [0.1 * t - 0.7, 0.2 + 0.01 * t, -0.3, 0.9 - 0.05 * t]
+            };
+            q.map(|c| c * (1.0 + t))
         })
         .collect()
 }
 
+/// The canonical quaternions of `quats`, as a JavaScript `Rotation` holds
+/// them.
+fn canonical(quats: &[f64]) -> Vec<f64> {
+    quats
+        .chunks(4)
+        .flat_map(|q| held(q.try_into().unwrap()))
+        .collect()
+}
+
+/// The pure core's batch conversion of `input`, with flags.
+fn core_convert(
+    from: rotkit::batch::Representation,
+    to: rotkit::batch::Representation,
+    input: &[f64],
+    degrees: bool,
+    scalar_first: bool,
+) -> (Vec<f64>, Vec<u8>) {
+    let n = input.len() / from.stride();
+    let (mut output, mut flags) = (vec![0.0; n * to.stride()], vec![0; n]);
+    let opts = rotkit::batch::BatchOptions {
+        degrees,
+        scalar_first,
+        ..Default::default()
+    };
+    rotkit::batch::convert(from, to, input, &mut output, Some(&mut flags), opts).unwrap();
+    (output, flags)
+}
+
 #[test]
 fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
+    use rotkit::batch::Representation as R;
     // 19 items: the SIMD chunks (pairs) and an odd one at the end.
     let n = 19;
     let quats = sample_quaternions(n);
+    let units = canonical(&quats);
+    let zyx_seq: EulerSequence = "ZYX".parse().unwrap();
     let zyx = code("ZYX");
     let mut b = Buffers::allocate(4 * n, 9 * n, n).unwrap();
-    b.input().copy_from(&quats);
 
-    // Quaternion → ZYX degrees, with gimbal-lock flags.
-    assert_eq!(b.convert(rep("quaternion"), 0, rep("euler"), zyx, true, false, false, false, n), 0);
+    // Canonical quaternions → ZYX degrees, with gimbal-lock flags: what
+    // `Rotation.toEuler` gives, bit for bit.
+    b.input().copy_from(&units);
+    assert_eq!(
+        b.convert(
+            rep("quaternion"),
+            0,
+            rep("euler"),
+            zyx,
+            true,
+            false,
+            false,
+            false,
+            n
+        ),
+        0
+    );
     let angles = read(3 * n, || b.output().subarray(0, 3 * n as u32));
     let flags = read_bytes(n, || b.lock());
     for i in 0..n {
-        let [x, y, z, w] = held(quats[4 * i..4 * i + 4].try_into().unwrap());
+        let [x, y, z, w] = units[4 * i..4 * i + 4].try_into().unwrap();
         let flag = to_euler(zyx, x, y, z, w, true);
         assert_eq!(i32::from(flags[i]), flag, "item {i}: flag");
-        same(&angles[3 * i..3 * i + 3], &out::<3>(), &format!("item {i}: quaternion → ZYX"));
+        same(
+            &angles[3 * i..3 * i + 3],
+            &out::<3>(),
+            &format!("item {i}: quaternion → ZYX"),
+        );
     }
-    assert!(flags.iter().filter(|&&f| f == 1).count() >= 3, "{flags:?}");
+    assert_eq!(flags.iter().filter(|&&f| f == 1).count(), 4, "{flags:?}");
 
-    // Quaternion → matrix.
-    assert_eq!(b.convert(rep("quaternion"), 0, rep("matrix"), 0, false, false, false, false, n), 0);
-    let matrices = read(9 * n, || b.output());
-    assert!(read_bytes(n, || b.lock()).iter().all(|&f| f == 0), "no flags for matrices");
+    // Quaternions that are not unit go to the Euler kernel unnormalized
+    // (the angles do not depend on the scale): the core's batch bit for
+    // bit, the single-rotation angles to rounding.
+    b.input().copy_from(&quats);
+    assert_eq!(
+        b.convert(
+            rep("quaternion"),
+            0,
+            rep("euler"),
+            zyx,
+            false,
+            false,
+            false,
+            false,
+            n
+        ),
+        0
+    );
+    let angles = read(3 * n, || b.output().subarray(0, 3 * n as u32));
+    let (want, want_flags) = core_convert(R::Quaternion, R::Euler(zyx_seq), &quats, false, false);
+    same(&angles, &want, "as the core's batch");
+    assert_eq!(read_bytes(n, || b.lock()), want_flags);
+    assert_eq!(want_flags, flags);
     for i in 0..n {
-        let [x, y, z, w] = held(quats[4 * i..4 * i + 4].try_into().unwrap());
-        to_matrix(x, y, z, w);
-        same(&matrices[9 * i..9 * i + 9], &out::<9>(), &format!("item {i}: quaternion → matrix"));
+        let [x, y, z, w] = units[4 * i..4 * i + 4].try_into().unwrap();
+        to_euler(zyx, x, y, z, w, false);
+        close(
+            &angles[3 * i..3 * i + 3],
+            &out::<3>(),
+            4.0 * f64::EPSILON,
+            &format!("item {i}: unnormalized"),
+        );
+    }
+
+    // Quaternion → matrix, axis-angle (degrees), rotation vector: through
+    // the canonical quaternion, bit for bit even when not unit.
+    for (to, stride) in [("matrix", 9), ("axisAngle", 4), ("rotationVector", 3)] {
+        b.input().copy_from(&quats);
+        b.lock().fill(7, 0, n as u32);
+        assert_eq!(
+            b.convert(rep("quaternion"), 0, rep(to), 0, true, false, false, false, n),
+            0
+        );
+        let got = read(stride * n, || b.output().subarray(0, (stride * n) as u32));
+        assert!(
+            read_bytes(n, || b.lock()).iter().all(|&f| f == 0),
+            "{to}: no flags"
+        );
+        for i in 0..n {
+            let [x, y, z, w] = units[4 * i..4 * i + 4].try_into().unwrap();
+            let single: Vec<f64> = match to {
+                "matrix" => {
+                    to_matrix(x, y, z, w);
+                    out::<9>().to_vec()
+                }
+                "axisAngle" => {
+                    to_axis_angle(x, y, z, w, true);
+                    out::<4>().to_vec()
+                }
+                _ => {
+                    to_rotation_vector(x, y, z, w, true);
+                    out::<3>().to_vec()
+                }
+            };
+            same(
+                &got[stride * i..stride * (i + 1)],
+                &single,
+                &format!("item {i}: quaternion → {to}"),
+            );
+        }
+    }
+
+    // Quaternion → quaternion, scalar first in and out: canonical.
+    let wxyz: Vec<f64> = quats.chunks(4).flat_map(|q| [q[3], q[0], q[1], q[2]]).collect();
+    b.input().copy_from(&wxyz);
+    assert_eq!(
+        b.convert(
+            rep("quaternion"),
+            0,
+            rep("quaternion"),
+            0,
+            false,
+            true,
+            false,
+            false,
+            n
+        ),
+        0
+    );
+    let got = read(4 * n, || b.output().subarray(0, 4 * n as u32));
+    for i in 0..n {
+        let u = &units[4 * i..4 * i + 4];
+        same(
+            &got[4 * i..4 * i + 4],
+            &[u[3], u[0], u[1], u[2]],
+            &format!("item {i}: quaternion → quaternion"),
+        );
     }
 
     // Matrix → quaternion.
+    b.convert(
+        rep("quaternion"),
+        0,
+        rep("matrix"),
+        0,
+        false,
+        false,
+        false,
+        false,
+        n,
+    );
+    let matrices = read(9 * n, || b.output());
     let mut m = Buffers::allocate(9 * n, 4 * n, 0).unwrap();
     m.input().copy_from(&matrices);
-    assert_eq!(m.convert(rep("matrix"), 0, rep("quaternion"), 0, false, false, false, false, n), 0);
+    assert_eq!(
+        m.convert(
+            rep("matrix"),
+            0,
+            rep("quaternion"),
+            0,
+            false,
+            false,
+            false,
+            false,
+            n
+        ),
+        0
+    );
     let back = read(4 * n, || m.output());
     for i in 0..n {
         let e = &matrices[9 * i..9 * i + 9];
-        assert_eq!(from_matrix(e[0], e[1], e[2], e[3], e[4], e[5], e[6], e[7], e[8], false), 0);
-        same(&back[4 * i..4 * i + 4], &out::<4>(), &format!("item {i}: matrix → quaternion"));
+        assert_eq!(
+            from_matrix(e[0], e[1], e[2], e[3], e[4], e[5], e[6], e[7], e[8], false),
+            0
+        );
+        same(
+            &back[4 * i..4 * i + 4],
+            &out::<4>(),
+            &format!("item {i}: matrix → quaternion"),
+        );
     }
 
     // Euler (zxz, degrees) → quaternion, scalar first.
     let zxz = code("zxz");
-    let eulers: Vec<f64> = (0..n).flat_map(|i| [10.0 * i as f64 - 90.0, 5.0 + 7.0 * i as f64, -33.0]).collect();
+    let eulers: Vec<f64> = (0..n)
+        .flat_map(|i| [10.0 * i as f64 - 90.0, 5.0 + 7.0 * i as f64, -33.0])
+        .collect();
     let mut e = Buffers::allocate(3 * n, 4 * n, 0).unwrap();
     e.input().copy_from(&eulers);
-    assert_eq!(e.convert(rep("euler"), zxz, rep("quaternion"), 0, true, true, false, false, n), 0);
+    assert_eq!(
+        e.convert(
+            rep("euler"),
+            zxz,
+            rep("quaternion"),
+            0,
+            true,
+            true,
+            false,
+            false,
+            n
+        ),
+        0
+    );
     let got = read(4 * n, || e.output());
     for i in 0..n {
         let a = &eulers[3 * i..3 * i + 3];
         assert_eq!(from_euler(zxz, a[0], a[1], a[2], true), 0);
         let [x, y, z, w] = out::<4>();
-        same(&got[4 * i..4 * i + 4], &[w, x, y, z], &format!("item {i}: zxz → quaternion"));
+        same(
+            &got[4 * i..4 * i + 4],
+            &[w, x, y, z],
+            &format!("item {i}: zxz → quaternion"),
+        );
+    }
+
+    // Euler (zxz) → Euler (XYZ), degrees: both sequence codes.
+    assert_eq!(
+        e.convert(
+            rep("euler"),
+            zxz,
+            rep("euler"),
+            code("XYZ"),
+            true,
+            false,
+            false,
+            false,
+            n
+        ),
+        0
+    );
+    let got = read(3 * n, || e.output().subarray(0, 3 * n as u32));
+    for i in 0..n {
+        let a = &eulers[3 * i..3 * i + 3];
+        from_euler(zxz, a[0], a[1], a[2], true);
+        let [x, y, z, w] = out::<4>();
+        to_euler(code("XYZ"), x, y, z, w, true);
+        same(
+            &got[3 * i..3 * i + 3],
+            &out::<3>(),
+            &format!("item {i}: zxz → XYZ"),
+        );
     }
 
     // Axis-angle → rotation vector, degrees.
-    let axis_angles: Vec<f64> = (0..n).flat_map(|i| [1.0, -2.0 + i as f64, 0.5, 20.0 * i as f64]).collect();
+    let axis_angles: Vec<f64> = (0..n)
+        .flat_map(|i| [1.0, -2.0 + i as f64, 0.5, 20.0 * i as f64])
+        .collect();
     let mut r = Buffers::allocate(4 * n, 3 * n, 0).unwrap();
     r.input().copy_from(&axis_angles);
-    assert_eq!(r.convert(rep("axisAngle"), 0, rep("rotationVector"), 0, true, false, false, false, n), 0);
+    assert_eq!(
+        r.convert(
+            rep("axisAngle"),
+            0,
+            rep("rotationVector"),
+            0,
+            true,
+            false,
+            false,
+            false,
+            n
+        ),
+        0
+    );
     let got = read(3 * n, || r.output());
     for i in 0..n {
         let a = &axis_angles[4 * i..4 * i + 4];
         assert_eq!(from_axis_angle(a[0], a[1], a[2], a[3], true), 0);
         let [x, y, z, w] = out::<4>();
         to_rotation_vector(x, y, z, w, true);
-        same(&got[3 * i..3 * i + 3], &out::<3>(), &format!("item {i}: axis-angle → rotation vector"));
+        same(
+            &got[3 * i..3 * i + 3],
+            &out::<3>(),
+            &format!("item {i}: axis-angle → rotation vector"),
+        );
     }
 
     // One item at a time: convert_one returns the flag and sets the first
     // lock byte.
     for i in 0..n {
-        let q = &quats[4 * i..4 * i + 4];
-        b.input().subarray(0, 4).copy_from(q);
+        let u = &units[4 * i..4 * i + 4];
+        b.input().subarray(0, 4).copy_from(u);
         let flag = b.convert_one(rep("quaternion"), 0, rep("euler"), zyx, true, false, false, false);
         let got = read(3, || b.output().subarray(0, 3));
-        let [x, y, z, w] = held(q.try_into().unwrap());
-        assert_eq!(flag, to_euler(zyx, x, y, z, w, true), "item {i}: flag");
+        assert_eq!(
+            flag,
+            to_euler(zyx, u[0], u[1], u[2], u[3], true),
+            "item {i}: flag"
+        );
         assert_eq!(i32::from(read_bytes(1, || b.lock().subarray(0, 1))[0]), flag);
         same(&got, &out::<3>(), &format!("item {i}: convert_one"));
+        let flag = b.convert_one(rep("quaternion"), 0, rep("matrix"), 0, false, false, false, false);
+        assert_eq!(flag, 0);
+        to_matrix(u[0], u[1], u[2], u[3]);
+        same(
+            &read(9, || b.output().subarray(0, 9)),
+            &out::<9>(),
+            &format!("item {i}: convert_one matrix"),
+        );
     }
 }
 
@@ -473,38 +849,144 @@ fn a_refused_batch_item_reports_its_index() {
     let zyx = code("ZYX");
     let mut b = Buffers::allocate(4 * n, 3 * n, n).unwrap();
     b.input().copy_from(&quats);
-    assert_eq!(b.convert(rep("quaternion"), 0, rep("euler"), zyx, false, false, false, false, n), FAILED);
+    assert_eq!(
+        b.convert(
+            rep("quaternion"),
+            0,
+            rep("euler"),
+            zyx,
+            false,
+            false,
+            false,
+            false,
+            n
+        ),
+        FAILED
+    );
     let error = refusal("zeroNorm", "q");
     assert_eq!(number(&error, "item"), 3.0, "item 3 is zero");
 
     // With invalid: 'nan', NaNs and flag 0 for it, the others converted.
     b.lock().fill(7, 0, n as u32);
-    assert_eq!(b.convert(rep("quaternion"), 0, rep("euler"), zyx, false, false, false, true, n), 0);
+    assert_eq!(
+        b.convert(
+            rep("quaternion"),
+            0,
+            rep("euler"),
+            zyx,
+            false,
+            false,
+            false,
+            true,
+            n
+        ),
+        0
+    );
     let angles = read(3 * n, || b.output());
     let flags = read_bytes(n, || b.lock());
-    assert!(angles[9..12].iter().all(|a| a.is_nan()) && flags[3] == 0, "{angles:?} {flags:?}");
-    assert!(angles.iter().enumerate().all(|(k, a)| (9..12).contains(&k) || a.is_finite()));
+    assert!(
+        angles[9..12].iter().all(|a| a.is_nan()) && flags[3] == 0,
+        "{angles:?} {flags:?}"
+    );
+    assert!(angles
+        .iter()
+        .enumerate()
+        .all(|(k, a)| (9..12).contains(&k) || a.is_finite()));
     assert!(flags.iter().all(|&f| f <= 1), "{flags:?}");
     assert!(take_error().is_undefined());
 
     // convert_one: item 0.
     b.input().subarray(0, 4).fill(f64::NAN, 0, 4);
-    assert_eq!(b.convert_one(rep("quaternion"), 0, rep("matrix"), 0, false, false, false, false), FAILED);
+    assert_eq!(
+        b.convert_one(rep("quaternion"), 0, rep("matrix"), 0, false, false, false, false),
+        FAILED
+    );
     assert_eq!(number(&refusal("nonFinite", "q"), "item"), 0.0);
 
-    // A count beyond the buffers is a length refusal, not an out-of-bounds
-    // read.
-    assert_eq!(b.convert(rep("quaternion"), 0, rep("euler"), zyx, false, false, false, false, n + 1), FAILED);
+    // A count beyond a buffer is a length refusal naming that buffer, not
+    // an out-of-bounds access.
+    let mut short_input = Buffers::allocate(4 * n, 3 * (n + 1), n + 1).unwrap();
+    let status = short_input.convert(
+        rep("quaternion"),
+        0,
+        rep("euler"),
+        zyx,
+        false,
+        false,
+        false,
+        false,
+        n + 1,
+    );
+    assert_eq!(status, FAILED);
     let error = refusal("length", "input");
     assert!(field(&error, "item").is_undefined(), "about the whole batch");
-    assert!(number(&error, "len") >= 0.0 && number(&error, "expected") >= 0.0);
-    assert_eq!(b.convert(rep("quaternion"), 0, rep("matrix"), 0, false, false, false, false, n), FAILED);
+    assert!(
+        number(&error, "len") >= 0.0 && number(&error, "expected") >= 0.0,
+        "{error:?}"
+    );
+    assert_eq!(
+        b.convert(
+            rep("quaternion"),
+            0,
+            rep("matrix"),
+            0,
+            false,
+            false,
+            false,
+            false,
+            n
+        ),
+        FAILED
+    );
     refusal("length", "out");
     let mut no_room = Buffers::allocate(4 * n, 3 * n, 1).unwrap();
-    assert_eq!(no_room.convert(rep("quaternion"), 0, rep("euler"), zyx, false, false, false, false, n), FAILED);
+    assert_eq!(
+        no_room.convert(
+            rep("quaternion"),
+            0,
+            rep("euler"),
+            zyx,
+            false,
+            false,
+            false,
+            false,
+            n
+        ),
+        FAILED
+    );
     refusal("length", "gimbalLock");
-    assert_eq!(b.convert(rep("quaternion"), 0, rep("euler"), zyx, false, false, false, false, usize::MAX), FAILED);
+    let mut small = Buffers::allocate(3, 4, 0).unwrap();
+    assert_eq!(
+        small.convert_one(
+            rep("quaternion"),
+            0,
+            rep("quaternion"),
+            0,
+            false,
+            false,
+            false,
+            false
+        ),
+        FAILED
+    );
     refusal("length", "input");
+    // A count whose numbers overflow usize: refused too.
+    assert_eq!(
+        b.convert(
+            rep("quaternion"),
+            0,
+            rep("euler"),
+            zyx,
+            false,
+            false,
+            false,
+            false,
+            usize::MAX
+        ),
+        FAILED
+    );
+    let error = take_error();
+    assert_eq!(text(&error, "kind"), "length", "{error:?}");
 }
 
 #[test]
@@ -529,7 +1011,9 @@ fn apply_and_compose_rotations_over_buffers() {
     assert_eq!(b.apply_rotations(8 * n, false, false), FAILED);
     refusal("overflow", "quaternions");
     // A vector that overflows, by item.
-    b.input().subarray(4 * n as u32 + 6, 4 * n as u32 + 9).copy_from(&[f64::MAX, f64::MAX, f64::MAX]);
+    b.input()
+        .subarray(4 * n as u32 + 6, 4 * n as u32 + 9)
+        .copy_from(&[f64::MAX, f64::MAX, f64::MAX]);
     assert_eq!(b.apply_rotations(4 * n, false, false), FAILED);
     assert_eq!(number(&refusal("overflow", "vectors"), "item"), 2.0);
 
@@ -547,10 +1031,16 @@ fn apply_and_compose_rotations_over_buffers() {
         let j = n - 1 - i;
         let qb = held(quats[4 * j..4 * j + 4].try_into().unwrap());
         multiply(qa[0], qa[1], qa[2], qa[3], qb[0], qb[1], qb[2], qb[3]);
-        same(&got[4 * i..4 * i + 4], &to_wxyz(&out::<4>()), &format!("product {i}"));
+        same(
+            &got[4 * i..4 * i + 4],
+            &to_wxyz(&out::<4>()),
+            &format!("product {i}"),
+        );
     }
     // A zero item of b, by index.
-    c.input().subarray(4 * n as u32 + 4, 4 * n as u32 + 8).fill(0.0, 0, 4);
+    c.input()
+        .subarray(4 * n as u32 + 4, 4 * n as u32 + 8)
+        .fill(0.0, 0, 4);
     assert_eq!(c.compose_rotations(4 * n, true, false), FAILED);
     assert_eq!(number(&refusal("zeroNorm", "b"), "item"), 1.0);
     assert_eq!(c.compose_rotations(4 * n, true, true), 0);
@@ -576,8 +1066,10 @@ fn huge_buffers_are_refused_not_aborted() {
     let mut b = Buffers::allocate(4, 4, 1).unwrap();
     b.input().copy_from(&[0.0, 0.0, 2.0, 2.0]);
     assert_eq!(b.convert(0, 0, 0, 0, false, false, false, false, 1), 0);
-    let half = 0.5f64.sqrt();
-    same(&read(4, || b.output()), &[0.0, 0.0, half, half], "after the refusals");
+    let want = Rotation::from_quaternion([0.0, 0.0, 2.0, 2.0], false)
+        .unwrap()
+        .to_quaternion(false);
+    same(&read(4, || b.output()), &want, "after the refusals");
     // Empty buffers are fine and convert nothing.
     let mut empty = Buffers::allocate(0, 0, 0).unwrap();
     assert_eq!(empty.convert(0, 0, 2, 0, false, false, false, false, 0), 0);

@@ -52,15 +52,16 @@ fn status(result: Result<(), BatchError>) -> i32 {
     result.map_or_else(batch_failed, |()| 0)
 }
 
-/// The first `len` numbers of `data`, or a length refusal naming `param`.
+/// The first `len` numbers of `data`, or a length refusal naming `param`
+/// (the buffer's length, and the `len` the call needs).
 fn prefix<'a, T>(data: &'a mut [T], len: usize, param: &'static str) -> Result<&'a mut [T], i32> {
     let have = data.len();
     data.get_mut(..len).ok_or_else(|| {
         fail(
             Error::Length {
                 param,
-                len,
-                expected: have,
+                len: have,
+                expected: len,
                 multiple: false,
             },
             None,
@@ -127,9 +128,13 @@ impl Buffers {
     ) -> i32 {
         let (from, to) = (rep(from, from_seq), rep(to, to_seq));
         let (n_in, n_out) = (count.saturating_mul(from.stride()), count.saturating_mul(to.stride()));
-        let (input, output) = match (prefix(&mut self.input, n_in, "input"), prefix(&mut self.output, n_out, "out")) {
-            (Ok(i), Ok(o)) => (i, o),
-            (Err(e), _) | (_, Err(e)) => return e,
+        let input = match prefix(&mut self.input, n_in, "input") {
+            Ok(i) => i,
+            Err(e) => return e,
+        };
+        let output = match prefix(&mut self.output, n_out, "out") {
+            Ok(o) => o,
+            Err(e) => return e,
         };
         let lock = if self.lock.is_empty() {
             None
@@ -158,12 +163,13 @@ impl Buffers {
         invalid_as_nan: bool,
     ) -> i32 {
         let (from, to) = (rep(from, from_seq), rep(to, to_seq));
-        let (input, output) = match (
-            prefix(&mut self.input, from.stride(), "input"),
-            prefix(&mut self.output, to.stride(), "out"),
-        ) {
-            (Ok(i), Ok(o)) => (i, o),
-            (Err(e), _) | (_, Err(e)) => return e,
+        let input = match prefix(&mut self.input, from.stride(), "input") {
+            Ok(i) => i,
+            Err(e) => return e,
+        };
+        let output = match prefix(&mut self.output, to.stride(), "out") {
+            Ok(o) => o,
+            Err(e) => return e,
         };
         let opts = options(degrees, scalar_first, orthonormalize, invalid_as_nan);
         match batch::convert_one(from, to, input, output, opts) {

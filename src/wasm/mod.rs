@@ -1,5 +1,5 @@
 //! The raw layer of the JavaScript binding: `#[wasm_bindgen]` exports that
-//! the thin façade in `js/api.js` calls. The façade checks types, shapes
+//! the thin façade in `js/index.js` calls. The façade checks types, shapes
 //! and options, and builds the objects users see; these exports run the
 //! pure core and report its refusals.
 //!
@@ -55,7 +55,7 @@ unsafe impl<T> Sync for Shared<T> {}
 
 /// The allocator: talc's wasm configuration, a maintained crate whose code
 /// is about 1 KB against std's dlmalloc's 7.5 KB (measured in this module:
-/// 3.1 KB of gzip -9 saved), with binned free lists (freeing in any order
+/// 2.2 KB of gzip -9 saved), with binned free lists (freeing in any order
 /// is O(1)).
 #[global_allocator]
 static ALLOCATOR: talc::wasm::WasmDynamicTalc = talc::wasm::new_wasm_dynamic_allocator();

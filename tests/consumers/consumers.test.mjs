@@ -64,11 +64,14 @@ test('the tarball holds only the package', () => {
     'node/rotkit.d.ts',
     'node/rotkit.mjs',
     'node/rotkit_bg.wasm',
+    'node/rotkit_raw.d.ts',
+    'node/rotkit_raw.js',
     'package.json',
     'web/package.json',
     'web/rotkit.d.ts',
     'web/rotkit.js',
     'web/rotkit_bg.wasm',
+    'web/rotkit_raw.d.ts',
   ]);
   const meta = JSON.parse(fs.readFileSync(path.join(ROOT, 'pkg', 'package.json'), 'utf8'));
   for (const key of ['name', 'version', 'description', 'license', 'repository', 'keywords', 'types', 'sideEffects', 'files', 'exports']) {
@@ -81,10 +84,11 @@ test('Node CommonJS: require("rotkit"), no init call', () => {
   assert.equal(run(process.execPath, ['index.cjs'], dir).trim(), EXPECTED);
 });
 
-test('Node ES module: import { Rotation } from "rotkit", no init call', () => {
+test('Node ES module: import init, { Rotation } from "rotkit"; init() is optional and resolves', () => {
   const dir = project('esm', {
-    'index.mjs': `import { Rotation, convert } from 'rotkit';\nimport rotkit from 'rotkit';\n` +
-      `if (rotkit.Rotation !== Rotation || typeof convert !== 'function') throw new Error('exports differ');\nconsole.log(${CONVERT});\n`,
+    'index.mjs': `import init, { Rotation, convert, init as named } from 'rotkit';\nimport { createRequire } from 'node:module';\n` +
+      `if (createRequire(import.meta.url)('rotkit').Rotation !== Rotation || typeof convert !== 'function') throw new Error('import and require differ');\n` +
+      `if (init !== named) throw new Error('default is init');\nconsole.log(${CONVERT});\nawait init();\n`,
   });
   assert.equal(run(process.execPath, ['index.mjs'], dir).trim(), EXPECTED);
 });
@@ -94,14 +98,23 @@ test('TypeScript: the declarations type-check a strict consumer (Node and bundle
 const r: Rotation = Rotation.fromEuler('ZYX', [45, 90, 0], { degrees: true });
 const e: { angles: [number, number, number]; gimbalLock: boolean } = r.toEuler('ZYX');
 const aa: { axis: [number, number, number]; angle: number } = r.toAxisAngle();
-const q: Float64Array = r.toQuaternion();
+const q: [number, number, number, number] = r.toQuaternion();
+const mm: [number, number, number, number, number, number, number, number, number] = r.toMatrix();
+const into: Float32Array = r.toMatrix(new Float32Array(9));
+r[Symbol.dispose]();
+// @ts-expect-error not one of the 24 sequences
+Rotation.fromEuler('ZYY', [1, 2, 3]);
+// @ts-expect-error a quaternion has 4 numbers
+Rotation.fromQuaternion([0, 1]);
+// @ts-expect-error unknown option
+Rotation.fromEuler('ZYX', [1, 2, 3], { degree: true });
 const same: boolean = r.equals(Rotation.identity());
 const m: Float64Array = convert(new Float64Array(4), { from: 'quaternion', to: 'matrix' });
 const b = new Batch(10, { from: 'quaternion', to: 'euler', seq: 'ZYX' });
 b.run();
 const v: Float64Array = b.output;
 const p: number = new Quaternion(1, 2, 3, 4).mul(new Quaternion(0, 0, 0, 1)).norm();
-const dx: Float64Array = directx.matrixRotationX(1);
+const dx: number[] = directx.matrixRotationX(1);
 const report: { determinant: number; orthonormalityError: number; distance: number } = analyzeMatrix([1, 0, 0, 0, 1, 0, 0, 0, 1]);
 // @ts-expect-error degrees is a boolean
 Rotation.fromEuler('ZYX', [1, 2, 3], { degrees: 'yes' });
@@ -109,7 +122,7 @@ Rotation.fromEuler('ZYX', [1, 2, 3], { degrees: 'yes' });
 convert(new Float64Array(4), {});
 // @ts-expect-error multiply takes a Rotation
 r.multiply([0, 0, 0, 1]);
-export const used = [e, aa, q, same, m, v, p, dx, report];
+export const used = [e, aa, q, mm, into, same, m, v, p, dx, report];
 `;
   const node = project('ts', {
     'index.ts': `import { Rotation, Quaternion, Batch, convert, directx, analyzeMatrix } from 'rotkit';\n${typed}`,
