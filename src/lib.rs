@@ -27,7 +27,7 @@
 //! ```
 //!
 //! The JavaScript API exists only in the wasm32 build: wasm-bindgen
-//! exports in [`wasm`] (numbers in and out on the hot paths), built by
+//! exports in the `wasm` module (numbers in and out on the hot paths), built by
 //! wasm-pack, under a thin JavaScript façade (`js/`).
 
 pub mod axis_angle;
