@@ -453,7 +453,9 @@ mod tests {
                  the nearest rotation",
             ]
         );
-        assert!(errors[6].message(Some("ZYY")).starts_with("seq: 'ZYY' is not an Euler sequence"));
+        assert!(errors[6]
+            .message(Some("ZYY"))
+            .starts_with("seq: 'ZYY' is not an Euler sequence"));
         for (i, m) in MESSAGES.iter().enumerate() {
             assert!(MESSAGES[..i].iter().all(|o| o.id != m.id), "{} twice", m.id);
         }

@@ -174,10 +174,7 @@ impl EulerSequence {
     /// machinery, for the wasm build).
     pub fn name(self) -> String {
         let letters = if self.intrinsic { "XYZ" } else { "xyz" };
-        self.axes
-            .iter()
-            .filter_map(|&a| letters.get(a..a + 1))
-            .collect()
+        self.axes.iter().filter_map(|&a| letters.get(a..a + 1)).collect()
     }
 }
 

@@ -127,7 +127,10 @@ impl Buffers {
         count: usize,
     ) -> i32 {
         let (from, to) = (rep(from, from_seq), rep(to, to_seq));
-        let (n_in, n_out) = (count.saturating_mul(from.stride()), count.saturating_mul(to.stride()));
+        let (n_in, n_out) = (
+            count.saturating_mul(from.stride()),
+            count.saturating_mul(to.stride()),
+        );
         let input = match prefix(&mut self.input, n_in, "input") {
             Ok(i) => i,
             Err(e) => return e,
@@ -190,7 +193,12 @@ impl Buffers {
         let Some((q, v)) = self.input.split_at_checked(quaternions) else {
             return fail(Error::Overflow { param: "quaternions" }, None);
         };
-        status(batch::apply_rotations(q, v, &mut self.output, options(false, scalar_first, false, invalid_as_nan)))
+        status(batch::apply_rotations(
+            q,
+            v,
+            &mut self.output,
+            options(false, scalar_first, false, invalid_as_nan),
+        ))
     }
 
     /// The products `a[i] · b[i]` (see [`batch::compose_rotations`]): the
@@ -199,6 +207,11 @@ impl Buffers {
         let Some((a, b)) = self.input.split_at_checked(a_len) else {
             return fail(Error::Overflow { param: "a" }, None);
         };
-        status(batch::compose_rotations(a, b, &mut self.output, options(false, scalar_first, false, invalid_as_nan)))
+        status(batch::compose_rotations(
+            a,
+            b,
+            &mut self.output,
+            options(false, scalar_first, false, invalid_as_nan),
+        ))
     }
 }

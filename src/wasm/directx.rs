@@ -28,7 +28,9 @@ pub fn dx_quaternion_rotation_matrix(
     m7: f64,
     m8: f64,
 ) -> i32 {
-    report(dx::quaternion_rotation_matrix([m0, m1, m2, m3, m4, m5, m6, m7, m8]))
+    report(dx::quaternion_rotation_matrix([
+        m0, m1, m2, m3, m4, m5, m6, m7, m8,
+    ]))
 }
 
 /// `XMMatrixRotationQuaternion(q)`.

@@ -28,7 +28,11 @@ fn quaternion(x: f64, y: f64, z: f64, w: f64) -> Quaternion {
 /// (`x`, `y`, `z`, `w`, or `a` for all four read from an array).
 #[wasm_bindgen]
 pub fn quaternion_check(x: f64, y: f64, z: f64, w: f64, from_array: bool) -> i32 {
-    let names = if from_array { ["a"; 4] } else { ["x", "y", "z", "w"] };
+    let names = if from_array {
+        ["a"; 4]
+    } else {
+        ["x", "y", "z", "w"]
+    };
     for (name, c) in names.into_iter().zip([x, y, z, w]) {
         if let Err(e) = ensure_finite(name, &[c]) {
             return fail(e, None);

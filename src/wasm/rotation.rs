@@ -59,7 +59,10 @@ pub fn from_matrix(
     m8: f64,
     orthonormalize: bool,
 ) -> i32 {
-    rotation(matrix::from_matrix([m0, m1, m2, m3, m4, m5, m6, m7, m8], orthonormalize))
+    rotation(matrix::from_matrix(
+        [m0, m1, m2, m3, m4, m5, m6, m7, m8],
+        orthonormalize,
+    ))
 }
 
 /// Axis and angle → rotation.
@@ -71,7 +74,9 @@ pub fn from_axis_angle(x: f64, y: f64, z: f64, angle: f64, degrees: bool) -> i32
 /// A rotation vector (axis × angle) → rotation.
 #[wasm_bindgen]
 pub fn from_rotation_vector(x: f64, y: f64, z: f64, degrees: bool) -> i32 {
-    rotation(axis_angle::from_rotation_vector([x, y, z].map(|c| radians(c, degrees))))
+    rotation(axis_angle::from_rotation_vector(
+        [x, y, z].map(|c| radians(c, degrees)),
+    ))
 }
 
 /// Euler angles in sequence `seq` to the output area; returns the
@@ -161,7 +166,17 @@ struct Analysis {
 /// (then see [`super::take_error`]).
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]
-pub fn analyze_matrix(m0: f64, m1: f64, m2: f64, m3: f64, m4: f64, m5: f64, m6: f64, m7: f64, m8: f64) -> JsValue {
+pub fn analyze_matrix(
+    m0: f64,
+    m1: f64,
+    m2: f64,
+    m3: f64,
+    m4: f64,
+    m5: f64,
+    m6: f64,
+    m7: f64,
+    m8: f64,
+) -> JsValue {
     match matrix::analyze_matrix([m0, m1, m2, m3, m4, m5, m6, m7, m8]) {
         Ok(a) => serde_wasm_bindgen::to_value(&Analysis {
             determinant: a.determinant,

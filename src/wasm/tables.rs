@@ -159,7 +159,17 @@ pub const OPTION_SETS: &[OptionSet] = &[
     OptionSet {
         name: "ConversionOptions",
         doc: "What a `Batch` converts: from and to which representation, and how.",
-        options: &[FROM, TO, SEQ, FROM_SEQ, TO_SEQ, DEGREES, SCALAR_FIRST, ORTHONORMALIZE, INVALID],
+        options: &[
+            FROM,
+            TO,
+            SEQ,
+            FROM_SEQ,
+            TO_SEQ,
+            DEGREES,
+            SCALAR_FIRST,
+            ORTHONORMALIZE,
+            INVALID,
+        ],
     },
     OptionSet {
         name: "ConvertOptions",
@@ -189,7 +199,10 @@ pub const OPTION_SETS: &[OptionSet] = &[
 /// [`crate::error::MESSAGES`]).
 #[wasm_bindgen]
 pub fn messages() -> JsValue {
-    let rows: Vec<(&str, &str, &str)> = MESSAGES.iter().map(|m| (m.id, m.class.name(), m.template)).collect();
+    let rows: Vec<(&str, &str, &str)> = MESSAGES
+        .iter()
+        .map(|m| (m.id, m.class.name(), m.template))
+        .collect();
     serde_wasm_bindgen::to_value(&rows).unwrap_or(JsValue::UNDEFINED)
 }
 
@@ -258,7 +271,11 @@ const fn render(out: &mut [u8]) -> usize {
         at = put(out, at, "'");
         i += 1;
     }
-    at = put(out, at, ";\n/** A batch representation. */\nexport type RepresentationName =");
+    at = put(
+        out,
+        at,
+        ";\n/** A batch representation. */\nexport type RepresentationName =",
+    );
     let mut r = 0;
     while r < REPRESENTATIONS.len() {
         at = put(out, at, if r == 0 { " '" } else { " | '" });
