@@ -69,6 +69,20 @@ fn prefix<'a, T>(data: &'a mut [T], len: usize, param: &'static str) -> Result<&
     })
 }
 
+/// The first `count` items of `input` (as `from`) and of `output` (as
+/// `to`), or the length refusal naming the buffer that is too short.
+fn items<'a>(
+    input: &'a mut [f64],
+    output: &'a mut [f64],
+    from: Representation,
+    to: Representation,
+    count: usize,
+) -> Result<(&'a mut [f64], &'a mut [f64]), i32> {
+    let input = prefix(input, count.saturating_mul(from.stride()), "input")?;
+    let output = prefix(output, count.saturating_mul(to.stride()), "out")?;
+    Ok((input, output))
+}
+
 /// A batch's memory: input numbers, output numbers and one gimbal-lock
 /// byte per item, allocated once, zeroed, and owned by Rust.
 #[wasm_bindgen]
@@ -127,16 +141,8 @@ impl Buffers {
         count: usize,
     ) -> i32 {
         let (from, to) = (rep(from, from_seq), rep(to, to_seq));
-        let (n_in, n_out) = (
-            count.saturating_mul(from.stride()),
-            count.saturating_mul(to.stride()),
-        );
-        let input = match prefix(&mut self.input, n_in, "input") {
-            Ok(i) => i,
-            Err(e) => return e,
-        };
-        let output = match prefix(&mut self.output, n_out, "out") {
-            Ok(o) => o,
+        let (input, output) = match items(&mut self.input, &mut self.output, from, to, count) {
+            Ok(io) => io,
             Err(e) => return e,
         };
         let lock = if self.lock.is_empty() {
@@ -166,12 +172,8 @@ impl Buffers {
         invalid_as_nan: bool,
     ) -> i32 {
         let (from, to) = (rep(from, from_seq), rep(to, to_seq));
-        let input = match prefix(&mut self.input, from.stride(), "input") {
-            Ok(i) => i,
-            Err(e) => return e,
-        };
-        let output = match prefix(&mut self.output, to.stride(), "out") {
-            Ok(o) => o,
+        let (input, output) = match items(&mut self.input, &mut self.output, from, to, 1) {
+            Ok(io) => io,
             Err(e) => return e,
         };
         let opts = options(degrees, scalar_first, orthonormalize, invalid_as_nan);
