@@ -255,10 +255,10 @@ let optionSets = null;
 function optionSet(name) {
   if (optionSets === null) {
     optionSets = new Map();
-    for (const set of raw.option_sets()) {
+    for (const [setName, rows] of /** @type {[string, [string, string, boolean][]][]} */ (raw.option_sets())) {
       /** @type {Map<string, OptionSpec>} */
-      const options = new Map(set.options.map((/** @type {OptionSpec & { key: string }} */ o) => [o.key, o]));
-      optionSets.set(set.name, { name: set.name, keys: [...options.keys()].join(', '), options });
+      const options = new Map(rows.map(([key, type, required]) => [key, { type, required }]));
+      optionSets.set(setName, { name: setName, keys: [...options.keys()].join(', '), options });
     }
   }
   return /** @type {OptionSet} */ (optionSets.get(name));

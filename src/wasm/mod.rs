@@ -28,15 +28,16 @@
 
 pub mod batch;
 pub mod directx;
+mod object;
 pub mod quaternion;
 pub mod rotation;
 pub mod tables;
 
 use std::cell::UnsafeCell;
 
-use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+use self::object::{object, Value};
 use crate::error::Error;
 use crate::euler::EulerSequence;
 use crate::matrix::ORTHONORMALITY_TOLERANCE;
@@ -134,68 +135,52 @@ pub fn out_ptr() -> *const f64 {
     OUT.0.get().cast()
 }
 
-/// A refusal as the façade throws it: the message id and the fields its
-/// template takes (see [`crate::error::MESSAGES`]); the façade fills the
-/// template, as it does for its own messages, so the wasm carries no text
-/// formatting.
-#[derive(Serialize)]
-struct ErrorReport {
-    /// The message id.
-    kind: &'static str,
-    param: &'static str,
-    /// The batch item, or `None` (an f64: serde-wasm-bindgen's u64 path
-    /// links the formatting machinery for its range error).
-    item: Option<f64>,
-    /// A length: the one found and the one expected.
-    len: Option<f64>,
-    expected: Option<f64>,
-    /// Why a sequence was refused.
-    reason: Option<&'static str>,
-    /// A matrix's determinant or orthonormality error, and the tolerance.
-    value: Option<f64>,
-    tolerance: Option<f64>,
-}
-
-/// The last refusal (and forgets it) as `{ kind, param, item, … }`;
-/// `undefined` when there is none.
+/// The last refusal (and forgets it) as `{ kind, param, item, … }`, the
+/// message id in [`crate::error::MESSAGES`] and the fields its template
+/// takes, which the façade fills in as it does for its own messages (so the
+/// wasm carries no text formatting): `item` for a batch item, `len` and
+/// `expected` for a length, `reason` for a sequence, `value` and
+/// `tolerance` for a matrix. `undefined` when there is none.
 #[wasm_bindgen]
 pub fn take_error() -> JsValue {
     // SAFETY: as for `write`.
     let Some(r) = (unsafe { (*LAST_ERROR.0.get()).take() }) else {
         return JsValue::UNDEFINED;
     };
-    let mut report = ErrorReport {
-        kind: r.error.message_id(),
-        param: r.error.param(),
-        item: r.item.map(|i| i as f64),
-        len: None,
-        expected: None,
-        reason: None,
-        value: None,
-        tolerance: None,
-    };
+    let [mut len, mut expected, mut reason, mut value, mut tolerance] = [Value::Absent; 5];
     match r.error {
-        Error::Length { len, expected, .. } => {
-            report.len = Some(len as f64);
-            report.expected = Some(expected as f64);
+        Error::Length {
+            len: l, expected: e, ..
+        } => {
+            len = Value::Number(l as f64);
+            expected = Value::Number(e as f64);
         }
-        Error::InvalidSequence { reason, .. } => report.reason = Some(reason),
+        Error::InvalidSequence { reason: why, .. } => reason = Value::Text(why),
         Error::NotRotation {
             determinant,
             orthonormality_error,
             positive_determinant,
             ..
         } => {
-            report.value = Some(if positive_determinant {
+            value = Value::Number(if positive_determinant {
                 orthonormality_error
             } else {
                 determinant
             });
-            report.tolerance = Some(ORTHONORMALITY_TOLERANCE);
+            tolerance = Value::Number(ORTHONORMALITY_TOLERANCE);
         }
         _ => {}
     }
-    serde_wasm_bindgen::to_value(&report).unwrap_or(JsValue::UNDEFINED)
+    object(&[
+        ("kind", Value::Text(r.error.message_id())),
+        ("param", Value::Text(r.error.param())),
+        ("item", r.item.map_or(Value::Absent, |i| Value::Number(i as f64))),
+        ("len", len),
+        ("expected", expected),
+        ("reason", reason),
+        ("value", value),
+        ("tolerance", tolerance),
+    ])
 }
 
 /// The code of the Euler sequence `text` (see [`EulerSequence::parse`]),

@@ -5,9 +5,9 @@
 //! arguments `x, y, z, w` (and a second rotation as `bx, by, bz, bw`).
 
 use glam::DQuat;
-use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+use super::object::{object, Value};
 use super::{degrees_of, fail, radians, report, sequence, write};
 use crate::{axis_angle, euler, matrix, Rotation};
 
@@ -152,15 +152,6 @@ pub fn approx_eq(x: f64, y: f64, z: f64, w: f64, bx: f64, by: f64, bz: f64, bw: 
     held(x, y, z, w).approx_eq(held(bx, by, bz, bw), tol)
 }
 
-/// [`crate::MatrixAnalysis`] as JavaScript sees it.
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct Analysis {
-    determinant: f64,
-    orthonormality_error: f64,
-    distance: f64,
-}
-
 /// The analysis of a row-major 3×3 matrix as `{ determinant,
 /// orthonormalityError, distance }`, or `null` when the core refused it
 /// (then see [`super::take_error`]).
@@ -178,12 +169,11 @@ pub fn analyze_matrix(
     m8: f64,
 ) -> JsValue {
     match matrix::analyze_matrix([m0, m1, m2, m3, m4, m5, m6, m7, m8]) {
-        Ok(a) => serde_wasm_bindgen::to_value(&Analysis {
-            determinant: a.determinant,
-            orthonormality_error: a.orthonormality_error,
-            distance: a.distance,
-        })
-        .unwrap_or(JsValue::NULL),
+        Ok(a) => object(&[
+            ("determinant", Value::Number(a.determinant)),
+            ("orthonormalityError", Value::Number(a.orthonormality_error)),
+            ("distance", Value::Number(a.distance)),
+        ]),
         Err(e) => {
             fail(e, None);
             JsValue::NULL

@@ -7,7 +7,6 @@
 //! option set), rendered from them at compile time into wasm-bindgen's
 //! generated `.d.ts`.
 
-use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::batch::Representation;
@@ -32,8 +31,7 @@ pub fn representation(code: u32, seq: EulerSequence) -> Option<Representation> {
 }
 
 /// What an option takes.
-#[derive(Clone, Copy, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy)]
 pub enum OptionType {
     Boolean,
     /// One of [`EulerSequence::all`]'s names.
@@ -49,6 +47,18 @@ pub enum OptionType {
 }
 
 impl OptionType {
+    /// Its name in [`option_sets`].
+    fn name(self) -> &'static str {
+        match self {
+            OptionType::Boolean => "boolean",
+            OptionType::Sequence => "sequence",
+            OptionType::Representation => "representation",
+            OptionType::Invalid => "invalid",
+            OptionType::Out => "out",
+            OptionType::GimbalLock => "gimbalLock",
+        }
+    }
+
     /// Its TypeScript type.
     #[allow(dead_code)]
     const fn typescript(self) -> &'static str {
@@ -64,13 +74,11 @@ impl OptionType {
 }
 
 /// One option: its key, type, whether it must be given, and its doc.
-#[derive(Clone, Copy, Serialize)]
+#[derive(Clone, Copy)]
 pub struct Opt {
     pub key: &'static str,
-    #[serde(rename = "type")]
     pub kind: OptionType,
     pub required: bool,
-    #[serde(skip)]
     pub doc: &'static str,
 }
 
@@ -131,10 +139,9 @@ const GIMBAL_LOCK: Opt = opt(
 
 /// A set of options that some functions take, named as its TypeScript
 /// interface.
-#[derive(Clone, Copy, Serialize)]
+#[derive(Clone, Copy)]
 pub struct OptionSet {
     pub name: &'static str,
-    #[serde(skip)]
     pub doc: &'static str,
     pub options: &'static [Opt],
 }
@@ -226,10 +233,23 @@ pub fn representations() -> JsValue {
     serde_wasm_bindgen::to_value(&rows).unwrap_or(JsValue::UNDEFINED)
 }
 
-/// Every option set: `{ name, options: [{ key, type, required }] }`.
+/// Every option set as `[name, [[key, type, required], …]]`.
 #[wasm_bindgen]
 pub fn option_sets() -> JsValue {
-    serde_wasm_bindgen::to_value(OPTION_SETS).unwrap_or(JsValue::UNDEFINED)
+    type Row = (&'static str, Vec<(&'static str, &'static str, bool)>);
+    let rows: Vec<Row> = OPTION_SETS
+        .iter()
+        .map(|set| {
+            (
+                set.name,
+                set.options
+                    .iter()
+                    .map(|o| (o.key, o.kind.name(), o.required))
+                    .collect(),
+            )
+        })
+        .collect();
+    serde_wasm_bindgen::to_value(&rows).unwrap_or(JsValue::UNDEFINED)
 }
 
 // The rendering below runs at compile time, inside the expression that
