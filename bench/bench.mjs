@@ -339,6 +339,18 @@ const goals = [
   ['batch matrix → quaternion ≥ 1.5× three.js', ratio(mops('m2q', 'batch'), mops('m2q', 'three')), 1.5, ratio(mops('m2q', 'convert'), mops('m2q', 'three'))],
   ['single-call quaternion → Euler ≥ 1× three.js (the faster of Rotation objects and Batch(1).runOne)', ratio(Math.max(mops('q2e', 'single') ?? 0, mops('q2e', 'objects') ?? 0) || undefined, mops('q2e', 'three')), 1, undefined],
 ].map(([goal, r, need, conv]) => [goal, fr(r), conv === undefined ? '—' : fr(conv), r === undefined ? '?' : r >= need ? 'met' : 'not met']);
+// Issue #10: the paths users write — a new Rotation per item, and convert()
+// returning a new array — against the peers' reused-object paths.
+const userGoals = [
+  ['Rotation per item: fromQuaternion(q).toEuler(ZYX) ≥ 1× three.js', ratio(mops('q2e', 'objects'), mops('q2e', 'three')), 1],
+  ['Rotation per item: fromEuler(ZYX, e).toQuaternion() ≥ 1× three.js', ratio(mops('e2q', 'objects'), mops('e2q', 'three')), 1],
+  ['Rotation per item: fromQuaternion(q).toMatrix(out) ≥ 0.5× three.js', ratio(mops('q2m', 'objects'), mops('q2m', 'three')), 0.5],
+  ['Rotation per item: fromMatrix(m).toQuaternion() ≥ 0.5× three.js', ratio(mops('m2q', 'objects'), mops('m2q', 'three')), 0.5],
+  ['convert() new array: quaternion → ZYX ≥ 2× plain JS', ratio(mops('q2e', 'convertAlloc'), mops('q2e', 'plain')), 2],
+  ['convert() new array: ZYX → quaternion ≥ 2× plain JS', ratio(mops('e2q', 'convertAlloc'), mops('e2q', 'plain')), 2],
+  ['convert() new array: quaternion → matrix ≥ 1× three.js', ratio(mops('q2m', 'convertAlloc'), mops('q2m', 'three')), 1],
+].map(([goal, r, need]) => [goal, fr(r), '—', r === undefined ? '?' : r >= need ? 'met' : 'not met']);
+goals.push(...userGoals);
 {
   const outsideMax = Math.max(rtBatch.random?.max ?? NaN, rtBatch.outside?.max ?? NaN);
   const coreMax = Math.max(rtCore.random?.max ?? NaN, rtCore.outside?.max ?? NaN);
