@@ -138,8 +138,20 @@ function ok(status, prefix) {
 }
 
 /**
- * Runs `read`, turning what the engine or a getter throws while reading
- * `param` (a revoked Proxy, a detached buffer) into a TypeError naming it.
+ * The error to throw for `e`, thrown while reading `param`: rotkit's own
+ * errors as they are; what the engine or a getter threw (a revoked Proxy, a
+ * detached buffer) as a TypeError naming `param`, with `e` as its cause.
+ * @param {unknown} e @param {string} param
+ */
+function unreadable(e, param) {
+  if (ours.has(/** @type {object} */ (e))) return e;
+  const error = raise('unreadable', { param, reason: e instanceof Error ? e.message : String(e) });
+  error.cause = e;
+  return error;
+}
+
+/**
+ * Runs `read`, turning what it throws into `unreadable`'s error.
  * @template T
  * @param {string} param
  * @param {() => T} read
@@ -149,10 +161,7 @@ function reading(param, read) {
   try {
     return read();
   } catch (e) {
-    if (ours.has(/** @type {object} */ (e))) throw e;
-    const error = raise('unreadable', { param, reason: e instanceof Error ? e.message : String(e) });
-    error.cause = e;
-    throw error;
+    throw unreadable(e, param);
   }
 }
 
@@ -174,19 +183,26 @@ function number(x, param) {
 }
 
 /**
- * The `n` numbers of the array or typed array `v`, each read once.
+ * The `n` numbers of the array or typed array `v`, each read once (by
+ * index: no iterator a page could have replaced).
  * @param {unknown} v @param {number} n @param {string} param
  * @returns {number[]}
  */
 function numbers(v, n, param) {
-  return reading(param, () => {
+  try {
     const len = listLength(v, n, param);
     if (len !== n) throw raise('count', { param, n, got: len });
     const a = /** @type {ArrayLike<unknown>} */ (v);
     const out = new Array(n);
-    for (let i = 0; i < n; i++) out[i] = number(a[i], `${param}[${i}]`);
+    for (let i = 0; i < n; i++) {
+      const x = a[i];
+      if (typeof x !== 'number') throw raise('number', { param: `${param}[${i}]`, got: typeName(x) });
+      out[i] = x;
+    }
     return out;
-  });
+  } catch (e) {
+    throw unreadable(e, param);
+  }
 }
 
 /**
@@ -538,7 +554,8 @@ export class Rotation {
    */
   static fromQuaternion(q, opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'QuaternionOptions');
-    const [a, b, c, d] = numbers(q, 4, 'q');
+    const qN = numbers(q, 4, 'q');
+    const a = qN[0], b = qN[1], c = qN[2], d = qN[3];
     const area = outArea();
     ok(raw.from_quaternion(a, b, c, d, o.scalarFirst === true));
     return Rotation.#result(area);
@@ -564,7 +581,8 @@ export class Rotation {
   static fromEuler(seq, angles, opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'AngleOptions');
     const code = sequence(seq, 'seq');
-    const [a, b, c] = numbers(angles, 3, 'angles');
+    const anglesN = numbers(angles, 3, 'angles');
+    const a = anglesN[0], b = anglesN[1], c = anglesN[2];
     const area = outArea();
     ok(raw.from_euler(code, a, b, c, o.degrees === true));
     return Rotation.#result(area);
@@ -610,7 +628,8 @@ export class Rotation {
    */
   static fromAxisAngle(axis, angle, opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'AngleOptions');
-    const [x, y, z] = numbers(axis, 3, 'axis');
+    const axisN = numbers(axis, 3, 'axis');
+    const x = axisN[0], y = axisN[1], z = axisN[2];
     const t = number(angle, 'angle');
     const area = outArea();
     ok(raw.from_axis_angle(x, y, z, t, o.degrees === true));
@@ -632,7 +651,8 @@ export class Rotation {
    */
   static fromRotationVector(v, opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'AngleOptions');
-    const [x, y, z] = numbers(v, 3, 'v');
+    const vN = numbers(v, 3, 'v');
+    const x = vN[0], y = vN[1], z = vN[2];
     const area = outArea();
     ok(raw.from_rotation_vector(x, y, z, o.degrees === true));
     return Rotation.#result(area);
@@ -767,7 +787,8 @@ export class Rotation {
    */
   apply(v) {
     const a = Rotation.#live(this, 'this');
-    const [x, y, z] = numbers(v, 3, 'v');
+    const vN = numbers(v, 3, 'v');
+    const x = vN[0], y = vN[1], z = vN[2];
     const area = outArea();
     ok(raw.apply(a.#x, a.#y, a.#z, a.#w, x, y, z));
     return [area[0], area[1], area[2]];
@@ -1159,8 +1180,10 @@ export class directx {
    * @returns {Quaternion4}
    */
   static quaternionMultiply(q1, q2) {
-    const [a, b, c, d] = numbers(q1, 4, 'q1');
-    const [e, f, g, h] = numbers(q2, 4, 'q2');
+    const q1N = numbers(q1, 4, 'q1');
+    const a = q1N[0], b = q1N[1], c = q1N[2], d = q1N[3];
+    const q2N = numbers(q2, 4, 'q2');
+    const e = q2N[0], f = q2N[1], g = q2N[2], h = q2N[3];
     outArea();
     return /** @type {Quaternion4} */ (result(raw.dx_quaternion_multiply(a, b, c, d, e, f, g, h), 4));
   }
@@ -1194,7 +1217,8 @@ export class directx {
    * @returns {Matrix16}
    */
   static matrixRotationQuaternion(q) {
-    const [a, b, c, d] = numbers(q, 4, 'q');
+    const qN = numbers(q, 4, 'q');
+    const a = qN[0], b = qN[1], c = qN[2], d = qN[3];
     outArea();
     return /** @type {Matrix16} */ (result(raw.dx_matrix_rotation_quaternion(a, b, c, d), 16));
   }
@@ -1230,7 +1254,8 @@ export class directx {
    * @returns {{ axis: Vector3, angle: number }}
    */
   static quaternionToAxisAngle(q) {
-    const [a, b, c, d] = numbers(q, 4, 'q');
+    const qN = numbers(q, 4, 'q');
+    const a = qN[0], b = qN[1], c = qN[2], d = qN[3];
     outArea();
     const [x, y, z, angle] = result(raw.dx_quaternion_to_axis_angle(a, b, c, d), 4);
     return { axis: [x, y, z], angle };
@@ -1242,7 +1267,8 @@ export class directx {
    * @returns {Matrix16}
    */
   static matrixRotationAxis(axis, angle) {
-    const [x, y, z] = numbers(axis, 3, 'axis');
+    const axisN = numbers(axis, 3, 'axis');
+    const x = axisN[0], y = axisN[1], z = axisN[2];
     const t = number(angle, 'angle');
     outArea();
     return /** @type {Matrix16} */ (result(raw.dx_matrix_rotation_axis(x, y, z, t), 16));
