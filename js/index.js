@@ -183,8 +183,22 @@ function number(x, param) {
 }
 
 /**
- * The `n` numbers of the array or typed array `v`, each read once (by
- * index: no iterator a page could have replaced).
+ * Reads the first `n` numbers of the list `a` (whose length the caller
+ * checked) into `out` from `at`, each once and by index (no iterator a page
+ * could have replaced).
+ * @param {ArrayLike<unknown>} a @param {number} n @param {string} param @param {number[]} out @param {number} at
+ */
+function readInto(a, n, param, out, at) {
+  for (let i = 0; i < n; i++) {
+    const x = a[i];
+    if (typeof x !== 'number') throw raise('number', { param: `${param}[${i}]`, got: typeName(x) });
+    out[at + i] = x;
+  }
+}
+
+/**
+ * The `n` numbers of the array or typed array `v`, its length and each
+ * element read once.
  * @param {unknown} v @param {number} n @param {string} param
  * @returns {number[]}
  */
@@ -192,13 +206,8 @@ function numbers(v, n, param) {
   try {
     const len = listLength(v, n, param);
     if (len !== n) throw raise('count', { param, n, got: len });
-    const a = /** @type {ArrayLike<unknown>} */ (v);
     const out = new Array(n);
-    for (let i = 0; i < n; i++) {
-      const x = a[i];
-      if (typeof x !== 'number') throw raise('number', { param: `${param}[${i}]`, got: typeName(x) });
-      out[i] = x;
-    }
+    readInto(/** @type {ArrayLike<unknown>} */ (v), n, param, out, 0);
     return out;
   } catch (e) {
     throw unreadable(e, param);
@@ -206,25 +215,34 @@ function numbers(v, n, param) {
 }
 
 /**
- * A 3×3 matrix, 9 numbers row-major or 3 rows of 3, read once.
+ * A 3×3 matrix, 9 numbers row-major or 3 rows of 3, every length and
+ * element read once.
  * @param {unknown} m @param {string} param
  * @returns {number[]}
  */
 function matrix(m, param) {
-  return reading(param, () => {
+  try {
     const len = listLength(m, 9, param);
-    if (len === 9) return numbers(m, 9, param);
-    const rows = /** @type {ArrayLike<unknown>} */ (m);
+    const out = new Array(9);
+    if (len === 9) {
+      readInto(/** @type {ArrayLike<unknown>} */ (m), 9, param, out, 0);
+      return out;
+    }
     if (len === 3 && Array.isArray(m)) {
-      const r0 = rows[0];
-      const r1 = rows[1];
-      const r2 = rows[2];
-      if ([r0, r1, r2].every((r) => Array.isArray(r) || typedKind(r) !== undefined)) {
-        return [...numbers(r0, 3, `${param}[0]`), ...numbers(r1, 3, `${param}[1]`), ...numbers(r2, 3, `${param}[2]`)];
+      for (let r = 0; r < 3; r++) {
+        const row = m[r];
+        if (!Array.isArray(row) && typedKind(row) === undefined) throw raise('matrix', { param, got: `a row that is ${typeName(row)}` });
+        const name = `${param}[${r}]`;
+        const rowLen = listLength(row, 3, name);
+        if (rowLen !== 3) throw raise('count', { param: name, n: 3, got: rowLen });
+        readInto(row, 3, name, out, 3 * r);
       }
+      return out;
     }
     throw raise('matrix', { param, got: `${len} items` });
-  });
+  } catch (e) {
+    throw unreadable(e, param);
+  }
 }
 
 /**
