@@ -72,9 +72,21 @@ for (const [dir, target] of [[web, 'web'], [node, 'node']]) {
     writeFileSync(join(out, target, to), disposable + readFileSync(from, 'utf8'));
   }
 }
-writeFileSync(join(out, 'web', 'package.json'), JSON.stringify({ type: 'module' }, null, 2) + '\n');
+// web/ is an ES module scope. Its main and types are for resolvers that do
+// not read the exports map (TypeScript's node10 resolution, older bundlers),
+// so that `rotkit/web` reaches the web build and its declarations there too.
+writeFileSync(join(out, 'web', 'package.json'), JSON.stringify({ type: 'module', main: './rotkit.js', types: './rotkit.d.ts' }, null, 2) + '\n');
 for (const file of ['README.md', 'CHANGELOG.md', 'LICENSE-MIT', 'LICENSE-APACHE']) copyFileSync(join(root, file), join(out, file));
 
+// The exports map. The package root (and everything outside web/) is
+// CommonJS, said outright ("type": "commonjs") rather than left for Node to
+// detect. `rotkit/web` is the web build for whoever imports it; a CommonJS
+// require() in Node gets the Node build instead, the same module and
+// instance as require('rotkit'): the web build is an ES module (Node before
+// 20.19 cannot require() it at all) whose init() fetches the wasm, which
+// Node's fetch cannot do from a file: URL. The .wasm
+// subpaths are assets (for require.resolve, `?url` imports, copying), not
+// modules.
 const pkg = {
   name: meta.name,
   version: meta.version,
@@ -84,6 +96,7 @@ const pkg = {
   homepage: meta.homepage,
   bugs: meta.bugs,
   keywords: meta.keywords,
+  type: 'commonjs',
   main: './node/rotkit.cjs',
   module: './web/rotkit.js',
   types: './node/rotkit.d.ts',
@@ -96,7 +109,14 @@ const pkg = {
       types: './web/rotkit.d.ts',
       default: './web/rotkit.js',
     },
-    './web': { types: './web/rotkit.d.ts', default: './web/rotkit.js' },
+    './web': {
+      node: {
+        require: { types: './node/rotkit.d.ts', default: './node/rotkit.cjs' },
+        import: { types: './web/rotkit.d.ts', default: './web/rotkit.js' },
+      },
+      types: './web/rotkit.d.ts',
+      default: './web/rotkit.js',
+    },
     './rotkit_bg.wasm': './web/rotkit_bg.wasm',
     './web/rotkit_bg.wasm': './web/rotkit_bg.wasm',
     './package.json': './package.json',

@@ -2,7 +2,8 @@
 # Every test rotkit has, in the order a failure is cheapest to find: the pure
 # Rust core natively (and its docs), the wasm exports inside wasm, the built
 # package from Node, the packed package in fresh projects (Node, TypeScript,
-# Vite, plain HTML), then the calculator page in headless Chromium.
+# Vite, webpack, esbuild, a module worker, vitest, plain HTML; attw and publint),
+# then the calculator page in headless Chromium.
 # Run it as `npm test`, which bootstraps first and puts wasm-opt on PATH.
 set -euo pipefail
 cd "$(dirname "$0")/.."

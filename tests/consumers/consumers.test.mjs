@@ -1,8 +1,12 @@
 // The npm package as its users get it: `npm pack` the built pkg/, install the
 // tarball into fresh projects and convert a rotation from each environment
-// the exports map serves — Node CommonJS, Node ES module, TypeScript (strict,
-// both Node and bundler resolution), a Vite app in Chromium and a plain HTML
-// page importing the browser module.
+// the exports map serves — Node CommonJS, Node ES module, `rotkit/web` from
+// Node, TypeScript (strict, both Node and bundler resolution), vitest, apps
+// bundled by Vite, webpack and esbuild in Chromium, a plain HTML page and a
+// module worker importing the browser module — and lint the tarball with
+// arethetypeswrong and publint. The tools are the root project's
+// devDependencies, run from its node_modules: nothing but the tarball is
+// installed into a test project.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -93,6 +97,18 @@ test('Node ES module: import init, { Rotation } from "rotkit"; init() is optiona
   assert.equal(run(process.execPath, ['index.mjs'], dir).trim(), EXPECTED);
 });
 
+// `rotkit/web` names the browser module; a CommonJS require() in Node gets
+// the Node build instead, the very module require('rotkit') gets (the
+// browser module is an ES module whose init() fetches its wasm).
+test('rotkit/web in Node: import gets the browser module, require gets the Node build', () => {
+  const dir = project('web-subpath', {
+    'index.cjs': `const web = require('rotkit/web');\nif (web !== require('rotkit')) throw new Error('require("rotkit/web") is not the Node build');\n` +
+      `import('rotkit/web').then((m) => {\n  if (m.Rotation === web.Rotation || typeof m.initSync !== 'function') throw new Error('import("rotkit/web") is not the browser module');\n` +
+      `  m.initSync(require('fs').readFileSync(require.resolve('rotkit/web/rotkit_bg.wasm')));\n  const { Rotation } = m;\n  console.log(${CONVERT});\n});\n`,
+  });
+  assert.equal(run(process.execPath, ['index.cjs'], dir).trim(), EXPECTED);
+});
+
 test('TypeScript: the declarations type-check a strict consumer (Node and bundler resolution)', () => {
   const typed = `
 const r: Rotation = Rotation.fromEuler('ZYX', [45, 90, 0], { degrees: true });
@@ -173,4 +189,66 @@ test('plain HTML: a page imports the browser module directly', async () => {
     'main.js': `import init, { Rotation } from './node_modules/rotkit/web/rotkit.js';\nawait init();\ndocument.querySelector('#out').textContent = ${CONVERT};\n`,
   });
   assert.equal(await pageResult(dir), EXPECTED);
+});
+
+// webpack 5 with no configuration at all (src/index.js → dist/main.js, a
+// classic script): it turns the web build's `new URL('rotkit_bg.wasm',
+// import.meta.url)` into an emitted asset and its top-level await into an
+// async module.
+test('webpack 5: an app that imports "rotkit" bundles (production, no config) and converts in Chromium', async () => {
+  const dir = project('webpack', {
+    'src/index.js': `import init, { Rotation } from 'rotkit';\nawait init();\ndocument.querySelector('#out').textContent = ${CONVERT};\n`,
+  });
+  const log = run(process.execPath, [path.join(ROOT, 'node_modules', 'webpack-cli', 'bin', 'cli.js'), '--mode', 'production', '--no-color'], dir);
+  assert.doesNotMatch(log, /WARNING|ERROR/, log);
+  const emitted = fs.readdirSync(path.join(dir, 'dist'));
+  assert.ok(emitted.some((f) => f.endsWith('.wasm')), `webpack emits the wasm: ${emitted}`);
+  fs.writeFileSync(path.join(dir, 'dist', 'index.html'), PAGE.replace('<script type="module" src="./main.js">', '<script defer src="./main.js">'));
+  assert.equal(await pageResult(path.join(dir, 'dist')), EXPECTED);
+});
+
+// esbuild leaves `new URL('rotkit_bg.wasm', import.meta.url)` alone: the
+// README's one line copies the wasm next to the bundle.
+test('esbuild: an app bundled with --bundle --format=esm, plus the README\'s copy of the wasm, converts in Chromium', async () => {
+  const dir = project('esbuild', {
+    'index.js': `import init, { Rotation } from 'rotkit';\nawait init();\ndocument.querySelector('#out').textContent = ${CONVERT};\n`,
+  });
+  run(bin('esbuild'), ['index.js', '--bundle', '--format=esm', '--outfile=dist/main.js', '--log-level=warning'], dir);
+  run('cp', ['node_modules/rotkit/web/rotkit_bg.wasm', 'dist/'], dir);
+  fs.writeFileSync(path.join(dir, 'dist', 'index.html'), PAGE);
+  assert.equal(await pageResult(path.join(dir, 'dist')), EXPECTED);
+});
+
+test('module worker: a worker imports the browser module, awaits init() and posts the conversion back', async () => {
+  const dir = project('worker', {
+    'index.html': PAGE,
+    'main.js': `const out = document.querySelector('#out');\n` +
+      `const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });\n` +
+      `worker.onmessage = (e) => { out.textContent = e.data; };\n` +
+      `worker.onerror = (e) => { out.textContent = 'worker error: ' + e.message; };\n`,
+    'worker.js': `import init, { Rotation } from './node_modules/rotkit/web/rotkit.js';\n` +
+      `try {\n  await init();\n  postMessage(${CONVERT});\n} catch (e) {\n  postMessage('worker error: ' + e);\n}\n`,
+  });
+  assert.equal(await pageResult(dir), EXPECTED);
+});
+
+test('vitest (Node environment): a test file imports "rotkit", awaits init() and passes', () => {
+  const dir = project('vitest', {
+    'rotkit.test.mjs': `import { test, expect } from 'vitest';\nimport init, { Rotation } from 'rotkit';\n\n` +
+      `test('the seed check', async () => {\n  await init();\n` +
+      `  expect(Rotation.fromEuler('ZYX', [45, 90, 0], { degrees: true }).toQuaternion({ scalarFirst: true }).map((c) => +c.toFixed(4))).toEqual([0.6533, -0.2706, 0.6533, 0.2706]);\n});\n`,
+  });
+  const log = run(process.execPath, [path.join(ROOT, 'node_modules', 'vitest', 'vitest.mjs'), 'run', '--environment', 'node'], dir).replace(/\x1b\[[\d;]*m/g, '');
+  assert.match(log, /Tests\s+1 passed \(1\)/, log);
+});
+
+// The .wasm subpaths are assets (for require.resolve, bundlers' `?url`
+// imports, copying), which arethetypeswrong can only report as modules that
+// fail to resolve: it checks every other entry point of the exports map.
+test('arethetypeswrong and publint find no problems in the tarball', () => {
+  const attw = run(bin('attw'), [tarball, '--exclude-entrypoints', './rotkit_bg.wasm', './web/rotkit_bg.wasm', '--format', 'table-flipped', '--no-color', '--no-emoji'], work);
+  assert.match(attw, /No problems found/, attw);
+  for (const subpath of ['"rotkit"', '"rotkit/web"']) assert.match(attw, new RegExp(subpath), attw);
+  const publint = run(bin('publint'), ['run', tarball], work);
+  assert.match(publint, /All good!/, publint);
 });
