@@ -60,6 +60,22 @@ function typeName(v) {
 /** Errors of rotkit's own making, which the readers pass on unchanged. */
 const ours = new WeakSet();
 
+/**
+ * The core's tables (src/wasm/tables.rs), parsed once.
+ * @typedef {{ representations: [string, number][], optionSets: [string, [string, string, boolean][]][],
+ *   messages: [string, string, string][] }} Tables
+ * @type {Tables | null}
+ */
+let coreTables = null;
+
+function tables() {
+  if (coreTables === null) {
+    outArea();
+    coreTables = /** @type {Tables} */ (JSON.parse(raw.tables()));
+  }
+  return coreTables;
+}
+
 /** @type {Map<string, [string, string]> | null} */
 let messageTable = null;
 
@@ -71,8 +87,7 @@ let messageTable = null;
  */
 function raise(id, fields) {
   if (messageTable === null) {
-    outArea();
-    messageTable = new Map(raw.messages().map((/** @type {[string, string, string]} */ [k, c, t]) => [k, [c, t]]));
+    messageTable = new Map(tables().messages.map(([k, c, t]) => [k, [c, t]]));
   }
   const [cls, template] = messageTable.get(id) ?? ['TypeError', id];
   const message = template.replace(/\{([A-Za-z0-9]+)\}/g, (_, name) =>
@@ -289,7 +304,7 @@ let optionSets = null;
 function optionSet(name) {
   if (optionSets === null) {
     optionSets = new Map();
-    for (const [setName, rows] of /** @type {[string, [string, string, boolean][]][]} */ (raw.option_sets())) {
+    for (const [setName, rows] of tables().optionSets) {
       /** @type {Map<string, OptionSpec>} */
       const options = new Map(rows.map(([key, type, required]) => [key, { type, required }]));
       optionSets.set(setName, { name: setName, keys: [...options.keys()].join(', '), options });
@@ -306,7 +321,7 @@ let strides = [];
 /** The representation names and their numbers per item. */
 function representations() {
   if (representationNames === null) {
-    const rows = /** @type {[string, number][]} */ (raw.representations());
+    const rows = tables().representations;
     representationNames = rows.map((r) => r[0]);
     strides = rows.map((r) => r[1]);
   }

@@ -60,7 +60,7 @@ pub enum Representation {
 
 impl Representation {
     /// Numbers per item.
-    pub fn stride(self) -> usize {
+    pub const fn stride(self) -> usize {
         match self {
             Representation::Quaternion | Representation::AxisAngle => 4,
             Representation::Euler(_) | Representation::RotationVector => 3,

@@ -167,7 +167,7 @@ pub enum ErrorClass {
 
 impl ErrorClass {
     /// The class's JavaScript name.
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             ErrorClass::TypeError => "TypeError",
             ErrorClass::RangeError => "RangeError",

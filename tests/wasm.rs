@@ -1075,3 +1075,42 @@ fn huge_buffers_are_refused_not_aborted() {
     assert_eq!(empty.convert(0, 0, 2, 0, false, false, false, false, 0), 0);
     assert_eq!(empty.input().length(), 0);
 }
+
+/// The tables' JSON, rendered at compile time, is valid JSON and holds the
+/// Rust tables, entry for entry.
+#[test]
+fn tables_json_holds_the_rust_tables() {
+    use rotkit::error::MESSAGES;
+    use rotkit::wasm::tables::{tables, OPTION_SETS};
+    let text = tables().as_string().expect("tables() is a string");
+    let parsed = js_sys::JSON::parse(&text).expect("valid JSON");
+    let at = |a: &JsValue, i: u32| Reflect::get_u32(a, i).unwrap();
+    let reps = field(&parsed, "representations");
+    let seq: EulerSequence = "XYZ".parse().unwrap();
+    for (i, name) in REPRESENTATIONS.iter().enumerate() {
+        let row = at(&reps, i as u32);
+        assert_eq!(at(&row, 0).as_string().as_deref(), Some(*name));
+        let stride = rotkit::wasm::tables::representation(i as u32, seq)
+            .unwrap()
+            .stride();
+        assert_eq!(at(&row, 1).as_f64(), Some(stride as f64));
+    }
+    let sets = field(&parsed, "optionSets");
+    for (i, set) in OPTION_SETS.iter().enumerate() {
+        let row = at(&sets, i as u32);
+        assert_eq!(at(&row, 0).as_string().as_deref(), Some(set.name));
+        for (k, opt) in set.options.iter().enumerate() {
+            let o = at(&at(&row, 1), k as u32);
+            assert_eq!(at(&o, 0).as_string().as_deref(), Some(opt.key));
+            assert_eq!(at(&o, 2).as_bool(), Some(opt.required));
+        }
+    }
+    let messages = field(&parsed, "messages");
+    assert_eq!(js_sys::Array::from(&messages).length() as usize, MESSAGES.len());
+    for (i, m) in MESSAGES.iter().enumerate() {
+        let row = at(&messages, i as u32);
+        assert_eq!(at(&row, 0).as_string().as_deref(), Some(m.id));
+        assert_eq!(at(&row, 1).as_string().as_deref(), Some(m.class.name()));
+        assert_eq!(at(&row, 2).as_string().as_deref(), Some(m.template));
+    }
+}

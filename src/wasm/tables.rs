@@ -1,11 +1,14 @@
 //! The binding's tables, defined once here (or in the core) and exported:
 //! the Euler sequences, the batch representations, the option sets of
-//! every function that takes options, and the messages. The façade reads
-//! them at run time ([`messages`], [`sequence_names`], [`representations`],
-//! [`option_sets`]); the TypeScript declarations get the same tables as
-//! types (`EulerSequenceName`, `RepresentationName`, one interface per
-//! option set), rendered from them at compile time into wasm-bindgen's
-//! generated `.d.ts`.
+//! every function that takes options, and the messages. Both forms are
+//! rendered from them at compile time: the JSON the façade reads once at
+//! run time ([`tables`]), and the TypeScript declarations
+//! (`EulerSequenceName`, `RepresentationName`, one interface per option
+//! set) in wasm-bindgen's generated `.d.ts`.
+//!
+//! Why rendered at compile time rather than serialized at run time with
+//! serde-wasm-bindgen: the serializers for these nested tables were 5.4 KB
+//! of wasm code, the rendered JSON is 3 KB of data that gzip halves.
 
 use wasm_bindgen::prelude::*;
 
@@ -19,15 +22,15 @@ pub const REPRESENTATIONS: [&str; 5] = ["quaternion", "euler", "matrix", "axisAn
 
 /// The representation with code `code` (its place in [`REPRESENTATIONS`]),
 /// Euler angles in sequence `seq`.
-pub fn representation(code: u32, seq: EulerSequence) -> Option<Representation> {
-    Some(match code {
-        0 => Representation::Quaternion,
-        1 => Representation::Euler(seq),
-        2 => Representation::Matrix,
-        3 => Representation::AxisAngle,
-        4 => Representation::RotationVector,
-        _ => return None,
-    })
+pub const fn representation(code: u32, seq: EulerSequence) -> Option<Representation> {
+    match code {
+        0 => Some(Representation::Quaternion),
+        1 => Some(Representation::Euler(seq)),
+        2 => Some(Representation::Matrix),
+        3 => Some(Representation::AxisAngle),
+        4 => Some(Representation::RotationVector),
+        _ => None,
+    }
 }
 
 /// What an option takes.
@@ -47,8 +50,8 @@ pub enum OptionType {
 }
 
 impl OptionType {
-    /// Its name in [`option_sets`].
-    fn name(self) -> &'static str {
+    /// Its name in [`tables`].
+    const fn name(self) -> &'static str {
         match self {
             OptionType::Boolean => "boolean",
             OptionType::Sequence => "sequence",
@@ -202,63 +205,21 @@ pub const OPTION_SETS: &[OptionSet] = &[
     },
 ];
 
-/// Every message as `[id, class, template]` (see
-/// [`crate::error::MESSAGES`]).
+/// The tables as JSON, read once by the façade:
+/// `{ "representations": [[name, numbers per item], …], "optionSets":
+/// [[name, [[key, type, required], …]], …], "messages": [[id, class,
+/// template], …] }`, representations in the order of their codes.
 #[wasm_bindgen]
-pub fn messages() -> JsValue {
-    let rows: Vec<(&str, &str, &str)> = MESSAGES
-        .iter()
-        .map(|m| (m.id, m.class.name(), m.template))
-        .collect();
-    serde_wasm_bindgen::to_value(&rows).unwrap_or(JsValue::UNDEFINED)
+pub fn tables() -> JsValue {
+    JsValue::from_str(TABLES)
 }
 
-/// The 24 Euler sequences' names, in the order of their codes.
-#[wasm_bindgen]
-pub fn sequence_names() -> JsValue {
-    let names: Vec<String> = EulerSequence::all().map(EulerSequence::name).collect();
-    serde_wasm_bindgen::to_value(&names).unwrap_or(JsValue::UNDEFINED)
-}
-
-/// The batch representations as `[name, numbers per item]`, in the order
-/// of their codes.
-#[wasm_bindgen]
-pub fn representations() -> JsValue {
-    let seq = EulerSequence::from_valid_axes([0, 1, 2], true);
-    let rows: Vec<(&str, u32)> = REPRESENTATIONS
-        .iter()
-        .zip(0..)
-        .filter_map(|(name, code)| Some((*name, representation(code, seq)?.stride() as u32)))
-        .collect();
-    serde_wasm_bindgen::to_value(&rows).unwrap_or(JsValue::UNDEFINED)
-}
-
-/// Every option set as `[name, [[key, type, required], …]]`.
-#[wasm_bindgen]
-pub fn option_sets() -> JsValue {
-    type Row = (&'static str, Vec<(&'static str, &'static str, bool)>);
-    let rows: Vec<Row> = OPTION_SETS
-        .iter()
-        .map(|set| {
-            (
-                set.name,
-                set.options
-                    .iter()
-                    .map(|o| (o.key, o.kind.name(), o.required))
-                    .collect(),
-            )
-        })
-        .collect();
-    serde_wasm_bindgen::to_value(&rows).unwrap_or(JsValue::UNDEFINED)
-}
-
-// The rendering below runs at compile time, inside the expression that
-// wasm-bindgen's `typescript_custom_section` stores; rustc's dead-code lint
-// does not see that use.
+// The rendering below runs at compile time (the TypeScript inside the
+// expression that wasm-bindgen's `typescript_custom_section` stores, whose
+// use rustc's dead-code lint does not see).
 
 /// Writes `s` at `at` (when `out` is long enough: counting passes an empty
 /// one); returns the position after it.
-#[allow(dead_code)]
 const fn put(out: &mut [u8], at: usize, s: &str) -> usize {
     let b = s.as_bytes();
     let mut i = 0;
@@ -271,23 +232,104 @@ const fn put(out: &mut [u8], at: usize, s: &str) -> usize {
     at + b.len()
 }
 
+/// Writes `s` as a JSON string (quoted, `"` and `\\` escaped).
+const fn put_json(out: &mut [u8], at: usize, s: &str) -> usize {
+    let b = s.as_bytes();
+    let mut at = put(out, at, "\"");
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] == b'"' || b[i] == b'\\' {
+            at = put(out, at, "\\");
+        }
+        if at < out.len() {
+            out[at] = b[i];
+        }
+        at += 1;
+        i += 1;
+    }
+    put(out, at, "\"")
+}
+
+/// Writes the sequence with code `i`'s name (its letters).
+const fn put_sequence(out: &mut [u8], mut at: usize, i: usize) -> usize {
+    let axes = AXIS_PATTERNS[i % AXIS_PATTERNS.len()];
+    let letters: &[u8; 3] = if i < AXIS_PATTERNS.len() { b"XYZ" } else { b"xyz" };
+    let mut k = 0;
+    while k < 3 {
+        if at < out.len() {
+            out[at] = letters[axes[k]];
+        }
+        at += 1;
+        k += 1;
+    }
+    at
+}
+
+/// The tables as JSON (see [`tables`]); returns their length in bytes.
+const fn render_json(out: &mut [u8]) -> usize {
+    let mut at = put(out, 0, "{\"representations\":[");
+    let seq = EulerSequence::from_valid_axes([0, 1, 2], true);
+    let mut r = 0;
+    while r < REPRESENTATIONS.len() {
+        at = put(out, at, if r == 0 { "[" } else { ",[" });
+        at = put_json(out, at, REPRESENTATIONS[r]);
+        at = put(out, at, ",");
+        let stride = match representation(r as u32, seq) {
+            Some(rep) => rep.stride(),
+            None => 0,
+        };
+        at = put(
+            out,
+            at,
+            ["0", "1", "2", "3", "4", "5", "6", "7", "8", "9"][stride % 10],
+        );
+        at = put(out, at, "]");
+        r += 1;
+    }
+    at = put(out, at, "],\"optionSets\":[");
+    let mut s = 0;
+    while s < OPTION_SETS.len() {
+        let set = OPTION_SETS[s];
+        at = put(out, at, if s == 0 { "[" } else { ",[" });
+        at = put_json(out, at, set.name);
+        at = put(out, at, ",[");
+        let mut o = 0;
+        while o < set.options.len() {
+            let opt = set.options[o];
+            at = put(out, at, if o == 0 { "[" } else { ",[" });
+            at = put_json(out, at, opt.key);
+            at = put(out, at, ",");
+            at = put_json(out, at, opt.kind.name());
+            at = put(out, at, if opt.required { ",true]" } else { ",false]" });
+            o += 1;
+        }
+        at = put(out, at, "]]");
+        s += 1;
+    }
+    at = put(out, at, "],\"messages\":[");
+    let mut m = 0;
+    while m < MESSAGES.len() {
+        let msg = MESSAGES[m];
+        at = put(out, at, if m == 0 { "[" } else { ",[" });
+        at = put_json(out, at, msg.id);
+        at = put(out, at, ",");
+        at = put_json(out, at, msg.class.name());
+        at = put(out, at, ",");
+        at = put_json(out, at, msg.template);
+        at = put(out, at, "]");
+        m += 1;
+    }
+    put(out, at, "]}")
+}
+
 /// The tables as TypeScript declarations; returns their length in bytes.
 #[allow(dead_code)]
 const fn render(out: &mut [u8]) -> usize {
     let mut at = put(out, 0, "/** One of the 24 Euler sequences: UPPERCASE intrinsic (body axes), lowercase extrinsic (fixed axes). */\nexport type EulerSequenceName =");
     let mut i = 0;
     while i < 2 * AXIS_PATTERNS.len() {
-        let axes = AXIS_PATTERNS[i % AXIS_PATTERNS.len()];
-        let letters: &[u8; 3] = if i < AXIS_PATTERNS.len() { b"XYZ" } else { b"xyz" };
         at = put(out, at, if i == 0 { " '" } else { " | '" });
-        let mut k = 0;
-        while k < 3 {
-            if at < out.len() {
-                out[at] = letters[axes[k]];
-            }
-            at += 1;
-            k += 1;
-        }
+        at = put_sequence(out, at, i);
         at = put(out, at, "'");
         i += 1;
     }
@@ -330,17 +372,28 @@ const fn render(out: &mut [u8]) -> usize {
     at
 }
 
-#[allow(dead_code)]
-const TYPES_LEN: usize = render(&mut []);
-#[allow(dead_code)]
-const TYPES_BYTES: [u8; TYPES_LEN] = {
-    let mut out = [0; TYPES_LEN];
-    render(&mut out);
-    out
-};
+/// A `&'static str` rendered at compile time by `$render`, which writes
+/// into the buffer it is given (none, to count) and returns the length.
+/// The pieces are whole `&str`s, so the bytes are UTF-8; the assertion
+/// checks it when compiling.
+macro_rules! rendered {
+    ($render:ident) => {{
+        const LEN: usize = $render(&mut []);
+        const BYTES: [u8; LEN] = {
+            let mut out = [0; LEN];
+            $render(&mut out);
+            out
+        };
+        const _: () = assert!(std::str::from_utf8(&BYTES).is_ok());
+        match std::str::from_utf8(&BYTES) {
+            Ok(s) => s,
+            Err(_) => "",
+        }
+    }};
+}
+
+/// [`tables`]' JSON.
+const TABLES: &str = rendered!(render_json);
 
 #[wasm_bindgen(typescript_custom_section)]
-const TYPES: &str = match std::str::from_utf8(&TYPES_BYTES) {
-    Ok(s) => s,
-    Err(_) => panic!("the rendered declarations are not UTF-8"),
-};
+const TYPES: &str = rendered!(render);
