@@ -58,7 +58,9 @@ const banner = `/* rotkit ${meta.version} | MIT OR Apache-2.0 | source: js/index
 const webBundle = await rolldown({ input: join(web, 'rotkit.js'), platform: 'browser', logLevel: 'warn' });
 await webBundle.write({ file: join(out, 'web', 'rotkit.js'), format: 'esm', minify: true, banner });
 const nodeBundle = await rolldown({ input: join(node, 'rotkit.js'), platform: 'node', external: (id) => /rotkit_raw\.js$/.test(id), logLevel: 'warn' });
-await nodeBundle.write({ file: join(out, 'node', 'rotkit.cjs'), format: 'cjs', banner, exports: 'named' });
+// Strict, as the ES module source is: in sloppy mode a write into a frozen
+// `out` would be dropped silently instead of throwing.
+await nodeBundle.write({ file: join(out, 'node', 'rotkit.cjs'), format: 'cjs', banner: `${banner}\n'use strict';`, exports: 'named' });
 
 copyFileSync(join(rawDir, 'web', 'rotkit_bg.wasm'), join(out, 'web', 'rotkit_bg.wasm'));
 copyFileSync(join(rawDir, 'nodejs', 'rotkit_bg.wasm'), join(out, 'node', 'rotkit_bg.wasm'));
