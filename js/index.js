@@ -13,7 +13,15 @@
 // JSON.stringify show as numbers; where a caller passes `out`, that array
 // is filled and returned; batch results are Float64Arrays.
 
-import * as raw from './rotkit_raw.js';
+import * as rawModule from './rotkit_raw.js';
+
+/**
+ * The raw layer's exports as a plain object, read once: a bundler's
+ * CommonJS interop may present the module namespace through getters, one
+ * call per property read (measured: 16% of a `fromQuaternion(q).toEuler()`
+ * loop in the Node build).
+ */
+const raw = /** @type {typeof rawModule} */ ({ ...rawModule });
 
 /** @typedef {import('./rotkit_raw.js').EulerSequenceName} EulerSequenceName */
 /** @typedef {import('./rotkit_raw.js').RepresentationName} RepresentationName */
@@ -35,18 +43,14 @@ import * as raw from './rotkit_raw.js';
 // ---- Reading the caller's values ----------------------------------------
 
 const TypedArrayPrototype = Object.getPrototypeOf(Int8Array.prototype);
-/** The real length of a typed array (not a `length` it may claim). */
-const typedLength = /** @type {() => number} */ (Object.getOwnPropertyDescriptor(TypedArrayPrototype, 'length')?.get);
-/** A typed array's class name from its internal slot, or undefined. */
-const typedName = /** @type {() => string | undefined} */ (
-  Object.getOwnPropertyDescriptor(TypedArrayPrototype, Symbol.toStringTag)?.get
-);
+/** The getter of %TypedArray%.prototype[key] as a plain function of its receiver, bound now (a page that later replaces `Function.prototype.call` changes nothing). @param {PropertyKey} key */
+const receiverOf = (key) =>
+  /** @type {(v: unknown) => any} */ (Function.prototype.call.bind(/** @type {Function} */ (Object.getOwnPropertyDescriptor(TypedArrayPrototype, key)?.get)));
+/** The real length of a typed array (not a `length` it may claim); throws for anything else. */
+const typedLength = /** @type {(v: unknown) => number} */ (receiverOf('length'));
+/** A typed array's class name from its internal slot, or undefined for anything else. */
+const typedKind = /** @type {(v: unknown) => string | undefined} */ (receiverOf(Symbol.toStringTag));
 const hasOwn = Object.prototype.hasOwnProperty;
-
-/** The kind of typed array `v` is, or undefined. @param {unknown} v */
-function typedKind(v) {
-  return Reflect.apply(typedName, v, []);
-}
 
 /** How a message describes a value. @param {unknown} v */
 function typeName(v) {
@@ -122,10 +126,11 @@ function short(x) {
  * message id and its fields, filled here like every other message. A
  * refusal about one batch item is prefixed with `prefix` and the item
  * ("input item 3: …") and has an `item` property. `subject` is the refused
- * text of a sequence, `param` the name to report instead of the core's.
- * @param {string} [prefix] @param {string} [subject] @param {string} [param]
+ * text of a sequence, `param` the name to report instead of the core's,
+ * `first` the index of the first item the core was given.
+ * @param {string} [prefix] @param {string} [subject] @param {string} [param] @param {number} [first]
  */
-function refusal(prefix = 'input', subject, param) {
+function refusal(prefix = 'input', subject, param, first = 0) {
   const r = raw.take_error();
   if (r === undefined) return raise('unreadable', { param: prefix, reason: 'the core refused it' });
   /** @type {Record<string, string | number>} */
@@ -141,8 +146,9 @@ function refusal(prefix = 'input', subject, param) {
   }
   const inner = raise(r.kind, fields);
   if (typeof r.item !== 'number') return inner;
-  const e = mark(new RangeError(raise('batchItem', { param: prefix, item: r.item, message: inner.message }).message), r.kind, fields.param);
-  e.item = r.item;
+  const item = first + r.item;
+  const e = mark(new RangeError(raise('batchItem', { param: prefix, item, message: inner.message }).message), r.kind, fields.param);
+  e.item = item;
   return e;
 }
 
@@ -187,7 +193,7 @@ function reading(param, read) {
  */
 function listLength(v, n, param) {
   if (Array.isArray(v)) return /** @type {unknown[]} */ (v).length;
-  if (typedKind(v) !== undefined) return Reflect.apply(typedLength, v, []);
+  if (typedKind(v) !== undefined) return typedLength(v);
   throw raise('list', { param, n, got: typeName(v) });
 }
 
@@ -267,22 +273,28 @@ function matrix(m, param) {
  * @returns {NumbersOut}
  */
 function outArray(out, n, param) {
-  return reading(param, () => {
+  try {
     const kind = typedKind(out);
     const ok = Array.isArray(out) || kind === 'Float64Array' || kind === 'Float32Array';
     const len = ok ? listLength(out, n, param) : -1;
     if (len !== n) throw raise('outArray', { param, n, got: ok ? `${len} numbers` : typeName(out) });
     return /** @type {NumbersOut} */ (out);
-  });
+  } catch (e) {
+    throw unreadable(e, param);
+  }
 }
 
 /**
- * Writes `values` into `out` (checked by `outArray`).
- * @param {NumbersOut} out @param {ArrayLike<number>} values @param {string} param
+ * Writes the first `n` numbers of the output area into `out` (checked by
+ * `outArray`); a write the target refuses (frozen, a setter that throws) is
+ * a TypeError naming `param`.
+ * @template {NumbersOut} T
+ * @param {T} out @param {Float64Array} area @param {number} n @param {string} param
+ * @returns {T}
  */
-function fill(out, values, param) {
+function fill(out, area, n, param) {
   try {
-    for (let i = 0; i < values.length; i++) out[i] = values[i];
+    for (let i = 0; i < n; i++) out[i] = area[i];
   } catch (e) {
     const error = raise('unwritable', { param, reason: e instanceof Error ? e.message : String(e) });
     error.cause = e;
@@ -753,7 +765,7 @@ export class Rotation {
     if (target === undefined) {
       return /** @type {T} */ (/** @type {unknown} */ ([area[0], area[1], area[2], area[3], area[4], area[5], area[6], area[7], area[8]]));
     }
-    return /** @type {T} */ (fill(target, area.subarray(0, 9), 'out'));
+    return /** @type {T} */ (fill(target, area, 9, 'out'));
   }
 
   /**
@@ -1385,7 +1397,7 @@ function typedNumbers(v, param) {
   const kind = typedKind(v);
   if (kind !== 'Float64Array' && kind !== 'Float32Array') throw raise('typedArray', { param, got: typeName(v) });
   const array = /** @type {Float64Array | Float32Array} */ (v);
-  return [array, Reflect.apply(typedLength, array, [])];
+  return [array, typedLength(array)];
 }
 
 /**
@@ -1452,7 +1464,7 @@ function withBuffers(inputs, lens, outLen, outOpt, lock, lockLen, param, call, p
 function outOption(o, len) {
   const out = o.out;
   if (out !== undefined) {
-    const have = Reflect.apply(typedLength, out, []);
+    const have = typedLength(out);
     if (have !== len) throw raise('length', { param: 'opts.out', expected: len, len: have });
   }
   return out;
@@ -1500,12 +1512,52 @@ export function convert(input, opts) {
   const out = outOption(o, outLen);
   const lock = o.gimbalLock;
   if (lock !== undefined) {
-    const have = Reflect.apply(typedLength, lock, []);
+    const have = typedLength(lock);
     if (have !== n) throw raise('length', { param: 'opts.gimbalLock', expected: n, len: have });
   }
-  return withBuffers([array], [len], outLen, out, lock, n, 'convert', (b) =>
-    b.convert(c.from, c.fromSeq, c.to, c.toSeq, c.degrees, c.scalarFirst, c.orthonormalize, c.invalid, n),
-  'input');
+  return convertChunks(array, n, c, out, lock);
+}
+
+/** Items `convert` moves through wasm at a time. */
+const CHUNK = 4096;
+/**
+ * `convert`'s buffers, allocated at its first call and kept: a chunk of
+ * items (at most 9 numbers in and out each, 600 KB) stays in cache between
+ * copying in, converting and copying out, and no call allocates in wasm.
+ * @type {import('./rotkit_raw.js').Buffers | null}
+ */
+let chunkBuffers = null;
+
+/**
+ * Converts the `n` items of `array` as `c` says, a chunk at a time through
+ * `chunkBuffers`, into `out` or a new Float64Array (flags into `lock`).
+ * @param {Float64Array | Float32Array} array @param {number} n @param {Conversion} c
+ * @param {Float64Array | undefined} out @param {Uint8Array | undefined} lock
+ */
+function convertChunks(array, n, c, out, lock) {
+  for (const [view, name] of /** @type {[ArrayBufferView | undefined, string][]} */ ([[out, 'opts.out'], [lock, 'opts.gimbalLock']])) {
+    if (view !== undefined && inWasmMemory(view)) throw raise('memoryView', { param: name });
+  }
+  // A view of rotkit's own memory (a Batch's buffers) is copied first:
+  // allocating the chunk buffers may grow that memory and detach it.
+  const source = inWasmMemory(array) ? array.slice() : array;
+  if (chunkBuffers === null) chunkBuffers = allocate(9 * CHUNK, 9 * CHUNK, CHUNK, 'convert');
+  const b = chunkBuffers;
+  const si = strides[c.from];
+  const so = strides[c.to];
+  const result = out ?? new Float64Array(n * so);
+  const input = b.input();
+  const output = b.output();
+  const flags = lock === undefined ? undefined : b.lock();
+  for (let first = 0; first < n; first += CHUNK) {
+    const k = Math.min(CHUNK, n - first);
+    input.set(source.subarray(first * si, (first + k) * si));
+    const status = b.convert(c.from, c.fromSeq, c.to, c.toSeq, c.degrees, c.scalarFirst, c.orthonormalize, c.invalid, k, flags !== undefined);
+    if (status < 0) throw refusal('input', undefined, undefined, first);
+    result.set(output.subarray(0, k * so), first * so);
+    if (lock !== undefined && flags !== undefined) lock.set(flags.subarray(0, k), first);
+  }
+  return result;
 }
 
 /**
@@ -1703,7 +1755,7 @@ export class Batch {
       n = count;
     }
     const c = /** @type {Conversion} */ (this.#c);
-    ok(b.convert(c.from, c.fromSeq, c.to, c.toSeq, c.degrees, c.scalarFirst, c.orthonormalize, c.invalid, n));
+    ok(b.convert(c.from, c.fromSeq, c.to, c.toSeq, c.degrees, c.scalarFirst, c.orthonormalize, c.invalid, n, true));
   }
 
   /** Releases the buffers (once no view of them is left); the batch cannot be used afterwards. */

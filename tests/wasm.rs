@@ -480,7 +480,10 @@ fn unknown_codes_fall_back_without_a_panic() {
     // and XYZ.
     let mut b = Buffers::allocate(4, 4, 1).unwrap();
     b.input().copy_from(&q);
-    assert_eq!(b.convert(99, 0, u32::MAX, 0, false, false, false, false, 1), 0);
+    assert_eq!(
+        b.convert(99, 0, u32::MAX, 0, false, false, false, false, 1, true),
+        0
+    );
     same(
         &read(4, || b.output()),
         &q,
@@ -562,7 +565,8 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
             false,
             false,
             false,
-            n
+            n,
+            true
         ),
         0
     );
@@ -594,7 +598,8 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
             false,
             false,
             false,
-            n
+            n,
+            true
         ),
         0
     );
@@ -620,7 +625,18 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
         b.input().copy_from(&quats);
         b.lock().fill(7, 0, n as u32);
         assert_eq!(
-            b.convert(rep("quaternion"), 0, rep(to), 0, true, false, false, false, n),
+            b.convert(
+                rep("quaternion"),
+                0,
+                rep(to),
+                0,
+                true,
+                false,
+                false,
+                false,
+                n,
+                true
+            ),
             0
         );
         let got = read(stride * n, || b.output().subarray(0, (stride * n) as u32));
@@ -665,7 +681,8 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
             true,
             false,
             false,
-            n
+            n,
+            true
         ),
         0
     );
@@ -690,6 +707,7 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
         false,
         false,
         n,
+        true,
     );
     let matrices = read(9 * n, || b.output());
     let mut m = Buffers::allocate(9 * n, 4 * n, 0).unwrap();
@@ -704,7 +722,8 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
             false,
             false,
             false,
-            n
+            n,
+            true
         ),
         0
     );
@@ -739,7 +758,8 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
             true,
             false,
             false,
-            n
+            n,
+            true
         ),
         0
     );
@@ -766,7 +786,8 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
             false,
             false,
             false,
-            n
+            n,
+            true
         ),
         0
     );
@@ -799,7 +820,8 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
             false,
             false,
             false,
-            n
+            n,
+            true
         ),
         0
     );
@@ -859,7 +881,8 @@ fn a_refused_batch_item_reports_its_index() {
             false,
             false,
             false,
-            n
+            n,
+            true
         ),
         FAILED
     );
@@ -878,7 +901,8 @@ fn a_refused_batch_item_reports_its_index() {
             false,
             false,
             true,
-            n
+            n,
+            true
         ),
         0
     );
@@ -916,6 +940,7 @@ fn a_refused_batch_item_reports_its_index() {
         false,
         false,
         n + 1,
+        true,
     );
     assert_eq!(status, FAILED);
     let error = refusal("length", "input");
@@ -934,7 +959,8 @@ fn a_refused_batch_item_reports_its_index() {
             false,
             false,
             false,
-            n
+            n,
+            true
         ),
         FAILED
     );
@@ -950,7 +976,8 @@ fn a_refused_batch_item_reports_its_index() {
             false,
             false,
             false,
-            n
+            n,
+            true
         ),
         FAILED
     );
@@ -981,7 +1008,8 @@ fn a_refused_batch_item_reports_its_index() {
             false,
             false,
             false,
-            usize::MAX
+            usize::MAX,
+            true
         ),
         FAILED
     );
@@ -1065,14 +1093,14 @@ fn huge_buffers_are_refused_not_aborted() {
     // And the allocator still works.
     let mut b = Buffers::allocate(4, 4, 1).unwrap();
     b.input().copy_from(&[0.0, 0.0, 2.0, 2.0]);
-    assert_eq!(b.convert(0, 0, 0, 0, false, false, false, false, 1), 0);
+    assert_eq!(b.convert(0, 0, 0, 0, false, false, false, false, 1, true), 0);
     let want = Rotation::from_quaternion([0.0, 0.0, 2.0, 2.0], false)
         .unwrap()
         .to_quaternion(false);
     same(&read(4, || b.output()), &want, "after the refusals");
     // Empty buffers are fine and convert nothing.
     let mut empty = Buffers::allocate(0, 0, 0).unwrap();
-    assert_eq!(empty.convert(0, 0, 2, 0, false, false, false, false, 0), 0);
+    assert_eq!(empty.convert(0, 0, 2, 0, false, false, false, false, 0, true), 0);
     assert_eq!(empty.input().length(), 0);
 }
 

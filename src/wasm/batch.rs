@@ -126,7 +126,9 @@ impl Buffers {
 
     /// Converts the first `count` items of the input from representation
     /// `from` to `to` into the output (see [`batch::convert`]), with
-    /// gimbal-lock flags where the lock buffer has room for them.
+    /// gimbal-lock flags where `flags` asks for them and the lock buffer
+    /// has room (the flags cost the loops time: they are written only when
+    /// asked).
     #[allow(clippy::too_many_arguments)]
     pub fn convert(
         &mut self,
@@ -139,13 +141,14 @@ impl Buffers {
         orthonormalize: bool,
         invalid_as_nan: bool,
         count: usize,
+        flags: bool,
     ) -> i32 {
         let (from, to) = (rep(from, from_seq), rep(to, to_seq));
         let (input, output) = match items(&mut self.input, &mut self.output, from, to, count) {
             Ok(io) => io,
             Err(e) => return e,
         };
-        let lock = if self.lock.is_empty() {
+        let lock = if !flags || self.lock.is_empty() {
             None
         } else {
             match prefix(&mut self.lock, count, "gimbalLock") {

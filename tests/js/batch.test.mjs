@@ -4,6 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
+import path from 'node:path';
 import { mulberry32 as rng } from './reference.test.mjs';
 
 const require = createRequire(import.meta.url);
@@ -160,13 +161,17 @@ test('Batch: zero-copy views, partial runs, capacity 1 as the single-call path',
 });
 
 test('convert reads a Batch view as input correctly even when it grows the wasm memory; refuses one as out', () => {
+  // A fresh instance, whose first convert() allocates its chunk buffers
+  // (later calls reuse them and allocate nothing in wasm).
+  for (const key of Object.keys(require.cache)) if (key.includes(`${path.sep}pkg${path.sep}`)) delete require.cache[key];
+  const { Batch, convert } = require('../../pkg');
   const n = 300000;
   const b = new Batch(n, { from: 'quaternion', to: 'quaternion' });
   const view = b.input;
   for (let i = 0; i < n; i++) view[4 * i + 3] = 1;
   view.set([0, 0, 3, 3], 4);
   const before = view.buffer.byteLength;
-  // The copies convert makes do not fit in the memory the batch left: it grows.
+  // convert's buffers do not fit in the memory the batch left: it grows.
   const out = convert(view, { from: 'quaternion', to: 'euler', seq: 'ZYX', degrees: true });
   assert.ok(b.input.buffer.byteLength > before, 'the memory grew during the call');
   assert.equal(view.length, 0, 'the old view is detached');
@@ -176,4 +181,22 @@ test('convert reads a Batch view as input correctly even when it grows the wasm 
   assert.throws(() => convert(new Float64Array([0, 0, 0, 1]), { from: 'quaternion', to: 'quaternion', out: b.output.subarray(0, 4) }),
     (e) => e instanceof TypeError && /^opts\.out must not be a view/.test(e.message));
   b.free();
+});
+
+test('convert works through chunks: a refusal names its index in the whole input, flags land at their items', () => {
+  const n = 10000; // more than one of convert's chunks
+  const q = new Float64Array(4 * n);
+  for (let i = 0; i < n; i++) q[4 * i + 3] = 1;
+  q.set([0, 0, 0, 0], 4 * 9000);
+  assert.throws(() => convert(q, { from: 'quaternion', to: 'matrix' }),
+    (e) => e instanceof RangeError && e.item === 9000 && /^input item 9000: q: is zero/.test(e.message));
+  const nan = convert(q, { from: 'quaternion', to: 'matrix', invalid: 'nan' });
+  assert.ok(nan.subarray(9 * 9000, 9 * 9001).every(Number.isNaN) && nan[9 * 8999] === 1 && nan[9 * 9001] === 1);
+  // ZYX pitch 90° (gimbal lock) at items 1 and 8193, in two different chunks.
+  const e = new Float64Array(3 * n);
+  for (const i of [1, 8193]) e[3 * i + 1] = Math.PI / 2;
+  const flags = new Uint8Array(n);
+  const back = convert(convert(e, { from: 'euler', to: 'quaternion', seq: 'ZYX' }), { from: 'quaternion', to: 'euler', seq: 'ZYX', gimbalLock: flags });
+  assert.deepEqual([...flags.keys()].filter((i) => flags[i]), [1, 8193]);
+  assert.equal(back[3 * 8193 + 1], Math.PI / 2);
 });
