@@ -218,20 +218,35 @@ function readInto(a, n, param, out, at) {
 }
 
 /**
- * The `n` numbers of the array or typed array `v`, its length and each
- * element read once.
+ * Arrays `numbers` reads into, one per nesting depth: reading an argument
+ * may run a getter of the caller's that calls rotkit, which then reads into
+ * the next one. (Allocating one per call measured 12% of a
+ * `fromQuaternion(q)` loop, in the garbage collector.)
+ * @type {number[][]}
+ */
+const readPool = [];
+let readDepth = 0;
+
+/**
+ * The `n` numbers (at most 16) of the array or typed array `v`, its length
+ * and each element read once. The array returned is reused by the next
+ * call at the same depth: take the numbers out of it before reading
+ * anything else.
  * @param {unknown} v @param {number} n @param {string} param
  * @returns {number[]}
  */
 function numbers(v, n, param) {
+  const out = readPool[readDepth] ?? (readPool[readDepth] = new Array(16).fill(0));
+  readDepth++;
   try {
     const len = listLength(v, n, param);
     if (len !== n) throw raise('count', { param, n, got: len });
-    const out = new Array(n);
     readInto(/** @type {ArrayLike<unknown>} */ (v), n, param, out, 0);
     return out;
   } catch (e) {
     throw unreadable(e, param);
+  } finally {
+    readDepth--;
   }
 }
 
