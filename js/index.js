@@ -50,12 +50,28 @@ const receiverOf = (key) =>
 const typedLength = /** @type {(v: unknown) => number} */ (receiverOf('length'));
 /** A typed array's class name from its internal slot, or undefined for anything else. */
 const typedKind = /** @type {(v: unknown) => string | undefined} */ (receiverOf(Symbol.toStringTag));
+/** The real buffer of a typed array (not a `buffer` it may claim). */
+const typedBuffer = /** @type {(v: unknown) => ArrayBufferLike} */ (receiverOf('buffer'));
+/** `TypedArray.prototype.set` and `subarray` as functions of the target, not what a subclass, the array itself or a later page script may define. */
+const typedSet = /** @type {(target: ArrayBufferView, source: ArrayLike<number>, offset?: number) => void} */ (
+  Function.prototype.call.bind(TypedArrayPrototype.set)
+);
+const typedSubarray = /** @type {<T extends ArrayBufferView>(v: T, begin: number, end: number) => T} */ (
+  Function.prototype.call.bind(TypedArrayPrototype.subarray)
+);
 const hasOwn = Object.prototype.hasOwnProperty;
 
 /** How a message describes a value. @param {unknown} v */
 function typeName(v) {
   if (v === null) return 'null';
-  if (Array.isArray(v)) return 'an array';
+  let array = false;
+  try {
+    array = Array.isArray(v);
+  } catch {
+    // Only a revoked Proxy makes Array.isArray throw.
+    return 'a revoked Proxy';
+  }
+  if (array) return 'an array';
   const kind = typedKind(v);
   if (kind) return `a ${kind}`;
   return typeof v;
@@ -84,12 +100,13 @@ function tables() {
 let messageTable = null;
 
 /**
- * The error of message `id` (src/error.rs, `MESSAGES`) with its fields
- * filled in, and `kind` and `param` properties.
+ * The class and text of message `id` (src/error.rs, `MESSAGES`) with its
+ * fields filled in.
  * @param {string} id
  * @param {Record<string, string | number>} fields
+ * @returns {[string, string]}
  */
-function raise(id, fields) {
+function text(id, fields) {
   if (messageTable === null) {
     messageTable = new Map(tables().messages.map(([k, c, t]) => [k, [c, t]]));
   }
@@ -97,8 +114,36 @@ function raise(id, fields) {
   const message = template.replace(/\{([A-Za-z0-9]+)\}/g, (_, name) =>
     hasOwn.call(fields, name) ? String(fields[name]) : '',
   );
+  return [cls, message];
+}
+
+/**
+ * The error of message `id` (src/error.rs, `MESSAGES`) with its fields
+ * filled in, and `kind` and `param` properties.
+ * @param {string} id
+ * @param {Record<string, string | number>} fields
+ */
+function raise(id, fields) {
+  const [cls, message] = text(id, fields);
   const error = cls === 'RangeError' ? new RangeError(message) : new TypeError(message);
   return mark(error, id, fields.param);
+}
+
+/**
+ * What a thrown value says, for a message: an Error's message or the
+ * value as a string, cut to 200 characters. Never throws, whatever was
+ * thrown (an object without prototype, a revoked Proxy, a throwing
+ * `message` getter or `toString`).
+ * @param {unknown} e
+ */
+function reasonOf(e) {
+  let s;
+  try {
+    s = e instanceof Error ? String(e.message) : String(e);
+  } catch {
+    s = text('thrown', { got: typeName(e) })[1];
+  }
+  return s.length > 200 ? `${s.slice(0, 200)}…` : s;
 }
 
 /**
@@ -166,7 +211,7 @@ function ok(status, prefix) {
  */
 function unreadable(e, param) {
   if (ours.has(/** @type {object} */ (e))) return e;
-  const error = raise('unreadable', { param, reason: e instanceof Error ? e.message : String(e) });
+  const error = raise('unreadable', { param, reason: reasonOf(e) });
   error.cause = e;
   return error;
 }
@@ -187,13 +232,36 @@ function reading(param, read) {
 }
 
 /**
+ * The real length of the typed array `v`; a TypeError naming `param` if
+ * its buffer is detached (rather than silently 0 numbers).
+ * @param {ArrayBufferView} v @param {string} param
+ */
+function realLength(v, param) {
+  const len = typedLength(v);
+  if (len === 0 && isDetached(v)) throw raise('detached', { param });
+  return len;
+}
+
+/** Whether the typed array `v` is on a detached ArrayBuffer. @param {ArrayBufferView} v */
+function isDetached(v) {
+  try {
+    // A new view on a detached buffer throws (Node 20 has no
+    // ArrayBuffer.prototype.detached).
+    new Uint8Array(typedBuffer(v));
+    return false;
+  } catch {
+    return true;
+  }
+}
+
+/**
  * The length of `v`, read once: an array's `length`, or a typed array's
  * real length; a TypeError naming `param` for anything else.
  * @param {unknown} v @param {number} n numbers expected (for the message) @param {string} param
  */
 function listLength(v, n, param) {
   if (Array.isArray(v)) return /** @type {unknown[]} */ (v).length;
-  if (typedKind(v) !== undefined) return typedLength(v);
+  if (typedKind(v) !== undefined) return realLength(/** @type {ArrayBufferView} */ (v), param);
   throw raise('list', { param, n, got: typeName(v) });
 }
 
@@ -301,19 +369,32 @@ function outArray(out, n, param) {
 
 /**
  * Writes the first `n` numbers of the output area into `out` (checked by
- * `outArray`); a write the target refuses (frozen, a setter that throws) is
- * a TypeError naming `param`.
+ * `outArray`). They are copied first, so a setter of `out` that calls
+ * rotkit (and so overwrites the output area) changes nothing; an element
+ * that cannot be written (a frozen array) or a setter that throws is a
+ * TypeError naming `param`.
  * @template {NumbersOut} T
  * @param {T} out @param {Float64Array} area @param {number} n @param {string} param
  * @returns {T}
  */
 function fill(out, area, n, param) {
+  const copy = readPool[readDepth] ?? (readPool[readDepth] = new Array(16).fill(0));
+  readDepth++;
   try {
-    for (let i = 0; i < n; i++) out[i] = area[i];
-  } catch (e) {
-    const error = raise('unwritable', { param, reason: e instanceof Error ? e.message : String(e) });
-    error.cause = e;
-    throw error;
+    for (let i = 0; i < n; i++) copy[i] = area[i];
+    for (let i = 0; i < n; i++) {
+      let written;
+      try {
+        written = Reflect.set(out, i, copy[i]);
+      } catch (e) {
+        const error = raise('unwritable', { param, reason: reasonOf(e) });
+        error.cause = e;
+        throw error;
+      }
+      if (!written) throw raise('readOnly', { param, index: i });
+    }
+  } finally {
+    readDepth--;
   }
   return out;
 }
@@ -375,15 +456,21 @@ function distance(a, b) {
 function unknownOption(set, key, param) {
   let near = '';
   let best = Infinity;
+  const limit = Math.max(2, Math.floor(key.length / 3));
+  const lower = key.toLowerCase();
   for (const known of set.options.keys()) {
-    const d = known.toLowerCase() === key.toLowerCase() ? 0 : distance(known.toLowerCase(), key.toLowerCase());
+    // The distance is at least the difference in length: a key too long
+    // (or short) to be near is not compared (a huge key would take seconds).
+    const k = known.toLowerCase();
+    if (Math.abs(k.length - lower.length) > limit) continue;
+    const d = k === lower ? 0 : distance(k, lower);
     if (d < best) {
       best = d;
       near = known;
     }
   }
   const shown = key.length > 40 ? `${key.slice(0, 40)}…` : key;
-  if (best <= Math.max(2, Math.floor(key.length / 3))) {
+  if (best <= limit) {
     return raise('unknownOptionNear', { param, key: shown, near, keys: set.keys });
   }
   return raise('unknownOption', { param, key: shown, keys: set.keys });
@@ -526,9 +613,9 @@ function outArea() {
   return outView;
 }
 
-/** Whether `v` lies in rotkit's own wasm memory. @param {ArrayBufferView} v */
+/** Whether `v` lies in rotkit's own wasm memory (its real buffer, whatever `buffer` it claims). @param {ArrayBufferView} v */
 function inWasmMemory(v) {
-  return v.buffer === raw.wasm_memory().buffer;
+  return typedBuffer(v) === raw.wasm_memory().buffer;
 }
 
 /** @param {unknown} v @param {string} param @param {string} cls */
@@ -846,9 +933,10 @@ export class Rotation {
    * @returns {Vector3}
    */
   apply(v) {
-    const a = Rotation.#live(this, 'this');
+    // `v` first: its getters may run any code (free this rotation, too).
     const vN = numbers(v, 3, 'v');
     const x = vN[0], y = vN[1], z = vN[2];
+    const a = Rotation.#live(this, 'this');
     const area = outArea();
     ok(raw.apply(a.#x, a.#y, a.#z, a.#w, x, y, z));
     return [area[0], area[1], area[2]];
@@ -917,7 +1005,8 @@ export class Rotation {
 
   /** Same as `free()`, for `using r = …`. */
   [Symbol.dispose]() {
-    this.free();
+    // Like free(), a no-op for anything else (free.call(null) is one too).
+    if (typeof this === 'object' && this !== null && #w in this) this.free();
   }
 
   /** `Rotation([x, y, z, w])`, full precision; `Rotation(freed)` after `free()`. */
@@ -1039,12 +1128,14 @@ export class Quaternion {
   }
 
   /**
-   * Runs the raw binary operation `op` on `this` and `o`.
+   * Runs the raw binary operation `op` on `q` (the `this` of a method) and
+   * `o`. Static, so that a foreign `this` gets rotkit's TypeError rather
+   * than the engine's brand check.
    * @param {(x: number, y: number, z: number, w: number, bx: number, by: number, bz: number, bw: number) => number} op
-   * @param {unknown} o
+   * @param {unknown} q @param {unknown} o
    */
-  #binary(op, o) {
-    const a = Quaternion.#live(this, 'this');
+  static #binary(op, q, o) {
+    const a = Quaternion.#live(q, 'this');
     const b = Quaternion.#live(o, 'o');
     const area = outArea();
     ok(op(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w));
@@ -1052,11 +1143,12 @@ export class Quaternion {
   }
 
   /**
-   * Runs the raw unary operation `op` on `this`.
+   * Runs the raw unary operation `op` on `q` (the `this` of a method).
    * @param {(x: number, y: number, z: number, w: number) => number} op
+   * @param {unknown} q
    */
-  #unary(op) {
-    const a = Quaternion.#live(this, 'this');
+  static #unary(op, q) {
+    const a = Quaternion.#live(q, 'this');
     const area = outArea();
     ok(op(a.#x, a.#y, a.#z, a.#w));
     return Quaternion.#result(area);
@@ -1064,17 +1156,17 @@ export class Quaternion {
 
   /** `this + o`. @param {Quaternion} o @returns {Quaternion} */
   add(o) {
-    return this.#binary(raw.quaternion_add, o);
+    return Quaternion.#binary(raw.quaternion_add, this, o);
   }
 
   /** `this − o`. @param {Quaternion} o @returns {Quaternion} */
   sub(o) {
-    return this.#binary(raw.quaternion_sub, o);
+    return Quaternion.#binary(raw.quaternion_sub, this, o);
   }
 
   /** The Hamilton product `this · o`. @param {Quaternion} o @returns {Quaternion} */
   mul(o) {
-    return this.#binary(raw.quaternion_mul, o);
+    return Quaternion.#binary(raw.quaternion_mul, this, o);
   }
 
   /** `this · s` for a number `s`. @param {number} s @returns {Quaternion} */
@@ -1098,7 +1190,7 @@ export class Quaternion {
    * @returns {Quaternion}
    */
   inverse() {
-    return this.#unary(raw.quaternion_inverse);
+    return Quaternion.#unary(raw.quaternion_inverse, this);
   }
 
   /** `|q|`. @returns {number} */
@@ -1112,7 +1204,7 @@ export class Quaternion {
 
   /** `q / |q|`; `RangeError` for zero. @returns {Quaternion} */
   normalize() {
-    return this.#unary(raw.quaternion_normalize);
+    return Quaternion.#unary(raw.quaternion_normalize, this);
   }
 
   /** The 4D dot product. @param {Quaternion} o @returns {number} */
@@ -1127,12 +1219,12 @@ export class Quaternion {
 
   /** The quaternion exponential. @returns {Quaternion} */
   exp() {
-    return this.#unary(raw.quaternion_exp);
+    return Quaternion.#unary(raw.quaternion_exp, this);
   }
 
   /** The quaternion logarithm; `RangeError` for zero. @returns {Quaternion} */
   log() {
-    return this.#unary(raw.quaternion_log);
+    return Quaternion.#unary(raw.quaternion_log, this);
   }
 
   /**
@@ -1159,7 +1251,8 @@ export class Quaternion {
 
   /** Same as `free()`, for `using q = …`. */
   [Symbol.dispose]() {
-    this.free();
+    // Like free(), a no-op for anything else (free.call(null) is one too).
+    if (typeof this === 'object' && this !== null && #w in this) this.free();
   }
 
   /** `Quaternion([x, y, z, w])`; `Quaternion(freed)` after `free()`. */
@@ -1258,12 +1351,11 @@ export class directx {
   static quaternionRotationMatrix(m) {
     const v = reading('m', () => {
       const len = listLength(m, 16, 'm');
-      if (len === 16) {
-        const all = numbers(m, 16, 'm');
-        return [all[0], all[1], all[2], all[4], all[5], all[6], all[8], all[9], all[10]];
-      }
-      if (len === 9) return numbers(m, 9, 'm');
-      throw raise('directxMatrix', { param: 'm', got: `${len} items` });
+      if (len !== 16 && len !== 9) throw raise('directxMatrix', { param: 'm', got: `${len} items` });
+      // By index (numbers() would read the length again).
+      const all = new Array(len);
+      readInto(/** @type {ArrayLike<unknown>} */ (m), len, 'm', all, 0);
+      return len === 16 ? [all[0], all[1], all[2], all[4], all[5], all[6], all[8], all[9], all[10]] : all;
     });
     outArea();
     return /** @type {Quaternion4} */ (
@@ -1412,7 +1504,7 @@ function typedNumbers(v, param) {
   const kind = typedKind(v);
   if (kind !== 'Float64Array' && kind !== 'Float32Array') throw raise('typedArray', { param, got: typeName(v) });
   const array = /** @type {Float64Array | Float32Array} */ (v);
-  return [array, typedLength(array)];
+  return [array, realLength(array, param)];
 }
 
 /**
@@ -1448,24 +1540,28 @@ function withBuffers(inputs, lens, outLen, outOpt, lock, lockLen, param, call, p
   }
   // Inputs that are views of rotkit's own memory (a Batch's buffers) are
   // copied first: the allocation below may grow that memory and detach them.
-  const sources = inputs.map((a) => (inWasmMemory(a) ? a.slice() : a));
+  // (A copy by the constructor: `slice` would call a subclass's species.)
+  const sources = inputs.map((a) => (inWasmMemory(a) ? new Float64Array(a) : a));
   const total = lens.reduce((a, b) => a + b, 0);
   const buffers = allocate(total, outLen, lock === undefined ? 0 : lockLen, param);
   try {
     const input = buffers.input();
     let at = 0;
     sources.forEach((a, i) => {
-      input.set(a, at);
+      typedSet(input, a, at);
       at += lens[i];
     });
     ok(call(buffers), prefix);
+    // The caller's arrays are filled by TypedArray.prototype.set itself: a
+    // `set` of their own (a subclass's) would be handed views on wasm
+    // memory that is released below and reused by later Batches.
     const output = buffers.output();
-    if (lock !== undefined) lock.set(buffers.lock());
+    if (lock !== undefined) typedSet(lock, buffers.lock());
     if (outOpt !== undefined) {
-      outOpt.set(output);
+      typedSet(outOpt, output);
       return outOpt;
     }
-    return output.slice();
+    return new Float64Array(output);
   } finally {
     buffers.free();
   }
@@ -1479,7 +1575,7 @@ function withBuffers(inputs, lens, outLen, outOpt, lock, lockLen, param, call, p
 function outOption(o, len) {
   const out = o.out;
   if (out !== undefined) {
-    const have = typedLength(out);
+    const have = realLength(out, 'opts.out');
     if (have !== len) throw raise('length', { param: 'opts.out', expected: len, len: have });
   }
   return out;
@@ -1527,7 +1623,7 @@ export function convert(input, opts) {
   const out = outOption(o, outLen);
   const lock = o.gimbalLock;
   if (lock !== undefined) {
-    const have = typedLength(lock);
+    const have = realLength(lock, 'opts.gimbalLock');
     if (have !== n) throw raise('length', { param: 'opts.gimbalLock', expected: n, len: have });
   }
   return convertChunks(array, n, c, out, lock);
@@ -1555,7 +1651,7 @@ function convertChunks(array, n, c, out, lock) {
   }
   // A view of rotkit's own memory (a Batch's buffers) is copied first:
   // allocating the chunk buffers may grow that memory and detach it.
-  const source = inWasmMemory(array) ? array.slice() : array;
+  const source = inWasmMemory(array) ? (typedKind(array) === 'Float32Array' ? new Float32Array(array) : new Float64Array(array)) : array;
   if (chunkBuffers === null) chunkBuffers = allocate(9 * CHUNK, 9 * CHUNK, CHUNK, 'convert');
   const b = chunkBuffers;
   const si = strides[c.from];
@@ -1566,11 +1662,11 @@ function convertChunks(array, n, c, out, lock) {
   const flags = lock === undefined ? undefined : b.lock();
   for (let first = 0; first < n; first += CHUNK) {
     const k = Math.min(CHUNK, n - first);
-    input.set(source.subarray(first * si, (first + k) * si));
+    typedSet(input, typedSubarray(source, first * si, (first + k) * si));
     const status = b.convert(c.from, c.fromSeq, c.to, c.toSeq, c.degrees, c.scalarFirst, c.orthonormalize, c.invalid, k, flags !== undefined);
     if (status < 0) throw refusal('input', undefined, undefined, first);
-    result.set(output.subarray(0, k * so), first * so);
-    if (lock !== undefined && flags !== undefined) lock.set(flags.subarray(0, k), first);
+    typedSet(result, typedSubarray(output, 0, k * so), first * so);
+    if (lock !== undefined && flags !== undefined) typedSet(lock, typedSubarray(flags, 0, k), first);
   }
   return result;
 }
@@ -1710,15 +1806,19 @@ export class Batch {
   }
 
   /**
-   * A view that keeps this batch's memory alive.
+   * A view of `part` of batch `b`'s buffers, checking `b` (a getter's
+   * `this`) first; the view keeps the batch's memory alive.
    * @template {Float64Array | Uint8Array} V
-   * @param {V} view
+   * @param {unknown} b
+   * @param {(buffers: import('./rotkit_raw.js').Buffers) => V} part
    * @returns {V}
    */
-  #view(view) {
-    Object.defineProperty(view, HOLDER, { value: this.#holder });
-    this.#holder.views += 1;
-    viewsGone.register(view, this.#holder);
+  static #view(b, part) {
+    const view = part(Batch.#live(b));
+    const holder = /** @type {Batch} */ (b).#holder;
+    Object.defineProperty(view, HOLDER, { value: holder });
+    holder.views += 1;
+    viewsGone.register(view, holder);
     return view;
   }
 
@@ -1730,17 +1830,17 @@ export class Batch {
 
   /** The input numbers: a view on wasm memory (see the class docs). */
   get input() {
-    return this.#view(Batch.#live(this).input());
+    return Batch.#view(this, (b) => b.input());
   }
 
   /** The output numbers: a view on wasm memory. */
   get output() {
-    return this.#view(Batch.#live(this).output());
+    return Batch.#view(this, (b) => b.output());
   }
 
   /** One byte per item, 1 where an Euler output is at gimbal lock. */
   get gimbalLock() {
-    return this.#view(Batch.#live(this).lock());
+    return Batch.#view(this, (b) => b.lock());
   }
 
   /**
@@ -1783,7 +1883,8 @@ export class Batch {
 
   /** Same as `free()`, for `using b = …`. */
   [Symbol.dispose]() {
-    this.free();
+    // Like free(), a no-op for anything else (free.call(null) is one too).
+    if (typeof this === 'object' && this !== null && #holder in this) this.free();
   }
 }
 

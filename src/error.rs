@@ -247,6 +247,17 @@ pub const MESSAGES: &[Message] = &[
         "{param} must not be a view on rotkit's wasm memory (a Batch's buffers): this call may grow that memory and detach it",
     ),
     type_error("unwritable", "{param} could not be written: {reason}"),
+    type_error(
+        "readOnly",
+        "{param}[{index}] could not be written: it is read-only (a frozen array, or an element with a getter \
+         and no setter)",
+    ),
+    type_error(
+        "detached",
+        "{param}: its ArrayBuffer is detached (it was transferred, or is a Batch view from before the wasm memory grew: \
+         get the view again)",
+    ),
+    type_error("thrown", "what was thrown ({got}) has no readable message"),
     type_error("string", "{param} must be a string, got {got}"),
     type_error("options", "{param} must be an object of options ({keys}), got {got}"),
     type_error("unknownOption", "{param}: unknown option '{key}'; the options here are {keys}"),

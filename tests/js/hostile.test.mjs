@@ -1,0 +1,1158 @@
+// Hostile callers: arguments built to break the façade (js/index.js) rather
+// than to use it. Each test pins a defect an attacker-minded review found in
+// an earlier version, and fails if it comes back:
+//   1. re-entrancy: getters (and setters) that call rotkit while rotkit reads
+//      (or writes) them must not change the outer call's result, bit for bit;
+//   2. typed arrays whose `length` lies (an own property, a subclass getter),
+//      or that lie about their `buffer` or override `set`: the real length is
+//      used, and no live Batch's data is ever overwritten;
+//   3. a Proxy whose `length` changes between reads: read once, refused fast
+//      (the `get` traps are counted, not timed);
+//   4. what the engine throws (revoked Proxies, frozen arrays, detached
+//      buffers, foreign `this`, throwing getters) comes out as rotkit's own
+//      TypeError or RangeError naming the parameter (table below);
+//   5. options: misspelt keys, a polluted Object.prototype, getters read once,
+//      options that do nothing, non-plain objects;
+//   6. million-character strings give short messages;
+//   7. a view kept after Batch.free() cannot reach another Batch's data;
+//   8. exact identities: equals(r, 0), angleTo(r), slerp(…, 1), empty
+//      batches, exact zeros, huge quaternions;
+//   9. 100,000 tiny Batches freed in random order, then allocated again.
+// No assertion is about time; the cases are seeded (mulberry32).
+
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { createRequire } from 'node:module';
+import { mulberry32, randomQuat, quatToMatrix, ALL_SEQS } from './reference.test.mjs';
+
+const require = createRequire(import.meta.url);
+const rotkit = require('../../pkg');
+const { Rotation, Quaternion, Batch, convert, applyRotations, composeRotations, analyzeMatrix, directx } = rotkit;
+
+// ---- helpers ------------------------------------------------------------
+
+/** The bits of a number, so that -0, NaN payloads and ulps all count. */
+const bits = (x) => new BigUint64Array(Float64Array.of(x).buffer)[0];
+
+/** A result as plain data: Rotations and Quaternions as their arrays. */
+function plain(v) {
+  if (v instanceof Rotation) return { rotation: v.toQuaternion() };
+  if (v instanceof Quaternion) return { quaternion: v.toArray() };
+  if (ArrayBuffer.isView(v)) return { [v.constructor.name]: Array.from(v) };
+  if (Array.isArray(v)) return v.map(plain);
+  if (v !== null && typeof v === 'object') return Object.fromEntries(Object.entries(v).map(([k, x]) => [k, plain(x)]));
+  return v;
+}
+
+/** Deep equality where numbers must be equal bit for bit. */
+function assertSameBits(actual, expected, label) {
+  const a = plain(actual);
+  const e = plain(expected);
+  const walk = (x, y, path) => {
+    if (typeof y === 'number') {
+      assert.equal(typeof x, 'number', `${label}: ${path} is not a number`);
+      assert.ok(bits(x) === bits(y), `${label}: ${path} is ${x}, expected ${y} (bit for bit)`);
+    } else if (y !== null && typeof y === 'object') {
+      assert.ok(x !== null && typeof x === 'object', `${label}: ${path} is not an object`);
+      assert.deepEqual(Object.keys(x), Object.keys(y), `${label}: ${path} keys`);
+      for (const k of Object.keys(y)) walk(x[k], y[k], `${path}.${k}`);
+    } else {
+      assert.equal(x, y, `${label}: ${path}`);
+    }
+  };
+  walk(a, e, 'result');
+}
+
+/** The result of `fn`, or the error it threw, as comparable data. */
+function outcome(fn) {
+  try {
+    return { value: plain(fn()) };
+  } catch (e) {
+    return { error: e?.constructor?.name, message: String(e?.message) };
+  }
+}
+
+/**
+ * `fn` throws rotkit's own TypeError or RangeError (it has a `kind`, which
+ * engine errors do not) whose message starts with the parameter `re`
+ * matches; returns the error.
+ */
+function assertRefuses(fn, re, label, Class) {
+  let err;
+  try {
+    fn();
+  } catch (e) {
+    err = e;
+  }
+  assert.ok(err !== undefined, `${label}: nothing was thrown`);
+  assert.ok(err instanceof TypeError || err instanceof RangeError,
+    `${label}: expected a TypeError or RangeError, got ${err?.constructor?.name}: ${String(err?.message)}`);
+  if (Class) assert.ok(err instanceof Class, `${label}: expected ${Class.name}, got ${err.constructor.name}: ${err.message}`);
+  assert.match(err.message, re, `${label}: the message should start with the parameter's name`);
+  assert.equal(typeof err.kind, 'string', `${label}: the engine's own error came through: ${err.message}`);
+  return err;
+}
+
+/** Runs a table of cases, reporting every failure together. */
+function runTable(cases, check) {
+  const failures = [];
+  for (const c of cases) {
+    try {
+      check(c);
+    } catch (e) {
+      const first = e.message.split('\n')[0];
+      failures.push(first.startsWith(`${c[0]}:`) ? first : `${c[0]}: ${first}`);
+    }
+  }
+  if (failures.length) assert.fail(`${failures.length} of ${cases.length} cases failed:\n  ${failures.join('\n  ')}`);
+}
+
+/** The ArrayBuffer of the whole wasm memory (as of now: it may grow). */
+function wasmMemory() {
+  const b = new Batch(1, { from: 'quaternion', to: 'quaternion' });
+  const buffer = b.input.buffer;
+  b.free();
+  return buffer;
+}
+
+/** A typed array on an ArrayBuffer that has been transferred away. */
+function detached(Kind, n) {
+  const a = new Kind(n);
+  structuredClone(a.buffer, { transfer: [a.buffer] });
+  assert.equal(a.length, 0);
+  return a;
+}
+
+/**
+ * Writes `value` into every element of `view`, by index: a view whose
+ * memory grew since is detached (length 0), and `fill` would throw on it.
+ */
+function scribble(view, value) {
+  for (let i = 0; i < view.length; i++) view[i] = value;
+}
+
+function revoked() {
+  const { proxy, revoke } = Proxy.revocable([], {});
+  revoke();
+  return proxy;
+}
+
+const randomQuats = (rand, n) => {
+  const q = new Float64Array(4 * n);
+  for (let i = 0; i < 4 * n; i++) q[i] = 2 * rand() - 1;
+  return q;
+};
+
+/** A rotation matrix (9 numbers) of a random rotation. */
+const randomMatrix = (rand) => Rotation.fromQuaternion(randomQuat(rand)).toMatrix();
+
+/** A good run of the whole API: the module still works. */
+function assertStillWorks(label) {
+  const q = [0.1, -0.2, 0.3, 0.9];
+  const r = Rotation.fromQuaternion(q);
+  const back = Rotation.fromMatrix(r.toMatrix());
+  assert.ok(back.angleTo(r) < 1e-15, `${label}: fromMatrix(toMatrix) broken`);
+  const angles = r.toEuler('ZYX').angles;
+  assert.ok(Rotation.fromEuler('ZYX', angles).angleTo(r) < 1e-15, `${label}: Euler broken`);
+  const n = 100000;
+  const input = randomQuats(mulberry32(77), n);
+  const m = convert(input, { from: 'quaternion', to: 'matrix' });
+  assert.equal(m.length, 9 * n, `${label}: convert of ${n} items`);
+  for (const i of [0, 1, 4567, n - 1]) {
+    assertSameBits(Array.from(m.subarray(9 * i, 9 * i + 9)), Rotation.fromQuaternion(input.subarray(4 * i, 4 * i + 4)).toMatrix(),
+      `${label}: convert item ${i}`);
+  }
+}
+
+// ---- 1. re-entrancy ---------------------------------------------------------
+
+/** Calls of every kind, for getters to make while rotkit reads them. */
+const NESTED = [
+  ['fromQuaternion', () => Rotation.fromQuaternion([0, 1, 0, 0]).toQuaternion()],
+  ['fromEuler+toMatrix', () => Rotation.fromEuler('ZYX', [1, 2, 3]).toMatrix()],
+  ['fromMatrix', () => Rotation.fromMatrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]]).toAxisAngle()],
+  ['toEuler', () => Rotation.fromQuaternion([1, 2, 3, 4]).toEuler('zxz', { degrees: true })],
+  ['fromAxisAngle+apply', () => Rotation.fromAxisAngle([1, 1, 0], 2).apply([7, 8, 9])],
+  ['multiply/slerp', () => Rotation.fromRotationVector([1, 0, 0]).multiply(Rotation.identity()).slerp(Rotation.fromQuaternion([0, 0, 1, 0]), 0.3)],
+  ['Quaternion', () => new Quaternion(1, 2, 3, 4).mul(new Quaternion(5, 6, 7, 8)).exp().log().toArray()],
+  ['directx', () => directx.matrixRotationQuaternion(directx.quaternionRotationRollPitchYaw(1, 2, 3))],
+  ['analyzeMatrix', () => analyzeMatrix([2, 0, 0, 0, 2, 0, 0, 0, 2])],
+  ['convert', () => convert(new Float64Array([0, 0, 1, 1, 1, 2, 3, 4]), { from: 'quaternion', to: 'euler', seq: 'XYZ' })],
+  ['convert, growing', () => convert(new Float64Array(4 * 20000).fill(0.5), { from: 'quaternion', to: 'matrix' })],
+  ['applyRotations/composeRotations', () => {
+    applyRotations(new Float64Array([0, 0, 1, 1]), new Float64Array([1, 2, 3, 4, 5, 6]));
+    composeRotations(new Float64Array([0, 0, 1, 1]), new Float64Array([1, 0, 0, 1, 0, 1, 0, 1]));
+  }],
+  ['Batch.run', () => {
+    const b = new Batch(3, { from: 'euler', to: 'quaternion', seq: 'ZXY', degrees: true });
+    b.input.set([10, 20, 30, 40, 50, 60, 70, 80, 90]);
+    b.run();
+    b.runOne();
+    const out = Array.from(b.output);
+    b.free();
+    return out;
+  }],
+  ['an error thrown and caught', () => {
+    for (const bad of [
+      () => Rotation.fromQuaternion([0, 0, 0, 0]),
+      () => Rotation.fromEuler('ZZZ', [1, 2, 3]),
+      () => Rotation.fromMatrix([1, 0, 0, 0, 1, 0, 0, 0, -1]),
+      () => convert(new Float64Array([0, 0, 0, 0, 0, 0, 0, 1]), { from: 'quaternion', to: 'matrix' }),
+      () => new Quaternion(1e308, 1e308, 0, 0).mul(new Quaternion(1e308, 0, 0, 0)),
+      () => Rotation.fromEuler('ZYX', [1, 2, 3], { degree: true }),
+    ]) {
+      try {
+        bad();
+      } catch {
+        // expected
+      }
+    }
+  }],
+];
+
+/** One to three nested calls, chosen by `rand`; `log` collects their names. */
+function nestedCalls(rand, log) {
+  const picks = Array.from({ length: 1 + Math.floor(3 * rand()) }, () => NESTED[Math.floor(rand() * NESTED.length)]);
+  return () => {
+    for (const [name, fn] of picks) {
+      log.push(name);
+      fn();
+    }
+  };
+}
+
+/** `values` as an array whose index `i` is a getter calling `nested` first. */
+function hostileArray(values, i, nested, counter) {
+  const a = Array.from(values);
+  Object.defineProperty(a, i, {
+    get() {
+      counter.reads += 1;
+      nested();
+      return values[i];
+    },
+    enumerable: true,
+  });
+  return a;
+}
+
+/** `opts` as an object whose `key` is a getter calling `nested` first. */
+function hostileOptions(opts, key, nested, counter) {
+  const o = { ...opts };
+  Object.defineProperty(o, key, {
+    get() {
+      counter.reads += 1;
+      nested();
+      return opts[key];
+    },
+    enumerable: true,
+  });
+  return o;
+}
+
+/**
+ * Outer calls: given `rand`, each returns [label, plainCall, hostileCall]
+ * where hostileCall(wrap) is the same call with one argument wrapped; wrap
+ * is hostileArray or hostileOptions with the nested calls bound.
+ */
+const OUTER = [
+  (rand) => {
+    const q = randomQuat(rand);
+    const i = Math.floor(4 * rand());
+    return [`fromQuaternion q[${i}]`, () => Rotation.fromQuaternion(q), (arr) => Rotation.fromQuaternion(arr(q, i))];
+  },
+  (rand) => {
+    const q = randomQuat(rand);
+    const scalarFirst = rand() < 0.5;
+    return ['fromQuaternion opts.scalarFirst', () => Rotation.fromQuaternion(q, { scalarFirst }),
+      (_, opt) => Rotation.fromQuaternion(q, opt({ scalarFirst }, 'scalarFirst'))];
+  },
+  (rand) => {
+    const seq = ALL_SEQS[Math.floor(rand() * ALL_SEQS.length)];
+    const angles = [6 * rand() - 3, 3 * rand() - 1.5, 6 * rand() - 3];
+    const i = Math.floor(3 * rand());
+    return [`fromEuler ${seq} angles[${i}]`, () => Rotation.fromEuler(seq, angles), (arr) => Rotation.fromEuler(seq, arr(angles, i))];
+  },
+  (rand) => {
+    const angles = [360 * rand() - 180, 180 * rand() - 90, 360 * rand() - 180];
+    return ['fromEuler opts.degrees', () => Rotation.fromEuler('zyx', angles, { degrees: true }),
+      (_, opt) => Rotation.fromEuler('zyx', angles, opt({ degrees: true }, 'degrees'))];
+  },
+  (rand) => {
+    const m = randomMatrix(rand);
+    const i = Math.floor(9 * rand());
+    return [`fromMatrix m[${i}]`, () => Rotation.fromMatrix(m), (arr) => Rotation.fromMatrix(arr(m, i))];
+  },
+  (rand) => {
+    const m = randomMatrix(rand);
+    const rows = [m.slice(0, 3), m.slice(3, 6), m.slice(6, 9)];
+    const j = Math.floor(3 * rand());
+    const k = Math.floor(3 * rand());
+    return [`fromMatrix rows m[${j}][${k}]`, () => Rotation.fromMatrix(rows),
+      (arr) => Rotation.fromMatrix(rows.map((row, jj) => (jj === j ? arr(row, k) : row)))];
+  },
+  (rand) => {
+    const m = randomMatrix(rand);
+    const rows = [m.slice(0, 3), m.slice(3, 6), m.slice(6, 9)];
+    const j = Math.floor(3 * rand());
+    return [`fromMatrix rows m[${j}] (the row itself)`, () => Rotation.fromMatrix(rows), (arr) => Rotation.fromMatrix(arr(rows, j))];
+  },
+  (rand) => {
+    const m = randomMatrix(rand).map((x) => x * 1.001);
+    return ['fromMatrix opts.orthonormalize', () => Rotation.fromMatrix(m, { orthonormalize: true }),
+      (_, opt) => Rotation.fromMatrix(m, opt({ orthonormalize: true }, 'orthonormalize'))];
+  },
+  (rand) => {
+    const axis = [rand() - 0.5, rand() - 0.5, rand() - 0.5];
+    const angle = 7 * rand() - 3.5;
+    const i = Math.floor(3 * rand());
+    return [`fromAxisAngle axis[${i}]`, () => Rotation.fromAxisAngle(axis, angle), (arr) => Rotation.fromAxisAngle(arr(axis, i), angle)];
+  },
+  (rand) => {
+    const v = [3 * rand(), -2 * rand(), rand()];
+    const i = Math.floor(3 * rand());
+    return [`fromRotationVector v[${i}]`, () => Rotation.fromRotationVector(v), (arr) => Rotation.fromRotationVector(arr(v, i))];
+  },
+  (rand) => {
+    const r = Rotation.fromQuaternion(randomQuat(rand));
+    const v = [10 * rand() - 5, 10 * rand() - 5, 10 * rand() - 5];
+    const i = Math.floor(3 * rand());
+    return [`apply v[${i}]`, () => r.apply(v), (arr) => r.apply(arr(v, i))];
+  },
+  (rand) => {
+    const r = Rotation.fromQuaternion(randomQuat(rand));
+    const seq = ALL_SEQS[Math.floor(rand() * ALL_SEQS.length)];
+    return [`toEuler ${seq} opts.degrees`, () => r.toEuler(seq, { degrees: true }),
+      (_, opt) => r.toEuler(seq, opt({ degrees: true }, 'degrees'))];
+  },
+  (rand) => {
+    const r = Rotation.fromQuaternion(randomQuat(rand));
+    return ['toAxisAngle opts.degrees', () => r.toAxisAngle({ degrees: true }), (_, opt) => r.toAxisAngle(opt({ degrees: true }, 'degrees'))];
+  },
+  (rand) => {
+    // An out array whose element i is a setter calling rotkit: the nine
+    // numbers written must still be this rotation's matrix.
+    const r = Rotation.fromQuaternion(randomQuat(rand));
+    const i = Math.floor(9 * rand());
+    return [`toMatrix out[${i}] setter`, () => r.toMatrix(), (_, __, nested, counter) => {
+      const out = new Array(9).fill(0);
+      let stored = 0;
+      Object.defineProperty(out, i, {
+        get: () => stored,
+        set(v) {
+          counter.reads += 1;
+          nested();
+          stored = v;
+        },
+        enumerable: true,
+      });
+      assert.equal(r.toMatrix(out), out);
+      return Array.from(out);
+    }];
+  },
+  (rand) => {
+    const q1 = randomQuat(rand);
+    const q2 = randomQuat(rand);
+    const i = Math.floor(4 * rand());
+    return [`directx.quaternionMultiply q2[${i}]`, () => directx.quaternionMultiply(q1, q2),
+      (arr) => directx.quaternionMultiply(q1, arr(q2, i))];
+  },
+  (rand) => {
+    const m = randomMatrix(rand).map((x) => x * (1 + rand()));
+    const i = Math.floor(9 * rand());
+    return [`analyzeMatrix m[${i}]`, () => analyzeMatrix(m), (arr) => analyzeMatrix(arr(m, i))];
+  },
+  (rand) => {
+    const q = randomQuat(rand).map((x) => x * 10);
+    const i = Math.floor(4 * rand());
+    return [`Quaternion.fromArray a[${i}]`, () => Quaternion.fromArray(q).log(), (arr) => Quaternion.fromArray(arr(q, i)).log()];
+  },
+  (rand) => {
+    const input = randomQuats(rand, 5);
+    const opts = { from: 'quaternion', to: 'euler', seq: ALL_SEQS[Math.floor(rand() * ALL_SEQS.length)], degrees: rand() < 0.5 };
+    const key = Object.keys(opts)[Math.floor(rand() * 4)];
+    return [`convert opts.${key}`, () => convert(input, opts), (_, opt) => convert(input, opt(opts, key))];
+  },
+  (rand) => {
+    const input = randomQuats(rand, 5);
+    const opts = { from: 'quaternion', to: 'euler', seq: 'YXZ', out: new Float64Array(15), gimbalLock: new Uint8Array(5) };
+    const key = ['out', 'gimbalLock', 'to'][Math.floor(3 * rand())];
+    return [`convert opts.${key} (out, gimbalLock)`, () => {
+      const o = { ...opts, out: new Float64Array(15), gimbalLock: new Uint8Array(5) };
+      convert(input, o);
+      return [o.out, o.gimbalLock];
+    }, (_, opt) => {
+      const o = { ...opts, out: new Float64Array(15), gimbalLock: new Uint8Array(5) };
+      convert(input, opt(o, key));
+      return [o.out, o.gimbalLock];
+    }];
+  },
+  (rand) => {
+    const input = randomQuats(rand, 4);
+    const opts = { from: 'quaternion', to: 'axisAngle', degrees: true, scalarFirst: true };
+    const key = Object.keys(opts)[Math.floor(4 * rand())];
+    const run = (o) => {
+      const b = new Batch(4, o);
+      b.input.set(input);
+      b.run();
+      const out = Array.from(b.output);
+      b.free();
+      return out;
+    };
+    return [`new Batch opts.${key}`, () => run(opts), (_, opt) => run(opt(opts, key))];
+  },
+];
+
+test('1. re-entrancy: getters and setters that call rotkit do not change the outer result, bit for bit', () => {
+  const rand = mulberry32(0x5eed01);
+  const failures = [];
+  const CASES = 1500;
+  for (let c = 0; c < CASES; c++) {
+    const make = OUTER[c % OUTER.length];
+    const [label, plainCall, hostileCall] = make(rand);
+    const log = [];
+    const nested = nestedCalls(rand, log);
+    const counter = { reads: 0 };
+    const expected = outcome(plainCall);
+    const got = outcome(() => hostileCall(
+      (values, i) => hostileArray(values, i, nested, counter),
+      (opts, key) => hostileOptions(opts, key, nested, counter),
+      nested,
+      counter,
+    ));
+    try {
+      assert.ok(expected.value !== undefined, `the plain call failed: ${expected.message}`);
+      assertSameBits(got, expected, 'result');
+      assert.equal(counter.reads, 1, 'the hostile element was read (or written) exactly once');
+    } catch (e) {
+      failures.push(`case ${c} ${label}, nested ${log.join(', ')}: ${e.message.split('\n')[0]}`);
+    }
+  }
+  if (failures.length) assert.fail(`${failures.length} of ${CASES} cases failed:\n  ${failures.slice(0, 25).join('\n  ')}`);
+  assertStillWorks('after the re-entrancy cases');
+});
+
+test('1. re-entrancy: a getter that frees the rotation being used never gives another result', () => {
+  const r = Rotation.fromEuler('ZYX', [0.3, 0.2, 0.1]);
+  const expected = r.apply([1, 2, 3]);
+  const victim = Rotation.fromEuler('ZYX', [0.3, 0.2, 0.1]);
+  const v = hostileArray([1, 2, 3], 1, () => victim.free(), { reads: 0 });
+  const got = outcome(() => victim.apply(v));
+  if (got.error === undefined) assertSameBits(got.value, expected, 'apply on a rotation freed while reading v');
+  else {
+    assert.equal(got.error, 'TypeError', got.message);
+    assert.match(got.message, /^this\b.*freed/);
+  }
+});
+
+// ---- 2. typed arrays that lie ---------------------------------------------
+
+/** `a` with an own `length` property claiming `claim`. */
+function ownLength(a, claim) {
+  Object.defineProperty(a, 'length', { value: claim });
+  return a;
+}
+
+/** `a` as an instance of a subclass whose `length` getter claims `claim`. */
+function subclassLength(a, claim) {
+  const Base = Object.getPrototypeOf(a).constructor;
+  const Liar = class extends Base {
+    get length() {
+      return claim;
+    }
+  };
+  return new Liar(a);
+}
+
+test('2. typed arrays whose length lies: the real length is used (or refused naming the parameter); no Batch data is touched', () => {
+  const rand = mulberry32(0x5eed02);
+  // A live Batch with known data, checked at the end.
+  const guard = new Batch(64, { from: 'quaternion', to: 'matrix' });
+  const guardInput = randomQuats(rand, 64);
+  guard.input.set(guardInput);
+  guard.run();
+  const guardOutput = Array.from(guard.output);
+
+  const liars = [
+    ['own length +40', (a) => ownLength(a, a.length + 40)],
+    ['own length 1e9', (a) => ownLength(a, 1e9)],
+    ['own length 0', (a) => ownLength(a, 0)],
+    ['own length -1', (a) => ownLength(a, a.length - 1)],
+    ['own length NaN', (a) => ownLength(a, NaN)],
+    ['subclass length +4', (a) => subclassLength(a, a.length + 4)],
+    ['subclass length 2^32', (a) => subclassLength(a, 2 ** 32)],
+    ['subclass length 1', (a) => subclassLength(a, 1)],
+  ];
+  const q5 = randomQuats(rand, 5);
+  const q1 = randomQuats(rand, 1);
+  const v5 = new Float64Array([1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15]);
+  const m9 = randomMatrix(rand);
+  const calls = [
+    // [label, the call given its array(s) transformed by `lie`, parameter]
+    ['convert input', (lie) => convert(lie(q5.slice()), { from: 'quaternion', to: 'matrix' }), /^input\b/],
+    ['convert input (Float32Array)', (lie) => convert(lie(new Float32Array(q5)), { from: 'quaternion', to: 'rotationVector' }), /^input\b/],
+    ['convert opts.out', (lie) => {
+      const out = lie(new Float64Array(45));
+      convert(q5, { from: 'quaternion', to: 'matrix', out });
+      return Float64Array.from({ length: 45 }, (_, i) => out[i]);
+    }, /^opts\.out\b/],
+    ['convert opts.gimbalLock', (lie) => {
+      const gimbalLock = lie(new Uint8Array(5));
+      const out = convert(q5, { from: 'quaternion', to: 'euler', seq: 'ZYX', gimbalLock });
+      return [out, Uint8Array.from({ length: 5 }, (_, i) => gimbalLock[i])];
+    }, /^opts\.gimbalLock\b/],
+    ['convert input, 7 numbers', (lie) => convert(lie(q5.slice(0, 7)), { from: 'quaternion', to: 'matrix' }), /^input\b/],
+    ['applyRotations quaternions', (lie) => applyRotations(lie(q5.slice()), v5), /^quaternions\b/],
+    ['applyRotations vectors', (lie) => applyRotations(q1, lie(v5.slice())), /^vectors\b/],
+    ['applyRotations opts.out', (lie) => {
+      const out = lie(new Float64Array(15));
+      applyRotations(q5, v5, { out });
+      return Float64Array.from({ length: 15 }, (_, i) => out[i]);
+    }, /^opts\.out\b/],
+    ['composeRotations a', (lie) => composeRotations(lie(q5.slice()), q5), /^a\b/],
+    ['composeRotations b', (lie) => composeRotations(q1, lie(q5.slice())), /^b\b/],
+    ['composeRotations a and b', (lie) => composeRotations(lie(q5.slice()), lie(q1.slice())), /^[ab]\b/],
+    ['toMatrix(out) Float64Array(9)', (lie) => {
+      const out = lie(new Float64Array(9));
+      Rotation.fromQuaternion(q1).toMatrix(out);
+      return Float64Array.from({ length: 9 }, (_, i) => out[i]);
+    }, /^out\b/],
+    ['toMatrix(out) Float32Array(3)', (lie) => {
+      const out = lie(new Float32Array(3));
+      Rotation.fromQuaternion(q1).toMatrix(out);
+      return Array.from({ length: 3 }, (_, i) => out[i]);
+    }, /^out\b/],
+    ['fromQuaternion Float64Array(4)', (lie) => Rotation.fromQuaternion(lie(q1.slice())), /^q\b/],
+    ['fromQuaternion Float64Array(3)', (lie) => Rotation.fromQuaternion(lie(q1.slice(0, 3))), /^q\b/],
+    ['fromQuaternion Float32Array(8)', (lie) => Rotation.fromQuaternion(lie(new Float32Array(8).fill(1))), /^q\b/],
+    ['fromMatrix Float64Array(9)', (lie) => Rotation.fromMatrix(lie(Float64Array.from(m9))), /^m\b/],
+    ['analyzeMatrix Float32Array(9)', (lie) => analyzeMatrix(lie(Float32Array.from(m9))), /^m\b/],
+  ];
+  const cases = [];
+  for (const [callLabel, call, re] of calls) {
+    for (const [lieLabel, lie] of liars) cases.push([`${callLabel}, ${lieLabel}`, call, lie, re]);
+  }
+  runTable(cases, ([, call, lie, re]) => {
+    const expected = outcome(() => call((a) => a));
+    let got;
+    try {
+      got = { value: plain(call(lie)) };
+    } catch (e) {
+      // A refusal must name the parameter: a TypeError or RangeError of rotkit's.
+      assertRefuses(() => {
+        throw e;
+      }, re, 'refusal');
+      got = { error: e.constructor.name, message: e.message };
+    }
+    assert.deepEqual(got, expected, 'the call must behave as with the real length');
+  });
+
+  assertSameBits(Array.from(guard.input), Array.from(guardInput), 'the live Batch input after the lying arrays');
+  assertSameBits(Array.from(guard.output), guardOutput, 'the live Batch output after the lying arrays');
+  guard.run();
+  assertSameBits(Array.from(guard.output), guardOutput, 'a run of the live Batch after the lying arrays');
+  guard.free();
+  assertStillWorks('after the lying typed arrays');
+});
+
+test('2. typed arrays that lie about their buffer, or override set(), never get hold of wasm memory', () => {
+  const rand = mulberry32(0x5eed22);
+  const q = randomQuats(rand, 4);
+  const expected = convert(q, { from: 'quaternion', to: 'quaternion' });
+
+  // A subclass as opts.out (and opts.gimbalLock) whose set() keeps what it is given.
+  const kept = [];
+  class KeepingF64 extends Float64Array {
+    set(src, offset) {
+      kept.push(src);
+      return super.set(src, offset);
+    }
+  }
+  class KeepingU8 extends Uint8Array {
+    set(src, offset) {
+      kept.push(src);
+      return super.set(src, offset);
+    }
+  }
+  const out = new KeepingF64(16);
+  assert.equal(convert(q, { from: 'quaternion', to: 'quaternion', out }), out);
+  assertSameBits(Array.from(out), Array.from(expected), 'convert into a subclass out');
+  const lock = new KeepingU8(4);
+  convert(q, { from: 'quaternion', to: 'euler', seq: 'ZYX', gimbalLock: lock });
+  const out2 = new KeepingF64(12);
+  applyRotations(q, new Float64Array(12).fill(1), { out: out2 });
+  composeRotations(q, q, { out: new KeepingF64(16) });
+  // Batches created right after reuse the memory those calls released.
+  const data = randomQuats(rand, 4);
+  const victims = Array.from({ length: 8 }, () => {
+    const b = new Batch(4, { from: 'quaternion', to: 'quaternion' });
+    b.input.set(data);
+    b.run();
+    return b;
+  });
+  const victimOutput = Array.from(victims[0].output);
+  const memory = wasmMemory();
+  for (const k of kept) {
+    assert.notEqual(k.buffer, memory, 'set() of a subclass was handed a view on wasm memory');
+    scribble(k, NaN);
+  }
+  for (const [i, b] of victims.entries()) {
+    assertSameBits(Array.from(b.input), Array.from(data), `Batch ${i} input after writes through what set() kept`);
+    assertSameBits(Array.from(b.output), victimOutput, `Batch ${i} output after writes through what set() kept`);
+    b.free();
+  }
+
+  // A Batch view whose own `buffer` property says it is not wasm memory, as
+  // the input of a call that grows the memory (big enough to need more than
+  // the whole memory now), and as out.
+  const b = new Batch(1, { from: 'quaternion', to: 'quaternion' });
+  const one = randomQuats(rand, 1);
+  b.input.set(one);
+  const view = b.input;
+  Object.defineProperty(view, 'buffer', { value: new ArrayBuffer(8) });
+  const many = randomQuats(rand, Math.ceil(wasmMemory().byteLength / 64) + 1000);
+  const viaView = outcome(() => composeRotations(view, many));
+  assert.ok(viaView.value !== undefined, `a Batch view with a lying buffer as input: ${viaView.message}`);
+  assert.deepEqual(viaView, outcome(() => composeRotations(one, many)), 'a Batch view with a lying buffer as input');
+  const outView = b.output;
+  Object.defineProperty(outView, 'buffer', { value: new ArrayBuffer(8) });
+  assertRefuses(() => convert(one, { from: 'quaternion', to: 'quaternion', out: outView }), /^opts\.out\b/, 'a Batch view with a lying buffer as out');
+  assertSameBits(Array.from(b.input), Array.from(one), 'the Batch input after being used with a lying buffer');
+  b.free();
+  assertStillWorks('after the lying buffers');
+});
+
+// ---- 3. a Proxy whose length changes ----------------------------------------
+
+/**
+ * An array Proxy over `values` whose `length` is `values.length` once, then
+ * 1e7 (with 0.25 beyond the values); counts the `get` traps.
+ */
+function shiftyArray(values) {
+  const counter = { gets: 0, lengthReads: 0 };
+  const proxy = new Proxy(Array.from(values), {
+    get(t, key, receiver) {
+      counter.gets += 1;
+      if (key === 'length') {
+        counter.lengthReads += 1;
+        return counter.lengthReads === 1 ? values.length : 1e7;
+      }
+      if (typeof key === 'string' && /^\d+$/.test(key)) return Number(key) < values.length ? values[Number(key)] : 0.25;
+      return Reflect.get(t, key, receiver);
+    },
+  });
+  return [proxy, counter];
+}
+
+test('3. a Proxy whose length reads 3, then 1e7: read once, refused or used as 3 items, with few get traps', () => {
+  const r = Rotation.fromQuaternion([0.1, 0.2, 0.3, 0.9]);
+  const h = [0.5, 0.5, 0.5];
+  const I = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+  const cases = [
+    // [label, call given the proxy, its values, param, the plain equivalent (null: refused)]
+    ['fromQuaternion q', (p) => Rotation.fromQuaternion(p), h, /^q\b/, null],
+    ['fromQuaternion q (length 4 first)', (p) => Rotation.fromQuaternion(p), [0.5, 0.5, 0.5, 0.5], /^q\b/, (v) => Rotation.fromQuaternion(v)],
+    ['Quaternion.fromArray a', (p) => Quaternion.fromArray(p), h, /^a\b/, null],
+    ['fromMatrix m', (p) => Rotation.fromMatrix(p), h, /^m\b/, null],
+    ['fromMatrix m (length 9 first)', (p) => Rotation.fromMatrix(p), I, /^m\b/, (v) => Rotation.fromMatrix(v)],
+    ['analyzeMatrix m', (p) => analyzeMatrix(p), h, /^m\b/, null],
+    ['directx.quaternionRotationMatrix m', (p) => directx.quaternionRotationMatrix(p), h, /^m\b/, null],
+    ['directx.quaternionRotationMatrix m (length 9 first)', (p) => directx.quaternionRotationMatrix(p), I, /^m\b/, (v) => directx.quaternionRotationMatrix(v)],
+    ['directx.quaternionRotationMatrix m (length 16 first)', (p) => directx.quaternionRotationMatrix(p), [...I.slice(0, 3), 0, ...I.slice(3, 6), 0, ...I.slice(6), 0, 0, 0, 0, 1], /^m\b/,
+      (v) => directx.quaternionRotationMatrix(v)],
+    ['analyzeMatrix m (length 9 first)', (p) => analyzeMatrix(p), I, /^m\b/, (v) => analyzeMatrix(v)],
+    ['toMatrix out', (p) => r.toMatrix(p), h, /^out\b/, null],
+    ['fromEuler angles', (p) => Rotation.fromEuler('ZYX', p), h, /^angles\b/, (v) => Rotation.fromEuler('ZYX', v)],
+    ['fromAxisAngle axis', (p) => Rotation.fromAxisAngle(p, 1), h, /^axis\b/, (v) => Rotation.fromAxisAngle(v, 1)],
+    ['apply v', (p) => r.apply(p), h, /^v\b/, (v) => r.apply(v)],
+    ['directx.quaternionMultiply q1', (p) => directx.quaternionMultiply(p, [0, 0, 0, 1]), h, /^q1\b/, null],
+    ['convert input', (p) => convert(p, { from: 'quaternion', to: 'matrix' }), h, /^input\b/, null],
+    ['applyRotations quaternions', (p) => applyRotations(p, new Float64Array(3)), h, /^quaternions\b/, null],
+    ['opts', (p) => r.toEuler('ZYX', p), h, /^opts\b/, null],
+  ];
+  runTable(cases, ([label, call, values, re, equivalent]) => {
+    const [proxy, counter] = shiftyArray(values);
+    if (equivalent === null) assertRefuses(() => call(proxy), re, label);
+    else assertSameBits(call(proxy), equivalent(values), label);
+    assert.ok(counter.gets <= 20, `${label}: ${counter.gets} get traps (at most 20)`);
+    assert.ok(counter.lengthReads <= 1, `${label}: length read ${counter.lengthReads} times`);
+  });
+  // A matrix as rows that are such Proxies, and as such a Proxy of rows.
+  const rowValues = [[0, -1, 0], [1, 0, 0], [0, 0, 1]];
+  const rows = rowValues.map((v) => shiftyArray(v));
+  assertSameBits(Rotation.fromMatrix(rows.map(([p]) => p)), Rotation.fromMatrix(rowValues), 'rows that are Proxies');
+  for (const [, counter] of rows) assert.ok(counter.gets <= 8 && counter.lengthReads === 1, `a row: ${counter.gets} get traps`);
+  const [outer, outerCounter] = shiftyArray(rowValues);
+  assertSameBits(Rotation.fromMatrix(outer), Rotation.fromMatrix(rowValues), 'a Proxy of rows');
+  assert.ok(outerCounter.gets <= 20 && outerCounter.lengthReads === 1, `a Proxy of rows: ${outerCounter.gets} get traps`);
+  const [long, longCounter] = shiftyArray([...rowValues, [0, 0, 0]]);
+  assertRefuses(() => Rotation.fromMatrix(long), /^m\b/, 'a Proxy of 4 rows');
+  assert.ok(longCounter.gets <= 20, `a Proxy of 4 rows: ${longCounter.gets} get traps`);
+});
+
+// ---- 4. engine wording ---------------------------------------------------------
+
+test('4. what the engine throws comes out as rotkit\'s TypeError or RangeError naming the parameter', () => {
+  const r = Rotation.fromQuaternion([0.1, 0.2, 0.3, 0.9]);
+  const q4 = new Float64Array([0, 0, 0, 1]);
+  const qq = new Quaternion(1, 2, 3, 4);
+  const batch = new Batch(2, { from: 'quaternion', to: 'euler', seq: 'ZYX' });
+  const C = { from: 'quaternion', to: 'quaternion' };
+  /** An array whose element i is a getter throwing `value`. */
+  const throwing = (values, i, value) => {
+    const a = Array.from(values);
+    Object.defineProperty(a, i, {
+      get() {
+        throw value;
+      },
+    });
+    return a;
+  };
+  const throwingOpts = (key, value) => Object.defineProperty({}, key, {
+    get() {
+      throw value;
+    },
+    enumerable: true,
+  });
+  const nullProto = Object.create(null);
+  const badMessage = new Error('x');
+  Object.defineProperty(badMessage, 'message', {
+    get() {
+      throw new Error('no message');
+    },
+  });
+  const badToString = {
+    toString() {
+      throw new Error('no string');
+    },
+  };
+  const thrownValues = [
+    ['an Error', new Error('boom')],
+    ['a string', 'boom'],
+    ['a Symbol', Symbol('boom')],
+    ['undefined', undefined],
+    ['an object without prototype', nullProto],
+    ['an object whose toString throws', badToString],
+    ['an Error whose message getter throws', badMessage],
+    ['a revoked Proxy', revoked()],
+  ];
+  const frozen = Object.freeze(new Array(9).fill(0));
+  const readOnlyIndex = Object.defineProperty(new Array(9).fill(0), 4, { value: 0, writable: false });
+  const getterOnly = Object.defineProperty(new Array(9).fill(0), 8, { get: () => 0 });
+  const throwingSetter = Object.defineProperty(new Array(9).fill(0), 2, {
+    set() {
+      throw new Error('no writing');
+    },
+  });
+  const throwingTraps = (trap) => new Proxy({}, {
+    [trap]() {
+      throw new Error(`${trap} refuses`);
+    },
+  });
+
+  // [label, call, parameter the message starts with]
+  const cases = [
+    // Revoked Proxies, in every place an argument is read.
+    ['revoked Proxy as q', () => Rotation.fromQuaternion(revoked()), /^q\b/],
+    ['revoked Proxy as Quaternion.fromArray a', () => Quaternion.fromArray(revoked()), /^a\b/],
+    ['revoked Proxy as angles', () => Rotation.fromEuler('ZYX', revoked()), /^angles\b/],
+    ['revoked Proxy as seq', () => Rotation.fromEuler(revoked(), [1, 2, 3]), /^seq\b/],
+    ['revoked Proxy as toEuler seq', () => r.toEuler(revoked()), /^seq\b/],
+    ['revoked Proxy as m', () => Rotation.fromMatrix(revoked()), /^m\b/],
+    ['revoked Proxy as a row of m', () => Rotation.fromMatrix([revoked(), [0, 1, 0], [0, 0, 1]]), /^m\b/],
+    ['revoked Proxy as axis', () => Rotation.fromAxisAngle(revoked(), 1), /^axis\b/],
+    ['revoked Proxy as angle', () => Rotation.fromAxisAngle([1, 0, 0], revoked()), /^angle\b/],
+    ['revoked Proxy as v (apply)', () => r.apply(revoked()), /^v\b/],
+    ['revoked Proxy as other', () => r.multiply(revoked()), /^other\b/],
+    ['revoked Proxy as t', () => r.slerp(r, revoked()), /^t\b/],
+    ['revoked Proxy as tol', () => r.equals(r, revoked()), /^tol\b/],
+    ['revoked Proxy as Quaternion x', () => new Quaternion(revoked(), 0, 0, 1), /^x\b/],
+    ['revoked Proxy as Quaternion.scale s', () => qq.scale(revoked()), /^s\b/],
+    ['revoked Proxy as Quaternion o', () => qq.mul(revoked()), /^o\b/],
+    ['revoked Proxy as directx q1', () => directx.quaternionMultiply(revoked(), q4), /^q1\b/],
+    ['revoked Proxy as directx pitch', () => directx.quaternionRotationRollPitchYaw(revoked(), 0, 0), /^pitch\b/],
+    ['revoked Proxy as analyzeMatrix m', () => analyzeMatrix(revoked()), /^m\b/],
+    ['revoked Proxy as opts (fromQuaternion)', () => Rotation.fromQuaternion(q4, revoked()), /^opts\b/],
+    ['revoked Proxy as opts (toEuler)', () => r.toEuler('ZYX', revoked()), /^opts\b/],
+    ['revoked Proxy as opts (convert)', () => convert(q4, revoked()), /^opts\b/],
+    ['revoked Proxy as opts (Batch)', () => new Batch(1, revoked()), /^opts\b/],
+    ['revoked Proxy as an option value', () => r.toEuler('ZYX', { degrees: revoked() }), /^opts\b/],
+    ['revoked Proxy as opts.seq', () => convert(q4, { from: 'quaternion', to: 'euler', seq: revoked() }), /^opts\b/],
+    ['revoked Proxy as opts.out', () => convert(q4, { ...C, out: revoked() }), /^opts\b/],
+    ['revoked Proxy as out', () => r.toMatrix(revoked()), /^out\b/],
+    ['revoked Proxy as convert input', () => convert(revoked(), C), /^input\b/],
+    ['revoked Proxy as applyRotations quaternions', () => applyRotations(revoked(), new Float64Array(3)), /^quaternions\b/],
+    ['revoked Proxy as composeRotations b', () => composeRotations(q4, revoked()), /^b\b/],
+    ['revoked Proxy as capacity', () => new Batch(revoked(), C), /^capacity\b/],
+    ['revoked Proxy as count', () => batch.run(revoked()), /^count\b/],
+    ['revoked Proxy as this (toEuler)', () => Rotation.prototype.toEuler.call(revoked(), 'ZYX'), /^this\b/],
+    ['revoked Proxy as this (toString)', () => Rotation.prototype.toString.call(revoked()), /^this\b/],
+    ['revoked Proxy as this (Batch.run)', () => Batch.prototype.run.call(revoked()), /^this\b/],
+    // Arrays that cannot be written.
+    ['a frozen array as toMatrix(out)', () => r.toMatrix(frozen), /^out\b/],
+    ['an array with a read-only element as out', () => r.toMatrix(readOnlyIndex), /^out\b/],
+    ['an array with a getter-only element as out', () => r.toMatrix(getterOnly), /^out\b/],
+    ['an array whose setter throws as out', () => r.toMatrix(throwingSetter), /^out\b/],
+    // Typed arrays on a detached ArrayBuffer.
+    ['detached Float64Array as q', () => Rotation.fromQuaternion(detached(Float64Array, 4)), /^q\b/],
+    ['detached Float32Array as angles', () => Rotation.fromEuler('ZYX', detached(Float32Array, 3)), /^angles\b/],
+    ['detached Float64Array as m', () => Rotation.fromMatrix(detached(Float64Array, 9)), /^m\b/],
+    ['detached Float64Array as toMatrix(out)', () => r.toMatrix(detached(Float64Array, 9)), /^out\b/],
+    ['detached Float64Array as convert input', () => convert(detached(Float64Array, 8), C), /^input\b/],
+    ['detached Float32Array as convert input', () => convert(detached(Float32Array, 8), C), /^input\b/],
+    ['detached Float64Array as opts.out', () => convert(q4, { ...C, out: detached(Float64Array, 4) }), /^opts\.out\b/],
+    ['detached Uint8Array as opts.gimbalLock', () => convert(q4, { from: 'quaternion', to: 'euler', seq: 'ZYX', gimbalLock: detached(Uint8Array, 1) }), /^opts\.gimbalLock\b/],
+    ['detached Float64Array as applyRotations quaternions', () => applyRotations(detached(Float64Array, 4), new Float64Array(3)), /^quaternions\b/],
+    ['detached Float64Array as applyRotations vectors', () => applyRotations(q4, detached(Float64Array, 3)), /^vectors\b/],
+    ['detached Float64Array as composeRotations a', () => composeRotations(detached(Float64Array, 4), q4), /^a\b/],
+    ['detached Float64Array as composeRotations b', () => composeRotations(q4, detached(Float64Array, 4)), /^b\b/],
+    ['detached Float64Array as applyRotations opts.out', () => applyRotations(q4, new Float64Array(3), { out: detached(Float64Array, 3) }), /^opts\.out\b/],
+    // Methods called on something else.
+    ['Rotation.prototype.toEuler.call({})', () => Rotation.prototype.toEuler.call({}, 'ZYX'), /^this\b/],
+    ['Rotation.prototype.toMatrix.call(null)', () => Rotation.prototype.toMatrix.call(null), /^this\b/],
+    ['Rotation.prototype.toQuaternion.call(a fake)', () => Rotation.prototype.toQuaternion.call(Object.create(Rotation.prototype)), /^this\b/],
+    ['Rotation.prototype.multiply.call(a Quaternion)', () => Rotation.prototype.multiply.call(qq, r), /^this\b/],
+    ['Quaternion.prototype.mul.call({})', () => Quaternion.prototype.mul.call({}, qq), /^this\b/],
+    ['Quaternion x getter on a Rotation', () => Object.getOwnPropertyDescriptor(Quaternion.prototype, 'x').get.call(r), /^this\b/],
+    ['Batch.prototype.run.call({})', () => Batch.prototype.run.call({}), /^this\b/],
+    ['Batch input getter on {}', () => Object.getOwnPropertyDescriptor(Batch.prototype, 'input').get.call({}), /^this\b/],
+    ['Batch.prototype.runOne.call(a Rotation)', () => Batch.prototype.runOne.call(r), /^this\b/],
+    // Getters and traps that throw.
+    ...thrownValues.flatMap(([what, value]) => [
+      [`a q element getter throwing ${what}`, () => Rotation.fromQuaternion(throwing([0, 0, 0, 1], 2, value)), /^q\b/],
+      [`an m row element getter throwing ${what}`, () => Rotation.fromMatrix([[1, 0, 0], throwing([0, 1, 0], 1, value), [0, 0, 1]]), /^m\b/],
+      [`an option getter throwing ${what}`, () => r.toEuler('ZYX', throwingOpts('degrees', value)), /^opts\b/],
+      [`a convert option getter throwing ${what}`, () => convert(q4, throwingOpts('from', value)), /^opts\b/],
+      [`an out setter throwing ${what}`, () => r.toMatrix(Object.defineProperty(new Array(9).fill(0), 3, {
+        set() {
+          throw value;
+        },
+      })), /^out\b/],
+    ]),
+    ['a Proxy opts whose getPrototypeOf throws', () => Rotation.fromQuaternion(q4, throwingTraps('getPrototypeOf')), /^opts\b/],
+    ['a Proxy opts whose ownKeys throws', () => Rotation.fromQuaternion(q4, throwingTraps('ownKeys')), /^opts\b/],
+    ['a Proxy q whose get throws', () => Rotation.fromQuaternion(new Proxy([0, 0, 0, 1], {
+      get() {
+        throw new Error('get refuses');
+      },
+    })), /^q\b/],
+  ];
+  runTable(cases, ([label, call, re]) => assertRefuses(call, re, label));
+
+  // free() on anything is a no-op, never an error.
+  for (const [label, call] of [
+    ['Rotation.prototype.free.call(null)', () => Rotation.prototype.free.call(null)],
+    ['Rotation.prototype.free.call(undefined)', () => Rotation.prototype.free.call(undefined)],
+    ['Rotation.prototype.free.call({})', () => Rotation.prototype.free.call({})],
+    ['Rotation.prototype.free.call(42)', () => Rotation.prototype.free.call(42)],
+    ['Rotation.prototype.free.call(a revoked Proxy)', () => Rotation.prototype.free.call(revoked())],
+    ['Rotation.prototype[Symbol.dispose].call(null)', () => Rotation.prototype[Symbol.dispose].call(null)],
+    ['Quaternion.prototype.free.call(null)', () => Quaternion.prototype.free.call(null)],
+    ['Quaternion.prototype[Symbol.dispose].call({})', () => Quaternion.prototype[Symbol.dispose].call({})],
+    ['Batch.prototype.free.call(null)', () => Batch.prototype.free.call(null)],
+    ['Batch.prototype[Symbol.dispose].call(undefined)', () => Batch.prototype[Symbol.dispose].call(undefined)],
+    ['Batch.prototype.free.call(a Rotation)', () => Batch.prototype.free.call(r)],
+  ]) {
+    assert.equal(call(), undefined, label);
+  }
+  assertSameBits(r.toQuaternion(), Rotation.fromQuaternion([0.1, 0.2, 0.3, 0.9]).toQuaternion(), 'r is untouched');
+  batch.free();
+  assertStillWorks('after the engine-wording cases');
+});
+
+// ---- 5. options --------------------------------------------------------------
+
+test('5. options: misspelt keys are named, a polluted Object.prototype changes nothing, getters are read once', () => {
+  const r = Rotation.fromEuler('ZYX', [0.3, -0.2, 0.1]);
+  const q4 = new Float64Array([0.1, 0.2, 0.3, 0.9]);
+  const C = { from: 'quaternion', to: 'matrix' };
+  // Misspelt or unknown keys: a TypeError naming the key (and the near one).
+  runTable([
+    ['{ degree } (toEuler)', () => r.toEuler('ZYX', { degree: true }), /^opts\b.*'degree'.*'degrees'/],
+    ['{ degree } (fromEuler)', () => Rotation.fromEuler('ZYX', [1, 2, 3], { degree: true }), /^opts\b.*'degrees'/],
+    ['{ degree } (fromAxisAngle)', () => Rotation.fromAxisAngle([1, 0, 0], 90, { degree: true }), /^opts\b.*'degrees'/],
+    ['{ degree } (convert)', () => convert(q4, { ...C, degree: true }), /^opts\b.*'degrees'/],
+    ['{ degree } (Batch)', () => new Batch(1, { ...C, degree: true }), /^opts\b.*'degrees'/],
+    ['{ scalarfirst }', () => Rotation.fromQuaternion(q4, { scalarfirst: true }), /^opts\b.*'scalarfirst'/],
+    ['{ scalarfirst } (toQuaternion)', () => r.toQuaternion({ scalarfirst: true }), /^opts\b.*'scalarfirst'/],
+    ['{ Degrees }', () => r.toEuler('ZYX', { Degrees: true }), /^opts\b.*'Degrees'/],
+    ['convert { toseq }', () => convert(q4, { from: 'quaternion', to: 'euler', toseq: 'ZYX' }), /^opts\b.*'toseq'/],
+    ['convert { outt }', () => convert(q4, { ...C, outt: new Float64Array(9) }), /^opts\b.*'outt'/],
+    ['applyRotations { outt }', () => applyRotations(q4, new Float64Array(3), { outt: new Float64Array(3) }), /^opts\b.*'outt'/],
+    ['a Symbol key', () => r.toEuler('ZYX', { [Symbol('degrees')]: true }), /^opts\b.*degrees/],
+    ['convert gimbalLock with to: matrix', () => convert(q4, { ...C, gimbalLock: new Uint8Array(1) }), /^opts\.gimbalLock\b/],
+    ['convert seq with no Euler side', () => convert(q4, { ...C, seq: 'ZYX' }), /^opts\.seq\b/],
+    ['degrees: 1', () => r.toEuler('ZYX', { degrees: 1 }), /^opts\.degrees\b/],
+  ], ([label, call, re]) => assertRefuses(call, re, label, TypeError));
+
+  // Objects that are not plain objects.
+  class Options {
+    constructor() {
+      this.degrees = true;
+    }
+  }
+  runTable([
+    ['a Map', new Map([['degrees', true]])],
+    ['a Date', new Date(0)],
+    ['a class instance', new Options()],
+    ['an array', [true]],
+    ['a Float64Array', new Float64Array(1)],
+    ['a function', Object.assign(() => 0, { degrees: true })],
+    ['a string', 'degrees'],
+    ['true', true],
+    ['an object whose prototype is a plain object', Object.create({ degrees: true })],
+    ['a Promise', Promise.resolve()],
+  ], ([label, opts]) => {
+    assertRefuses(() => r.toEuler('ZYX', opts), /^opts\b/, `${label} (toEuler)`, TypeError);
+    assertRefuses(() => convert(q4, opts), /^opts\b/, `${label} (convert)`, TypeError);
+    assertRefuses(() => new Batch(1, opts), /^opts\b/, `${label} (Batch)`, TypeError);
+  });
+  // A prototype-less object is a plain object.
+  assertSameBits(r.toEuler('ZYX', Object.assign(Object.create(null), { degrees: true })), r.toEuler('ZYX', { degrees: true }), 'null prototype');
+
+  // A polluted Object.prototype: every result is the same as before.
+  const rand = mulberry32(0x5eed05);
+  const input = randomQuats(rand, 6);
+  const calls = [
+    ['fromEuler', () => Rotation.fromEuler('ZYX', [1, 0.5, 0.25])],
+    ['fromEuler {}', () => Rotation.fromEuler('ZYX', [1, 0.5, 0.25], {})],
+    ['fromAxisAngle', () => Rotation.fromAxisAngle([0, 0, 1], 1, {})],
+    ['fromRotationVector', () => Rotation.fromRotationVector([0, 0, 1])],
+    ['fromQuaternion', () => Rotation.fromQuaternion([0.1, 0.2, 0.3, 0.9])],
+    ['fromQuaternion {}', () => Rotation.fromQuaternion([0.1, 0.2, 0.3, 0.9], {})],
+    ['toQuaternion', () => r.toQuaternion()],
+    ['toQuaternion {}', () => r.toQuaternion({})],
+    ['toEuler', () => r.toEuler('xyz')],
+    ['toEuler {}', () => r.toEuler('xyz', {})],
+    ['toAxisAngle', () => r.toAxisAngle()],
+    ['toRotationVector {}', () => r.toRotationVector({})],
+    ['Quaternion.fromArray', () => Quaternion.fromArray([1, 2, 3, 4])],
+    ['Quaternion.toArray', () => new Quaternion(1, 2, 3, 4).toArray({})],
+    ['convert', () => convert(input, { from: 'quaternion', to: 'euler', seq: 'ZYX' })],
+    ['convert euler in', () => convert(new Float64Array([1, 2, 3]), { from: 'euler', to: 'quaternion', seq: 'zyz' })],
+    ['applyRotations', () => applyRotations(input, new Float64Array(18).fill(1), {})],
+    ['composeRotations', () => composeRotations(input, input)],
+    ['Batch', () => {
+      const b = new Batch(6, { from: 'quaternion', to: 'axisAngle' });
+      b.input.set(input);
+      b.run();
+      const out = Array.from(b.output);
+      b.free();
+      return out;
+    }],
+  ];
+  const before = calls.map(([, call]) => outcome(call));
+  let after;
+  try {
+    Object.prototype.degrees = true; // eslint-disable-line no-extend-native
+    Object.prototype.scalarFirst = true; // eslint-disable-line no-extend-native
+    after = calls.map(([, call]) => outcome(call));
+  } finally {
+    delete Object.prototype.degrees;
+    delete Object.prototype.scalarFirst;
+  }
+  assert.equal(Object.prototype.degrees, undefined);
+  assert.equal(Object.prototype.scalarFirst, undefined);
+  for (const [i, [label]] of calls.entries()) assert.deepEqual(after[i], before[i], `${label} with a polluted Object.prototype`);
+
+  // Each option getter is read exactly once.
+  const counted = (opts) => {
+    const counts = {};
+    const o = {};
+    for (const [key, value] of Object.entries(opts)) {
+      counts[key] = 0;
+      Object.defineProperty(o, key, {
+        get() {
+          counts[key] += 1;
+          return value;
+        },
+        enumerable: true,
+      });
+    }
+    return [o, counts];
+  };
+  const onceCases = [
+    ['fromQuaternion', { scalarFirst: true }, (o) => Rotation.fromQuaternion(q4, o)],
+    ['fromEuler', { degrees: true }, (o) => Rotation.fromEuler('ZYX', [1, 2, 3], o)],
+    ['fromMatrix', { orthonormalize: true }, (o) => Rotation.fromMatrix([2, 0, 0, 0, 2, 0, 0, 0, 2], o)],
+    ['toEuler', { degrees: true }, (o) => r.toEuler('ZYX', o)],
+    ['toQuaternion', { scalarFirst: true }, (o) => r.toQuaternion(o)],
+    ['Quaternion.fromArray', { scalarFirst: true }, (o) => Quaternion.fromArray([1, 2, 3, 4], o)],
+    ['convert', {
+      from: 'quaternion', to: 'euler', seq: 'ZYX', degrees: true, scalarFirst: true, invalid: 'nan',
+      out: new Float64Array(3), gimbalLock: new Uint8Array(1),
+    }, (o) => convert(q4, o)],
+    ['convert fromSeq/toSeq', { from: 'euler', to: 'euler', fromSeq: 'ZYX', toSeq: 'xyz', orthonormalize: false }, (o) => convert(new Float64Array(3), o)],
+    ['Batch', { from: 'matrix', to: 'euler', seq: 'zyx', degrees: true, orthonormalize: true, invalid: 'throw' }, (o) => new Batch(2, o).free()],
+    ['applyRotations', { scalarFirst: true, invalid: 'throw', out: new Float64Array(3) }, (o) => applyRotations(q4, new Float64Array(3), o)],
+    ['composeRotations', { scalarFirst: false, invalid: 'nan' }, (o) => composeRotations(q4, q4, o)],
+  ];
+  runTable(onceCases, ([label, opts, call]) => {
+    const [o, counts] = counted(opts);
+    call(o);
+    for (const [key, n] of Object.entries(counts)) assert.equal(n, 1, `${label}: opts.${key} read ${n} times`);
+  });
+  assertStillWorks('after the options cases');
+});
+
+// ---- 6. huge strings -------------------------------------------------------------
+
+test('6. million-character strings give short messages', () => {
+  const huge = 'x'.repeat(1e6);
+  const hugeZ = 'Z'.repeat(1e6);
+  const r = Rotation.identity();
+  const q4 = new Float64Array([0, 0, 0, 1]);
+  const cases = [
+    ['a 1e6-character sequence (fromEuler)', () => Rotation.fromEuler(huge, [1, 2, 3]), RangeError, /^seq\b/],
+    ['a 1e6-character sequence of Z (fromEuler)', () => Rotation.fromEuler(hugeZ, [1, 2, 3]), RangeError, /^seq\b/],
+    ['a 1e6-character sequence (toEuler)', () => r.toEuler(huge), RangeError, /^seq\b/],
+    ['a 1e6-character opts.seq (convert)', () => convert(q4, { from: 'quaternion', to: 'euler', seq: huge }), RangeError, /^opts\.seq\b/],
+    ['a 1e6-character opts.toSeq (Batch)', () => new Batch(1, { from: 'quaternion', to: 'euler', toSeq: hugeZ }), RangeError, /^opts\.toSeq\b/],
+    ['a 1e6-character unknown key (toEuler)', () => r.toEuler('ZYX', { [huge]: true }), TypeError, /^opts\b/],
+    ['a 1e6-character unknown key (convert)', () => convert(q4, { from: 'quaternion', to: 'matrix', [huge]: true }), TypeError, /^opts\b/],
+    ['a 1e6-character unknown key (Batch)', () => new Batch(1, { from: 'quaternion', to: 'matrix', [`degrees${huge}`]: true }), TypeError, /^opts\b/],
+    ['a Symbol key with a 1e6-character description', () => r.toEuler('ZYX', { [Symbol(huge)]: true }), TypeError, /^opts\b/],
+    ['a 1e6-character opts.from', () => convert(q4, { from: huge, to: 'matrix' }), RangeError, /^opts\.from\b/],
+    ['a 1e6-character opts.invalid', () => convert(q4, { from: 'quaternion', to: 'matrix', invalid: huge }), RangeError, /^opts\.invalid\b/],
+    ['a getter throwing a 1e6-character message', () => Rotation.fromQuaternion(Object.defineProperty([0, 0, 0, 1], 0, {
+      get() {
+        throw new Error(huge);
+      },
+    })), TypeError, /^q\b/],
+    ['a setter throwing a 1e6-character message', () => r.toMatrix(Object.defineProperty(new Array(9).fill(0), 0, {
+      set() {
+        throw huge;
+      },
+    })), TypeError, /^out\b/],
+  ];
+  runTable(cases, ([label, call, Class, re]) => {
+    const e = assertRefuses(call, re, label, Class);
+    assert.ok(e.message.length < 400, `${label}: a message of ${e.message.length} characters`);
+  });
+  assertStillWorks('after the huge strings');
+});
+
+// ---- 7. a view kept after free() --------------------------------------------
+
+test('7. a view kept after Batch.free() cannot change another Batch\'s data', () => {
+  const rand = mulberry32(0x5eed07);
+  const opts = { from: 'quaternion', to: 'matrix' };
+  for (let round = 0; round < 40; round++) {
+    const n = 1 + Math.floor(64 * rand());
+    const b1 = new Batch(n, opts);
+    const v = b1.input;
+    const w = b1.output;
+    const g = b1.gimbalLock;
+    b1.free();
+    assertRefuses(() => b1.input, /^this\b/, 'a freed Batch');
+    const data = randomQuats(rand, n);
+    const expected = convert(data, opts);
+    const b2 = new Batch(n, opts);
+    b2.input.set(data);
+    scribble(v, NaN);
+    scribble(w, 7);
+    scribble(g, 1);
+    assertSameBits(Array.from(b2.input), Array.from(data), `round ${round}: b2's input after writes through b1's old views`);
+    b2.run();
+    scribble(v, 0);
+    scribble(w, -7);
+    assertSameBits(Array.from(b2.output), Array.from(expected), `round ${round}: b2's output`);
+    b2.free();
+  }
+  const big = new Batch(100000, opts);
+  const data = randomQuats(rand, 100000);
+  big.input.set(data);
+  big.run();
+  assertSameBits(Array.from(big.output.subarray(9 * 99999)), Rotation.fromQuaternion(data.subarray(4 * 99999)).toMatrix(), 'a Batch of 1e5');
+  big.free();
+  assertStillWorks('after the stale views');
+});
+
+// ---- 8. exact identities ---------------------------------------------------------
+
+test('8. exact identities: equals(r, 0), angleTo(r) === 0, slerp(b, 1) === b, empty batches, exact zeros, huge quaternions', () => {
+  const rand = mulberry32(0x5eed08);
+  const failures = [];
+  for (let i = 0; i < 10000; i++) {
+    const q = randomQuat(rand);
+    if (i % 7 === 0) q[Math.floor(4 * rand())] = 0;
+    if (i % 11 === 0) q.forEach((_, k) => (q[k] *= 1e-300));
+    const r = Rotation.fromQuaternion(q);
+    const b = Rotation.fromQuaternion(randomQuat(rand));
+    if (r.equals(r, 0) !== true) failures.push(`${r}: equals(r, 0)`);
+    if (!Object.is(r.angleTo(r), 0)) failures.push(`${r}: angleTo(r) = ${r.angleTo(r)}`);
+    const copy = Rotation.fromQuaternion(r.toQuaternion());
+    if (r.equals(copy, 0) !== true || !Object.is(r.angleTo(copy), 0)) failures.push(`${r}: a copy`);
+    const s = r.slerp(b, 1).toQuaternion();
+    const bq = b.toQuaternion();
+    if (s.some((x, k) => bits(x) !== bits(bq[k]))) failures.push(`${r}.slerp(${b}, 1) = ${s}`);
+    const s0 = r.slerp(b, 0).toQuaternion();
+    if (s0.some((x, k) => bits(x) !== bits(r.toQuaternion()[k]))) failures.push(`${r}.slerp(${b}, 0) = ${s0}`);
+  }
+  assert.deepEqual(failures.slice(0, 10), [], `${failures.length} of 10000 rotations`);
+
+  const one = new Float64Array([0, 0, Math.SQRT1_2, Math.SQRT1_2]);
+  for (const [label, got] of [
+    ['composeRotations(empty, one)', composeRotations(new Float64Array(0), one)],
+    ['composeRotations(one, empty)', composeRotations(one, new Float64Array(0))],
+    ['composeRotations(empty, empty)', composeRotations(new Float64Array(0), new Float64Array(0))],
+    ['applyRotations(one, empty)', applyRotations(one, new Float64Array(0))],
+    ['convert(empty)', convert(new Float64Array(0), { from: 'quaternion', to: 'matrix' })],
+    ['convert(empty Float32Array)', convert(new Float32Array(0), { from: 'matrix', to: 'euler', seq: 'ZYX' })],
+  ]) {
+    assert.ok(got instanceof Float64Array, `${label} is a Float64Array`);
+    assert.equal(got.length, 0, `${label} is empty`);
+  }
+
+  // [0, 0, 1, 1]: 90° about z; the exact matrix is [0,-1,0, 1,0,0, 0,0,1].
+  const m = Rotation.fromQuaternion([0, 0, 1, 1]).toMatrix();
+  const exact = [0, -1, 0, 1, 0, 0, 0, 0, 1];
+  for (let k = 0; k < 9; k++) {
+    if (exact[k] === 0) assert.ok(Object.is(m[k], 0) || Object.is(m[k], -0), `m[${k}] = ${m[k]} (exactly 0)`);
+    else assert.ok(Math.abs(m[k] - exact[k]) <= 4e-16, `m[${k}] = ${m[k]}`);
+  }
+  for (const [q, label] of [[[1, 0, 0, 1], 'x'], [[0, 1, 0, 1], 'y'], [[0, 0, 1, 0], 'z half turn'], [[1, 1, 0, 0], 'xy half turn']]) {
+    const mm = Rotation.fromQuaternion(q).toMatrix();
+    const ref = quatToMatrix(q.map((x) => x / Math.hypot(...q)));
+    for (let k = 0; k < 9; k++) {
+      if (Math.abs(ref[k]) < 1e-12) assert.equal(Math.abs(mm[k]), 0, `${label}: m[${k}] = ${mm[k]} (exactly 0)`);
+    }
+  }
+
+  const big = new Quaternion(1e308, 1e308, 1e308, 1e308);
+  const p = big.mul(big.inverse()).toArray();
+  const id = [0, 0, 0, 1];
+  for (let k = 0; k < 4; k++) assert.ok(Math.abs(p[k] - id[k]) <= 1e-14, `q·q⁻¹ for 1e308: ${p}`);
+  const tiny = new Quaternion(1e-308, -1e-308, 1e-308, 5e-324);
+  const t = tiny.mul(tiny.inverse()).toArray();
+  for (let k = 0; k < 4; k++) assert.ok(Math.abs(t[k] - id[k]) <= 1e-14, `q·q⁻¹ for 1e-308: ${t}`);
+});
+
+// ---- 9. many tiny Batches ----------------------------------------------------------
+
+test('9. 100,000 Batches of one item freed in random order, then allocated again, all work', () => {
+  const rand = mulberry32(0x5eed09);
+  const opts = { from: 'quaternion', to: 'rotationVector' };
+  const n = 100000;
+  const make = () => Array.from({ length: n }, () => new Batch(1, opts));
+  const shuffle = (a) => {
+    for (let i = a.length - 1; i > 0; i--) {
+      const j = Math.floor(rand() * (i + 1));
+      [a[i], a[j]] = [a[j], a[i]];
+    }
+    return a;
+  };
+  const first = make();
+  for (const b of shuffle(first)) b.free();
+  for (const b of first.slice(0, 10)) assertRefuses(() => b.run(), /^this\b/, 'a freed Batch');
+  const second = make();
+  const q = [0, 0, 1, 1];
+  const expected = Rotation.fromQuaternion(q).toRotationVector();
+  for (const i of [0, 1, 2, 4999, 50000, n - 1, ...Array.from({ length: 20 }, () => Math.floor(rand() * n))]) {
+    const b = second[i];
+    b.input.set(q);
+    b.run();
+    assertSameBits(Array.from(b.output), expected, `Batch ${i} of the second round`);
+  }
+  for (const b of shuffle(second)) b.free();
+  assertStillWorks('after 200,000 Batches');
+});
