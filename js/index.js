@@ -846,28 +846,36 @@ export class Rotation {
   }
 
   /**
-   * The rotation matrix for column vectors, 9 numbers row-major: a new
-   * array, or written into `out` (an Array, Float64Array or Float32Array
-   * of 9 numbers, returned). Diagonal entries use `w² + x² − y² − z²`
-   * forms, so quarter turns give exact zeros.
+   * The rotation matrix for column vectors, 9 numbers row-major, as a new
+   * array. Diagonal entries use `w² + x² − y² − z²` forms, so quarter turns
+   * give exact zeros.
+   *
+   * @example Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true }).toMatrix() // [0, -1, 0, 1, 0, 0, 0, 0, 1]
+   * @overload
+   * @returns {Matrix9}
+   */
+  /**
+   * The rotation matrix written into `out` (an Array, Float64Array or
+   * Float32Array of 9 numbers), which is returned.
    *
    * Throws `TypeError` for an `out` of another type or length, or one that
    * cannot be written (frozen).
-   *
-   * @example Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true }).toMatrix() // [0, -1, 0, 1, 0, 0, 0, 0, 1]
-   * @template {NumbersOut} [T=Matrix9]
-   * @param {T} [out]
+   * @template {NumbersOut} T
+   * @overload
+   * @param {T} out
    * @returns {T}
+   */
+  /**
+   * @param {NumbersOut} [out]
+   * @returns {NumbersOut}
    */
   toMatrix(out) {
     const target = out === undefined ? undefined : outArray(out, 9, 'out');
     const r = Rotation.#live(this, 'this');
     const area = outArea();
     raw.to_matrix(r.#x, r.#y, r.#z, r.#w);
-    if (target === undefined) {
-      return /** @type {T} */ (/** @type {unknown} */ ([area[0], area[1], area[2], area[3], area[4], area[5], area[6], area[7], area[8]]));
-    }
-    return /** @type {T} */ (fill(target, area, 9, 'out'));
+    if (target === undefined) return [area[0], area[1], area[2], area[3], area[4], area[5], area[6], area[7], area[8]];
+    return fill(target, area, 9, 'out');
   }
 
   /**
@@ -1656,7 +1664,15 @@ function convertChunks(array, n, c, out, lock) {
   const b = chunkBuffers;
   const si = strides[c.from];
   const so = strides[c.to];
-  const result = out ?? new Float64Array(n * so);
+  let result = out;
+  if (result === undefined) {
+    try {
+      result = new Float64Array(n * so);
+    } catch {
+      // Past the engine's typed-array limit: its RangeError names no parameter.
+      throw raise('resultMemory', { param: 'convert', bytes: 8 * n * so });
+    }
+  }
   const input = b.input();
   const output = b.output();
   const flags = lock === undefined ? undefined : b.lock();
@@ -1901,7 +1917,7 @@ export class Batch {
  * @param {RequestInfo | URL | Response | BufferSource | WebAssembly.Module | { module_or_path: RequestInfo | URL | Response | BufferSource | WebAssembly.Module }} [input]
  * @returns {Promise<WebAssembly.Exports | undefined>}
  */
-export default async function init(input) {
+export async function init(input) {
   const load = /** @type {any} */ (raw).default;
   if (typeof load !== 'function') return undefined;
   // wasm-bindgen's own form, `{ module_or_path }`, is accepted too.
@@ -1923,4 +1939,4 @@ export function initSync(module) {
   return load(wrapped ? module : { module });
 }
 
-export { init };
+export default init;

@@ -281,6 +281,10 @@ pub const MESSAGES: &[Message] = &[
     range("wholeNumber", "{param} must be a whole number from 0 to {max}, got {got}"),
     range("tolerance", "{param} must be a number ≥ 0, got {got}"),
     range("memory", "{param}: not enough wasm memory for {bytes} bytes"),
+    range(
+        "resultMemory",
+        "{param}: cannot allocate a result of {bytes} bytes; pass opts.out, or convert in parts",
+    ),
     range("emptyBatch", "runOne needs a batch of capacity 1 or more"),
 ];
 

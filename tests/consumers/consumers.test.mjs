@@ -117,6 +117,8 @@ const aa: { axis: [number, number, number]; angle: number } = r.toAxisAngle();
 const q: [number, number, number, number] = r.toQuaternion();
 const mm: [number, number, number, number, number, number, number, number, number] = r.toMatrix();
 const into: Float32Array = r.toMatrix(new Float32Array(9));
+// @ts-expect-error without out, toMatrix() is a plain array, whatever type is asked for
+const lie: Float64Array = r.toMatrix();
 r[Symbol.dispose]();
 // @ts-expect-error not one of the 24 sequences
 Rotation.fromEuler('ZYY', [1, 2, 3]);
@@ -138,7 +140,7 @@ Rotation.fromEuler('ZYX', [1, 2, 3], { degrees: 'yes' });
 convert(new Float64Array(4), {});
 // @ts-expect-error multiply takes a Rotation
 r.multiply([0, 0, 0, 1]);
-export const used = [e, aa, q, mm, into, same, m, v, p, dx, report];
+export const used = [e, aa, q, mm, into, lie, same, m, v, p, dx, report];
 `;
   const node = project('ts', {
     'index.ts': `import { Rotation, Quaternion, Batch, convert, directx, analyzeMatrix } from 'rotkit';\n${typed}`,

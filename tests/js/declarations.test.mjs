@@ -1,0 +1,67 @@
+// The generated declarations (tsc from js/index.js's JSDoc, wasm-bindgen's
+// from the Rust doc comments) name exactly what the built package exports
+// at run time: every export, and every static and instance member of every
+// class (Symbol.dispose included), for the Node and the web builds.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { createRequire } from 'node:module';
+import { fileURLToPath } from 'node:url';
+import ts from 'typescript';
+
+const require = createRequire(import.meta.url);
+const pkg = (f) => fileURLToPath(new URL(`../../pkg/${f}`, import.meta.url));
+
+/** Exports and class members a declaration file declares. */
+function declared(file) {
+  const program = ts.createProgram([file], {
+    strict: true,
+    noEmit: true,
+    target: ts.ScriptTarget.ES2022,
+    module: ts.ModuleKind.ESNext,
+    moduleResolution: ts.ModuleResolutionKind.Bundler,
+    lib: ['lib.es2022.d.ts', 'lib.dom.d.ts', 'lib.esnext.disposable.d.ts'],
+  });
+  const checker = program.getTypeChecker();
+  const diagnostics = ts.getPreEmitDiagnostics(program).map((d) => ts.flattenDiagnosticMessageText(d.messageText, '\n'));
+  assert.deepEqual(diagnostics, [], `${file} type-checks`);
+  const resolve = (e) => (e.flags & ts.SymbolFlags.Alias ? checker.getAliasedSymbol(e) : e);
+  // Values only: the type-only exports (option interfaces, tuples) have no run-time side.
+  const exports = checker
+    .getExportsOfModule(checker.getSymbolAtLocation(program.getSourceFile(file)))
+    .filter((e) => resolve(e).flags & ts.SymbolFlags.Value);
+  const members = {};
+  const named = (symbols) =>
+    symbols.map((s) => (s.escapedName.startsWith('__@dispose') ? 'Symbol.dispose' : s.name)).filter((n) => !n.startsWith('__@') && n !== 'prototype' && !n.includes('#private')).sort();
+  for (const e of exports) {
+    const s = resolve(e);
+    if (!(s.flags & ts.SymbolFlags.Class)) continue;
+    const statics = checker.getTypeOfSymbolAtLocation(s, s.valueDeclaration);
+    const instance = checker.getDeclaredTypeOfSymbol(s);
+    members[e.name] = { statics: named(statics.getProperties()), instance: named(instance.getProperties()) };
+  }
+  return { names: exports.map((e) => e.name).sort(), members };
+}
+
+/** The same of a loaded module. */
+function actual(mod) {
+  const names = Object.keys(mod).filter((k) => k !== '__esModule').sort();
+  const members = {};
+  for (const [name, value] of Object.entries(mod)) {
+    if (typeof value !== 'function' || !/^class\b/.test(Function.prototype.toString.call(value))) continue;
+    const own = (o) =>
+      Reflect.ownKeys(o)
+        .map((k) => (k === Symbol.dispose ? 'Symbol.dispose' : k))
+        .filter((k) => typeof k === 'string' && !['length', 'name', 'prototype', 'constructor'].includes(k))
+        .sort();
+    members[name] = { statics: own(value), instance: own(value.prototype) };
+  }
+  return { names, members };
+}
+
+test('the Node build exports what its declarations (node/rotkit.d.ts) declare, member for member', () => {
+  assert.deepEqual(actual(require('../../pkg')), declared(pkg('node/rotkit.d.ts')));
+});
+
+test('the web build exports what its declarations (web/rotkit.d.ts) declare, member for member', async () => {
+  assert.deepEqual(actual(await import('../../pkg/web/rotkit.js')), declared(pkg('web/rotkit.d.ts')));
+});
