@@ -378,25 +378,39 @@ function outArray(out, n, param) {
  * @returns {T}
  */
 function fill(out, area, n, param) {
+  if (typedKind(out) !== undefined) {
+    // A typed array's elements run no code and cannot be frozen; its
+    // buffer was checked not to be detached.
+    for (let i = 0; i < n; i++) out[i] = area[i];
+    return out;
+  }
   const copy = readPool[readDepth] ?? (readPool[readDepth] = new Array(16).fill(0));
   readDepth++;
+  let i = 0;
   try {
-    for (let i = 0; i < n; i++) copy[i] = area[i];
-    for (let i = 0; i < n; i++) {
-      let written;
-      try {
-        written = Reflect.set(out, i, copy[i]);
-      } catch (e) {
-        const error = raise('unwritable', { param, reason: reasonOf(e) });
-        error.cause = e;
-        throw error;
-      }
-      if (!written) throw raise('readOnly', { param, index: i });
-    }
+    for (let k = 0; k < n; k++) copy[k] = area[k];
+    // Strict code: a read-only element throws rather than being skipped.
+    for (; i < n; i++) out[i] = copy[i];
+  } catch (e) {
+    if (ours.has(/** @type {object} */ (e))) throw e;
+    if (readOnly(out, i)) throw raise('readOnly', { param, index: i });
+    const error = raise('unwritable', { param, reason: reasonOf(e) });
+    error.cause = e;
+    throw error;
   } finally {
     readDepth--;
   }
   return out;
+}
+
+/** Whether element `i` of `out` cannot be written (frozen, or a getter without a setter). @param {object} out @param {number} i */
+function readOnly(out, i) {
+  try {
+    const d = Reflect.getOwnPropertyDescriptor(out, i);
+    return d !== undefined && (d.writable === false || (d.get !== undefined && d.set === undefined));
+  } catch {
+    return false;
+  }
 }
 
 // ---- Tables from the core -------------------------------------------------
