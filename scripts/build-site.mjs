@@ -5,6 +5,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { headersFile, securityHeaders } from './headers.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const www = path.join(root, 'www');
@@ -46,4 +47,9 @@ if (bad.length) {
   console.error(`build-site: index.html has non-relative references: ${bad.join(', ')}`);
   process.exit(1);
 }
+// The security headers the page needs from its host (frame-ancestors and
+// X-Frame-Options cannot be set by a <meta>): a `_headers` file, which
+// Netlify and Cloudflare Pages read; README "The calculator" says how to set
+// them elsewhere.
+fs.writeFileSync(path.join(dist, '_headers'), headersFile(securityHeaders(html)));
 console.log(`build-site: ${count} files, ${(bytes / 1024).toFixed(0)} KiB -> ${path.relative(root, dist) || dist}/`);

@@ -3,14 +3,27 @@
 // 8080). Only loopback, only GET/HEAD, no directory listings, no path
 // escapes. Prints "listening on <url>" once ready, which the browser tests
 // wait for.
+//
+// Hardened against what a page open in the same browser can send it: a
+// request it cannot parse (`GET //`, `/\`, a malformed escape) is a 400 and
+// the server keeps running; a Host other than 127.0.0.1, localhost or the
+// configured HOST is refused (a DNS-rebinding page would send its own
+// name); every answer carries the page's security headers (headers.mjs:
+// its CSP, frame-ancestors 'none', X-Frame-Options, Referrer-Policy).
 import { createServer } from 'node:http';
+import { readFileSync } from 'node:fs';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { securityHeaders } from './headers.mjs';
 
 const root = resolve(process.argv[2] ?? join(fileURLToPath(import.meta.url), '..', '..', 'www'));
 const port = Number(process.env.PORT ?? 8080);
 const host = '127.0.0.1';
+/** The served page's security headers, its CSP from its own index.html. */
+const SECURITY_HEADERS = securityHeaders(readIndex());
+/** Host names a request may name (any port). */
+const allowedHosts = new Set(['127.0.0.1', 'localhost', ...(process.env.HOST ? [process.env.HOST.toLowerCase()] : [])]);
 
 const types = {
   '.html': 'text/html; charset=utf-8',
@@ -27,44 +40,98 @@ const types = {
   '.ts': 'text/plain; charset=utf-8',
 };
 
-async function resolveFile(urlPath) {
+function readIndex() {
+  try {
+    return readFileSync(join(root, 'index.html'), 'utf8');
+  } catch {
+    return undefined;
+  }
+}
+
+/** The host name of a Host header (without the port), or null. @param {string | undefined} value */
+function hostName(value) {
+  if (typeof value !== 'string') return null;
+  const m = /^(\[[0-9a-f:.]+\]|[a-z0-9.-]+)(?::\d{1,5})?$/i.exec(value);
+  return m ? m[1].toLowerCase() : null;
+}
+
+/**
+ * The decoded path of a request target, or null for anything that is not a
+ * plain absolute path: `//host` and `/\` (which URL parsers read as another
+ * host), backslashes, NUL, malformed escapes.
+ * @param {string} target
+ */
+function requestPath(target) {
+  if (!target.startsWith('/') || target.startsWith('//') || target.length > 2048) return null;
+  const raw = target.split(/[?#]/, 1)[0];
   let path;
   try {
-    path = normalize(join(root, decodeURIComponent(urlPath)));
+    path = decodeURIComponent(raw);
   } catch {
     return null;
   }
+  if (path.includes('\\') || path.includes('\0') || path.startsWith('//')) return null;
+  return path;
+}
+
+async function resolveFile(urlPath) {
+  const path = normalize(join(root, urlPath));
   if (path !== root && !path.startsWith(root + sep)) return null;
   try {
     const s = await stat(path);
-    if (s.isDirectory()) path = join(path, 'index.html');
-    return (await stat(path)).isFile() ? path : null;
+    const file = s.isDirectory() ? join(path, 'index.html') : path;
+    return (await stat(file)).isFile() ? file : null;
   } catch {
     return null;
   }
 }
 
+/** A short plain-text answer. */
+function answer(res, status, text, extra = {}) {
+  res.writeHead(status, { ...SECURITY_HEADERS, 'Content-Type': 'text/plain; charset=utf-8', ...extra }).end(`${text}\n`);
+}
+
 const server = createServer(async (req, res) => {
-  if (req.method !== 'GET' && req.method !== 'HEAD') {
-    res.writeHead(405, { Allow: 'GET, HEAD' }).end();
-    return;
+  try {
+    if (!allowedHosts.has(hostName(req.headers.host))) {
+      answer(res, 403, 'forbidden: this server answers only for 127.0.0.1 and localhost');
+      return;
+    }
+    if (req.method !== 'GET' && req.method !== 'HEAD') {
+      answer(res, 405, 'method not allowed', { Allow: 'GET, HEAD' });
+      return;
+    }
+    const path = requestPath(req.url ?? '');
+    if (path === null) {
+      answer(res, 400, 'bad request');
+      return;
+    }
+    const file = await resolveFile(path);
+    if (!file) {
+      answer(res, 404, 'not found');
+      return;
+    }
+    const body = await readFile(file);
+    res.writeHead(200, {
+      ...SECURITY_HEADERS,
+      'Content-Type': types[extname(file)] ?? 'application/octet-stream',
+      'Content-Length': body.length,
+      'Cache-Control': 'no-cache',
+    });
+    res.end(req.method === 'HEAD' ? undefined : body);
+  } catch (e) {
+    console.error(`serve: ${req.method} ${String(req.url).slice(0, 200)}: ${e.message}`);
+    if (!res.headersSent) answer(res, 500, 'internal error');
+    else res.destroy();
   }
-  const { pathname } = new URL(req.url, `http://${host}`);
-  const file = await resolveFile(pathname);
-  if (!file) {
-    res.writeHead(404, { 'Content-Type': 'text/plain; charset=utf-8' }).end(`not found: ${pathname}\n`);
-    return;
-  }
-  const body = await readFile(file);
-  res.writeHead(200, {
-    'Content-Type': types[extname(file)] ?? 'application/octet-stream',
-    'Content-Length': body.length,
-    'Cache-Control': 'no-cache',
-    'X-Content-Type-Options': 'nosniff',
-  });
-  res.end(req.method === 'HEAD' ? undefined : body);
 });
 
+// A request Node's parser refuses: answer 400 (when the socket still can)
+// and go on.
+server.on('clientError', (err, socket) => {
+  if (socket.writable) socket.end('HTTP/1.1 400 Bad Request\r\nConnection: close\r\nContent-Length: 0\r\n\r\n');
+  else socket.destroy();
+});
 server.on('error', (e) => {
   console.error(`serve: ${e.message}`);
   process.exit(1);

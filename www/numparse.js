@@ -1,7 +1,51 @@
 // Parsing typed numbers strictly (the page must say in words what is wrong) and formatting them.
 
 const DEC = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?$/i;
-const PI = /^([+-])?\s*(\d+(?:\.\d*)?|\.\d+)?\s*\*?\s*(?:pi|π)\s*(?:\/\s*(\d+(?:\.\d*)?|\.\d+))?$/i;
+/** The longest text a number field takes: anything longer gets a clear message, not a slow parse. */
+export const MAX_NUMBER_LENGTH = 100;
+
+/**
+ * A multiple of pi: `[sign] [coefficient] [*] pi|π [/ denominator]`, spaces
+ * allowed between the parts. Scanned by hand, left to right, so the time is
+ * linear in the length whatever the text (a regular expression with
+ * optional spaces around optional parts backtracks super-linearly).
+ * @returns {{ sign: number, coef: number, den: number } | null}
+ */
+function piMultiple(s) {
+  let i = 0;
+  const spaces = () => { while (i < s.length && /\s/.test(s[i])) i++; };
+  const decimal = () => {
+    const start = i;
+    while (i < s.length && s[i] >= '0' && s[i] <= '9') i++;
+    const whole = i > start;
+    if (s[i] === '.') {
+      i++;
+      const f = i;
+      while (i < s.length && s[i] >= '0' && s[i] <= '9') i++;
+      if (!whole && i === f) { i = start; return undefined; }
+    } else if (!whole) return undefined;
+    return Number(s.slice(start, i));
+  };
+  let sign = 1;
+  if (s[i] === '+' || s[i] === '-') { sign = s[i] === '-' ? -1 : 1; i++; }
+  spaces();
+  const coef = decimal();
+  spaces();
+  if (s[i] === '*') { i++; spaces(); }
+  if (s.slice(i, i + 2).toLowerCase() === 'pi') i += 2;
+  else if (s[i] === 'π') i += 1;
+  else return null;
+  spaces();
+  let den = 1;
+  if (s[i] === '/') {
+    i++;
+    spaces();
+    const d = decimal();
+    if (d === undefined) return null;
+    den = d;
+  }
+  return i === s.length ? { sign, coef: coef ?? 1, den } : null;
+}
 
 function quote(s) {
   const t = s.length > 24 ? s.slice(0, 23) + '…' : s;
@@ -14,7 +58,9 @@ function quote(s) {
  * @returns {{ok: true, value: number} | {ok: false, message: string}}
  */
 export function parseNumber(raw) {
-  const s = String(raw ?? '').trim().replace(/\u2212/g, '-');
+  const text = String(raw ?? '');
+  if (text.length > MAX_NUMBER_LENGTH) return { ok: false, message: `Too long: a number here has at most ${MAX_NUMBER_LENGTH} characters.` };
+  const s = text.trim().replace(/\u2212/g, '-');
   if (s === '') return { ok: false, message: 'Empty: enter a number.' };
   if (/^[+-]?nan$/i.test(s)) return { ok: false, message: 'NaN is not a number.' };
   if (/^[+-]?(inf|infinity|∞)$/i.test(s)) return { ok: false, message: 'Must be a finite number.' };
@@ -24,13 +70,10 @@ export function parseNumber(raw) {
     if (!Number.isFinite(v)) return { ok: false, message: `${quote(s)} is too large: it overflows double precision.` };
     return { ok: true, value: v };
   }
-  const m = PI.exec(s);
+  const m = piMultiple(s);
   if (m) {
-    const sign = m[1] === '-' ? -1 : 1;
-    const coef = m[2] === undefined ? 1 : Number(m[2]);
-    const den = m[3] === undefined ? 1 : Number(m[3]);
-    if (den === 0) return { ok: false, message: 'Division by zero.' };
-    v = sign * coef * Math.PI / den;
+    if (m.den === 0) return { ok: false, message: 'Division by zero.' };
+    v = m.sign * m.coef * Math.PI / m.den;
     if (!Number.isFinite(v)) return { ok: false, message: `${quote(s)} is too large.` };
     return { ok: true, value: v };
   }

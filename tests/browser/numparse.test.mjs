@@ -1,0 +1,48 @@
+// The page's number parser (www/numparse.js): what it accepts, and that
+// hostile text cannot make it slow — it scans by hand (no backtracking
+// regular expression over optional spaces) and refuses anything longer than
+// MAX_NUMBER_LENGTH with a clear message. The inputs that took 34 s and
+// 12.5 s before are here.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { parseNumber, MAX_NUMBER_LENGTH } from '../../www/numparse.js';
+
+test('numbers and multiples of pi', () => {
+  const cases = [
+    ['3', 3], ['-2.5', -2.5], ['1e5', 1e5], ['.5', 0.5], ['5.', 5], ['\u22121', -1], ['  7  ', 7],
+    ['pi', Math.PI], ['-pi/2', -Math.PI / 2], ['2π', 2 * Math.PI], ['0.5*pi', Math.PI / 2], ['0.5 * pi / 2', Math.PI / 4],
+    ['.5pi', Math.PI / 2], ['+ pi', Math.PI], ['- 2 * π / 4', -Math.PI / 2], ['PI/4', Math.PI / 4],
+  ];
+  for (const [text, value] of cases) assert.deepEqual(parseNumber(text), { ok: true, value }, text);
+});
+
+test('what is not a number says why', () => {
+  const cases = [
+    ['', /^Empty/], ['NaN', /NaN/], ['-Infinity', /finite/], ['1e999', /too large/], ['pi/0', /Division by zero/],
+    ['1,5', /use a point/], ['1.2.3', /is not a number/], ['pi/', /is not a number/], ['pi/.', /is not a number/],
+    ['2 pi pi', /is not a number/], ['<img src=x>', /is not a number/],
+  ];
+  for (const [text, message] of cases) {
+    const r = parseNumber(text);
+    assert.equal(r.ok, false, text);
+    assert.match(r.message, message, text);
+  }
+});
+
+test('hostile text: refused at once, over the length cap or not', () => {
+  const hostile = [
+    '+' + ' '.repeat(3000) + 'x',
+    '1' + ' '.repeat(30000) + 'pi/' + ' '.repeat(30000) + 'x',
+    '9'.repeat(1e6),
+    ' '.repeat(MAX_NUMBER_LENGTH - 3) + 'x',
+    '-' + ' '.repeat(MAX_NUMBER_LENGTH - 4) + 'pj',
+    '1' + ' '.repeat(40) + '*' + ' '.repeat(40) + 'p',
+  ];
+  for (const text of hostile) {
+    const r = parseNumber(text);
+    assert.equal(r.ok, false, `${text.length} characters`);
+    if (text.length > MAX_NUMBER_LENGTH) assert.match(r.message, new RegExp(`^Too long: a number here has at most ${MAX_NUMBER_LENGTH} characters`));
+    assert.ok(r.message.length < 200, 'the message does not echo the text');
+  }
+  assert.deepEqual(parseNumber(' '.repeat(40) + 'pi' + ' '.repeat(40)), { ok: true, value: Math.PI });
+});
