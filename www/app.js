@@ -603,9 +603,73 @@ function syncBatchControls() {
   }
 }
 
+/** Batches longer than this run in a worker (batch-worker.js), with progress and Cancel. */
+const WORKER_LINES = 2000;
+/** The worker converting now, if any. */
+let batchWorker = null;
+
+/** Lines in `text`, counted without splitting it. */
+function lineCount(text) {
+  let n = 1;
+  for (let i = text.indexOf('\n'); i >= 0; i = text.indexOf('\n', i + 1)) n++;
+  return n;
+}
+
 function runBatch() {
   const text = $('batch-input').value;
-  const res = convertBatch(rk, text, batchOptions());
+  if (lineCount(text) <= WORKER_LINES || typeof Worker !== 'function') {
+    showBatch(convertBatch(rk, text, batchOptions()));
+    return;
+  }
+  cancelBatch();
+  const worker = new Worker(new URL('./batch-worker.js', import.meta.url), { type: 'module' });
+  batchWorker = worker;
+  const progress = $('batch-progress');
+  progress.value = 0;
+  progress.hidden = false;
+  $('batch-cancel').hidden = false;
+  $('batch-convert').disabled = true;
+  $('batch-summary').textContent = 'Converting…';
+  const finish = () => {
+    worker.terminate();
+    if (batchWorker === worker) batchWorker = null;
+    progress.hidden = true;
+    $('batch-cancel').hidden = true;
+    $('batch-convert').disabled = false;
+  };
+  worker.onmessage = (event) => {
+    const m = event.data;
+    if (m.type === 'progress') {
+      progress.value = m.total ? m.done / m.total : 0;
+      $('batch-summary').textContent = `Converting… ${m.done} of ${m.total} lines.`;
+    } else if (m.type === 'done') {
+      finish();
+      showBatch(m.result);
+    } else {
+      finish();
+      $('batch-summary').textContent = `The conversion failed: ${m.message}`;
+    }
+  };
+  worker.onerror = (event) => {
+    event.preventDefault();
+    finish();
+    $('batch-summary').textContent = `The conversion failed: ${event.message || 'the worker could not run'}`;
+  };
+  worker.postMessage({ text, opts: batchOptions() });
+}
+
+/** Stops a batch running in the worker; the last result stays. */
+function cancelBatch() {
+  if (batchWorker === null) return;
+  batchWorker.terminate();
+  batchWorker = null;
+  $('batch-progress').hidden = true;
+  $('batch-cancel').hidden = true;
+  $('batch-convert').disabled = false;
+  $('batch-summary').textContent = 'Cancelled.';
+}
+
+function showBatch(res) {
   batchResult = res;
   const sum = $('batch-summary');
   const n = res.rows.length;
@@ -754,6 +818,7 @@ function wire() {
   syncBatchControls();
   for (const id of ['batch-from', 'batch-to']) $(id).addEventListener('change', syncBatchControls);
   $('batch-convert').addEventListener('click', runBatch);
+  $('batch-cancel').addEventListener('click', cancelBatch);
   $('batch-download').addEventListener('click', downloadBatch);
   $('batch-file').addEventListener('change', async () => {
     const f = $('batch-file').files[0];

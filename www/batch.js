@@ -72,12 +72,17 @@ function toNumbers(r, rep, seq, degrees) {
   }
 }
 
+/** Lines between two progress reports. */
+const PROGRESS_EVERY = 5000;
+
 /**
  * Convert CSV text.
  * opts: { from, fromSeq, fromUnits, to, toSeq, toUnits, header, lineNumbers }
+ * onProgress(done, total), if given, is called every few thousand lines (the
+ * page's worker posts it to the progress bar).
  * returns { header: string[], rows: (string[])[], errors: {line, message}[], notes, total }
  */
-export function convertBatch(rk, text, opts) {
+export function convertBatch(rk, text, opts, onProgress) {
   const lines = String(text).split(/\r\n|\n|\r/);
   const rep = REPS.find((r) => r.value === opts.from);
   const outCols = columns(opts.to, opts.toSeq, opts.toUnits);
@@ -88,6 +93,7 @@ export function convertBatch(rk, text, opts) {
   let total = 0;
   lines.forEach((line, i) => {
     const lineNo = i + 1;
+    if (onProgress && i % PROGRESS_EVERY === 0) onProgress(i, lines.length);
     if (line.trim() === '' || /^\s*#/.test(line)) { notes.blank++; return; }
     if (opts.header && !notes.headerSkipped) { notes.headerSkipped = true; return; }
     total++;

@@ -150,3 +150,59 @@ test('CSV batch with exactly one bad line: it is reported by number, every other
     await s.context.close();
   }
 });
+
+test('CSV batch of 300,000 lines: converted in a worker with progress while the page stays responsive; Cancel stops it', async () => {
+  const s = await openPage(browser, server.url);
+  const { page } = s;
+  try {
+    const N = 300000;
+    await page.selectOption('#batch-from', 'quat-xyzw');
+    await page.selectOption('#batch-to', 'euler');
+    await page.selectOption('#batch-to-seq', 'ZYX');
+    await page.selectOption('#batch-to-units', 'deg');
+    // Identity and a quarter turn about z alternate; the last line is bad.
+    await page.$eval('#batch-input', (el, n) => {
+      const lines = [];
+      for (let i = 0; i < n - 1; i++) lines.push(i % 2 ? '0, 0, 0.7071067811865476, 0.7071067811865476' : '0, 0, 0, 1');
+      lines.push('0, 0, 0, 0');
+      el.value = lines.join('\n');
+    }, N);
+
+    // Every text the summary shows, recorded as the page shows it.
+    await page.evaluate(() => {
+      window.summaries = [];
+      const el = document.querySelector('#batch-summary');
+      new MutationObserver(() => window.summaries.push(el.textContent)).observe(el, { childList: true, characterData: true, subtree: true });
+    });
+
+    // Cancel a first run as soon as it has reported progress.
+    await page.evaluate(() => document.querySelector('#batch-convert').click());
+    assert.equal(await page.$eval('#batch-convert', (b) => b.disabled), true, 'Convert is disabled while a batch runs');
+    await page.waitForFunction(() => {
+      if (!/^Converting… [1-9]\d* of/.test(document.querySelector('#batch-summary').textContent)) return false;
+      document.querySelector('#batch-cancel').click();
+      return true;
+    }, null, { polling: 'raf', timeout: 60000 });
+    assert.equal(await page.$eval('#batch-summary', (el) => el.textContent), 'Cancelled.');
+    assert.equal(await page.$eval('#batch-progress', (p) => p.hidden), true);
+    assert.equal(await page.$eval('#batch-convert', (b) => b.disabled), false);
+
+    // Then a whole run: the page shows the worker's progress as it goes
+    // (its main thread is free to), then the result.
+    await page.evaluate(() => { window.summaries = []; document.querySelector('#batch-convert').click(); });
+    await page.waitForFunction(() => /converted/.test(document.querySelector('#batch-summary').textContent), null, { timeout: 60000 });
+    const shown = (await page.evaluate(() => window.summaries)).map((t) => /^Converting… (\d+) of/.exec(t)?.[1]).filter(Boolean).map(Number);
+    assert.ok(shown.length >= 2 && shown.every((n, i) => i === 0 || n > shown[i - 1]), `progress shown: ${shown}`);
+    const summary = await page.$eval('#batch-summary', (el) => el.textContent);
+    assert.match(summary, new RegExp(`^${N - 1} of ${N} lines converted; 1 could not be read`));
+    const errors = await page.$$eval('#batch-errors li', (lis) => lis.map((li) => li.textContent));
+    assert.deepEqual(errors, [`Line ${N}: the quaternion is zero, which is not a rotation`]);
+    const rows = await page.$$eval('#batch-preview tbody tr', (trs) => trs.slice(0, 2).map((tr) => [...tr.cells].map((c) => c.title)));
+    assert.deepEqual(rows[0], ['1', '0', '0', '0', 'false']);
+    assert.deepEqual(rows[1].slice(0, 2), ['2', '90']);
+    await screenshot(page, 'batch-large.png', { fullPage: false });
+    assertClean(s.problems);
+  } finally {
+    await s.context.close();
+  }
+});

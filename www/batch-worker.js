@@ -1,0 +1,19 @@
+// Runs a large CSV batch off the page's main thread (app.js sends batches
+// of more than WORKER_LINES lines here, so the page stays responsive and can
+// cancel): the same convertBatch, posting progress as it goes. Cancelling
+// terminates the worker.
+import init, * as rk from './pkg/rotkit.js';
+import { convertBatch } from './batch.js';
+
+const ready = init();
+
+self.onmessage = async (event) => {
+  const { text, opts } = event.data;
+  try {
+    await ready;
+    const result = convertBatch(rk, text, opts, (done, total) => self.postMessage({ type: 'progress', done, total }));
+    self.postMessage({ type: 'done', result });
+  } catch (e) {
+    self.postMessage({ type: 'error', message: e && e.message ? e.message : String(e) });
+  }
+};
