@@ -1,15 +1,22 @@
 // Every ```js example in README.md runs against the built package, and every
-// `console.log(...) // → value` in it prints that value (to the decimals
-// written), so the README cannot drift from the code.
+// ```mjs one as an ES module importing 'rotkit' as users do (the package is
+// linked into a scratch project); every `console.log(...) // → value` in
+// either prints that value (to the decimals written), so the README cannot
+// drift from the code.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { mkdirSync, mkdtempSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 
 const require = createRequire(import.meta.url);
 const rotkit = require('../../pkg');
 const readme = readFileSync(new URL('../../README.md', import.meta.url), 'utf8');
 const blocks = [...readme.matchAll(/```js\n([\s\S]*?)```/g)].map((m) => m[1]);
+const modules = [...readme.matchAll(/```mjs\n([\s\S]*?)```/g)].map((m) => m[1]);
 
 /** Leaves of a value in order: numbers, booleans, strings; keys checked on the way. */
 function leaves(value, path = '') {
@@ -58,5 +65,24 @@ for (const [index, code] of blocks.entries()) {
     const expectations = [...code.matchAll(/console\.log\(.*\);\s*\/\/ → (.*)$/gm)].map((m) => m[1]);
     assert.equal(logged.length, [...code.matchAll(/console\.log\(/g)].length);
     for (const [i, text] of expectations.entries()) checkExpected(logged[i], text.trim(), `example ${index + 1} line ${i + 1}`);
+  });
+}
+
+for (const [index, code] of modules.entries()) {
+  test(`README ES module example ${index + 1}, importing 'rotkit'`, () => {
+    const dir = mkdtempSync(join(tmpdir(), 'rotkit-readme-'));
+    try {
+      mkdirSync(join(dir, 'node_modules'));
+      symlinkSync(fileURLToPath(new URL('../../pkg', import.meta.url)), join(dir, 'node_modules', 'rotkit'), 'dir');
+      // console.log collects its values; they come back as JSON.
+      const wrapped = `const __logged = [];\nconst console = { log: (v) => __logged.push(ArrayBuffer.isView(v) ? Array.from(v) : v) };\n${code}\nprocess.stdout.write(JSON.stringify(__logged));\n`;
+      writeFileSync(join(dir, 'example.mjs'), wrapped);
+      const logged = JSON.parse(execFileSync(process.execPath, [join(dir, 'example.mjs')], { cwd: dir, encoding: 'utf8' }));
+      const expectations = [...code.matchAll(/console\.log\(.*\);\s*\/\/ → (.*)$/gm)].map((m) => m[1]);
+      assert.equal(logged.length, [...code.matchAll(/console\.log\(/g)].length);
+      for (const [i, text] of expectations.entries()) checkExpected(logged[i], text.trim(), `ES module example ${index + 1} line ${i + 1}`);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
   });
 }
