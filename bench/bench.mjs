@@ -179,6 +179,50 @@ for (const conv of Object.keys(CONVERSIONS)) {
   results[conv] = rows;
 }
 
+// From two vectors, per call: Rotation.fromUnitVectors against three.js's
+// setFromUnitVectors into a reused Quaternion, on the same seeded unit
+// vectors, interleaved rounds, medians in ns per call.
+const twoVectors = {};
+{
+  const THREE = await import('three');
+  const M = 200000;
+  const seed = randomQuaternions(2 * M, 7); // 8·M numbers; their first 3 of each 4 as vectors
+  const vs = new Float64Array(6 * M);
+  for (let i = 0; i < 2 * M; i++) {
+    const [x, y, z] = [seed[4 * i], seed[4 * i + 1], seed[4 * i + 2]];
+    const n = Math.hypot(x, y, z);
+    vs.set([x / n, y / n, z / n], 3 * i);
+  }
+  const a = [0, 0, 0], b = [0, 0, 0];
+  let sink = 0;
+  const ours = () => {
+    for (let i = 0; i < M; i++) {
+      const s = 6 * i;
+      a[0] = vs[s]; a[1] = vs[s + 1]; a[2] = vs[s + 2]; b[0] = vs[s + 3]; b[1] = vs[s + 4]; b[2] = vs[s + 5];
+      sink += rotkit.Rotation.fromUnitVectors(a, b).toQuaternion()[3];
+    }
+  };
+  const q3 = new THREE.Quaternion(), va = new THREE.Vector3(), vb = new THREE.Vector3();
+  const three = () => {
+    for (let i = 0; i < M; i++) {
+      const s = 6 * i;
+      va.set(vs[s], vs[s + 1], vs[s + 2]); vb.set(vs[s + 3], vs[s + 4], vs[s + 5]);
+      sink += q3.setFromUnitVectors(va, vb).w;
+    }
+  };
+  const times = { ours: [], three: [] };
+  ours(); three(); ours(); three();
+  for (let r = 0; r < 9; r++) {
+    for (const [k, f] of [['ours', ours], ['three', three]]) {
+      globalThis.gc?.();
+      const t0 = performance.now(); f(); times[k].push(performance.now() - t0);
+    }
+  }
+  twoVectors.ours = (median(times.ours) * 1e6) / M;
+  twoVectors.three = (median(times.three) * 1e6) / M;
+  twoVectors.sink = sink;
+}
+
 // Per-call overheads, for the "where the time goes" notes.
 const overhead = {};
 {
@@ -351,6 +395,13 @@ const userGoals = [
   ['convert() new array: quaternion → matrix ≥ 1× three.js', ratio(mops('q2m', 'convertAlloc'), mops('q2m', 'three')), 1],
 ].map(([goal, r, need]) => [goal, fr(r), '—', r === undefined ? '?' : r >= need ? 'met' : 'not met']);
 goals.push(...userGoals);
+// Issue #11: from two vectors, per call (ns per call: lower is faster).
+goals.push([
+  'Rotation.fromUnitVectors per call ≥ 1× three.js setFromUnitVectors',
+  `${fr(twoVectors.three / twoVectors.ours)} (${fx(twoVectors.ours, 1)} vs ${fx(twoVectors.three, 1)} ns)`,
+  '—',
+  twoVectors.three / twoVectors.ours >= 1 ? 'met' : 'not met',
+]);
 {
   const outsideMax = Math.max(rtBatch.random?.max ?? NaN, rtBatch.outside?.max ?? NaN);
   const coreMax = Math.max(rtCore.random?.max ?? NaN, rtCore.outside?.max ?? NaN);

@@ -820,6 +820,33 @@ export class Rotation {
   }
 
   /**
+   * The smallest rotation taking the direction of `a` to the direction of
+   * `b` (any non-zero lengths), like three.js's `setFromUnitVectors` and
+   * gl-matrix's `rotationTo`, but exact where the answer is (`a` parallel to
+   * `b` gives the identity; `a` = −`b` gives the half turn about `a × e`
+   * for the coordinate axis `e` least aligned with `a`, x first on a tie)
+   * and accurate to a few 1e-16 rad everywhere else, also within 1e-15 rad
+   * of antiparallel, where the usual formulas lose their digits.
+   *
+   * Throws `TypeError` unless `a` and `b` are 3 numbers, `RangeError` for a
+   * zero or non-finite vector (naming it).
+   *
+   * @example Rotation.fromUnitVectors([1, 0, 0], [0, 2, 0]).toAxisAngle({ degrees: true }) // { axis: [0, 0, 1], angle: 90 }
+   * @param {Vector3Input} a
+   * @param {Vector3Input} b
+   * @returns {Rotation}
+   */
+  static fromUnitVectors(a, b) {
+    const aN = numbers(a, 3, 'a');
+    const ax = aN[0], ay = aN[1], az = aN[2];
+    const bN = numbers(b, 3, 'b');
+    const bx = bN[0], by = bN[1], bz = bN[2];
+    const area = outArea();
+    ok(raw.from_unit_vectors(ax, ay, az, bx, by, bz));
+    return Rotation.#result(area);
+  }
+
+  /**
    * The canonical unit quaternion, `[x, y, z, w]` or, with
    * `{ scalarFirst: true }`, `[w, x, y, z]`.
    *

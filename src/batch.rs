@@ -683,7 +683,9 @@ impl Job {
         let rad = |x: f64| x * self.to_radians;
         let [a, b, c, d, ..] = item;
         let rotation = match self.from {
-            Representation::Quaternion => Rotation::from_quaternion([a, b, c, d], self.opts.scalar_first),
+            Representation::Quaternion => {
+                Rotation::from_quaternion_shared([a, b, c, d], self.opts.scalar_first)
+            }
             Representation::Euler(seq) => from_euler(seq, [rad(a), rad(b), rad(c)]),
             Representation::Matrix => from_matrix(item, self.opts.orthonormalize),
             Representation::AxisAngle => from_axis_angle([a, b, c], rad(d)),

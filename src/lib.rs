@@ -30,6 +30,7 @@
 //! exports in the `wasm` module (numbers in and out on the hot paths), built by
 //! wasm-pack, under a thin JavaScript façade (`js/`).
 
+pub mod align;
 pub mod axis_angle;
 pub mod batch;
 pub mod directx;
@@ -46,6 +47,7 @@ pub mod rotation;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
+pub use align::from_unit_vectors;
 pub use axis_angle::{from_axis_angle, from_rotation_vector, to_axis_angle, to_rotation_vector, AxisAngle};
 pub use error::Error;
 pub use euler::{from_euler, to_euler, EulerAngles, EulerSequence, GIMBAL_LOCK_TOLERANCE};

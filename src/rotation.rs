@@ -64,6 +64,14 @@ impl Rotation {
         Ok(Self::from_unit(DQuat::from_xyzw(x, y, z, w)))
     }
 
+    /// [`Rotation::from_quaternion`] out of line, for callers off the hot
+    /// paths, which then share one copy in the wasm build (1.6 KB of gzip
+    /// there; inlined in the `fromQuaternion` export it is 5 ns faster).
+    #[inline(never)]
+    pub(crate) fn from_quaternion_shared(q: [f64; 4], scalar_first: bool) -> Result<Self, Error> {
+        Self::from_quaternion(q, scalar_first)
+    }
+
     /// The canonical unit quaternion, `[x, y, z, w]` or, with
     /// `scalar_first`, `[w, x, y, z]`.
     pub fn to_quaternion(self, scalar_first: bool) -> [f64; 4] {

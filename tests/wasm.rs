@@ -1142,3 +1142,21 @@ fn tables_json_holds_the_rust_tables() {
         assert_eq!(at(&row, 2).as_string().as_deref(), Some(m.template));
     }
 }
+
+/// `from_unit_vectors` through the raw export: the core's rotation, or its
+/// refusal naming the vector.
+#[test]
+fn from_unit_vectors_export() {
+    use rotkit::wasm::rotation::from_unit_vectors;
+    assert_eq!(from_unit_vectors(1.0, 0.0, 0.0, 0.0, 2.0, 0.0), 0);
+    let want = rotkit::from_unit_vectors([1.0, 0.0, 0.0], [0.0, 2.0, 0.0])
+        .unwrap()
+        .to_quaternion(false);
+    assert_eq!(out::<4>(), want);
+    assert_eq!(from_unit_vectors(0.0, 0.0, 1.0, 0.0, 0.0, -1.0), 0);
+    assert_eq!(out::<4>(), [0.0, 1.0, 0.0, 0.0]);
+    assert_eq!(from_unit_vectors(1.0, 0.0, 0.0, 0.0, 0.0, 0.0), FAILED);
+    let e = take_error();
+    assert_eq!(field(&e, "kind").as_string().as_deref(), Some("zeroNorm"));
+    assert_eq!(field(&e, "param").as_string().as_deref(), Some("b"));
+}

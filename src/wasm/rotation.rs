@@ -9,7 +9,7 @@ use wasm_bindgen::prelude::*;
 
 use super::object::{object, Value};
 use super::{degrees_of, fail, radians, report, sequence, write};
-use crate::{axis_angle, euler, matrix, Rotation};
+use crate::{align, axis_angle, euler, matrix, Rotation};
 
 /// The rotation whose canonical quaternion is `[x, y, z, w]` (the façade
 /// passes only quaternions these functions returned).
@@ -77,6 +77,13 @@ pub fn from_rotation_vector(x: f64, y: f64, z: f64, degrees: bool) -> i32 {
     rotation(axis_angle::from_rotation_vector(
         [x, y, z].map(|c| radians(c, degrees)),
     ))
+}
+
+/// The smallest rotation taking the direction of `a` to that of `b` (see
+/// [`align::from_unit_vectors`]).
+#[wasm_bindgen]
+pub fn from_unit_vectors(ax: f64, ay: f64, az: f64, bx: f64, by: f64, bz: f64) -> i32 {
+    rotation(align::from_unit_vectors([ax, ay, az], [bx, by, bz]))
 }
 
 /// Euler angles in sequence `seq` to the output area; returns the

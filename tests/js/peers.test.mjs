@@ -72,3 +72,41 @@ test('gl-matrix: quat is [x, y, z, w]; fromEuler(x, y, z, "abc") (degrees) is fr
     }
   }
 });
+
+test('fromUnitVectors is three.js setFromUnitVectors and gl-matrix rotationTo where those are accurate, and exact where they are not', () => {
+  const r = rng(5);
+  const unit = () => {
+    const v = [r() - 0.5, r() - 0.5, r() - 0.5];
+    const n = Math.hypot(...v);
+    return v.map((c) => c / n);
+  };
+  for (let i = 0; i < 2000; i++) {
+    const a = unit();
+    const b = unit();
+    const ours = Rotation.fromUnitVectors(a, b);
+    const three = new THREE.Quaternion().setFromUnitVectors(new THREE.Vector3(...a), new THREE.Vector3(...b));
+    assert.ok(ours.angleTo(Rotation.fromQuaternion([three.x, three.y, three.z, three.w])) < 1e-14, `three.js ${i}`);
+    // gl-matrix computes rotationTo in its module's Float32Array temporaries.
+    const gl = quat.rotationTo(new Float64Array(4), a, b);
+    assert.ok(ours.angleTo(Rotation.fromQuaternion(gl)) < 1e-6, `gl-matrix ${i}`);
+    // Any lengths: the same rotation, bit for bit where the scaling is exact.
+    assert.deepEqual(Rotation.fromUnitVectors(a.map((c) => c * 2 ** 600), b.map((c) => c * 2 ** -600)).toQuaternion(), ours.toQuaternion());
+  }
+  // Near antiparallel: a = x, b at angle π − φ in the xy-plane. The exact
+  // answer is the turn about z by θ = atan2(b_y, b_x), accurate for these
+  // floats to an ulp; three.js, which takes anything this close for exactly
+  // antiparallel, answers a half turn about another axis (π rad off).
+  let threeWorst = 0;
+  for (const phi of [1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14]) {
+    const b = [-Math.cos(phi), Math.sin(phi), 0];
+    const theta = Math.atan2(b[1], b[0]);
+    const exact = Rotation.fromQuaternion([0, 0, Math.sin(theta / 2), Math.cos(theta / 2)]);
+    const ours = Rotation.fromUnitVectors([1, 0, 0], b);
+    assert.ok(ours.angleTo(exact) <= 2e-15, `φ = ${phi}: ${ours.angleTo(exact)}`);
+    const three = new THREE.Quaternion().setFromUnitVectors(new THREE.Vector3(1, 0, 0), new THREE.Vector3(...b));
+    threeWorst = Math.max(threeWorst, exact.angleTo(Rotation.fromQuaternion([three.x, three.y, three.z, three.w])));
+  }
+  assert.ok(threeWorst > 3, `three.js near antiparallel: ${threeWorst}`);
+  // Exactly antiparallel: a documented half turn, the same for any lengths.
+  assert.deepEqual(Rotation.fromUnitVectors([0, 0, 2], [0, 0, -5]).toQuaternion(), [0, 1, 0, 0]);
+});

@@ -1,7 +1,7 @@
 // What a browser downloads: the web build's .wasm plus its JS (the façade
 // and wasm-bindgen's glue in one minified module), gzip -9. Issue #10 asks
 // for at most 40 KB with wasm-bindgen, js-sys, serde-wasm-bindgen and glam
-// in it; the build measures 43.0 KB today (README "Speed and size" says
+// in it; the build measures 43.3 KB today (README "Speed and size" says
 // where the bytes go), so this holds the line at 44 KB until the rest is
 // won back. The size is deterministic: any growth past it fails here.
 import { test } from 'node:test';

@@ -1,0 +1,227 @@
+//! `from_unit_vectors` against an independent reference: the half-vector
+//! formula `q = [â × h, â·h]`, `h = â + b̂`, evaluated in double-double
+//! arithmetic (about 106 bits), where its cancellation near antiparallel
+//! still leaves far more digits than an f64 holds. Errors are the rotation
+//! angle between rotkit's result and the reference (atan2-based).
+#![cfg(not(target_arch = "wasm32"))]
+
+use rotkit::{from_unit_vectors, Rotation};
+
+/// A double-double number `hi + lo`.
+#[derive(Clone, Copy, Debug)]
+struct Dd(f64, f64);
+
+fn two_sum(a: f64, b: f64) -> Dd {
+    let s = a + b;
+    let v = s - a;
+    Dd(s, (a - (s - v)) + (b - v))
+}
+
+fn two_prod(a: f64, b: f64) -> Dd {
+    let p = a * b;
+    Dd(p, a.mul_add(b, -p))
+}
+
+impl Dd {
+    fn add(self, o: Dd) -> Dd {
+        let s = two_sum(self.0, o.0);
+        let t = two_sum(self.1, o.1);
+        let u = two_sum(s.0, s.1 + t.0);
+        two_sum(u.0, u.1 + t.1)
+    }
+    fn neg(self) -> Dd {
+        Dd(-self.0, -self.1)
+    }
+    fn mul(self, o: Dd) -> Dd {
+        let p = two_prod(self.0, o.0);
+        two_sum(p.0, p.1 + (self.0 * o.1 + self.1 * o.0))
+    }
+    fn div(self, o: Dd) -> Dd {
+        let q1 = self.0 / o.0;
+        let r = self.add(o.mul(Dd(q1, 0.0)).neg());
+        let q2 = r.0 / o.0;
+        let r = r.add(o.mul(Dd(q2, 0.0)).neg());
+        let q3 = r.0 / o.0;
+        two_sum(q1, q2).add(Dd(q3, 0.0))
+    }
+    fn sqrt(self) -> Dd {
+        if self.0 <= 0.0 {
+            return Dd(0.0, 0.0);
+        }
+        let x = self.0.sqrt();
+        let r = self.add(two_prod(x, x).neg());
+        two_sum(x, r.0 / (2.0 * x))
+    }
+}
+
+fn dd(v: [f64; 3]) -> [Dd; 3] {
+    v.map(|c| Dd(c, 0.0))
+}
+
+fn dot(a: [Dd; 3], b: [Dd; 3]) -> Dd {
+    a[0].mul(b[0]).add(a[1].mul(b[1])).add(a[2].mul(b[2]))
+}
+
+fn unit(a: [Dd; 3]) -> [Dd; 3] {
+    let n = dot(a, a).sqrt();
+    a.map(|c| c.div(n))
+}
+
+/// `v` times a power of two (exactly, in steps that never overflow) that
+/// brings its largest component near 1.
+fn near_one(v: [f64; 3]) -> [f64; 3] {
+    let m = v.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+    let mut k = -(m.log2().floor() as i32);
+    let mut v = v;
+    while k != 0 {
+        let step = k.clamp(-500, 500);
+        v = v.map(|c| c * 2f64.powi(step));
+        k -= step;
+    }
+    v
+}
+
+/// The reference rotation, by the half-vector formula in double-double.
+fn reference(a: [f64; 3], b: [f64; 3]) -> Rotation {
+    let (ua, ub) = (unit(dd(near_one(a))), unit(dd(near_one(b))));
+    let h = [ua[0].add(ub[0]), ua[1].add(ub[1]), ua[2].add(ub[2])];
+    let c = [
+        ua[1].mul(h[2]).add(ua[2].mul(h[1]).neg()),
+        ua[2].mul(h[0]).add(ua[0].mul(h[2]).neg()),
+        ua[0].mul(h[1]).add(ua[1].mul(h[0]).neg()),
+    ];
+    let w = dot(ua, h);
+    let n = dot(c, c).add(w.mul(w)).sqrt();
+    let q = [c[0].div(n).0, c[1].div(n).0, c[2].div(n).0, w.div(n).0];
+    Rotation::from_quaternion(q, false).unwrap()
+}
+
+/// A small seeded generator (SplitMix64), for reproducible cases.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9e3779b97f4a7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58476d1ce4e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d049bb133111eb);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+    fn vector(&mut self) -> [f64; 3] {
+        [self.next(), self.next(), self.next()]
+    }
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// The worst error over `cases`.
+fn worst(cases: impl Iterator<Item = ([f64; 3], [f64; 3])>) -> f64 {
+    cases
+        .map(|(a, b)| from_unit_vectors(a, b).unwrap().angle_to(reference(a, b)))
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn random_pairs_within_1e_15_rad() {
+    let mut r = Rng(1);
+    let e = worst((0..20000).map(|_| (r.vector(), r.vector())));
+    eprintln!("from_unit_vectors, 20000 random pairs: worst {e:.1e} rad");
+    assert!(e <= 1e-15, "worst {e:e}");
+}
+
+#[test]
+fn near_antiparallel_and_parallel_within_2e_15_rad() {
+    let mut r = Rng(2);
+    for phi in [1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14, 1e-15] {
+        let mut cases = Vec::new();
+        for _ in 0..2000 {
+            let a = r.vector();
+            let k = cross(a, r.vector());
+            let s = [r.next() * 3.0 + 4.0, r.next() * 3.0 + 4.0];
+            let near = |sign: f64| [0, 1, 2].map(|i| s[0] * (sign * a[i] + phi * k[i]));
+            cases.push((a.map(|c| c * s[1]), near(-1.0)));
+            cases.push((a.map(|c| c * s[1]), near(1.0)));
+        }
+        let e = worst(cases.into_iter());
+        eprintln!("from_unit_vectors, 4000 pairs {phi:.0e} rad from (anti)parallel: worst {e:.1e} rad");
+        assert!(e <= 2e-15, "φ = {phi:e}: worst {e:e}");
+    }
+}
+
+#[test]
+fn huge_tiny_and_subnormal_lengths() {
+    let mut r = Rng(3);
+    for (sa, sb) in [
+        (1e300, 1e-300),
+        (1e-310, 1e308),
+        (1e-318, 1.0),
+        (f64::MAX, f64::MAX),
+    ] {
+        let e = worst((0..500).map(|_| {
+            let (a, b) = (r.vector(), r.vector());
+            (a.map(|c| c * sa), b.map(|c| c * sb))
+        }));
+        assert!(e <= 1e-15, "{sa:e}, {sb:e}: worst {e:e}");
+    }
+}
+
+#[test]
+fn parallel_is_the_identity_and_antiparallel_a_documented_half_turn() {
+    for a in [[1.0, 2.0, 3.0], [0.0, 0.0, 5e-324], [-1e300, 1e300, 0.0]] {
+        assert_eq!(
+            from_unit_vectors(a, a.map(|c| c * 4.0))
+                .unwrap()
+                .to_quaternion(false),
+            [0.0, 0.0, 0.0, 1.0]
+        );
+        let half = from_unit_vectors(a, a.map(|c| -c)).unwrap();
+        let [x, y, z, w] = half.to_quaternion(false);
+        assert_eq!(w, 0.0, "{a:?}: a half turn");
+        // The axis is perpendicular to a and a × e for a's least aligned axis e.
+        assert!(
+            (x * a[0] + y * a[1] + z * a[2]).abs() <= 1e-15 * a.iter().fold(0.0f64, |m, c| m.max(c.abs()))
+        );
+        let back = half.apply(a).unwrap();
+        assert!(
+            (0..3).all(|i| (back[i] + a[i]).abs() <= 4e-16 * a.iter().fold(0.0f64, |m, c| m.max(c.abs()))),
+            "{back:?}"
+        );
+    }
+    assert_eq!(
+        from_unit_vectors([0.0, 0.0, 1.0], [0.0, 0.0, -1.0])
+            .unwrap()
+            .to_quaternion(false),
+        [0.0, 1.0, 0.0, 0.0]
+    );
+    // A tie: x is taken, so the axis is (1, 1, 1) × x = (0, 1, −1), normalized.
+    let [x, y, z, w] = from_unit_vectors([1.0, 1.0, 1.0], [-1.0, -1.0, -1.0])
+        .unwrap()
+        .to_quaternion(false);
+    assert!(x == 0.0 && w == 0.0 && (y - 0.5f64.sqrt()).abs() <= 2e-16 && (z + 0.5f64.sqrt()).abs() <= 2e-16);
+}
+
+#[test]
+fn bad_vectors_are_refused_by_name() {
+    use rotkit::Error;
+    assert_eq!(
+        from_unit_vectors([0.0; 3], [1.0, 0.0, 0.0]),
+        Err(Error::ZeroNorm { param: "a" })
+    );
+    assert_eq!(
+        from_unit_vectors([1.0, 0.0, 0.0], [0.0; 3]),
+        Err(Error::ZeroNorm { param: "b" })
+    );
+    assert_eq!(
+        from_unit_vectors([f64::NAN, 0.0, 0.0], [1.0; 3]),
+        Err(Error::NonFinite { param: "a" })
+    );
+    assert_eq!(
+        from_unit_vectors([1.0; 3], [0.0, f64::INFINITY, 0.0]),
+        Err(Error::NonFinite { param: "b" })
+    );
+}
