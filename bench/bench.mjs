@@ -223,6 +223,37 @@ const twoVectors = {};
   twoVectors.sink = sink;
 }
 
+// Random rotations, 1e6 at once: randomQuaternions against a plain-JS loop
+// of the same formulas (Shoemake's method on Math.random), interleaved,
+// medians in Mops/s.
+const randomBench = {};
+{
+  const n = 1e6;
+  const ours = () => rotkit.randomQuaternions(n, { seed: 1 });
+  const plain = () => {
+    const out = new Float64Array(4 * n);
+    for (let i = 0; i < n; i++) {
+      const u1 = Math.random(), u2 = Math.random(), u3 = Math.random();
+      const r1 = Math.sqrt(1 - u1), r2 = Math.sqrt(u1);
+      const a = 2 * Math.PI * u2, b = 2 * Math.PI * u3;
+      let x = r1 * Math.sin(a), y = r1 * Math.cos(a), z = r2 * Math.sin(b), w = r2 * Math.cos(b);
+      if (w < 0) { x = -x; y = -y; z = -z; w = -w; }
+      out[4 * i] = x; out[4 * i + 1] = y; out[4 * i + 2] = z; out[4 * i + 3] = w;
+    }
+    return out;
+  };
+  const times = { ours: [], plain: [] };
+  ours(); plain();
+  for (let r = 0; r < 7; r++) {
+    for (const [k, f] of [['ours', ours], ['plain', plain]]) {
+      globalThis.gc?.();
+      const t0 = performance.now(); f(); times[k].push(performance.now() - t0);
+    }
+  }
+  randomBench.ours = n / median(times.ours) / 1e3;
+  randomBench.plain = n / median(times.plain) / 1e3;
+}
+
 // Per-call overheads, for the "where the time goes" notes.
 const overhead = {};
 {
@@ -396,6 +427,12 @@ const userGoals = [
 ].map(([goal, r, need]) => [goal, fr(r), '—', r === undefined ? '?' : r >= need ? 'met' : 'not met']);
 goals.push(...userGoals);
 // Issue #11: from two vectors, per call (ns per call: lower is faster).
+goals.push([
+  'randomQuaternions(1e6) ≥ 2× a plain-JS loop of the same formulas',
+  `${fr(randomBench.ours / randomBench.plain)} (${fx(randomBench.ours, 1)} vs ${fx(randomBench.plain, 1)} Mops/s)`,
+  '—',
+  randomBench.ours / randomBench.plain >= 2 ? 'met' : 'not met',
+]);
 goals.push([
   'Rotation.fromUnitVectors per call ≥ 1× three.js setFromUnitVectors',
   `${fr(twoVectors.three / twoVectors.ours)} (${fx(twoVectors.ours, 1)} vs ${fx(twoVectors.three, 1)} ns)`,

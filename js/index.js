@@ -31,6 +31,8 @@ const raw = /** @type {typeof rawModule} */ ({ ...rawModule });
 /** @typedef {import('./rotkit_raw.js').ConversionOptions} ConversionOptions */
 /** @typedef {import('./rotkit_raw.js').ConvertOptions} ConvertOptions */
 /** @typedef {import('./rotkit_raw.js').ComposeOptions} ComposeOptions */
+/** @typedef {import('./rotkit_raw.js').RandomOptions} RandomOptions */
+/** @typedef {import('./rotkit_raw.js').RandomQuaternionsOptions} RandomQuaternionsOptions */
 /** @typedef {[number, number, number]} Vector3 */
 /** @typedef {[number, number, number, number]} Quaternion4 */
 /** @typedef {[number, number, number, number, number, number, number, number, number]} Matrix9 */
@@ -597,6 +599,12 @@ function checkOption(v, spec, key, param) {
     case 'gimbalLock':
       if (typedKind(v) !== 'Uint8Array') throw raise('optionType', { param, key, type: 'a Uint8Array', got: typeName(v) });
       return v;
+    case 'seed':
+      if (typeof v !== 'number') throw raise('optionType', { param, key, type: 'a number', got: typeName(v) });
+      if (!(Number.isInteger(v) && v >= 0 && v <= Number.MAX_SAFE_INTEGER)) {
+        throw raise('wholeNumber', { param: `${param}.${key}`, max: Number.MAX_SAFE_INTEGER, got: v });
+      }
+      return v;
     default:
       return v;
   }
@@ -816,6 +824,28 @@ export class Rotation {
     const x = vN[0], y = vN[1], z = vN[2];
     const area = outArea();
     ok(raw.from_rotation_vector(x, y, z, o.degrees === true));
+    return Rotation.#result(area);
+  }
+
+  /**
+   * A uniformly distributed (Haar) random rotation. With `{ seed }` (a whole
+   * number from 0 to 2^53 − 1) it is reproducible: the same seed gives the
+   * same rotation everywhere and in later versions (SplitMix64 and
+   * Shoemake's method, both documented in the Rust crate), and it is the
+   * first of `randomQuaternions(n, { seed })`. Without a seed, one is drawn
+   * from `crypto.getRandomValues`.
+   *
+   * Throws `TypeError` or `RangeError` for a seed that is not such a number.
+   *
+   * @example Rotation.random({ seed: 42 }).equals(Rotation.random({ seed: 42 })) // true
+   * @param {RandomOptions} [opts]
+   * @returns {Rotation}
+   */
+  static random(opts) {
+    const o = opts === undefined ? NO_OPTIONS : options(opts, 'RandomOptions');
+    const seed = o.seed ?? randomSeed();
+    const area = outArea();
+    raw.random_rotation(seed);
     return Rotation.#result(area);
   }
 
@@ -1681,12 +1711,19 @@ export function convert(input, opts) {
 /** Items `convert` moves through wasm at a time. */
 const CHUNK = 4096;
 /**
- * `convert`'s buffers, allocated at its first call and kept: a chunk of
+ * The buffers of `convert` and `randomQuaternions`, allocated at the first
+ * call and kept: a chunk of
  * items (at most 9 numbers in and out each, 600 KB) stays in cache between
  * copying in, converting and copying out, and no call allocates in wasm.
  * @type {import('./rotkit_raw.js').Buffers | null}
  */
 let chunkBuffers = null;
+
+/** The chunk buffers, allocated at the first call that needs them. */
+function chunks() {
+  if (chunkBuffers === null) chunkBuffers = allocate(9 * CHUNK, 9 * CHUNK, CHUNK, 'convert');
+  return chunkBuffers;
+}
 
 /**
  * Converts the `n` items of `array` as `c` says, a chunk at a time through
@@ -1701,8 +1738,7 @@ function convertChunks(array, n, c, out, lock) {
   // A view of rotkit's own memory (a Batch's buffers) is copied first:
   // allocating the chunk buffers may grow that memory and detach it.
   const source = inWasmMemory(array) ? (typedKind(array) === 'Float32Array' ? new Float32Array(array) : new Float64Array(array)) : array;
-  if (chunkBuffers === null) chunkBuffers = allocate(9 * CHUNK, 9 * CHUNK, CHUNK, 'convert');
-  const b = chunkBuffers;
+  const b = chunks();
   const si = strides[c.from];
   const so = strides[c.to];
   let result = out;
@@ -1774,6 +1810,50 @@ export function composeRotations(a, b, opts) {
   return withBuffers([qa, qb], [na, nb], outLen, out, undefined, 0, 'composeRotations', (buffers) =>
     buffers.compose_rotations(na, o.scalarFirst === true, o.invalid === true),
   'a·b');
+}
+
+/** A seed for the generator when none is given: 53 random bits. */
+function randomSeed() {
+  const words = new Uint32Array(2);
+  const c = globalThis.crypto;
+  if (c && typeof c.getRandomValues === 'function') c.getRandomValues(words);
+  else for (let i = 0; i < 2; i++) words[i] = Math.floor(Math.random() * 2 ** 32);
+  return (words[0] & 0x1fffff) * 2 ** 32 + words[1];
+}
+
+/**
+ * `n` uniformly distributed (Haar) random rotations as canonical unit
+ * quaternions, 4 numbers each (`[x, y, z, w]`, or `[w, x, y, z]` with
+ * `scalarFirst`), in a new Float64Array. With `{ seed }` they are
+ * reproducible, and the first is `Rotation.random({ seed })`.
+ *
+ * Throws `TypeError` or `RangeError` for an `n` that is not a whole number
+ * up to 2^24, or a bad seed.
+ *
+ * @example randomQuaternions(1000, { seed: 7 }).length // 4000
+ * @param {number} n
+ * @param {RandomQuaternionsOptions} [opts]
+ * @returns {Float64Array}
+ */
+export function randomQuaternions(n, opts) {
+  const o = opts === undefined ? NO_OPTIONS : options(opts, 'RandomQuaternionsOptions');
+  number(n, 'n');
+  if (!(Number.isInteger(n) && n >= 0 && n <= MAX_CAPACITY)) throw raise('wholeNumber', { param: 'n', max: MAX_CAPACITY, got: n });
+  const seed = o.seed ?? randomSeed();
+  const result = new Float64Array(4 * n);
+  const b = chunks();
+  const output = b.output();
+  const stream = raw.RandomStream.seeded(seed);
+  try {
+    for (let first = 0; first < n; first += CHUNK) {
+      const k = Math.min(CHUNK, n - first);
+      ok(stream.fill(b, k, o.scalarFirst === true));
+      typedSet(result, typedSubarray(output, 0, 4 * k), 4 * first);
+    }
+  } finally {
+    stream.free();
+  }
+  return result;
 }
 
 /**

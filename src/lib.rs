@@ -40,6 +40,7 @@ mod kernels;
 mod lanes;
 pub mod matrix;
 pub mod quaternion;
+pub mod random;
 pub mod rotation;
 
 /// The JavaScript API (wasm32 builds only); public so that wasm tests can

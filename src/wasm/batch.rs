@@ -14,6 +14,7 @@ use super::tables::representation;
 use super::{fail, sequence};
 use crate::batch::{self, BatchError, BatchOptions, Representation};
 use crate::error::Error;
+use crate::random::{random_quaternions, SplitMix64};
 
 /// A zeroed vector of `n` items, or `None` where memory is exhausted (or
 /// `n` items do not fit in the address space): never an abort.
@@ -218,5 +219,42 @@ impl Buffers {
             &mut self.output,
             options(false, scalar_first, false, invalid_as_nan),
         ))
+    }
+}
+
+/// A stream of uniform random rotations (see [`crate::random`]): a seeded
+/// generator that fills batch buffers a chunk at a time, so that a long
+/// series needs no buffer as long as itself and is the same series however
+/// it is cut.
+#[wasm_bindgen]
+pub struct RandomStream {
+    generator: SplitMix64,
+}
+
+#[wasm_bindgen]
+impl RandomStream {
+    /// The stream of the generator seeded with `seed` (a whole number below
+    /// 2^53, which the façade checks).
+    pub fn seeded(seed: f64) -> RandomStream {
+        RandomStream {
+            generator: SplitMix64::new(seed as u64),
+        }
+    }
+
+    /// The next `count` rotations into the output of `buffers`, as
+    /// `[x, y, z, w]` or, where `scalar_first`, `[w, x, y, z]`; the status
+    /// refuses a count the output cannot hold.
+    pub fn fill(&mut self, buffers: &mut Buffers, count: usize, scalar_first: bool) -> i32 {
+        let output = match prefix(&mut buffers.output, count.saturating_mul(4), "out") {
+            Ok(o) => o,
+            Err(e) => return e,
+        };
+        random_quaternions(&mut self.generator, output);
+        if scalar_first {
+            for q in output.chunks_exact_mut(4) {
+                q.rotate_right(1);
+            }
+        }
+        0
     }
 }

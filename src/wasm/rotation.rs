@@ -9,6 +9,7 @@ use wasm_bindgen::prelude::*;
 
 use super::object::{object, Value};
 use super::{degrees_of, fail, radians, report, sequence, write};
+use crate::random::{random_rotation as random, SplitMix64};
 use crate::{align, axis_angle, euler, matrix, Rotation};
 
 /// The rotation whose canonical quaternion is `[x, y, z, w]` (the façade
@@ -84,6 +85,13 @@ pub fn from_rotation_vector(x: f64, y: f64, z: f64, degrees: bool) -> i32 {
 #[wasm_bindgen]
 pub fn from_unit_vectors(ax: f64, ay: f64, az: f64, bx: f64, by: f64, bz: f64) -> i32 {
     rotation(align::from_unit_vectors([ax, ay, az], [bx, by, bz]))
+}
+
+/// A uniform random rotation from the generator seeded with `seed` (a
+/// whole number below 2^53, which the façade checks), to the output area.
+#[wasm_bindgen]
+pub fn random_rotation(seed: f64) {
+    give(random(&mut SplitMix64::new(seed as u64)));
 }
 
 /// Euler angles in sequence `seq` to the output area; returns the

@@ -47,6 +47,8 @@ pub enum OptionType {
     Out,
     /// A `Uint8Array` for gimbal-lock flags.
     GimbalLock,
+    /// A whole number from 0 to 2^53 − 1.
+    Seed,
 }
 
 impl OptionType {
@@ -59,6 +61,7 @@ impl OptionType {
             OptionType::Invalid => "invalid",
             OptionType::Out => "out",
             OptionType::GimbalLock => "gimbalLock",
+            OptionType::Seed => "seed",
         }
     }
 
@@ -72,6 +75,7 @@ impl OptionType {
             OptionType::Invalid => "'throw' | 'nan'",
             OptionType::Out => "Float64Array",
             OptionType::GimbalLock => "Uint8Array",
+            OptionType::Seed => "number",
         }
     }
 }
@@ -140,6 +144,12 @@ const GIMBAL_LOCK: Opt = opt(
     "For Euler output: one byte per item, set to 1 where the item is at gimbal lock, else 0.",
 );
 
+const SEED: Opt = opt(
+    "seed",
+    OptionType::Seed,
+    "The generator's seed, a whole number from 0 to 2^53 − 1: the same seed gives the same rotations everywhere (SplitMix64). Default: a random one.",
+);
+
 /// A set of options that some functions take, named as its TypeScript
 /// interface.
 #[derive(Clone, Copy)]
@@ -197,6 +207,16 @@ pub const OPTION_SETS: &[OptionSet] = &[
             OUT,
             GIMBAL_LOCK,
         ],
+    },
+    OptionSet {
+        name: "RandomOptions",
+        doc: "Options of `Rotation.random`.",
+        options: &[SEED],
+    },
+    OptionSet {
+        name: "RandomQuaternionsOptions",
+        doc: "Options of `randomQuaternions`.",
+        options: &[SEED, SCALAR_FIRST],
     },
     OptionSet {
         name: "ComposeOptions",

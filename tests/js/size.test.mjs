@@ -1,15 +1,16 @@
 // What a browser downloads: the web build's .wasm plus its JS (the façade
 // and wasm-bindgen's glue in one minified module), gzip -9. Issue #10 asks
 // for at most 40 KB with wasm-bindgen, js-sys, serde-wasm-bindgen and glam
-// in it; the build measures 43.3 KB today (README "Speed and size" says
-// where the bytes go), so this holds the line at 44 KB until the rest is
-// won back. The size is deterministic: any growth past it fails here.
+// in it; the binding measured 43.0 KB, and the toolkit's first functions
+// (fromUnitVectors, random rotations: issue #11) bring it to 44.8 KB today
+// (README "Speed and size" says where the bytes go), so this holds the line
+// at 45 KB. The size is deterministic: any growth past it fails here.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 
-const LIMIT = 44 * 1024;
+const LIMIT = 45 * 1024;
 
 test(`web build, wasm + JS, gzip -9, is at most ${LIMIT / 1024} KB`, () => {
   const file = (f) => readFileSync(new URL(`../../pkg/web/${f}`, import.meta.url));

@@ -16,7 +16,7 @@ test('web build: init before use, then the same results as the Node build', () =
   assert.ok(exports.memory instanceof WebAssembly.Memory);
   assert.equal(web.initSync(new Uint8Array(0)), exports, 'a second initSync returns the first instance');
   for (const lib of [node, web]) assert.deepEqual(Object.keys(lib).filter((k) => !/^(default|init|initSync)$/.test(k)).sort(),
-    ['Batch', 'Quaternion', 'Rotation', 'analyzeMatrix', 'applyRotations', 'composeRotations', 'convert', 'directx']);
+    ['Batch', 'Quaternion', 'Rotation', 'analyzeMatrix', 'applyRotations', 'composeRotations', 'convert', 'directx', 'randomQuaternions']);
   const same = (f) => assert.deepEqual(f(web), f(node));
   same((r) => r.Rotation.fromEuler('ZYX', [45, 90, 0], { degrees: true }).toQuaternion());
   same((r) => r.Rotation.fromQuaternion([0.653, -0.271, 0.653, 0.271], { scalarFirst: true }).toEuler('ZYX', { degrees: true }));
