@@ -1841,9 +1841,11 @@ export function randomQuaternions(n, opts) {
   if (!(Number.isInteger(n) && n >= 0 && n <= MAX_CAPACITY)) throw raise('wholeNumber', { param: 'n', max: MAX_CAPACITY, got: n });
   const seed = o.seed ?? randomSeed();
   const result = new Float64Array(4 * n);
+  // Everything that allocates in wasm first: the view below would be
+  // detached if the memory grew after it was taken.
+  const stream = raw.RandomStream.seeded(seed);
   const b = chunks();
   const output = b.output();
-  const stream = raw.RandomStream.seeded(seed);
   try {
     for (let first = 0; first < n; first += CHUNK) {
       const k = Math.min(CHUNK, n - first);
