@@ -175,6 +175,7 @@ function renderEuler() {
   $('euler-desc').textContent = seqDescription(seq);
   const e = state.rot.toEuler(seq, { degrees: degrees() });
   e.angles.forEach((a, i) => show(`euler-${i + 1}`, a));
+  $('euler-other').textContent = e.gimbalLock ? '' : otherSolutionText(seq, e.angles);
   const g = $('gimbal-lock');
   if (e.gimbalLock) {
     g.replaceChildren();
@@ -187,6 +188,40 @@ function renderEuler() {
     g.textContent = '';
   }
   return e;
+}
+
+/**
+ * The other Euler triple of the same rotation, in words: the middle angle
+ * reflected (π − θ₂ for Tait-Bryan, −θ₂ for proper sequences) and the outer
+ * ones turned by a half turn. Shown only once rotkit confirms it is the same
+ * rotation.
+ */
+function otherSolutionText(seq, angles) {
+  const half = degrees() ? 180 : Math.PI;
+  const wrap = (x) => { const y = x - 2 * half * Math.round(x / (2 * half)); return y <= -half ? y + 2 * half : y; };
+  const other = [wrap(angles[0] + half), isProper(seq) ? -angles[1] : half - angles[1], wrap(angles[2] + half)];
+  try {
+    if (!Rotation.fromEuler(seq, other, { degrees: degrees() }).equals(state.rot, 1e-9)) return '';
+  } catch {
+    return '';
+  }
+  const u = degrees() ? '°' : '';
+  const range = isProper(seq)
+    ? `its middle angle is outside ${degrees() ? '[0°, 180°]' : '[0, π]'}`
+    : `its middle angle is outside ${degrees() ? '[−90°, 90°]' : '[−π/2, π/2]'}`;
+  return `The other solution, the same rotation: (${other.map((x) => `${fmt(x, state.prec)}${u}`).join(', ')}); ${range}, so it is not the one shown.`;
+}
+
+/** A notice when the angles typed look like the other unit. */
+function unitsNotice(v) {
+  const TAU = 2 * Math.PI;
+  if (degrees() && v.some((x) => x !== 0) && v.every((x) => Math.abs(x) <= TAU) && v.some((x) => !Number.isInteger(x))) {
+    return { kind: 'warn', title: 'Radians?', text: 'Every angle is within ±2π and not all are whole numbers: these look like radians. Units are set to Degrees; switch them if the angles are radians.' };
+  }
+  if (!degrees() && v.some((x) => Math.abs(x) > TAU)) {
+    return { kind: 'warn', title: 'Degrees?', text: 'An angle is beyond ±2π: these look like degrees. Units are set to Radians; switch them if the angles are degrees.' };
+  }
+  return null;
 }
 
 /** Explain the lost degree of freedom, in words. */
@@ -286,14 +321,18 @@ function applyEuler() {
     return;
   }
   setRotation(r, { notices: [], source: 'euler' });
+  const notices = [];
+  const units = unitsNotice(v);
+  if (units) notices.push(units);
   // Say so when the angles shown differ from the ones typed (another triple, same rotation).
   const e = state.rot.toEuler(state.seq, { degrees: degrees() });
   const tol = degrees() ? 1e-9 : 1e-11;
   if (!e.gimbalLock && e.angles.some((a, i) => Math.abs(a - v[i]) > tol)) {
     const mid = isProper(state.seq) ? (degrees() ? '[0°, 180°]' : '[0, π]') : (degrees() ? '[−90°, 90°]' : '[−π/2, π/2]');
     const outer = degrees() ? '(−180°, 180°]' : '(−π, π]';
-    setNotices('euler', [{ kind: 'info', title: 'Re-expressed.', text: `The same rotation is shown with the first and third angles in ${outer} and the middle one in ${mid}.` }]);
+    notices.push({ kind: 'info', title: 'Re-expressed.', text: `The same rotation is shown with the first and third angles in ${outer} and the middle one in ${mid}.` });
   }
+  if (notices.length) setNotices('euler', notices);
 }
 
 function applyMatrix(force = false) {

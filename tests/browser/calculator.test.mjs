@@ -123,6 +123,33 @@ test('Euler to quaternion: ZYX (90°, 0, 0) and XYZ (30°, 89.8°, 40°) exactly
   });
 });
 
+test('the Euler panel shows the other solution, and warns when the angles look like the other unit', async () => {
+  await withPage({}, async ({ page }) => {
+    await fill(page, { 'euler-1': '30', 'euler-2': '20', 'euler-3': '10' });
+    await page.click('#euler-apply');
+    assert.match(await page.$eval('#euler-other', (el) => el.textContent), /^The other solution, the same rotation: \(-150\.000°, 160\.000°, -170\.000°\); its middle angle is outside \[−90°, 90°\]/);
+    assert.equal(await page.$eval('#euler-notice', (el) => el.textContent), '');
+    // Radians typed under Degrees.
+    await fill(page, { 'euler-1': '0.5', 'euler-2': '1.2', 'euler-3': '0.3' });
+    await page.click('#euler-apply');
+    assert.match(await page.$eval('#euler-notice', (el) => el.textContent), /^Radians\? Every angle is within ±2π/);
+    // Degrees typed under Radians.
+    await page.selectOption('#euler-units', 'rad');
+    await fill(page, { 'euler-1': '90', 'euler-2': '0', 'euler-3': '0' });
+    await page.click('#euler-apply');
+    assert.match(await page.$eval('#euler-notice', (el) => el.textContent), /^Degrees\? An angle is beyond ±2π/);
+    // A proper sequence: the middle angle negated; none at gimbal lock.
+    await page.selectOption('#euler-units', 'deg');
+    await page.selectOption('#euler-seq', 'ZXZ');
+    await fill(page, { 'euler-1': '10', 'euler-2': '50', 'euler-3': '20' });
+    await page.click('#euler-apply');
+    assert.match(await page.$eval('#euler-other', (el) => el.textContent), /\(-170\.000°, -50\.000°, -160\.000°\); its middle angle is outside \[0°, 180°\]/);
+    await fill(page, { 'euler-1': '10', 'euler-2': '0', 'euler-3': '20' });
+    await page.click('#euler-apply');
+    assert.equal(await page.$eval('#euler-other', (el) => el.textContent), '');
+  });
+});
+
 test('all 24 Euler orders re-express one rotation consistently', async () => {
   await withPage({}, async ({ page }) => {
     await page.selectOption('#precision', 'full');
