@@ -6,6 +6,7 @@ import * as rk from './pkg/rotkit.js';
 import { parseNumber, fmt, full, prose, splitLine } from './numparse.js';
 import { ALL_SEQS, fillSeqSelect, isProper, isIntrinsic, seqDescription } from './conventions.js';
 import { REPS, convertBatch, toCsv } from './batch.js';
+import { readPaste } from './paste.js';
 
 const $ = (id) => document.getElementById(id);
 const DEG = Math.PI / 180;
@@ -775,6 +776,70 @@ function downloadBatch() {
 }
 
 // ------------------------------------------------------------------------------------------
+// Paste anything
+
+/** The questions a paste can raise, and the answers offered (the first is the default). */
+const PASTE_QUESTIONS = {
+  'quaternion?': { question: 'Four numbers without names: in which order are they?', answers: [['xyzw', 'x, y, z, w (Unity, three.js, ROS, SciPy)'], ['wxyz', 'w, x, y, z (MATLAB, Eigen)']] },
+  'euler?': { question: 'Three numbers: Euler angles in the convention chosen above, in which unit?', answers: [['deg', 'Degrees'], ['rad', 'Radians']] },
+};
+
+/** Fill the panel a pasted text belongs to, asking first when it is ambiguous. */
+function fillFromPaste() {
+  const res = readPaste($('paste-input').value);
+  const choice = $('paste-choice');
+  const say = (text) => { $('paste-status').textContent = text; };
+  if (res.kind === 'error') { choice.hidden = true; say(res.message); return; }
+  const ask = PASTE_QUESTIONS[res.kind];
+  if (ask) {
+    const picked = choice.querySelector('input[name="paste-answer"]:checked');
+    if (choice.hidden || choice.dataset.kind !== res.kind || !picked) {
+      choice.dataset.kind = res.kind;
+      $('paste-question').textContent = ask.question;
+      const box = $('paste-options');
+      box.replaceChildren();
+      ask.answers.forEach(([value, label], i) => {
+        const l = document.createElement('label');
+        l.className = 'check';
+        const input = document.createElement('input');
+        input.type = 'radio'; input.name = 'paste-answer'; input.value = value; input.checked = i === 0;
+        l.append(input, document.createTextNode(' ' + label));
+        box.append(l);
+      });
+      choice.hidden = false;
+      say('Choose, then press Fill again.');
+      return;
+    }
+    choice.hidden = true;
+    if (res.kind === 'quaternion?') {
+      const n = res.numbers;
+      fillQuat(picked.value === 'xyzw' ? n : [n[1], n[2], n[3], n[0]]);
+    } else {
+      if (state.units !== picked.value) { $('euler-units').value = picked.value; $('euler-units').dispatchEvent(new Event('change')); }
+      PANELS.euler.forEach((id, i) => { $(id).value = String(res.angles[i]); });
+      applyEuler();
+      say(`Filled the Euler angles (${state.seq}, ${picked.value === 'deg' ? 'degrees' : 'radians'}).`);
+    }
+    return;
+  }
+  choice.hidden = true;
+  if (res.kind === 'quaternion') fillQuat(res.xyzw);
+  else {
+    PANELS.matrix.forEach((id, i) => { $(id).value = String(res.m[i]); });
+    applyMatrix(false);
+    say(res.from === 16 ? 'Filled the matrix with the upper 3×3 of the 4×4.' : 'Filled the matrix (row-major).');
+  }
+}
+
+/** Fill and apply the quaternion panel from [x, y, z, w]. */
+function fillQuat([x, y, z, w]) {
+  const byId = { 'quat-x': x, 'quat-y': y, 'quat-z': z, 'quat-w': w };
+  for (const [id, v] of Object.entries(byId)) $(id).value = String(v);
+  applyQuat();
+  $('paste-status').textContent = `Filled the quaternion (x ${x}, y ${y}, z ${z}, w ${w}).`;
+}
+
+// ------------------------------------------------------------------------------------------
 // Wiring
 
 function wire() {
@@ -857,6 +922,7 @@ function wire() {
   syncBatchControls();
   for (const id of ['batch-from', 'batch-to']) $(id).addEventListener('change', syncBatchControls);
   $('batch-convert').addEventListener('click', runBatch);
+  $('paste-fill').addEventListener('click', fillFromPaste);
   $('batch-cancel').addEventListener('click', cancelBatch);
   $('batch-download').addEventListener('click', downloadBatch);
   $('batch-file').addEventListener('change', async () => {

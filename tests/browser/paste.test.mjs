@@ -1,0 +1,88 @@
+// "Paste anything": the printed forms of real tools fill the right panel;
+// what is ambiguous is asked, not guessed.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readPaste, MAX_PASTE_LENGTH } from '../../www/paste.js';
+import { startServer, launchBrowser, openPage, assertClean, values, QUAT, EULER, MATRIX, screenshot } from './helpers.mjs';
+
+const S = Math.SQRT1_2;
+
+test('the parser reads the usual printed forms', () => {
+  const quaternions = [
+    ['orientation: {x: 0.0, y: 0.0, z: 0.7071067811865476, w: 0.7071067811865476}', [0, 0, S, S]],
+    ['orientation:\n  x: 0.0\n  y: 0.0\n  z: 0.7071067811865476\n  w: 0.7071067811865476', [0, 0, S, S]],
+    ['{"w": 0.7071067811865476, "x": 0, "y": 0, "z": 0.7071067811865476}', [0, 0, S, S]],
+    ['Quaternion {isQuaternion: true, _x: 0, _y: 0, _z: 0.7071067811865476, _w: 0.7071067811865476}', [0, 0, S, S]],
+    ['w = 0.5; x = -0.5; y = 0.5; z = -0.5', [-0.5, 0.5, -0.5, 0.5]],
+  ];
+  for (const [text, xyzw] of quaternions) assert.deepEqual(readPaste(text), { kind: 'quaternion', xyzw }, text);
+  assert.deepEqual(readPaste('(0.00000, 0.00000, 0.70711, 0.70711)'), { kind: 'quaternion?', numbers: [0, 0, 0.70711, 0.70711] });
+  const m = [0, -1, 0, 1, 0, 0, 0, 0, 1];
+  for (const text of [
+    'array([[ 0., -1.,  0.],\n       [ 1.,  0.,  0.],\n       [ 0.,  0.,  1.]])',
+    '[0 -1 0; 1 0 0; 0 0 1]',
+    ' 0 -1  0\n 1  0  0\n 0  0  1',
+    '[[0, -1, 0], [1, 0, 0], [0, 0, 1]]',
+  ]) assert.deepEqual(readPaste(text), { kind: 'matrix', m, from: 9 }, text);
+  assert.deepEqual(readPaste('0 -1 0 5\n1 0 0 6\n0 0 1 7\n0 0 0 1'), { kind: 'matrix', m, from: 16 });
+  assert.deepEqual(readPaste('[45, 90, 0]'), { kind: 'euler?', angles: [45, 90, 0] });
+  assert.match(readPaste('1 2 3 4 5').message, /^Found 5 numbers/);
+  assert.match(readPaste('hello').message, /^No numbers found/);
+  assert.match(readPaste('1'.repeat(MAX_PASTE_LENGTH + 1)).message, /^Too long/);
+  assert.match(readPaste('1e999 0 0').message, /too large/);
+});
+
+let server, browser;
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+});
+after(async () => {
+  await browser?.close();
+  await server?.stop();
+});
+
+test('the page fills the panel, and asks when four or three numbers are ambiguous', async () => {
+  const s = await openPage(browser, server.url);
+  const { page } = s;
+  try {
+    await page.fill('#paste-input', 'orientation: {x: 0.0, y: 0.0, z: 0.7071067811865476, w: 0.7071067811865476}');
+    await page.click('#paste-fill');
+    assert.deepEqual(await values(page, QUAT), ['0.707', '0.000', '0.000', '0.707']);
+    assert.deepEqual(await values(page, EULER), ['90.000', '0.000', '0.000']);
+
+    // Unity's (x, y, z, w): asked, then filled in the order chosen.
+    await page.fill('#paste-input', '(0.70711, 0.00000, 0.00000, 0.70711)');
+    await page.click('#paste-fill');
+    assert.equal(await page.$eval('#paste-choice', (el) => el.hidden), false);
+    assert.match(await page.$eval('#paste-question', (el) => el.textContent), /in which order/);
+    await screenshot(page, 'paste-question.png', { fullPage: false });
+    await page.click('#paste-fill');
+    assert.deepEqual(await values(page, QUAT), ['0.707', '0.707', '0.000', '0.000']);
+    await page.fill('#paste-input', '(0.70711, 0.00000, 0.00000, 0.70711)');
+    await page.click('#paste-fill');
+    await page.check('input[name="paste-answer"][value="wxyz"]');
+    await page.click('#paste-fill');
+    assert.deepEqual(await values(page, QUAT), ['0.707', '0.000', '0.000', '0.707']);
+
+    // A NumPy matrix.
+    await page.fill('#paste-input', 'array([[ 0., -1.,  0.],\n       [ 1.,  0.,  0.],\n       [ 0.,  0.,  1.]])');
+    await page.click('#paste-fill');
+    assert.deepEqual(await values(page, MATRIX), ['0.000', '-1.000', '0.000', '1.000', '0.000', '0.000', '0.000', '0.000', '1.000']);
+
+    // Three numbers in radians.
+    await page.fill('#paste-input', '[1.5707963267948966, 0, 0]');
+    await page.click('#paste-fill');
+    await page.check('input[name="paste-answer"][value="rad"]');
+    await page.click('#paste-fill');
+    assert.equal(await page.$eval('#euler-units', (el) => el.value), 'rad');
+    assert.deepEqual(await values(page, QUAT), ['0.707', '0.000', '0.000', '0.707']);
+
+    await page.fill('#paste-input', '1 2 3 4 5');
+    await page.click('#paste-fill');
+    assert.match(await page.$eval('#paste-status', (el) => el.textContent), /^Found 5 numbers/);
+    assertClean(s.problems);
+  } finally {
+    await s.context.close();
+  }
+});

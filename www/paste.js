@@ -1,0 +1,50 @@
+// "Paste anything": what a pasted text is, read from the usual printed
+// forms of rotations. Pure logic; the page wires the UI and the panels.
+//
+// Recognised:
+// - named components in any order, as ROS YAML (`orientation: {x: …, y: …,
+//   z: …, w: …}`), JSON (`{"x": …}`), three.js (`Quaternion {_x: …}`) or
+//   `w = …` lines: a quaternion, unambiguous;
+// - 4 numbers without names (Unity's `(x, y, z, w)`, a NumPy array, a list):
+//   a quaternion whose order the user must say;
+// - 9 numbers (NumPy, MATLAB, Eigen's `<<` output, nested lists): a matrix,
+//   row-major as all of them print;
+// - 16 numbers: a homogeneous 4×4 matrix, whose rotation is its upper 3×3;
+// - 3 numbers: Euler angles whose unit the user must say.
+// Anything else is refused with the count it found. The text is scanned in
+// one pass (capped at MAX_PASTE_LENGTH characters), so no input is slow.
+
+/** The longest paste read. */
+export const MAX_PASTE_LENGTH = 10000;
+
+const NUMBER = /[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?/g;
+const NAMED = /(?:^|[^A-Za-z0-9])_?([wxyzWXYZ])["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)/g;
+
+/**
+ * What `text` holds.
+ * @returns {{ kind: 'quaternion', xyzw: number[] }
+ *   | { kind: 'quaternion?', numbers: number[] }
+ *   | { kind: 'matrix', m: number[], from: 9 | 16 }
+ *   | { kind: 'euler?', angles: number[] }
+ *   | { kind: 'error', message: string }}
+ */
+export function readPaste(text) {
+  const s = String(text ?? '').replace(/\u2212/g, '-');
+  if (s.length > MAX_PASTE_LENGTH) return { kind: 'error', message: `Too long: paste at most ${MAX_PASTE_LENGTH} characters.` };
+  const named = {};
+  for (const m of s.matchAll(NAMED)) named[m[1].toLowerCase()] = Number(m[2]);
+  if (['x', 'y', 'z', 'w'].every((k) => k in named)) {
+    return { kind: 'quaternion', xyzw: [named.x, named.y, named.z, named.w] };
+  }
+  const numbers = [...s.matchAll(NUMBER)].map((m) => Number(m[0]));
+  if (!numbers.every(Number.isFinite)) return { kind: 'error', message: 'A number is too large for double precision.' };
+  switch (numbers.length) {
+    case 4: return { kind: 'quaternion?', numbers };
+    case 9: return { kind: 'matrix', m: numbers, from: 9 };
+    case 16: return { kind: 'matrix', m: [0, 1, 2, 4, 5, 6, 8, 9, 10].map((i) => numbers[i]), from: 16 };
+    case 3: return { kind: 'euler?', angles: numbers };
+    case 0: return { kind: 'error', message: 'No numbers found: paste a quaternion, a matrix or Euler angles.' };
+    default:
+      return { kind: 'error', message: `Found ${numbers.length} numbers: a rotation is 3 (Euler angles), 4 (a quaternion), 9 (a 3×3 matrix) or 16 (a 4×4 matrix).` };
+  }
+}
