@@ -7,7 +7,7 @@ import { parseNumber, fmt, full, prose, splitLine } from './numparse.js';
 import { ALL_SEQS, fillSeqSelect, isProper, isIntrinsic, seqDescription } from './conventions.js';
 import { REPS, convertBatch, toCsv } from './batch.js';
 import { readPaste } from './paste.js';
-import { createCompose } from './compose.js';
+import { createCompose, factorsFromLink, factorLink } from './compose.js';
 import { createFinder } from './finder.js';
 import { createTool } from './tool.js';
 import { createFrames } from './frames.js';
@@ -26,7 +26,8 @@ const state = {
 };
 let Rotation;
 let view = { setQuaternion() {}, setTheme() {} };
-let compose = { update() {} };
+/** The Compose card once made; until then its factors are those the link gave. */
+let compose = { update() {}, set() {}, link: () => linkedFactors.map(factorLink) };
 /** The Tool and Frames cards: they show the current rotation, so they follow every render. */
 const followers = [];
 
@@ -432,12 +433,15 @@ function applyRotvec() {
 }
 
 // ------------------------------------------------------------------------------------------
-// URL state: #wxyz=w,x,y,z&seq=ZYX&units=deg&prec=3&qorder=wxyz (quaternion at full precision)
+// URL state: #wxyz=w,x,y,z&seq=ZYX&units=deg&prec=3&qorder=wxyz (quaternion at full precision),
+// the Tool and Frames choices, and one f=rep~seq~units~inverted~text per Compose factor
 
 /** Card fields kept in the link: [hash key, element id, the page's default]. */
 const LINKED_FIELDS = [['tool', 'tool-select', 'unity'], ['from', 'frame-from', 'FLU'], ['to', 'frame-to', 'RUF']];
 /** Card fields read from the link, set once the cards exist ([element id, value]). */
 const linked = [];
+/** Compose factors read from the link, given to the card once it exists. */
+let linkedFactors = [];
 
 function writeHash() {
   const q = state.linkQ;
@@ -453,8 +457,19 @@ function writeHash() {
     const v = document.getElementById(id)?.value;
     if (v && v !== fallback) p.set(key, v);
   }
+  for (const f of compose.link()) p.append('f', f);
   const hash = '#' + p.toString().replace(/%2C/g, ',');
   if (location.hash !== hash) history.replaceState(null, '', hash);
+}
+
+/** Give the cards what the link says of them (the Tool, the frames, the Compose factors). */
+function applyLinked() {
+  for (const [id, v] of linked) {
+    $(id).value = v;
+    $(id).dispatchEvent(new Event(id === 'tool-select' ? 'change' : 'input'));
+  }
+  compose.set(linkedFactors);
+  linkedFactors = [];
 }
 
 function pageNotice(text) {
@@ -481,6 +496,7 @@ function readHash() {
   }
   const qo = p.get('qorder');
   if (qo === 'xyzw' || qo === 'wxyz') state.qorder = qo;
+  linked.length = 0;
   for (const [key, id] of LINKED_FIELDS) {
     const v = p.get(key);
     if (v === null) continue;
@@ -489,6 +505,9 @@ function readHash() {
     else if (v.length > 24) problems.push(`the ${key} frame in the link is too long`);
     else linked.push([id, v]);
   }
+  const read = factorsFromLink(p.getAll('f'));
+  problems.push(...read.problems);
+  linkedFactors = read.factors;
   let got = false;
   const raw = p.get('wxyz') ?? p.get('q');
   if (raw !== null) {
@@ -935,6 +954,7 @@ function wire() {
   window.addEventListener('hashchange', () => {
     if (readHash()) { syncControls(); clearAllNotices(); clearAllErrors(); renderAll(); }
     else { syncControls(); renderAll(); }
+    applyLinked();
     compose.update();
   });
 
@@ -1010,6 +1030,7 @@ async function main() {
       rk,
       settings: () => ({ seq: state.seq, units: state.units, prec: state.prec, qorder: state.qorder }),
       current: () => state.rot,
+      changed: writeHash,
       use(product, names) {
         setRotation(Rotation.fromQuaternion(product.toQuaternion()), { notices: [{ kind: 'info', title: 'Composed.', text: `This is the product ${names.join(' · ')} from Compose.` }], source: 'quat' });
         status(`The product ${names.join(' · ')} is now the current rotation.`);
@@ -1045,10 +1066,7 @@ async function main() {
     // The link follows the cards' choices; the cards take the link's.
     for (const [, id] of LINKED_FIELDS) $(id).addEventListener(id === 'tool-select' ? 'change' : 'input', writeHash);
     $('frames-swap').addEventListener('click', writeHash);
-    for (const [id, v] of linked) {
-      $(id).value = v;
-      $(id).dispatchEvent(new Event(id === 'tool-select' ? 'change' : 'input'));
-    }
+    applyLinked();
     writeHash();
     // Settings that change only some panels (convention, order) re-render these cards too.
     for (const id of ['euler-seq', 'euler-units', 'quat-order']) $(id).addEventListener('change', () => { for (const f of followers) f.update(); });

@@ -6,13 +6,47 @@
 // through textContent / value.
 
 import { parseNumber, splitLine, fmt, full, prose } from './numparse.js';
-import { fillSeqSelect, isIntrinsic } from './conventions.js';
+import { ALL_SEQS, fillSeqSelect, isIntrinsic } from './conventions.js';
 import { REPS, fromNumbers } from './batch.js';
 import { readPaste } from './paste.js';
 
 export const MAX_FACTORS = 8;
 const LETTERS = 'ABCDEFGH';
 const DEG = Math.PI / 180;
+/** The factors the card starts with, where the link has none. */
+const DEFAULT_FACTORS = [
+  { rep: 'euler', seq: 'ZYX', units: 'deg', inverted: false, text: '30, 20, 10' },
+  { rep: 'axisangle', seq: 'ZYX', units: 'deg', inverted: false, text: '1, 0, 0, 90' },
+];
+/** Longest factor text the card reads (factorNumbers refuses longer). */
+const MAX_TEXT = 10000;
+
+/**
+ * A factor's form in the page's link: `rep~seq~units~inverted~text`. The first four never
+ * contain '~', so the text keeps everything after the fourth (its own '~' included).
+ */
+export const factorLink = (f) => [f.rep, f.seq, f.units, f.inverted ? 1 : 0, f.text].join('~');
+
+/**
+ * The factors of the link's values (each as `factorLink` writes it), at most MAX_FACTORS:
+ * {factors, problems}. A value that is not of that form is left out and named in `problems`;
+ * a text that is not a rotation is kept, and the card shows why, as for a typed one.
+ */
+export function factorsFromLink(values) {
+  const factors = [];
+  const problems = [];
+  if (values.length > MAX_FACTORS) problems.push(`only the first ${MAX_FACTORS} of the link's ${values.length} Compose factors were read`);
+  values.slice(0, MAX_FACTORS).forEach((v, i) => {
+    const parts = v.split('~');
+    const [rep, seq, units, inverted] = parts;
+    const text = parts.slice(4).join('~');
+    const ok = parts.length >= 5 && REPS.some((r) => r.value === rep) && ALL_SEQS.includes(seq)
+      && (units === 'deg' || units === 'rad') && (inverted === '0' || inverted === '1') && text.length <= MAX_TEXT;
+    if (ok) factors.push({ rep, seq, units, inverted: inverted === '1', text });
+    else problems.push(`Compose factor ${i + 1} in the link is not of the form representation~convention~units~inverted~numbers`);
+  });
+  return { factors, problems };
+}
 
 /** What each representation's field expects, for the placeholder and the messages. */
 function expects(rep, seq, units) {
@@ -160,8 +194,11 @@ export function eulerInverseExample(rk, seq, angles, units, rot, prec) {
 
 /**
  * Wire the Compose card.
- * ctx: { rk, settings() → {seq, units, prec, qorder}, use(rotation, names), current() → Rotation }
- * Returns { update() } to re-render the product when the page's settings change.
+ * ctx: { rk, settings() → {seq, units, prec, qorder}, use(rotation, names), current() → Rotation,
+ * changed() after every change of the factors }
+ * Returns { update() } to re-render the product when the page's settings change, set(factors)
+ * to replace the factors (as factorsFromLink gives them; none: the defaults), and link(): the factors for the
+ * page's link (none while they are the defaults, which keeps plain links short).
  */
 export function createCompose(ctx) {
   const { rk } = ctx;
@@ -169,9 +206,8 @@ export function createCompose(ctx) {
   const list = $('compose-list');
   let uid = 0;
   const newFactor = (rep, text, seq = 'ZYX') => ({ uid: ++uid, rep, text, seq, units: ctx.settings().units, inverted: false });
-  const factors = [newFactor('euler', '30, 20, 10'), newFactor('axisangle', '1, 0, 0, 90')];
-  factors[0].units = 'deg';
-  factors[1].units = 'deg';
+  const factors = DEFAULT_FACTORS.map((f) => ({ ...f, uid: ++uid }));
+  const defaultLinks = DEFAULT_FACTORS.map(factorLink);
   let product = null; // the last valid product Rotation, or null
 
   function rowFor(f) {
@@ -388,6 +424,7 @@ export function createCompose(ctx) {
     }
     renderExplanation(rots, s);
     for (const r of rots) r.rot.free();
+    ctx.changed();
   }
 
   function renderProduct(s) {
@@ -436,5 +473,13 @@ export function createCompose(ctx) {
   rebuild();
   return {
     update: () => recompute(),
+    set(list) {
+      factors.splice(0, factors.length, ...(list.length ? list : DEFAULT_FACTORS).map((f) => ({ ...f, uid: ++uid })));
+      rebuild();
+    },
+    link() {
+      const links = factors.map(factorLink);
+      return links.length === defaultLinks.length && links.every((l, i) => l === defaultLinks[i]) ? [] : links;
+    },
   };
 }

@@ -234,3 +234,37 @@ test('the card at 360 px in dark mode fits the width', async () => {
     await screenshot(page, 'compose-360-dark.png', { fullPage: false, clip: undefined });
   }, { viewport: { width: 360, height: 800 }, colorScheme: 'dark' });
 });
+
+test('the link keeps the factors: a copied link restores them, a bad one is reported', async () => {
+  let hash;
+  const rz = turn([0, 0, 1], 90), rx = turn([1, 0, 0], 90);
+  await withPage(async (page) => {
+    // The default factors stay out of the link.
+    assert.doesNotMatch(await page.evaluate(() => location.hash), /[#&]f=/);
+    await setFactor(page, 1, '90, 0, 0');
+    await page.click(`${row(2)} .f-inv`);
+    await page.click('#compose-add');
+    // A text with the link's own separator and characters a URL escapes (not a rotation: the
+    // link keeps what was typed, as it is).
+    await setFactor(page, 3, '[1, 0, 0, 0] ~ & # %', 'quat-wxyz');
+    assert.equal(await product(page), null);
+    hash = await page.evaluate(() => location.hash);
+    assert.equal(new URLSearchParams(hash.slice(1)).getAll('f').length, 3);
+  });
+  await withPage(async (page) => {
+    assert.equal(await page.$$eval('#compose-list > li', (l) => l.length), 3);
+    assert.equal(await text(page, `${row(2)} .factor-name`), 'B⁻¹');
+    assert.equal(await page.$eval(`${row(3)} .f-input`, (el) => el.value), '[1, 0, 0, 0] ~ & # %');
+    // The third factor's text is not 4 numbers: the card says so, as for a typed one.
+    assert.equal(await product(page), null);
+    await setFactor(page, 3, '1, 0, 0, 0');
+    near(await product(page), qmul(rz, conj(rx)));
+    assert.equal(await page.$eval('#page-notice', (el) => el.hidden), true);
+  }, { hash });
+  const bad = '#f=euler~ZYX~deg~0~90, 0, 0&f=spin~ZYX~deg~0~1&f=euler~ZZZ~deg~0~1, 2, 3';
+  await withPage(async (page) => {
+    assert.equal(await page.$$eval('#compose-list > li', (l) => l.length), 1);
+    near(await product(page), rz);
+    assert.match(await text(page, '#page-notice'), /Compose factor 2 in the link is not of the form .*Compose factor 3 in the link/);
+  }, { hash: bad });
+});
