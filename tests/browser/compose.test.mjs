@@ -266,5 +266,9 @@ test('the link keeps the factors: a copied link restores them, a bad one is repo
     assert.equal(await page.$$eval('#compose-list > li', (l) => l.length), 1);
     near(await product(page), rz);
     assert.match(await text(page, '#page-notice'), /Compose factor 2 in the link is not of the form .*Compose factor 3 in the link/);
+    // A hash changed while the page is open is applied too.
+    await page.evaluate(() => { location.hash = '#f=rotvec~ZYX~deg~0~0, 0, 90&f=axisangle~ZYX~rad~1~1, 0, 0, pi/2'; });
+    await page.waitForFunction(() => document.querySelectorAll('#compose-list > li').length === 2);
+    near(await product(page), qmul(rz, conj(rx)));
   }, { hash: bad });
 });
