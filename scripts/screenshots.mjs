@@ -15,7 +15,9 @@ import { execFileSync } from 'node:child_process';
 import { ROOT, startServer, launchBrowser, openPage, assertClean } from '../tests/browser/helpers.mjs';
 
 const OUT = path.join(ROOT, 'docs', 'screenshots');
-const HASH = '#wxyz=0.8660254037844387,0,0.5,0&seq=ZYX&units=deg&prec=3';
+// The Compose chain comes from the link: A = ZYX (30°, 20°, 10°), B⁻¹ = (90° about x)⁻¹, C.
+const HASH = '#wxyz=0.8660254037844387,0,0.5,0&seq=ZYX&units=deg&prec=3'
+  + '&f=euler~ZYX~deg~0~30, 20, 10&f=axisangle~ZYX~deg~1~1, 0, 0, 90&f=quat-wxyz~ZYX~deg~0~0.9239, 0, 0, 0.3827';
 const SHOTS = [
   { name: 'calculator-1280-light.png', width: 1280, colorScheme: 'light' },
   { name: 'calculator-1280-dark.png', width: 1280, colorScheme: 'dark' },
@@ -37,10 +39,6 @@ try {
     const s = await openPage(browser, server.url, { hash: HASH, colorScheme: shot.colorScheme, viewport: { width: shot.width, height: 900 } });
     const { page } = s;
     try {
-      await page.click('#compose-add');
-      await page.selectOption('#compose-list > li:nth-child(3) .f-rep', 'quat-wxyz');
-      await page.fill('#compose-list > li:nth-child(3) .f-input', '0.9239, 0, 0, 0.3827');
-      await page.click('#compose-list > li:nth-child(2) .f-inv');
       await page.fill('#frame-vec', '1, 2, 3'); // Tool: Unity (the default); Frames: FLU → RUF
       await page.fill('#paste-input', 'orientation: {x: 0.0, y: 0.0, z: 0.7071, w: 0.7071}');
       await page.evaluate(() => document.activeElement?.blur());
