@@ -14,6 +14,9 @@ import { Rotations, rotationsParts, quaternionsOfList } from './rotations.js';
 /** @typedef {import('../rotkit_raw.js').Buffers} Buffers */
 /** @typedef {readonly number[] | Float64Array | Float32Array} Times */
 
+/** Either interpolator class (`held` then checks only that it is one). */
+const ANY = 'Slerp or RotationSpline';
+
 /** The most times (and keyframes) one call takes: 2^24, the largest `Rotations`. */
 const MAX_TIMES = 2 ** 24;
 
@@ -112,6 +115,86 @@ function many(ts, stride, call) {
 const rotationAt = (area) => rotationParts.make(area[0], area[1], area[2], area[3]);
 
 /**
+ * The raw object of `s`, checking that it is a live interpolator of class
+ * `cls` (filled in by `Keyframed`, which owns the fields).
+ * @type {(s: unknown, cls: string) => any}
+ */
+let held;
+
+/**
+ * What `Slerp` and `RotationSpline` share: the keyframes, the core's object
+ * made of them, and its release (by `free()`, or once garbage-collected).
+ */
+class Keyframed {
+  /** The core's interpolator; null after `free()`. @type {{ free(): void } | null} */
+  #raw = null;
+  /** @type {Float64Array} */
+  #times;
+  /** @type {Float64Array} */
+  #q;
+  /** The class, for messages and for telling the two apart. @type {string} */
+  #cls;
+
+  /**
+   * @param {{ free(): void }} r @param {Float64Array} t @param {Float64Array} q
+   * @param {string} cls
+   * @hideconstructor
+   */
+  constructor(r, t, q, cls) {
+    this.#raw = r;
+    this.#times = t;
+    this.#q = q;
+    this.#cls = cls;
+    gone.register(this, r, this);
+  }
+
+  static {
+    held = (s, cls) => {
+      if (typeof s !== 'object' || s === null || !(#raw in s) || (cls !== ANY && s.#cls !== cls)) throw instanceError(s, 'this', cls);
+      if (s.#raw === null) throw raise('freed', { param: 'this', class: s.#cls });
+      return s.#raw;
+    };
+  }
+
+  /** The keyframe times (a copy). @returns {Float64Array} */
+  get times() {
+    held(this, ANY);
+    return new Float64Array(this.#times);
+  }
+
+  /** The keyframe rotations. @returns {Rotations} */
+  get rotations() {
+    held(this, ANY);
+    return new Rotations(INTERNAL, new Float64Array(this.#q));
+  }
+
+  /** Releases the wasm memory; the interpolator cannot be used afterwards. */
+  free() {
+    if (typeof this !== 'object' || this === null || !(#raw in this) || this.#raw === null) return;
+    gone.unregister(this);
+    this.#raw.free();
+    this.#raw = null;
+  }
+
+  /** Same as `free()`, for `using s = …`. */
+  [Symbol.dispose]() {
+    // Like free(), a no-op for anything else (free.call(null) is one too).
+    if (typeof this === 'object' && this !== null && #raw in this) this.free();
+  }
+
+  /** `Slerp(n keyframes)` or `RotationSpline(n keyframes)`; `Slerp(freed)` after `free()`. */
+  toString() {
+    if (typeof this !== 'object' || this === null || !(#raw in this)) throw instanceError(this, 'this', ANY);
+    return `${this.#cls}(${this.#raw === null ? 'freed' : `${this.#times.length} keyframes`})`;
+  }
+
+  /** Node's `util.inspect` (and `console.log`) form: `toString()`. */
+  [INSPECT]() {
+    return this.toString();
+  }
+}
+
+/**
  * Spherical linear interpolation between keyframe rotations, SciPy's
  * `Slerp`: between consecutive keyframes the rotation turns about a fixed
  * axis at a constant rate, the shorter way round (a step of more than half
@@ -131,14 +214,7 @@ const rotationAt = (area) => rotationParts.make(area[0], area[1], area[2], area[
  * s.atTimes(new Float64Array([0, 0.5, 2])).length; // 3
  * s.free();
  */
-export class Slerp {
-  /** The core's interpolator; null after `free()`. @type {import('../rotkit_raw.js').SlerpInterpolator | null} */
-  #raw = null;
-  /** @type {Float64Array} */
-  #times;
-  /** @type {Float64Array} */
-  #q;
-
+export class Slerp extends Keyframed {
   /**
    * The interpolator through `rotations[i]` at `times[i]`.
    *
@@ -154,30 +230,7 @@ export class Slerp {
    */
   constructor(times, rotations) {
     const { t, q } = keyframes(times, rotations);
-    const r = build(t, q, false, (b, nt, nq) => raw.SlerpInterpolator.build(b, nt, nq));
-    this.#raw = r;
-    this.#times = t;
-    this.#q = q;
-    gone.register(this, r, this);
-  }
-
-  /** The raw interpolator of `s`, checking that it is a live Slerp. @param {unknown} s */
-  static #live(s) {
-    if (typeof s !== 'object' || s === null || !(#raw in s)) throw instanceError(s, 'this', 'Slerp');
-    if (s.#raw === null) throw raise('freed', { param: 'this', class: 'Slerp' });
-    return s.#raw;
-  }
-
-  /** The keyframe times (a copy). @returns {Float64Array} */
-  get times() {
-    Slerp.#live(this);
-    return new Float64Array(this.#times);
-  }
-
-  /** The keyframe rotations. @returns {Rotations} */
-  get rotations() {
-    Slerp.#live(this);
-    return new Rotations(INTERNAL, new Float64Array(this.#q));
+    super(build(t, q, false, (b, nt, nq) => raw.SlerpInterpolator.build(b, nt, nq)), t, q, 'Slerp');
   }
 
   /**
@@ -191,7 +244,7 @@ export class Slerp {
    * @returns {Rotation}
    */
   at(t) {
-    const r = Slerp.#live(this);
+    const r = held(this, 'Slerp');
     const x = number(t, 't');
     const area = outArea();
     ok(r.at(x));
@@ -208,37 +261,12 @@ export class Slerp {
    * @returns {Rotations}
    */
   atTimes(ts) {
-    Slerp.#live(this);
+    held(this, 'Slerp');
     const times = timeList(ts, 'ts');
     // Live again: reading `ts` may have run a getter that freed this.
-    const r = Slerp.#live(this);
+    const r = held(this, 'Slerp');
     outArea();
     return new Rotations(INTERNAL, many(times, 4, (b, k) => r.at_many(b, k)));
-  }
-
-  /** Releases the wasm memory; the interpolator cannot be used afterwards. */
-  free() {
-    if (typeof this !== 'object' || this === null || !(#raw in this) || this.#raw === null) return;
-    gone.unregister(this);
-    this.#raw.free();
-    this.#raw = null;
-  }
-
-  /** Same as `free()`, for `using s = …`. */
-  [Symbol.dispose]() {
-    // Like free(), a no-op for anything else (free.call(null) is one too).
-    if (typeof this === 'object' && this !== null && #raw in this) this.free();
-  }
-
-  /** `Slerp(n keyframes)`; `Slerp(freed)` after `free()`. */
-  toString() {
-    if (typeof this !== 'object' || this === null || !(#raw in this)) throw instanceError(this, 'this', 'Slerp');
-    return this.#raw === null ? 'Slerp(freed)' : `Slerp(${this.#times.length} keyframes)`;
-  }
-
-  /** Node's `util.inspect` (and `console.log`) form: `toString()`. */
-  [INSPECT]() {
-    return this.toString();
   }
 }
 
@@ -269,14 +297,7 @@ export class Slerp {
  * s.converged;                    // true
  * s.free();
  */
-export class RotationSpline {
-  /** The core's spline; null after `free()`. @type {import('../rotkit_raw.js').SplineInterpolator | null} */
-  #raw = null;
-  /** @type {Float64Array} */
-  #times;
-  /** @type {Float64Array} */
-  #q;
-
+export class RotationSpline extends Keyframed {
   /**
    * The spline through `rotations[i]` at `times[i]`.
    *
@@ -294,18 +315,7 @@ export class RotationSpline {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'SplineOptions');
     const iterations = o.maxIterations ?? 10;
     const { t, q } = keyframes(times, rotations);
-    const r = build(t, q, true, (b, nt, nq) => raw.SplineInterpolator.build(b, nt, nq, iterations));
-    this.#raw = r;
-    this.#times = t;
-    this.#q = q;
-    gone.register(this, r, this);
-  }
-
-  /** The raw spline of `s`, checking that it is a live RotationSpline. @param {unknown} s */
-  static #live(s) {
-    if (typeof s !== 'object' || s === null || !(#raw in s)) throw instanceError(s, 'this', 'RotationSpline');
-    if (s.#raw === null) throw raise('freed', { param: 'this', class: 'RotationSpline' });
-    return s.#raw;
+    super(build(t, q, true, (b, nt, nq) => raw.SplineInterpolator.build(b, nt, nq, iterations)), t, q, 'RotationSpline');
   }
 
   /**
@@ -315,7 +325,7 @@ export class RotationSpline {
    * @param {unknown} s @param {unknown} t @param {number} order @param {boolean} one
    */
   static #evaluate(s, t, order, one) {
-    let r = RotationSpline.#live(s);
+    let r = held(s, 'RotationSpline');
     const stride = order === 0 ? 4 : 3;
     if (one) {
       const area = outArea();
@@ -324,22 +334,10 @@ export class RotationSpline {
     }
     const times = timeList(t, order === 0 ? 'ts' : 't', order === 0 ? 'timeList' : 'timeOrList');
     // Live again: reading the times may have run a getter that freed it.
-    r = RotationSpline.#live(s);
+    r = held(s, 'RotationSpline');
     outArea();
     const out = many(times, stride, (b, k) => r.evaluate_many(b, k, order));
     return order === 0 ? new Rotations(INTERNAL, out) : out;
-  }
-
-  /** The keyframe times (a copy). @returns {Float64Array} */
-  get times() {
-    RotationSpline.#live(this);
-    return new Float64Array(this.#times);
-  }
-
-  /** The keyframe rotations. @returns {Rotations} */
-  get rotations() {
-    RotationSpline.#live(this);
-    return new Rotations(INTERNAL, new Float64Array(this.#q));
   }
 
   /**
@@ -352,7 +350,7 @@ export class RotationSpline {
    * @returns {boolean}
    */
   get converged() {
-    return RotationSpline.#live(this).converged();
+    return held(this, 'RotationSpline').converged();
   }
 
   /**
@@ -425,30 +423,5 @@ export class RotationSpline {
    */
   angularAcceleration(t) {
     return /** @type {[number, number, number] | Float64Array} */ (RotationSpline.#evaluate(this, t, 2, typeof t === 'number'));
-  }
-
-  /** Releases the wasm memory; the spline cannot be used afterwards. */
-  free() {
-    if (typeof this !== 'object' || this === null || !(#raw in this) || this.#raw === null) return;
-    gone.unregister(this);
-    this.#raw.free();
-    this.#raw = null;
-  }
-
-  /** Same as `free()`, for `using s = …`. */
-  [Symbol.dispose]() {
-    // Like free(), a no-op for anything else (free.call(null) is one too).
-    if (typeof this === 'object' && this !== null && #raw in this) this.free();
-  }
-
-  /** `RotationSpline(n keyframes)`; `RotationSpline(freed)` after `free()`. */
-  toString() {
-    if (typeof this !== 'object' || this === null || !(#raw in this)) throw instanceError(this, 'this', 'RotationSpline');
-    return this.#raw === null ? 'RotationSpline(freed)' : `RotationSpline(${this.#times.length} keyframes)`;
-  }
-
-  /** Node's `util.inspect` (and `console.log`) form: `toString()`. */
-  [INSPECT]() {
-    return this.toString();
   }
 }

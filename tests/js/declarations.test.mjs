@@ -50,13 +50,18 @@ function actual(mod) {
   for (const [name, value] of Object.entries(mod)) {
     if (typeof value !== 'function' || !/^class\b/.test(Function.prototype.toString.call(value))) continue;
     // A class's own `length`, `name` and `prototype` are the function's;
-    // on its prototype, only `constructor` is not a member.
-    const own = (o, not) =>
-      Reflect.ownKeys(o)
+    // on its prototype, only `constructor` is not a member. Members a class
+    // inherits from a base class of the façade's count as its own, as the
+    // declarations list them.
+    const own = (o, not, root) => {
+      const keys = new Set();
+      for (let p = o; p !== null && p !== root; p = Object.getPrototypeOf(p)) for (const k of Reflect.ownKeys(p)) keys.add(k);
+      return [...keys]
         .map((k) => (k === Symbol.dispose ? 'Symbol.dispose' : k))
         .filter((k) => typeof k === 'string' && !not.includes(k))
         .sort();
-    members[name] = { statics: own(value, ['length', 'name', 'prototype']), instance: own(value.prototype, ['constructor']) };
+    };
+    members[name] = { statics: own(value, ['length', 'name', 'prototype'], Function.prototype), instance: own(value.prototype, ['constructor'], Object.prototype) };
   }
   return { names, members };
 }
