@@ -109,14 +109,29 @@ pub fn to_davenport(
     }
 }
 
-/// The axes from the first 9 numbers of the input, checked.
-fn batch_axes(b: &mut Buffers) -> Result<[[f64; 3]; 3], i32> {
+/// A batch's axes, the input's items after them and the output's items.
+type Batch<'a> = ([[f64; 3]; 3], &'a [f64], &'a mut [f64]);
+
+/// A batch's axes, checked (the input's first 9 numbers), the `count` items
+/// of `per_item` numbers after them and the first `count · per_result`
+/// numbers of the output; or the refusal.
+fn axes_and_items(
+    b: &mut Buffers,
+    count: usize,
+    per_item: usize,
+    per_result: usize,
+) -> Result<Batch<'_>, i32> {
     let a = prefix(&mut b.input, 9, "input")?;
     let a = axes([a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8]]);
-    match from(a, DavenportOrder::Extrinsic, [0.0; 3]) {
-        Ok(_) => Ok(a),
-        Err(e) => Err(fail(e, None)),
+    if let Err(e) = from(a, DavenportOrder::Extrinsic, [0.0; 3]) {
+        return Err(fail(e, None));
     }
+    let (input, output) = input_output(
+        b,
+        count.saturating_mul(per_item).saturating_add(9),
+        count.saturating_mul(per_result),
+    )?;
+    Ok((a, &input[9..], output))
 }
 
 /// Writes a quaternion `[x, y, z, w]` at `out`, or `[w, x, y, z]` where
@@ -139,17 +154,8 @@ impl Buffers {
         degrees: bool,
         scalar_first: bool,
     ) -> i32 {
-        let a = match batch_axes(self) {
-            Ok(a) => a,
-            Err(e) => return e,
-        };
-        // The axes, then the items.
-        let (input, output) = match input_output(
-            self,
-            count.saturating_mul(3).saturating_add(9),
-            count.saturating_mul(4),
-        ) {
-            Ok((i, o)) => (&i[9..], o),
+        let (a, input, output) = match axes_and_items(self, count, 3, 4) {
+            Ok(parts) => parts,
             Err(e) => return e,
         };
         let order = order(intrinsic);
@@ -176,17 +182,8 @@ impl Buffers {
         degrees: bool,
         scalar_first: bool,
     ) -> i32 {
-        let a = match batch_axes(self) {
-            Ok(a) => a,
-            Err(e) => return e,
-        };
-        // The axes, then the items.
-        let (input, output) = match input_output(
-            self,
-            count.saturating_mul(4).saturating_add(9),
-            count.saturating_mul(4),
-        ) {
-            Ok((i, o)) => (&i[9..], o),
+        let (a, input, output) = match axes_and_items(self, count, 4, 4) {
+            Ok(parts) => parts,
             Err(e) => return e,
         };
         let Some((angles, flags)) = output.split_at_mut_checked(3 * count) else {
