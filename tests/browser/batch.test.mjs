@@ -1,21 +1,13 @@
 // Batch conversion: CSV in, one rotation per line; bad lines are reported by number and the
 // rest still convert; the result downloads as CSV at full precision.
 
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { startServer, launchBrowser, openPage, assertClean, screenshot, eulerToQuat, quatDistance, OUT } from './helpers.mjs';
+import { pageFixture, screenshot, eulerToQuat, quatDistance, OUT } from './helpers.mjs';
 
-let server, browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.stop();
-});
+const { withPage } = pageFixture();
 
 const CSV = [
   'w,x,y,z',
@@ -30,9 +22,7 @@ const CSV = [
 ].join('\n');
 
 test('CSV batch: quaternions to ZYX Euler, bad lines reported by number, the rest converted and downloadable', async () => {
-  const s = await openPage(browser, server.url);
-  const { page } = s;
-  try {
+  await withPage(async (page) => {
     await page.fill('#batch-input', CSV);
     await page.check('#batch-header');
     await page.selectOption('#batch-from', 'quat-wxyz');
@@ -76,16 +66,11 @@ test('CSV batch: quaternions to ZYX Euler, bad lines reported by number, the res
     // Line 6 (90° about x) converted exactly.
     const six = lines.find((l) => l.startsWith('6,')).split(',').map(Number);
     assert.ok(Math.abs(six[3] - 90) < 1e-12 && Math.abs(six[1]) < 1e-12 && Math.abs(six[2]) < 1e-12, String(six));
-    assertClean(s.problems);
-  } finally {
-    await s.context.close();
-  }
+  });
 });
 
 test('CSV batch: Euler in, matrices and quaternions out; upload a file', async () => {
-  const s = await openPage(browser, server.url);
-  const { page } = s;
-  try {
+  await withPage(async (page) => {
     const text = '10, 20, 30\n-45, 0, 90\n0, 90, 0\n';
     const file = path.join(OUT, 'batch-upload.csv');
     fs.mkdirSync(OUT, { recursive: true });
@@ -120,16 +105,11 @@ test('CSV batch: Euler in, matrices and quaternions out; upload a file', async (
     assert.match(errs[0], /^Line 2: .*reflection/);
     const rows = await page.$$eval('#batch-preview tbody tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
     assert.deepEqual(rows[1], ['0.000', '0.000', '1.000', '90.000']);
-    assertClean(s.problems);
-  } finally {
-    await s.context.close();
-  }
+  });
 });
 
 test('CSV batch with exactly one bad line: it is reported by number, every other line converts', async () => {
-  const s = await openPage(browser, server.url);
-  const { page } = s;
-  try {
+  await withPage(async (page) => {
     await page.selectOption('#batch-from', 'rotvec');
     await page.selectOption('#batch-from-units', 'rad');
     await page.selectOption('#batch-to', 'quat-wxyz');
@@ -145,16 +125,11 @@ test('CSV batch with exactly one bad line: it is reported by number, every other
       ['4', '0.707', '0.000', '0.000', '0.707'],
     ]);
     assert.equal(await page.$eval('#batch-download', (b) => b.disabled), false);
-    assertClean(s.problems);
-  } finally {
-    await s.context.close();
-  }
+  });
 });
 
 test('CSV batch of 300,000 lines: converted in a worker with progress while the page stays responsive; Cancel stops it', async () => {
-  const s = await openPage(browser, server.url);
-  const { page } = s;
-  try {
+  await withPage(async (page) => {
     const N = 300000;
     await page.selectOption('#batch-from', 'quat-xyzw');
     await page.selectOption('#batch-to', 'euler');
@@ -201,8 +176,5 @@ test('CSV batch of 300,000 lines: converted in a worker with progress while the 
     assert.deepEqual(rows[0], ['1', '0', '0', '0', 'false']);
     assert.deepEqual(rows[1].slice(0, 2), ['2', '90']);
     await screenshot(page, 'batch-large.png', { fullPage: false });
-    assertClean(s.problems);
-  } finally {
-    await s.context.close();
-  }
+  });
 });

@@ -2,32 +2,14 @@
 // served by the project's own server. Every test also asserts: no console error, no uncaught
 // exception, no request outside the page's origin.
 
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  startServer, launchBrowser, openPage, assertClean, screenshot, fill, values,
+  pageFixture, screenshot, fill, values,
   QUAT, EULER, MATRIX, AXIS, ROTVEC, ALL_FIELDS, eulerToQuat, quatDistance,
 } from './helpers.mjs';
 
-let server, browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.stop();
-});
-
-async function withPage(opts, fn) {
-  const s = await openPage(browser, server.url, opts);
-  try {
-    await fn(s);
-    assertClean(s.problems);
-  } finally {
-    await s.context.close();
-  }
-}
+const { withPage } = pageFixture();
 
 const SEED = { 'quat-w': '0.653', 'quat-x': '-0.271', 'quat-y': '0.653', 'quat-z': '0.271' };
 
@@ -49,7 +31,7 @@ async function pageQuat(page) {
 }
 
 test('starts at the identity, every field labelled', async () => {
-  await withPage({}, async ({ page }) => {
+  await withPage(async (page) => {
     assert.deepEqual(await values(page, QUAT), ['1.000', '0.000', '0.000', '0.000']);
     assert.deepEqual(await values(page, EULER), ['0.000', '0.000', '0.000']);
     assert.deepEqual(await values(page, MATRIX), ['1.000', '0.000', '0.000', '0.000', '1.000', '0.000', '0.000', '0.000', '1.000']);
@@ -68,7 +50,7 @@ test('starts at the identity, every field labelled', async () => {
 });
 
 test("seed case: W 0.653, X -0.271, Y 0.653, Z 0.271 gives ZYX 45.078, 90.000, 0.000 with the gimbal-lock notice", async () => {
-  await withPage({}, async ({ page }) => {
+  await withPage(async (page) => {
     await fill(page, SEED);
     await page.click('#quat-apply');
     // Fields in sequence order, each labelled with its axis letter: Z, Y, X.
@@ -93,7 +75,7 @@ test("seed case: W 0.653, X -0.271, Y 0.653, Z 0.271 gives ZYX 45.078, 90.000, 0
 });
 
 test('Enter applies a panel', async () => {
-  await withPage({}, async ({ page }) => {
+  await withPage(async (page) => {
     await fill(page, SEED);
     await page.press('#quat-z', 'Enter');
     assert.deepEqual(await values(page, EULER), ['45.078', '90.000', '0.000']);
@@ -101,7 +83,7 @@ test('Enter applies a panel', async () => {
 });
 
 test('Euler to quaternion: ZYX (90°, 0, 0) and XYZ (30°, 89.8°, 40°) exactly', async () => {
-  await withPage({}, async ({ page }) => {
+  await withPage(async (page) => {
     await fill(page, { 'euler-1': '90', 'euler-2': '0', 'euler-3': '0' });
     await page.click('#euler-apply');
     assert.deepEqual(await values(page, QUAT), ['0.707', '0.000', '0.000', '0.707']);
@@ -124,7 +106,7 @@ test('Euler to quaternion: ZYX (90°, 0, 0) and XYZ (30°, 89.8°, 40°) exactly
 });
 
 test('the Euler panel shows the other solution, and warns when the angles look like the other unit', async () => {
-  await withPage({}, async ({ page }) => {
+  await withPage(async (page) => {
     await fill(page, { 'euler-1': '30', 'euler-2': '20', 'euler-3': '10' });
     await page.click('#euler-apply');
     assert.match(await page.$eval('#euler-other', (el) => el.textContent), /^The other solution, the same rotation: \(-150\.000°, 160\.000°, -170\.000°\); its middle angle is outside \[−90°, 90°\]/);
@@ -151,7 +133,7 @@ test('the Euler panel shows the other solution, and warns when the angles look l
 });
 
 test('all 24 Euler orders re-express one rotation consistently', async () => {
-  await withPage({}, async ({ page }) => {
+  await withPage(async (page) => {
     await page.selectOption('#precision', 'full');
     await fill(page, { 'quat-w': '0.8', 'quat-x': '0.2', 'quat-y': '-0.4', 'quat-z': '0.3' });
     await page.click('#quat-apply');
@@ -191,7 +173,7 @@ test('all 24 Euler orders re-express one rotation consistently', async () => {
 });
 
 test('gimbal lock in a proper sequence (ZXZ with middle angle 0) is explained', async () => {
-  await withPage({}, async ({ page }) => {
+  await withPage(async (page) => {
     await page.selectOption('#euler-seq', 'ZXZ');
     await fill(page, { 'euler-1': '10', 'euler-2': '0', 'euler-3': '20' });
     await page.click('#euler-apply');
@@ -208,7 +190,7 @@ test('gimbal lock in a proper sequence (ZXZ with middle angle 0) is explained', 
 });
 
 test('bad input is marked, explained beside the field, and keeps the last valid rotation', async () => {
-  await withPage({}, async ({ page }) => {
+  await withPage(async (page) => {
     await fill(page, { 'euler-1': '30', 'euler-2': '20', 'euler-3': '10' });
     await page.click('#euler-apply');
     const before = await values(page, ALL_FIELDS);
@@ -269,7 +251,7 @@ test('bad input is marked, explained beside the field, and keeps the last valid 
 });
 
 test('matrices: reflections and far matrices are rejected, near ones orthonormalized with how far', async () => {
-  await withPage({}, async ({ page }) => {
+  await withPage(async (page) => {
     const set = (m) => fill(page, Object.fromEntries(MATRIX.map((id, i) => [id, m[i]])));
     // Start somewhere that is not the identity, so "never silently identity" is visible.
     await fill(page, { 'euler-1': '30', 'euler-2': '20', 'euler-3': '10' });
@@ -310,7 +292,7 @@ test('matrices: reflections and far matrices are rejected, near ones orthonormal
 });
 
 test('display precision changes only what is shown', async () => {
-  await withPage({}, async ({ page }) => {
+  await withPage(async (page) => {
     await fill(page, { 'euler-1': '12.3456789', 'euler-2': '-7.654321', 'euler-3': '100.000001' });
     await page.click('#euler-apply');
     assert.deepEqual(await values(page, EULER), ['12.346', '-7.654', '100.000']);
@@ -325,7 +307,7 @@ test('display precision changes only what is shown', async () => {
 
 test('URL round trip restores the exact rotation and settings', async () => {
   let url, shown;
-  await withPage({}, async ({ page }) => {
+  await withPage(async (page) => {
     await page.selectOption('#euler-seq', 'zxz');
     await page.selectOption('#euler-units', 'rad');
     await fill(page, { 'euler-1': '0.1', 'euler-2': '2.5', 'euler-3': '-1.2345678901234' });
@@ -341,7 +323,7 @@ test('URL round trip restores the exact rotation and settings', async () => {
   });
   for (let i = 0; i < 2; i++) {
     // Open the link in a fresh browser context, twice (a restored page re-links identically).
-    await withPage({ hash: new URL(url).hash }, async ({ page }) => {
+    await withPage(async (page) => {
       assert.equal(await page.$eval('#euler-seq', (s) => s.value), 'zxz');
       assert.equal(await page.$eval('#euler-units', (s) => s.value), 'rad');
       assert.equal(await page.$eval('#precision', (s) => s.value), 'full');
@@ -350,18 +332,18 @@ test('URL round trip restores the exact rotation and settings', async () => {
       const order = await page.$$eval('#quat-fields input', (is) => is.map((i) => i.id));
       assert.deepEqual(order, ['quat-x', 'quat-y', 'quat-z', 'quat-w']);
       assert.equal(page.url(), url);
-    });
+    }, { hash: new URL(url).hash });
   }
   // A broken link says so and does not throw.
-  await withPage({ hash: '#wxyz=1,abc,0,0&seq=QQQ' }, async ({ page }) => {
+  await withPage(async (page) => {
     const t = await page.$eval('#page-notice', (el) => (el.hidden ? '' : el.textContent));
     assert.match(t, /could not be read/);
     assert.deepEqual(await values(page, QUAT), ['1.000', '0.000', '0.000', '0.000']);
-  });
+  }, { hash: '#wxyz=1,abc,0,0&seq=QQQ' });
 });
 
 test('dragging on the 3D view changes the quaternion, live, and reset returns to identity', async () => {
-  await withPage({}, async ({ page }) => {
+  await withPage(async (page) => {
     const canvas = await page.$('#view3d canvas');
     const box = await canvas.boundingBox();
     const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
@@ -390,7 +372,7 @@ test('dragging on the 3D view changes the quaternion, live, and reset returns to
 });
 
 test('copy buttons copy plain arrays; code snippets match the rotation', async () => {
-  await withPage({ permissions: ['clipboard-read', 'clipboard-write'] }, async ({ page }) => {
+  await withPage(async (page) => {
     await page.selectOption('#euler-seq', 'XYZ');
     await fill(page, { 'euler-1': '90', 'euler-2': '0', 'euler-3': '0' });
     await page.click('#euler-apply');
@@ -420,12 +402,12 @@ test('copy buttons copy plain arrays; code snippets match the rotation', async (
     const three = await code('three');
     assert.match(three, /new THREE\.Quaternion\(0\.707\d*, 0, 0, 0\.707\d*\)/);
     assert.match(three, /new THREE\.Euler\(1\.57079632679489\d*, 0, 0, 'XYZ'\)/);
-  });
+  }, { permissions: ['clipboard-read', 'clipboard-write'] });
 });
 
 test('three.js snippet: THREE.Euler built from the snippet equals the page quaternion', async () => {
   const THREE = await import('three');
-  await withPage({}, async ({ page }) => {
+  await withPage(async (page) => {
     await page.selectOption('#precision', 'full');
     await page.click('label:has(> input[name="code-lang"][value="three"])');
     for (const seq of ['ZYX', 'xyz', 'YXZ', 'zxy']) {
@@ -450,7 +432,7 @@ test('light and dark, desktop and 360 px: screenshots, and nothing overflows', a
     { name: 'seed-mobile-360-dark.png', colorScheme: 'dark', viewport: { width: 360, height: 780 } },
   ];
   for (const s of shots) {
-    await withPage({ colorScheme: s.colorScheme, viewport: s.viewport }, async ({ page }) => {
+    await withPage(async (page) => {
       await fill(page, SEED);
       await page.click('#quat-apply');
       const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
@@ -458,6 +440,6 @@ test('light and dark, desktop and 360 px: screenshots, and nothing overflows', a
       const bg = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
       if (s.colorScheme === 'dark') assert.match(bg, /rgb\(1\d, 1\d, 2\d\)/, 'dark background');
       await screenshot(page, s.name, { fullPage: true });
-    });
+    }, { colorScheme: s.colorScheme, viewport: s.viewport });
   }
 });

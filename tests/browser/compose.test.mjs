@@ -1,9 +1,9 @@
 // The Compose card: a product of rotations typed in any representation, checked against
 // quaternion products computed here (helpers.mjs, not rotkit).
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  startServer, launchBrowser, openPage, assertClean, values, screenshot,
+  pageFixture, values, screenshot,
   QUAT, qmul, eulerToQuat, quatDistance,
 } from './helpers.mjs';
 
@@ -14,25 +14,7 @@ const turn = (axis, deg) => [Math.cos(deg * DEG / 2), ...axis.map((a) => a * Mat
 const conj = ([w, x, y, z]) => [w, -x, -y, -z];
 const angleBetween = (a, b) => 2 * Math.acos(Math.min(1, Math.abs(a.reduce((s, v, i) => s + v * b[i], 0))));
 
-let server, browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.stop();
-});
-
-async function withPage(fn, opts = {}) {
-  const s = await openPage(browser, server.url, opts);
-  try {
-    await fn(s.page, s);
-    assertClean(s.problems);
-  } finally {
-    await s.context.close();
-  }
-}
+const { withPage } = pageFixture();
 
 const row = (i) => `#compose-list > li:nth-child(${i})`;
 const setFactor = async (page, i, text, rep) => {

@@ -3,21 +3,13 @@
 // say so with the rounding, a single-axis turn is flagged ambiguous, bad input is refused in
 // words, and "use this" loads the rotation with that convention selected. Screenshots of the
 // card at 360 px, light and dark.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { startServer, launchBrowser, openPage, assertClean, values, QUAT, EULER, OUT, eulerToQuat, quatDistance } from './helpers.mjs';
+import { pageFixture, values, QUAT, EULER, OUT, eulerToQuat, quatDistance } from './helpers.mjs';
 
-let server, browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.stop();
-});
+const { withPage } = pageFixture();
 
 const UNITY_ANGLES = '30, 45, 60';
 // Quaternion.Euler(30, 45, 60).ToString("F5"): x, y, z, w.
@@ -34,9 +26,7 @@ async function find(page, angles, expected) {
 }
 
 test('a Unity printout: the one convention, in words, with the Unity preset; then "use this"', async () => {
-  const s = await openPage(browser, server.url);
-  const { page } = s;
-  try {
+  await withPage(async (page) => {
     const r = await find(page, UNITY_ANGLES, UNITY_QUAT);
     assert.match(r.status, /^One convention reproduces these numbers \(rounding angles exact, quaternion components ±5e-6\); 4 equivalent ways to say it\./);
     assert.equal(r.items.length, 1);
@@ -59,16 +49,11 @@ test('a Unity printout: the one convention, in words, with the Unity preset; the
     const want = eulerToQuat('YXZ', [45, 30, 60].map((d) => d * Math.PI / 180));
     assert.ok(quatDistance(q, want) < 1e-3, String(q));
     assert.match(await page.$eval('#euler-notice', (el) => el.textContent), /From “Which convention is this\?”/);
-    assertClean(s.problems);
-  } finally {
-    await s.context.close();
-  }
+  });
 });
 
 test('nothing matches, ambiguous input, and refusals in words', async () => {
-  const s = await openPage(browser, server.url);
-  const { page } = s;
-  try {
+  await withPage(async (page) => {
     let r = await find(page, '10, 20, 30', '0.1234, 0.2345, 0.3456, 0.9012');
     assert.match(r.status, /^Nothing matches within the rounding \(angles exact, quaternion components ±5e-5\)/);
     assert.equal(r.items.length, 0);
@@ -102,17 +87,12 @@ test('nothing matches, ambiguous input, and refusals in words', async () => {
     r = await find(page, UNITY_ANGLES, '<img src=x onerror=alert(1)>');
     assert.match(r.status, /^Found 1 numbers/);
     assert.equal(await page.$$eval('#finder img', (els) => els.length), 0);
-    assertClean(s.problems);
-  } finally {
-    await s.context.close();
-  }
+  });
 });
 
 for (const colorScheme of ['light', 'dark']) {
   test(`the card at 360 px, ${colorScheme}`, async () => {
-    const s = await openPage(browser, server.url, { colorScheme, viewport: { width: 360, height: 800 } });
-    const { page } = s;
-    try {
+    await withPage(async (page) => {
       await find(page, UNITY_ANGLES, UNITY_QUAT);
       await page.$eval('#finder-list details', (d) => { d.open = true; });
       const card = await page.$('#finder');
@@ -124,9 +104,6 @@ for (const colorScheme of ['light', 'dark']) {
       assert.deepEqual(wide, []);
       await find(page, '0 pi/2 0', '0.7071 0 0.7071 0');
       await card.screenshot({ path: path.join(OUT, `finder-360-${colorScheme}-ambiguous.png`) });
-      assertClean(s.problems);
-    } finally {
-      await s.context.close();
-    }
+    }, { colorScheme, viewport: { width: 360, height: 800 } });
   });
 }

@@ -1,7 +1,9 @@
 // Shared set-up for the browser tests: the project's own server, Debian's Chromium through
 // playwright-core, and a page that records console errors, uncaught exceptions and every
-// request, so that each test can assert the page stayed clean and never left its origin.
+// request, so that each test can assert the page stayed clean and never left its origin;
+// `pageFixture` wires the three together for a test file.
 
+import { before, after } from 'node:test';
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -95,6 +97,35 @@ export async function openPage(browser, baseUrl, { hash = '', colorScheme = 'lig
   const ready = await page.evaluate(() => document.documentElement.dataset.ready);
   assert.equal(ready, 'true', 'the page should start (rotkit loaded)');
   return { page, context, problems, requests };
+}
+
+/**
+ * A test file's server and Chromium: registers node:test hooks that start them (the server with
+ * `start`, the project's own unless given) before the file's tests and stop them after.
+ * `withPage(fn, opts)` opens a fresh page of the server's url with openPage's `opts`, runs
+ * `fn(page, s)` (`s` is what openPage returns), asserts the page stayed clean, and always closes
+ * the page's context. `server()` is the running server.
+ */
+export function pageFixture(start = startServer) {
+  let server, browser;
+  before(async () => {
+    server = await start();
+    browser = await launchBrowser();
+  });
+  after(async () => {
+    await browser?.close();
+    await server?.stop();
+  });
+  async function withPage(fn, opts = {}) {
+    const s = await openPage(browser, server.url, opts);
+    try {
+      await fn(s.page, s);
+      assertClean(s.problems);
+    } finally {
+      await s.context.close();
+    }
+  }
+  return { withPage, server: () => server };
 }
 
 export function sameOrigin(u, origin) {

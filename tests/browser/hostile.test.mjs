@@ -4,19 +4,11 @@
 // window.__pwned or raise a dialog), nothing may be requested from another
 // origin, no markup may reach the DOM as markup, and the page must still
 // convert afterwards.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { startServer, launchBrowser, openPage, assertClean } from './helpers.mjs';
+import { pageFixture } from './helpers.mjs';
 
-let server, browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.stop();
-});
+const { withPage } = pageFixture();
 
 const MARKUP = [
   '<img src=x onerror="window.__pwned=1">',
@@ -52,54 +44,45 @@ test('payloads in the URL hash are inert and the page keeps working', async () =
     'q=1,2,3,<script>', 'q=NaN,NaN,NaN,NaN', 'q=1e999,0,0,0', 'q=0,0,0,0', `q=${'9'.repeat(100000)}`,
     'seq=<img/src/onerror=window.__pwned=1>', 'prec=<b>', 'order=__proto__', 'q=1,0,0,0&__proto__[x]=1', '%E0%A4%A',
   ];
-  const s = await openPage(browser, server.url);
-  const dialogs = [];
-  s.page.on('dialog', (d) => { dialogs.push(d.message()); d.dismiss(); });
-  try {
+  await withPage(async (page) => {
+    const dialogs = [];
+    page.on('dialog', (d) => { dialogs.push(d.message()); d.dismiss(); });
     for (const h of hashes) {
-      await s.page.evaluate((hash) => { location.hash = hash; }, h);
-      await s.page.waitForTimeout(5);
+      await page.evaluate((hash) => { location.hash = hash; }, h);
+      await page.waitForTimeout(5);
     }
-    await assertInert(s.page, dialogs);
-    await assertWorks(s.page);
-    assertClean(s.problems);
-  } finally {
-    await s.context.close();
-  }
+    await assertInert(page, dialogs);
+    await assertWorks(page);
+  });
 });
 
 test('markup typed into fields and pasted into the batch box is shown as text, never run', async () => {
-  const s = await openPage(browser, server.url);
-  const dialogs = [];
-  s.page.on('dialog', (d) => { dialogs.push(d.message()); d.dismiss(); });
-  try {
+  await withPage(async (page) => {
+    const dialogs = [];
+    page.on('dialog', (d) => { dialogs.push(d.message()); d.dismiss(); });
     for (const m of MARKUP) {
-      await s.page.fill('#quat-w', m);
-      await s.page.click('#quat-apply');
+      await page.fill('#quat-w', m);
+      await page.click('#quat-apply');
     }
-    const error = await s.page.$eval('#quat-w-error', (el) => el.textContent);
+    const error = await page.$eval('#quat-w-error', (el) => el.textContent);
     assert.ok(error.length > 0 && error.length < 200, `a short message: ${error}`);
     // Formula-looking and markup lines in the batch: reported as bad lines by number, as text.
     const lines = ['=cmd|"/c calc"!A1, 0, 0, 1', '+1+1, 0, 0, 1', '@SUM(1), 0, 0, 1', ...MARKUP.map((m) => `${m}, 0, 0, 1`), '1, 0, 0, 0'];
-    await s.page.fill('#batch-input', lines.join('\n'));
-    await s.page.click('#batch-convert');
-    const items = await s.page.$$eval('#batch-errors li', (lis) => lis.map((li) => li.textContent));
+    await page.fill('#batch-input', lines.join('\n'));
+    await page.click('#batch-convert');
+    const items = await page.$$eval('#batch-errors li', (lis) => lis.map((li) => li.textContent));
     assert.equal(items.length, lines.length - 1, items.join('\n'));
-    assert.match(await s.page.$eval('#batch-summary', (el) => el.textContent), /^1 of 12 lines converted/);
+    assert.match(await page.$eval('#batch-summary', (el) => el.textContent), /^1 of 12 lines converted/);
     // The one good line's output starts with a digit: nothing a spreadsheet would read as a formula.
-    const cells = await s.page.$$eval('#batch-preview tbody td', (tds) => tds.map((td) => td.title));
+    const cells = await page.$$eval('#batch-preview tbody td', (tds) => tds.map((td) => td.title));
     assert.ok(cells.every((c) => !/^[=+@-]\D/.test(c)), cells.join(','));
-    await assertInert(s.page, dialogs);
-    assertClean(s.problems);
-  } finally {
-    await s.context.close();
-  }
+    await assertInert(page, dialogs);
+  });
 });
 
 test('10,000 rapid edits leave no stuck state', async () => {
-  const s = await openPage(browser, server.url);
-  try {
-    await s.page.evaluate(() => {
+  await withPage(async (page) => {
+    await page.evaluate(() => {
       const ids = ['quat-w', 'quat-x', 'euler-1', 'matrix-0', 'axis-x', 'rotvec-x'].map((id) => document.getElementById(id)).filter(Boolean);
       const junk = ['', '1', '-', 'pi/', 'x', '1e999', '0.5', 'NaN', '<b>'];
       for (let i = 0; i < 10000; i++) {
@@ -109,9 +92,6 @@ test('10,000 rapid edits leave no stuck state', async () => {
         if (i % 97 === 0) el.form?.requestSubmit?.();
       }
     });
-    await assertWorks(s.page);
-    assertClean(s.problems);
-  } finally {
-    await s.context.close();
-  }
+    await assertWorks(page);
+  });
 });

@@ -1,9 +1,9 @@
 // "Paste anything": the printed forms of real tools fill the right panel;
 // what is ambiguous is asked, not guessed.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readPaste, MAX_PASTE_LENGTH } from '../../www/paste.js';
-import { startServer, launchBrowser, openPage, assertClean, values, QUAT, EULER, MATRIX, screenshot } from './helpers.mjs';
+import { pageFixture, values, QUAT, EULER, MATRIX, screenshot } from './helpers.mjs';
 
 const S = Math.SQRT1_2;
 
@@ -32,20 +32,10 @@ test('the parser reads the usual printed forms', () => {
   assert.match(readPaste('1e999 0 0').message, /too large/);
 });
 
-let server, browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.stop();
-});
+const { withPage } = pageFixture();
 
 test('the page fills the panel, and asks when four or three numbers are ambiguous', async () => {
-  const s = await openPage(browser, server.url);
-  const { page } = s;
-  try {
+  await withPage(async (page) => {
     await page.fill('#paste-input', 'orientation: {x: 0.0, y: 0.0, z: 0.7071067811865476, w: 0.7071067811865476}');
     await page.click('#paste-fill');
     assert.deepEqual(await values(page, QUAT), ['0.707', '0.000', '0.000', '0.707']);
@@ -81,8 +71,5 @@ test('the page fills the panel, and asks when four or three numbers are ambiguou
     await page.fill('#paste-input', '1 2 3 4 5');
     await page.click('#paste-fill');
     assert.match(await page.$eval('#paste-status', (el) => el.textContent), /^Found 5 numbers/);
-    assertClean(s.problems);
-  } finally {
-    await s.context.close();
-  }
+  });
 });

@@ -1,10 +1,10 @@
 // The Tool and Frames cards: a rotation typed as a tool shows it, printed as the tool prints it,
 // and written in another frame's axes; checked against numbers from the tools' documentation and
 // quaternion products computed here (helpers.mjs, not rotkit).
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  startServer, launchBrowser, openPage, assertClean, values, screenshot, fill,
+  pageFixture, values, screenshot, fill,
   QUAT, eulerToQuat, quatDistance,
 } from './helpers.mjs';
 
@@ -12,25 +12,7 @@ const S = Math.SQRT1_2;
 const ANGLES = ['tool-a1', 'tool-a2', 'tool-a3'];
 const TQUAT = ['tool-q1', 'tool-q2', 'tool-q3', 'tool-q4'];
 
-let server, browser;
-before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.stop();
-});
-
-async function withPage(fn, opts = {}) {
-  const s = await openPage(browser, server.url, opts);
-  try {
-    await fn(s.page, s);
-    assertClean(s.problems);
-  } finally {
-    await s.context.close();
-  }
-}
+const { withPage } = pageFixture();
 
 const text = (page, sel) => page.$eval(sel, (el) => el.textContent);
 const nums = async (page, ids) => (await values(page, ids)).map(Number);
