@@ -4,7 +4,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   pageFixture, values, screenshot,
-  QUAT, qmul, eulerToQuat, quatDistance,
+  QUAT, qmul, eulerToQuat, quatDistance, quatAngle,
 } from './helpers.mjs';
 
 const DEG = Math.PI / 180;
@@ -12,7 +12,6 @@ const S = Math.SQRT1_2;
 /** [w, x, y, z] of a turn by `deg` degrees about a unit axis. */
 const turn = (axis, deg) => [Math.cos(deg * DEG / 2), ...axis.map((a) => a * Math.sin(deg * DEG / 2))];
 const conj = ([w, x, y, z]) => [w, -x, -y, -z];
-const angleBetween = (a, b) => 2 * Math.acos(Math.min(1, Math.abs(a.reduce((s, v, i) => s + v * b[i], 0))));
 
 const { withPage } = pageFixture();
 
@@ -180,7 +179,7 @@ test('why the inverse of ZYX (30°, 20°, 10°) is not ZYX (−30°, −20°, �
     await setFactor(page, 1, '30, 20, 10');
     const a = eulerToQuat('ZYX', [30, 20, 10].map((x) => x * DEG));
     const naive = eulerToQuat('ZYX', [-30, -20, -10].map((x) => x * DEG));
-    const gap = angleBetween(naive, conj(a));
+    const gap = quatAngle(naive, conj(a));
     assert.ok(gap > 0.2, 'the negated angles are far from the inverse');
     near(eulerToQuat('XYZ', [-10, -20, -30].map((x) => x * DEG)), conj(a), 1e-15);
     const box = await text(page, '#compose-euler-inverse');
@@ -191,7 +190,7 @@ test('why the inverse of ZYX (30°, 20°, 10°) is not ZYX (−30°, −20°, �
     // The inverse in ZYX itself, as shown, is the inverse (to the 3 decimals shown).
     const m = /which in ZYX itself is \((-?[\d.]+)°, (-?[\d.]+)°, (-?[\d.]+)°\)/.exec(box);
     assert.ok(m, box);
-    assert.ok(angleBetween(eulerToQuat('ZYX', m.slice(1, 4).map((x) => Number(x) * DEG)), conj(a)) < 1e-4);
+    assert.ok(quatAngle(eulerToQuat('ZYX', m.slice(1, 4).map((x) => Number(x) * DEG)), conj(a)) < 1e-4);
     // Extrinsic: zyx (a, b, c) inverts as xyz (−c, −b, −a).
     await page.selectOption(`${row(1)} .f-seq`, 'zyx');
     assert.match(await text(page, '#compose-euler-inverse'), /extrinsic zyx .* xyz \(-10\.000°, -20\.000°, -30\.000°\) \(rotkit confirms it\)/);

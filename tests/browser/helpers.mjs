@@ -186,10 +186,25 @@ export function eulerToQuat(seq, angles) {
   return intrinsic ? qmul(qmul(qs[0], qs[1]), qs[2]) : qmul(qmul(qs[2], qs[1]), qs[0]);
 }
 
-/** Distance between two rotations given as quaternions (q and −q are the same rotation). */
-export function quatDistance(a, b) {
+/** |â − b̂| and |â + b̂| for quaternions a, b scaled to unit length. */
+function chords(a, b) {
   const na = Math.hypot(...a), nb = Math.hypot(...b);
-  const minus = Math.hypot(...a.map((v, i) => v / na - b[i] / nb));
-  const plus = Math.hypot(...a.map((v, i) => v / na + b[i] / nb));
-  return Math.min(minus, plus);
+  return [Math.hypot(...a.map((v, i) => v / na - b[i] / nb)), Math.hypot(...a.map((v, i) => v / na + b[i] / nb))];
+}
+
+/**
+ * Chordal distance between two rotations given as quaternions: the smaller of |â − b̂| and
+ * |â + b̂| (q and −q are the same rotation). Accurate near 0 (no acos); about half the angle there.
+ */
+export function quatDistance(a, b) {
+  return Math.min(...chords(a, b));
+}
+
+/**
+ * Angle (radians) between two rotations given as quaternions, with atan2 (acos loses digits near
+ * 0): |â ∓ b̂| = 2·sin(θ/4) and |â ± b̂| = 2·cos(θ/4), the smaller chord for q ≡ −q.
+ */
+export function quatAngle(a, b) {
+  const [minus, plus] = chords(a, b);
+  return 4 * Math.atan2(Math.min(minus, plus), Math.max(minus, plus));
 }
