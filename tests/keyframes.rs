@@ -9,28 +9,10 @@ use rotkit::{from_axis_angle, Rotation, Slerp};
 use serde_json::Value;
 
 mod common;
+use common::{numbers, quats};
 
 fn fixture() -> Value {
     common::fixture("interpolation")
-}
-
-fn numbers(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
-}
-
-fn quats(v: &Value) -> Vec<Rotation> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|q| {
-            let q = numbers(q);
-            Rotation::from_quaternion([q[0], q[1], q[2], q[3]], false).unwrap()
-        })
-        .collect()
 }
 
 fn z(angle: f64) -> Rotation {

@@ -13,17 +13,10 @@ use rotkit::{from_axis_angle, to_rotation_vector, Rotation, RotationSpline, Sler
 use serde_json::Value;
 
 mod common;
+use common::{numbers, quats};
 
 fn fixture() -> Value {
     common::fixture("interpolation")
-}
-
-fn numbers(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
 }
 
 fn triples(v: &Value) -> Vec<[f64; 3]> {
@@ -33,17 +26,6 @@ fn triples(v: &Value) -> Vec<[f64; 3]> {
         .map(|x| {
             let x = numbers(x);
             [x[0], x[1], x[2]]
-        })
-        .collect()
-}
-
-fn quats(v: &Value) -> Vec<Rotation> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|q| {
-            let q = numbers(q);
-            Rotation::from_quaternion([q[0], q[1], q[2], q[3]], false).unwrap()
         })
         .collect()
 }

@@ -1,8 +1,20 @@
-//! Shared by the native tests: the SciPy fixtures they compare with, and,
-//! for an independent high-precision reference, double-double arithmetic
-//! (about 106 bits), in which the textbook formulas keep far more digits
-//! than an f64 holds, even where they cancel. Each test uses only some of it.
+//! Shared by the integration tests: the SciPy fixtures they compare with
+//! (native only: reading them needs the file system and serde_json); for an
+//! independent high-precision reference, double-double arithmetic (about
+//! 106 bits), in which the textbook formulas keep far more digits than an
+//! f64 holds, even where they cancel; quaternion products written out; and a
+//! seeded generator, so that every run tests the same cases. Each test uses
+//! only some of it.
 #![allow(dead_code)]
+
+use rotkit::Rotation;
+
+#[cfg(not(target_arch = "wasm32"))]
+mod fixtures;
+// Unused by the tests that read no fixture, as the rest of this module is by some.
+#[cfg(not(target_arch = "wasm32"))]
+#[allow(unused_imports)]
+pub use fixtures::*;
 
 /// A double-double number `hi + lo`.
 #[derive(Clone, Copy, Debug)]
@@ -57,10 +69,56 @@ impl Dd {
     }
 }
 
-/// The fixture `tests/fixtures/{name}.json` (written by
-/// `scripts/fixtures/{name}.py` from SciPy), parsed.
-pub fn fixture(name: &str) -> serde_json::Value {
-    let path = format!("{}/tests/fixtures/{name}.json", env!("CARGO_MANIFEST_DIR"));
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"))
+/// The Hamilton product of quaternions `[w, x, y, z]`.
+pub fn qmul(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+    let [aw, ax, ay, az] = a;
+    let [bw, bx, by, bz] = b;
+    [
+        aw * bw - ax * bx - ay * by - az * bz,
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+    ]
+}
+
+/// The turn by `t` radians about coordinate axis `axis` (0, 1, 2 for x, y,
+/// z) as a quaternion `[w, x, y, z]`.
+pub fn elemental_q(axis: usize, t: f64) -> [f64; 4] {
+    let mut q = [(t / 2.0).cos(), 0.0, 0.0, 0.0];
+    q[axis + 1] = (t / 2.0).sin();
+    q
+}
+
+/// SplitMix64: a tiny seeded generator, so every run tests the same cases.
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [lo, hi).
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
+    }
+    /// Uniform in [−1, 1).
+    pub fn signed(&mut self) -> f64 {
+        self.uniform(-1.0, 1.0)
+    }
+    /// Uniform in the cube [−1, 1)³.
+    pub fn vector(&mut self) -> [f64; 3] {
+        [self.signed(), self.signed(), self.signed()]
+    }
+    /// A rotation uniformly distributed over SO(3) (normalized Gaussian-ish
+    /// 4-vector from the Box–Muller transform).
+    pub fn rotation(&mut self) -> Rotation {
+        let mut g = || {
+            let (u, v) = (self.uniform(1e-300, 1.0), self.uniform(0.0, 2.0 * std::f64::consts::PI));
+            (-2.0 * u.ln()).sqrt() * v.cos()
+        };
+        Rotation::from_quaternion([g(), g(), g(), g()], false).unwrap()
+    }
 }
