@@ -16,24 +16,8 @@ use rotkit::random::SplitMix64;
 use rotkit::{from_matrix, Error, EulerSequence, Rotation};
 
 mod common;
-
-/// Quaternions here are `[w, x, y, z]`.
-fn qmul(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
-    let [aw, ax, ay, az] = a;
-    let [bw, bx, by, bz] = b;
-    [
-        aw * bw - ax * bx - ay * by - az * bz,
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-    ]
-}
-
-fn elemental_q(axis: usize, t: f64) -> [f64; 4] {
-    let mut q = [(t / 2.0).cos(), 0.0, 0.0, 0.0];
-    q[axis + 1] = (t / 2.0).sin();
-    q
-}
+// Quaternions here are `[w, x, y, z]`.
+use common::{elemental_q, numbers, qmul};
 
 type M3 = [[f64; 3]; 3];
 
@@ -477,14 +461,6 @@ fn ten_thousand_random_conventions_are_found() {
 
 fn fixture() -> serde_json::Value {
     common::fixture("convention_finder")
-}
-
-fn numbers(v: &serde_json::Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
 }
 
 /// Whether `found` lists this convention in group `group`.

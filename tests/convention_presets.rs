@@ -10,23 +10,8 @@ use rotkit::convention_finder::{find_conventions, Expected, FinderOptions, Inter
 use rotkit::presets::{self, AngleUnit, Preset, QuaternionOrder};
 use rotkit::random::SplitMix64;
 
-/// `[w, x, y, z]`.
-fn qmul(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
-    let [aw, ax, ay, az] = a;
-    let [bw, bx, by, bz] = b;
-    [
-        aw * bw - ax * bx - ay * by - az * bz,
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-    ]
-}
-
-fn elemental(axis: usize, t: f64) -> [f64; 4] {
-    let mut q = [(t / 2.0).cos(), 0.0, 0.0, 0.0];
-    q[axis + 1] = (t / 2.0).sin();
-    q
-}
+mod common;
+use common::{elemental_q, qmul};
 
 /// The preset's quaternion `[w, x, y, z]` for the angles it shows.
 fn tool_quaternion(p: &Preset, shown: [f64; 3]) -> [f64; 4] {
@@ -41,7 +26,7 @@ fn tool_quaternion(p: &Preset, shown: [f64; 3]) -> [f64; 4] {
         a[s.index] = s.sign * v * unit;
     }
     let axes = e.seq.axes();
-    let q: Vec<[f64; 4]> = (0..3).map(|i| elemental(axes[i], a[i])).collect();
+    let q: Vec<[f64; 4]> = (0..3).map(|i| elemental_q(axes[i], a[i])).collect();
     if e.seq.is_intrinsic() {
         qmul(qmul(q[0], q[1]), q[2])
     } else {
