@@ -17,30 +17,8 @@ use rotkit::{
     to_rotation_vector, EulerSequence, Rotation, GIMBAL_LOCK_TOLERANCE,
 };
 
-/// splitmix64: a tiny seeded generator, so every run tests the same cases.
-struct Rng(u64);
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [lo, hi).
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    /// A rotation uniformly distributed over SO(3) (normalized Gaussian-ish
-    /// 4-vector from the Box–Muller transform).
-    fn rotation(&mut self) -> Rotation {
-        let mut g = || {
-            let (u, v) = (self.uniform(1e-300, 1.0), self.uniform(0.0, 2.0 * PI));
-            (-2.0 * u.ln()).sqrt() * v.cos()
-        };
-        Rotation::from_quaternion([g(), g(), g(), g()], false).unwrap()
-    }
-}
+mod common;
+use common::Rng;
 
 /// The angle of q1⁻¹q2 in [0, π], by atan2, from the quaternions alone.
 fn angle_between(a: Rotation, b: Rotation) -> f64 {

@@ -17,28 +17,10 @@ use serde_json::Value;
 use DavenportOrder::{Extrinsic, Intrinsic};
 
 mod common;
+use common::Rng;
 
-/// SplitMix64, for reproducible cases.
-struct Rng(u64);
+/// Random axis triples for the round trips.
 impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    /// Uniform over SO(3): a normalized 4-vector of Gaussians.
-    fn rotation(&mut self) -> Rotation {
-        let mut g = || {
-            let (u, v) = (self.uniform(1e-300, 1.0), self.uniform(0.0, 2.0 * PI));
-            (-2.0 * u.ln()).sqrt() * v.cos()
-        };
-        Rotation::from_quaternion([g(), g(), g(), g()], false).unwrap()
-    }
     /// Axes `n1, n2` orthonormal (the first two columns of a random
     /// rotation's matrix), `n3` at the angle `lambda` from `n1` about `n2`,
     /// each scaled by a random length.

@@ -13,7 +13,7 @@ use rotkit::look::{look_at, rotate_towards, LookAxes, SignedAxis};
 use rotkit::{from_axis_angle, from_unit_vectors, Error, Rotation};
 
 mod common;
-use common::Dd;
+use common::{Dd, Rng};
 
 const ZERO: Dd = Dd(0.0, 0.0);
 const ONE: Dd = Dd(1.0, 0.0);
@@ -102,21 +102,11 @@ fn reference(forward: [f64; 3], up: [f64; 3], axes: LookAxes) -> Rotation {
     Rotation::from_quaternion(col.map(|c| c.div(n).0), false).unwrap()
 }
 
-/// A small seeded generator (SplitMix64), for reproducible cases.
-struct Rng(u64);
 impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e3779b97f4a7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58476d1ce4e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d049bb133111eb);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-    fn vector(&mut self) -> [f64; 3] {
-        [self.next(), self.next(), self.next()]
-    }
-    fn rotation(&mut self) -> Rotation {
-        Rotation::from_quaternion([self.next(), self.next(), self.next(), self.next()], false).unwrap()
+    /// The rotation of a quaternion uniform in [−1, 1)⁴ (not uniform over
+    /// SO(3), but reaching all of it).
+    fn rotation_from_cube(&mut self) -> Rotation {
+        Rotation::from_quaternion([self.signed(), self.signed(), self.signed(), self.signed()], false).unwrap()
     }
 }
 
@@ -176,7 +166,7 @@ fn up_near_parallel_and_antiparallel_within_1e_15_rad() {
             // k ⟂ a with |k| ≈ |a|: up is about φ rad from ±forward.
             let k = cross64(a, r.vector());
             let kn = (k.iter().map(|c| c * c).sum::<f64>() / a.iter().map(|c| c * c).sum::<f64>()).sqrt();
-            let s = [r.next() * 3.0 + 4.0, r.next() * 3.0 + 4.0];
+            let s = [r.signed() * 3.0 + 4.0, r.signed() * 3.0 + 4.0];
             let near = |sign: f64| [0, 1, 2].map(|i| s[0] * (sign * a[i] + phi / kn * k[i]));
             cases.push((a.map(|c| c * s[1]), near(1.0)));
             cases.push((a.map(|c| c * s[1]), near(-1.0)));
@@ -363,20 +353,20 @@ fn rotate_towards_moves_min_of_max_angle_and_distance_on_the_geodesic() {
     let mut rng = Rng(15);
     let (mut moved_err, mut geodesic_err) = (0.0f64, 0.0f64);
     for i in 0..20000 {
-        let from = rng.rotation();
+        let from = rng.rotation_from_cube();
         // Some targets nearby (down to 1e-12 rad), most anywhere.
         let to = if i % 4 == 0 {
             let small = 10f64.powi(-(i % 13));
             from.multiply(from_axis_angle(rng.vector(), small).unwrap())
         } else {
-            rng.rotation()
+            rng.rotation_from_cube()
         };
         let angle = from.angle_to(to);
         // 0 … 1.5 × the distance, and sometimes 0.
         let max = if i % 7 == 0 {
             0.0
         } else {
-            angle * (rng.next() * 0.75 + 0.75)
+            angle * (rng.signed() * 0.75 + 0.75)
         };
         let r = rotate_towards(from, to, max).unwrap();
         if max >= angle {
@@ -517,10 +507,10 @@ fn rotate_towards_a_half_turn_away() {
     // long and leaves π − max_angle to go.
     let mut rng = Rng(17);
     for _ in 0..1000 {
-        let from = rng.rotation();
+        let from = rng.rotation_from_cube();
         let axis = rng.vector();
         let to = from.multiply(from_axis_angle(axis, std::f64::consts::PI).unwrap());
-        let max = (rng.next() + 1.0) * 1.5;
+        let max = (rng.signed() + 1.0) * 1.5;
         let r = rotate_towards(from, to, max).unwrap();
         let moved = from.angle_to(r);
         assert!((moved - max).abs() <= 1e-15, "{moved} vs {max}");

@@ -10,6 +10,7 @@ use rotkit::{from_axis_angle, from_mrp, to_axis_angle, to_mrp, Error, Rotation};
 use serde_json::Value;
 
 mod common;
+use common::Rng;
 
 fn fixture() -> Value {
     common::fixture("mrp")
@@ -131,18 +132,10 @@ fn scipy_pow() {
     );
 }
 
-/// A small seeded generator (SplitMix64).
-struct Rng(u64);
 impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e3779b97f4a7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58476d1ce4e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d049bb133111eb);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
+    /// A unit vector (of one uniform in the cube [−1, 1)³).
     fn unit(&mut self) -> [f64; 3] {
-        let v = [self.next(), self.next(), self.next()];
+        let v = self.vector();
         let n = norm(v);
         v.map(|c| c / n)
     }
@@ -186,7 +179,7 @@ fn round_trips_within_4e_15_rad() {
     let mut worst = 0.0f64;
     for i in 0..20000 {
         let theta = match i % 3 {
-            0 => (rng.next() + 1.0) * PI / 2.0,
+            0 => (rng.signed() + 1.0) * PI / 2.0,
             1 => 10f64.powi(-(i % 16)),
             _ => PI - 10f64.powi(-(i % 16)),
         };
@@ -265,8 +258,8 @@ fn pow_closed_forms() {
     // r^t r^s = r^(t+s) about one axis.
     let mut rng = Rng(23);
     for _ in 0..1000 {
-        let r = from_axis_angle(rng.unit(), (rng.next() + 1.0) * 1.5).unwrap();
-        let (t, s) = (rng.next() * 3.0, rng.next() * 3.0);
+        let r = from_axis_angle(rng.unit(), (rng.signed() + 1.0) * 1.5).unwrap();
+        let (t, s) = (rng.signed() * 3.0, rng.signed() * 3.0);
         let e = r
             .pow(t)
             .unwrap()
