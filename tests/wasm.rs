@@ -27,26 +27,13 @@ use rotkit::wasm::rotation::{
     from_rotation_vector, inverse, multiply, slerp, to_axis_angle, to_euler, to_matrix, to_rotation_vector,
 };
 use rotkit::wasm::tables::REPRESENTATIONS;
-use rotkit::wasm::{out_len, out_ptr, parse_sequence, take_error, FAILED, OUT_LEN};
+use rotkit::wasm::{parse_sequence, take_error, FAILED};
 use rotkit::{EulerSequence, Rotation};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-/// The first `N` numbers of the output area.
-fn out<const N: usize>() -> [f64; N] {
-    assert_eq!(out_len(), OUT_LEN);
-    assert!(N <= OUT_LEN);
-    // SAFETY: the output area holds `out_len()` f64s, and this test thread
-    // is its only user.
-    let area = unsafe { std::slice::from_raw_parts(out_ptr(), out_len()) };
-    area[..N].try_into().unwrap()
-}
-
-/// Asserts that two lists of numbers are equal bit for bit.
-fn same(got: &[f64], want: &[f64], what: &str) {
-    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-    assert_eq!(bits(got), bits(want), "{what}: {got:?} vs {want:?}");
-}
+mod common;
+use common::{field, number, out, refusal, same, text};
 
 fn close(got: &[f64], want: &[f64], tol: f64, what: &str) {
     assert_eq!(got.len(), want.len(), "{what}");
@@ -68,34 +55,54 @@ fn rep(name: &str) -> u32 {
     REPRESENTATIONS.iter().position(|&r| r == name).unwrap() as u32
 }
 
-/// A field of the last refusal.
-fn field(error: &JsValue, key: &str) -> JsValue {
-    Reflect::get(error, &JsValue::from_str(key)).unwrap()
+// `Buffers::convert`'s options, as flags to combine with `|`
+// (orthonormalize is never on here).
+const DEGREES: u8 = 1;
+const SCALAR_FIRST: u8 = 2;
+const INVALID_AS_NAN: u8 = 4;
+
+/// The `degrees`, `scalar_first` and `invalid_as_nan` of `opts`.
+fn options(opts: u8) -> [bool; 3] {
+    [DEGREES, SCALAR_FIRST, INVALID_AS_NAN].map(|f| opts & f != 0)
 }
 
-fn text(error: &JsValue, key: &str) -> String {
-    field(error, key)
-        .as_string()
-        .unwrap_or_else(|| panic!("{key} is not a string: {error:?}"))
+/// `Buffers::convert` of `count` items with gimbal-lock flags, the
+/// representations by name, each with its sequence code (0 if none).
+fn convert(
+    b: &mut Buffers,
+    (from, from_seq): (&str, u32),
+    (to, to_seq): (&str, u32),
+    opts: u8,
+    count: usize,
+) -> i32 {
+    let [degrees, scalar_first, invalid_as_nan] = options(opts);
+    b.convert(
+        rep(from),
+        from_seq,
+        rep(to),
+        to_seq,
+        degrees,
+        scalar_first,
+        false,
+        invalid_as_nan,
+        count,
+        true,
+    )
 }
 
-fn number(error: &JsValue, key: &str) -> f64 {
-    field(error, key)
-        .as_f64()
-        .unwrap_or_else(|| panic!("{key} is not a number: {error:?}"))
-}
-
-/// Takes the last refusal, checks its kind and parameter, and returns it
-/// for its other fields; afterwards there is none.
-fn refusal(kind: &str, param: &str) -> JsValue {
-    let error = take_error();
-    assert!(error.is_object(), "no refusal recorded: {error:?}");
-    assert_eq!(
-        (text(&error, "kind").as_str(), text(&error, "param").as_str()),
-        (kind, param)
-    );
-    assert!(take_error().is_undefined(), "take_error forgets the refusal");
-    error
+/// `Buffers::convert_one`, as [`convert`] takes its arguments.
+fn convert_one(b: &mut Buffers, (from, from_seq): (&str, u32), (to, to_seq): (&str, u32), opts: u8) -> i32 {
+    let [degrees, scalar_first, invalid_as_nan] = options(opts);
+    b.convert_one(
+        rep(from),
+        from_seq,
+        rep(to),
+        to_seq,
+        degrees,
+        scalar_first,
+        false,
+        invalid_as_nan,
+    )
 }
 
 /// The canonical quaternion that `from_quaternion` writes for `q`.
@@ -555,21 +562,7 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
     // Canonical quaternions → ZYX degrees, with gimbal-lock flags: what
     // `Rotation.toEuler` gives, bit for bit.
     b.input().copy_from(&units);
-    assert_eq!(
-        b.convert(
-            rep("quaternion"),
-            0,
-            rep("euler"),
-            zyx,
-            true,
-            false,
-            false,
-            false,
-            n,
-            true
-        ),
-        0
-    );
+    assert_eq!(convert(&mut b, ("quaternion", 0), ("euler", zyx), DEGREES, n), 0);
     let angles = read(3 * n, || b.output().subarray(0, 3 * n as u32));
     let flags = read_bytes(n, || b.lock());
     for i in 0..n {
@@ -588,21 +581,7 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
     // (the angles do not depend on the scale): the core's batch bit for
     // bit, the single-rotation angles to rounding.
     b.input().copy_from(&quats);
-    assert_eq!(
-        b.convert(
-            rep("quaternion"),
-            0,
-            rep("euler"),
-            zyx,
-            false,
-            false,
-            false,
-            false,
-            n,
-            true
-        ),
-        0
-    );
+    assert_eq!(convert(&mut b, ("quaternion", 0), ("euler", zyx), 0, n), 0);
     let angles = read(3 * n, || b.output().subarray(0, 3 * n as u32));
     let (want, want_flags) = core_convert(R::Quaternion, R::Euler(zyx_seq), &quats, false, false);
     same(&angles, &want, "as the core's batch");
@@ -624,21 +603,7 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
     for (to, stride) in [("matrix", 9), ("axisAngle", 4), ("rotationVector", 3)] {
         b.input().copy_from(&quats);
         b.lock().fill(7, 0, n as u32);
-        assert_eq!(
-            b.convert(
-                rep("quaternion"),
-                0,
-                rep(to),
-                0,
-                true,
-                false,
-                false,
-                false,
-                n,
-                true
-            ),
-            0
-        );
+        assert_eq!(convert(&mut b, ("quaternion", 0), (to, 0), DEGREES, n), 0);
         let got = read(stride * n, || b.output().subarray(0, (stride * n) as u32));
         assert!(
             read_bytes(n, || b.lock()).iter().all(|&f| f == 0),
@@ -672,18 +637,7 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
     let wxyz: Vec<f64> = quats.chunks(4).flat_map(|q| [q[3], q[0], q[1], q[2]]).collect();
     b.input().copy_from(&wxyz);
     assert_eq!(
-        b.convert(
-            rep("quaternion"),
-            0,
-            rep("quaternion"),
-            0,
-            false,
-            true,
-            false,
-            false,
-            n,
-            true
-        ),
+        convert(&mut b, ("quaternion", 0), ("quaternion", 0), SCALAR_FIRST, n),
         0
     );
     let got = read(4 * n, || b.output().subarray(0, 4 * n as u32));
@@ -697,36 +651,11 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
     }
 
     // Matrix → quaternion.
-    b.convert(
-        rep("quaternion"),
-        0,
-        rep("matrix"),
-        0,
-        false,
-        false,
-        false,
-        false,
-        n,
-        true,
-    );
+    convert(&mut b, ("quaternion", 0), ("matrix", 0), 0, n);
     let matrices = read(9 * n, || b.output());
     let mut m = Buffers::allocate(9 * n, 4 * n, 0).unwrap();
     m.input().copy_from(&matrices);
-    assert_eq!(
-        m.convert(
-            rep("matrix"),
-            0,
-            rep("quaternion"),
-            0,
-            false,
-            false,
-            false,
-            false,
-            n,
-            true
-        ),
-        0
-    );
+    assert_eq!(convert(&mut m, ("matrix", 0), ("quaternion", 0), 0, n), 0);
     let back = read(4 * n, || m.output());
     for i in 0..n {
         let e = &matrices[9 * i..9 * i + 9];
@@ -749,17 +678,12 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
     let mut e = Buffers::allocate(3 * n, 4 * n, 0).unwrap();
     e.input().copy_from(&eulers);
     assert_eq!(
-        e.convert(
-            rep("euler"),
-            zxz,
-            rep("quaternion"),
-            0,
-            true,
-            true,
-            false,
-            false,
-            n,
-            true
+        convert(
+            &mut e,
+            ("euler", zxz),
+            ("quaternion", 0),
+            DEGREES | SCALAR_FIRST,
+            n
         ),
         0
     );
@@ -777,18 +701,7 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
 
     // Euler (zxz) → Euler (XYZ), degrees: both sequence codes.
     assert_eq!(
-        e.convert(
-            rep("euler"),
-            zxz,
-            rep("euler"),
-            code("XYZ"),
-            true,
-            false,
-            false,
-            false,
-            n,
-            true
-        ),
+        convert(&mut e, ("euler", zxz), ("euler", code("XYZ")), DEGREES, n),
         0
     );
     let got = read(3 * n, || e.output().subarray(0, 3 * n as u32));
@@ -811,18 +724,7 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
     let mut r = Buffers::allocate(4 * n, 3 * n, 0).unwrap();
     r.input().copy_from(&axis_angles);
     assert_eq!(
-        r.convert(
-            rep("axisAngle"),
-            0,
-            rep("rotationVector"),
-            0,
-            true,
-            false,
-            false,
-            false,
-            n,
-            true
-        ),
+        convert(&mut r, ("axisAngle", 0), ("rotationVector", 0), DEGREES, n),
         0
     );
     let got = read(3 * n, || r.output());
@@ -843,7 +745,7 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
     for i in 0..n {
         let u = &units[4 * i..4 * i + 4];
         b.input().subarray(0, 4).copy_from(u);
-        let flag = b.convert_one(rep("quaternion"), 0, rep("euler"), zyx, true, false, false, false);
+        let flag = convert_one(&mut b, ("quaternion", 0), ("euler", zyx), DEGREES);
         let got = read(3, || b.output().subarray(0, 3));
         assert_eq!(
             flag,
@@ -852,7 +754,7 @@ fn batch_conversions_match_the_single_rotation_functions_bit_for_bit() {
         );
         assert_eq!(i32::from(read_bytes(1, || b.lock().subarray(0, 1))[0]), flag);
         same(&got, &out::<3>(), &format!("item {i}: convert_one"));
-        let flag = b.convert_one(rep("quaternion"), 0, rep("matrix"), 0, false, false, false, false);
+        let flag = convert_one(&mut b, ("quaternion", 0), ("matrix", 0), 0);
         assert_eq!(flag, 0);
         to_matrix(u[0], u[1], u[2], u[3]);
         same(
@@ -871,39 +773,14 @@ fn a_refused_batch_item_reports_its_index() {
     let zyx = code("ZYX");
     let mut b = Buffers::allocate(4 * n, 3 * n, n).unwrap();
     b.input().copy_from(&quats);
-    assert_eq!(
-        b.convert(
-            rep("quaternion"),
-            0,
-            rep("euler"),
-            zyx,
-            false,
-            false,
-            false,
-            false,
-            n,
-            true
-        ),
-        FAILED
-    );
+    assert_eq!(convert(&mut b, ("quaternion", 0), ("euler", zyx), 0, n), FAILED);
     let error = refusal("zeroNorm", "q");
     assert_eq!(number(&error, "item"), 3.0, "item 3 is zero");
 
     // With invalid: 'nan', NaNs and flag 0 for it, the others converted.
     b.lock().fill(7, 0, n as u32);
     assert_eq!(
-        b.convert(
-            rep("quaternion"),
-            0,
-            rep("euler"),
-            zyx,
-            false,
-            false,
-            false,
-            true,
-            n,
-            true
-        ),
+        convert(&mut b, ("quaternion", 0), ("euler", zyx), INVALID_AS_NAN, n),
         0
     );
     let angles = read(3 * n, || b.output());
@@ -921,27 +798,13 @@ fn a_refused_batch_item_reports_its_index() {
 
     // convert_one: item 0.
     b.input().subarray(0, 4).fill(f64::NAN, 0, 4);
-    assert_eq!(
-        b.convert_one(rep("quaternion"), 0, rep("matrix"), 0, false, false, false, false),
-        FAILED
-    );
+    assert_eq!(convert_one(&mut b, ("quaternion", 0), ("matrix", 0), 0), FAILED);
     assert_eq!(number(&refusal("nonFinite", "q"), "item"), 0.0);
 
     // A count beyond a buffer is a length refusal naming that buffer, not
     // an out-of-bounds access.
     let mut short_input = Buffers::allocate(4 * n, 3 * (n + 1), n + 1).unwrap();
-    let status = short_input.convert(
-        rep("quaternion"),
-        0,
-        rep("euler"),
-        zyx,
-        false,
-        false,
-        false,
-        false,
-        n + 1,
-        true,
-    );
+    let status = convert(&mut short_input, ("quaternion", 0), ("euler", zyx), 0, n + 1);
     assert_eq!(status, FAILED);
     let error = refusal("length", "input");
     assert!(field(&error, "item").is_undefined(), "about the whole batch");
@@ -951,68 +814,23 @@ fn a_refused_batch_item_reports_its_index() {
         (4 * n, 4 * (n + 1)),
         "{error:?}"
     );
-    assert_eq!(
-        b.convert(
-            rep("quaternion"),
-            0,
-            rep("matrix"),
-            0,
-            false,
-            false,
-            false,
-            false,
-            n,
-            true
-        ),
-        FAILED
-    );
+    assert_eq!(convert(&mut b, ("quaternion", 0), ("matrix", 0), 0, n), FAILED);
     refusal("length", "out");
     let mut no_room = Buffers::allocate(4 * n, 3 * n, 1).unwrap();
     assert_eq!(
-        no_room.convert(
-            rep("quaternion"),
-            0,
-            rep("euler"),
-            zyx,
-            false,
-            false,
-            false,
-            false,
-            n,
-            true
-        ),
+        convert(&mut no_room, ("quaternion", 0), ("euler", zyx), 0, n),
         FAILED
     );
     refusal("length", "gimbalLock");
     let mut small = Buffers::allocate(3, 4, 0).unwrap();
     assert_eq!(
-        small.convert_one(
-            rep("quaternion"),
-            0,
-            rep("quaternion"),
-            0,
-            false,
-            false,
-            false,
-            false
-        ),
+        convert_one(&mut small, ("quaternion", 0), ("quaternion", 0), 0),
         FAILED
     );
     refusal("length", "input");
     // A count whose numbers overflow usize: refused too.
     assert_eq!(
-        b.convert(
-            rep("quaternion"),
-            0,
-            rep("euler"),
-            zyx,
-            false,
-            false,
-            false,
-            false,
-            usize::MAX,
-            true
-        ),
+        convert(&mut b, ("quaternion", 0), ("euler", zyx), 0, usize::MAX),
         FAILED
     );
     let error = take_error();

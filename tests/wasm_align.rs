@@ -8,43 +8,14 @@
 //! against SciPy; no length or value may panic.
 #![cfg(all(target_arch = "wasm32", feature = "toolkit"))]
 
-use js_sys::Reflect;
 use rotkit::align::align_vectors;
 use rotkit::mean::mean_of_quaternions;
 use rotkit::wasm::batch::Buffers;
-use rotkit::wasm::{out_len, out_ptr, take_error, FAILED, OUT_LEN};
-use wasm_bindgen::JsValue;
+use rotkit::wasm::{take_error, FAILED};
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-fn out<const N: usize>() -> [f64; N] {
-    assert_eq!(out_len(), OUT_LEN);
-    // SAFETY: the output area holds `out_len()` f64s; this test thread is its only user.
-    let area = unsafe { std::slice::from_raw_parts(out_ptr(), out_len()) };
-    area[..N].try_into().unwrap()
-}
-
-fn bits(v: &[f64]) -> Vec<u64> {
-    v.iter().map(|x| x.to_bits()).collect()
-}
-
-fn text(error: &JsValue, key: &str) -> String {
-    Reflect::get(error, &JsValue::from_str(key))
-        .unwrap()
-        .as_string()
-        .unwrap_or_default()
-}
-
-/// Takes the last refusal and checks its kind and parameter.
-fn refusal(kind: &str, param: &str) -> JsValue {
-    let error = take_error();
-    assert!(error.is_object(), "no refusal recorded");
-    assert_eq!(
-        (text(&error, "kind").as_str(), text(&error, "param").as_str()),
-        (kind, param)
-    );
-    assert!(take_error().is_undefined());
-    error
-}
+mod common;
+use common::{bits, out, refusal};
 
 /// Buffers holding `input`, as the façade fills them.
 fn buffers(input: &[f64]) -> Buffers {

@@ -12,17 +12,8 @@ use rotkit::wasm::toolkit::convention_finder::find_conventions;
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-fn field(v: &JsValue, key: &str) -> JsValue {
-    Reflect::get(v, &JsValue::from_str(key)).unwrap()
-}
-
-fn refusal(kind: &str, param: &str) {
-    let e = take_error();
-    assert!(e.is_object(), "no refusal: {e:?}");
-    assert_eq!(field(&e, "kind").as_string().unwrap(), kind);
-    assert_eq!(field(&e, "param").as_string().unwrap(), param);
-    assert!(take_error().is_undefined());
-}
+mod common;
+use common::{field, refusal};
 
 /// The export with a quaternion (`kind` 0–2) or a matrix (3).
 fn call(a: [f64; 3], e: &[f64], kind: u32, ad: i32, ed: i32) -> JsValue {

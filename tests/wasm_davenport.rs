@@ -7,53 +7,15 @@
 //! or value may panic. Runs with `wasm-pack test --node -- --features toolkit`.
 #![cfg(all(target_arch = "wasm32", feature = "toolkit"))]
 
-use js_sys::Reflect;
 use rotkit::wasm::batch::Buffers;
 use rotkit::wasm::rotation::from_quaternion;
 use rotkit::wasm::toolkit::davenport::{davenport_axes_check, from_davenport, to_davenport};
-use rotkit::wasm::{out_len, out_ptr, take_error, FAILED};
+use rotkit::wasm::{take_error, FAILED};
 use rotkit::{from_davenport as core_from, to_davenport as core_to, DavenportOrder, Rotation};
-use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-fn out<const N: usize>() -> [f64; N] {
-    // SAFETY: the output area holds `out_len()` f64s; this test thread is
-    // its only user.
-    let area = unsafe { std::slice::from_raw_parts(out_ptr(), out_len()) };
-    area[..N].try_into().unwrap()
-}
-
-fn bits(v: &[f64]) -> Vec<u64> {
-    v.iter().map(|x| x.to_bits()).collect()
-}
-
-fn field(error: &JsValue, key: &str) -> JsValue {
-    Reflect::get(error, &JsValue::from_str(key)).unwrap()
-}
-
-fn number(error: &JsValue, key: &str) -> f64 {
-    field(error, key)
-        .as_f64()
-        .unwrap_or_else(|| panic!("{key}: {error:?}"))
-}
-
-fn text(error: &JsValue, key: &str) -> String {
-    field(error, key)
-        .as_string()
-        .unwrap_or_else(|| panic!("{key}: {error:?}"))
-}
-
-/// The last refusal, of `kind` naming `param`; afterwards there is none.
-fn refusal(kind: &str, param: &str) -> JsValue {
-    let e = take_error();
-    assert!(e.is_object(), "no refusal recorded");
-    assert_eq!(
-        (text(&e, "kind").as_str(), text(&e, "param").as_str()),
-        (kind, param)
-    );
-    assert!(take_error().is_undefined());
-    e
-}
+mod common;
+use common::{bits, field, number, out, refusal};
 
 fn flat(a: [[f64; 3]; 3]) -> [f64; 9] {
     [

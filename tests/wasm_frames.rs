@@ -8,7 +8,6 @@
 #![cfg(target_arch = "wasm32")]
 #![cfg(feature = "toolkit")]
 
-use js_sys::Reflect;
 use rotkit::frame::{self as core, Frame};
 use rotkit::presets::{self, QuaternionOrder};
 use rotkit::random::{random_rotation, SplitMix64};
@@ -21,42 +20,12 @@ use rotkit::wasm::toolkit::presets::{
     preset_from_shown_angles, preset_info, preset_read_quaternion, preset_to_shown_angles,
     preset_write_quaternion,
 };
-use rotkit::wasm::{out_len, out_ptr, take_error, FAILED};
+use rotkit::wasm::{take_error, FAILED};
 use rotkit::EulerSequence;
-use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-fn out<const N: usize>() -> [f64; N] {
-    // SAFETY: the output area holds `out_len()` f64s; this test is its only user.
-    let area = unsafe { std::slice::from_raw_parts(out_ptr(), out_len()) };
-    area[..N].try_into().unwrap()
-}
-
-fn bits(v: &[f64]) -> Vec<u64> {
-    v.iter().map(|x| x.to_bits()).collect()
-}
-
-fn field(o: &JsValue, key: &str) -> JsValue {
-    Reflect::get(o, &JsValue::from_str(key)).unwrap()
-}
-
-fn text(o: &JsValue, key: &str) -> String {
-    field(o, key)
-        .as_string()
-        .unwrap_or_else(|| panic!("{key} of {o:?}"))
-}
-
-/// The last refusal, checked for kind and parameter; then there is none.
-fn refusal(kind: &str, param: &str) -> JsValue {
-    let e = take_error();
-    assert!(e.is_object(), "no refusal: {e:?}");
-    assert_eq!(
-        (text(&e, "kind").as_str(), text(&e, "param").as_str()),
-        (kind, param)
-    );
-    assert!(take_error().is_undefined());
-    e
-}
+mod common;
+use common::{bits, field, out, refusal, text};
 
 /// The 48 frames: every permutation of the axes with every sign.
 fn every_frame() -> Vec<Frame> {

@@ -10,27 +10,16 @@
 #![cfg(target_arch = "wasm32")]
 #![cfg(feature = "toolkit")]
 
-use js_sys::{Reflect, JSON};
+use js_sys::JSON;
 use rotkit::wasm::batch::Buffers;
 use rotkit::wasm::toolkit::interpolation::{interpolation_room, SlerpInterpolator, SplineInterpolator};
-use rotkit::wasm::{out_len, out_ptr, take_error, FAILED};
+use rotkit::wasm::{take_error, FAILED};
 use rotkit::{Rotation, RotationSpline, Slerp};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-fn out<const N: usize>() -> [f64; N] {
-    // SAFETY: the output area holds `out_len()` f64s; this thread is its only user.
-    let area = unsafe { std::slice::from_raw_parts(out_ptr(), out_len()) };
-    area[..N].try_into().unwrap()
-}
-
-fn bits(v: &[f64]) -> Vec<u64> {
-    v.iter().map(|x| x.to_bits()).collect()
-}
-
-fn get(v: &JsValue, key: &str) -> JsValue {
-    Reflect::get(v, &JsValue::from_str(key)).unwrap()
-}
+mod common;
+use common::{bits, field, out};
 
 fn numbers(v: &JsValue) -> Vec<f64> {
     js_sys::Array::from(v)
@@ -46,10 +35,10 @@ type Case = (String, Vec<f64>, Vec<Rotation>, Vec<f64>, Vec<f64>);
 /// The fixture's cases.
 fn cases() -> Vec<Case> {
     let data = JSON::parse(include_str!("fixtures/interpolation.json")).unwrap();
-    js_sys::Array::from(&get(&data, "cases"))
+    js_sys::Array::from(&field(&data, "cases"))
         .iter()
         .map(|case| {
-            let quats = js_sys::Array::from(&get(&case, "quats"))
+            let quats = js_sys::Array::from(&field(&case, "quats"))
                 .iter()
                 .map(|q| {
                     let q = numbers(&q);
@@ -57,11 +46,11 @@ fn cases() -> Vec<Case> {
                 })
                 .collect();
             (
-                get(&case, "name").as_string().unwrap(),
-                numbers(&get(&case, "times")),
+                field(&case, "name").as_string().unwrap(),
+                numbers(&field(&case, "times")),
                 quats,
-                numbers(&get(&case, "slerp_t")),
-                numbers(&get(&case, "spline_t")),
+                numbers(&field(&case, "slerp_t")),
+                numbers(&field(&case, "spline_t")),
             )
         })
         .collect()
@@ -88,12 +77,8 @@ fn read(len: usize, view: impl FnOnce() -> js_sys::Float64Array) -> Vec<f64> {
 
 /// Takes the last refusal, checks its kind, parameter and item.
 fn refusal(kind: &str, param: &str, item: Option<f64>) {
-    let e = take_error();
-    assert!(e.is_object(), "no refusal recorded for {kind}");
-    assert_eq!(get(&e, "kind").as_string().unwrap(), kind);
-    assert_eq!(get(&e, "param").as_string().unwrap(), param);
-    assert_eq!(get(&e, "item").as_f64(), item, "{kind}");
-    assert!(take_error().is_undefined());
+    let e = common::refusal(kind, param);
+    assert_eq!(field(&e, "item").as_f64(), item, "{kind}");
 }
 
 #[test]

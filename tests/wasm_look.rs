@@ -12,39 +12,13 @@ use rotkit::mrp;
 use rotkit::wasm::rotation::from_quaternion;
 use rotkit::wasm::toolkit::look::{look_at, look_axes_names, rotate_towards, AXES, PRESETS};
 use rotkit::wasm::toolkit::mrp::{from_mrp, rotation_pow, to_mrp};
-use rotkit::wasm::{out_len, out_ptr, take_error, FAILED};
+use rotkit::wasm::{take_error, FAILED};
 use rotkit::Rotation;
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-fn out<const N: usize>() -> [f64; N] {
-    // SAFETY: the output area holds `out_len()` f64s; this thread is its only user.
-    let area = unsafe { std::slice::from_raw_parts(out_ptr(), out_len()) };
-    area[..N].try_into().unwrap()
-}
-
-fn same(got: &[f64], want: &[f64], what: &str) {
-    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-    assert_eq!(bits(got), bits(want), "{what}: {got:?} vs {want:?}");
-}
-
-fn text(error: &JsValue, key: &str) -> String {
-    Reflect::get(error, &JsValue::from_str(key))
-        .unwrap()
-        .as_string()
-        .unwrap_or_else(|| panic!("{key}: {error:?}"))
-}
-
-/// Takes the last refusal and checks its kind and parameter.
-fn refusal(kind: &str, param: &str) {
-    let error = take_error();
-    assert!(error.is_object(), "no refusal recorded");
-    assert_eq!(
-        (text(&error, "kind"), text(&error, "param")),
-        (kind.into(), param.into())
-    );
-    assert!(take_error().is_undefined());
-}
+mod common;
+use common::{out, refusal, same};
 
 /// The canonical quaternion of `q`, as a façade's Rotation holds it.
 fn held(q: [f64; 4]) -> [f64; 4] {

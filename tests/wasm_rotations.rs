@@ -5,12 +5,13 @@
 //! statuses, never a panic.
 #![cfg(all(target_arch = "wasm32", feature = "toolkit"))]
 
-use js_sys::Reflect;
 use rotkit::batch::{invert_rotations, rotation_magnitudes, BatchOptions};
 use rotkit::wasm::batch::Buffers;
 use rotkit::wasm::{take_error, FAILED};
-use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test;
+
+mod common;
+use common::field;
 
 const OPTS: BatchOptions = BatchOptions {
     degrees: false,
@@ -18,10 +19,6 @@ const OPTS: BatchOptions = BatchOptions {
     orthonormalize: false,
     invalid_as_nan: false,
 };
-
-fn field(error: &JsValue, key: &str) -> JsValue {
-    Reflect::get(error, &JsValue::from_str(key)).unwrap()
-}
 
 fn output(b: &mut Buffers, len: usize) -> Vec<f64> {
     let mut v = vec![0.0; len];

@@ -1,5 +1,6 @@
 //! Shared by the integration tests: the SciPy fixtures they compare with
-//! (native only: reading them needs the file system and serde_json); for an
+//! (native only: reading them needs the file system and serde_json); what
+//! the wasm tests read back from the binding (in wasm only); for an
 //! independent high-precision reference, double-double arithmetic (about
 //! 106 bits), in which the textbook formulas keep far more digits than an
 //! f64 holds, even where they cancel; quaternion products written out; and a
@@ -7,14 +8,23 @@
 //! only some of it.
 #![allow(dead_code)]
 
+use std::f64::consts::PI;
+
 use rotkit::Rotation;
 
+// A test that takes nothing from a re-export would warn (dead_code does not
+// cover imports).
 #[cfg(not(target_arch = "wasm32"))]
 mod fixtures;
-// Unused by the tests that read no fixture, as the rest of this module is by some.
 #[cfg(not(target_arch = "wasm32"))]
 #[allow(unused_imports)]
 pub use fixtures::*;
+
+#[cfg(target_arch = "wasm32")]
+mod wasm;
+#[cfg(target_arch = "wasm32")]
+#[allow(unused_imports)]
+pub use wasm::*;
 
 /// A double-double number `hi + lo`.
 #[derive(Clone, Copy, Debug)]
@@ -116,7 +126,7 @@ impl Rng {
     /// 4-vector from the Box–Muller transform).
     pub fn rotation(&mut self) -> Rotation {
         let mut g = || {
-            let (u, v) = (self.uniform(1e-300, 1.0), self.uniform(0.0, 2.0 * std::f64::consts::PI));
+            let (u, v) = (self.uniform(1e-300, 1.0), self.uniform(0.0, 2.0 * PI));
             (-2.0 * u.ln()).sqrt() * v.cos()
         };
         Rotation::from_quaternion([g(), g(), g(), g()], false).unwrap()
