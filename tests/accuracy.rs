@@ -246,6 +246,22 @@ fn seed_values() {
     assert!((yaw - 2.0 * (0.271f64 + 0.271).atan2(0.653 + 0.653).to_degrees()).abs() < 1e-12);
 }
 
+/// `n` times the matrix (row-major) of the quaternion `a + bi + cj + dk`
+/// with integer components, `n = a² + b² + c² + d²`: integers, exact in f64.
+fn integer_matrix([a, b, c, d]: [f64; 4]) -> [f64; 9] {
+    [
+        a * a + b * b - c * c - d * d,
+        2.0 * (b * c - a * d),
+        2.0 * (b * d + a * c),
+        2.0 * (b * c + a * d),
+        a * a - b * b + c * c - d * d,
+        2.0 * (c * d - a * b),
+        2.0 * (b * d - a * c),
+        2.0 * (c * d + a * b),
+        a * a - b * b - c * c + d * d,
+    ]
+}
+
 #[test]
 fn matrix_round_trip_and_exact_half_turns() {
     let mut rng = Rng(4);
@@ -259,26 +275,9 @@ fn matrix_round_trip_and_exact_half_turns() {
         if n == 0.0 {
             continue;
         }
-        let m = [
-            [
-                a * a + b * b - c * c - d * d,
-                2.0 * (b * c - a * d),
-                2.0 * (b * d + a * c),
-            ],
-            [
-                2.0 * (b * c + a * d),
-                a * a - b * b + c * c - d * d,
-                2.0 * (c * d - a * b),
-            ],
-            [
-                2.0 * (b * d - a * c),
-                2.0 * (c * d + a * b),
-                a * a - b * b - c * c + d * d,
-            ],
-        ]
-        .map(|row| row.map(|e| e / n));
+        let m = integer_matrix([a, b, c, d]).map(|e| e / n);
         let expected = Rotation::from_quaternion([b, c, d, a], false).unwrap();
-        let err = angle_between(expected, from_matrix(flat(m), false).unwrap());
+        let err = angle_between(expected, from_matrix(m, false).unwrap());
         worst = worst.max(err);
         assert!(err <= 1e-15, "{:?} err {err:e}", [a, b, c, d]);
     }
@@ -347,17 +346,7 @@ fn to_matrix_against_exact_rational_matrices() {
         if n == 0.0 {
             continue;
         }
-        let exact = [
-            a * a + b * b - c * c - d * d,
-            2.0 * (b * c - a * d),
-            2.0 * (b * d + a * c),
-            2.0 * (b * c + a * d),
-            a * a - b * b + c * c - d * d,
-            2.0 * (c * d - a * b),
-            2.0 * (b * d - a * c),
-            2.0 * (c * d + a * b),
-            a * a - b * b - c * c + d * d,
-        ];
+        let exact = integer_matrix([a, b, c, d]);
         let got = to_matrix(Rotation::from_quaternion([b, c, d, a], false).unwrap());
         for (g, e) in got.iter().zip(exact) {
             worst = worst.max((g - e / n).abs());

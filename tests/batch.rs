@@ -262,37 +262,27 @@ fn invalid_items_are_errors_naming_the_index_or_nan() {
 
 #[test]
 fn lengths_are_checked() {
+    // Which length is refused: quaternions to rotation vectors, every other argument right.
+    let param = |input: &[f64], out: &mut [f64], lock: Option<&mut [u8]>| {
+        convert(
+            Representation::Quaternion,
+            Representation::RotationVector,
+            input,
+            out,
+            lock,
+            BatchOptions::default(),
+        )
+        .unwrap_err()
+        .error
+        .param()
+    };
     let mut out = vec![0.0; 3];
-    let err = convert(
-        Representation::Quaternion,
-        Representation::RotationVector,
-        &[0.0; 5],
-        &mut out,
-        None,
-        BatchOptions::default(),
-    )
-    .unwrap_err();
-    assert_eq!(err.error.param(), "input");
-    let err = convert(
-        Representation::Quaternion,
-        Representation::RotationVector,
-        &[0.0, 0.0, 0.0, 1.0],
-        &mut [0.0; 4],
-        None,
-        BatchOptions::default(),
-    )
-    .unwrap_err();
-    assert_eq!(err.error.param(), "out");
-    let err = convert(
-        Representation::Quaternion,
-        Representation::RotationVector,
-        &[0.0, 0.0, 0.0, 1.0],
-        &mut out,
-        Some(&mut [0u8; 2]),
-        BatchOptions::default(),
-    )
-    .unwrap_err();
-    assert_eq!(err.error.param(), "gimbalLock");
+    assert_eq!(param(&[0.0; 5], &mut out, None), "input");
+    assert_eq!(param(&[0.0, 0.0, 0.0, 1.0], &mut [0.0; 4], None), "out");
+    assert_eq!(
+        param(&[0.0, 0.0, 0.0, 1.0], &mut out, Some(&mut [0u8; 2])),
+        "gimbalLock"
+    );
 }
 
 #[test]
