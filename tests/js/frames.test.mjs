@@ -7,6 +7,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
 import * as THREE from 'three';
+import { thrown } from './reference.test.mjs';
 
 const require = createRequire(import.meta.url);
 const { Rotation, changeFrame, changeFrameVector, changeFrames, changeFrameVectors, presets, randomQuaternions } = require('../../pkg/node/toolkit/rotkit.cjs');
@@ -139,14 +140,6 @@ test('preset ids are their world frames; spellings of one frame agree', () => {
   assert.deepEqual(changeFrameVector([1, 2, 3], 'enu', '-Y+X+Z'), [1, 2, 3]);
 });
 
-const thrown = (f) => {
-  try {
-    f();
-  } catch (e) {
-    return e;
-  }
-  assert.fail(`${f} did not throw`);
-};
 const FRAME_TAIL = "write where the frame's x, y and z axes point, as three signed axes of a common reference (e.g. '+X-Z+Y') or three letters of F/B, L/R, U/D, N/S, E/W (e.g. 'FLU', 'NED', 'RUB'), where F = +X, L = +Y, U = +Z, N = F, E = R";
 
 test('every error names its parameter, quotes the text, and has the right class', () => {

@@ -7,6 +7,7 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
+import { thrown } from './reference.test.mjs';
 
 const require = createRequire(import.meta.url);
 const rotkit = require('../../pkg');
@@ -30,15 +31,6 @@ const CORE = [
   ['notRotationOrthonormality', () => Rotation.fromMatrix([2, 0, 0, 0, 1, 0, 0, 0, 1]),
     'm: not a rotation: ‖MᵀM − I‖ = 3 exceeds the tolerance 0.01; pass { orthonormalize: true } to use the nearest rotation'],
 ];
-
-function thrown(f) {
-  try {
-    f();
-  } catch (e) {
-    return e;
-  }
-  assert.fail(`${f} did not throw`);
-}
 
 test("every core refusal reads exactly as the core's Display writes it", () => {
   for (const [kind, f, text] of CORE) {

@@ -10,7 +10,7 @@ import { createRequire } from 'node:module';
 import { readFileSync } from 'node:fs';
 import * as THREE from 'three';
 import { quat } from 'gl-matrix';
-import { mulberry32 } from './reference.test.mjs';
+import { mulberry32, thrown } from './reference.test.mjs';
 
 const require = createRequire(import.meta.url);
 const rotkit = require('../../pkg/node/toolkit/rotkit.cjs');
@@ -203,14 +203,6 @@ test('the JSDoc examples give what they say', () => {
   assert.deepEqual(writeQuaternion('blender', Rotation.identity()), [1, 0, 0, 0]);
 });
 
-const thrown = (f) => {
-  try {
-    f();
-  } catch (e) {
-    return e;
-  }
-  assert.fail(`${f} did not throw`);
-};
 const IDS_TEXT = IDS.map((id) => `'${id}'`).join(', ');
 
 test('every error names its parameter and has the right class', () => {

@@ -193,6 +193,16 @@ export function assertThrowsKind(fn, Class, re, label = '') {
   return err;
 }
 
+/** What f throws, for a test to read its fields; fails the test if f throws nothing. */
+export function thrown(f) {
+  try {
+    f();
+  } catch (e) {
+    return e;
+  }
+  assert.fail(`${f} did not throw`);
+}
+
 // ---------------------------------------------------- self-tests -----------
 const runDirectly = process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href;
 if (runDirectly) {
