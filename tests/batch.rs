@@ -14,15 +14,11 @@ use rotkit::{
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-struct Rng(u64);
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
+mod common;
+use common::Lcg;
+
+impl Lcg {
+    /// The rotation of a quaternion uniform in [−1, 1)⁴.
     fn rotation(&mut self) -> Rotation {
         let q = [0; 4].map(|_| self.uniform(-1.0, 1.0));
         Rotation::from_quaternion(q, false).unwrap()
@@ -76,7 +72,7 @@ fn decode(item: &[f64], rep: Representation, opts: BatchOptions) -> Rotation {
 
 #[test]
 fn every_pair_agrees_with_the_single_functions() {
-    let mut rng = Rng(7);
+    let mut rng = Lcg(7);
     let n = 41; // odd: the last item takes the one-lane path in wasm
     for opts in [
         BatchOptions::default(),
@@ -114,7 +110,7 @@ fn quaternion_to_matrix_batch_gives_the_bits_of_to_matrix() {
     // Unit, not normalized, negated and exactly representable quarter-turn
     // quaternions, an odd count (the last item is a pair with itself in
     // wasm): the batch's kernel must give to_matrix's bits.
-    let mut rng = Rng(17);
+    let mut rng = Lcg(17);
     let mut quats: Vec<f64> = vec![0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, -1.0];
     for i in 0..60 {
         let r = rng.rotation().to_quaternion(false);
@@ -195,7 +191,7 @@ fn gimbal_lock_flags_and_zero_third_angle() {
 
 #[test]
 fn invalid_items_are_errors_naming_the_index_or_nan() {
-    let mut rng = Rng(9);
+    let mut rng = Lcg(9);
     let mut quats: Vec<f64> = (0..6).flat_map(|_| rng.rotation().to_quaternion(false)).collect();
     quats[4 * 3..4 * 4].copy_from_slice(&[0.0, 0.0, 0.0, 0.0]);
     quats[4 * 5] = f64::NAN;
@@ -287,7 +283,7 @@ fn lengths_are_checked() {
 
 #[test]
 fn apply_and_compose() {
-    let mut rng = Rng(11);
+    let mut rng = Lcg(11);
     let rs: Vec<Rotation> = (0..9).map(|_| rng.rotation()).collect();
     let quats: Vec<f64> = rs.iter().flat_map(|r| r.to_quaternion(false)).collect();
     let vectors: Vec<f64> = (0..27).map(|_| rng.uniform(-5.0, 5.0)).collect();
@@ -326,7 +322,7 @@ fn compose_broadcasts_one_item_against_any_count() {
     // Equal counts, or one side with exactly one item against any count
     // (0 included); anything else is a length error naming the side whose
     // count does not fit.
-    let mut rng = Rng(23);
+    let mut rng = Lcg(23);
     let rs: Vec<Rotation> = (0..3).map(|_| rng.rotation()).collect();
     let quats: Vec<f64> = rs.iter().flat_map(|r| r.to_quaternion(false)).collect();
     let items = |n: usize| &quats[..4 * n];
@@ -399,7 +395,7 @@ fn large_angles_take_the_exact_path() {
 fn matrices_fast_and_exact_paths_agree_with_from_matrix() {
     // Exactly orthonormal ones take the branch-free Shepperd path; typed,
     // float32-rounded and half-turn ones the exact path with projection.
-    let mut rng = Rng(13);
+    let mut rng = Lcg(13);
     let mut mats: Vec<f64> = Vec::new();
     for i in 0..40 {
         let m = to_matrix(rng.rotation());
@@ -434,7 +430,7 @@ fn refusals_and_locks_in_many_chunks_are_each_reported() {
     // NaN-marked and gimbal-locked items in some of them must not leak into
     // the items after them.
     let zyx: EulerSequence = "ZYX".parse().unwrap();
-    let mut rng = Rng(21);
+    let mut rng = Lcg(21);
     let n = 1000;
     let mut rotations: Vec<Rotation> = (0..n).map(|_| rng.rotation()).collect();
     let locked = [3, 300, 301, 777];

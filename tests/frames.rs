@@ -9,6 +9,9 @@ use rotkit::frame::{
 };
 use rotkit::{to_axis_angle, to_matrix, Error, Rotation};
 
+mod common;
+use common::Lcg;
+
 /// This test's own reading of a frame string: its axes as reference
 /// vectors (columns of A), F = +X, L = +Y, U = +Z, N = F, E = R.
 fn columns(text: &str) -> [[f64; 3]; 3] {
@@ -82,15 +85,9 @@ fn all_frames() -> Vec<String> {
 /// Deterministic rotations (a simple LCG), plus the awkward ones: identity,
 /// half turns (w = 0, where the canonical sign decides), tiny angles.
 fn rotations() -> Vec<Rotation> {
-    let mut state = 0x2545_f491_4f6c_dd1d_u64;
-    let mut next = || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    };
+    let mut rng = Lcg(0x2545_f491_4f6c_dd1d);
     let mut out: Vec<Rotation> = (0..40)
-        .map(|_| Rotation::from_quaternion([next(), next(), next(), next()], false).unwrap())
+        .map(|_| Rotation::from_quaternion([0; 4].map(|_| rng.signed()), false).unwrap())
         .collect();
     for q in [
         [0.0, 0.0, 0.0, 1.0],

@@ -6,6 +6,9 @@
 use rotkit::batch::{invert_rotations, rotation_magnitudes, BatchOptions};
 use rotkit::{Error, Rotation};
 
+mod common;
+use common::Lcg;
+
 const OPTS: BatchOptions = BatchOptions {
     degrees: false,
     scalar_first: false,
@@ -35,14 +38,8 @@ fn inverses_are_conjugates_made_canonical() {
 
 #[test]
 fn inverse_times_rotation_is_identity() {
-    let mut state = 7u64;
-    let mut next = || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    };
-    let q: Vec<f64> = (0..400).map(|_| next()).collect();
+    let mut rng = Lcg(7);
+    let q: Vec<f64> = (0..400).map(|_| rng.signed()).collect();
     let mut inv = vec![0.0; 400];
     invert_rotations(&q, &mut inv, OPTS).unwrap();
     for i in 0..100 {

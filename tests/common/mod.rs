@@ -4,7 +4,7 @@
 //! independent high-precision reference, double-double arithmetic (about
 //! 106 bits), in which the textbook formulas keep far more digits than an
 //! f64 holds, even where they cancel; quaternion products written out; and a
-//! seeded generator, so that every run tests the same cases. Each test uses
+//! seeded generators, so that every run tests the same cases. Each test uses
 //! only some of it.
 #![allow(dead_code)]
 
@@ -97,6 +97,26 @@ pub fn elemental_q(axis: usize, t: f64) -> [f64; 4] {
     let mut q = [(t / 2.0).cos(), 0.0, 0.0, 0.0];
     q[axis + 1] = (t / 2.0).sin();
     q
+}
+
+/// A 64-bit linear congruential generator (Knuth's MMIX constants), the one
+/// some tests drew their cases with; its low bits are poor, so only the top
+/// 53 are used.
+pub struct Lcg(pub u64);
+
+impl Lcg {
+    /// Uniform in [lo, hi).
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
+    }
+    /// Uniform in [−1, 1).
+    pub fn signed(&mut self) -> f64 {
+        self.uniform(-1.0, 1.0)
+    }
 }
 
 /// SplitMix64: a tiny seeded generator, so every run tests the same cases.
