@@ -17,30 +17,8 @@ use rotkit::{
     to_rotation_vector, EulerSequence, Rotation, GIMBAL_LOCK_TOLERANCE,
 };
 
-/// splitmix64: a tiny seeded generator, so every run tests the same cases.
-struct Rng(u64);
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [lo, hi).
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    /// A rotation uniformly distributed over SO(3) (normalized Gaussian-ish
-    /// 4-vector from the Box–Muller transform).
-    fn rotation(&mut self) -> Rotation {
-        let mut g = || {
-            let (u, v) = (self.uniform(1e-300, 1.0), self.uniform(0.0, 2.0 * PI));
-            (-2.0 * u.ln()).sqrt() * v.cos()
-        };
-        Rotation::from_quaternion([g(), g(), g(), g()], false).unwrap()
-    }
-}
+mod common;
+use common::Rng;
 
 /// The angle of q1⁻¹q2 in [0, π], by atan2, from the quaternions alone.
 fn angle_between(a: Rotation, b: Rotation) -> f64 {
@@ -268,6 +246,22 @@ fn seed_values() {
     assert!((yaw - 2.0 * (0.271f64 + 0.271).atan2(0.653 + 0.653).to_degrees()).abs() < 1e-12);
 }
 
+/// `n` times the matrix (row-major) of the quaternion `a + bi + cj + dk`
+/// with integer components, `n = a² + b² + c² + d²`: integers, exact in f64.
+fn integer_matrix([a, b, c, d]: [f64; 4]) -> [f64; 9] {
+    [
+        a * a + b * b - c * c - d * d,
+        2.0 * (b * c - a * d),
+        2.0 * (b * d + a * c),
+        2.0 * (b * c + a * d),
+        a * a - b * b + c * c - d * d,
+        2.0 * (c * d - a * b),
+        2.0 * (b * d - a * c),
+        2.0 * (c * d + a * b),
+        a * a - b * b - c * c + d * d,
+    ]
+}
+
 #[test]
 fn matrix_round_trip_and_exact_half_turns() {
     let mut rng = Rng(4);
@@ -281,26 +275,9 @@ fn matrix_round_trip_and_exact_half_turns() {
         if n == 0.0 {
             continue;
         }
-        let m = [
-            [
-                a * a + b * b - c * c - d * d,
-                2.0 * (b * c - a * d),
-                2.0 * (b * d + a * c),
-            ],
-            [
-                2.0 * (b * c + a * d),
-                a * a - b * b + c * c - d * d,
-                2.0 * (c * d - a * b),
-            ],
-            [
-                2.0 * (b * d - a * c),
-                2.0 * (c * d + a * b),
-                a * a - b * b - c * c + d * d,
-            ],
-        ]
-        .map(|row| row.map(|e| e / n));
+        let m = integer_matrix([a, b, c, d]).map(|e| e / n);
         let expected = Rotation::from_quaternion([b, c, d, a], false).unwrap();
-        let err = angle_between(expected, from_matrix(flat(m), false).unwrap());
+        let err = angle_between(expected, from_matrix(m, false).unwrap());
         worst = worst.max(err);
         assert!(err <= 1e-15, "{:?} err {err:e}", [a, b, c, d]);
     }
@@ -369,17 +346,7 @@ fn to_matrix_against_exact_rational_matrices() {
         if n == 0.0 {
             continue;
         }
-        let exact = [
-            a * a + b * b - c * c - d * d,
-            2.0 * (b * c - a * d),
-            2.0 * (b * d + a * c),
-            2.0 * (b * c + a * d),
-            a * a - b * b + c * c - d * d,
-            2.0 * (c * d - a * b),
-            2.0 * (b * d - a * c),
-            2.0 * (c * d + a * b),
-            a * a - b * b - c * c + d * d,
-        ];
+        let exact = integer_matrix([a, b, c, d]);
         let got = to_matrix(Rotation::from_quaternion([b, c, d, a], false).unwrap());
         for (g, e) in got.iter().zip(exact) {
             worst = worst.max((g - e / n).abs());

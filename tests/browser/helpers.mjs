@@ -1,7 +1,9 @@
 // Shared set-up for the browser tests: the project's own server, Debian's Chromium through
 // playwright-core, and a page that records console errors, uncaught exceptions and every
-// request, so that each test can assert the page stayed clean and never left its origin.
+// request, so that each test can assert the page stayed clean and never left its origin;
+// `pageFixture` wires the three together for a test file.
 
+import { before, after } from 'node:test';
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -97,6 +99,35 @@ export async function openPage(browser, baseUrl, { hash = '', colorScheme = 'lig
   return { page, context, problems, requests };
 }
 
+/**
+ * A test file's server and Chromium: registers node:test hooks that start them (the server with
+ * `start`, the project's own unless given) before the file's tests and stop them after.
+ * `withPage(fn, opts)` opens a fresh page of the server's url with openPage's `opts`, runs
+ * `fn(page, s)` (`s` is what openPage returns), asserts the page stayed clean, and always closes
+ * the page's context. `server()` is the running server.
+ */
+export function pageFixture(start = startServer) {
+  let server, browser;
+  before(async () => {
+    server = await start();
+    browser = await launchBrowser();
+  });
+  after(async () => {
+    await browser?.close();
+    await server?.stop();
+  });
+  async function withPage(fn, opts = {}) {
+    const s = await openPage(browser, server.url, opts);
+    try {
+      await fn(s.page, s);
+      assertClean(s.problems);
+    } finally {
+      await s.context.close();
+    }
+  }
+  return { withPage, server: () => server };
+}
+
 export function sameOrigin(u, origin) {
   if (u.startsWith('data:')) return true;
   if (u.startsWith('blob:')) u = u.slice(5);
@@ -155,10 +186,25 @@ export function eulerToQuat(seq, angles) {
   return intrinsic ? qmul(qmul(qs[0], qs[1]), qs[2]) : qmul(qmul(qs[2], qs[1]), qs[0]);
 }
 
-/** Distance between two rotations given as quaternions (q and −q are the same rotation). */
-export function quatDistance(a, b) {
+/** |â − b̂| and |â + b̂| for quaternions a, b scaled to unit length. */
+function chords(a, b) {
   const na = Math.hypot(...a), nb = Math.hypot(...b);
-  const minus = Math.hypot(...a.map((v, i) => v / na - b[i] / nb));
-  const plus = Math.hypot(...a.map((v, i) => v / na + b[i] / nb));
-  return Math.min(minus, plus);
+  return [Math.hypot(...a.map((v, i) => v / na - b[i] / nb)), Math.hypot(...a.map((v, i) => v / na + b[i] / nb))];
+}
+
+/**
+ * Chordal distance between two rotations given as quaternions: the smaller of |â − b̂| and
+ * |â + b̂| (q and −q are the same rotation). Accurate near 0 (no acos); about half the angle there.
+ */
+export function quatDistance(a, b) {
+  return Math.min(...chords(a, b));
+}
+
+/**
+ * Angle (radians) between two rotations given as quaternions, with atan2 (acos loses digits near
+ * 0): |â ∓ b̂| = 2·sin(θ/4) and |â ± b̂| = 2·cos(θ/4), the smaller chord for q ≡ −q.
+ */
+export function quatAngle(a, b) {
+  const [minus, plus] = chords(a, b);
+  return 4 * Math.atan2(Math.min(minus, plus), Math.max(minus, plus));
 }
