@@ -19,10 +19,13 @@ use glam::{DQuat, DVec3};
 /// Accurate (to a few 1e-16 rad) everywhere else, including within 1e-8 rad
 /// of antiparallel, where the textbook half-vector formula `normalize(a + b)`
 /// and the form `[a × b, 1 + a·b]` lose their digits:
-/// - `a` and `b` are first scaled by powers of two (exactly), so nothing
-///   overflows or underflows;
-/// - `a × b` is computed with exact products (Veltkamp–Dekker), so its small
-///   components near (anti)parallel keep their relative precision;
+/// - a vector of length outside about 1e±30 is first scaled by a power of
+///   two (exactly), so nothing overflows or underflows; such scales change
+///   no bit of the result (short of subnormal components);
+/// - within 30° of antiparallel, `a × b` is computed with exact products
+///   (Veltkamp–Dekker), so its small components keep their relative
+///   precision (elsewhere their rounding moves the result by about 1e-16
+///   rad);
 /// - the quaternion is `[a × b, |a||b| + a·b]` normalized, with the scalar
 ///   computed as `|a × b|² / (|a||b| − a·b)` when `a·b < 0`: the same number
 ///   without the cancellation.
@@ -40,27 +43,46 @@ use glam::{DQuat, DVec3};
 /// assert_eq!(half.to_quaternion(false), [0.0, 1.0, 0.0, 0.0]);
 /// ```
 pub fn from_unit_vectors(a: [f64; 3], b: [f64; 3]) -> Result<Rotation, Error> {
-    let a = scaled("a", a)?;
-    let b = scaled("b", b)?;
-    let c = [
-        difference_of_products(a[1], b[2], a[2], b[1]),
-        difference_of_products(a[2], b[0], a[0], b[2]),
-        difference_of_products(a[0], b[1], a[1], b[0]),
-    ];
-    let c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-    let d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    let r = norm(a) * norm(b);
-    if c2 == 0.0 && d < 0.0 {
-        // Antiparallel: the half turn about a × e.
-        let e = least_aligned(a);
-        let mut axis = [0.0; 3];
-        axis[(e + 1) % 3] = a[(e + 2) % 3];
-        axis[(e + 2) % 3] = -a[(e + 1) % 3];
-        let [x, y, z] = axis;
-        return Rotation::from_quaternion_shared([x, y, z, 0.0], false);
+    let mut v = [a, b];
+    for (v, param) in v.iter_mut().zip(["a", "b"]) {
+        if !ordinary(*v) {
+            *v = scaled(param, *v)?;
+        }
     }
+    let [a, b] = v;
+    let (aa, bb, d) = (dot(a, a), dot(b, b), dot(a, b));
+    let mut c = [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ];
+    let mut c2 = dot(c, c);
+    // Near antiparallel the rotation's axis is the direction of the small
+    // a × b, which the products' rounding (about ε|a||b|) would turn by
+    // ε / sin θ: there (sin θ < ½) the products are made exact.
+    if d < 0.0 && 4.0 * c2 < aa * bb {
+        c = [
+            difference_of_products(a[1], b[2], a[2], b[1]),
+            difference_of_products(a[2], b[0], a[0], b[2]),
+            difference_of_products(a[0], b[1], a[1], b[0]),
+        ];
+        c2 = dot(c, c);
+        if c2 == 0.0 {
+            // Antiparallel: the half turn about a × e.
+            let e = least_aligned(a);
+            let mut axis = [0.0; 3];
+            axis[(e + 1) % 3] = a[(e + 2) % 3];
+            axis[(e + 2) % 3] = -a[(e + 1) % 3];
+            let [x, y, z] = axis;
+            return Rotation::from_quaternion_shared([x, y, z, 0.0], false);
+        }
+    }
+    let r = (aa * bb).sqrt();
     let w = if d >= 0.0 { r + d } else { c2 / (r - d) };
-    Rotation::from_quaternion_shared([c[0], c[1], c[2], w], false)
+    // w > 0: the quaternion is canonical once a −0 is made +0.
+    let n = (c2 + w * w).sqrt();
+    let [x, y, z] = c.map(|v| v / n + 0.0);
+    Ok(Rotation::from_canonical(DQuat::from_xyzw(x, y, z, w / n)))
 }
 
 /// The result of [`align_vectors`].
@@ -409,9 +431,19 @@ fn pow2(k: i32) -> f64 {
     f64::from_bits(((k + 1023) as u64) << 52)
 }
 
-/// The Euclidean norm of a vector whose largest component is in [1, 2).
-fn norm(v: [f64; 3]) -> f64 {
-    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+/// Whether `v` is finite and its components' magnitudes sum to within
+/// 2^±100: then [`from_unit_vectors`]' squares and products of two such
+/// vectors are normal, and it takes `v` as it is.
+fn ordinary(v: [f64; 3]) -> bool {
+    let s = v[0].abs() + v[1].abs() + v[2].abs();
+    (ORDINARY_MIN..ORDINARY_MAX).contains(&s)
+}
+
+const ORDINARY_MIN: f64 = 7.888609052210118e-31; // 2^-100
+const ORDINARY_MAX: f64 = 1.2676506002282294e30; // 2^100
+
+fn dot(u: [f64; 3], v: [f64; 3]) -> f64 {
+    u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
 }
 
 /// The coordinate axis (0, 1, 2) least aligned with `v`: its smallest

@@ -38,8 +38,8 @@ impl Rotation {
     }
 
     /// From a quaternion the caller guarantees is canonical and unit: one
-    /// this crate returned earlier (the JavaScript layer holds those).
-    #[cfg(target_arch = "wasm32")]
+    /// this crate returned earlier (the JavaScript layer holds those), or
+    /// one built so.
     pub(crate) fn from_canonical(q: DQuat) -> Self {
         Rotation { q }
     }

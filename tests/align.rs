@@ -127,6 +127,22 @@ fn huge_tiny_and_subnormal_lengths() {
 }
 
 #[test]
+fn power_of_two_scales_change_no_bit() {
+    // Ordinary lengths are taken as they are and others scaled first: both
+    // paths must give the same bits.
+    let mut r = Rng(4);
+    for _ in 0..2000 {
+        let (a, b) = (r.vector(), r.vector());
+        let want = from_unit_vectors(a, b).unwrap().to_quaternion(false);
+        for (ka, kb) in [(-1000, 0), (0, 1000), (-99, 99), (-120, 7), (300, -300), (1, -1)] {
+            let scale = |v: [f64; 3], k: i32| v.map(|c| c * 2f64.powi(k));
+            let got = from_unit_vectors(scale(a, ka), scale(b, kb)).unwrap();
+            assert_eq!(got.to_quaternion(false), want, "{a:?} · 2^{ka}, {b:?} · 2^{kb}");
+        }
+    }
+}
+
+#[test]
 fn parallel_is_the_identity_and_antiparallel_a_documented_half_turn() {
     for a in [[1.0, 2.0, 3.0], [0.0, 0.0, 5e-324], [-1e300, 1e300, 0.0]] {
         assert_eq!(
