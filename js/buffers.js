@@ -161,6 +161,17 @@ export function chunks() {
 }
 
 /**
+ * `array`, or a copy of it where it is a view of rotkit's own memory (a
+ * Batch's buffers): allocating the chunk buffers may grow that memory and
+ * detach it.
+ * @template {Float64Array | Float32Array} T @param {T} array @returns {T}
+ */
+export function outsideWasm(array) {
+  if (!inWasmMemory(array)) return array;
+  return /** @type {T} */ (typedKind(array) === 'Float32Array' ? new Float32Array(array) : new Float64Array(array));
+}
+
+/**
  * Converts the `n` items of `array` as `c` says, a chunk at a time through
  * `chunkBuffers`, into `out` or a new Float64Array (flags into `lock`).
  * @param {Float64Array | Float32Array} array @param {number} n @param {Conversion} c
@@ -171,9 +182,7 @@ export function convertChunks(array, n, c, out, lock, param = 'input') {
   for (const [view, name] of /** @type {[ArrayBufferView | undefined, string][]} */ ([[out, 'opts.out'], [lock, 'opts.gimbalLock']])) {
     if (view !== undefined && inWasmMemory(view)) throw raise('memoryView', { param: name });
   }
-  // A view of rotkit's own memory (a Batch's buffers) is copied first:
-  // allocating the chunk buffers may grow that memory and detach it.
-  const source = inWasmMemory(array) ? (typedKind(array) === 'Float32Array' ? new Float32Array(array) : new Float64Array(array)) : array;
+  const source = outsideWasm(array);
   const b = chunks();
   const si = strides[c.from];
   const so = strides[c.to];

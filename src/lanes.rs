@@ -27,6 +27,11 @@ pub(crate) trait Lanes:
     fn floor(self) -> Self;
     /// Round to the nearest integer, ties to even.
     fn round_even(self) -> Self;
+    /// `o` where it is less than `self`, else `self` (wasm's `pmin`, one
+    /// instruction: a NaN in `o` leaves `self`).
+    fn pmin(self, o: Self) -> Self;
+    /// `o` where it is greater than `self`, else `self` (wasm's `pmax`).
+    fn pmax(self, o: Self) -> Self;
     fn lt(self, o: Self) -> Self::Mask;
     fn le(self, o: Self) -> Self::Mask;
     fn eq(self, o: Self) -> Self::Mask;
@@ -137,6 +142,22 @@ impl Lanes for f64 {
     #[inline(always)]
     fn round_even(self) -> Self {
         f64::round_ties_even(self)
+    }
+    #[inline(always)]
+    fn pmin(self, o: Self) -> Self {
+        if o < self {
+            o
+        } else {
+            self
+        }
+    }
+    #[inline(always)]
+    fn pmax(self, o: Self) -> Self {
+        if o > self {
+            o
+        } else {
+            self
+        }
     }
     #[inline(always)]
     fn lt(self, o: Self) -> bool {
@@ -275,6 +296,14 @@ mod simd {
         #[inline(always)]
         fn round_even(self) -> Self {
             F64x2(f64x2_nearest(self.0))
+        }
+        #[inline(always)]
+        fn pmin(self, o: Self) -> Self {
+            F64x2(f64x2_pmin(self.0, o.0))
+        }
+        #[inline(always)]
+        fn pmax(self, o: Self) -> Self {
+            F64x2(f64x2_pmax(self.0, o.0))
         }
         #[inline(always)]
         fn lt(self, o: Self) -> v128 {

@@ -63,10 +63,14 @@ pub fn mean(rotations: &[Rotation], weights: Option<&[f64]>) -> Result<Rotation,
 /// 10 distinct sums of `Σ wᵢ qᵢqᵢᵀ / ‖qᵢ‖²`, without allocating, two
 /// items at a time in wasm SIMD lanes (two scalar sets of sums elsewhere,
 /// the same operations in the same order: every build gives the same
-/// bits). Weights are scaled by a power of two so that the sums cannot
-/// overflow. The sums are plain f64 sums: over n items their rounding is
-/// about n·ε of the largest at worst (√n·ε typically), a tiny matter next
-/// to the eigenvector's own conditioning for well-separated means.
+/// bits). Where every `‖qᵢ‖²` of a run of items is within 2⁻²⁷ of 1 (as
+/// for any quaternion normalized in f64), `1/‖qᵢ‖²` is taken as
+/// `2 − ‖qᵢ‖²`, within 2⁻⁵² of it (about what a division rounds), because
+/// a division per item was most of the pass's time. Weights are scaled by
+/// a power of two so that the sums cannot overflow. The sums are plain f64
+/// sums: over n items their rounding is about n·ε of the largest at worst
+/// (√n·ε typically), a tiny matter next to the eigenvector's own
+/// conditioning for well-separated means.
 ///
 /// # Errors
 /// [`Error::Empty`] naming `q`; [`Error::Length`] naming `q` when its
@@ -88,28 +92,115 @@ pub fn mean_of_quaternions(
     scalar_first: bool,
     weights: Option<&[f64]>,
 ) -> Result<Rotation, Error> {
-    if q.is_empty() {
+    quaternion_count(q.len(), weights.map(<[f64]>::len))?;
+    let scale = match weights {
+        Some(w) => scale_for(largest_weight(w)?)?,
+        None => 1.0,
+    };
+    let mut sums = QuaternionSums::new(scale);
+    sums.add(q, weights)?;
+    sums.mean(scalar_first)
+}
+
+/// The number of quaternions in `len` numbers, with `weights` weights
+/// where given: the refusals of [`mean_of_quaternions`] that the lengths
+/// alone decide, in its order.
+pub(crate) fn quaternion_count(len: usize, weights: Option<usize>) -> Result<usize, Error> {
+    if len == 0 {
         return Err(Error::Empty { param: "q" });
     }
-    if q.len() % 4 != 0 {
+    if len % 4 != 0 {
         return Err(Error::Length {
             param: "q",
-            len: q.len(),
+            len,
             expected: 4,
             multiple: true,
         });
     }
-    let n = q.len() / 4;
-    let scale = weight_scale(n, weights)?;
-    // Summed in the layout given, then reordered to [x, y, z, w].
-    let raw = accumulate(q, weights, scale)?;
-    let o = if scalar_first { [1, 2, 3, 0] } else { [0, 1, 2, 3] };
-    let at = |i: usize, j: usize| raw[index10(o[i].min(o[j]), o[i].max(o[j]))];
-    Sums(std::array::from_fn(|e| {
-        let (i, j) = PAIRS[e];
-        at(i, j)
-    }))
-    .mean()
+    let n = len / 4;
+    weights.map_or(Ok(n), |nw| one_weight_each(n, nw).map(|()| n))
+}
+
+/// The running sums of [`mean_of_quaternions`] over items given a run at
+/// a time, for a caller that streams a long list through a small buffer
+/// (the wasm façade, so that no copy of the whole list is made): runs of a
+/// multiple of 2·[`RUN`] items, but the last, give the same bits as one
+/// run (the façade's chunks of 4096 items are).
+pub(crate) struct QuaternionSums {
+    /// The sums of the pairs of items, in lanes.
+    pairs: [[Wide; 10]; SETS],
+    /// The sums of the odd items out of runs.
+    rest: [f64; 10],
+    /// What the weights are multiplied by ([`scale_for`]).
+    scale: f64,
+}
+
+/// Pairs of items summed between checks of their norms: a run with a
+/// quaternion not of unit norm is summed again, carefully.
+const RUN: usize = 1024;
+
+/// How far from 1 a norm² may be for `2 − ‖q‖²` to stand for `1/‖q‖²`.
+const NEAR_ONE: f64 = 1.0 / (1u64 << 27) as f64;
+
+impl QuaternionSums {
+    /// No items yet; weights will be multiplied by `scale`.
+    pub(crate) fn new(scale: f64) -> QuaternionSums {
+        QuaternionSums {
+            pairs: [[Wide::splat(0.0); 10]; SETS],
+            rest: [0.0; 10],
+            scale,
+        }
+    }
+
+    /// Adds the items of `q` (4 numbers each, in their given order) with
+    /// `weights`, at least one per item, already checked
+    /// ([`largest_weight`]).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] or [`Error::ZeroNorm`] naming `q`.
+    pub(crate) fn add(&mut self, q: &[f64], weights: Option<&[f64]>) -> Result<(), Error> {
+        let scale = self.scale;
+        for (r, run) in q.chunks(8 * RUN).enumerate() {
+            let w = weights.map(|w| &w[2 * RUN * r..]);
+            let before = self.pairs;
+            if !near_unit_pairs(&mut self.pairs, run, w, scale) {
+                self.pairs = before;
+                careful_pairs(&mut self.pairs, run, w, scale)?;
+            }
+        }
+        if let [a, b, c, d] = *q.chunks_exact(8).remainder() {
+            let w = weights.map_or(1.0, |w| w[q.len() / 4 - 1] * scale);
+            let (v, k) = item_factor([a, b, c, d], w)?;
+            add_lanes(&mut self.rest, v, k);
+        }
+        Ok(())
+    }
+
+    /// The mean of the items so far, given `[x, y, z, w]` or, with
+    /// `scalar_first`, `[w, x, y, z]`.
+    ///
+    /// # Errors
+    /// None that [`mean_of_quaternions`] documents: with no items, or
+    /// every weight 0, the result is arbitrary.
+    pub(crate) fn mean(&self, scalar_first: bool) -> Result<Rotation, Error> {
+        let mut raw = [0.0; 10];
+        for (e, t) in raw.iter_mut().enumerate() {
+            for sums in &self.pairs {
+                for lane in 0..Wide::LANES {
+                    *t += sums[e].lane(lane);
+                }
+            }
+            *t += self.rest[e];
+        }
+        // Summed in the layout given, then reordered to [x, y, z, w].
+        let o = if scalar_first { [1, 2, 3, 0] } else { [0, 1, 2, 3] };
+        let at = |i: usize, j: usize| raw[index10(o[i].min(o[j]), o[i].max(o[j]))];
+        Sums(std::array::from_fn(|e| {
+            let (i, j) = PAIRS[e];
+            at(i, j)
+        }))
+        .mean()
+    }
 }
 
 /// The (row, column) of each of the 10 sums, upper triangle row by row.
@@ -131,106 +222,99 @@ fn index10(i: usize, j: usize) -> usize {
     [0, 4, 7, 9][i] + j - i
 }
 
-/// The 10 sums of `Σ wᵢ qᵢqᵢᵀ / ‖qᵢ‖²` over the items of `q` (4 numbers
-/// each, in their given order), weights times `scale`. Items go in pairs,
-/// the first of each pair into one set of sums and the second into another
-/// (the two lanes of a wasm SIMD `f64x2`, or two scalar sets elsewhere),
-/// added at the end, then the odd item out: the same operations in the same
-/// order, so the same rounding, in every build.
-#[inline(never)]
-fn accumulate(q: &[f64], weights: Option<&[f64]>, scale: f64) -> Result<[f64; 10], Error> {
-    // Optimistically without a branch per item: if any quaternion's norm²
-    // was out of range (or NaN), start again item by item.
-    let acc = match pairs::<false>(q, weights, scale) {
-        Ok(acc) => acc,
-        Err(_) => pairs::<true>(q, weights, scale)?,
-    };
-    let mut total = [0.0; 10];
-    for (e, t) in total.iter_mut().enumerate() {
-        for sums in &acc {
-            for lane in 0..Wide::LANES {
-                *t += sums[e].lane(lane);
-            }
-        }
-    }
-    if let [a, b, c, d] = *q.chunks_exact(8).remainder() {
-        let w = weights.map_or(1.0, |w| w[w.len() - 1] * scale);
-        let (v, k) = item_factor([a, b, c, d], w)?;
-        let mut last = [0.0; 10];
-        add_lanes(&mut last, v, k);
-        for (t, l) in total.iter_mut().zip(last) {
-            *t += l;
-        }
-    }
-    Ok(total)
-}
+/// Sets of `Wide` sums per pair of items: 1 of 2 lanes, or 2 of 1.
+const SETS: usize = 2 / Wide::LANES;
 
-/// The sums of the pairs of items, fast (`CAREFUL` false: any norm² out of
-/// range makes it give up, with an error that is not the answer) or
-/// careful (items out of range normalized one by one; refusals).
+/// `f(c, weights)` for each pair of items `c` of `run` (the item in lane
+/// `l` of set `s` is number `s·LANES + l` of the pair), weights times
+/// `scale`, until `f` fails.
 #[inline(always)]
-fn pairs<const CAREFUL: bool>(
-    q: &[f64],
+fn each_pair<E>(
+    run: &[f64],
     weights: Option<&[f64]>,
     scale: f64,
-) -> Result<[[Wide; 10]; SETS], Error> {
-    let mut acc = [[Wide::splat(0.0); 10]; SETS];
-    let zero = Wide::splat(0.0);
-    let mut ok = zero.eq(zero);
+    mut f: impl FnMut(&[f64; 8], [f64; 2]) -> Result<(), E>,
+) -> Result<(), E> {
     match weights {
         None => {
-            for c in q.chunks_exact(8) {
+            for c in run.chunks_exact(8) {
                 if let Ok(c) = <&[f64; 8]>::try_from(c) {
-                    add_pair::<CAREFUL>(&mut acc, c, [1.0, 1.0], &mut ok)?;
+                    f(c, [1.0, 1.0])?;
                 }
             }
         }
         Some(w) => {
-            for (c, w) in q.chunks_exact(8).zip(w.chunks_exact(2)) {
+            for (c, w) in run.chunks_exact(8).zip(w.chunks_exact(2)) {
                 if let (Ok(c), [w0, w1]) = (<&[f64; 8]>::try_from(c), w) {
-                    add_pair::<CAREFUL>(&mut acc, c, [w0 * scale, w1 * scale], &mut ok)?;
+                    f(c, [w0 * scale, w1 * scale])?;
                 }
             }
         }
     }
-    if Wide::all(ok) {
-        Ok(acc)
-    } else {
-        Err(Error::NonFinite { param: "q" })
-    }
+    Ok(())
 }
 
-/// Sets of `Wide` sums per pair of items: 1 of 2 lanes, or 2 of 1.
-const SETS: usize = 2 / Wide::LANES;
-
-/// Adds the pair of items `c` with weights `w` (the item in lane `l` of
-/// set `s` is number `s·LANES + l` of the pair).
-#[inline(always)]
-fn add_pair<const CAREFUL: bool>(
-    acc: &mut [[Wide; 10]; SETS],
-    c: &[f64; 8],
-    w: [f64; 2],
-    all_ok: &mut <Wide as Lanes>::Mask,
-) -> Result<(), Error> {
-    for (set, sums) in acc.iter_mut().enumerate() {
-        let item = |lane: usize| set * Wide::LANES + lane;
-        let weight = Wide::from_fn(|lane| w[item(lane)]);
-        let v = components(c, set);
-        let n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3];
-        let ok = Wide::and(Wide::splat(1e-290).le(n2), n2.le(Wide::splat(1e290)));
-        if !CAREFUL {
-            *all_ok = Wide::and(*all_ok, ok);
-            add_lanes(sums, v, weight / n2);
-        } else if Wide::all(ok) {
-            add_lanes(sums, v, weight / n2);
-        } else {
-            let fixed: [([f64; 4], f64); Wide::LANES] =
-                lanes_or_error(|lane| item_factor([0, 1, 2, 3].map(|k| v[k].lane(lane)), weight.lane(lane)))?;
-            let v = [0, 1, 2, 3].map(|k| Wide::from_fn(|lane| fixed[lane].0[k]));
-            add_lanes(sums, v, Wide::from_fn(|lane| fixed[lane].1));
+/// Adds the pairs of `run` to `acc` with `2 − ‖q‖²` for `1/‖q‖²`, without
+/// a branch per item; false (and `acc` to be restored) if any norm² was
+/// not within [`NEAR_ONE`] of 1, or NaN.
+#[inline(never)]
+fn near_unit_pairs(acc: &mut [[Wide; 10]; SETS], run: &[f64], weights: Option<&[f64]>, scale: f64) -> bool {
+    let (mut lo, mut hi) = (Wide::splat(1.0), Wide::splat(1.0));
+    let two = Wide::splat(2.0);
+    let _ = each_pair::<()>(run, weights, scale, |c, w| {
+        for (set, sums) in acc.iter_mut().enumerate() {
+            let weight = Wide::from_fn(|lane| w[set * Wide::LANES + lane]);
+            let v = components(c, set);
+            let n2 = norm2(v);
+            lo = lo.pmin(n2);
+            hi = hi.pmax(n2);
+            add_lanes(sums, v, weight * (two - n2));
         }
-    }
-    Ok(())
+        Ok(())
+    });
+    // A NaN norm² escapes `pmin` and `pmax` but makes every product NaN.
+    let finite = acc.iter().all(|sums| Wide::all(sums[0].eq(sums[0])));
+    let near = Wide::and(
+        Wide::splat(1.0 - NEAR_ONE).le(lo),
+        hi.le(Wide::splat(1.0 + NEAR_ONE)),
+    );
+    finite && Wide::all(near)
+}
+
+/// Adds the pairs of `run` to `acc` dividing by each norm², and those whose
+/// norm² is out of range normalized one by one; the first refusal.
+#[cold]
+#[inline(never)]
+fn careful_pairs(
+    acc: &mut [[Wide; 10]; SETS],
+    run: &[f64],
+    weights: Option<&[f64]>,
+    scale: f64,
+) -> Result<(), Error> {
+    each_pair(run, weights, scale, |c, w| {
+        for (set, sums) in acc.iter_mut().enumerate() {
+            let weight = Wide::from_fn(|lane| w[set * Wide::LANES + lane]);
+            let v = components(c, set);
+            let n2 = norm2(v);
+            let ok = Wide::and(Wide::splat(1e-290).le(n2), n2.le(Wide::splat(1e290)));
+            if Wide::all(ok) {
+                add_lanes(sums, v, weight / n2);
+            } else {
+                let fixed: [([f64; 4], f64); Wide::LANES] = lanes_or_error(|lane| {
+                    item_factor([0, 1, 2, 3].map(|k| v[k].lane(lane)), weight.lane(lane))
+                })?;
+                let v = [0, 1, 2, 3].map(|k| Wide::from_fn(|lane| fixed[lane].0[k]));
+                add_lanes(sums, v, Wide::from_fn(|lane| fixed[lane].1));
+            }
+        }
+        Ok(())
+    })
+}
+
+/// `‖v‖²` on lanes.
+#[inline(always)]
+fn norm2(v: [Wide; 4]) -> Wide {
+    v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]
 }
 
 /// Component k of the items of `set` in the pair `c`, in lanes:
@@ -314,14 +398,29 @@ fn add_lanes<L: Lanes>(sums: &mut [L; 10], v: [L; 4], k: L) {
 /// sums cannot overflow (1 without weights).
 fn weight_scale(n: usize, weights: Option<&[f64]>) -> Result<f64, Error> {
     let Some(w) = weights else { return Ok(1.0) };
-    if w.len() != n {
+    one_weight_each(n, w.len())?;
+    scale_for(largest_weight(w)?)
+}
+
+/// The refusal of `nw` weights for `n` items, unless equal.
+fn one_weight_each(n: usize, nw: usize) -> Result<(), Error> {
+    if nw != n {
         return Err(Error::Length {
             param: "weights",
-            len: w.len(),
+            len: nw,
             expected: n,
             multiple: false,
         });
     }
+    Ok(())
+}
+
+/// The largest of `w`, each checked to be finite and ≥ 0 (any number of
+/// them: a long list may be checked a run at a time).
+///
+/// # Errors
+/// [`Error::InvalidWeight`] naming `weights`.
+pub(crate) fn largest_weight(w: &[f64]) -> Result<f64, Error> {
     let mut max = 0.0f64;
     for &x in w {
         if !(0.0..=f64::MAX).contains(&x) {
@@ -329,6 +428,14 @@ fn weight_scale(n: usize, weights: Option<&[f64]>) -> Result<f64, Error> {
         }
         max = max.max(x);
     }
+    Ok(max)
+}
+
+/// The power of two that brings the largest weight `max` to [1, 2).
+///
+/// # Errors
+/// [`Error::ZeroWeights`] naming `weights` where `max` is 0.
+pub(crate) fn scale_for(max: f64) -> Result<f64, Error> {
     if max == 0.0 {
         return Err(Error::ZeroWeights { param: "weights" });
     }
@@ -386,4 +493,90 @@ fn rescaled(q: [f64; 4]) -> Result<[f64; 4], Error> {
     let u = q.map(|c| c / m);
     let n = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + u[3] * u[3]).sqrt();
     Ok(u.map(|c| c / n))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `n` quaternions `[x, y, z, w]` near one rotation, normalized in f64
+    /// (norm² within a few ε of 1), from a fixed sequence.
+    fn cloud(n: usize) -> Vec<f64> {
+        let mut s = 7u64;
+        let mut next = || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        (0..n)
+            .flat_map(|_| {
+                let v = [
+                    0.2 + 0.3 * next(),
+                    -0.4 + 0.3 * next(),
+                    0.1 + 0.3 * next(),
+                    0.9 + 0.3 * next(),
+                ];
+                let m = v.iter().map(|c| c * c).sum::<f64>().sqrt();
+                v.map(|c| c / m)
+            })
+            .collect()
+    }
+
+    fn streamed(q: &[f64], w: Option<&[f64]>, chunk: usize) -> Result<[f64; 4], Error> {
+        let scale = w.map_or(Ok(1.0), |w| scale_for(largest_weight(w)?))?;
+        let mut sums = QuaternionSums::new(scale);
+        for (i, c) in q.chunks(4 * chunk).enumerate() {
+            sums.add(c, w.map(|w| &w[i * chunk..]))?;
+        }
+        Ok(sums.mean(false)?.to_quaternion(false))
+    }
+
+    #[test]
+    fn even_chunks_give_the_bits_of_one_call() {
+        let mut q = cloud(3 * RUN + 5);
+        // One item far from unit norm: its run is summed carefully.
+        q[4 * 1500..4 * 1501].iter_mut().for_each(|c| *c *= 3.0);
+        let w: Vec<f64> = (0..q.len() / 4).map(|i| 1.0 + (i % 7) as f64).collect();
+        for weights in [None, Some(&w[..])] {
+            let whole = mean_of_quaternions(&q, false, weights)
+                .unwrap()
+                .to_quaternion(false);
+            for chunk in [2 * RUN, 4096, 6 * RUN] {
+                assert_eq!(streamed(&q, weights, chunk), Ok(whole), "{chunk}");
+            }
+        }
+    }
+
+    #[test]
+    fn two_minus_the_norm_squared_stands_for_its_inverse() {
+        // The same items through the near-unit sums and the careful ones.
+        let q = cloud(2 * RUN);
+        let mut fast = [[Wide::splat(0.0); 10]; SETS];
+        let mut careful = fast;
+        assert!(near_unit_pairs(&mut fast, &q, None, 1.0));
+        careful_pairs(&mut careful, &q, None, 1.0).unwrap();
+        for (f, c) in fast.iter().flatten().zip(careful.iter().flatten()) {
+            for lane in 0..Wide::LANES {
+                let (f, c) = (f.lane(lane), c.lane(lane));
+                assert!((f - c).abs() <= 1e-13 * c.abs().max(1.0), "{f} {c}");
+            }
+        }
+        // A norm² just out of reach, or NaN, is left to the careful sums.
+        for bad in [1.0 + 2.0 * NEAR_ONE, f64::NAN, f64::INFINITY, 0.0] {
+            let mut q = q.clone();
+            q[4 * 777 + 3] = bad;
+            let mut acc = [[Wide::splat(0.0); 10]; SETS];
+            assert!(!near_unit_pairs(&mut acc, &q, None, 1.0), "{bad}");
+        }
+    }
+
+    #[test]
+    fn a_refusal_deep_in_a_stream_names_q() {
+        let mut q = cloud(5000);
+        q[4 * 4321 + 1] = f64::NAN;
+        assert_eq!(streamed(&q, None, 4096), Err(Error::NonFinite { param: "q" }));
+        q[4 * 4321..4 * 4322].fill(0.0);
+        assert_eq!(streamed(&q, None, 4096), Err(Error::ZeroNorm { param: "q" }));
+    }
 }

@@ -1,9 +1,9 @@
 //! The toolkit's raw exports behind `alignVectors` and `mean`
 //! (src/wasm/toolkit/align.rs, src/wasm/toolkit/mean.rs), called inside
 //! wasm as the façade calls them (`wasm-pack test --node -- --features
-//! toolkit`): the inputs copied into `Buffers`, one call, the results in
-//! the output area and the status, refusals from `take_error` with the
-//! façade's parameter names. The values are checked bit for bit against
+//! toolkit`): the inputs copied into `Buffers`, the calls (for `mean`, a
+//! chunk at a time), the results in the output area and the status,
+//! refusals from `take_error` with the façade's parameter names. The values are checked bit for bit against
 //! the pure core, which tests/align_vectors.rs and tests/mean.rs check
 //! against SciPy; no length or value may panic.
 #![cfg(all(target_arch = "wasm32", feature = "toolkit"))]
@@ -12,6 +12,7 @@ use js_sys::Reflect;
 use rotkit::align::align_vectors;
 use rotkit::mean::mean_of_quaternions;
 use rotkit::wasm::batch::Buffers;
+use rotkit::wasm::toolkit::mean::MeanSums;
 use rotkit::wasm::{out_len, out_ptr, take_error, FAILED, OUT_LEN};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -142,6 +143,38 @@ fn align_vectors_refusals_name_the_facade_parameters() {
     refusal("nonFinite", "a");
 }
 
+/// The mean of the `n` quaternions of `q` with `weights`, as the façade
+/// streams them: `chunk` items at a time through one set of buffers.
+fn streamed_mean(q: &[f64], scalar_first: bool, weights: Option<&[f64]>, chunk: usize) -> i32 {
+    let n = q.len() / 4;
+    let nw = weights.map_or(0, <[f64]>::len);
+    let Some(mut sums) = MeanSums::start(n, nw, weights.is_some()) else {
+        return FAILED;
+    };
+    let mut b = Buffers::allocate(5 * chunk, 0, 0).unwrap();
+    if let Some(w) = weights {
+        for w in w.chunks(chunk) {
+            b.input().subarray(0, w.len() as u32).copy_from(w);
+            if sums.weigh(&mut b, w.len()) != 0 {
+                return FAILED;
+            }
+        }
+        if sums.scale_weights() != 0 {
+            return FAILED;
+        }
+    }
+    for (i, q) in q.chunks(4 * chunk).enumerate() {
+        let k = q.len() / 4;
+        let mut input = q.to_vec();
+        input.extend(weights.map_or(&[][..], |w| &w[i * chunk..i * chunk + k]));
+        b.input().subarray(0, input.len() as u32).copy_from(&input);
+        if sums.add(&mut b, k) != 0 {
+            return FAILED;
+        }
+    }
+    sums.mean(scalar_first)
+}
+
 #[test]
 fn mean_passes_the_core_through() {
     let q = [
@@ -152,15 +185,15 @@ fn mean_passes_the_core_through() {
         for scalar_first in [false, true] {
             for weights in [None, Some(&w[..n])] {
                 let want = mean_of_quaternions(&q[..4 * n], scalar_first, weights).unwrap();
-                let mut input = q[..4 * n].to_vec();
-                input.extend(weights.unwrap_or(&[]));
-                let mut b = buffers(&input);
-                assert_eq!(b.mean_of_quaternions(n, n, scalar_first, weights.is_some()), 0);
-                assert_eq!(
-                    bits(&out::<4>()),
-                    bits(&want.to_quaternion(false)),
-                    "{n} {scalar_first}"
-                );
+                // Chunks of an even number of items give the core's bits.
+                for chunk in [2, 4, 6] {
+                    assert_eq!(streamed_mean(&q[..4 * n], scalar_first, weights, chunk), 0);
+                    assert_eq!(
+                        bits(&out::<4>()),
+                        bits(&want.to_quaternion(false)),
+                        "{n} {scalar_first} {chunk}"
+                    );
+                }
             }
         }
     }
@@ -169,30 +202,35 @@ fn mean_passes_the_core_through() {
 
 #[test]
 fn mean_refusals_name_the_facade_parameters() {
-    let mut b = buffers(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, -1.0]);
-    assert_eq!(b.mean_of_quaternions(0, 0, false, false), FAILED);
+    let one = [0.0, 0.0, 0.0, 1.0];
+    assert!(MeanSums::start(0, 0, false).is_none());
     refusal("empty", "rotations");
-    assert_eq!(b.mean_of_quaternions(2, 0, false, false), FAILED);
+    assert_eq!(streamed_mean(&[one, [0.0; 4]].concat(), false, None, 2), FAILED);
     refusal("zeroNorm", "rotations");
-    assert_eq!(b.mean_of_quaternions(1, 2, false, true), FAILED);
+    assert!(MeanSums::start(1, 2, true).is_none());
     refusal("length", "opts.weights");
-    let mut w = buffers(&[0.0, 0.0, 0.0, 1.0, -1.0]);
-    assert_eq!(w.mean_of_quaternions(1, 1, false, true), FAILED);
+    assert_eq!(streamed_mean(&one, false, Some(&[-1.0]), 2), FAILED);
     refusal("invalidWeight", "opts.weights");
-    let mut z = buffers(&[0.0, 0.0, 0.0, 1.0, 0.0]);
-    assert_eq!(z.mean_of_quaternions(1, 1, false, true), FAILED);
+    assert_eq!(
+        streamed_mean(&[one, one].concat(), false, Some(&[0.0, 0.0]), 1),
+        FAILED
+    );
     refusal("zeroWeights", "opts.weights");
-    let mut nan = buffers(&[0.0, f64::NAN, 0.0, 1.0]);
-    assert_eq!(nan.mean_of_quaternions(1, 0, false, false), FAILED);
+    // A bad item in a later chunk, and the odd item out.
+    let mut long = [one; 7].concat();
+    long[26] = f64::NAN;
+    assert_eq!(streamed_mean(&long, false, None, 2), FAILED);
     refusal("nonFinite", "rotations");
-    assert_eq!(
-        nan.mean_of_quaternions(usize::MAX, usize::MAX, true, true),
-        FAILED
-    );
+    // Counts past the buffers are refused, never read.
+    let mut sums = MeanSums::start(1, 0, false).unwrap();
+    let mut b = buffers(&one);
+    assert_eq!(sums.add(&mut b, 2), FAILED);
     refusal("length", "input");
-    assert_eq!(
-        nan.mean_of_quaternions(usize::MAX / 4 + 1, 0, false, false),
-        FAILED
-    );
+    assert_eq!(sums.add(&mut b, usize::MAX / 4 + 1), FAILED);
+    refusal("length", "input");
+    let mut weighted = MeanSums::start(1, 1, true).unwrap();
+    assert_eq!(weighted.weigh(&mut b, 5), FAILED);
+    refusal("length", "input");
+    assert_eq!(weighted.add(&mut b, 1), FAILED);
     refusal("length", "input");
 }

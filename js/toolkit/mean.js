@@ -2,8 +2,8 @@
 // the core's `mean_of_quaternions` (src/mean.rs), for a `Rotations` set,
 // an array of `Rotation`s or a Float64Array of quaternions.
 
-import { options, NO_OPTIONS, outArea, raise, reading, realLength, rotationParts, typedKind } from '../arguments.js';
-import { notWhole, withBuffers } from '../buffers.js';
+import { ok, options, NO_OPTIONS, outArea, raise, raw, reading, realLength, refusal, rotationParts, typedKind, typedSet, typedSubarray } from '../arguments.js';
+import { CHUNK, chunks, notWhole, outsideWasm } from '../buffers.js';
 import { weightsOf, unchanged } from './lists.js';
 import { rotationsParts, quaternionsOfList } from './rotations.js';
 
@@ -25,8 +25,8 @@ import { rotationsParts, quaternionsOfList } from './rotations.js';
  * finite norm (each is normalized), `[x, y, z, w]` or, with
  * `{ scalarFirst: true }` (only for these), `[w, x, y, z]`.
  * `opts.weights`: one per rotation, each finite and ≥ 0, not all 0
- * (default 1). A set or an array of a million rotations is one copy into
- * wasm memory and one pass (two rotations at a time in SIMD lanes).
+ * (default 1). A million rotations are one pass (two at a time in SIMD
+ * lanes), streamed through a small reused wasm buffer.
  *
  * Where the mean is not unique (the two largest eigenvalues equal, e.g.
  * two rotations π apart), the one nearest the identity is returned,
@@ -82,14 +82,39 @@ export function mean(rotations, opts) {
 }
 
 /**
- * The mean of the `n` quaternions of `q` with the `nw` weights `w`:
- * one copy of each into wasm memory, one raw call.
+ * The mean of the `n` quaternions of `q` with the `nw` weights `w`: the
+ * weights, then the quaternions with theirs, a chunk at a time through the
+ * reused chunk buffers (no copy of the whole input: copying a million
+ * quaternions into a fresh wasm buffer took longer than summing them).
  * @param {Float64Array | Float32Array} q @param {number} n @param {boolean} scalarFirst
  * @param {Float64Array | Float32Array | undefined} w @param {number} nw
  */
 function meanOf(q, n, scalarFirst, w, nw) {
-  withBuffers(w === undefined ? [q] : [q, w], [4 * n, nw], 0, undefined, undefined, 0, 'mean',
-    (buffers) => buffers.mean_of_quaternions(n, nw, scalarFirst, w !== undefined), 'rotations');
+  const qs = outsideWasm(q);
+  const ws = w === undefined ? undefined : outsideWasm(w);
+  const b = chunks();
+  const sums = raw.MeanSums.start(n, nw, ws !== undefined);
+  if (sums === undefined) throw refusal('rotations');
+  try {
+    const input = b.input();
+    if (ws !== undefined) {
+      for (let first = 0; first < nw; first += CHUNK) {
+        const k = Math.min(CHUNK, nw - first);
+        typedSet(input, typedSubarray(ws, first, first + k));
+        ok(sums.weigh(b, k), 'rotations');
+      }
+      ok(sums.scale_weights(), 'rotations');
+    }
+    for (let first = 0; first < n; first += CHUNK) {
+      const k = Math.min(CHUNK, n - first);
+      typedSet(input, typedSubarray(qs, 4 * first, 4 * (first + k)));
+      if (ws !== undefined) typedSet(input, typedSubarray(ws, first, first + k), 4 * k);
+      ok(sums.add(b, k), 'rotations');
+    }
+    ok(sums.mean(scalarFirst), 'rotations');
+  } finally {
+    sums.free();
+  }
   const area = outArea();
   return rotationParts.make(area[0], area[1], area[2], area[3]);
 }
