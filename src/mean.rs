@@ -227,31 +227,51 @@ const SETS: usize = 2 / Wide::LANES;
 
 /// `f(c, weights)` for each pair of items `c` of `run` (the item in lane
 /// `l` of set `s` is number `s·LANES + l` of the pair), weights times
-/// `scale`, until `f` fails.
+/// `scale` in the same lanes, until `f` fails.
 #[inline(always)]
 fn each_pair<E>(
     run: &[f64],
     weights: Option<&[f64]>,
     scale: f64,
-    mut f: impl FnMut(&[f64; 8], [f64; 2]) -> Result<(), E>,
+    mut f: impl FnMut(&[f64; 8], [Wide; SETS]) -> Result<(), E>,
 ) -> Result<(), E> {
     match weights {
         None => {
             for c in run.chunks_exact(8) {
                 if let Ok(c) = <&[f64; 8]>::try_from(c) {
-                    f(c, [1.0, 1.0])?;
+                    f(c, [Wide::splat(1.0); SETS])?;
                 }
             }
         }
         Some(w) => {
             for (c, w) in run.chunks_exact(8).zip(w.chunks_exact(2)) {
-                if let (Ok(c), [w0, w1]) = (<&[f64; 8]>::try_from(c), w) {
-                    f(c, [w0 * scale, w1 * scale])?;
+                if let (Ok(c), Ok(w)) = (<&[f64; 8]>::try_from(c), <&[f64; 2]>::try_from(w)) {
+                    f(c, pair_weights(w, scale))?;
                 }
             }
         }
     }
     Ok(())
+}
+
+/// The weights of a pair of items times `scale`, in the lanes of
+/// [`components`].
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+#[inline(always)]
+fn pair_weights(w: &[f64; 2], scale: f64) -> [Wide; SETS] {
+    [w[0] * scale, w[1] * scale]
+}
+
+/// The same from one 128-bit load: lanes built from two scalars cost V8
+/// a lane insert each.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+fn pair_weights(w: &[f64; 2], scale: f64) -> [Wide; SETS] {
+    use crate::lanes::F64x2;
+    use std::arch::wasm32::{v128, v128_load};
+    // SAFETY: w is 2 f64 (16 bytes), and v128_load allows unaligned addresses.
+    let w = F64x2(unsafe { v128_load(w.as_ptr().cast::<v128>()) });
+    [w * Wide::splat(scale)]
 }
 
 /// Adds the pairs of `run` to `acc` with `2 − ‖q‖²` for `1/‖q‖²`, without
@@ -262,8 +282,7 @@ fn near_unit_pairs(acc: &mut [[Wide; 10]; SETS], run: &[f64], weights: Option<&[
     let (mut lo, mut hi) = (Wide::splat(1.0), Wide::splat(1.0));
     let two = Wide::splat(2.0);
     let _ = each_pair::<()>(run, weights, scale, |c, w| {
-        for (set, sums) in acc.iter_mut().enumerate() {
-            let weight = Wide::from_fn(|lane| w[set * Wide::LANES + lane]);
+        for (set, (sums, weight)) in acc.iter_mut().zip(w).enumerate() {
             let v = components(c, set);
             let n2 = norm2(v);
             lo = lo.pmin(n2);
@@ -292,8 +311,7 @@ fn careful_pairs(
     scale: f64,
 ) -> Result<(), Error> {
     each_pair(run, weights, scale, |c, w| {
-        for (set, sums) in acc.iter_mut().enumerate() {
-            let weight = Wide::from_fn(|lane| w[set * Wide::LANES + lane]);
+        for (set, (sums, weight)) in acc.iter_mut().zip(w).enumerate() {
             let v = components(c, set);
             let n2 = norm2(v);
             let ok = Wide::and(Wide::splat(1e-290).le(n2), n2.le(Wide::splat(1e290)));
@@ -416,19 +434,33 @@ fn one_weight_each(n: usize, nw: usize) -> Result<(), Error> {
 }
 
 /// The largest of `w`, each checked to be finite and ≥ 0 (any number of
-/// them: a long list may be checked a run at a time).
+/// them: a long list may be checked a run at a time), two at a time in
+/// lanes without a branch per weight (a scalar `f64::max` loop took 8 ns a
+/// weight in wasm).
 ///
 /// # Errors
 /// [`Error::InvalidWeight`] naming `weights`.
 pub(crate) fn largest_weight(w: &[f64]) -> Result<f64, Error> {
-    let mut max = 0.0f64;
-    for &x in w {
-        if !(0.0..=f64::MAX).contains(&x) {
-            return Err(Error::InvalidWeight { param: "weights" });
+    let (zero, top) = (Wide::splat(0.0), Wide::splat(f64::MAX));
+    let mut max = zero;
+    let mut ok = zero.eq(zero);
+    for pair in w.chunks_exact(2) {
+        if let Ok(pair) = <&[f64; 2]>::try_from(pair) {
+            for x in pair_weights(pair, 1.0) {
+                // NaN fails both comparisons.
+                ok = Wide::and(ok, Wide::and(zero.le(x), x.le(top)));
+                max = max.pmax(x);
+            }
         }
-        max = max.max(x);
     }
-    Ok(max)
+    for &x in w.chunks_exact(2).remainder() {
+        ok = Wide::and(ok, Wide::and(zero.le(Wide::splat(x)), Wide::splat(x).le(top)));
+        max = max.pmax(Wide::splat(x));
+    }
+    if !Wide::all(ok) {
+        return Err(Error::InvalidWeight { param: "weights" });
+    }
+    Ok((0..Wide::LANES).fold(0.0, |m: f64, lane| m.max(max.lane(lane))))
 }
 
 /// The power of two that brings the largest weight `max` to [1, 2).
