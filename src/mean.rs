@@ -65,8 +65,8 @@ pub fn mean(rotations: &[Rotation], weights: Option<&[f64]>) -> Result<Rotation,
 /// the same operations in the same order: every build gives the same
 /// bits). Where every `‖qᵢ‖²` of a run of items is within 2⁻²⁷ of 1 (as
 /// for any quaternion normalized in f64), `1/‖qᵢ‖²` is taken as
-/// `2 − ‖qᵢ‖²`, within 2⁻⁵² of it (about what a division rounds), because
-/// a division per item was most of the pass's time. Weights are scaled by
+/// `2 − ‖qᵢ‖²`, within 2⁻⁵² of it (about what a division rounds): the
+/// division per item was a fifth of the pass's time. Weights are scaled by
 /// a power of two so that the sums cannot overflow. The sums are plain f64
 /// sums: over n items their rounding is about n·ε of the largest at worst
 /// (√n·ε typically), a tiny matter next to the eigenvector's own

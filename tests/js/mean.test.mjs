@@ -2,16 +2,16 @@
 // SciPy 1.17's Rotation.mean (tests/fixtures/mean.json, from
 // scripts/fixtures/mean.py) through every input form (a Rotations set, an
 // array of Rotation, Float64Array and Float32Array quaternions in either
-// order), closed forms (the slerp midpoint, a symmetric cluster), every
-// refusal with its class and message, hostile arguments, and the JSDoc
-// examples.
+// order), closed forms (the slerp midpoint, a symmetric cluster), inputs
+// longer than a chunk of the streamed sums, every refusal with its class
+// and message, hostile arguments, and the JSDoc examples.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
 import { readFileSync } from 'node:fs';
 
 const require = createRequire(import.meta.url);
-const { Rotation, Rotations, mean } = require('../../pkg/node/toolkit/rotkit.cjs');
+const { Batch, Rotation, Rotations, mean } = require('../../pkg/node/toolkit/rotkit.cjs');
 
 const FIXTURES = JSON.parse(readFileSync(new URL('../fixtures/mean.json', import.meta.url), 'utf8'));
 
@@ -188,6 +188,34 @@ test('hostile arguments: getters, lying lengths, Proxies, polluted prototypes', 
   const before = set.toQuaternions();
   set.mean({ weights: [2, 1] });
   assert.deepEqual(set.toQuaternions(), before);
+});
+
+test('long inputs stream through the chunk buffers: refusals in a later chunk, Batch views, weights', () => {
+  // 10000 quaternions span three chunks of 4096; a bad one in the last is refused as in the first.
+  const q = Rotations.random(10001, { seed: 8 }).toQuaternions();
+  const want = mean(q);
+  for (const [at, value, kind] of [[4 * 9000 + 2, NaN, 'nonFinite'], [4 * 10000, Infinity, 'nonFinite']]) {
+    const bad = q.slice();
+    bad[at] = value;
+    assert.equal(thrown(() => mean(bad)).kind, kind);
+  }
+  const zero = q.slice();
+  zero.fill(0, 4 * 5000, 4 * 5001);
+  refuses(() => mean(zero), RangeError, 'rotations: is zero (norm 0), which gives no direction and no rotation', 'zeroNorm');
+  const w = new Float64Array(10001).fill(2);
+  assert.deepEqual(mean(q, { weights: w }).toQuaternion(), want.toQuaternion());
+  w[9999] = -1;
+  assert.equal(thrown(() => mean(q, { weights: w })).kind, 'invalidWeight');
+  // Not of unit norm in one chunk only: that chunk is normalized item by item, the same rotation.
+  const scaled = q.slice();
+  for (let i = 4 * 4100; i < 4 * 4200; i++) scaled[i] *= 3;
+  assert.ok(mean(scaled).angleTo(want) < 1e-15);
+  // A view of rotkit's own memory (a Batch's input) works, whatever the calls allocate.
+  const batch = new Batch(10001, { from: 'quaternion', to: 'quaternion' });
+  const view = batch.input;
+  view.set(q);
+  assert.deepEqual(mean(view).toQuaternion(), want.toQuaternion());
+  batch.free();
 });
 
 test('a million rotations in one call; a concentrated cloud matches the plain sums\' top eigenvector', () => {
