@@ -25,8 +25,9 @@ import { rotationsParts, quaternionsOfList } from './rotations.js';
  * finite norm (each is normalized), `[x, y, z, w]` or, with
  * `{ scalarFirst: true }` (only for these), `[w, x, y, z]`.
  * `opts.weights`: one per rotation, each finite and ≥ 0, not all 0
- * (default 1). A million rotations are one pass (two at a time in SIMD
- * lanes), streamed through a small reused wasm buffer.
+ * (default 1). A million rotations are one pass over their quaternions
+ * (two at a time in SIMD lanes), streamed through a small reused wasm
+ * buffer.
  *
  * Where the mean is not unique (the two largest eigenvalues equal, e.g.
  * two rotations π apart), the one nearest the identity is returned,
