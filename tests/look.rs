@@ -106,7 +106,11 @@ impl Rng {
     /// The rotation of a quaternion uniform in [−1, 1)⁴ (not uniform over
     /// SO(3), but reaching all of it).
     fn rotation_from_cube(&mut self) -> Rotation {
-        Rotation::from_quaternion([self.signed(), self.signed(), self.signed(), self.signed()], false).unwrap()
+        Rotation::from_quaternion(
+            [self.signed(), self.signed(), self.signed(), self.signed()],
+            false,
+        )
+        .unwrap()
     }
 }
 
