@@ -8,71 +8,17 @@
 use rotkit::{from_unit_vectors, Rotation};
 
 mod common;
-use common::Dd;
-
-fn dd(v: [f64; 3]) -> [Dd; 3] {
-    v.map(|c| Dd(c, 0.0))
-}
-
-fn dot(a: [Dd; 3], b: [Dd; 3]) -> Dd {
-    a[0].mul(b[0]).add(a[1].mul(b[1])).add(a[2].mul(b[2]))
-}
-
-fn unit(a: [Dd; 3]) -> [Dd; 3] {
-    let n = dot(a, a).sqrt();
-    a.map(|c| c.div(n))
-}
-
-/// `v` times a power of two (exactly, in steps that never overflow) that
-/// brings its largest component near 1.
-fn near_one(v: [f64; 3]) -> [f64; 3] {
-    let m = v.iter().fold(0.0f64, |m, c| m.max(c.abs()));
-    let mut k = -(m.log2().floor() as i32);
-    let mut v = v;
-    while k != 0 {
-        let step = k.clamp(-500, 500);
-        v = v.map(|c| c * 2f64.powi(step));
-        k -= step;
-    }
-    v
-}
+use common::{cross, dd_cross, dd_dot, dd_unit, near_one, Rng};
 
 /// The reference rotation, by the half-vector formula in double-double.
 fn reference(a: [f64; 3], b: [f64; 3]) -> Rotation {
-    let (ua, ub) = (unit(dd(near_one(a))), unit(dd(near_one(b))));
+    let (ua, ub) = (dd_unit(near_one(a)), dd_unit(near_one(b)));
     let h = [ua[0].add(ub[0]), ua[1].add(ub[1]), ua[2].add(ub[2])];
-    let c = [
-        ua[1].mul(h[2]).add(ua[2].mul(h[1]).neg()),
-        ua[2].mul(h[0]).add(ua[0].mul(h[2]).neg()),
-        ua[0].mul(h[1]).add(ua[1].mul(h[0]).neg()),
-    ];
-    let w = dot(ua, h);
-    let n = dot(c, c).add(w.mul(w)).sqrt();
+    let c = dd_cross(ua, h);
+    let w = dd_dot(ua, h);
+    let n = dd_dot(c, c).add(w.mul(w)).sqrt();
     let q = [c[0].div(n).0, c[1].div(n).0, c[2].div(n).0, w.div(n).0];
     Rotation::from_quaternion(q, false).unwrap()
-}
-
-/// A small seeded generator (SplitMix64), for reproducible cases.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e3779b97f4a7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58476d1ce4e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d049bb133111eb);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-    fn vector(&mut self) -> [f64; 3] {
-        [self.next(), self.next(), self.next()]
-    }
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 /// The worst error over `cases`.
@@ -98,7 +44,7 @@ fn near_antiparallel_and_parallel_within_2e_15_rad() {
         for _ in 0..2000 {
             let a = r.vector();
             let k = cross(a, r.vector());
-            let s = [r.next() * 3.0 + 4.0, r.next() * 3.0 + 4.0];
+            let s = [r.signed() * 3.0 + 4.0, r.signed() * 3.0 + 4.0];
             let near = |sign: f64| [0, 1, 2].map(|i| s[0] * (sign * a[i] + phi * k[i]));
             cases.push((a.map(|c| c * s[1]), near(-1.0)));
             cases.push((a.map(|c| c * s[1]), near(1.0)));

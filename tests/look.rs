@@ -13,54 +13,23 @@ use rotkit::look::{look_at, rotate_towards, LookAxes, SignedAxis};
 use rotkit::{from_axis_angle, from_unit_vectors, Error, Rotation};
 
 mod common;
-use common::{Dd, Rng};
+use common::{cross, dd_cross, dd_dot, dd_unit, near_one, Dd, Rng};
 
 const ZERO: Dd = Dd(0.0, 0.0);
 const ONE: Dd = Dd(1.0, 0.0);
 
-fn dot(a: [Dd; 3], b: [Dd; 3]) -> Dd {
-    a[0].mul(b[0]).add(a[1].mul(b[1])).add(a[2].mul(b[2]))
-}
-
-fn cross(a: [Dd; 3], b: [Dd; 3]) -> [Dd; 3] {
-    [
-        a[1].mul(b[2]).sub(a[2].mul(b[1])),
-        a[2].mul(b[0]).sub(a[0].mul(b[2])),
-        a[0].mul(b[1]).sub(a[1].mul(b[0])),
-    ]
-}
-
-fn unit(a: [Dd; 3]) -> [Dd; 3] {
-    let n = dot(a, a).sqrt();
-    a.map(|c| c.div(n))
-}
-
-/// `v` times a power of two (exactly) that brings its largest component
-/// near 1.
-fn near_one(v: [f64; 3]) -> [Dd; 3] {
-    let m = v.iter().fold(0.0f64, |m, c| m.max(c.abs()));
-    let mut k = -(m.log2().floor() as i32);
-    let mut v = v;
-    while k != 0 {
-        let step = k.clamp(-500, 500);
-        v = v.map(|c| c * 2f64.powi(step));
-        k -= step;
-    }
-    v.map(|c| Dd(c, 0.0))
-}
-
 /// The reference rotation (see the module comment).
 fn reference(forward: [f64; 3], up: [f64; 3], axes: LookAxes) -> Rotation {
-    let f = unit(near_one(forward));
+    let f = dd_unit(near_one(forward));
     let u = near_one(up);
-    let along = dot(u, f);
-    let u = unit([0, 1, 2].map(|i| u[i].sub(along.mul(f[i]))));
-    let s = cross(f, u);
+    let along = dd_dot(u, f);
+    let u = dd_unit([0, 1, 2].map(|i| u[i].sub(along.mul(f[i]))));
+    let s = dd_cross(f, u);
     // Body frame B = [a_f, a_u, a_f × a_u] (columns), target T = [f, u, s]:
     // R = T Bᵀ.
     let bf = axes.forward.vector().map(|c| Dd(c, 0.0));
     let bu = axes.up.vector().map(|c| Dd(c, 0.0));
-    let bs = cross(bf, bu);
+    let bs = dd_cross(bf, bu);
     let r = |i: usize, j: usize| f[i].mul(bf[j]).add(u[i].mul(bu[j])).add(s[i].mul(bs[j]));
     // Shepperd: the largest of 4w², 4x², 4y², 4z².
     let (r11, r22, r33) = (r(0, 0), r(1, 1), r(2, 2));
@@ -114,14 +83,6 @@ impl Rng {
     }
 }
 
-fn cross64(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
 /// Every pair of perpendicular signed axes: 24 body frames.
 fn all_axes() -> Vec<LookAxes> {
     use SignedAxis::*;
@@ -168,7 +129,7 @@ fn up_near_parallel_and_antiparallel_within_1e_15_rad() {
         for _ in 0..1000 {
             let a = r.vector();
             // k ⟂ a with |k| ≈ |a|: up is about φ rad from ±forward.
-            let k = cross64(a, r.vector());
+            let k = cross(a, r.vector());
             let kn = (k.iter().map(|c| c * c).sum::<f64>() / a.iter().map(|c| c * c).sum::<f64>()).sqrt();
             let s = [r.signed() * 3.0 + 4.0, r.signed() * 3.0 + 4.0];
             let near = |sign: f64| [0, 1, 2].map(|i| s[0] * (sign * a[i] + phi / kn * k[i]));
@@ -435,14 +396,14 @@ fn the_reference_resolves_what_the_textbook_basis_loses() {
         let m = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
         let u = u.map(|c| c / m);
         // OBJECT: R e_x = û × f̂, R e_y = û, R e_z = f̂.
-        let x = cross64(u, f);
+        let x = cross(u, f);
         rotkit::from_matrix([x[0], u[0], f[0], x[1], u[1], f[1], x[2], u[2], f[2]], true).unwrap()
     };
     let mut rng = Rng(16);
     let mut worst_textbook = 0.0f64;
     for _ in 0..200 {
         let a = rng.vector();
-        let k = cross64(a, rng.vector());
+        let k = cross(a, rng.vector());
         let up = [0, 1, 2].map(|i| a[i] + 1e-10 * k[i]);
         let reference = reference(a, up, LookAxes::OBJECT);
         let r = textbook(a, up);

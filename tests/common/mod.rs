@@ -79,6 +79,50 @@ impl Dd {
     }
 }
 
+/// The dot product of double-double 3-vectors.
+pub fn dd_dot(a: [Dd; 3], b: [Dd; 3]) -> Dd {
+    a[0].mul(b[0]).add(a[1].mul(b[1])).add(a[2].mul(b[2]))
+}
+
+/// The cross product of double-double 3-vectors.
+pub fn dd_cross(a: [Dd; 3], b: [Dd; 3]) -> [Dd; 3] {
+    [
+        a[1].mul(b[2]).sub(a[2].mul(b[1])),
+        a[2].mul(b[0]).sub(a[0].mul(b[2])),
+        a[0].mul(b[1]).sub(a[1].mul(b[0])),
+    ]
+}
+
+/// A double-double 3-vector divided by its length.
+pub fn dd_unit(a: [Dd; 3]) -> [Dd; 3] {
+    let n = dd_dot(a, a).sqrt();
+    a.map(|c| c.div(n))
+}
+
+/// `v` times a power of two (exactly, in steps that never overflow) that
+/// brings its largest component near 1, as double-doubles: a direction
+/// whose squares neither overflow nor underflow.
+pub fn near_one(v: [f64; 3]) -> [Dd; 3] {
+    let m = v.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+    let mut k = -(m.log2().floor() as i32);
+    let mut v = v;
+    while k != 0 {
+        let step = k.clamp(-500, 500);
+        v = v.map(|c| c * 2f64.powi(step));
+        k -= step;
+    }
+    v.map(|c| Dd(c, 0.0))
+}
+
+/// The cross product of f64 3-vectors.
+pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
 /// The Hamilton product of quaternions `[w, x, y, z]`.
 pub fn qmul(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
     let [aw, ax, ay, az] = a;

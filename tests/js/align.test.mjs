@@ -8,23 +8,13 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
 import { readFileSync } from 'node:fs';
+import { thrown, refuses, seededNumbers } from './reference.test.mjs';
 
 const require = createRequire(import.meta.url);
 const { Rotation, alignVectors } = require('../../pkg/node/toolkit/rotkit.cjs');
 
 const FIXTURES = JSON.parse(readFileSync(new URL('../fixtures/align_vectors.json', import.meta.url), 'utf8'));
 const weightsOf = (w) => (w === null ? undefined : w.map((x) => (x === 'inf' ? Infinity : x)));
-
-/** A seeded stream of numbers in [-1, 1). */
-function numbers(seed, n) {
-  let s = BigInt(seed);
-  const out = new Float64Array(n);
-  for (let i = 0; i < n; i++) {
-    s = (s * 6364136223846793005n + 1442695040888963407n) & 0xffffffffffffffffn;
-    out[i] = Number(s >> 11n) / 2 ** 53 * 2 - 1;
-  }
-  return out;
-}
 
 /** R v with R's matrix (row-major), by another path than the core's quaternion product. */
 function applyMatrix(m, v) {
@@ -34,23 +24,6 @@ function applyMatrix(m, v) {
 function close(got, want, tol, what) {
   assert.equal(got.length, want.length, what);
   for (let i = 0; i < want.length; i++) assert.ok(Math.abs(got[i] - want[i]) <= tol, `${what}[${i}]: ${got[i]} vs ${want[i]}`);
-}
-
-function thrown(f) {
-  try {
-    f();
-  } catch (e) {
-    return e;
-  }
-  assert.fail(`${f} did not throw`);
-}
-
-function refuses(f, cls, message, kind) {
-  const e = thrown(f);
-  assert.ok(e instanceof cls, `${e}`);
-  assert.equal(e.message, message);
-  if (kind !== undefined) assert.equal(e.kind, kind);
-  return e;
 }
 
 test('alignVectors matches SciPy 1.17 on every fixture (rotation, rssd, sensitivity)', () => {
@@ -98,9 +71,9 @@ test('alignVectors matches SciPy 1.17 on every fixture (rotation, rssd, sensitiv
 test('alignVectors recovers a known rotation from noise-free pairs to 1e-12 rad, in every input form', () => {
   let worst = 0;
   for (let k = 0; k < 50; k++) {
-    const r = Rotation.fromRotationVector([...numbers(k + 1, 3)].map((x) => 3 * x));
+    const r = Rotation.fromRotationVector([...seededNumbers(k + 1, 3)].map((x) => 3 * x));
     const n = 3 + (k % 5);
-    const flatB = numbers(1000 + k, 3 * n).map((x) => 10 * x);
+    const flatB = seededNumbers(1000 + k, 3 * n).map((x) => 10 * x);
     const b = [], a = [];
     for (let i = 0; i < n; i++) {
       b.push([flatB[3 * i], flatB[3 * i + 1], flatB[3 * i + 2]]);
@@ -121,7 +94,7 @@ test('alignVectors recovers a known rotation from noise-free pairs to 1e-12 rad,
 
 test('one pair is Rotation.fromUnitVectors(b, a), with rssd the difference of lengths', () => {
   for (let k = 0; k < 20; k++) {
-    const v = numbers(50 + k, 6);
+    const v = seededNumbers(50 + k, 6);
     const a = [v[0], v[1], v[2]], b = [v[3], v[4], v[5]];
     const fit = alignVectors([a], [b]);
     assert.deepEqual(fit.rotation.toQuaternion(), Rotation.fromUnitVectors(b, a).toQuaternion());

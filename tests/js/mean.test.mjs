@@ -9,28 +9,12 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
 import { readFileSync } from 'node:fs';
+import { thrown, refuses } from './reference.test.mjs';
 
 const require = createRequire(import.meta.url);
 const { Batch, Rotation, Rotations, mean } = require('../../pkg/node/toolkit/rotkit.cjs');
 
 const FIXTURES = JSON.parse(readFileSync(new URL('../fixtures/mean.json', import.meta.url), 'utf8'));
-
-function thrown(f) {
-  try {
-    f();
-  } catch (e) {
-    return e;
-  }
-  assert.fail(`${f} did not throw`);
-}
-
-function refuses(f, cls, message, kind) {
-  const e = thrown(f);
-  assert.ok(e instanceof cls, `${e}`);
-  assert.equal(e.message, message);
-  if (kind !== undefined) assert.equal(e.kind, kind);
-  return e;
-}
 
 test('mean matches SciPy 1.17 on every fixture, in every input form', () => {
   let worst = 0;

@@ -32,6 +32,17 @@ export function mulberry32(seed) {
 /** Uniform float in [lo, hi). */
 export const uniform = (rand, lo, hi) => lo + (hi - lo) * rand();
 
+/** `n` seeded numbers in [-1, 1), from a 64-bit LCG (Knuth's MMIX constants), as a Float64Array. */
+export function seededNumbers(seed, n) {
+  let s = BigInt(seed);
+  const out = new Float64Array(n);
+  for (let i = 0; i < n; i++) {
+    s = (s * 6364136223846793005n + 1442695040888963407n) & 0xffffffffffffffffn;
+    out[i] = Number(s >> 11n) / 2 ** 53 * 2 - 1;
+  }
+  return out;
+}
+
 // ---------------------------------------------------------- quaternions ----
 /** Hamilton product a·b, both [x, y, z, w]. */
 export function qmul(a, b) {
@@ -201,6 +212,15 @@ export function thrown(f) {
     return e;
   }
   assert.fail(`${f} did not throw`);
+}
+
+/** Asserts that f throws a `cls` with exactly `message` (and error kind `kind`, where given); returns it. */
+export function refuses(f, cls, message, kind) {
+  const e = thrown(f);
+  assert.ok(e instanceof cls, `${e}`);
+  assert.equal(e.message, message);
+  if (kind !== undefined) assert.equal(e.kind, kind);
+  return e;
 }
 
 // ---------------------------------------------------- self-tests -----------

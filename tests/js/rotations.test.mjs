@@ -6,20 +6,10 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
 import * as THREE from 'three';
+import { seededNumbers } from './reference.test.mjs';
 
 const require = createRequire(import.meta.url);
 const { Rotation, Rotations, composeRotations } = require('../../pkg/node/toolkit/rotkit.cjs');
-
-/** A seeded stream of numbers in [-1, 1). */
-function numbers(seed, n) {
-  let s = BigInt(seed);
-  const out = new Float64Array(n);
-  for (let i = 0; i < n; i++) {
-    s = (s * 6364136223846793005n + 1442695040888963407n) & 0xffffffffffffffffn;
-    out[i] = Number(s >> 11n) / 2 ** 53 * 2 - 1;
-  }
-  return out;
-}
 
 /** The rotation angle between quaternions a and b (q ≡ −q), atan2-based. */
 function angleBetween(a, b) {
@@ -31,7 +21,7 @@ function angleBetween(a, b) {
 }
 
 test('fromEuler agrees with three.js setFromEuler for every three.js order', () => {
-  const angles = numbers(1, 3000).map((x) => 3 * x);
+  const angles = seededNumbers(1, 3000).map((x) => 3 * x);
   for (const order of ['XYZ', 'YXZ', 'ZXY', 'ZYX', 'YZX', 'XZY']) {
     const set = Rotations.fromEuler(order, angles);
     assert.equal(set.length, 1000);
@@ -104,7 +94,7 @@ test('multiply and apply broadcast as SciPy does, and agree with three.js', () =
     assert.ok(oneB.at(i).angleTo(one.multiply(b.at(i))) === 0);
   }
   assert.deepEqual(ab.toQuaternions(), composeRotations(a.toQuaternions(), b.toQuaternions()));
-  const v = numbers(9, 600);
+  const v = seededNumbers(9, 600);
   const turned = a.apply(v);
   const single = a.apply(new Float64Array([1, 2, 3]));
   const byOne = Rotations.of(one).apply(v);
