@@ -10,12 +10,7 @@ use rotkit::{align_vectors, from_unit_vectors, to_matrix, Error, Rotation};
 use serde_json::Value;
 
 mod common;
-
-fn fixtures() -> Vec<Value> {
-    let v = common::fixture("align_vectors");
-    assert!(v["scipy"].as_str().unwrap().starts_with("1.17"));
-    v["cases"].as_array().unwrap().clone()
-}
+use common::{scipy_cases, Rng};
 
 fn vectors(v: &Value) -> Vec<[f64; 3]> {
     v.as_array()
@@ -70,7 +65,7 @@ fn rssd_by_matrix(r: Rotation, a: &[[f64; 3]], b: &[[f64; 3]], w: Option<&[f64]>
 fn matches_scipy() {
     let (mut worst_angle, mut worst_rssd, mut worst_sens) = (0.0f64, 0.0f64, 0.0f64);
     let mut counted = 0;
-    for case in fixtures() {
+    for case in scipy_cases("align_vectors") {
         let kind = case["kind"].as_str().unwrap();
         if kind == "collinear" {
             continue;
@@ -132,7 +127,10 @@ fn matches_scipy() {
 #[test]
 fn collinear_sets_give_the_smallest_best_rotation() {
     let mut seen = 0;
-    for case in fixtures().iter().filter(|c| c["kind"] == "collinear") {
+    for case in scipy_cases("align_vectors")
+        .iter()
+        .filter(|c| c["kind"] == "collinear")
+    {
         let (a, b) = (vectors(&case["a"]), vectors(&case["b"]));
         let fit = align_vectors(&a, &b, None).unwrap();
         assert!(!fit.unique);
@@ -162,43 +160,20 @@ fn collinear_sets_give_the_smallest_best_rotation() {
     assert_eq!(seen, 3);
 }
 
-/// SplitMix64, for reproducible test data.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn signed(&mut self) -> f64 {
-        2.0 * self.next() - 1.0
-    }
-    fn rotation(&mut self) -> Rotation {
-        Rotation::from_quaternion(
-            [self.signed(), self.signed(), self.signed(), self.signed()],
-            false,
-        )
-        .unwrap()
-    }
-}
-
 #[test]
 fn noise_free_data_recovers_the_rotation() {
     let mut rng = Rng(7);
     let mut worst = 0.0f64;
     let mut worst_rssd = 0.0f64;
     for trial in 0..2000 {
-        let truth = rng.rotation();
+        let truth = rng.rotation_from_cube();
         let n = 2 + trial % 12;
         let scale = [1.0, 1e-300, 1e300, 3.0][trial % 4];
         let b: Vec<[f64; 3]> = (0..n)
             .map(|_| [rng.signed(), rng.signed(), rng.signed()].map(|c| c * scale))
             .collect();
         let a: Vec<[f64; 3]> = b.iter().map(|&v| truth.apply(v).unwrap()).collect();
-        let w: Vec<f64> = (0..n).map(|_| 0.1 + rng.next()).collect();
+        let w: Vec<f64> = (0..n).map(|_| 0.1 + rng.uniform(0.0, 1.0)).collect();
         let weighted = trial % 2 == 0;
         let fit = align_vectors(&a, &b, weighted.then_some(&w[..])).unwrap();
         let angle = fit.rotation.angle_to(truth);
@@ -226,7 +201,7 @@ fn noise_free_data_recovers_the_rotation() {
 fn noisy_rssd_is_the_closed_form() {
     let mut rng = Rng(11);
     for trial in 0..500 {
-        let truth = rng.rotation();
+        let truth = rng.rotation_from_cube();
         let n = 3 + trial % 9;
         let b: Vec<[f64; 3]> = (0..n)
             .map(|_| [rng.signed(), rng.signed(), rng.signed()])
@@ -235,7 +210,7 @@ fn noisy_rssd_is_the_closed_form() {
             .iter()
             .map(|&v| truth.apply(v).unwrap().map(|c| c + 0.05 * rng.signed()))
             .collect();
-        let w: Vec<f64> = (0..n).map(|_| rng.next()).collect();
+        let w: Vec<f64> = (0..n).map(|_| rng.uniform(0.0, 1.0)).collect();
         let fit = align_vectors(&a, &b, Some(&w)).unwrap();
         let closed = rssd_by_matrix(fit.rotation, &a, &b, Some(&w));
         assert!((fit.rssd - closed).abs() <= 1e-14, "{} vs {closed}", fit.rssd);
@@ -284,7 +259,7 @@ fn infinite_weight_matches_its_pair_exactly() {
             .map(|_| [rng.signed(), rng.signed(), rng.signed()])
             .collect();
         let p = trial % n;
-        let mut w: Vec<f64> = (0..n).map(|_| rng.next()).collect();
+        let mut w: Vec<f64> = (0..n).map(|_| rng.uniform(0.0, 1.0)).collect();
         w[p] = f64::INFINITY;
         let fit = align_vectors(&a, &b, Some(&w)).unwrap();
         // R b_p points exactly along a_p.

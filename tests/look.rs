@@ -71,18 +71,6 @@ fn reference(forward: [f64; 3], up: [f64; 3], axes: LookAxes) -> Rotation {
     Rotation::from_quaternion(col.map(|c| c.div(n).0), false).unwrap()
 }
 
-impl Rng {
-    /// The rotation of a quaternion uniform in [−1, 1)⁴ (not uniform over
-    /// SO(3), but reaching all of it).
-    fn rotation_from_cube(&mut self) -> Rotation {
-        Rotation::from_quaternion(
-            [self.signed(), self.signed(), self.signed(), self.signed()],
-            false,
-        )
-        .unwrap()
-    }
-}
-
 /// Every pair of perpendicular signed axes: 24 body frames.
 fn all_axes() -> Vec<LookAxes> {
     use SignedAxis::*;

@@ -7,24 +7,9 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use rotkit::{mean, mean_of_quaternions, Error, Rotation};
-use serde_json::Value;
 
 mod common;
-use common::Dd;
-
-fn fixtures() -> Vec<Value> {
-    let v = common::fixture("mean");
-    assert!(v["scipy"].as_str().unwrap().starts_with("1.17"));
-    v["cases"].as_array().unwrap().clone()
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
-}
+use common::{numbers, scipy_cases, Dd, Rng};
 
 fn quat(v: &[f64]) -> Rotation {
     Rotation::from_quaternion([v[0], v[1], v[2], v[3]], false).unwrap()
@@ -33,17 +18,17 @@ fn quat(v: &[f64]) -> Rotation {
 #[test]
 fn matches_scipy() {
     let mut worst = 0.0f64;
-    for case in fixtures() {
+    for case in scipy_cases("mean") {
         let kind = case["kind"].as_str().unwrap();
         let flat: Vec<f64> = case["quats"]
             .as_array()
             .unwrap()
             .iter()
-            .flat_map(floats)
+            .flat_map(numbers)
             .collect();
-        let w = case["weights"].as_array().map(|_| floats(&case["weights"]));
+        let w = case["weights"].as_array().map(|_| numbers(&case["weights"]));
         let got = mean_of_quaternions(&flat, false, w.as_deref()).unwrap();
-        let scipy = quat(&floats(&case["mean"]));
+        let scipy = quat(&numbers(&case["mean"]));
         let angle = got.angle_to(scipy);
         // A cluster's mean is well separated; uniformly random rotations'
         // is not (small eigenvalue gap), and both codes round more there.
@@ -100,22 +85,6 @@ fn reference_mean(q: &[[f64; 4]], w: &[f64]) -> Rotation {
     Rotation::from_quaternion([x, y, z, w], false).unwrap()
 }
 
-/// SplitMix64, for reproducible test data.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn signed(&mut self) -> f64 {
-        2.0 * self.next() - 1.0
-    }
-}
-
 #[test]
 fn well_separated_means_match_double_double_power_iteration() {
     let mut rng = Rng(5);
@@ -127,11 +96,11 @@ fn well_separated_means_match_double_double_power_iteration() {
         // Around the centre, at random lengths, half of them sign-flipped.
         let q: Vec<[f64; 4]> = (0..n)
             .map(|i| {
-                let s = if i % 2 == 0 { 1.0 } else { -1.0 } * (0.01 + 5.0 * rng.next());
+                let s = if i % 2 == 0 { 1.0 } else { -1.0 } * (0.01 + 5.0 * rng.uniform(0.0, 1.0));
                 centre.map(|c| s * (c + spread * rng.signed()))
             })
             .collect();
-        let w: Vec<f64> = (0..n).map(|_| rng.next()).collect();
+        let w: Vec<f64> = (0..n).map(|_| rng.uniform(0.0, 1.0)).collect();
         let flat: Vec<f64> = q.iter().flatten().copied().collect();
         let got = mean_of_quaternions(&flat, false, Some(&w)).unwrap();
         let angle = got.angle_to(reference_mean(&q, &w));
@@ -240,7 +209,7 @@ fn items_of_extreme_length_among_ordinary_ones() {
                 .map(|c| c * s)
             })
             .collect();
-        let w: Vec<f64> = (0..n).map(|_| rng.next()).collect();
+        let w: Vec<f64> = (0..n).map(|_| rng.uniform(0.0, 1.0)).collect();
         let flat: Vec<f64> = q.iter().flatten().copied().collect();
         let got = mean_of_quaternions(&flat, false, Some(&w)).unwrap();
         // The reference from the same directions at unit scale.

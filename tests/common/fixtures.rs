@@ -11,6 +11,17 @@ pub fn fixture(name: &str) -> serde_json::Value {
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
+/// The cases of fixture `name`, checked to be SciPy 1.17's.
+pub fn scipy_cases(name: &str) -> Vec<Value> {
+    let v = fixture(name);
+    assert!(
+        v["scipy"].as_str().unwrap().starts_with("1.17"),
+        "{name}: {}",
+        v["scipy"]
+    );
+    v["cases"].as_array().unwrap().clone()
+}
+
 /// A JSON array of numbers.
 pub fn numbers(v: &Value) -> Vec<f64> {
     v.as_array()

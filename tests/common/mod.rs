@@ -186,6 +186,15 @@ impl Rng {
     pub fn vector(&mut self) -> [f64; 3] {
         [self.signed(), self.signed(), self.signed()]
     }
+    /// The rotation of a quaternion uniform in [−1, 1)⁴ (not uniform over
+    /// SO(3), but reaching all of it).
+    pub fn rotation_from_cube(&mut self) -> Rotation {
+        Rotation::from_quaternion(
+            [self.signed(), self.signed(), self.signed(), self.signed()],
+            false,
+        )
+        .unwrap()
+    }
     /// A rotation uniformly distributed over SO(3) (normalized Gaussian-ish
     /// 4-vector from the Box–Muller transform).
     pub fn rotation(&mut self) -> Rotation {
