@@ -92,12 +92,8 @@ pub fn mean_of_quaternions(
     scalar_first: bool,
     weights: Option<&[f64]>,
 ) -> Result<Rotation, Error> {
-    quaternion_count(q.len(), weights.map(<[f64]>::len))?;
-    let scale = match weights {
-        Some(w) => scale_for(largest_weight(w)?)?,
-        None => 1.0,
-    };
-    let mut sums = QuaternionSums::new(scale);
+    let n = quaternion_count(q.len(), weights.map(<[f64]>::len))?;
+    let mut sums = QuaternionSums::new(weight_scale(n, weights)?);
     sums.add(q, weights)?;
     sums.mean(scalar_first)
 }
