@@ -30,6 +30,35 @@ import { numbers, matrix, options, NO_OPTIONS, raise, refusal, outArea, raw, rea
  * @property {string[]} presets Ids of the tool presets (`'unity'`, `'ros'`, `'matlab'`, …) whose convention is this one or an equivalent in its group.
  */
 
+/** @type {readonly EulerSequenceName[] | null} */
+let sequenceNames = null;
+
+/**
+ * The 24 Euler sequences' names, as every function here takes them, in
+ * the core's order: the 12 intrinsic (UPPERCASE, about the body's axes;
+ * Tait-Bryan `'XYZ'` … `'ZYX'`, then proper `'XYX'` … `'ZYZ'`), then the
+ * same 12 extrinsic (lowercase, about fixed axes). Frozen; the same array
+ * at every call.
+ *
+ * @example eulerSequences().length // 24
+ * @example eulerSequences().includes('ZYX') // true
+ * @returns {readonly EulerSequenceName[]}
+ */
+export function eulerSequences() {
+  if (sequenceNames === null) {
+    outArea();
+    /** @type {EulerSequenceName[]} */
+    const names = [];
+    for (let code = 0; ; code++) {
+      const name = raw.euler_sequence_name(code);
+      if (name === undefined) break;
+      names.push(/** @type {EulerSequenceName} */ (name));
+    }
+    sequenceNames = Object.freeze(names);
+  }
+  return sequenceNames;
+}
+
 const ORDERS = ['xyzw', 'wxyz'];
 const KEYS = new Set(['quaternion', 'order', 'matrix']);
 

@@ -286,6 +286,16 @@ pub fn tables() -> JsValue {
     JsValue::from_str(TABLES)
 }
 
+/// The name of the Euler sequence with code `code` (its place in
+/// [`EulerSequence::all`], as [`super::parse_sequence`] returns it), or
+/// `undefined` past the last (23): the list of the 24 names, for the
+/// toolkit's `eulerSequences()`.
+#[cfg(feature = "toolkit")]
+#[wasm_bindgen]
+pub fn euler_sequence_name(code: u32) -> Option<String> {
+    EulerSequence::from_index(code as usize).map(EulerSequence::name)
+}
+
 // The rendering below runs at compile time (the TypeScript inside the
 // expression that wasm-bindgen's `typescript_custom_section` stores, whose
 // use rustc's dead-code lint does not see).

@@ -241,3 +241,28 @@ test('hostile inputs: getters read once, Proxies, lying typed arrays, polluted p
   assert.deepEqual(findConventions(fixture.ros.angles, { quaternion: q }), want);
   assert.equal(Object.getPrototypeOf(r[0]), Object.prototype);
 });
+
+test('eulerSequences: the 24 names the core takes, once each, in its order, matching the declared type', () => {
+  const { eulerSequences, Rotation } = require('../../pkg/node/toolkit/rotkit.cjs');
+  const names = eulerSequences();
+  assert.ok(Object.isFrozen(names));
+  assert.equal(eulerSequences(), names);
+  // Independently: three of x, y, z with no two neighbours equal, each intrinsic and extrinsic.
+  const expected = [];
+  for (const a of 'XYZ') for (const b of 'XYZ') for (const c of 'XYZ') if (a !== b && b !== c) expected.push(a + b + c);
+  assert.deepEqual([...names].sort(), [...expected, ...expected.map((s) => s.toLowerCase())].sort());
+  // The core's order: intrinsic first, Tait-Bryan before proper; lowercase the same twelve.
+  assert.deepEqual(names.slice(0, 12).map((s) => s[0] === s[2]), [...Array(6).fill(false), ...Array(6).fill(true)]);
+  assert.deepEqual(names.slice(12), names.slice(0, 12).map((s) => s.toLowerCase()));
+  // Each is a sequence the conversions take: intrinsic ABC [a, b, c] is extrinsic cba [c, b, a].
+  for (const s of names) {
+    const r = Rotation.fromEuler(s, [0.3, 0.2, 0.1]);
+    const other = [...s].reverse().join('');
+    const flipped = s === s.toUpperCase() ? other.toLowerCase() : other.toUpperCase();
+    assert.ok(r.angleTo(Rotation.fromEuler(flipped, [0.1, 0.2, 0.3])) < 1e-15, s);
+  }
+  // The generated declaration's union names the same 24.
+  const dts = readFileSync(new URL('../../pkg/node/toolkit/rotkit_raw.d.ts', import.meta.url), 'utf8');
+  const union = dts.match(/export type EulerSequenceName =([^;]*);/)[1].match(/'([A-Za-z]{3})'/g).map((q) => q.slice(1, -1));
+  assert.deepEqual(union, [...names]);
+});
