@@ -462,8 +462,13 @@ function unknownOption(set, key, param) {
 
 /** @type {Map<string, number>} */
 const sequenceCodes = new Map();
-/** The last sequence looked up and its code: most code uses one sequence. */
-let recentSequence = '';
+/**
+ * The last sequence looked up and its code: most code uses one sequence.
+ * Before the first, a value equal to nothing (not '', which a caller may
+ * pass, and would get code -1).
+ * @type {unknown}
+ */
+let recentSequence = NaN;
 let recentCode = -1;
 
 /**

@@ -17,7 +17,8 @@
 //   7. a view kept after Batch.free() cannot reach another Batch's data;
 //   8. exact identities: equals(r, 0), angleTo(r), slerp(…, 1), empty
 //      batches, exact zeros, huge quaternions;
-//   9. 100,000 tiny Batches freed in random order, then allocated again.
+//   9. 100,000 tiny Batches freed in random order, then allocated again;
+//  10. an empty sequence is refused, also as a fresh instance's first.
 // No assertion is about time; the cases are seeded (mulberry32).
 
 import test from 'node:test';
@@ -1155,4 +1156,29 @@ test('9. 100,000 Batches of one item freed in random order, then allocated again
   }
   for (const b of shuffle(second)) b.free();
   assertStillWorks('after 200,000 Batches');
+});
+
+// ---- 10. the first sequence of a fresh instance -------------------------------------
+
+/** A fresh instance of the package (its own wasm and façade state). */
+function freshInstance() {
+  for (const key of Object.keys(require.cache)) if (/[\\/]pkg[\\/]/.test(key)) delete require.cache[key];
+  return require('../../pkg');
+}
+
+test('10. an empty sequence is refused, even as the first sequence a fresh instance sees', () => {
+  // The façade remembers the last sequence it looked up; before the first
+  // it must remember none (not the empty string).
+  const cases = [
+    ['fromEuler', (k) => k.Rotation.fromEuler('', [1, 2, 3]), /^seq: '' is not an Euler sequence/],
+    ['toEuler', (k) => k.Rotation.identity().toEuler(''), /^seq: '' is not an Euler sequence/],
+    ['convert opts.seq', (k) => k.convert(new Float64Array(3), { from: 'euler', to: 'quaternion', seq: '' }), /^opts\.seq: '' is not/],
+    ['Batch opts.toSeq', (k) => new k.Batch(1, { from: 'quaternion', to: 'euler', toSeq: '' }), /^opts\.toSeq: '' is not/],
+  ];
+  runTable(cases, ([label, call, re]) => {
+    const k = freshInstance();
+    assertRefuses(() => call(k), re, `${label}, first call`, RangeError);
+    assertRefuses(() => call(k), re, `${label}, second call`, RangeError);
+    assertRefuses(() => call(rotkit), re, `${label}, after other sequences`, RangeError);
+  });
 });
