@@ -76,6 +76,16 @@ export function allocate(input, output, lock, param) {
 }
 
 /**
+ * Refuses `out` and `lock` where they are views of rotkit's own memory (a
+ * Batch's buffers), which the call may grow, and so detach them.
+ * @param {ArrayBufferView | undefined} out @param {ArrayBufferView | undefined} lock
+ */
+function refuseMemoryViews(out, lock) {
+  if (out !== undefined && inWasmMemory(out)) throw raise('memoryView', { param: 'opts.out' });
+  if (lock !== undefined && inWasmMemory(lock)) throw raise('memoryView', { param: 'opts.gimbalLock' });
+}
+
+/**
  * Runs `call` on new raw buffers holding copies of `inputs` (real lengths
  * `lens`), with room for `outLen` results and `lockLen` gimbal-lock bytes;
  * returns the results in `out` or a new Float64Array (and the flags in
@@ -87,11 +97,7 @@ export function allocate(input, output, lock, param) {
  * @param {string} param @param {(b: import('./rotkit_raw.js').Buffers) => number} call @param {string} prefix
  */
 export function withBuffers(inputs, lens, outLen, outOpt, lock, lockLen, param, call, prefix) {
-  for (const [view, name] of /** @type {[ArrayBufferView | undefined, string][]} */ ([[outOpt, 'opts.out'], [lock, 'opts.gimbalLock']])) {
-    if (view !== undefined && inWasmMemory(view)) {
-      throw raise('memoryView', { param: name });
-    }
-  }
+  refuseMemoryViews(outOpt, lock);
   // Inputs that are views of rotkit's own memory (a Batch's buffers) are
   // copied first: the allocation below may grow that memory and detach them.
   // (A copy by the constructor: `slice` would call a subclass's species.)
@@ -122,17 +128,17 @@ export function withBuffers(inputs, lens, outLen, outOpt, lock, lockLen, param, 
 }
 
 /**
- * `opts.out`, which must hold exactly `len` numbers.
- * @param {Record<string, any>} o @param {number} len
- * @returns {Float64Array | undefined}
+ * `view` (`opts.out` or `opts.gimbalLock`, named `param`), which must hold
+ * exactly `len` items where it is given.
+ * @template {ArrayBufferView | undefined} T @param {T} view @param {number} len @param {string} param
+ * @returns {T}
  */
-export function outOption(o, len) {
-  const out = o.out;
-  if (out !== undefined) {
-    const have = realLength(out, 'opts.out');
-    if (have !== len) throw raise('length', { param: 'opts.out', expected: len, len: have });
+export function outOption(view, len, param) {
+  if (view !== undefined) {
+    const have = realLength(view, param);
+    if (have !== len) throw raise('length', { param, expected: len, len: have });
   }
-  return out;
+  return view;
 }
 
 /**
@@ -179,9 +185,7 @@ export function outsideWasm(array) {
  * @param {string} [param] what an item's refusal names (`input item 3: …`)
  */
 export function convertChunks(array, n, c, out, lock, param = 'input') {
-  for (const [view, name] of /** @type {[ArrayBufferView | undefined, string][]} */ ([[out, 'opts.out'], [lock, 'opts.gimbalLock']])) {
-    if (view !== undefined && inWasmMemory(view)) throw raise('memoryView', { param: name });
-  }
+  refuseMemoryViews(out, lock);
   const source = outsideWasm(array);
   const b = chunks();
   const si = strides[c.from];
@@ -204,7 +208,7 @@ export function convertChunks(array, n, c, out, lock, param = 'input') {
     const status = b.convert(c.from, c.fromSeq, c.to, c.toSeq, c.degrees, c.scalarFirst, c.orthonormalize, c.invalid, k, flags !== undefined);
     if (status < 0) throw refusal(param, undefined, undefined, first);
     typedSet(result, typedSubarray(output, 0, k * so), first * so);
-    if (lock !== undefined && flags !== undefined) typedSet(lock, typedSubarray(flags, 0, k), first);
+    if (flags !== undefined) typedSet(/** @type {Uint8Array} */ (lock), typedSubarray(flags, 0, k), first);
   }
   return result;
 }

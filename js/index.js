@@ -15,7 +15,7 @@
 // JSON.stringify show as numbers; where a caller passes `out`, that array
 // is filled and returned; batch results are Float64Arrays.
 
-import { raw, typedSet, typedSubarray, hasOwn, raise, refusal, ok, reading, realLength, listLength, number, readInto, numbers, matrix, outArray, fill, strides, sequence, NO_OPTIONS, options, outArea, instanceError, INSPECT, INTERNAL, rotationParts } from './arguments.js';
+import { raw, typedSet, typedSubarray, hasOwn, raise, refusal, ok, reading, listLength, number, readInto, numbers, matrix, outArray, fill, strides, sequence, NO_OPTIONS, options, outArea, instanceError, INSPECT, INTERNAL, rotationParts } from './arguments.js';
 import { conversion, typedNumbers, allocate, withBuffers, outOption, notWhole, CHUNK, chunks, convertChunks } from './buffers.js';
 
 /** @typedef {import('./rotkit_raw.js').EulerSequenceName} EulerSequenceName */
@@ -974,12 +974,8 @@ export function convert(input, opts) {
   if (len % si !== 0) throw notWhole('input', len, si);
   const n = len / si;
   const outLen = n * strides[c.to];
-  const out = outOption(o, outLen);
-  const lock = o.gimbalLock;
-  if (lock !== undefined) {
-    const have = realLength(lock, 'opts.gimbalLock');
-    if (have !== n) throw raise('length', { param: 'opts.gimbalLock', expected: n, len: have });
-  }
+  const out = outOption(o.out, outLen, 'opts.out');
+  const lock = outOption(o.gimbalLock, n, 'opts.gimbalLock');
   return convertChunks(array, n, c, out, lock);
 }
 
@@ -1001,7 +997,7 @@ export function applyRotations(quaternions, vectors, opts) {
   const [v, nv] = typedNumbers(vectors, 'vectors');
   if (nq % 4 !== 0) throw notWhole('quaternions', nq, 4);
   if (nv % 3 !== 0) throw notWhole('vectors', nv, 3);
-  const out = outOption(o, nv);
+  const out = outOption(o.out, nv, 'opts.out');
   return withBuffers([q, v], [nq, nv], nv, out, undefined, 0, 'applyRotations', (b) =>
     b.apply_rotations(nq, o.scalarFirst === true, o.invalid === true),
   'vectors');
@@ -1026,7 +1022,7 @@ export function composeRotations(a, b, opts) {
   if (na % 4 !== 0) throw notWhole('a', na, 4);
   if (nb % 4 !== 0) throw notWhole('b', nb, 4);
   const outLen = na === 4 ? nb : nb === 4 ? na : Math.max(na, nb);
-  const out = outOption(o, outLen);
+  const out = outOption(o.out, outLen, 'opts.out');
   return withBuffers([qa, qb], [na, nb], outLen, out, undefined, 0, 'composeRotations', (buffers) =>
     buffers.compose_rotations(na, o.scalarFirst === true, o.invalid === true),
   'a·b');
