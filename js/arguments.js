@@ -68,25 +68,31 @@ function tables() {
   return coreTables;
 }
 
-/** @type {Map<string, [string, string]> | null} */
+/** @type {Map<string, [string, string, string]> | null} */
 let messageTable = null;
 
 /**
- * The class and text of message `id` (src/error.rs, `MESSAGES`) with its
- * fields filled in.
+ * The row `[id, class, template]` of message `id` (src/error.rs,
+ * `MESSAGES`).
+ * @param {string} id
+ * @returns {[string, string, string]}
+ */
+function message(id) {
+  if (messageTable === null) {
+    const table = new Map();
+    tables().messages.forEach((m) => table.set(m[0], m));
+    messageTable = table;
+  }
+  return messageTable.get(id) ?? [id, 'TypeError', id];
+}
+
+/**
+ * The text of message `id` with its fields filled in.
  * @param {string} id
  * @param {Record<string, string | number>} fields
- * @returns {[string, string]}
  */
 function text(id, fields) {
-  if (messageTable === null) {
-    messageTable = new Map(tables().messages.map(([k, c, t]) => [k, [c, t]]));
-  }
-  const [cls, template] = messageTable.get(id) ?? ['TypeError', id];
-  const message = template.replace(/\{([A-Za-z0-9]+)\}/g, (_, name) =>
-    hasOwn.call(fields, name) ? String(fields[name]) : '',
-  );
-  return [cls, message];
+  return message(id)[2].replace(/\{([A-Za-z0-9]+)\}/g, (_, name) => (hasOwn.call(fields, name) ? String(fields[name]) : ''));
 }
 
 /**
@@ -96,8 +102,8 @@ function text(id, fields) {
  * @param {Record<string, string | number>} fields
  */
 export function raise(id, fields) {
-  const [cls, message] = text(id, fields);
-  const error = cls === 'RangeError' ? new RangeError(message) : new TypeError(message);
+  const m = text(id, fields);
+  const error = message(id)[1] === 'RangeError' ? new RangeError(m) : new TypeError(m);
   return mark(error, id, fields.param);
 }
 
@@ -113,7 +119,7 @@ function reasonOf(e) {
   try {
     s = e instanceof Error ? String(e.message) : String(e);
   } catch {
-    s = text('thrown', { got: typeName(e) })[1];
+    s = text('thrown', { got: typeName(e) });
   }
   return s.length > 200 ? `${s.slice(0, 200)}…` : s;
 }
@@ -154,11 +160,10 @@ export function refusal(prefix = 'input', subject, param, first = 0) {
   const fields = { param: param ?? r.param, subject: subject === undefined ? '' : `${quoted(subject)} is ` };
   // The template's other fields (src/error.rs, `Error::fields`): texts,
   // and numbers as `short` shows them.
-  for (const key of Object.keys(r)) {
-    if (key === 'kind' || key === 'param' || key === 'item') continue;
+  Object.keys(r).forEach((key) => {
     const v = r[key];
-    fields[key] = typeof v === 'number' ? short(v) : v;
-  }
+    if (key !== 'kind' && key !== 'param' && key !== 'item') fields[key] = typeof v === 'number' ? short(v) : v;
+  });
   const inner = raise(r.kind, fields);
   if (typeof r.item !== 'number') return inner;
   const item = first + r.item;
@@ -505,35 +510,36 @@ export const NO_OPTIONS = Object.freeze(Object.create(null));
  * @returns {Record<string, any>}
  */
 export function options(opts, setName, param = 'opts') {
-  if (opts === undefined) {
-    const set = optionSet(setName);
-    for (const [key, spec] of set.options) {
-      if (spec.required) throw raise('optionRequired', { param, key, choices: choices(spec.type) });
-    }
-    return NO_OPTIONS;
-  }
   const set = optionSet(setName);
-  // A plain object (or one without a prototype): a Map, Date or class
-  // instance would have its entries silently ignored.
-  const proto = opts === null || typeof opts !== 'object' ? undefined : reading(param, () => Object.getPrototypeOf(opts));
-  if (proto !== Object.prototype && proto !== null) {
-    const got = typeof opts === 'object' && opts !== null && !Array.isArray(opts) && typedKind(opts) === undefined ? 'an object that is not a plain object' : typeName(opts);
-    throw raise('options', { param, keys: set.keys, got });
+  /** @type {Record<string, any>} */
+  let values = NO_OPTIONS;
+  if (opts !== undefined) {
+    // A plain object (or one without a prototype): a Map, Date or class
+    // instance would have its entries silently ignored.
+    const proto = opts === null || typeof opts !== 'object' ? undefined : reading(param, () => Object.getPrototypeOf(opts));
+    if (proto !== Object.prototype && proto !== null) {
+      const got = typeof opts === 'object' && opts !== null && !Array.isArray(opts) && typedKind(opts) === undefined ? 'an object that is not a plain object' : typeName(opts);
+      throw raise('options', { param, keys: set.keys, got });
+    }
+    values = reading(param, () => {
+      /** @type {Record<string, any>} */
+      const given = Object.create(null);
+      // By index, not by an iterator a page could have replaced.
+      const keys = Reflect.ownKeys(/** @type {object} */ (opts));
+      for (let i = 0; i < keys.length; i++) {
+        const key = keys[i];
+        const spec = typeof key === 'string' ? set.options.get(key) : undefined;
+        if (spec === undefined) throw unknownOption(set, String(key), param);
+        const v = reading(`${param}.${String(key)}`, () => /** @type {Record<string, unknown>} */ (opts)[/** @type {string} */ (key)]);
+        if (v !== undefined) given[/** @type {string} */ (key)] = checkOption(v, spec, /** @type {string} */ (key), param);
+      }
+      return given;
+    });
   }
-  return reading(param, () => {
-    /** @type {Record<string, any>} */
-    const values = Object.create(null);
-    for (const key of Reflect.ownKeys(/** @type {object} */ (opts))) {
-      const spec = typeof key === 'string' ? set.options.get(key) : undefined;
-      if (spec === undefined) throw unknownOption(set, String(key), param);
-      const v = reading(`${param}.${String(key)}`, () => /** @type {Record<string, unknown>} */ (opts)[/** @type {string} */ (key)]);
-      if (v !== undefined) values[/** @type {string} */ (key)] = checkOption(v, spec, /** @type {string} */ (key), param);
-    }
-    for (const [key, spec] of set.options) {
-      if (spec.required && values[key] === undefined) throw raise('optionRequired', { param, key, choices: choices(spec.type) });
-    }
-    return values;
+  set.options.forEach((spec, key) => {
+    if (spec.required && values[key] === undefined) throw raise('optionRequired', { param, key, choices: choices(spec.type) });
   });
+  return values;
 }
 
 /** What an option of `type` may be, for messages. @param {string} type */

@@ -591,7 +591,9 @@ export class Quaternion {
   static fromArray(a, opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'QuaternionOptions');
     const v = numbers(a, 4, 'a');
-    const [x, y, z, w] = o.scalarFirst === true ? [v[1], v[2], v[3], v[0]] : v;
+    // By index (destructuring would call an iterator a page may replace).
+    const s = o.scalarFirst === true ? 1 : 0;
+    const x = v[s], y = v[s + 1], z = v[s + 2], w = v[3 - 3 * s];
     outArea();
     ok(raw.quaternion_check(x, y, z, w, true));
     return Quaternion.#result(Float64Array.of(x, y, z, w));
@@ -784,12 +786,15 @@ export function analyzeMatrix(m) {
 }
 
 /**
- * pitch, yaw, roll, each a number.
- * @param {unknown} pitch @param {unknown} yaw @param {unknown} roll
- * @returns {[number, number, number]}
+ * The first `n` numbers the raw roll-pitch-yaw function `f` writes for
+ * pitch, yaw and roll, each checked to be a number.
+ * @param {(pitch: number, yaw: number, roll: number) => number} f
+ * @param {unknown} pitch @param {unknown} yaw @param {unknown} roll @param {number} n
  */
-function angles(pitch, yaw, roll) {
-  return [number(pitch, 'pitch'), number(yaw, 'yaw'), number(roll, 'roll')];
+function rollPitchYaw(f, pitch, yaw, roll, n) {
+  const p = number(pitch, 'pitch'), y = number(yaw, 'yaw'), r = number(roll, 'roll');
+  outArea();
+  return result(f(p, y, r), n);
 }
 
 /**
@@ -873,9 +878,7 @@ export class directx {
    * @returns {Quaternion4}
    */
   static quaternionRotationRollPitchYaw(pitch, yaw, roll) {
-    const [p, y, r] = angles(pitch, yaw, roll);
-    outArea();
-    return /** @type {Quaternion4} */ (result(raw.dx_quaternion_rotation_roll_pitch_yaw(p, y, r), 4));
+    return /** @type {Quaternion4} */ (rollPitchYaw(raw.dx_quaternion_rotation_roll_pitch_yaw, pitch, yaw, roll, 4));
   }
 
   /**
@@ -884,9 +887,7 @@ export class directx {
    * @returns {Matrix16}
    */
   static matrixRotationRollPitchYaw(pitch, yaw, roll) {
-    const [p, y, r] = angles(pitch, yaw, roll);
-    outArea();
-    return /** @type {Matrix16} */ (result(raw.dx_matrix_rotation_roll_pitch_yaw(p, y, r), 16));
+    return /** @type {Matrix16} */ (rollPitchYaw(raw.dx_matrix_rotation_roll_pitch_yaw, pitch, yaw, roll, 16));
   }
 
   /**
@@ -898,9 +899,9 @@ export class directx {
   static quaternionToAxisAngle(q) {
     const qN = numbers(q, 4, 'q');
     const a = qN[0], b = qN[1], c = qN[2], d = qN[3];
-    outArea();
-    const [x, y, z, angle] = result(raw.dx_quaternion_to_axis_angle(a, b, c, d), 4);
-    return { axis: [x, y, z], angle };
+    const area = outArea();
+    ok(raw.dx_quaternion_to_axis_angle(a, b, c, d));
+    return { axis: [area[0], area[1], area[2]], angle: area[3] };
   }
 
   /**
@@ -969,14 +970,16 @@ export class directx {
 export function convert(input, opts) {
   const o = options(opts, 'ConvertOptions');
   const c = conversion(o, 'opts');
-  const [array, len] = typedNumbers(input, 'input');
+  // The length only: the array is `input` (destructuring would call an
+  // iterator a page may replace).
+  const len = typedNumbers(input, 'input')[1];
   const si = strides[c.from];
   if (len % si !== 0) throw notWhole('input', len, si);
   const n = len / si;
   const outLen = n * strides[c.to];
   const out = outOption(o.out, outLen, 'opts.out');
   const lock = outOption(o.gimbalLock, n, 'opts.gimbalLock');
-  return convertChunks(array, n, c, out, lock);
+  return convertChunks(input, n, c, out, lock);
 }
 
 
@@ -993,12 +996,12 @@ export function convert(input, opts) {
  */
 export function applyRotations(quaternions, vectors, opts) {
   const o = options(opts, 'ComposeOptions');
-  const [q, nq] = typedNumbers(quaternions, 'quaternions');
-  const [v, nv] = typedNumbers(vectors, 'vectors');
+  const nq = typedNumbers(quaternions, 'quaternions')[1];
+  const nv = typedNumbers(vectors, 'vectors')[1];
   if (nq % 4 !== 0) throw notWhole('quaternions', nq, 4);
   if (nv % 3 !== 0) throw notWhole('vectors', nv, 3);
   const out = outOption(o.out, nv, 'opts.out');
-  return withBuffers([q, v], [nq, nv], nv, out, undefined, 0, 'applyRotations', (b) =>
+  return withBuffers([quaternions, vectors], [nq, nv], nv, out, undefined, 0, 'applyRotations', (b) =>
     b.apply_rotations(nq, o.scalarFirst === true, o.invalid === true),
   'vectors');
 }
@@ -1017,13 +1020,13 @@ export function applyRotations(quaternions, vectors, opts) {
  */
 export function composeRotations(a, b, opts) {
   const o = options(opts, 'ComposeOptions');
-  const [qa, na] = typedNumbers(a, 'a');
-  const [qb, nb] = typedNumbers(b, 'b');
+  const na = typedNumbers(a, 'a')[1];
+  const nb = typedNumbers(b, 'b')[1];
   if (na % 4 !== 0) throw notWhole('a', na, 4);
   if (nb % 4 !== 0) throw notWhole('b', nb, 4);
   const outLen = na === 4 ? nb : nb === 4 ? na : Math.max(na, nb);
   const out = outOption(o.out, outLen, 'opts.out');
-  return withBuffers([qa, qb], [na, nb], outLen, out, undefined, 0, 'composeRotations', (buffers) =>
+  return withBuffers([a, b], [na, nb], outLen, out, undefined, 0, 'composeRotations', (buffers) =>
     buffers.compose_rotations(na, o.scalarFirst === true, o.invalid === true),
   'a·b');
 }

@@ -18,7 +18,8 @@
 //   8. exact identities: equals(r, 0), angleTo(r), slerp(…, 1), empty
 //      batches, exact zeros, huge quaternions;
 //   9. 100,000 tiny Batches freed in random order, then allocated again;
-//  10. an empty sequence is refused, also as a fresh instance's first.
+//  10. an empty sequence is refused, also as a fresh instance's first;
+//  15. a replaced Array.prototype[Symbol.iterator].
 // No assertion is about time; the cases are seeded (mulberry32).
 
 import test from 'node:test';
@@ -1181,4 +1182,39 @@ test('10. an empty sequence is refused, even as the first sequence a fresh insta
     assertRefuses(() => call(k), re, `${label}, second call`, RangeError);
     assertRefuses(() => call(rotkit), re, `${label}, after other sequences`, RangeError);
   });
+});
+
+// ---- 15. a replaced array iterator -----------------------------------------------
+
+test('15. a replaced Array.prototype[Symbol.iterator] changes no result', () => {
+  // Made before the iterator is replaced: the constructor iterates the array.
+  const angles = new Float64Array([30, 20, 10]);
+  const run = () => [
+    Quaternion.fromArray([1, 2, 3, 4]),
+    Quaternion.fromArray([1, 2, 3, 4], { scalarFirst: true }),
+    directx.quaternionRotationRollPitchYaw(0.1, 0.2, 0.3),
+    directx.matrixRotationRollPitchYaw(0.1, 0.2, 0.3),
+    directx.quaternionToAxisAngle([0, 0, 1, 1]),
+    Rotation.fromEuler('ZYX', [30, 20, 10], { degrees: true }),
+    Rotation.identity().toQuaternion({ scalarFirst: true }),
+    convert(angles, { from: 'euler', to: 'quaternion', seq: 'ZYX', degrees: true }),
+  ];
+  const expected = outcome(run);
+  assert.ok(expected.value !== undefined, expected.message);
+  const original = Array.prototype[Symbol.iterator];
+  let raw;
+  try {
+    Array.prototype[Symbol.iterator] = function* poisoned() { // eslint-disable-line no-extend-native
+      yield 0.5;
+    };
+    try {
+      raw = { value: run() };
+    } catch (e) {
+      raw = { error: e };
+    }
+  } finally {
+    Array.prototype[Symbol.iterator] = original; // eslint-disable-line no-extend-native
+  }
+  const got = raw.error === undefined ? { value: plain(raw.value) } : { error: raw.error?.constructor?.name, message: String(raw.error?.message) };
+  assert.deepEqual(got, expected);
 });
