@@ -264,11 +264,17 @@ export function readInto(a, n, param, out, at) {
  * Arrays `numbers` reads into, one per nesting depth: reading an argument
  * may run a getter of the caller's that calls rotkit, which then reads into
  * the next one. (Allocating one per call measured 12% of a
- * `fromQuaternion(q)` loop, in the garbage collector.)
- * @type {number[][]}
+ * `fromQuaternion(q)` loop, in the garbage collector.) Float64Arrays in an
+ * object without prototype, like every array the façade writes by index
+ * before reading it back: an Array's missing element is looked up on
+ * `Array.prototype`, where a page may have put a getter and a setter.
+ * @type {Record<number, Float64Array>}
  */
-const readPool = [];
+const readPool = Object.create(null);
 let readDepth = 0;
+
+/** The pool's array for the current depth, which the caller enters (and leaves: `readDepth--`). */
+const enter = () => (readPool[readDepth++] ??= new Float64Array(16));
 
 /**
  * The `n` numbers (at most 16) of the array or typed array `v`, its length
@@ -276,11 +282,10 @@ let readDepth = 0;
  * call at the same depth: take the numbers out of it before reading
  * anything else.
  * @param {unknown} v @param {number} n @param {string} param
- * @returns {number[]}
+ * @returns {Float64Array}
  */
 export function numbers(v, n, param) {
-  const out = readPool[readDepth] ?? (readPool[readDepth] = new Array(16).fill(0));
-  readDepth++;
+  const out = enter();
   try {
     const len = listLength(v, n, param);
     if (len !== n) throw raise('count', { param, n, got: len });
@@ -297,12 +302,12 @@ export function numbers(v, n, param) {
  * A 3×3 matrix, 9 numbers row-major or 3 rows of 3, every length and
  * element read once.
  * @param {unknown} m @param {string} param
- * @returns {number[]}
+ * @returns {Float64Array}
  */
 export function matrix(m, param) {
   try {
     const len = listLength(m, 9, param);
-    const out = new Array(9);
+    const out = new Float64Array(9);
     if (len === 9) {
       readInto(/** @type {ArrayLike<unknown>} */ (m), 9, param, out, 0);
       return out;
@@ -359,8 +364,7 @@ export function fill(out, area, n, param) {
     for (let i = 0; i < n; i++) out[i] = area[i];
     return out;
   }
-  const copy = readPool[readDepth] ?? (readPool[readDepth] = new Array(16).fill(0));
-  readDepth++;
+  const copy = enter();
   let i = 0;
   try {
     for (let k = 0; k < n; k++) copy[k] = area[k];

@@ -848,7 +848,7 @@ export class directx {
       const len = listLength(m, 16, 'm');
       if (len !== 16 && len !== 9) throw raise('directxMatrix', { param: 'm', got: `${len} items` });
       // By index (numbers() would read the length again).
-      const all = new Array(len);
+      const all = new Float64Array(len);
       readInto(/** @type {ArrayLike<unknown>} */ (m), len, 'm', all, 0);
       return len === 16 ? [all[0], all[1], all[2], all[4], all[5], all[6], all[8], all[9], all[10]] : all;
     });

@@ -37,7 +37,7 @@ const KEYS = new Set(['quaternion', 'order', 'matrix']);
  * `expected` read once: the numbers (4 or 9) and the finder's kind (0 a
  * quaternion of unknown order, 1 xyzw, 2 wxyz, 3 a matrix).
  * @param {unknown} expected
- * @returns {[number[], number]}
+ * @returns {[ArrayLike<number>, number]}
  */
 function readExpected(expected) {
   const param = 'expected';

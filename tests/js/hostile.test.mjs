@@ -19,6 +19,7 @@
 //      batches, exact zeros, huge quaternions;
 //   9. 100,000 tiny Batches freed in random order, then allocated again;
 //  10. an empty sequence is refused, also as a fresh instance's first;
+//  14. accessors for indices on Array.prototype;
 //  15. a replaced Array.prototype[Symbol.iterator].
 // No assertion is about time; the cases are seeded (mulberry32).
 
@@ -1182,6 +1183,45 @@ test('10. an empty sequence is refused, even as the first sequence a fresh insta
     assertRefuses(() => call(k), re, `${label}, second call`, RangeError);
     assertRefuses(() => call(rotkit), re, `${label}, after other sequences`, RangeError);
   });
+});
+
+// ---- 14. a polluted Array.prototype --------------------------------------------------
+
+test('14. accessors for indices on Array.prototype change no result, in a fresh instance and in one already used', () => {
+  const run = (k) => {
+    const r = k.Rotation.fromQuaternion([0.1, -0.2, 0.3, 0.9]);
+    // Plain data: the classes of a fresh instance are its own.
+    return [
+      k.Rotation.fromQuaternion([0, 0, 1, 1]).toQuaternion(),
+      k.Rotation.fromEuler('ZYX', [0.3, -0.2, 0.1]).toQuaternion(),
+      k.Rotation.fromMatrix([0, -1, 0, 1, 0, 0, 0, 0, 1]).toQuaternion(),
+      k.Rotation.fromMatrix([[0, 0, 1], [0, 1, 0], [-1, 0, 0]]).toQuaternion(),
+      k.Rotation.fromAxisAngle([0, 0, 2], 1).toQuaternion(),
+      k.Rotation.fromUnitVectors([1, 0, 0], [0, 1, 0]).toQuaternion(),
+      r.apply([1, 2, 3]),
+      r.toMatrix([9, 9, 9, 9, 9, 9, 9, 9, 9]),
+      k.Quaternion.fromArray([1, 2, 3, 4]).toArray(),
+      k.analyzeMatrix([2, 0, 0, 0, 1, 0, 0, 0, 1]),
+      k.directx.quaternionRotationMatrix([0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]),
+      k.directx.quaternionRotationMatrix([0, 1, 0, -1, 0, 0, 0, 0, 1]),
+      k.directx.quaternionMultiply([0, 0, 1, 1], [1, 0, 0, 1]),
+    ];
+  };
+  const expected = outcome(() => run(rotkit));
+  assert.ok(expected.value !== undefined, expected.message);
+  let fresh, used;
+  const poisoned = Array.from({ length: 16 }, (_, i) => String(i));
+  try {
+    for (const key of poisoned) {
+      Object.defineProperty(Array.prototype, key, { get: () => 0.5, set() {}, configurable: true }); // eslint-disable-line no-extend-native
+    }
+    used = outcome(() => run(rotkit));
+    fresh = outcome(() => run(freshInstance()));
+  } finally {
+    for (const key of poisoned) delete Array.prototype[key];
+  }
+  assert.deepEqual(used, expected, 'an instance already used');
+  assert.deepEqual(fresh, expected, 'a fresh instance');
 });
 
 // ---- 15. a replaced array iterator -----------------------------------------------
