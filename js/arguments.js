@@ -23,7 +23,7 @@ const typedLength = /** @type {(v: unknown) => number} */ (receiverOf('length'))
 /** A typed array's class name from its internal slot, or undefined for anything else. */
 export const typedKind = /** @type {(v: unknown) => string | undefined} */ (receiverOf(Symbol.toStringTag));
 /** The real buffer of a typed array (not a `buffer` it may claim). */
-const typedBuffer = /** @type {(v: unknown) => ArrayBufferLike} */ (receiverOf('buffer'));
+export const typedBuffer = /** @type {(v: unknown) => ArrayBufferLike} */ (receiverOf('buffer'));
 /** `TypedArray.prototype.set` and `subarray` as functions of the target, not what a subclass, the array itself or a later page script may define. */
 export const typedSet = /** @type {(target: ArrayBufferView, source: ArrayLike<number>, offset?: number) => void} */ (
   Function.prototype.call.bind(TypedArrayPrototype.set)

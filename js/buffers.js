@@ -2,7 +2,7 @@
 // a conversion, input checks, and raw buffers that copy inputs into wasm
 // memory, run one raw call and copy the results out. Internal.
 
-import { raw, typedKind, typedSet, typedSubarray, typeName, raise, refusal, ok, realLength, representationNames, strides, representations, outArea, inWasmMemory } from './arguments.js';
+import { raw, typedKind, typedBuffer, typedSet, typedSubarray, typeName, raise, refusal, ok, realLength, representationNames, strides, representations, outArea, inWasmMemory } from './arguments.js';
 
 /**
  * The decoded conversion options: codes and flags for the raw calls.
@@ -168,12 +168,15 @@ export function chunks() {
 
 /**
  * `array`, or a copy of it where it is a view of rotkit's own memory (a
- * Batch's buffers): allocating the chunk buffers may grow that memory and
- * detach it.
- * @template {Float64Array | Float32Array} T @param {T} array @returns {T}
+ * Batch's buffers: allocating the chunk buffers may grow that memory and
+ * detach it) or shares its buffer with `out` or `lock` (the results of a
+ * chunk written there could overwrite items of a later one).
+ * @template {Float64Array | Float32Array} T @param {T} array
+ * @param {ArrayBufferView} [out] @param {ArrayBufferView} [lock] @returns {T}
  */
-export function outsideWasm(array) {
-  if (!inWasmMemory(array)) return array;
+export function outsideWasm(array, out, lock) {
+  const buffer = typedBuffer(array);
+  if (!inWasmMemory(array) && buffer !== (out && typedBuffer(out)) && buffer !== (lock && typedBuffer(lock))) return array;
   return /** @type {T} */ (typedKind(array) === 'Float32Array' ? new Float32Array(array) : new Float64Array(array));
 }
 
@@ -186,7 +189,7 @@ export function outsideWasm(array) {
  */
 export function convertChunks(array, n, c, out, lock, param = 'input') {
   refuseMemoryViews(out, lock);
-  const source = outsideWasm(array);
+  const source = outsideWasm(array, out, lock);
   const b = chunks();
   const si = strides[c.from];
   const so = strides[c.to];

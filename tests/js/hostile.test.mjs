@@ -19,6 +19,7 @@
 //      batches, exact zeros, huge quaternions;
 //   9. 100,000 tiny Batches freed in random order, then allocated again;
 //  10. an empty sequence is refused, also as a fresh instance's first;
+//  11. convert's chunks into an out or gimbalLock on the input's buffer;
 //  14. accessors for indices on Array.prototype;
 //  15. a replaced Array.prototype[Symbol.iterator].
 // No assertion is about time; the cases are seeded (mulberry32).
@@ -1183,6 +1184,45 @@ test('10. an empty sequence is refused, even as the first sequence a fresh insta
     assertRefuses(() => call(k), re, `${label}, second call`, RangeError);
     assertRefuses(() => call(rotkit), re, `${label}, after other sequences`, RangeError);
   });
+});
+
+// ---- 11. out and gimbalLock sharing the input's buffer -----------------------------
+
+test('11. convert of more than one chunk into an out or gimbalLock on the input\'s own buffer gives the same results', () => {
+  const rand = mulberry32(0x5eed11);
+  const n = 9001; // three of convert's chunks
+  const angles = Float64Array.from({ length: 3 * n }, () => 6 * rand() - 3);
+  const expected = convert(angles, { from: 'euler', to: 'matrix', seq: 'ZYX' });
+  for (const i of [0, 4096, n - 1]) {
+    assertSameBits(Array.from(expected.subarray(9 * i, 9 * i + 9)), Rotation.fromEuler('ZYX', angles.subarray(3 * i, 3 * i + 3)).toMatrix(),
+      `item ${i} of the reference`);
+  }
+  // The results written over the input as they come: 9 numbers per item
+  // where the input has 3, from the same start.
+  const buffer = new ArrayBuffer(8 * 9 * n);
+  const input = new Float64Array(buffer, 0, 3 * n);
+  input.set(angles);
+  const out = new Float64Array(buffer);
+  assert.equal(convert(input, { from: 'euler', to: 'matrix', seq: 'ZYX', out }), out);
+  assertSameBits(Array.from(out), Array.from(expected), 'matrices written over their own Euler angles');
+
+  // In place, the same stride: every item read before it is written.
+  const q = randomQuats(rand, n);
+  const canonical = convert(q, { from: 'quaternion', to: 'quaternion' });
+  const inPlace = q.slice();
+  convert(inPlace, { from: 'quaternion', to: 'quaternion', out: inPlace });
+  assertSameBits(Array.from(inPlace), Array.from(canonical), 'quaternions normalized in place');
+
+  // Gimbal-lock flags on the bytes of a later chunk's input.
+  const qBuffer = new ArrayBuffer(8 * 4 * n);
+  const qInput = new Float64Array(qBuffer);
+  qInput.set(q);
+  const flagsExpected = new Uint8Array(n);
+  const eulerExpected = convert(q, { from: 'quaternion', to: 'euler', seq: 'XYZ', gimbalLock: flagsExpected });
+  const gimbalLock = new Uint8Array(qBuffer, 8 * 4 * 4096, n);
+  const got = outcome(() => convert(qInput, { from: 'quaternion', to: 'euler', seq: 'XYZ', gimbalLock }));
+  assert.deepEqual(got, { value: plain(eulerExpected) }, 'Euler angles with flags written over the input');
+  assertSameBits(Array.from(gimbalLock), Array.from(flagsExpected), 'the flags');
 });
 
 // ---- 14. a polluted Array.prototype --------------------------------------------------
