@@ -19,7 +19,9 @@ const TypedArrayPrototype = Object.getPrototypeOf(Int8Array.prototype);
 const receiverOf = (key) =>
   /** @type {(v: unknown) => any} */ (Function.prototype.call.bind(/** @type {Function} */ (Object.getOwnPropertyDescriptor(TypedArrayPrototype, key)?.get)));
 /** The real length of a typed array (not a `length` it may claim); throws for anything else. */
-const typedLength = /** @type {(v: unknown) => number} */ (receiverOf('length'));
+export const typedLength = /** @type {(v: unknown) => number} */ (receiverOf('length'));
+/** The real byte offset of a typed array in its buffer. */
+export const typedOffset = /** @type {(v: unknown) => number} */ (receiverOf('byteOffset'));
 /** A typed array's class name from its internal slot, or undefined for anything else. */
 export const typedKind = /** @type {(v: unknown) => string | undefined} */ (receiverOf(Symbol.toStringTag));
 /** The real buffer of a typed array (not a `buffer` it may claim). */

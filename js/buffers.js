@@ -2,7 +2,7 @@
 // a conversion, input checks, and raw buffers that copy inputs into wasm
 // memory, run one raw call and copy the results out. Internal.
 
-import { raw, typedKind, typedBuffer, typedSet, typedSubarray, typeName, raise, refusal, ok, realLength, representationNames, strides, representations, outArea, inWasmMemory } from './arguments.js';
+import { raw, typedKind, typedBuffer, typedOffset, typedLength, typedSet, typedSubarray, typeName, raise, refusal, ok, realLength, representationNames, strides, representations, outArea, inWasmMemory } from './arguments.js';
 
 /**
  * The decoded conversion options: codes and flags for the raw calls.
@@ -100,8 +100,7 @@ export function withBuffers(inputs, lens, outLen, outOpt, lock, lockLen, param, 
   refuseMemoryViews(outOpt, lock);
   // Inputs that are views of rotkit's own memory (a Batch's buffers) are
   // copied first: the allocation below may grow that memory and detach them.
-  // (A copy by the constructor: `slice` would call a subclass's species.)
-  const sources = inputs.map((a) => (inWasmMemory(a) ? new Float64Array(a) : a));
+  const sources = inputs.map((a) => outsideWasm(a));
   const total = lens.reduce((a, b) => a + b, 0);
   const buffers = allocate(total, outLen, lock === undefined ? 0 : lockLen, param);
   try {
@@ -167,17 +166,26 @@ export function chunks() {
 }
 
 /**
- * `array`, or a copy of it where it is a view of rotkit's own memory (a
- * Batch's buffers: allocating the chunk buffers may grow that memory and
- * detach it) or shares its buffer with `out` or `lock` (the results of a
- * chunk written there could overwrite items of a later one).
+ * The numbers of `array` as a plain view of them, which its chunks can be
+ * taken from by `subarray` (`array`'s own would call its species: any code,
+ * giving any numbers), or as a copy where `array` is a view of rotkit's own
+ * memory (a Batch's buffers: allocating the chunk buffers may grow that
+ * memory and detach it) or shares its buffer with `out` or `lock` (the
+ * results of a chunk written there could overwrite items of a later one).
  * @template {Float64Array | Float32Array} T @param {T} array
  * @param {ArrayBufferView} [out] @param {ArrayBufferView} [lock] @returns {T}
  */
 export function outsideWasm(array, out, lock) {
   const buffer = typedBuffer(array);
-  if (!inWasmMemory(array) && buffer !== (out && typedBuffer(out)) && buffer !== (lock && typedBuffer(lock))) return array;
-  return /** @type {T} */ (typedKind(array) === 'Float32Array' ? new Float32Array(array) : new Float64Array(array));
+  // Its class by its internal slot's name (Float64Array or Float32Array).
+  const Kind = /** @type {Float64ArrayConstructor} */ (globalThis[/** @type {'Float64Array'} */ (typedKind(array))]);
+  return /** @type {T} */ (
+    /** @type {unknown} */ (
+      inWasmMemory(array) || buffer === (out && typedBuffer(out)) || buffer === (lock && typedBuffer(lock))
+        ? new Kind(array)
+        : new Kind(/** @type {ArrayBuffer} */ (buffer), typedOffset(array), typedLength(array))
+    )
+  );
 }
 
 /**

@@ -20,6 +20,7 @@
 //   9. 100,000 tiny Batches freed in random order, then allocated again;
 //  10. an empty sequence is refused, also as a fresh instance's first;
 //  11. convert's chunks into an out or gimbalLock on the input's buffer;
+//  12. a typed array's species (own constructor, subclass) is never run;
 //  14. accessors for indices on Array.prototype;
 //  15. a replaced Array.prototype[Symbol.iterator].
 // No assertion is about time; the cases are seeded (mulberry32).
@@ -1223,6 +1224,39 @@ test('11. convert of more than one chunk into an out or gimbalLock on the input\
   const got = outcome(() => convert(qInput, { from: 'quaternion', to: 'euler', seq: 'XYZ', gimbalLock }));
   assert.deepEqual(got, { value: plain(eulerExpected) }, 'Euler angles with flags written over the input');
   assertSameBits(Array.from(gimbalLock), Array.from(flagsExpected), 'the flags');
+});
+
+// ---- 12. typed arrays whose species is not their own -------------------------------
+
+test('12. convert never runs a typed array\'s species: another class, other data or a grown memory change nothing', () => {
+  const rand = mulberry32(0x5eed12);
+  const n = 5000; // two chunks
+  const q = randomQuats(rand, n);
+  const expected = convert(q, { from: 'quaternion', to: 'rotationVector' });
+  let calls = 0;
+  /** A species that counts its calls, makes Batches (growing the wasm memory) and gives other numbers. */
+  function Other(buffer, offset, length) {
+    calls += 1;
+    for (let i = 0; i < 4; i++) new Batch(250000, { from: 'matrix', to: 'matrix' }).free();
+    return new Float64Array(length).fill(0.5);
+  }
+  const own = q.slice();
+  own.constructor = { [Symbol.species]: Other };
+  class Sub extends Float64Array {
+    static get [Symbol.species]() {
+      return Other;
+    }
+  }
+  const sub = new Sub(q);
+  const f32 = new Float32Array(q);
+  const expected32 = convert(new Float32Array(q), { from: 'quaternion', to: 'rotationVector' });
+  f32.constructor = { [Symbol.species]: Other };
+  for (const [label, input, want] of [['an own constructor', own, expected], ['a subclass', sub, expected], ['a Float32Array', f32, expected32]]) {
+    const got = outcome(() => convert(input, { from: 'quaternion', to: 'rotationVector' }));
+    assert.deepEqual(got, { value: plain(want) }, label);
+  }
+  assert.equal(calls, 0, 'the species was called');
+  assertStillWorks('after the species');
 });
 
 // ---- 14. a polluted Array.prototype --------------------------------------------------
