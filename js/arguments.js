@@ -210,7 +210,8 @@ export function reading(param, read) {
 
 /**
  * The real length of the typed array `v`; a TypeError naming `param` if
- * its buffer is detached (rather than silently 0 numbers).
+ * its buffer is detached or too short for it (rather than silently 0
+ * numbers).
  * @param {ArrayBufferView} v @param {string} param
  */
 export function realLength(v, param) {
@@ -219,12 +220,16 @@ export function realLength(v, param) {
   return len;
 }
 
-/** Whether the typed array `v` is on a detached ArrayBuffer. @param {ArrayBufferView} v */
+/**
+ * Whether the typed array `v` is on a detached ArrayBuffer, or out of the
+ * bounds of a resizable one that shrank (its length then reads 0 too).
+ * @param {ArrayBufferView} v
+ */
 function isDetached(v) {
   try {
-    // A new view on a detached buffer throws (Node 20 has no
-    // ArrayBuffer.prototype.detached).
-    new Uint8Array(typedBuffer(v));
+    // `set` refuses a target that is either, even with nothing to set
+    // (Node 20 has no ArrayBuffer.prototype.detached).
+    typedSet(v, []);
     return false;
   } catch {
     return true;

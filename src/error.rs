@@ -465,8 +465,8 @@ pub const MESSAGES: &[Message] = &[
     ),
     type_error(
         "detached",
-        "{param}: its ArrayBuffer is detached (it was transferred, or is a Batch view from before the wasm memory grew: \
-         get the view again)",
+        "{param}: its ArrayBuffer is detached or too short for it (transferred, resized, or a Batch view from before \
+         the wasm memory grew: get the view again)",
     ),
     type_error("thrown", "what was thrown ({got}) has no readable message"),
     type_error("string", "{param} must be a string, got {got}"),

@@ -21,6 +21,7 @@
 //  10. an empty sequence is refused, also as a fresh instance's first;
 //  11. convert's chunks into an out or gimbalLock on the input's buffer;
 //  12. a typed array's species (own constructor, subclass) is never run;
+//  13. views left out of bounds by a shrunk resizable ArrayBuffer;
 //  14. accessors for indices on Array.prototype;
 //  15. a replaced Array.prototype[Symbol.iterator].
 // No assertion is about time; the cases are seeded (mulberry32).
@@ -1257,6 +1258,42 @@ test('12. convert never runs a typed array\'s species: another class, other data
   }
   assert.equal(calls, 0, 'the species was called');
   assertStillWorks('after the species');
+});
+
+// ---- 13. resizable buffers that shrank -----------------------------------------------
+
+test('13. a view left out of bounds by a shrunk resizable ArrayBuffer is refused naming it, never read as empty', () => {
+  /** A view of `n` elements of `Kind` whose resizable buffer then shrank to nothing. */
+  const shrunk = (Kind, n) => {
+    const buffer = new ArrayBuffer(Kind.BYTES_PER_ELEMENT * n, { maxByteLength: 1024 });
+    const view = new Kind(buffer, 0, n);
+    buffer.resize(0);
+    assert.equal(view.length, 0);
+    return view;
+  };
+  const r = Rotation.fromQuaternion([0.1, 0.2, 0.3, 0.9]);
+  const q4 = new Float64Array([0, 0, 0, 1]);
+  const C = { from: 'quaternion', to: 'quaternion' };
+  runTable([
+    ['convert input', () => convert(shrunk(Float64Array, 8), C), /^input: its ArrayBuffer/],
+    ['convert input (Float32Array)', () => convert(shrunk(Float32Array, 8), C), /^input: its ArrayBuffer/],
+    ['convert opts.out', () => convert(q4, { ...C, out: shrunk(Float64Array, 4) }), /^opts\.out: its ArrayBuffer/],
+    ['convert opts.gimbalLock', () => convert(q4, { from: 'quaternion', to: 'euler', seq: 'ZYX', gimbalLock: shrunk(Uint8Array, 1) }), /^opts\.gimbalLock: its ArrayBuffer/],
+    ['applyRotations quaternions', () => applyRotations(shrunk(Float64Array, 4), new Float64Array(3)), /^quaternions: its ArrayBuffer/],
+    ['applyRotations vectors', () => applyRotations(q4, shrunk(Float64Array, 3)), /^vectors: its ArrayBuffer/],
+    ['composeRotations a', () => composeRotations(shrunk(Float64Array, 4), q4), /^a: its ArrayBuffer/],
+    ['fromQuaternion q', () => Rotation.fromQuaternion(shrunk(Float64Array, 4)), /^q: its ArrayBuffer/],
+    ['fromMatrix m', () => Rotation.fromMatrix(shrunk(Float64Array, 9)), /^m: its ArrayBuffer/],
+    ['toMatrix out', () => r.toMatrix(shrunk(Float64Array, 9)), /^out: its ArrayBuffer/],
+  ], ([label, call, re]) => assertRefuses(call, re, label, TypeError));
+  // Views that fit what is left, and length-tracking ones, are read as they are now.
+  const buffer = new ArrayBuffer(64, { maxByteLength: 128 });
+  const tracking = new Float64Array(buffer);
+  tracking.set([0, 0, 1, 1, 0, 1, 0, 1]);
+  buffer.resize(32);
+  assertSameBits(convert(tracking, C), convert(new Float64Array([0, 0, 1, 1]), C), 'a length-tracking view after the buffer shrank');
+  buffer.resize(0);
+  assert.equal(convert(tracking, C).length, 0, 'a length-tracking view of an empty buffer is empty');
 });
 
 // ---- 14. a polluted Array.prototype --------------------------------------------------
