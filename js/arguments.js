@@ -411,8 +411,11 @@ let optionSets = null;
 /** The option set `name` of the core's tables (src/wasm/tables.rs). @param {string} name */
 function optionSet(name) {
   if (optionSets === null) {
+    // The tables first: before init() they throw, and must leave no empty
+    // map behind for the calls after it.
+    const all = tables().optionSets;
     optionSets = new Map();
-    for (const [setName, rows] of tables().optionSets) {
+    for (const [setName, rows] of all) {
       /** @type {Map<string, OptionSpec>} */
       const options = new Map(rows.map(([key, type, required]) => [key, { type, required }]));
       optionSets.set(setName, { name: setName, keys: [...options.keys()].join(', '), options });

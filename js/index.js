@@ -1061,9 +1061,10 @@ export function randomQuaternions(n, opts) {
   const seed = o.seed ?? randomSeed();
   const result = new Float64Array(4 * n);
   // Everything that allocates in wasm first: the view below would be
-  // detached if the memory grew after it was taken.
-  const stream = raw.RandomStream.seeded(seed);
+  // detached if the memory grew after it was taken. The chunk buffers
+  // first: their allocation checks that the wasm is loaded.
   const b = chunks();
+  const stream = raw.RandomStream.seeded(seed);
   const output = b.output();
   try {
     for (let first = 0; first < n; first += CHUNK) {

@@ -11,7 +11,19 @@ const node = createRequire(import.meta.url)('../../pkg');
 const web = await import('../../pkg/web/rotkit.js');
 
 test('web build: init before use, then the same results as the Node build', () => {
-  assert.throws(() => web.Rotation.fromEuler('ZYX', [0.1, 0.2, 0.3]), /init\(\)/);
+  // Before init, each call is refused with rotkit's message, and the
+  // refusal leaves nothing half-built for the calls after init.
+  for (const call of [
+    () => web.Rotation.fromEuler('ZYX', [0.1, 0.2, 0.3]),
+    () => web.Rotation.identity().toEuler('ZYX', { degrees: true }),
+    () => web.convert(new Float64Array(4), { from: 'quaternion', to: 'matrix' }),
+    () => web.composeRotations(new Float64Array(4), new Float64Array(4)),
+    () => web.randomQuaternions(2),
+    () => web.randomQuaternions(2, { seed: 1 }),
+    () => new web.Batch(1, { from: 'quaternion', to: 'matrix' }),
+  ]) {
+    assert.throws(call, (e) => e instanceof TypeError && e.kind === 'uninitialized' && /^rotkit: await init\(\)/.test(e.message), String(call));
+  }
   const exports = web.initSync({ module: readFileSync(new URL('../../pkg/web/rotkit_bg.wasm', import.meta.url)) });
   assert.ok(exports.memory instanceof WebAssembly.Memory);
   assert.equal(web.initSync(new Uint8Array(0)), exports, 'a second initSync returns the first instance');
@@ -24,6 +36,8 @@ test('web build: init before use, then the same results as the Node build', () =
   same((r) => new r.Quaternion(1, 2, 3, 4).mul(new r.Quaternion(4, 3, 2, 1)).log().toArray());
   same((r) => Array.from(r.convert(new Float64Array([0.1, 0.2, 0.3, 1, 2, 3]), { from: 'rotationVector', to: 'matrix' })));
   same((r) => r.directx.quaternionRotationRollPitchYaw(0.1, 0.2, 0.3));
+  same((r) => Array.from(r.randomQuaternions(2, { seed: 1, scalarFirst: true })));
+  same((r) => Array.from(r.composeRotations(new Float64Array([0, 0, 1, 1]), new Float64Array([1, 0, 0, 1]))));
   same((r) => {
     const b = new r.Batch(3, { from: 'euler', to: 'quaternion', seq: 'xyz' });
     b.input.set([1, 2, 3, 4, 5, 6, 7, 8, 9]);
