@@ -19,11 +19,13 @@ const TypedArrayPrototype = Object.getPrototypeOf(Int8Array.prototype);
 const receiverOf = (key) =>
   /** @type {(v: unknown) => any} */ (Function.prototype.call.bind(/** @type {Function} */ (Object.getOwnPropertyDescriptor(TypedArrayPrototype, key)?.get)));
 /** The real length of a typed array (not a `length` it may claim); throws for anything else. */
-const typedLength = /** @type {(v: unknown) => number} */ (receiverOf('length'));
+export const typedLength = /** @type {(v: unknown) => number} */ (receiverOf('length'));
+/** The real byte offset of a typed array in its buffer. */
+export const typedOffset = /** @type {(v: unknown) => number} */ (receiverOf('byteOffset'));
 /** A typed array's class name from its internal slot, or undefined for anything else. */
 export const typedKind = /** @type {(v: unknown) => string | undefined} */ (receiverOf(Symbol.toStringTag));
 /** The real buffer of a typed array (not a `buffer` it may claim). */
-const typedBuffer = /** @type {(v: unknown) => ArrayBufferLike} */ (receiverOf('buffer'));
+export const typedBuffer = /** @type {(v: unknown) => ArrayBufferLike} */ (receiverOf('buffer'));
 /** `TypedArray.prototype.set` and `subarray` as functions of the target, not what a subclass, the array itself or a later page script may define. */
 export const typedSet = /** @type {(target: ArrayBufferView, source: ArrayLike<number>, offset?: number) => void} */ (
   Function.prototype.call.bind(TypedArrayPrototype.set)
@@ -68,25 +70,31 @@ function tables() {
   return coreTables;
 }
 
-/** @type {Map<string, [string, string]> | null} */
+/** @type {Map<string, [string, string, string]> | null} */
 let messageTable = null;
 
 /**
- * The class and text of message `id` (src/error.rs, `MESSAGES`) with its
- * fields filled in.
+ * The row `[id, class, template]` of message `id` (src/error.rs,
+ * `MESSAGES`).
+ * @param {string} id
+ * @returns {[string, string, string]}
+ */
+function message(id) {
+  if (messageTable === null) {
+    const table = new Map();
+    tables().messages.forEach((m) => table.set(m[0], m));
+    messageTable = table;
+  }
+  return messageTable.get(id) ?? [id, 'TypeError', id];
+}
+
+/**
+ * The text of message `id` with its fields filled in.
  * @param {string} id
  * @param {Record<string, string | number>} fields
- * @returns {[string, string]}
  */
 function text(id, fields) {
-  if (messageTable === null) {
-    messageTable = new Map(tables().messages.map(([k, c, t]) => [k, [c, t]]));
-  }
-  const [cls, template] = messageTable.get(id) ?? ['TypeError', id];
-  const message = template.replace(/\{([A-Za-z0-9]+)\}/g, (_, name) =>
-    hasOwn.call(fields, name) ? String(fields[name]) : '',
-  );
-  return [cls, message];
+  return message(id)[2].replace(/\{([A-Za-z0-9]+)\}/g, (_, name) => (hasOwn.call(fields, name) ? String(fields[name]) : ''));
 }
 
 /**
@@ -96,8 +104,8 @@ function text(id, fields) {
  * @param {Record<string, string | number>} fields
  */
 export function raise(id, fields) {
-  const [cls, message] = text(id, fields);
-  const error = cls === 'RangeError' ? new RangeError(message) : new TypeError(message);
+  const m = text(id, fields);
+  const error = message(id)[1] === 'RangeError' ? new RangeError(m) : new TypeError(m);
   return mark(error, id, fields.param);
 }
 
@@ -113,7 +121,7 @@ function reasonOf(e) {
   try {
     s = e instanceof Error ? String(e.message) : String(e);
   } catch {
-    s = text('thrown', { got: typeName(e) })[1];
+    s = text('thrown', { got: typeName(e) });
   }
   return s.length > 200 ? `${s.slice(0, 200)}…` : s;
 }
@@ -154,11 +162,10 @@ export function refusal(prefix = 'input', subject, param, first = 0) {
   const fields = { param: param ?? r.param, subject: subject === undefined ? '' : `${quoted(subject)} is ` };
   // The template's other fields (src/error.rs, `Error::fields`): texts,
   // and numbers as `short` shows them.
-  for (const key of Object.keys(r)) {
-    if (key === 'kind' || key === 'param' || key === 'item') continue;
+  Object.keys(r).forEach((key) => {
     const v = r[key];
-    fields[key] = typeof v === 'number' ? short(v) : v;
-  }
+    if (key !== 'kind' && key !== 'param' && key !== 'item') fields[key] = typeof v === 'number' ? short(v) : v;
+  });
   const inner = raise(r.kind, fields);
   if (typeof r.item !== 'number') return inner;
   const item = first + r.item;
@@ -203,7 +210,8 @@ export function reading(param, read) {
 
 /**
  * The real length of the typed array `v`; a TypeError naming `param` if
- * its buffer is detached (rather than silently 0 numbers).
+ * its buffer is detached or too short for it (rather than silently 0
+ * numbers).
  * @param {ArrayBufferView} v @param {string} param
  */
 export function realLength(v, param) {
@@ -212,12 +220,16 @@ export function realLength(v, param) {
   return len;
 }
 
-/** Whether the typed array `v` is on a detached ArrayBuffer. @param {ArrayBufferView} v */
+/**
+ * Whether the typed array `v` is on a detached ArrayBuffer, or out of the
+ * bounds of a resizable one that shrank (its length then reads 0 too).
+ * @param {ArrayBufferView} v
+ */
 function isDetached(v) {
   try {
-    // A new view on a detached buffer throws (Node 20 has no
-    // ArrayBuffer.prototype.detached).
-    new Uint8Array(typedBuffer(v));
+    // `set` refuses a target that is either, even with nothing to set
+    // (Node 20 has no ArrayBuffer.prototype.detached).
+    typedSet(v, []);
     return false;
   } catch {
     return true;
@@ -259,11 +271,17 @@ export function readInto(a, n, param, out, at) {
  * Arrays `numbers` reads into, one per nesting depth: reading an argument
  * may run a getter of the caller's that calls rotkit, which then reads into
  * the next one. (Allocating one per call measured 12% of a
- * `fromQuaternion(q)` loop, in the garbage collector.)
- * @type {number[][]}
+ * `fromQuaternion(q)` loop, in the garbage collector.) Float64Arrays in an
+ * object without prototype, like every array the façade writes by index
+ * before reading it back: an Array's missing element is looked up on
+ * `Array.prototype`, where a page may have put a getter and a setter.
+ * @type {Record<number, Float64Array>}
  */
-const readPool = [];
+const readPool = Object.create(null);
 let readDepth = 0;
+
+/** The pool's array for the current depth, which the caller enters (and leaves: `readDepth--`). */
+const enter = () => (readPool[readDepth++] ??= new Float64Array(16));
 
 /**
  * The `n` numbers (at most 16) of the array or typed array `v`, its length
@@ -271,11 +289,10 @@ let readDepth = 0;
  * call at the same depth: take the numbers out of it before reading
  * anything else.
  * @param {unknown} v @param {number} n @param {string} param
- * @returns {number[]}
+ * @returns {Float64Array}
  */
 export function numbers(v, n, param) {
-  const out = readPool[readDepth] ?? (readPool[readDepth] = new Array(16).fill(0));
-  readDepth++;
+  const out = enter();
   try {
     const len = listLength(v, n, param);
     if (len !== n) throw raise('count', { param, n, got: len });
@@ -292,12 +309,12 @@ export function numbers(v, n, param) {
  * A 3×3 matrix, 9 numbers row-major or 3 rows of 3, every length and
  * element read once.
  * @param {unknown} m @param {string} param
- * @returns {number[]}
+ * @returns {Float64Array}
  */
 export function matrix(m, param) {
   try {
     const len = listLength(m, 9, param);
-    const out = new Array(9);
+    const out = new Float64Array(9);
     if (len === 9) {
       readInto(/** @type {ArrayLike<unknown>} */ (m), 9, param, out, 0);
       return out;
@@ -354,8 +371,7 @@ export function fill(out, area, n, param) {
     for (let i = 0; i < n; i++) out[i] = area[i];
     return out;
   }
-  const copy = readPool[readDepth] ?? (readPool[readDepth] = new Array(16).fill(0));
-  readDepth++;
+  const copy = enter();
   let i = 0;
   try {
     for (let k = 0; k < n; k++) copy[k] = area[k];
@@ -395,8 +411,11 @@ let optionSets = null;
 /** The option set `name` of the core's tables (src/wasm/tables.rs). @param {string} name */
 function optionSet(name) {
   if (optionSets === null) {
+    // The tables first: before init() they throw, and must leave no empty
+    // map behind for the calls after it.
+    const all = tables().optionSets;
     optionSets = new Map();
-    for (const [setName, rows] of tables().optionSets) {
+    for (const [setName, rows] of all) {
       /** @type {Map<string, OptionSpec>} */
       const options = new Map(rows.map(([key, type, required]) => [key, { type, required }]));
       optionSets.set(setName, { name: setName, keys: [...options.keys()].join(', '), options });
@@ -462,8 +481,13 @@ function unknownOption(set, key, param) {
 
 /** @type {Map<string, number>} */
 const sequenceCodes = new Map();
-/** The last sequence looked up and its code: most code uses one sequence. */
-let recentSequence = '';
+/**
+ * The last sequence looked up and its code: most code uses one sequence.
+ * Before the first, a value equal to nothing (not '', which a caller may
+ * pass, and would get code -1).
+ * @type {unknown}
+ */
+let recentSequence = NaN;
 let recentCode = -1;
 
 /**
@@ -500,35 +524,36 @@ export const NO_OPTIONS = Object.freeze(Object.create(null));
  * @returns {Record<string, any>}
  */
 export function options(opts, setName, param = 'opts') {
-  if (opts === undefined) {
-    const set = optionSet(setName);
-    for (const [key, spec] of set.options) {
-      if (spec.required) throw raise('optionRequired', { param, key, choices: choices(spec.type) });
-    }
-    return NO_OPTIONS;
-  }
   const set = optionSet(setName);
-  // A plain object (or one without a prototype): a Map, Date or class
-  // instance would have its entries silently ignored.
-  const proto = opts === null || typeof opts !== 'object' ? undefined : reading(param, () => Object.getPrototypeOf(opts));
-  if (proto !== Object.prototype && proto !== null) {
-    const got = typeof opts === 'object' && opts !== null && !Array.isArray(opts) && typedKind(opts) === undefined ? 'an object that is not a plain object' : typeName(opts);
-    throw raise('options', { param, keys: set.keys, got });
+  /** @type {Record<string, any>} */
+  let values = NO_OPTIONS;
+  if (opts !== undefined) {
+    // A plain object (or one without a prototype): a Map, Date or class
+    // instance would have its entries silently ignored.
+    const proto = opts === null || typeof opts !== 'object' ? undefined : reading(param, () => Object.getPrototypeOf(opts));
+    if (proto !== Object.prototype && proto !== null) {
+      const got = typeof opts === 'object' && opts !== null && !Array.isArray(opts) && typedKind(opts) === undefined ? 'an object that is not a plain object' : typeName(opts);
+      throw raise('options', { param, keys: set.keys, got });
+    }
+    values = reading(param, () => {
+      /** @type {Record<string, any>} */
+      const given = Object.create(null);
+      // By index, not by an iterator a page could have replaced.
+      const keys = Reflect.ownKeys(/** @type {object} */ (opts));
+      for (let i = 0; i < keys.length; i++) {
+        const key = keys[i];
+        const spec = typeof key === 'string' ? set.options.get(key) : undefined;
+        if (spec === undefined) throw unknownOption(set, String(key), param);
+        const v = reading(`${param}.${String(key)}`, () => /** @type {Record<string, unknown>} */ (opts)[/** @type {string} */ (key)]);
+        if (v !== undefined) given[/** @type {string} */ (key)] = checkOption(v, spec, /** @type {string} */ (key), param);
+      }
+      return given;
+    });
   }
-  return reading(param, () => {
-    /** @type {Record<string, any>} */
-    const values = Object.create(null);
-    for (const key of Reflect.ownKeys(/** @type {object} */ (opts))) {
-      const spec = typeof key === 'string' ? set.options.get(key) : undefined;
-      if (spec === undefined) throw unknownOption(set, String(key), param);
-      const v = reading(`${param}.${String(key)}`, () => /** @type {Record<string, unknown>} */ (opts)[/** @type {string} */ (key)]);
-      if (v !== undefined) values[/** @type {string} */ (key)] = checkOption(v, spec, /** @type {string} */ (key), param);
-    }
-    for (const [key, spec] of set.options) {
-      if (spec.required && values[key] === undefined) throw raise('optionRequired', { param, key, choices: choices(spec.type) });
-    }
-    return values;
+  set.options.forEach((spec, key) => {
+    if (spec.required && values[key] === undefined) throw raise('optionRequired', { param, key, choices: choices(spec.type) });
   });
+  return values;
 }
 
 /** What an option of `type` may be, for messages. @param {string} type */

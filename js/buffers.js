@@ -2,7 +2,7 @@
 // a conversion, input checks, and raw buffers that copy inputs into wasm
 // memory, run one raw call and copy the results out. Internal.
 
-import { raw, typedKind, typedSet, typedSubarray, typeName, raise, refusal, ok, realLength, representationNames, strides, representations, outArea, inWasmMemory } from './arguments.js';
+import { raw, typedKind, typedBuffer, typedOffset, typedLength, typedSet, typedSubarray, typeName, raise, refusal, ok, realLength, representationNames, strides, representations, outArea, inWasmMemory } from './arguments.js';
 
 /**
  * The decoded conversion options: codes and flags for the raw calls.
@@ -76,6 +76,16 @@ export function allocate(input, output, lock, param) {
 }
 
 /**
+ * Refuses `out` and `lock` where they are views of rotkit's own memory (a
+ * Batch's buffers), which the call may grow, and so detach them.
+ * @param {ArrayBufferView | undefined} out @param {ArrayBufferView | undefined} lock
+ */
+function refuseMemoryViews(out, lock) {
+  if (out !== undefined && inWasmMemory(out)) throw raise('memoryView', { param: 'opts.out' });
+  if (lock !== undefined && inWasmMemory(lock)) throw raise('memoryView', { param: 'opts.gimbalLock' });
+}
+
+/**
  * Runs `call` on new raw buffers holding copies of `inputs` (real lengths
  * `lens`), with room for `outLen` results and `lockLen` gimbal-lock bytes;
  * returns the results in `out` or a new Float64Array (and the flags in
@@ -87,15 +97,10 @@ export function allocate(input, output, lock, param) {
  * @param {string} param @param {(b: import('./rotkit_raw.js').Buffers) => number} call @param {string} prefix
  */
 export function withBuffers(inputs, lens, outLen, outOpt, lock, lockLen, param, call, prefix) {
-  for (const [view, name] of /** @type {[ArrayBufferView | undefined, string][]} */ ([[outOpt, 'opts.out'], [lock, 'opts.gimbalLock']])) {
-    if (view !== undefined && inWasmMemory(view)) {
-      throw raise('memoryView', { param: name });
-    }
-  }
+  refuseMemoryViews(outOpt, lock);
   // Inputs that are views of rotkit's own memory (a Batch's buffers) are
   // copied first: the allocation below may grow that memory and detach them.
-  // (A copy by the constructor: `slice` would call a subclass's species.)
-  const sources = inputs.map((a) => (inWasmMemory(a) ? new Float64Array(a) : a));
+  const sources = inputs.map((a) => outsideWasm(a));
   const total = lens.reduce((a, b) => a + b, 0);
   const buffers = allocate(total, outLen, lock === undefined ? 0 : lockLen, param);
   try {
@@ -122,17 +127,17 @@ export function withBuffers(inputs, lens, outLen, outOpt, lock, lockLen, param, 
 }
 
 /**
- * `opts.out`, which must hold exactly `len` numbers.
- * @param {Record<string, any>} o @param {number} len
- * @returns {Float64Array | undefined}
+ * `view` (`opts.out` or `opts.gimbalLock`, named `param`), which must hold
+ * exactly `len` items where it is given.
+ * @template {ArrayBufferView | undefined} T @param {T} view @param {number} len @param {string} param
+ * @returns {T}
  */
-export function outOption(o, len) {
-  const out = o.out;
-  if (out !== undefined) {
-    const have = realLength(out, 'opts.out');
-    if (have !== len) throw raise('length', { param: 'opts.out', expected: len, len: have });
+export function outOption(view, len, param) {
+  if (view !== undefined) {
+    const have = realLength(view, param);
+    if (have !== len) throw raise('length', { param, expected: len, len: have });
   }
-  return out;
+  return view;
 }
 
 /**
@@ -161,14 +166,26 @@ export function chunks() {
 }
 
 /**
- * `array`, or a copy of it where it is a view of rotkit's own memory (a
- * Batch's buffers): allocating the chunk buffers may grow that memory and
- * detach it.
- * @template {Float64Array | Float32Array} T @param {T} array @returns {T}
+ * The numbers of `array` as a plain view of them, which its chunks can be
+ * taken from by `subarray` (`array`'s own would call its species: any code,
+ * giving any numbers), or as a copy where `array` is a view of rotkit's own
+ * memory (a Batch's buffers: allocating the chunk buffers may grow that
+ * memory and detach it) or shares its buffer with `out` or `lock` (the
+ * results of a chunk written there could overwrite items of a later one).
+ * @template {Float64Array | Float32Array} T @param {T} array
+ * @param {ArrayBufferView} [out] @param {ArrayBufferView} [lock] @returns {T}
  */
-export function outsideWasm(array) {
-  if (!inWasmMemory(array)) return array;
-  return /** @type {T} */ (typedKind(array) === 'Float32Array' ? new Float32Array(array) : new Float64Array(array));
+export function outsideWasm(array, out, lock) {
+  const buffer = typedBuffer(array);
+  // Its class by its internal slot's name (Float64Array or Float32Array).
+  const Kind = /** @type {Float64ArrayConstructor} */ (globalThis[/** @type {'Float64Array'} */ (typedKind(array))]);
+  return /** @type {T} */ (
+    /** @type {unknown} */ (
+      inWasmMemory(array) || buffer === (out && typedBuffer(out)) || buffer === (lock && typedBuffer(lock))
+        ? new Kind(array)
+        : new Kind(/** @type {ArrayBuffer} */ (buffer), typedOffset(array), typedLength(array))
+    )
+  );
 }
 
 /**
@@ -179,10 +196,8 @@ export function outsideWasm(array) {
  * @param {string} [param] what an item's refusal names (`input item 3: …`)
  */
 export function convertChunks(array, n, c, out, lock, param = 'input') {
-  for (const [view, name] of /** @type {[ArrayBufferView | undefined, string][]} */ ([[out, 'opts.out'], [lock, 'opts.gimbalLock']])) {
-    if (view !== undefined && inWasmMemory(view)) throw raise('memoryView', { param: name });
-  }
-  const source = outsideWasm(array);
+  refuseMemoryViews(out, lock);
+  const source = outsideWasm(array, out, lock);
   const b = chunks();
   const si = strides[c.from];
   const so = strides[c.to];
@@ -204,7 +219,7 @@ export function convertChunks(array, n, c, out, lock, param = 'input') {
     const status = b.convert(c.from, c.fromSeq, c.to, c.toSeq, c.degrees, c.scalarFirst, c.orthonormalize, c.invalid, k, flags !== undefined);
     if (status < 0) throw refusal(param, undefined, undefined, first);
     typedSet(result, typedSubarray(output, 0, k * so), first * so);
-    if (lock !== undefined && flags !== undefined) typedSet(lock, typedSubarray(flags, 0, k), first);
+    if (flags !== undefined) typedSet(/** @type {Uint8Array} */ (lock), typedSubarray(flags, 0, k), first);
   }
   return result;
 }

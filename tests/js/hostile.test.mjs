@@ -17,7 +17,13 @@
 //   7. a view kept after Batch.free() cannot reach another Batch's data;
 //   8. exact identities: equals(r, 0), angleTo(r), slerp(…, 1), empty
 //      batches, exact zeros, huge quaternions;
-//   9. 100,000 tiny Batches freed in random order, then allocated again.
+//   9. 100,000 tiny Batches freed in random order, then allocated again;
+//  10. an empty sequence is refused, also as a fresh instance's first;
+//  11. convert's chunks into an out or gimbalLock on the input's buffer;
+//  12. a typed array's species (own constructor, subclass) is never run;
+//  13. views left out of bounds by a shrunk resizable ArrayBuffer;
+//  14. accessors for indices on Array.prototype;
+//  15. a replaced Array.prototype[Symbol.iterator].
 // No assertion is about time; the cases are seeded (mulberry32).
 
 import test from 'node:test';
@@ -1155,4 +1161,211 @@ test('9. 100,000 Batches of one item freed in random order, then allocated again
   }
   for (const b of shuffle(second)) b.free();
   assertStillWorks('after 200,000 Batches');
+});
+
+// ---- 10. the first sequence of a fresh instance -------------------------------------
+
+/** A fresh instance of the package (its own wasm and façade state). */
+function freshInstance() {
+  for (const key of Object.keys(require.cache)) if (/[\\/]pkg[\\/]/.test(key)) delete require.cache[key];
+  return require('../../pkg');
+}
+
+test('10. an empty sequence is refused, even as the first sequence a fresh instance sees', () => {
+  // The façade remembers the last sequence it looked up; before the first
+  // it must remember none (not the empty string).
+  const cases = [
+    ['fromEuler', (k) => k.Rotation.fromEuler('', [1, 2, 3]), /^seq: '' is not an Euler sequence/],
+    ['toEuler', (k) => k.Rotation.identity().toEuler(''), /^seq: '' is not an Euler sequence/],
+    ['convert opts.seq', (k) => k.convert(new Float64Array(3), { from: 'euler', to: 'quaternion', seq: '' }), /^opts\.seq: '' is not/],
+    ['Batch opts.toSeq', (k) => new k.Batch(1, { from: 'quaternion', to: 'euler', toSeq: '' }), /^opts\.toSeq: '' is not/],
+  ];
+  runTable(cases, ([label, call, re]) => {
+    const k = freshInstance();
+    assertRefuses(() => call(k), re, `${label}, first call`, RangeError);
+    assertRefuses(() => call(k), re, `${label}, second call`, RangeError);
+    assertRefuses(() => call(rotkit), re, `${label}, after other sequences`, RangeError);
+  });
+});
+
+// ---- 11. out and gimbalLock sharing the input's buffer -----------------------------
+
+test('11. convert of more than one chunk into an out or gimbalLock on the input\'s own buffer gives the same results', () => {
+  const rand = mulberry32(0x5eed11);
+  const n = 9001; // three of convert's chunks
+  const angles = Float64Array.from({ length: 3 * n }, () => 6 * rand() - 3);
+  const expected = convert(angles, { from: 'euler', to: 'matrix', seq: 'ZYX' });
+  for (const i of [0, 4096, n - 1]) {
+    assertSameBits(Array.from(expected.subarray(9 * i, 9 * i + 9)), Rotation.fromEuler('ZYX', angles.subarray(3 * i, 3 * i + 3)).toMatrix(),
+      `item ${i} of the reference`);
+  }
+  // The results written over the input as they come: 9 numbers per item
+  // where the input has 3, from the same start.
+  const buffer = new ArrayBuffer(8 * 9 * n);
+  const input = new Float64Array(buffer, 0, 3 * n);
+  input.set(angles);
+  const out = new Float64Array(buffer);
+  assert.equal(convert(input, { from: 'euler', to: 'matrix', seq: 'ZYX', out }), out);
+  assertSameBits(Array.from(out), Array.from(expected), 'matrices written over their own Euler angles');
+
+  // In place, the same stride: every item read before it is written.
+  const q = randomQuats(rand, n);
+  const canonical = convert(q, { from: 'quaternion', to: 'quaternion' });
+  const inPlace = q.slice();
+  convert(inPlace, { from: 'quaternion', to: 'quaternion', out: inPlace });
+  assertSameBits(Array.from(inPlace), Array.from(canonical), 'quaternions normalized in place');
+
+  // Gimbal-lock flags on the bytes of a later chunk's input.
+  const qBuffer = new ArrayBuffer(8 * 4 * n);
+  const qInput = new Float64Array(qBuffer);
+  qInput.set(q);
+  const flagsExpected = new Uint8Array(n);
+  const eulerExpected = convert(q, { from: 'quaternion', to: 'euler', seq: 'XYZ', gimbalLock: flagsExpected });
+  const gimbalLock = new Uint8Array(qBuffer, 8 * 4 * 4096, n);
+  const got = outcome(() => convert(qInput, { from: 'quaternion', to: 'euler', seq: 'XYZ', gimbalLock }));
+  assert.deepEqual(got, { value: plain(eulerExpected) }, 'Euler angles with flags written over the input');
+  assertSameBits(Array.from(gimbalLock), Array.from(flagsExpected), 'the flags');
+});
+
+// ---- 12. typed arrays whose species is not their own -------------------------------
+
+test('12. convert never runs a typed array\'s species: another class, other data or a grown memory change nothing', () => {
+  const rand = mulberry32(0x5eed12);
+  const n = 5000; // two chunks
+  const q = randomQuats(rand, n);
+  const expected = convert(q, { from: 'quaternion', to: 'rotationVector' });
+  let calls = 0;
+  /** A species that counts its calls, makes Batches (growing the wasm memory) and gives other numbers. */
+  function Other(buffer, offset, length) {
+    calls += 1;
+    for (let i = 0; i < 4; i++) new Batch(250000, { from: 'matrix', to: 'matrix' }).free();
+    return new Float64Array(length).fill(0.5);
+  }
+  const own = q.slice();
+  own.constructor = { [Symbol.species]: Other };
+  class Sub extends Float64Array {
+    static get [Symbol.species]() {
+      return Other;
+    }
+  }
+  const sub = new Sub(q);
+  const f32 = new Float32Array(q);
+  const expected32 = convert(new Float32Array(q), { from: 'quaternion', to: 'rotationVector' });
+  f32.constructor = { [Symbol.species]: Other };
+  for (const [label, input, want] of [['an own constructor', own, expected], ['a subclass', sub, expected], ['a Float32Array', f32, expected32]]) {
+    const got = outcome(() => convert(input, { from: 'quaternion', to: 'rotationVector' }));
+    assert.deepEqual(got, { value: plain(want) }, label);
+  }
+  assert.equal(calls, 0, 'the species was called');
+  assertStillWorks('after the species');
+});
+
+// ---- 13. resizable buffers that shrank -----------------------------------------------
+
+test('13. a view left out of bounds by a shrunk resizable ArrayBuffer is refused naming it, never read as empty', () => {
+  /** A view of `n` elements of `Kind` whose resizable buffer then shrank to nothing. */
+  const shrunk = (Kind, n) => {
+    const buffer = new ArrayBuffer(Kind.BYTES_PER_ELEMENT * n, { maxByteLength: 1024 });
+    const view = new Kind(buffer, 0, n);
+    buffer.resize(0);
+    assert.equal(view.length, 0);
+    return view;
+  };
+  const r = Rotation.fromQuaternion([0.1, 0.2, 0.3, 0.9]);
+  const q4 = new Float64Array([0, 0, 0, 1]);
+  const C = { from: 'quaternion', to: 'quaternion' };
+  runTable([
+    ['convert input', () => convert(shrunk(Float64Array, 8), C), /^input: its ArrayBuffer/],
+    ['convert input (Float32Array)', () => convert(shrunk(Float32Array, 8), C), /^input: its ArrayBuffer/],
+    ['convert opts.out', () => convert(q4, { ...C, out: shrunk(Float64Array, 4) }), /^opts\.out: its ArrayBuffer/],
+    ['convert opts.gimbalLock', () => convert(q4, { from: 'quaternion', to: 'euler', seq: 'ZYX', gimbalLock: shrunk(Uint8Array, 1) }), /^opts\.gimbalLock: its ArrayBuffer/],
+    ['applyRotations quaternions', () => applyRotations(shrunk(Float64Array, 4), new Float64Array(3)), /^quaternions: its ArrayBuffer/],
+    ['applyRotations vectors', () => applyRotations(q4, shrunk(Float64Array, 3)), /^vectors: its ArrayBuffer/],
+    ['composeRotations a', () => composeRotations(shrunk(Float64Array, 4), q4), /^a: its ArrayBuffer/],
+    ['fromQuaternion q', () => Rotation.fromQuaternion(shrunk(Float64Array, 4)), /^q: its ArrayBuffer/],
+    ['fromMatrix m', () => Rotation.fromMatrix(shrunk(Float64Array, 9)), /^m: its ArrayBuffer/],
+    ['toMatrix out', () => r.toMatrix(shrunk(Float64Array, 9)), /^out: its ArrayBuffer/],
+  ], ([label, call, re]) => assertRefuses(call, re, label, TypeError));
+  // Views that fit what is left, and length-tracking ones, are read as they are now.
+  const buffer = new ArrayBuffer(64, { maxByteLength: 128 });
+  const tracking = new Float64Array(buffer);
+  tracking.set([0, 0, 1, 1, 0, 1, 0, 1]);
+  buffer.resize(32);
+  assertSameBits(convert(tracking, C), convert(new Float64Array([0, 0, 1, 1]), C), 'a length-tracking view after the buffer shrank');
+  buffer.resize(0);
+  assert.equal(convert(tracking, C).length, 0, 'a length-tracking view of an empty buffer is empty');
+});
+
+// ---- 14. a polluted Array.prototype --------------------------------------------------
+
+test('14. accessors for indices on Array.prototype change no result, in a fresh instance and in one already used', () => {
+  const run = (k) => {
+    const r = k.Rotation.fromQuaternion([0.1, -0.2, 0.3, 0.9]);
+    // Plain data: the classes of a fresh instance are its own.
+    return [
+      k.Rotation.fromQuaternion([0, 0, 1, 1]).toQuaternion(),
+      k.Rotation.fromEuler('ZYX', [0.3, -0.2, 0.1]).toQuaternion(),
+      k.Rotation.fromMatrix([0, -1, 0, 1, 0, 0, 0, 0, 1]).toQuaternion(),
+      k.Rotation.fromMatrix([[0, 0, 1], [0, 1, 0], [-1, 0, 0]]).toQuaternion(),
+      k.Rotation.fromAxisAngle([0, 0, 2], 1).toQuaternion(),
+      k.Rotation.fromUnitVectors([1, 0, 0], [0, 1, 0]).toQuaternion(),
+      r.apply([1, 2, 3]),
+      r.toMatrix([9, 9, 9, 9, 9, 9, 9, 9, 9]),
+      k.Quaternion.fromArray([1, 2, 3, 4]).toArray(),
+      k.analyzeMatrix([2, 0, 0, 0, 1, 0, 0, 0, 1]),
+      k.directx.quaternionRotationMatrix([0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]),
+      k.directx.quaternionRotationMatrix([0, 1, 0, -1, 0, 0, 0, 0, 1]),
+      k.directx.quaternionMultiply([0, 0, 1, 1], [1, 0, 0, 1]),
+    ];
+  };
+  const expected = outcome(() => run(rotkit));
+  assert.ok(expected.value !== undefined, expected.message);
+  let fresh, used;
+  const poisoned = Array.from({ length: 16 }, (_, i) => String(i));
+  try {
+    for (const key of poisoned) {
+      Object.defineProperty(Array.prototype, key, { get: () => 0.5, set() {}, configurable: true }); // eslint-disable-line no-extend-native
+    }
+    used = outcome(() => run(rotkit));
+    fresh = outcome(() => run(freshInstance()));
+  } finally {
+    for (const key of poisoned) delete Array.prototype[key];
+  }
+  assert.deepEqual(used, expected, 'an instance already used');
+  assert.deepEqual(fresh, expected, 'a fresh instance');
+});
+
+// ---- 15. a replaced array iterator -----------------------------------------------
+
+test('15. a replaced Array.prototype[Symbol.iterator] changes no result', () => {
+  // Made before the iterator is replaced: the constructor iterates the array.
+  const angles = new Float64Array([30, 20, 10]);
+  const run = () => [
+    Quaternion.fromArray([1, 2, 3, 4]),
+    Quaternion.fromArray([1, 2, 3, 4], { scalarFirst: true }),
+    directx.quaternionRotationRollPitchYaw(0.1, 0.2, 0.3),
+    directx.matrixRotationRollPitchYaw(0.1, 0.2, 0.3),
+    directx.quaternionToAxisAngle([0, 0, 1, 1]),
+    Rotation.fromEuler('ZYX', [30, 20, 10], { degrees: true }),
+    Rotation.identity().toQuaternion({ scalarFirst: true }),
+    convert(angles, { from: 'euler', to: 'quaternion', seq: 'ZYX', degrees: true }),
+  ];
+  const expected = outcome(run);
+  assert.ok(expected.value !== undefined, expected.message);
+  const original = Array.prototype[Symbol.iterator];
+  let raw;
+  try {
+    Array.prototype[Symbol.iterator] = function* poisoned() { // eslint-disable-line no-extend-native
+      yield 0.5;
+    };
+    try {
+      raw = { value: run() };
+    } catch (e) {
+      raw = { error: e };
+    }
+  } finally {
+    Array.prototype[Symbol.iterator] = original; // eslint-disable-line no-extend-native
+  }
+  const got = raw.error === undefined ? { value: plain(raw.value) } : { error: raw.error?.constructor?.name, message: String(raw.error?.message) };
+  assert.deepEqual(got, expected);
 });
