@@ -1116,9 +1116,10 @@ const MAX_CAPACITY = 2 ** 24;
  * again after anything that allocates in wasm (creating another `Batch`,
  * a `convert`, `applyRotations` or `composeRotations` call), because
  * growing the memory detaches old views (they then have length 0). A
- * view keeps its Batch's memory alive: after `free()` (or once the Batch
- * is garbage-collected) the memory is released only when no view of it is
- * left, so a stale view never writes into another batch's data.
+ * view, and each `subarray()` of it, keeps its Batch's memory alive: after
+ * `free()` (or once the Batch is garbage-collected) the memory is released
+ * only when none of them is left, so a stale view never writes into
+ * another batch's data.
  *
  * @example
  * const b = new Batch(1000, { from: 'quaternion', to: 'euler', seq: 'ZYX' });
@@ -1173,12 +1174,23 @@ export class Batch {
    * @returns {V}
    */
   static #view(b, part) {
-    const view = part(Batch.#live(b));
-    const holder = /** @type {Batch} */ (b).#holder;
-    Object.defineProperty(view, HOLDER, { value: holder });
+    return Batch.#keeping(part(Batch.#live(b)), /** @type {Batch} */ (b).#holder);
+  }
+
+  /**
+   * `view`, made to keep `holder`'s memory alive, and so its subarrays,
+   * which share that memory but would outlive the view otherwise.
+   * @template {Float64Array | Uint8Array} V
+   * @param {V} view @param {Holder} holder
+   * @returns {V}
+   */
+  static #keeping(view, holder) {
     holder.views += 1;
     viewsGone.register(view, holder);
-    return view;
+    return Object.defineProperties(view, {
+      [HOLDER]: { value: holder },
+      subarray: { value: (/** @type {number} */ begin, /** @type {number} */ end) => Batch.#keeping(typedSubarray(view, begin, end), holder) },
+    });
   }
 
   /** The number of items. */

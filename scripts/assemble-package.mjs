@@ -100,7 +100,10 @@ for (const entry of entries) {
   mkdirSync(webOut, { recursive: true });
   mkdirSync(nodeOut, { recursive: true });
   const webBundle = await rolldown({ input: join(web.dir, entry.source), platform: 'browser', logLevel: 'warn' });
-  await webBundle.write({ file: join(webOut, 'rotkit.js'), format: 'esm', minify: true, banner });
+  // Without the minifier's `@__PURE__` marks: nearly all are inside
+  // functions, where no bundler reads them, and they cost a browser 33
+  // bytes of gzip; the whole façade is reachable from any export anyway.
+  await webBundle.write({ file: join(webOut, 'rotkit.js'), format: 'esm', minify: true, comments: { annotation: false }, banner });
   const nodeBundle = await rolldown({ input: join(node.dir, entry.source), platform: 'node', external: (id) => /rotkit_raw\.js$/.test(id), logLevel: 'warn' });
   // Strict, as the ES module source is: in sloppy mode a write into a frozen
   // `out` would be dropped silently instead of throwing.

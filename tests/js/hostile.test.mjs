@@ -23,12 +23,15 @@
 //  12. a typed array's species (own constructor, subclass) is never run;
 //  13. views left out of bounds by a shrunk resizable ArrayBuffer;
 //  14. accessors for indices on Array.prototype;
-//  15. a replaced Array.prototype[Symbol.iterator].
+//  15. a replaced Array.prototype[Symbol.iterator];
+//  16. a subarray of a Batch view keeps the Batch's memory alive, as the view does.
 // No assertion is about time; the cases are seeded (mulberry32).
 
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
+import v8 from 'node:v8';
+import vm from 'node:vm';
 import { mulberry32, randomQuat, quatToMatrix, ALL_SEQS } from './reference.test.mjs';
 
 const require = createRequire(import.meta.url);
@@ -1368,4 +1371,37 @@ test('15. a replaced Array.prototype[Symbol.iterator] changes no result', () => 
   }
   const got = raw.error === undefined ? { value: plain(raw.value) } : { error: raw.error?.constructor?.name, message: String(raw.error?.message) };
   assert.deepEqual(got, expected);
+});
+
+// ---- 16. a subarray of a Batch view ------------------------------------------------
+
+test("16. a subarray of a Batch view, kept after free() and its view's collection, cannot change another Batch's data", async () => {
+  v8.setFlagsFromString('--expose-gc');
+  const gc = vm.runInNewContext('gc');
+  const rand = mulberry32(0x5eed16);
+  const opts = { from: 'quaternion', to: 'matrix' };
+  const n = 64;
+  // Only the subarrays stay reachable: the views they came from are
+  // collected, and the FinalizationRegistry has its turn.
+  const parts = [];
+  for (let i = 0; i < 8; i++) {
+    const b = new Batch(n, opts);
+    parts.push(b.input.subarray(0, 4 * n), b.output.subarray(9), b.gimbalLock.subarray(1, 3));
+    b.free();
+  }
+  for (let i = 0; i < 4; i++) {
+    gc();
+    await new Promise((resolve) => setTimeout(resolve, 0));
+  }
+  const data = randomQuats(rand, n);
+  const batches = Array.from({ length: 8 }, () => {
+    const b = new Batch(n, opts);
+    b.input.set(data);
+    return b;
+  });
+  assert.ok(parts.every((p) => p.length > 0), 'the subarrays are not detached (the memory did not grow)');
+  for (const p of parts) scribble(p, p instanceof Uint8Array ? 1 : NaN);
+  batches.forEach((b, i) => assertSameBits(Array.from(b.input), Array.from(data), `Batch ${i}'s input after writes through old subarrays`));
+  batches.forEach((b) => b.free());
+  assertStillWorks('after the stale subarrays');
 });
