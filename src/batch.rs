@@ -812,8 +812,9 @@ pub fn apply_rotations(
 ) -> Result<(), BatchError> {
     let nq = items(quaternions, 4, "quaternions")?;
     let n = items(vectors, 3, "vectors")?;
+    // In numbers, as the message's "length" is everywhere.
     if nq != 1 {
-        fits(nq, n, "quaternions")?;
+        fits(quaternions.len(), 4 * n, "quaternions")?;
     }
     fits(output.len(), 3 * n, "out")?;
     let q_at = |i: usize| if nq == 1 { 0 } else { i };
@@ -853,10 +854,10 @@ pub fn compose_rotations(
         _ => na.max(nb),
     };
     if na != 1 {
-        fits(na, n, "a")?;
+        fits(a.len(), 4 * n, "a")?;
     }
     if nb != 1 {
-        fits(nb, n, "b")?;
+        fits(b.len(), 4 * n, "b")?;
     }
     fits(output.len(), 4 * n, "out")?;
     let quat = |data: &[f64], count: usize, i: usize, param: &'static str| {

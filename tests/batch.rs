@@ -308,12 +308,18 @@ fn apply_and_compose() {
         let got = Rotation::from_quaternion(composed[4 * i..4 * i + 4].try_into().unwrap(), false).unwrap();
         assert!(got.angle_to(want) <= 4e-16 * 4.0);
     }
+    // Two quaternions for nine vectors: the length in numbers, as every
+    // length message gives it (it said "must be 9, got 2").
     assert_eq!(
         apply_rotations(&quats[..8], &vectors, &mut out, BatchOptions::default())
             .unwrap_err()
-            .error
-            .param(),
-        "quaternions"
+            .error,
+        rotkit::Error::Length {
+            param: "quaternions",
+            len: 8,
+            expected: 36,
+            multiple: false
+        }
     );
 }
 
@@ -363,8 +369,8 @@ fn compose_broadcasts_one_item_against_any_count() {
             err.error,
             rotkit::Error::Length {
                 param,
-                len: na.min(nb),
-                expected: na.max(nb),
+                len: 4 * na.min(nb),
+                expected: 4 * na.max(nb),
                 multiple: false
             },
             "({na}, {nb})"
