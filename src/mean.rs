@@ -459,7 +459,9 @@ pub(crate) fn largest_weight(w: &[f64]) -> Result<f64, Error> {
     Ok((0..Wide::LANES).fold(0.0, |m: f64, lane| m.max(max.lane(lane))))
 }
 
-/// The power of two that brings the largest weight `max` to [1, 2).
+/// The power of two that brings the largest weight `max` to [1, 2), or,
+/// for a subnormal `max`, the largest power of two there is (2^1023, which
+/// brings it to at least 2^-51; a scale beyond would overflow to ∞).
 ///
 /// # Errors
 /// [`Error::ZeroWeights`] naming `weights` where `max` is 0.
@@ -467,10 +469,11 @@ pub(crate) fn scale_for(max: f64) -> Result<f64, Error> {
     if max == 0.0 {
         return Err(Error::ZeroWeights { param: "weights" });
     }
-    // 2^-e for max = f·2^e (e ≥ -1074), in at most two factors.
+    // 2^-e for max = f·2^e (e ≥ -1074); down to the subnormal 2^-1023 for
+    // the largest max (e = 1023), in two factors.
     let e = max.log2().floor() as i32;
     let first = (-e).clamp(-1022, 1023);
-    let rest = (-e - first).clamp(-1022, 1023);
+    let rest = (-e - first).clamp(-1022, 0);
     Ok(pow2(first) * pow2(rest))
 }
 

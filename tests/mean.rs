@@ -187,6 +187,30 @@ fn extreme_lengths_are_normalized() {
 }
 
 #[test]
+fn subnormal_weights_weigh_as_their_ratios() {
+    // Weights below f64::MIN_POSITIVE: only their ratios matter, so the
+    // mean of 0.2 and 0.6 rad about z is 0.4 rad for equal ones and the
+    // first rotation alone where the other weighs 0.
+    let z = |a: f64| rotkit::from_axis_angle([0.0, 0.0, 1.0], a).unwrap();
+    let r = [z(0.2), z(0.6)];
+    let flat: Vec<f64> = r.iter().flat_map(|r| r.to_quaternion(false)).collect();
+    for (w, want) in [
+        ([1e-320, 1e-320], 0.4),
+        ([5e-324, 5e-324], 0.4),
+        ([5e-324, 0.0], 0.2),
+        ([2e-308, 2e-308], 0.4),
+    ] {
+        for got in [
+            mean(&r, Some(&w)).unwrap(),
+            mean_of_quaternions(&flat, false, Some(&w)).unwrap(),
+        ] {
+            let angle = got.angle_to(z(want));
+            assert!(angle < 1e-15, "{w:?}: {angle}");
+        }
+    }
+}
+
+#[test]
 fn items_of_extreme_length_among_ordinary_ones() {
     // Pairs where one item's norm² is out of range and the other's is not,
     // and an extreme odd item out: each is normalized on its own.
