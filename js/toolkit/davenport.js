@@ -335,12 +335,14 @@ export class DavenportAxes {
 
   /** `DavenportAxes([[…], […], […]], 'intrinsic')`. */
   toString() {
-    return `DavenportAxes(${JSON.stringify(this.axes)}, '${this.order}')`;
+    const d = DavenportAxes.#live(this, 'this');
+    return `DavenportAxes(${JSON.stringify(d.axes)}, '${d.order}')`;
   }
 
   /** `{ axes, order }`, for `JSON.stringify`. */
   toJSON() {
-    return { axes: this.axes, order: this.order };
+    const d = DavenportAxes.#live(this, 'this');
+    return { axes: d.axes, order: d.order };
   }
 
   /** Node's `util.inspect` (and `console.log`) form, as `toString`. */

@@ -58,10 +58,7 @@ function timeList(v, param, id = 'timeList') {
  */
 function keyframes(times, rotations) {
   const t = timeList(times, 'times');
-  const q = reading('rotations', () => {
-    const set = rotationsParts.quaternions(rotations);
-    return set ?? quaternionsOfList(rotations, 'keyframes');
-  });
+  const q = rotationsParts.quaternions(rotations) ?? quaternionsOfList(rotations, 'keyframes');
   return { t, q };
 }
 

@@ -51,12 +51,22 @@ export function weightsOf(w, param) {
       const array = /** @type {Float64Array | Float32Array} */ (w);
       return [array, realLength(array, param)];
     }
-    const list = /** @type {unknown[]} */ (w);
-    const n = list.length;
-    const out = newNumbers(n, param);
-    readInto(list, n, param, out, 0);
-    return [out, n];
+    const list = numberList(/** @type {unknown[]} */ (w), param);
+    return [list, list.length];
   });
+}
+
+/**
+ * The numbers of the array `list` in a new Float64Array, its length and
+ * each element read once, by index (no iterator a page could have
+ * replaced), each checked to be a number.
+ * @param {unknown[]} list @param {string} param
+ */
+export function numberList(list, param) {
+  const n = list.length;
+  const out = newNumbers(n, param);
+  readInto(list, n, param, out, 0);
+  return out;
 }
 
 /** A new Float64Array of `n` numbers, or a RangeError naming `param` past the engine's limit. @param {number} n @param {string} param */

@@ -2,7 +2,7 @@
 // the core's `mean_of_quaternions` (src/mean.rs), for a `Rotations` set,
 // an array of `Rotation`s or a Float64Array of quaternions.
 
-import { ok, options, NO_OPTIONS, outArea, raise, raw, reading, realLength, refusal, rotationParts, typedKind, typedSet, typedSubarray } from '../arguments.js';
+import { ok, options, NO_OPTIONS, outArea, raise, raw, realLength, refusal, rotationParts, typedKind, typedSet, typedSubarray } from '../arguments.js';
 import { CHUNK, chunks, notWhole, outsideWasm } from '../buffers.js';
 import { weightsOf, unchanged } from './lists.js';
 import { rotationsParts, quaternionsOfList } from './rotations.js';
@@ -126,8 +126,6 @@ function meanOf(q, n, scalarFirst, w, nw) {
  * @returns {[Float64Array, number]}
  */
 function rotationList(v) {
-  return reading('rotations', () => {
-    const q = quaternionsOfList(v, 'meanInput');
-    return [q, q.length / 4];
-  });
+  const q = quaternionsOfList(v, 'meanInput');
+  return [q, q.length / 4];
 }

@@ -2,10 +2,11 @@
 // quaternions in one Float64Array and does everything through the batch
 // path (SciPy's `Rotation` holding many, three.js has no counterpart).
 
-import { number, options, NO_OPTIONS, sequence, representations, representationNames, raise, instanceError, INSPECT, INTERNAL, rotationParts, typedSet, typedSubarray, realLength, typedKind, typeName } from '../arguments.js';
+import { number, options, NO_OPTIONS, sequence, representations, representationNames, raise, instanceError, INSPECT, INTERNAL, rotationParts, reading, typedSet, typedSubarray, realLength, typedKind, typeName } from '../arguments.js';
 import { typedNumbers, convertChunks, withBuffers, notWhole } from '../buffers.js';
 import { Rotation, composeRotations, applyRotations, randomQuaternions } from '../index.js';
 import { mean as meanOf } from './mean.js';
+import { numberList } from './lists.js';
 
 /** @typedef {import('../rotkit_raw.js').QuaternionOptions} QuaternionOptions */
 /** @typedef {import('../rotkit_raw.js').AngleOptions} AngleOptions */
@@ -314,12 +315,13 @@ export class Rotations {
   concat(...others) {
     const parts = [Rotations.#quaternions(this, 'this')];
     others.forEach((s, i) => {
-      if (s instanceof Rotation) {
+      const param = `others[${i}]`;
+      if (isRotation(s, param)) {
         const one = new Float64Array(4);
-        rotationParts.write(s, `others[${i}]`, one, 0);
+        rotationParts.write(s, param, one, 0);
         parts.push(one);
       } else {
-        parts.push(Rotations.#quaternions(s, `others[${i}]`));
+        parts.push(Rotations.#quaternions(s, param));
       }
     });
     const total = parts.reduce((a, p) => a + p.length, 0);
@@ -366,7 +368,7 @@ export class Rotations {
   multiply(other) {
     const a = Rotations.#quaternions(this, 'this');
     let b;
-    if (other instanceof Rotation) {
+    if (isRotation(other, 'other')) {
       b = new Float64Array(4);
       rotationParts.write(other, 'other', b, 0);
     } else {
@@ -392,7 +394,7 @@ export class Rotations {
   apply(vectors) {
     const q = Rotations.#quaternions(this, 'this');
     const n = q.length / 4;
-    const given = Array.isArray(vectors) ? Float64Array.from(vectors, (x, i) => number(x, `vectors[${i}]`)) : vectors;
+    const given = reading('vectors', () => (Array.isArray(vectors) ? numberList(vectors, 'vectors') : vectors));
     const kind = typedKind(given);
     if (kind !== 'Float64Array' && kind !== 'Float32Array') throw raise('typedArray', { param: 'vectors', got: typeName(vectors) });
     let v = /** @type {Float64Array | Float32Array} */ (given);
@@ -499,7 +501,7 @@ export class Rotations {
 
   /** `Rotations(n)`. */
   toString() {
-    return `Rotations(${this.length})`;
+    return `Rotations(${Rotations.#quaternions(this, 'this').length / 4})`;
   }
 
   /**
@@ -527,12 +529,24 @@ export class Rotations {
  * @returns {Float64Array}
  */
 export function quaternionsOfList(rotations, id) {
-  if (!Array.isArray(rotations)) throw raise(id, { param: 'rotations', got: typeName(rotations) });
-  const n = rotations.length;
-  if (n > MAX_LENGTH) throw raise('wholeNumber', { param: 'rotations.length', max: MAX_LENGTH, got: n });
-  const q = new Float64Array(4 * n);
-  for (let i = 0; i < n; i++) rotationParts.write(rotations[i], `rotations[${i}]`, q, 4 * i);
-  return q;
+  return reading('rotations', () => {
+    if (!Array.isArray(rotations)) throw raise(id, { param: 'rotations', got: typeName(rotations) });
+    const n = rotations.length;
+    if (n > MAX_LENGTH) throw raise('wholeNumber', { param: 'rotations.length', max: MAX_LENGTH, got: n });
+    const q = new Float64Array(4 * n);
+    for (let i = 0; i < n; i++) rotationParts.write(rotations[i], `rotations[${i}]`, q, 4 * i);
+    return q;
+  });
+}
+
+/**
+ * Whether `v` is a `Rotation` (by its prototype chain, as `instanceof`);
+ * what a Proxy's trap throws meanwhile is a TypeError naming `param`.
+ * @param {unknown} v @param {string} param
+ * @returns {v is Rotation}
+ */
+function isRotation(v, param) {
+  return reading(param, () => v instanceof Rotation);
 }
 
 /** `n`, a whole number of rotations. @param {unknown} n @param {string} param */

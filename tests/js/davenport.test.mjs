@@ -376,6 +376,12 @@ test('printing', () => {
   const d = new DavenportAxes([[2, 0, 0], [0, 1, 0], [1, 0, 1]], 'e');
   assert.equal(String(d), "DavenportAxes([[2,0,0],[0,1,0],[1,0,1]], 'extrinsic')");
   assert.equal(JSON.stringify(d), '{"axes":[[2,0,0],[0,1,0],[1,0,1]],"order":"extrinsic"}');
+  // Called on anything else: refused, never 'DavenportAxes(undefined, …)'.
+  for (const method of ['toString', 'toJSON']) {
+    for (const other of [{}, undefined, Object.create(DavenportAxes.prototype)]) {
+      assert.throws(() => DavenportAxes.prototype[method].call(other), (e) => e instanceof TypeError && e.kind === 'instance' && /^this must be a DavenportAxes, got /.test(e.message));
+    }
+  }
 });
 
 test('the JSDoc examples run and give what they say', () => {

@@ -182,6 +182,30 @@ test('hostile inputs: lying lengths, polluted prototypes, getters that call back
   Object.defineProperty(list, 1, { get: () => Rotations.random(3000, { seed: 1 }).at(2), enumerable: true });
   const set = Rotations.fromRotations(list);
   assert.deepEqual(set.at(1).toQuaternion(), Rotations.random(3, { seed: 1 }).at(2).toQuaternion());
+  // What the engine throws while reading (a revoked Proxy, a throwing
+  // getter) is rotkit's TypeError naming the argument.
+  const revoked = () => {
+    const p = Proxy.revocable([], {});
+    p.revoke();
+    return p.proxy;
+  };
+  const throwing = new Proxy([Rotation.identity()], { get: (t, k) => (k === 'length' ? 1 : (() => { throw new Error('boom'); })()) });
+  const boom = new Proxy([1, 0, 0], { get: (t, k) => (k === 'length' ? 3 : (() => { throw new Error('boom'); })()) });
+  const unreadable = (f, param) => assert.throws(f, (e) => e instanceof TypeError && e.kind === 'unreadable' && e.message.startsWith(`${param} could not be read: `));
+  unreadable(() => Rotations.fromRotations(revoked()), 'rotations');
+  unreadable(() => Rotations.fromRotations(throwing), 'rotations');
+  unreadable(() => Rotations.of(...[Rotation.identity()]).apply(revoked()), 'vectors');
+  unreadable(() => Rotations.identity(1).apply(boom), 'vectors');
+  unreadable(() => Rotations.identity(1).multiply(revoked()), 'other');
+  unreadable(() => Rotations.identity(1).concat(Rotation.identity(), revoked()), 'others[1]');
+  // An array of vectors is read by index, not by an iterator a page may replace.
+  const listed = [1, 2, 3];
+  listed[Symbol.iterator] = function* () { yield 7; yield 8; yield 9; };
+  assert.deepEqual([...Rotations.identity(1).apply(listed)], [1, 2, 3]);
+  // Called on anything else: refused, never 'Rotations(undefined)'.
+  for (const other of [{}, undefined, Object.create(Rotations.prototype)]) {
+    assert.throws(() => Rotations.prototype.toString.call(other), (e) => e instanceof TypeError && e.kind === 'instance' && /^this must be a Rotations, got /.test(e.message));
+  }
   const freed = Rotation.identity();
   freed.free();
   assert.throws(() => Rotations.of(freed), (e) => e instanceof TypeError && /^rotations\[0\]: this Rotation was freed/.test(e.message));
