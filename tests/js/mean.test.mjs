@@ -72,6 +72,13 @@ test('closed forms: the midpoint of two, a symmetric cluster, weights, signs and
   // Tiny and huge weights scale out.
   assert.ok(mean([a, b], { weights: [1e-300, 2e-300] }).angleTo(mean([a, b], { weights: [1, 2] })) < 1e-15);
   assert.ok(mean([a, b], { weights: [1e300, 2e300] }).angleTo(mean([a, b], { weights: [1, 2] })) < 1e-15);
+  // Subnormal weights too (their scale once overflowed to ∞: a half turn about x came back).
+  for (const w of [[1e-320, 2e-320], [5e-324, 1e-323]]) {
+    for (const weights of [w, new Float64Array(w)]) {
+      assert.ok(mean([a, b], { weights }).angleTo(mean([a, b], { weights: [1, 2] })) < 1e-15, String(w));
+    }
+  }
+  assert.ok(mean([a, b], { weights: [5e-324, 0] }).angleTo(a) < 1e-15);
   // One rotation is its own mean.
   assert.ok(mean([a]).angleTo(a) < 1e-15);
   // Not unique (π apart): the one nearest the identity, deterministically.
