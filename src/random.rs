@@ -71,14 +71,14 @@ pub fn random_rotation(g: &mut SplitMix64) -> Rotation {
 /// Fills `out` with `out.len() / 4` random rotations as canonical unit
 /// quaternions `[x, y, z, w]` (see [`random_rotation`]), drawn in order
 /// from `g`, so that `n` of them are the first `n` [`random_rotation`]s of
-/// the same seed.
+/// the same seed. The last `out.len() % 4` numbers are left as they are.
 pub fn random_quaternions(g: &mut SplitMix64, out: &mut [f64]) {
     let mut pairs = out.chunks_exact_mut(8);
     for item in &mut pairs {
         let [a, b] = random_pair(g, true);
         item.copy_from_slice(&[a.x, a.y, a.z, a.w, b.x, b.y, b.z, b.w]);
     }
-    if let [x, y, z, w] = pairs.into_remainder() {
+    if let [x, y, z, w, ..] = pairs.into_remainder() {
         let [a, _] = random_pair(g, false);
         [*x, *y, *z, *w] = [a.x, a.y, a.z, a.w];
     }

@@ -88,6 +88,15 @@ fn reproducible_canonical_and_unit() {
         random_quaternions(&mut SplitMix64::new(1), &mut out);
         assert_eq!(out, a[..4 * n], "{n} items");
     }
+    // A length that is not a multiple of 4: out.len() / 4 rotations, as
+    // documented, and the numbers after them left as they were.
+    for len in [5, 6, 7, 13, 15] {
+        let mut out = vec![-9.0; len];
+        random_quaternions(&mut SplitMix64::new(1), &mut out);
+        let whole = 4 * (len / 4);
+        assert_eq!(out[..whole], a[..whole], "length {len}");
+        assert!(out[whole..].iter().all(|&x| x == -9.0), "length {len}");
+    }
 }
 
 #[test]
