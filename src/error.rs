@@ -255,7 +255,10 @@ impl Error {
                 Some(("value", Number(value))),
                 Some(("low", Number(low))),
                 Some(("high", Number(high))),
-                None,
+                // How far out: where four digits show the value as the end
+                // of the range (2.0000000000000004 as 2), this still shows
+                // that, and how far, it is outside.
+                Some(("by", Number(if value < low { low - value } else { value - high }))),
             ],
             Error::InvalidFrame { reason, .. } => [Some(("reason", Text(reason))), None, None, None],
             Error::NotInPreset { missing, .. } => [Some(("reason", Text(missing))), None, None, None],
@@ -410,7 +413,7 @@ pub const MESSAGES: &[Message] = &[
     toolkit(range("tooFew", "{param}: at least {expected} are needed, got {len}")),
     toolkit(range(
         "outOfRange",
-        "{param}: {value} is outside the range [{low}, {high}] of the keyframe times (both inclusive)",
+        "{param}: {value} is {by} outside the range [{low}, {high}] of the keyframe times (both inclusive)",
     )),
     toolkit(range(
         "invalidFrame",
@@ -787,7 +790,7 @@ mod tests {
                 "times: must be strictly increasing, but times[3] is not greater than times[2]",
                 "times[0]: must be finite (found NaN or ±Infinity)",
                 "rotations: at least 2 are needed, got 1",
-                "t: 2.5 is outside the range [0, 2] of the keyframe times (both inclusive)",
+                "t: 2.5 is 0.5 outside the range [0, 2] of the keyframe times (both inclusive)",
                 "frame: not a coordinate frame (length: it must be 3 letters or 3 signed axes); write where the \
                  frame's x, y and z axes point, as three signed axes of a common reference (e.g. '+X-Z+Y') or three \
                  letters of F/B, L/R, U/D, N/S, E/W (e.g. 'FLU', 'NED', 'RUB'), where F = +X, L = +Y, U = +Z, N = F, \

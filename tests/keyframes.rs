@@ -202,7 +202,7 @@ fn refusals() {
     );
     assert_eq!(
         slerp.at(2.5).unwrap_err().to_string(),
-        "t: 2.5 is outside the range [0, 2] of the keyframe times (both inclusive)"
+        "t: 2.5 is 0.5 outside the range [0, 2] of the keyframe times (both inclusive)"
     );
     let mut out = [0.0; 8];
     let e = slerp.at_many(&[0.0, 1.0], &mut out[..7]).unwrap_err();
