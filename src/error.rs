@@ -507,6 +507,7 @@ pub const MESSAGES: &[Message] = &[
         "index",
         "{param}: {got} is not an index of these {length} rotations (a whole number from -{length} to {last})",
     )),
+    toolkit(range("noIndex", "{param}: {got} is not an index: this set holds no rotations")),
     range("tolerance", "{param} must be a number ≥ 0, got {got}"),
     range("memory", "{param}: not enough wasm memory for {bytes} bytes"),
     range(

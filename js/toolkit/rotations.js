@@ -279,7 +279,7 @@ export class Rotations {
     const q = Rotations.#quaternions(this, 'this');
     const n = q.length / 4;
     const i = number(index, 'index');
-    if (!Number.isInteger(i) || i < -n || i >= n) throw raise('index', { param: 'index', got: i, length: n, last: n - 1 });
+    if (!Number.isInteger(i) || i < -n || i >= n) throw notIndex('index', i, n);
     const at = 4 * (i < 0 ? i + n : i);
     return rotationParts.make(q[at], q[at + 1], q[at + 2], q[at + 3]);
   }
@@ -298,7 +298,7 @@ export class Rotations {
     const bound = (v, fallback, param) => {
       if (v === undefined) return fallback;
       const x = Math.trunc(number(v, param));
-      if (Number.isNaN(x)) throw raise('index', { param, got: x, length: n, last: n - 1 });
+      if (Number.isNaN(x)) throw notIndex(param, x, n);
       return x < 0 ? Math.max(0, x + n) : Math.min(x, n);
     };
     const from = bound(start, 0, 'start');
@@ -547,6 +547,11 @@ export function quaternionsOfList(rotations, id) {
  */
 function isRotation(v, param) {
   return reading(param, () => v instanceof Rotation);
+}
+
+/** The refusal of `got` as an index (`param`) into a set of `n` rotations. @param {string} param @param {number} got @param {number} n */
+function notIndex(param, got, n) {
+  return raise(n === 0 ? 'noIndex' : 'index', { param, got, length: n, last: n - 1 });
 }
 
 /** `n`, a whole number of rotations. @param {unknown} n @param {string} param */
