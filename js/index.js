@@ -429,20 +429,24 @@ export class Rotation {
     const a = Rotation.#live(this, 'this');
     const b = Rotation.#live(other, 'other');
     outArea();
-    return raw.angle_to(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w);
+    return raw.angle_to(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w, false);
   }
 
   /**
-   * The rotation's angle, in [0, π] radians (SciPy's `magnitude()`):
-   * atan2-based, so exact for tiny angles.
+   * The rotation's angle, in [0, π] radians, or [0, 180] with
+   * `{ degrees: true }` (SciPy's `magnitude()`): atan2-based, so exact for
+   * tiny angles.
    *
    * @example Rotation.fromAxisAngle([0, 0, 1], 1e-12).magnitude() // 1e-12
+   * @example Rotation.fromAxisAngle([0, 0, 1], 1e-12).magnitude({ degrees: true }) // 5.729577951308232e-11
+   * @param {AngleOptions} [opts]
    * @returns {number}
    */
-  magnitude() {
+  magnitude(opts) {
+    const o = opts === undefined ? NO_OPTIONS : options(opts, 'AngleOptions');
     const a = Rotation.#live(this, 'this');
     outArea();
-    return raw.angle_to(a.#x, a.#y, a.#z, a.#w, 0, 0, 0, 1);
+    return raw.angle_to(a.#x, a.#y, a.#z, a.#w, 0, 0, 0, 1, o.degrees === true);
   }
 
   /**

@@ -354,10 +354,17 @@ fn products_inverses_vectors_and_interpolation() {
     assert_eq!(apply(a[0], a[1], a[2], a[3], f64::MAX, f64::MAX, 0.0), FAILED);
     refusal("overflow", "v");
 
-    assert_eq!(angle_to(a[0], a[1], a[2], a[3], a[0], a[1], a[2], a[3]), 0.0);
     assert_eq!(
-        angle_to(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]),
+        angle_to(a[0], a[1], a[2], a[3], a[0], a[1], a[2], a[3], false),
+        0.0
+    );
+    assert_eq!(
+        angle_to(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], false),
         ra.angle_to(rb)
+    );
+    assert_eq!(
+        angle_to(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], true),
+        ra.angle_to(rb).to_degrees()
     );
     assert!(approx_eq(a[0], a[1], a[2], a[3], a[0], a[1], a[2], a[3], 0.0));
     assert!(!approx_eq(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], 1e-3));

@@ -143,11 +143,12 @@ pub fn apply(x: f64, y: f64, z: f64, w: f64, vx: f64, vy: f64, vz: f64) -> i32 {
     report(held(x, y, z, w).apply([vx, vy, vz]))
 }
 
-/// The angle in radians, in `[0, π]`, of the rotation from `a` to `b`.
+/// The angle, in `[0, π]` radians (or degrees where `degrees`), of the
+/// rotation from `a` to `b`.
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]
-pub fn angle_to(x: f64, y: f64, z: f64, w: f64, bx: f64, by: f64, bz: f64, bw: f64) -> f64 {
-    held(x, y, z, w).angle_to(held(bx, by, bz, bw))
+pub fn angle_to(x: f64, y: f64, z: f64, w: f64, bx: f64, by: f64, bz: f64, bw: f64, degrees: bool) -> f64 {
+    degrees_of(held(x, y, z, w).angle_to(held(bx, by, bz, bw)), degrees)
 }
 
 /// Slerp from `a` to `b` by `t`, to the output area.

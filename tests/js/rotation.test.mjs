@@ -313,3 +313,18 @@ test('sequence lookups are cached without letting a bad sequence through after a
   }
   assert.deepEqual(r.toEuler('ZYX').angles.map((a) => Number(a.toFixed(12))), [0.1, 0.2, 0.3]);
 });
+
+test('magnitude: radians, or degrees with { degrees: true } (it ignored the option), and its options checked', () => {
+  const rand = mulberry32(0x3a9);
+  for (let i = 0; i < 200; i++) {
+    const angle = uniform(rand, 0, PI);
+    const r = Rotation.fromAxisAngle(randomUnit(rand), angle);
+    const rad = r.magnitude();
+    assert.ok(Math.abs(rad - angle) <= 4e-16 * Math.max(angle, 1), `${angle}: ${rad}`);
+    // The same number in degrees, converted as every other angle output is.
+    assert.equal(r.magnitude({ degrees: true }), rad * (180 / PI));
+    assert.equal(r.magnitude({ degrees: false }), rad);
+  }
+  assert.ok(Math.abs(Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true }).magnitude({ degrees: true }) - 90) <= 1.5e-14);
+  assert.throws(() => Rotation.identity().magnitude({ degree: true }), { name: 'TypeError', message: /unknown option 'degree'; did you mean 'degrees'\?/ });
+});
