@@ -4,7 +4,10 @@
 // Recognised:
 // - named components in any order, as ROS YAML (`orientation: {x: …, y: …,
 //   z: …, w: …}`), JSON (`{"x": …}`), three.js (`Quaternion {_x: …}`) or
-//   `w = …` lines: a quaternion, unambiguous;
+//   `w = …` lines: a quaternion, unambiguous. The four must be listed
+//   together (only spaces, commas, semicolons and quotes between them), so
+//   that the x, y, z of a position, a twist or a scale printed beside the
+//   quaternion are never taken for its own; two such quaternions are refused;
 // - 4 numbers without names (Unity's `(x, y, z, w)`, a NumPy array, a list):
 //   a quaternion whose order the user must say;
 // - 9 numbers (NumPy, MATLAB, Eigen's `<<` output, nested lists): a matrix,
@@ -18,7 +21,28 @@
 export const MAX_PASTE_LENGTH = 10000;
 
 const NUMBER = /[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?/g;
-const NAMED = /(?:^|[^A-Za-z0-9])_?([wxyzWXYZ])["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)/g;
+const NAMED = /(?:^|[^A-Za-z0-9])_?([wxyzWXYZ])["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)/dg;
+/** What may stand between two components of one named quaternion. */
+const BETWEEN_NAMED = /^[\s,;"'_]*$/;
+
+/**
+ * The quaternions `s` lists by component names, as [x, y, z, w] each: runs
+ * of named components with nothing but separators between them, a run
+ * ending where a name repeats; the runs that name all four.
+ */
+function namedQuaternions(s) {
+  const found = [];
+  let run = {};
+  let end = 0;
+  for (const m of s.matchAll(NAMED)) {
+    const name = m[1].toLowerCase();
+    if (name in run || !BETWEEN_NAMED.test(s.slice(end, m.indices[1][0]))) run = {};
+    run[name] = Number(m[2]);
+    end = m.indices[2][1];
+    if (Object.keys(run).length === 4) { found.push([run.x, run.y, run.z, run.w]); run = {}; }
+  }
+  return found;
+}
 
 /**
  * What `text` holds.
@@ -31,11 +55,9 @@ const NAMED = /(?:^|[^A-Za-z0-9])_?([wxyzWXYZ])["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\
 export function readPaste(text) {
   const s = String(text ?? '').replace(/\u2212/g, '-');
   if (s.length > MAX_PASTE_LENGTH) return { kind: 'error', message: `Too long: paste at most ${MAX_PASTE_LENGTH} characters.` };
-  const named = {};
-  for (const m of s.matchAll(NAMED)) named[m[1].toLowerCase()] = Number(m[2]);
-  if (['x', 'y', 'z', 'w'].every((k) => k in named)) {
-    return { kind: 'quaternion', xyzw: [named.x, named.y, named.z, named.w] };
-  }
+  const named = namedQuaternions(s);
+  if (named.length === 1) return { kind: 'quaternion', xyzw: named[0] };
+  if (named.length > 1) return { kind: 'error', message: `Found ${named.length} quaternions with named components: paste one.` };
   const numbers = [...s.matchAll(NUMBER)].map((m) => Number(m[0]));
   if (!numbers.every(Number.isFinite)) return { kind: 'error', message: 'A number is too large for double precision.' };
   switch (numbers.length) {

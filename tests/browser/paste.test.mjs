@@ -32,6 +32,40 @@ test('the parser reads the usual printed forms', () => {
   assert.match(readPaste('1e999 0 0').message, /too large/);
 });
 
+test("named components come from one quaternion: never a position's, a twist's or a scale's printed beside it", () => {
+  // `ros2 topic echo /odom`: the twist's x, y, z follow the orientation.
+  const odometry = `pose:
+  pose:
+    position:
+      x: 1.0
+      y: 2.0
+      z: 0.0
+    orientation:
+      x: 0.0
+      y: 0.0
+      z: 0.7071067811865476
+      w: 0.7071067811865476
+twist:
+  twist:
+    linear:
+      x: 0.5
+      y: 0.0
+      z: 0.0
+    angular:
+      x: 0.0
+      y: 0.0
+      z: 0.3`;
+  const cases = [
+    odometry,
+    '{"rotation": {"x": 0, "y": 0, "z": 0.7071067811865476, "w": 0.7071067811865476}, "scale": {"x": 2, "y": 2, "z": 2}}',
+    '{"position": {"x": 1, "y": 2}, "orientation": {"z": 0.7071067811865476, "w": 0.7071067811865476, "x": 0, "y": 0}}',
+    'geometry_msgs.msg.Quaternion(x=0.0, y=0.0, z=0.7071067811865476, w=0.7071067811865476)',
+  ];
+  for (const text of cases) assert.deepEqual(readPaste(text), { kind: 'quaternion', xyzw: [0, 0, S, S] }, text);
+  // Two quaternions: which one is meant is not guessed.
+  assert.match(readPaste('a: {x: 0, y: 0, z: 0, w: 1}\nb: {x: 1, y: 0, z: 0, w: 0}').message, /^Found 2 quaternions with named components/);
+});
+
 const { withPage } = pageFixture();
 
 test('the page fills the panel, and asks when four or three numbers are ambiguous', async () => {
