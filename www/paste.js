@@ -8,6 +8,7 @@
 //   together (only spaces, commas, semicolons and quotes between them), so
 //   that the x, y, z of a position, a twist or a scale printed beside the
 //   quaternion are never taken for its own; two such quaternions are refused;
+// - MATLAB's `a + bi + cj + dk` (signs spaced from the numbers): w, x, y, z;
 // - 4 numbers without names (Unity's `(x, y, z, w)`, a NumPy array, a list):
 //   a quaternion whose order the user must say;
 // - 9 numbers (NumPy, MATLAB, Eigen's `<<` output, nested lists): a matrix,
@@ -44,6 +45,27 @@ function namedQuaternions(s) {
   return found;
 }
 
+/** What stands before MATLAB's x, y and z: a sign spaced from the number, after the unit i or j. */
+const IJK_GAPS = [/^\s*([-+]?)\s*$/, /^\s*i\s*([-+]?)\s*$/, /^\s*j\s*([-+]?)\s*$/];
+
+/**
+ * MATLAB's quaternion display `a + bi + cj + dk` ('0.5 - 0.5i - 0.5j +
+ * 0.5k', each sign spaced from its number) as [x, y, z, w], or null.
+ * `numbers` are the text's NUMBER matches.
+ */
+function ijkQuaternion(s, numbers) {
+  if (numbers.length !== 4) return null;
+  const end = (k) => numbers[k].index + numbers[k][0].length;
+  if (!/^\s*k/.test(s.slice(end(3)))) return null;
+  const v = [Number(numbers[0][0])];
+  for (let k = 1; k < 4; k++) {
+    const sign = IJK_GAPS[k - 1].exec(s.slice(end(k - 1), numbers[k].index));
+    if (!sign || (!sign[1] && !/^[-+]/.test(numbers[k][0]))) return null;
+    v.push((sign[1] === '-' ? -1 : 1) * Number(numbers[k][0]));
+  }
+  return [v[1], v[2], v[3], v[0]];
+}
+
 /**
  * What `text` holds.
  * @returns {{ kind: 'quaternion', xyzw: number[] }
@@ -58,8 +80,11 @@ export function readPaste(text) {
   const named = namedQuaternions(s);
   if (named.length === 1) return { kind: 'quaternion', xyzw: named[0] };
   if (named.length > 1) return { kind: 'error', message: `Found ${named.length} quaternions with named components: paste one.` };
-  const numbers = [...s.matchAll(NUMBER)].map((m) => Number(m[0]));
+  const matches = [...s.matchAll(NUMBER)];
+  const numbers = matches.map((m) => Number(m[0]));
   if (!numbers.every(Number.isFinite)) return { kind: 'error', message: 'A number is too large for double precision.' };
+  const ijk = ijkQuaternion(s, matches);
+  if (ijk) return { kind: 'quaternion', xyzw: ijk };
   switch (numbers.length) {
     case 4: return { kind: 'quaternion?', numbers };
     case 9: return { kind: 'matrix', m: numbers, from: 9 };

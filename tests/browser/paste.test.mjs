@@ -66,6 +66,17 @@ twist:
   assert.match(readPaste('a: {x: 0, y: 0, z: 0, w: 1}\nb: {x: 1, y: 0, z: 0, w: 0}').message, /^Found 2 quaternions with named components/);
 });
 
+test("MATLAB's quaternion display keeps its signs, spaced from the numbers as MATLAB prints them", () => {
+  const cases = [
+    ['q = \n  quaternion\n\n     0.5 - 0.5i - 0.5j + 0.5k', [-0.5, -0.5, 0.5, 0.5]],
+    ['  -0.70711 +       0i +       0j - 0.70711k', [0, 0, -0.70711, -0.70711]],
+    ['0.5-0.5i+0.5j-0.5k', [-0.5, 0.5, -0.5, 0.5]],
+  ];
+  for (const [text, xyzw] of cases) assert.deepEqual(readPaste(text), { kind: 'quaternion', xyzw }, text);
+  // Without the signs it is not that display: four unnamed numbers, asked about.
+  assert.deepEqual(readPaste('1 2i 3j 4k'), { kind: 'quaternion?', numbers: [1, 2, 3, 4] });
+});
+
 const { withPage } = pageFixture();
 
 test('the page fills the panel, and asks when four or three numbers are ambiguous', async () => {
