@@ -98,7 +98,7 @@ export function factorNumbers(text, rep, what = '') {
   }
   const residue = s.replace(NUMBER, ' ').replace(DECORATION, ' ');
   const clean = /^[\s[\](){};,:<>]*$/.test(residue);
-  if (clean && p.kind === 'matrix' && rep === 'matrix') return { ok: true, values: p.m, from16: p.from === 16 };
+  if (clean && p.kind === 'matrix' && rep === 'matrix') return { ok: true, values: p.m, from16: p.from === 16, columnMajor: p.columnMajor };
   if (clean && p.kind === 'quaternion?' && n === 4) return { ok: true, values: p.numbers };
   if (clean && p.kind === 'euler?' && n === 3) return { ok: true, values: p.angles };
   const bad = parsed.find((q) => !q.ok);
@@ -116,7 +116,7 @@ export function factorRotation(rk, f) {
   const v = got.values;
   const notes = [];
   if (got.byName) notes.push('read by component names');
-  if (got.from16) notes.push('the upper 3×3 of a 4×4');
+  if (got.from16) notes.push(`the upper 3×3 of a ${got.columnMajor ? 'column-major ' : ''}4×4`);
   if (isQuat(f.rep)) {
     const q = f.rep === 'quat-wxyz' ? v.slice(1).concat(v[0]) : v;
     const nq = Math.hypot(...q);

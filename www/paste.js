@@ -13,7 +13,10 @@
 //   a quaternion whose order the user must say;
 // - 9 numbers (NumPy, MATLAB, Eigen's `<<` output, nested lists): a matrix,
 //   row-major as all of them print;
-// - 16 numbers: a homogeneous 4×4 matrix, whose rotation is its upper 3×3;
+// - 16 numbers: a homogeneous 4×4 matrix, whose rotation is its upper 3×3:
+//   row-major when its last row is (0, 0, 0, 1) up to the last number,
+//   column-major (three.js `elements`, OpenGL) when its translation is in
+//   the 13th to 15th numbers instead, refused when it is neither;
 // - 3 numbers: Euler angles whose unit the user must say.
 // Anything else is refused with the count it found. The text is scanned in
 // one pass (capped at MAX_PASTE_LENGTH characters), so no input is slow.
@@ -67,10 +70,21 @@ function ijkQuaternion(s, numbers) {
 }
 
 /**
+ * The rotation block of 16 numbers, row by row, and whether they were
+ * column-major; null when neither the last row nor the last column is free
+ * of translation (not a homogeneous transform).
+ */
+function upper3x3(n) {
+  if (n[12] === 0 && n[13] === 0 && n[14] === 0) return { m: [0, 1, 2, 4, 5, 6, 8, 9, 10].map((i) => n[i]), columnMajor: false };
+  if (n[3] === 0 && n[7] === 0 && n[11] === 0) return { m: [0, 4, 8, 1, 5, 9, 2, 6, 10].map((i) => n[i]), columnMajor: true };
+  return null;
+}
+
+/**
  * What `text` holds.
  * @returns {{ kind: 'quaternion', xyzw: number[] }
  *   | { kind: 'quaternion?', numbers: number[] }
- *   | { kind: 'matrix', m: number[], from: 9 | 16 }
+ *   | { kind: 'matrix', m: number[], from: 9 | 16, columnMajor?: true }
  *   | { kind: 'euler?', angles: number[] }
  *   | { kind: 'error', message: string }}
  */
@@ -88,7 +102,11 @@ export function readPaste(text) {
   switch (numbers.length) {
     case 4: return { kind: 'quaternion?', numbers };
     case 9: return { kind: 'matrix', m: numbers, from: 9 };
-    case 16: return { kind: 'matrix', m: [0, 1, 2, 4, 5, 6, 8, 9, 10].map((i) => numbers[i]), from: 16 };
+    case 16: {
+      const block = upper3x3(numbers);
+      if (!block) return { kind: 'error', message: 'Found 16 numbers that are not a 4×4 transform: neither its last row nor its last column starts with 0, 0, 0.' };
+      return { kind: 'matrix', m: block.m, from: 16, ...(block.columnMajor ? { columnMajor: true } : {}) };
+    }
     case 3: return { kind: 'euler?', angles: numbers };
     case 0: return { kind: 'error', message: 'No numbers found: paste a quaternion, a matrix or Euler angles.' };
     default:

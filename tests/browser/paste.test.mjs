@@ -77,6 +77,14 @@ test("MATLAB's quaternion display keeps its signs, spaced from the numbers as MA
   assert.deepEqual(readPaste('1 2i 3j 4k'), { kind: 'quaternion?', numbers: [1, 2, 3, 4] });
 });
 
+test('16 numbers: row-major or column-major (three.js elements, OpenGL), told by where the translation is', () => {
+  const m = [0, -1, 0, 1, 0, 0, 0, 0, 1]; // a quarter turn about z, row by row
+  assert.deepEqual(readPaste('0 -1 0 5\n1 0 0 6\n0 0 1 7\n0 0 0 1'), { kind: 'matrix', m, from: 16 });
+  // three.js `new Matrix4().makeRotationZ(Math.PI / 2).setPosition(5, 6, 7).toArray()`, column by column.
+  assert.deepEqual(readPaste('[0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1]'), { kind: 'matrix', m, from: 16, columnMajor: true });
+  assert.match(readPaste('1 0 0 5\n0 1 0 6\n0 0 1 7\n5 6 7 1').message, /^Found 16 numbers that are not a 4×4 transform/);
+});
+
 const { withPage } = pageFixture();
 
 test('the page fills the panel, and asks when four or three numbers are ambiguous', async () => {
@@ -112,6 +120,12 @@ test('the page fills the panel, and asks when four or three numbers are ambiguou
     await page.click('#paste-fill');
     assert.equal(await page.$eval('#euler-units', (el) => el.value), 'rad');
     assert.deepEqual(await values(page, QUAT), ['0.707', '0.000', '0.000', '0.707']);
+
+    // A column-major 4×4 (three.js `elements`): the rotation, not its inverse.
+    await page.fill('#paste-input', '[0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1]');
+    await page.click('#paste-fill');
+    assert.deepEqual(await values(page, MATRIX), ['0.000', '-1.000', '0.000', '1.000', '0.000', '0.000', '0.000', '0.000', '1.000']);
+    assert.match(await page.$eval('#paste-status', (el) => el.textContent), /read column by column/);
 
     await page.fill('#paste-input', '1 2 3 4 5');
     await page.click('#paste-fill');
