@@ -15,13 +15,12 @@ import { createFrames } from './frames.js';
 const $ = (id) => document.getElementById(id);
 const DEG = Math.PI / 180;
 
+/** The settings a link that does not name them (or names them wrongly) opens with. */
+const DEFAULTS = { seq: 'ZYX', units: 'deg', prec: 3, qorder: 'wxyz' };
 const state = {
   rot: null, // the current rotkit Rotation (owned here; freed when replaced)
   linkQ: [0, 0, 0, 1], // the quaternion the link holds; state.rot === fromQuaternion(linkQ)
-  seq: 'ZYX',
-  units: 'deg',
-  prec: 3,
-  qorder: 'wxyz',
+  ...DEFAULTS,
   lang: 'rotkit',
 };
 let Rotation;
@@ -478,12 +477,17 @@ function pageNotice(text) {
   el.hidden = !text;
 }
 
-/** Restore settings and rotation from the hash. Returns true when a rotation was read. */
+/**
+ * Restore settings and rotation from the hash. Returns true when a rotation was read.
+ * What the link leaves out is the default, not what the page showed before (going back to
+ * an earlier link must show that link's page, not keep the later one's settings).
+ */
 function readHash() {
   const h = location.hash.replace(/^#/, '');
   if (!h) return false;
   const p = new URLSearchParams(h);
   const problems = [];
+  Object.assign(state, DEFAULTS);
   const seq = p.get('seq');
   if (seq !== null) { if (ALL_SEQS.includes(seq)) state.seq = seq; else problems.push(`unknown Euler convention “${seq.slice(0, 12)}”`); }
   const units = p.get('units');
@@ -497,13 +501,14 @@ function readHash() {
   const qo = p.get('qorder');
   if (qo === 'xyzw' || qo === 'wxyz') state.qorder = qo;
   linked.length = 0;
-  for (const [key, id] of LINKED_FIELDS) {
-    const v = p.get(key);
-    if (v === null) continue;
-    if (key === 'tool' && !rk.presets().some((t) => t.id === v)) problems.push(`unknown tool “${v.slice(0, 24)}”`);
+  for (const [key, id, fallback] of LINKED_FIELDS) {
+    const v = p.get(key) ?? fallback;
     // A frame text is the Frames card's to judge (it shows the library's message); it only has to be short.
-    else if (v.length > 24) problems.push(`the ${key} frame in the link is too long`);
-    else linked.push([id, v]);
+    const problem = key === 'tool'
+      ? !rk.presets().some((t) => t.id === v) && `unknown tool “${v.slice(0, 24)}”`
+      : v.length > 24 && `the ${key} frame in the link is too long`;
+    if (problem) problems.push(problem);
+    linked.push([id, problem ? fallback : v]);
   }
   const read = factorsFromLink(p.getAll('f'));
   problems.push(...read.problems);

@@ -342,6 +342,33 @@ test('URL round trip restores the exact rotation and settings', async () => {
   }, { hash: '#wxyz=1,abc,0,0&seq=QQQ' });
 });
 
+test("back and forward show each link's own page: what a link leaves out is the default, not the later page's", async () => {
+  await withPage(async (page) => {
+    const shown = () => page.evaluate(() => ({
+      hash: location.hash,
+      settings: ['euler-seq', 'euler-units', 'precision', 'quat-order', 'tool-select', 'frame-from', 'frame-to'].map((id) => document.getElementById(id).value),
+      first: document.querySelector('#quat-fields input').id,
+    }));
+    const a = '#wxyz=1,0,0,0&seq=ZYX&units=deg&prec=3';
+    await page.evaluate((h) => { location.hash = h; }, a);
+    const atA = await shown();
+    assert.deepEqual(atA, { hash: a, settings: ['ZYX', 'deg', '3', 'wxyz', 'unity', 'FLU', 'RUF'], first: 'quat-w' });
+    const b = '#wxyz=0,1,0,0&seq=xyz&units=rad&prec=6&qorder=xyzw&tool=ros&from=NED&to=ENU';
+    await page.evaluate((h) => { location.hash = h; }, b);
+    assert.deepEqual((await shown()).settings, ['xyz', 'rad', '6', 'xyzw', 'ros', 'NED', 'ENU']);
+    // (The page's own hashchange listener runs before this later one.)
+    const changed = page.evaluate(() => new Promise((resolve) => addEventListener('hashchange', () => resolve(), { once: true })));
+    await page.goBack();
+    await changed;
+    assert.deepEqual(await shown(), atA, "back at the first link: its page, and its entry in the history unchanged");
+    assert.deepEqual(await values(page, QUAT), ['1.000', '0.000', '0.000', '0.000']);
+    // A link naming only the rotation opens with the default settings whatever was shown before.
+    await page.evaluate((h) => { location.hash = h; }, b);
+    await page.evaluate(() => { location.hash = '#wxyz=0,0,1,0'; });
+    assert.deepEqual((await shown()).settings, ['ZYX', 'deg', '3', 'wxyz', 'unity', 'FLU', 'RUF']);
+  });
+});
+
 test('dragging on the 3D view changes the quaternion, live, and reset returns to identity', async () => {
   await withPage(async (page) => {
     const canvas = await page.$('#view3d canvas');
