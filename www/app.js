@@ -708,11 +708,12 @@ function lineCount(text) {
 
 function runBatch() {
   const text = $('batch-input').value;
+  // A batch still running (a file opened meanwhile) would land over this one's result.
+  cancelBatch();
   if (lineCount(text) <= WORKER_LINES || typeof Worker !== 'function') {
     showBatch(convertBatch(rk, text, batchOptions()));
     return;
   }
-  cancelBatch();
   const worker = new Worker(new URL('./batch-worker.js', import.meta.url), { type: 'module' });
   batchWorker = worker;
   const progress = $('batch-progress');

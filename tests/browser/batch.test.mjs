@@ -178,3 +178,19 @@ test('CSV batch of 300,000 lines: converted in a worker with progress while the 
     await screenshot(page, 'batch-large.png', { fullPage: false });
   });
 });
+
+test('a file opened while a large batch runs replaces it: the large result never lands over the small one', async () => {
+  await withPage(async (page) => {
+    await page.$eval('#batch-input', (el) => { el.value = Array.from({ length: 300000 }, () => '1, 0, 0, 0').join('\n'); });
+    await page.evaluate(() => document.querySelector('#batch-convert').click());
+    await page.waitForFunction(() => /^Converting… [1-9]\d* of/.test(document.querySelector('#batch-summary').textContent), null, { polling: 'raf', timeout: 60000 });
+    await page.setInputFiles('#batch-file', { name: 'one.csv', mimeType: 'text/csv', buffer: Buffer.from('0.7071067811865476, 0.7071067811865476, 0, 0\n') });
+    await page.waitForFunction(() => /^1 of 1 line converted/.test(document.querySelector('#batch-summary').textContent), null, { timeout: 60000 });
+    // The large batch was stopped, not left to finish and overwrite this result.
+    assert.equal(await page.$eval('#batch-cancel', (b) => b.hidden), true, 'no batch is still running');
+    assert.equal(await page.$eval('#batch-progress', (p) => p.hidden), true);
+    assert.equal(await page.$eval('#batch-convert', (b) => b.disabled), false);
+    const rows = await page.$$eval('#batch-preview tbody tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.title)));
+    assert.deepEqual(rows, [['1', '0', '0', '90', 'false']], "the file's one line: 90° about x");
+  });
+});
