@@ -286,6 +286,24 @@ function renderAll() {
   renderRotvec();
   renderCode();
   for (const f of followers) f.update();
+  fitFields();
+}
+
+/**
+ * Give a group of number fields fewer columns (style.css: data-fit 1, then 2) while one of
+ * its numbers does not fit its field: a field shows a number's start, so a cut-off number
+ * reads as another one (-1.2345e-300 as -1.2345, 0.123471 at 6 decimals as 0.1234). The
+ * widest layout is tried again only when the page's width, the group's being shown or the
+ * precision changed; otherwise a group only loses columns, so an edit writes nothing.
+ */
+function fitFields() {
+  const width = document.documentElement.clientWidth;
+  const groups = [...document.querySelectorAll('.fields')].map((g) => ({ g, inputs: [...g.querySelectorAll('input')], key: `${width} ${g.offsetWidth > 0} ${state.prec}` }));
+  for (const { g, key } of groups) if (g.dataset.fitKey !== key) { g.dataset.fitKey = key; delete g.dataset.fit; }
+  for (let level = 1; level <= 2; level++) {
+    const cut = groups.filter(({ g, inputs }) => Number(g.dataset.fit ?? 0) < level && inputs.some((i) => i.scrollWidth > i.clientWidth));
+    for (const { g } of cut) g.dataset.fit = String(level);
+  }
 }
 
 // ------------------------------------------------------------------------------------------
@@ -927,12 +945,12 @@ function wire() {
     state.seq = $('euler-seq').value;
     setNotices('euler', []);
     for (const id of PANELS.euler) clearInvalid(id);
-    renderEuler(); renderCode(); writeHash(); compose.update();
+    renderEuler(); renderCode(); fitFields(); writeHash(); compose.update();
   });
   $('euler-units').addEventListener('change', () => {
     state.units = $('euler-units').value;
     for (const p of ['euler', 'axis', 'rotvec']) { setNotices(p, []); for (const id of PANELS[p]) clearInvalid(id); }
-    renderEuler(); renderAxis(); renderRotvec(); renderCode(); writeHash(); compose.update();
+    renderEuler(); renderAxis(); renderRotvec(); renderCode(); fitFields(); writeHash(); compose.update();
   });
   $('precision').addEventListener('change', () => {
     const v = $('precision').value;
@@ -1071,6 +1089,8 @@ async function main() {
     followers.push(createTool(cardCtx), createFrames(cardCtx));
     // The link follows the cards' choices; the cards take the link's.
     for (const [, id] of LINKED_FIELDS) $(id).addEventListener(id === 'tool-select' ? 'change' : 'input', writeHash);
+    $('tool-select').addEventListener('change', fitFields);
+    window.addEventListener('resize', fitFields);
     $('frames-swap').addEventListener('click', writeHash);
     applyLinked();
     writeHash();

@@ -470,3 +470,29 @@ test('light and dark, desktop and 360 px: screenshots, and nothing overflows', a
     }, { colorScheme: s.colorScheme, viewport: s.viewport });
   }
 });
+
+test('every number is shown whole, at every precision and width: none is cut off in its field', async () => {
+  // A field shows a number's start: -1.2345678901234567e-300 cut off reads as -1.2345…, and
+  // 0.123471 at 6 decimals as 0.1234, another number.
+  const hashes = [
+    '#wxyz=0.1234567890123,-0.2345678901234,-0.3456789012345,-0.9',
+    '#wxyz=0.7071067811865476,-1.2345678901234567e-300,0.1234567890123456,-0.6963642403200189',
+  ];
+  for (const width of [360, 800, 1180, 1366]) {
+    await withPage(async (page) => {
+      for (const hash of hashes) {
+        await page.evaluate((h) => { location.hash = h; }, hash);
+        for (const prec of ['3', '6', '12', 'full']) {
+          await page.selectOption('#precision', prec);
+          for (const units of ['deg', 'rad']) {
+            await page.selectOption('#euler-units', units);
+            const cut = await page.$$eval('.fields input', (inputs) => inputs.filter((i) => i.offsetWidth > 0 && i.scrollWidth > i.clientWidth).map((i) => `${i.id} ${i.value}`));
+            assert.deepEqual(cut, [], `${width} px, ${prec} decimals, ${units}, ${hash}`);
+          }
+        }
+      }
+      const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+      assert.ok(overflow <= 0, `no horizontal scrolling (${overflow}px) at ${width}px`);
+    }, { viewport: { width, height: 900 } });
+  }
+});
