@@ -976,6 +976,9 @@ function wire() {
     r.addEventListener('change', () => { if (r.checked) { state.lang = r.value; renderCode(); } });
   }
   window.addEventListener('hashchange', () => {
+    // A hash that is not a link (the skip link's #panels, an emptied one) changes nothing: the
+    // page's own link is put back.
+    if (!location.hash.includes('=')) { writeHash(); return; }
     if (readHash()) { syncControls(); clearAllNotices(); clearAllErrors(); renderAll(); }
     else { syncControls(); renderAll(); }
     applyLinked();

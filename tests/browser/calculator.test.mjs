@@ -369,6 +369,32 @@ test("back and forward show each link's own page: what a link leaves out is the 
   });
 });
 
+test('the skip link (#panels) and an emptied hash change nothing: not the Compose chain, not the settings, not the link', async () => {
+  const link = '#wxyz=0.5,0.5,0.5,0.5&seq=xyz&units=rad&prec=6&qorder=xyzw&tool=ros&f=euler%7EZYX%7Edeg%7E0%7E1,2,3';
+  await withPage(async (page) => {
+    const shown = () => page.evaluate(() => ({
+      hash: location.hash,
+      settings: ['euler-seq', 'euler-units', 'precision', 'quat-order', 'tool-select'].map((id) => document.getElementById(id).value),
+      factors: [...document.querySelectorAll('#compose-list .f-input')].map((i) => i.value),
+    }));
+    const before = await shown();
+    assert.deepEqual(before, { hash: link, settings: ['xyz', 'rad', '6', 'xyzw', 'ros'], factors: ['1,2,3'] });
+    const changed = () => page.evaluate(() => new Promise((resolve) => addEventListener('hashchange', () => resolve(), { once: true })));
+    let hashchange = changed();
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.activeElement.className), 'skip');
+    await page.keyboard.press('Enter');
+    await hashchange;
+    assert.deepEqual(await shown(), before, 'after the skip link');
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'quat-order', 'the skip link still skips');
+    hashchange = changed();
+    await page.evaluate(() => { location.hash = ''; });
+    await hashchange;
+    assert.deepEqual(await shown(), before, 'after emptying the hash');
+  }, { hash: link });
+});
+
 test('dragging on the 3D view changes the quaternion, live, and reset returns to identity', async () => {
   await withPage(async (page) => {
     const canvas = await page.$('#view3d canvas');
