@@ -885,20 +885,28 @@ function fillFromPaste() {
       const n = res.numbers;
       fillQuat(picked.value === 'xyzw' ? n : [n[1], n[2], n[3], n[0]]);
     } else {
-      if (state.units !== picked.value) { $('euler-units').value = picked.value; $('euler-units').dispatchEvent(new Event('change')); }
-      PANELS.euler.forEach((id, i) => { $(id).value = String(res.angles[i]); });
-      applyEuler();
-      say(`Filled the Euler angles (${state.seq}, ${picked.value === 'deg' ? 'degrees' : 'radians'}).`);
+      fillEuler(res.angles, picked.value);
     }
     return;
   }
   choice.hidden = true;
   if (res.kind === 'quaternion') fillQuat(res.xyzw);
+  else if (res.kind === 'euler') fillEuler(res.angles, 'rad', res.seq);
   else {
     PANELS.matrix.forEach((id, i) => { $(id).value = String(res.m[i]); });
     applyMatrix(false);
     say(res.from === 9 ? 'Filled the matrix (row-major).' : `Filled the matrix with the upper 3×3 of the 4×4${res.columnMajor ? ', read column by column (its translation is in the 13th to 15th numbers, as three.js and OpenGL store it)' : ''}.`);
   }
+}
+
+/** Fill and apply the Euler panel from angles in `units`, in sequence `seq` (selected first). */
+function fillEuler(angles, units, seq = state.seq) {
+  for (const [id, v] of [['euler-seq', seq], ['euler-units', units]]) {
+    if ($(id).value !== v) { $(id).value = v; $(id).dispatchEvent(new Event('change')); }
+  }
+  PANELS.euler.forEach((id, i) => { $(id).value = String(angles[i]); });
+  applyEuler();
+  $('paste-status').textContent = `Filled the Euler angles (${seq}, ${units === 'deg' ? 'degrees' : 'radians'}).`;
 }
 
 /** Fill and apply the quaternion panel from [x, y, z, w]. */

@@ -101,6 +101,7 @@ export function factorNumbers(text, rep, what = '') {
   if (clean && p.kind === 'matrix' && rep === 'matrix') return { ok: true, values: p.m, from16: p.from === 16, columnMajor: p.columnMajor };
   if (clean && p.kind === 'quaternion?' && n === 4) return { ok: true, values: p.numbers };
   if (clean && p.kind === 'euler?' && n === 3) return { ok: true, values: p.angles };
+  if (p.kind === 'euler') return { ok: false, message: `A three.js Euler: choose Euler angles, ${p.seq}, rad, and type its angles in that order, ${p.angles.join(', ')}.` };
   const bad = parsed.find((q) => !q.ok);
   if (bad) return { ok: false, message: bad.message };
   return { ok: false, message: p.kind === 'error' ? p.message : `Expected ${n} numbers.` };

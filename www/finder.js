@@ -105,6 +105,7 @@ export function createFinder({ rk, use }) {
       case 'quaternion': return { expected: { quaternion: res.xyzw, order: 'xyzw' }, decimals, what: 'quaternion' };
       case 'quaternion?': return { expected: { quaternion: res.numbers }, decimals, what: 'quaternion' };
       case 'matrix': return { expected: { matrix: res.m }, decimals, what: 'matrix' };
+      case 'euler':
       case 'euler?': return { error: 'Found 3 numbers where the quaternion or matrix goes: paste 4 (a quaternion) or 9 (a matrix).' };
       default: return { error: res.message };
     }

@@ -17,6 +17,8 @@
 //   row-major when its last row is (0, 0, 0, 1) up to the last number,
 //   column-major (three.js `elements`, OpenGL) when its translation is in
 //   the 13th to 15th numbers instead, refused when it is neither;
+// - three.js's Euler (`Euler {_x: …, _y: …, _z: …, _order: 'XYZ'}`): its
+//   angles by axis, in radians, in its (intrinsic) order, unambiguous;
 // - 3 numbers: Euler angles whose unit the user must say.
 // Anything else is refused with the count it found. The text is scanned in
 // one pass (capped at MAX_PASTE_LENGTH characters), so no input is slow.
@@ -28,24 +30,27 @@ const NUMBER = /[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?/g;
 const NAMED = /(?:^|[^A-Za-z0-9])_?([wxyzWXYZ])["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)/dg;
 /** What may stand between two components of one named quaternion. */
 const BETWEEN_NAMED = /^[\s,;"'_]*$/;
+/** three.js's Euler order, as it prints it (`_order: 'XYZ'`). */
+const THREE_ORDER = /\b_?order["']?\s*:\s*["']([XYZ]{3})["']/;
 
 /**
- * The quaternions `s` lists by component names, as [x, y, z, w] each: runs
- * of named components with nothing but separators between them, a run
- * ending where a name repeats; the runs that name all four.
+ * The runs of named components in `s`, as {x, y, …} each: components with
+ * nothing but separators between them, a run ending where a name repeats or
+ * after all four.
  */
-function namedQuaternions(s) {
-  const found = [];
+function namedRuns(s) {
+  const runs = [];
   let run = {};
   let end = 0;
   for (const m of s.matchAll(NAMED)) {
     const name = m[1].toLowerCase();
     if (name in run || !BETWEEN_NAMED.test(s.slice(end, m.indices[1][0]))) run = {};
+    if (Object.keys(run).length === 0) runs.push(run);
     run[name] = Number(m[2]);
     end = m.indices[2][1];
-    if (Object.keys(run).length === 4) { found.push([run.x, run.y, run.z, run.w]); run = {}; }
+    if (Object.keys(run).length === 4) run = {};
   }
-  return found;
+  return runs;
 }
 
 /** What stands before MATLAB's x, y and z: a sign spaced from the number, after the unit i or j. */
@@ -85,15 +90,22 @@ function upper3x3(n) {
  * @returns {{ kind: 'quaternion', xyzw: number[] }
  *   | { kind: 'quaternion?', numbers: number[] }
  *   | { kind: 'matrix', m: number[], from: 9 | 16, columnMajor?: true }
+ *   | { kind: 'euler', seq: string, angles: number[] } (radians, in sequence order)
  *   | { kind: 'euler?', angles: number[] }
  *   | { kind: 'error', message: string }}
  */
 export function readPaste(text) {
   const s = String(text ?? '').replace(/\u2212/g, '-');
   if (s.length > MAX_PASTE_LENGTH) return { kind: 'error', message: `Too long: paste at most ${MAX_PASTE_LENGTH} characters.` };
-  const named = namedQuaternions(s);
-  if (named.length === 1) return { kind: 'quaternion', xyzw: named[0] };
+  const runs = namedRuns(s);
+  const named = runs.filter((r) => Object.keys(r).length === 4);
+  if (named.length === 1) return { kind: 'quaternion', xyzw: ['x', 'y', 'z', 'w'].map((k) => named[0][k]) };
   if (named.length > 1) return { kind: 'error', message: `Found ${named.length} quaternions with named components: paste one.` };
+  const order = THREE_ORDER.exec(s)?.[1];
+  const byAxis = runs.filter((r) => Object.keys(r).length === 3 && !('w' in r));
+  if (order && new Set(order).size === 3 && byAxis.length === 1) {
+    return { kind: 'euler', seq: order, angles: [...order.toLowerCase()].map((k) => byAxis[0][k]) };
+  }
   const matches = [...s.matchAll(NUMBER)];
   const numbers = matches.map((m) => Number(m[0]));
   if (!numbers.every(Number.isFinite)) return { kind: 'error', message: 'A number is too large for double precision.' };

@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readPaste, MAX_PASTE_LENGTH } from '../../www/paste.js';
-import { pageFixture, values, QUAT, EULER, MATRIX, screenshot } from './helpers.mjs';
+import { pageFixture, values, QUAT, EULER, MATRIX, screenshot, quatDistance } from './helpers.mjs';
 
 const S = Math.SQRT1_2;
 
@@ -85,6 +85,14 @@ test('16 numbers: row-major or column-major (three.js elements, OpenGL), told by
   assert.match(readPaste('1 0 0 5\n0 1 0 6\n0 0 1 7\n5 6 7 1').message, /^Found 16 numbers that are not a 4×4 transform/);
 });
 
+test("three.js's Euler printout: its angles by axis in its own order, in radians", () => {
+  // console.log(mesh.rotation): x, y, z are per axis, whatever the order; the order is the sequence.
+  assert.deepEqual(readPaste("Euler {isEuler: true, _x: 0.1, _y: 0.2, _z: 0.3, _order: 'ZYX', _onChangeCallback: ƒ}"), { kind: 'euler', seq: 'ZYX', angles: [0.3, 0.2, 0.1] });
+  assert.deepEqual(readPaste('{"isEuler":true,"_x":0.1,"_y":0.2,"_z":0.3,"_order":"YXZ"}'), { kind: 'euler', seq: 'YXZ', angles: [0.2, 0.1, 0.3] });
+  // Without a three.js order, three named numbers are plain angles whose unit is asked.
+  assert.deepEqual(readPaste('x: 0.1, y: 0.2, z: 0.3'), { kind: 'euler?', angles: [0.1, 0.2, 0.3] });
+});
+
 const { withPage } = pageFixture();
 
 test('the page fills the panel, and asks when four or three numbers are ambiguous', async () => {
@@ -126,6 +134,19 @@ test('the page fills the panel, and asks when four or three numbers are ambiguou
     await page.click('#paste-fill');
     assert.deepEqual(await values(page, MATRIX), ['0.000', '-1.000', '0.000', '1.000', '0.000', '0.000', '0.000', '0.000', '1.000']);
     assert.match(await page.$eval('#paste-status', (el) => el.textContent), /read column by column/);
+
+    // three.js's Euler, order ZYX, while the page shows YXZ in degrees: the page takes its order and radians.
+    const THREE = await import('three');
+    await page.selectOption('#euler-seq', 'YXZ');
+    await page.selectOption('#euler-units', 'deg');
+    await page.fill('#paste-input', "Euler {isEuler: true, _x: 0.1, _y: 0.2, _z: 0.3, _order: 'ZYX', _onChangeCallback: ƒ}");
+    await page.click('#paste-fill');
+    assert.deepEqual([await page.$eval('#euler-seq', (el) => el.value), await page.$eval('#euler-units', (el) => el.value)], ['ZYX', 'rad']);
+    await page.selectOption('#precision', 'full');
+    const tq = new THREE.Quaternion().setFromEuler(new THREE.Euler(0.1, 0.2, 0.3, 'ZYX'));
+    const q = (await values(page, QUAT)).map(Number);
+    assert.ok(quatDistance([tq.w, tq.x, tq.y, tq.z], q) < 1e-15, `three.js ${tq.toArray()} vs the page ${q}`);
+    await page.selectOption('#precision', '3');
 
     await page.fill('#paste-input', '1 2 3 4 5');
     await page.click('#paste-fill');
