@@ -895,7 +895,8 @@ function fillFromPaste() {
   else {
     PANELS.matrix.forEach((id, i) => { $(id).value = String(res.m[i]); });
     applyMatrix(false);
-    say(res.from === 9 ? 'Filled the matrix (row-major).' : `Filled the matrix with the upper 3×3 of the 4×4${res.columnMajor ? ', read column by column (its translation is in the 13th to 15th numbers, as three.js and OpenGL store it)' : ''}.`);
+    const how = res.columnMajor ? 'read column by column, as three.js and OpenGL store it' : 'row-major';
+    say(res.from === 9 ? `Filled the matrix (${how}).` : `Filled the matrix with the upper 3×3 of the 4×4 (${how}).`);
   }
 }
 

@@ -12,7 +12,9 @@
 // - 4 numbers without names (Unity's `(x, y, z, w)`, a NumPy array, a list):
 //   a quaternion whose order the user must say;
 // - 9 numbers (NumPy, MATLAB, Eigen's `<<` output, nested lists): a matrix,
-//   row-major as all of them print;
+//   row-major as all of them print, but for three.js's `elements` (its
+//   Matrix3 and Matrix4, as JSON.stringify or the console print them),
+//   which are column-major;
 // - 16 numbers: a homogeneous 4×4 matrix, whose rotation is its upper 3×3:
 //   row-major when its last row is (0, 0, 0, 1) up to the last number,
 //   column-major (three.js `elements`, OpenGL) when its translation is in
@@ -74,13 +76,16 @@ function ijkQuaternion(s, numbers) {
   return [v[1], v[2], v[3], v[0]];
 }
 
+/** three.js's matrices, printed: their `elements` are column by column. */
+const THREE_ELEMENTS = /\belements\b/;
+
 /**
  * The rotation block of 16 numbers, row by row, and whether they were
- * column-major; null when neither the last row nor the last column is free
- * of translation (not a homogeneous transform).
+ * column-major (always when `byColumns`); null when neither the last row nor
+ * the last column is free of translation (not a homogeneous transform).
  */
-function upper3x3(n) {
-  if (n[12] === 0 && n[13] === 0 && n[14] === 0) return { m: [0, 1, 2, 4, 5, 6, 8, 9, 10].map((i) => n[i]), columnMajor: false };
+function upper3x3(n, byColumns) {
+  if (!byColumns && n[12] === 0 && n[13] === 0 && n[14] === 0) return { m: [0, 1, 2, 4, 5, 6, 8, 9, 10].map((i) => n[i]), columnMajor: false };
   if (n[3] === 0 && n[7] === 0 && n[11] === 0) return { m: [0, 4, 8, 1, 5, 9, 2, 6, 10].map((i) => n[i]), columnMajor: true };
   return null;
 }
@@ -111,11 +116,12 @@ export function readPaste(text) {
   if (!numbers.every(Number.isFinite)) return { kind: 'error', message: 'A number is too large for double precision.' };
   const ijk = ijkQuaternion(s, matches);
   if (ijk) return { kind: 'quaternion', xyzw: ijk };
+  const byColumns = THREE_ELEMENTS.test(s);
   switch (numbers.length) {
     case 4: return { kind: 'quaternion?', numbers };
-    case 9: return { kind: 'matrix', m: numbers, from: 9 };
+    case 9: return byColumns ? { kind: 'matrix', m: [0, 3, 6, 1, 4, 7, 2, 5, 8].map((i) => numbers[i]), from: 9, columnMajor: true } : { kind: 'matrix', m: numbers, from: 9 };
     case 16: {
-      const block = upper3x3(numbers);
+      const block = upper3x3(numbers, byColumns);
       if (!block) return { kind: 'error', message: 'Found 16 numbers that are not a 4×4 transform: neither its last row nor its last column starts with 0, 0, 0.' };
       return { kind: 'matrix', m: block.m, from: 16, ...(block.columnMajor ? { columnMajor: true } : {}) };
     }

@@ -83,6 +83,11 @@ test('16 numbers: row-major or column-major (three.js elements, OpenGL), told by
   // three.js `new Matrix4().makeRotationZ(Math.PI / 2).setPosition(5, 6, 7).toArray()`, column by column.
   assert.deepEqual(readPaste('[0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1]'), { kind: 'matrix', m, from: 16, columnMajor: true });
   assert.match(readPaste('1 0 0 5\n0 1 0 6\n0 0 1 7\n5 6 7 1').message, /^Found 16 numbers that are not a 4×4 transform/);
+  // three.js's `elements` are column by column, translation or not: JSON.stringify of
+  // new Matrix4().makeRotationZ(Math.PI / 2) and of the Matrix3 of it.
+  assert.deepEqual(readPaste('{"elements":[0,1,0,0,-1,0,0,0,0,0,1,0,0,0,0,1]}'), { kind: 'matrix', m, from: 16, columnMajor: true });
+  assert.deepEqual(readPaste('{"elements":[0,1,0,-1,0,0,0,0,1]}'), { kind: 'matrix', m, from: 9, columnMajor: true });
+  assert.match(readPaste('{"elements":[0,-1,0,5,1,0,0,6,0,0,1,7,0,0,0,1]}').message, /^Found 16 numbers that are not a 4×4 transform/);
 });
 
 test("three.js's Euler printout: its angles by axis in its own order, in radians", () => {
@@ -133,7 +138,7 @@ test('the page fills the panel, and asks when four or three numbers are ambiguou
     await page.fill('#paste-input', '[0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1]');
     await page.click('#paste-fill');
     assert.deepEqual(await values(page, MATRIX), ['0.000', '-1.000', '0.000', '1.000', '0.000', '0.000', '0.000', '0.000', '1.000']);
-    assert.match(await page.$eval('#paste-status', (el) => el.textContent), /read column by column/);
+    assert.match(await page.$eval('#paste-status', (el) => el.textContent), /upper 3×3 of the 4×4 \(read column by column/);
 
     // three.js's Euler, order ZYX, while the page shows YXZ in degrees: the page takes its order and radians.
     const THREE = await import('three');
