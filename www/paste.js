@@ -28,7 +28,8 @@
 /** The longest paste read. */
 export const MAX_PASTE_LENGTH = 10000;
 
-const NUMBER = /[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?/g;
+/** A number, or a name (matched so that its digits are not: `dtype=float32`, `Matrix4`, `q1`). */
+const NUMBER_OR_NAME = /[A-Za-z_]\w*|[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?/g;
 const NAMED = /(?:^|[^A-Za-z0-9])_?([wxyzWXYZ])["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)/dg;
 /** What may stand between two components of one named quaternion. */
 const BETWEEN_NAMED = /^[\s,;"'_]*$/;
@@ -61,7 +62,7 @@ const IJK_GAPS = [/^\s*([-+]?)\s*$/, /^\s*i\s*([-+]?)\s*$/, /^\s*j\s*([-+]?)\s*$
 /**
  * MATLAB's quaternion display `a + bi + cj + dk` ('0.5 - 0.5i - 0.5j +
  * 0.5k', each sign spaced from its number) as [x, y, z, w], or null.
- * `numbers` are the text's NUMBER matches.
+ * `numbers` are the text's number matches (NUMBER_OR_NAME).
  */
 function ijkQuaternion(s, numbers) {
   if (numbers.length !== 4) return null;
@@ -111,7 +112,7 @@ export function readPaste(text) {
   if (order && new Set(order).size === 3 && byAxis.length === 1) {
     return { kind: 'euler', seq: order, angles: [...order.toLowerCase()].map((k) => byAxis[0][k]) };
   }
-  const matches = [...s.matchAll(NUMBER)];
+  const matches = [...s.matchAll(NUMBER_OR_NAME)].filter((m) => !/^[A-Za-z_]/.test(m[0]));
   const numbers = matches.map((m) => Number(m[0]));
   if (!numbers.every(Number.isFinite)) return { kind: 'error', message: 'A number is too large for double precision.' };
   const ijk = ijkQuaternion(s, matches);

@@ -98,6 +98,17 @@ test("three.js's Euler printout: its angles by axis in its own order, in radians
   assert.deepEqual(readPaste('x: 0.1, y: 0.2, z: 0.3'), { kind: 'euler?', angles: [0.1, 0.2, 0.3] });
 });
 
+test('digits in names are not numbers: NumPy float32 arrays, three.js Matrix4, q1 = …', () => {
+  assert.deepEqual(readPaste('array([0.        , 0.        , 0.70710677, 0.70710677], dtype=float32)'), { kind: 'quaternion?', numbers: [0, 0, 0.70710677, 0.70710677] });
+  // Three angles with their dtype were four numbers, asked about as a quaternion.
+  assert.deepEqual(readPaste('array([10., 20., 30.], dtype=float64)'), { kind: 'euler?', angles: [10, 20, 30] });
+  assert.deepEqual(readPaste('q1 = [0, 0, 0, 1]'), { kind: 'quaternion?', numbers: [0, 0, 0, 1] });
+  assert.deepEqual(readPaste('Matrix4 {elements: [0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}'), { kind: 'matrix', m: [0, -1, 0, 1, 0, 0, 0, 0, 1], from: 16, columnMajor: true });
+  // A sign after MATLAB's i, j or k still belongs to the next number.
+  assert.deepEqual(readPaste('0.5-0.5i+0.5j-0.5k'), { kind: 'quaternion', xyzw: [-0.5, 0.5, -0.5, 0.5] });
+  assert.deepEqual(readPaste('1e-3 2E+2 .5 -7'), { kind: 'quaternion?', numbers: [1e-3, 200, 0.5, -7] });
+});
+
 const { withPage } = pageFixture();
 
 test('the page fills the panel, and asks when four or three numbers are ambiguous', async () => {
