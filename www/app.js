@@ -15,13 +15,12 @@ import { createFrames } from './frames.js';
 const $ = (id) => document.getElementById(id);
 const DEG = Math.PI / 180;
 
+/** The settings a link that does not name them (or names them wrongly) opens with. */
+const DEFAULTS = { seq: 'ZYX', units: 'deg', prec: 3, qorder: 'wxyz' };
 const state = {
   rot: null, // the current rotkit Rotation (owned here; freed when replaced)
   linkQ: [0, 0, 0, 1], // the quaternion the link holds; state.rot === fromQuaternion(linkQ)
-  seq: 'ZYX',
-  units: 'deg',
-  prec: 3,
-  qorder: 'wxyz',
+  ...DEFAULTS,
   lang: 'rotkit',
 };
 let Rotation;
@@ -287,6 +286,24 @@ function renderAll() {
   renderRotvec();
   renderCode();
   for (const f of followers) f.update();
+  fitFields();
+}
+
+/**
+ * Give a group of number fields fewer columns (style.css: data-fit 1, then 2) while one of
+ * its numbers does not fit its field: a field shows a number's start, so a cut-off number
+ * reads as another one (-1.2345e-300 as -1.2345, 0.123471 at 6 decimals as 0.1234). The
+ * widest layout is tried again only when the page's width, the group's being shown or the
+ * precision changed; otherwise a group only loses columns, so an edit writes nothing.
+ */
+function fitFields() {
+  const width = document.documentElement.clientWidth;
+  const groups = [...document.querySelectorAll('.fields')].map((g) => ({ g, inputs: [...g.querySelectorAll('input')], key: `${width} ${g.offsetWidth > 0} ${state.prec}` }));
+  for (const { g, key } of groups) if (g.dataset.fitKey !== key) { g.dataset.fitKey = key; delete g.dataset.fit; }
+  for (let level = 1; level <= 2; level++) {
+    const cut = groups.filter(({ g, inputs }) => Number(g.dataset.fit ?? 0) < level && inputs.some((i) => i.scrollWidth > i.clientWidth));
+    for (const { g } of cut) g.dataset.fit = String(level);
+  }
 }
 
 // ------------------------------------------------------------------------------------------
@@ -478,12 +495,17 @@ function pageNotice(text) {
   el.hidden = !text;
 }
 
-/** Restore settings and rotation from the hash. Returns true when a rotation was read. */
+/**
+ * Restore settings and rotation from the hash. Returns true when a rotation was read.
+ * What the link leaves out is the default, not what the page showed before (going back to
+ * an earlier link must show that link's page, not keep the later one's settings).
+ */
 function readHash() {
   const h = location.hash.replace(/^#/, '');
   if (!h) return false;
   const p = new URLSearchParams(h);
   const problems = [];
+  Object.assign(state, DEFAULTS);
   const seq = p.get('seq');
   if (seq !== null) { if (ALL_SEQS.includes(seq)) state.seq = seq; else problems.push(`unknown Euler convention “${seq.slice(0, 12)}”`); }
   const units = p.get('units');
@@ -497,13 +519,14 @@ function readHash() {
   const qo = p.get('qorder');
   if (qo === 'xyzw' || qo === 'wxyz') state.qorder = qo;
   linked.length = 0;
-  for (const [key, id] of LINKED_FIELDS) {
-    const v = p.get(key);
-    if (v === null) continue;
-    if (key === 'tool' && !rk.presets().some((t) => t.id === v)) problems.push(`unknown tool “${v.slice(0, 24)}”`);
+  for (const [key, id, fallback] of LINKED_FIELDS) {
+    const v = p.get(key) ?? fallback;
     // A frame text is the Frames card's to judge (it shows the library's message); it only has to be short.
-    else if (v.length > 24) problems.push(`the ${key} frame in the link is too long`);
-    else linked.push([id, v]);
+    const problem = key === 'tool'
+      ? !rk.presets().some((t) => t.id === v) && `unknown tool “${v.slice(0, 24)}”`
+      : v.length > 24 && `the ${key} frame in the link is too long`;
+    if (problem) problems.push(problem);
+    linked.push([id, problem ? fallback : v]);
   }
   const read = factorsFromLink(p.getAll('f'));
   problems.push(...read.problems);
@@ -703,11 +726,12 @@ function lineCount(text) {
 
 function runBatch() {
   const text = $('batch-input').value;
+  // A batch still running (a file opened meanwhile) would land over this one's result.
+  cancelBatch();
   if (lineCount(text) <= WORKER_LINES || typeof Worker !== 'function') {
     showBatch(convertBatch(rk, text, batchOptions()));
     return;
   }
-  cancelBatch();
   const worker = new Worker(new URL('./batch-worker.js', import.meta.url), { type: 'module' });
   batchWorker = worker;
   const progress = $('batch-progress');
@@ -861,20 +885,29 @@ function fillFromPaste() {
       const n = res.numbers;
       fillQuat(picked.value === 'xyzw' ? n : [n[1], n[2], n[3], n[0]]);
     } else {
-      if (state.units !== picked.value) { $('euler-units').value = picked.value; $('euler-units').dispatchEvent(new Event('change')); }
-      PANELS.euler.forEach((id, i) => { $(id).value = String(res.angles[i]); });
-      applyEuler();
-      say(`Filled the Euler angles (${state.seq}, ${picked.value === 'deg' ? 'degrees' : 'radians'}).`);
+      fillEuler(res.angles, picked.value);
     }
     return;
   }
   choice.hidden = true;
   if (res.kind === 'quaternion') fillQuat(res.xyzw);
+  else if (res.kind === 'euler') fillEuler(res.angles, 'rad', res.seq);
   else {
     PANELS.matrix.forEach((id, i) => { $(id).value = String(res.m[i]); });
     applyMatrix(false);
-    say(res.from === 16 ? 'Filled the matrix with the upper 3×3 of the 4×4.' : 'Filled the matrix (row-major).');
+    const how = res.columnMajor ? 'read column by column, as three.js and OpenGL store it' : 'row-major';
+    say(res.from === 9 ? `Filled the matrix (${how}).` : `Filled the matrix with the upper 3×3 of the 4×4 (${how}).`);
   }
+}
+
+/** Fill and apply the Euler panel from angles in `units`, in sequence `seq` (selected first). */
+function fillEuler(angles, units, seq = state.seq) {
+  for (const [id, v] of [['euler-seq', seq], ['euler-units', units]]) {
+    if ($(id).value !== v) { $(id).value = v; $(id).dispatchEvent(new Event('change')); }
+  }
+  PANELS.euler.forEach((id, i) => { $(id).value = String(angles[i]); });
+  applyEuler();
+  $('paste-status').textContent = `Filled the Euler angles (${seq}, ${units === 'deg' ? 'degrees' : 'radians'}).`;
 }
 
 /** Fill and apply the quaternion panel from [x, y, z, w]. */
@@ -921,12 +954,12 @@ function wire() {
     state.seq = $('euler-seq').value;
     setNotices('euler', []);
     for (const id of PANELS.euler) clearInvalid(id);
-    renderEuler(); renderCode(); writeHash(); compose.update();
+    renderEuler(); renderCode(); fitFields(); writeHash(); compose.update();
   });
   $('euler-units').addEventListener('change', () => {
     state.units = $('euler-units').value;
     for (const p of ['euler', 'axis', 'rotvec']) { setNotices(p, []); for (const id of PANELS[p]) clearInvalid(id); }
-    renderEuler(); renderAxis(); renderRotvec(); renderCode(); writeHash(); compose.update();
+    renderEuler(); renderAxis(); renderRotvec(); renderCode(); fitFields(); writeHash(); compose.update();
   });
   $('precision').addEventListener('change', () => {
     const v = $('precision').value;
@@ -952,6 +985,9 @@ function wire() {
     r.addEventListener('change', () => { if (r.checked) { state.lang = r.value; renderCode(); } });
   }
   window.addEventListener('hashchange', () => {
+    // A hash that is not a link (the skip link's #panels, an emptied one) changes nothing: the
+    // page's own link is put back.
+    if (!location.hash.includes('=')) { writeHash(); return; }
     if (readHash()) { syncControls(); clearAllNotices(); clearAllErrors(); renderAll(); }
     else { syncControls(); renderAll(); }
     applyLinked();
@@ -1065,6 +1101,8 @@ async function main() {
     followers.push(createTool(cardCtx), createFrames(cardCtx));
     // The link follows the cards' choices; the cards take the link's.
     for (const [, id] of LINKED_FIELDS) $(id).addEventListener(id === 'tool-select' ? 'change' : 'input', writeHash);
+    $('tool-select').addEventListener('change', fitFields);
+    window.addEventListener('resize', fitFields);
     $('frames-swap').addEventListener('click', writeHash);
     applyLinked();
     writeHash();

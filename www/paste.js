@@ -4,12 +4,23 @@
 // Recognised:
 // - named components in any order, as ROS YAML (`orientation: {x: …, y: …,
 //   z: …, w: …}`), JSON (`{"x": …}`), three.js (`Quaternion {_x: …}`) or
-//   `w = …` lines: a quaternion, unambiguous;
+//   `w = …` lines: a quaternion, unambiguous. The four must be listed
+//   together (only spaces, commas, semicolons and quotes between them), so
+//   that the x, y, z of a position, a twist or a scale printed beside the
+//   quaternion are never taken for its own; two such quaternions are refused;
+// - MATLAB's `a + bi + cj + dk` (signs spaced from the numbers): w, x, y, z;
 // - 4 numbers without names (Unity's `(x, y, z, w)`, a NumPy array, a list):
 //   a quaternion whose order the user must say;
 // - 9 numbers (NumPy, MATLAB, Eigen's `<<` output, nested lists): a matrix,
-//   row-major as all of them print;
-// - 16 numbers: a homogeneous 4×4 matrix, whose rotation is its upper 3×3;
+//   row-major as all of them print, but for three.js's `elements` (its
+//   Matrix3 and Matrix4, as JSON.stringify or the console print them),
+//   which are column-major;
+// - 16 numbers: a homogeneous 4×4 matrix, whose rotation is its upper 3×3:
+//   row-major when its last row is (0, 0, 0, 1) up to the last number,
+//   column-major (three.js `elements`, OpenGL) when its translation is in
+//   the 13th to 15th numbers instead, refused when it is neither;
+// - three.js's Euler (`Euler {_x: …, _y: …, _z: …, _order: 'XYZ'}`): its
+//   angles by axis, in radians, in its (intrinsic) order, unambiguous;
 // - 3 numbers: Euler angles whose unit the user must say.
 // Anything else is refused with the count it found. The text is scanned in
 // one pass (capped at MAX_PASTE_LENGTH characters), so no input is slow.
@@ -17,31 +28,104 @@
 /** The longest paste read. */
 export const MAX_PASTE_LENGTH = 10000;
 
-const NUMBER = /[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?/g;
-const NAMED = /(?:^|[^A-Za-z0-9])_?([wxyzWXYZ])["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)/g;
+/** A number, or a name (matched so that its digits are not: `dtype=float32`, `Matrix4`, `q1`). */
+const NUMBER_OR_NAME = /[A-Za-z_]\w*|[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?/g;
+const NAMED = /(?:^|[^A-Za-z0-9])_?([wxyzWXYZ])["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)/dg;
+/** What may stand between two components of one named quaternion. */
+const BETWEEN_NAMED = /^[\s,;"'_]*$/;
+/** three.js's Euler order, as it prints it (`_order: 'XYZ'`). */
+const THREE_ORDER = /\b_?order["']?\s*:\s*["']([XYZ]{3})["']/;
+
+/**
+ * The runs of named components in `s`, as {x, y, …} each: components with
+ * nothing but separators between them, a run ending where a name repeats or
+ * after all four.
+ */
+function namedRuns(s) {
+  const runs = [];
+  let run = {};
+  let end = 0;
+  for (const m of s.matchAll(NAMED)) {
+    const name = m[1].toLowerCase();
+    if (name in run || !BETWEEN_NAMED.test(s.slice(end, m.indices[1][0]))) run = {};
+    if (Object.keys(run).length === 0) runs.push(run);
+    run[name] = Number(m[2]);
+    end = m.indices[2][1];
+    if (Object.keys(run).length === 4) run = {};
+  }
+  return runs;
+}
+
+/** What stands before MATLAB's x, y and z: a sign spaced from the number, after the unit i or j. */
+const IJK_GAPS = [/^\s*([-+]?)\s*$/, /^\s*i\s*([-+]?)\s*$/, /^\s*j\s*([-+]?)\s*$/];
+
+/**
+ * MATLAB's quaternion display `a + bi + cj + dk` ('0.5 - 0.5i - 0.5j +
+ * 0.5k', each sign spaced from its number) as [x, y, z, w], or null.
+ * `numbers` are the text's number matches (NUMBER_OR_NAME).
+ */
+function ijkQuaternion(s, numbers) {
+  if (numbers.length !== 4) return null;
+  const end = (k) => numbers[k].index + numbers[k][0].length;
+  if (!/^\s*k/.test(s.slice(end(3)))) return null;
+  const v = [Number(numbers[0][0])];
+  for (let k = 1; k < 4; k++) {
+    const sign = IJK_GAPS[k - 1].exec(s.slice(end(k - 1), numbers[k].index));
+    if (!sign || (!sign[1] && !/^[-+]/.test(numbers[k][0]))) return null;
+    v.push((sign[1] === '-' ? -1 : 1) * Number(numbers[k][0]));
+  }
+  return [v[1], v[2], v[3], v[0]];
+}
+
+/** three.js's matrices, printed: their `elements` are column by column. */
+const THREE_ELEMENTS = /\belements\b/;
+
+/**
+ * The rotation block of 16 numbers, row by row, and whether they were
+ * column-major (always when `byColumns`); null when neither the last row nor
+ * the last column is free of translation (not a homogeneous transform).
+ */
+function upper3x3(n, byColumns) {
+  if (!byColumns && n[12] === 0 && n[13] === 0 && n[14] === 0) return { m: [0, 1, 2, 4, 5, 6, 8, 9, 10].map((i) => n[i]), columnMajor: false };
+  if (n[3] === 0 && n[7] === 0 && n[11] === 0) return { m: [0, 4, 8, 1, 5, 9, 2, 6, 10].map((i) => n[i]), columnMajor: true };
+  return null;
+}
 
 /**
  * What `text` holds.
  * @returns {{ kind: 'quaternion', xyzw: number[] }
  *   | { kind: 'quaternion?', numbers: number[] }
- *   | { kind: 'matrix', m: number[], from: 9 | 16 }
+ *   | { kind: 'matrix', m: number[], from: 9 | 16, columnMajor?: true }
+ *   | { kind: 'euler', seq: string, angles: number[] } (radians, in sequence order)
  *   | { kind: 'euler?', angles: number[] }
  *   | { kind: 'error', message: string }}
  */
 export function readPaste(text) {
   const s = String(text ?? '').replace(/\u2212/g, '-');
   if (s.length > MAX_PASTE_LENGTH) return { kind: 'error', message: `Too long: paste at most ${MAX_PASTE_LENGTH} characters.` };
-  const named = {};
-  for (const m of s.matchAll(NAMED)) named[m[1].toLowerCase()] = Number(m[2]);
-  if (['x', 'y', 'z', 'w'].every((k) => k in named)) {
-    return { kind: 'quaternion', xyzw: [named.x, named.y, named.z, named.w] };
+  const runs = namedRuns(s);
+  const named = runs.filter((r) => Object.keys(r).length === 4);
+  if (named.length === 1) return { kind: 'quaternion', xyzw: ['x', 'y', 'z', 'w'].map((k) => named[0][k]) };
+  if (named.length > 1) return { kind: 'error', message: `Found ${named.length} quaternions with named components: paste one.` };
+  const order = THREE_ORDER.exec(s)?.[1];
+  const byAxis = runs.filter((r) => Object.keys(r).length === 3 && !('w' in r));
+  if (order && new Set(order).size === 3 && byAxis.length === 1) {
+    return { kind: 'euler', seq: order, angles: [...order.toLowerCase()].map((k) => byAxis[0][k]) };
   }
-  const numbers = [...s.matchAll(NUMBER)].map((m) => Number(m[0]));
+  const matches = [...s.matchAll(NUMBER_OR_NAME)].filter((m) => !/^[A-Za-z_]/.test(m[0]));
+  const numbers = matches.map((m) => Number(m[0]));
   if (!numbers.every(Number.isFinite)) return { kind: 'error', message: 'A number is too large for double precision.' };
+  const ijk = ijkQuaternion(s, matches);
+  if (ijk) return { kind: 'quaternion', xyzw: ijk };
+  const byColumns = THREE_ELEMENTS.test(s);
   switch (numbers.length) {
     case 4: return { kind: 'quaternion?', numbers };
-    case 9: return { kind: 'matrix', m: numbers, from: 9 };
-    case 16: return { kind: 'matrix', m: [0, 1, 2, 4, 5, 6, 8, 9, 10].map((i) => numbers[i]), from: 16 };
+    case 9: return byColumns ? { kind: 'matrix', m: [0, 3, 6, 1, 4, 7, 2, 5, 8].map((i) => numbers[i]), from: 9, columnMajor: true } : { kind: 'matrix', m: numbers, from: 9 };
+    case 16: {
+      const block = upper3x3(numbers, byColumns);
+      if (!block) return { kind: 'error', message: 'Found 16 numbers that are not a 4×4 transform: neither its last row nor its last column starts with 0, 0, 0.' };
+      return { kind: 'matrix', m: block.m, from: 16, ...(block.columnMajor ? { columnMajor: true } : {}) };
+    }
     case 3: return { kind: 'euler?', angles: numbers };
     case 0: return { kind: 'error', message: 'No numbers found: paste a quaternion, a matrix or Euler angles.' };
     default:

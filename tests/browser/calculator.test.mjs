@@ -342,6 +342,59 @@ test('URL round trip restores the exact rotation and settings', async () => {
   }, { hash: '#wxyz=1,abc,0,0&seq=QQQ' });
 });
 
+test("back and forward show each link's own page: what a link leaves out is the default, not the later page's", async () => {
+  await withPage(async (page) => {
+    const shown = () => page.evaluate(() => ({
+      hash: location.hash,
+      settings: ['euler-seq', 'euler-units', 'precision', 'quat-order', 'tool-select', 'frame-from', 'frame-to'].map((id) => document.getElementById(id).value),
+      first: document.querySelector('#quat-fields input').id,
+    }));
+    const a = '#wxyz=1,0,0,0&seq=ZYX&units=deg&prec=3';
+    await page.evaluate((h) => { location.hash = h; }, a);
+    const atA = await shown();
+    assert.deepEqual(atA, { hash: a, settings: ['ZYX', 'deg', '3', 'wxyz', 'unity', 'FLU', 'RUF'], first: 'quat-w' });
+    const b = '#wxyz=0,1,0,0&seq=xyz&units=rad&prec=6&qorder=xyzw&tool=ros&from=NED&to=ENU';
+    await page.evaluate((h) => { location.hash = h; }, b);
+    assert.deepEqual((await shown()).settings, ['xyz', 'rad', '6', 'xyzw', 'ros', 'NED', 'ENU']);
+    // (The page's own hashchange listener runs before this later one.)
+    const changed = page.evaluate(() => new Promise((resolve) => addEventListener('hashchange', () => resolve(), { once: true })));
+    await page.goBack();
+    await changed;
+    assert.deepEqual(await shown(), atA, "back at the first link: its page, and its entry in the history unchanged");
+    assert.deepEqual(await values(page, QUAT), ['1.000', '0.000', '0.000', '0.000']);
+    // A link naming only the rotation opens with the default settings whatever was shown before.
+    await page.evaluate((h) => { location.hash = h; }, b);
+    await page.evaluate(() => { location.hash = '#wxyz=0,0,1,0'; });
+    assert.deepEqual((await shown()).settings, ['ZYX', 'deg', '3', 'wxyz', 'unity', 'FLU', 'RUF']);
+  });
+});
+
+test('the skip link (#panels) and an emptied hash change nothing: not the Compose chain, not the settings, not the link', async () => {
+  const link = '#wxyz=0.5,0.5,0.5,0.5&seq=xyz&units=rad&prec=6&qorder=xyzw&tool=ros&f=euler%7EZYX%7Edeg%7E0%7E1,2,3';
+  await withPage(async (page) => {
+    const shown = () => page.evaluate(() => ({
+      hash: location.hash,
+      settings: ['euler-seq', 'euler-units', 'precision', 'quat-order', 'tool-select'].map((id) => document.getElementById(id).value),
+      factors: [...document.querySelectorAll('#compose-list .f-input')].map((i) => i.value),
+    }));
+    const before = await shown();
+    assert.deepEqual(before, { hash: link, settings: ['xyz', 'rad', '6', 'xyzw', 'ros'], factors: ['1,2,3'] });
+    const changed = () => page.evaluate(() => new Promise((resolve) => addEventListener('hashchange', () => resolve(), { once: true })));
+    let hashchange = changed();
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.activeElement.className), 'skip');
+    await page.keyboard.press('Enter');
+    await hashchange;
+    assert.deepEqual(await shown(), before, 'after the skip link');
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'quat-order', 'the skip link still skips');
+    hashchange = changed();
+    await page.evaluate(() => { location.hash = ''; });
+    await hashchange;
+    assert.deepEqual(await shown(), before, 'after emptying the hash');
+  }, { hash: link });
+});
+
 test('dragging on the 3D view changes the quaternion, live, and reset returns to identity', async () => {
   await withPage(async (page) => {
     const canvas = await page.$('#view3d canvas');
@@ -441,5 +494,31 @@ test('light and dark, desktop and 360 px: screenshots, and nothing overflows', a
       if (s.colorScheme === 'dark') assert.match(bg, /rgb\(1\d, 1\d, 2\d\)/, 'dark background');
       await screenshot(page, s.name, { fullPage: true });
     }, { colorScheme: s.colorScheme, viewport: s.viewport });
+  }
+});
+
+test('every number is shown whole, at every precision and width: none is cut off in its field', async () => {
+  // A field shows a number's start: -1.2345678901234567e-300 cut off reads as -1.2345…, and
+  // 0.123471 at 6 decimals as 0.1234, another number.
+  const hashes = [
+    '#wxyz=0.1234567890123,-0.2345678901234,-0.3456789012345,-0.9',
+    '#wxyz=0.7071067811865476,-1.2345678901234567e-300,0.1234567890123456,-0.6963642403200189',
+  ];
+  for (const width of [360, 800, 1180, 1366]) {
+    await withPage(async (page) => {
+      for (const hash of hashes) {
+        await page.evaluate((h) => { location.hash = h; }, hash);
+        for (const prec of ['3', '6', '12', 'full']) {
+          await page.selectOption('#precision', prec);
+          for (const units of ['deg', 'rad']) {
+            await page.selectOption('#euler-units', units);
+            const cut = await page.$$eval('.fields input', (inputs) => inputs.filter((i) => i.offsetWidth > 0 && i.scrollWidth > i.clientWidth).map((i) => `${i.id} ${i.value}`));
+            assert.deepEqual(cut, [], `${width} px, ${prec} decimals, ${units}, ${hash}`);
+          }
+        }
+      }
+      const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+      assert.ok(overflow <= 0, `no horizontal scrolling (${overflow}px) at ${width}px`);
+    }, { viewport: { width, height: 900 } });
   }
 });

@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readPaste, MAX_PASTE_LENGTH } from '../../www/paste.js';
-import { pageFixture, values, QUAT, EULER, MATRIX, screenshot } from './helpers.mjs';
+import { pageFixture, values, QUAT, EULER, MATRIX, screenshot, quatDistance } from './helpers.mjs';
 
 const S = Math.SQRT1_2;
 
@@ -30,6 +30,83 @@ test('the parser reads the usual printed forms', () => {
   assert.match(readPaste('hello').message, /^No numbers found/);
   assert.match(readPaste('1'.repeat(MAX_PASTE_LENGTH + 1)).message, /^Too long/);
   assert.match(readPaste('1e999 0 0').message, /too large/);
+});
+
+test("named components come from one quaternion: never a position's, a twist's or a scale's printed beside it", () => {
+  // `ros2 topic echo /odom`: the twist's x, y, z follow the orientation.
+  const odometry = `pose:
+  pose:
+    position:
+      x: 1.0
+      y: 2.0
+      z: 0.0
+    orientation:
+      x: 0.0
+      y: 0.0
+      z: 0.7071067811865476
+      w: 0.7071067811865476
+twist:
+  twist:
+    linear:
+      x: 0.5
+      y: 0.0
+      z: 0.0
+    angular:
+      x: 0.0
+      y: 0.0
+      z: 0.3`;
+  const cases = [
+    odometry,
+    '{"rotation": {"x": 0, "y": 0, "z": 0.7071067811865476, "w": 0.7071067811865476}, "scale": {"x": 2, "y": 2, "z": 2}}',
+    '{"position": {"x": 1, "y": 2}, "orientation": {"z": 0.7071067811865476, "w": 0.7071067811865476, "x": 0, "y": 0}}',
+    'geometry_msgs.msg.Quaternion(x=0.0, y=0.0, z=0.7071067811865476, w=0.7071067811865476)',
+  ];
+  for (const text of cases) assert.deepEqual(readPaste(text), { kind: 'quaternion', xyzw: [0, 0, S, S] }, text);
+  // Two quaternions: which one is meant is not guessed.
+  assert.match(readPaste('a: {x: 0, y: 0, z: 0, w: 1}\nb: {x: 1, y: 0, z: 0, w: 0}').message, /^Found 2 quaternions with named components/);
+});
+
+test("MATLAB's quaternion display keeps its signs, spaced from the numbers as MATLAB prints them", () => {
+  const cases = [
+    ['q = \n  quaternion\n\n     0.5 - 0.5i - 0.5j + 0.5k', [-0.5, -0.5, 0.5, 0.5]],
+    ['  -0.70711 +       0i +       0j - 0.70711k', [0, 0, -0.70711, -0.70711]],
+    ['0.5-0.5i+0.5j-0.5k', [-0.5, 0.5, -0.5, 0.5]],
+  ];
+  for (const [text, xyzw] of cases) assert.deepEqual(readPaste(text), { kind: 'quaternion', xyzw }, text);
+  // Without the signs it is not that display: four unnamed numbers, asked about.
+  assert.deepEqual(readPaste('1 2i 3j 4k'), { kind: 'quaternion?', numbers: [1, 2, 3, 4] });
+});
+
+test('16 numbers: row-major or column-major (three.js elements, OpenGL), told by where the translation is', () => {
+  const m = [0, -1, 0, 1, 0, 0, 0, 0, 1]; // a quarter turn about z, row by row
+  assert.deepEqual(readPaste('0 -1 0 5\n1 0 0 6\n0 0 1 7\n0 0 0 1'), { kind: 'matrix', m, from: 16 });
+  // three.js `new Matrix4().makeRotationZ(Math.PI / 2).setPosition(5, 6, 7).toArray()`, column by column.
+  assert.deepEqual(readPaste('[0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1]'), { kind: 'matrix', m, from: 16, columnMajor: true });
+  assert.match(readPaste('1 0 0 5\n0 1 0 6\n0 0 1 7\n5 6 7 1').message, /^Found 16 numbers that are not a 4×4 transform/);
+  // three.js's `elements` are column by column, translation or not: JSON.stringify of
+  // new Matrix4().makeRotationZ(Math.PI / 2) and of the Matrix3 of it.
+  assert.deepEqual(readPaste('{"elements":[0,1,0,0,-1,0,0,0,0,0,1,0,0,0,0,1]}'), { kind: 'matrix', m, from: 16, columnMajor: true });
+  assert.deepEqual(readPaste('{"elements":[0,1,0,-1,0,0,0,0,1]}'), { kind: 'matrix', m, from: 9, columnMajor: true });
+  assert.match(readPaste('{"elements":[0,-1,0,5,1,0,0,6,0,0,1,7,0,0,0,1]}').message, /^Found 16 numbers that are not a 4×4 transform/);
+});
+
+test("three.js's Euler printout: its angles by axis in its own order, in radians", () => {
+  // console.log(mesh.rotation): x, y, z are per axis, whatever the order; the order is the sequence.
+  assert.deepEqual(readPaste("Euler {isEuler: true, _x: 0.1, _y: 0.2, _z: 0.3, _order: 'ZYX', _onChangeCallback: ƒ}"), { kind: 'euler', seq: 'ZYX', angles: [0.3, 0.2, 0.1] });
+  assert.deepEqual(readPaste('{"isEuler":true,"_x":0.1,"_y":0.2,"_z":0.3,"_order":"YXZ"}'), { kind: 'euler', seq: 'YXZ', angles: [0.2, 0.1, 0.3] });
+  // Without a three.js order, three named numbers are plain angles whose unit is asked.
+  assert.deepEqual(readPaste('x: 0.1, y: 0.2, z: 0.3'), { kind: 'euler?', angles: [0.1, 0.2, 0.3] });
+});
+
+test('digits in names are not numbers: NumPy float32 arrays, three.js Matrix4, q1 = …', () => {
+  assert.deepEqual(readPaste('array([0.        , 0.        , 0.70710677, 0.70710677], dtype=float32)'), { kind: 'quaternion?', numbers: [0, 0, 0.70710677, 0.70710677] });
+  // Three angles with their dtype were four numbers, asked about as a quaternion.
+  assert.deepEqual(readPaste('array([10., 20., 30.], dtype=float64)'), { kind: 'euler?', angles: [10, 20, 30] });
+  assert.deepEqual(readPaste('q1 = [0, 0, 0, 1]'), { kind: 'quaternion?', numbers: [0, 0, 0, 1] });
+  assert.deepEqual(readPaste('Matrix4 {elements: [0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}'), { kind: 'matrix', m: [0, -1, 0, 1, 0, 0, 0, 0, 1], from: 16, columnMajor: true });
+  // A sign after MATLAB's i, j or k still belongs to the next number.
+  assert.deepEqual(readPaste('0.5-0.5i+0.5j-0.5k'), { kind: 'quaternion', xyzw: [-0.5, 0.5, -0.5, 0.5] });
+  assert.deepEqual(readPaste('1e-3 2E+2 .5 -7'), { kind: 'quaternion?', numbers: [1e-3, 200, 0.5, -7] });
 });
 
 const { withPage } = pageFixture();
@@ -67,6 +144,25 @@ test('the page fills the panel, and asks when four or three numbers are ambiguou
     await page.click('#paste-fill');
     assert.equal(await page.$eval('#euler-units', (el) => el.value), 'rad');
     assert.deepEqual(await values(page, QUAT), ['0.707', '0.000', '0.000', '0.707']);
+
+    // A column-major 4×4 (three.js `elements`): the rotation, not its inverse.
+    await page.fill('#paste-input', '[0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1]');
+    await page.click('#paste-fill');
+    assert.deepEqual(await values(page, MATRIX), ['0.000', '-1.000', '0.000', '1.000', '0.000', '0.000', '0.000', '0.000', '1.000']);
+    assert.match(await page.$eval('#paste-status', (el) => el.textContent), /upper 3×3 of the 4×4 \(read column by column/);
+
+    // three.js's Euler, order ZYX, while the page shows YXZ in degrees: the page takes its order and radians.
+    const THREE = await import('three');
+    await page.selectOption('#euler-seq', 'YXZ');
+    await page.selectOption('#euler-units', 'deg');
+    await page.fill('#paste-input', "Euler {isEuler: true, _x: 0.1, _y: 0.2, _z: 0.3, _order: 'ZYX', _onChangeCallback: ƒ}");
+    await page.click('#paste-fill');
+    assert.deepEqual([await page.$eval('#euler-seq', (el) => el.value), await page.$eval('#euler-units', (el) => el.value)], ['ZYX', 'rad']);
+    await page.selectOption('#precision', 'full');
+    const tq = new THREE.Quaternion().setFromEuler(new THREE.Euler(0.1, 0.2, 0.3, 'ZYX'));
+    const q = (await values(page, QUAT)).map(Number);
+    assert.ok(quatDistance([tq.w, tq.x, tq.y, tq.z], q) < 1e-15, `three.js ${tq.toArray()} vs the page ${q}`);
+    await page.selectOption('#precision', '3');
 
     await page.fill('#paste-input', '1 2 3 4 5');
     await page.click('#paste-fill');
