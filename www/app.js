@@ -4,7 +4,7 @@
 
 import * as rk from './pkg/toolkit/rotkit.js';
 import { parseNumber, fmt, full, prose, splitLine } from './numparse.js';
-import { ALL_SEQS, fillSeqSelect, isProper, isIntrinsic, seqDescription } from './conventions.js';
+import { isSequence, fillSeqSelect, isProper, isIntrinsic, seqDescription } from './conventions.js';
 import { REPS, convertBatch, toCsv } from './batch.js';
 import { readPaste } from './paste.js';
 import { createCompose, factorsFromLink, factorLink } from './compose.js';
@@ -507,7 +507,7 @@ function readHash() {
   const problems = [];
   Object.assign(state, DEFAULTS);
   const seq = p.get('seq');
-  if (seq !== null) { if (ALL_SEQS.includes(seq)) state.seq = seq; else problems.push(`unknown Euler convention “${seq.slice(0, 12)}”`); }
+  if (seq !== null) { if (isSequence(seq)) state.seq = seq; else problems.push(`unknown Euler convention “${seq.slice(0, 12)}”`); }
   const units = p.get('units');
   if (units !== null) { if (units === 'deg' || units === 'rad') state.units = units; else problems.push('units must be deg or rad'); }
   const prec = p.get('prec');

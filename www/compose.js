@@ -6,7 +6,7 @@
 // through textContent / value.
 
 import { parseNumber, splitLine, fmt, full, prose } from './numparse.js';
-import { ALL_SEQS, fillSeqSelect, isIntrinsic } from './conventions.js';
+import { isSequence, fillSeqSelect, isIntrinsic } from './conventions.js';
 import { REPS, fromNumbers } from './batch.js';
 import { readPaste } from './paste.js';
 
@@ -40,7 +40,7 @@ export function factorsFromLink(values) {
     const parts = v.split('~');
     const [rep, seq, units, inverted] = parts;
     const text = parts.slice(4).join('~');
-    const ok = parts.length >= 5 && REPS.some((r) => r.value === rep) && ALL_SEQS.includes(seq)
+    const ok = parts.length >= 5 && REPS.some((r) => r.value === rep) && isSequence(seq)
       && (units === 'deg' || units === 'rad') && (inverted === '0' || inverted === '1') && text.length <= MAX_TEXT;
     if (ok) factors.push({ rep, seq, units, inverted: inverted === '1', text });
     else problems.push(`Compose factor ${i + 1} in the link is not of the form representation~convention~units~inverted~numbers`);

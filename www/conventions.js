@@ -1,4 +1,7 @@
-// The 24 Euler conventions: 12 axis sequences, each intrinsic (upper case) or extrinsic (lower case).
+// The 24 Euler conventions: 12 axis sequences, each intrinsic (upper case) or extrinsic (lower case),
+// as the core lists them (eulerSequences), grouped and labelled for the page's menus.
+
+import { eulerSequences } from './pkg/toolkit/rotkit.js';
 
 const NOTES = {
   ZYX: 'yaw-pitch-roll',
@@ -10,14 +13,8 @@ const NOTES = {
   zyx: 'fixed-axis yaw-pitch-roll',
 };
 
-function* sequences() {
-  for (const a of 'XYZ') for (const b of 'XYZ') for (const c of 'XYZ') {
-    if (a !== b && b !== c) yield a + b + c;
-  }
-}
-
-export const ALL_SEQS = [];
-for (const s of sequences()) { ALL_SEQS.push(s); ALL_SEQS.push(s.toLowerCase()); }
+/** Whether `seq` is one of the 24 sequences: the core's own list (call after init). */
+export function isSequence(seq) { return eulerSequences().includes(seq); }
 
 export function isProper(seq) { return seq[0].toLowerCase() === seq[2].toLowerCase(); }
 export function isIntrinsic(seq) { return seq === seq.toUpperCase(); }
@@ -28,27 +25,33 @@ export function seqLabel(seq) {
   return note ? `${seq} ${kind} (${note})` : `${seq} ${kind}`;
 }
 
-/** Groups for a <select>: [{label, seqs}] */
-export const GROUPS = [
+const GROUPS = [
   { label: 'Intrinsic · Tait-Bryan (rotating body axes)', filter: (s) => isIntrinsic(s) && !isProper(s) },
   { label: 'Intrinsic · proper Euler', filter: (s) => isIntrinsic(s) && isProper(s) },
   { label: 'Extrinsic · Tait-Bryan (fixed world axes)', filter: (s) => !isIntrinsic(s) && !isProper(s) },
   { label: 'Extrinsic · proper Euler', filter: (s) => !isIntrinsic(s) && isProper(s) },
-].map((g) => {
-  const seqs = ALL_SEQS.filter(g.filter);
-  // Put the popular ones first within each group.
-  const pop = ['ZYX', 'XYZ', 'ZXZ', 'ZYZ', 'xyz', 'zyx', 'zxz', 'zyz'];
-  seqs.sort((a, b) => {
-    const ia = pop.indexOf(a), ib = pop.indexOf(b);
-    if (ia !== ib) return (ia < 0 ? 99 : ia) - (ib < 0 ? 99 : ib);
-    return a < b ? -1 : a > b ? 1 : 0;
+];
+// The popular ones first within each group.
+const POPULAR = ['ZYX', 'XYZ', 'ZXZ', 'ZYZ', 'xyz', 'zyx', 'zxz', 'zyz'];
+
+/** The groups' sequences, sorted for a <select>: made at the first call (after init). */
+let grouped = null;
+function groupedSeqs() {
+  grouped ??= GROUPS.map((g) => {
+    const seqs = eulerSequences().filter(g.filter);
+    seqs.sort((a, b) => {
+      const ia = POPULAR.indexOf(a), ib = POPULAR.indexOf(b);
+      if (ia !== ib) return (ia < 0 ? 99 : ia) - (ib < 0 ? 99 : ib);
+      return a < b ? -1 : a > b ? 1 : 0;
+    });
+    return { label: g.label, seqs };
   });
-  return { label: g.label, seqs };
-});
+  return grouped;
+}
 
 export function fillSeqSelect(select, selected = 'ZYX') {
   select.replaceChildren();
-  for (const g of GROUPS) {
+  for (const g of groupedSeqs()) {
     const og = document.createElement('optgroup');
     og.label = g.label;
     for (const s of g.seqs) {
