@@ -5,8 +5,8 @@
 // many rotations about the same axes, and has the batch forms over typed
 // arrays.
 
-import { raw, raise, reading, listLength, readInto, typedKind, typeName, numbers, options, NO_OPTIONS, ok, refusal, outArea, rotationParts, instanceError, INSPECT, typedSet, typedSubarray, inWasmMemory } from '../arguments.js';
-import { typedNumbers, notWhole, chunks, CHUNK } from '../buffers.js';
+import { raw, raise, reading, listLength, readInto, typedKind, typeName, numbers, options, NO_OPTIONS, ok, refusal, outArea, rotationParts, instanceError, INSPECT, typedSet, typedSubarray } from '../arguments.js';
+import { typedNumbers, notWhole, chunks, CHUNK, outsideWasm } from '../buffers.js';
 
 /** @typedef {import('../rotkit_raw.js').AngleOptions} AngleOptions */
 /** @typedef {import('../rotkit_raw.js').DavenportArrayOptions} DavenportArrayOptions */
@@ -276,7 +276,7 @@ export class DavenportAxes {
     if (len % 3 !== 0) throw notWhole('angles', len, 3);
     const n = len / 3;
     const result = new Float64Array(4 * n);
-    const source = ownCopy(array);
+    const source = outsideWasm(array);
     const b = chunks();
     const input = b.input();
     const output = b.output();
@@ -316,7 +316,7 @@ export class DavenportAxes {
     const n = len / 4;
     const angles = new Float64Array(3 * n);
     const gimbalLock = new Uint8Array(n);
-    const source = ownCopy(array);
+    const source = outsideWasm(array);
     const b = chunks();
     const input = b.input();
     const output = b.output();
@@ -351,12 +351,3 @@ export class DavenportAxes {
   }
 }
 
-/**
- * `a`, or a copy where it is a view of rotkit's own memory (a Batch's
- * buffers), which taking the chunk buffers may grow and so detach.
- * @param {Float64Array | Float32Array} a
- */
-function ownCopy(a) {
-  if (!inWasmMemory(a)) return a;
-  return typedKind(a) === 'Float32Array' ? new Float32Array(a) : new Float64Array(a);
-}

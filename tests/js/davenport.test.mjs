@@ -401,3 +401,30 @@ test('the JSDoc examples run and give what they say', () => {
   close(back.angles, [0, 0, 0, PI / 2, 0, 0], 1e-15);
   assert.deepEqual(back.gimbalLock, new Uint8Array([0, 0]));
 });
+
+test("quaternionsFromAngles and anglesFromQuaternions never run the input's species (it gave other numbers)", () => {
+  const axes = new DavenportAxes([[1, 0, 0], [0, 1, 0], [1, 0, 0]], 'extrinsic');
+  let calls = 0;
+  /** A species that counts its calls and gives other numbers. */
+  function Other(buffer, offset, length) {
+    calls += 1;
+    return new Float64Array(length).fill(0.5);
+  }
+  const angles = new Float64Array(3 * 5000).map((_, i) => Math.sin(i));
+  const quaternions = axes.quaternionsFromAngles(angles);
+  const want = axes.anglesFromQuaternions(quaternions);
+  const own = angles.slice();
+  own.constructor = { [Symbol.species]: Other };
+  class Sub extends Float64Array {
+    static get [Symbol.species]() {
+      return Other;
+    }
+  }
+  assert.deepEqual(axes.quaternionsFromAngles(own), quaternions);
+  assert.deepEqual(axes.quaternionsFromAngles(new Sub(angles)), quaternions);
+  const q = quaternions.slice();
+  q.constructor = { [Symbol.species]: Other };
+  assert.deepEqual(axes.anglesFromQuaternions(q), want);
+  assert.deepEqual(axes.anglesFromQuaternions(new Sub(quaternions)), want);
+  assert.equal(calls, 0, 'the species was called');
+});
