@@ -318,8 +318,8 @@ fn decode_quaternion(q: [Lane; 4], unit: bool) -> ([Lane; 4], Lane) {
 
 /// Shepperd's method, without branches (all four candidate columns are
 /// formed and the one for the largest of 4w², 4x², 4y², 4z² is selected),
-/// on matrices that are orthonormal to rounding, or after three Newton
-/// steps on nearly orthonormal ones (float32 data): the choices
+/// after one Newton step on matrices that are orthonormal to rounding, or
+/// three on nearly orthonormal ones (float32 data): the choices
 /// [`from_matrix`] makes, decided the same way. Farther matrices take the
 /// exact path.
 #[inline(always)]
@@ -330,19 +330,14 @@ fn decode_matrix(m: [Lane; 9]) -> ([Lane; 4], Lane) {
         error2.le(Lane::splat(NEWTON_LIMIT * NEWTON_LIMIT)),
         Lane::splat(0.0).lt(det),
     );
-    // Near but not orthonormal to rounding: these need the Newton steps.
+    // Near but not orthonormal to rounding: these need three Newton steps.
     // Most data is orthonormal to rounding, so only a pair with such a
-    // matrix in it pays for them.
+    // matrix in it pays for the other two.
     let rough = Lane::and(
         near,
         Lane::splat(ORTHONORMAL_TO_ROUNDING * ORTHONORMAL_TO_ROUNDING).lt(error2),
     );
-    let m = if Lane::any(rough) {
-        let projected = newton_polar(m);
-        build(|k| Lane::select(rough, projected[k], m[k]))
-    } else {
-        m
-    };
+    let m = newton_polar(m, rough);
     let [r11, r12, r13, r21, r22, r23, r31, r32, r33] = m;
     let ok = near;
     let t = [

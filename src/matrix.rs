@@ -19,8 +19,11 @@ use crate::rotation::Rotation;
 /// positive determinant.
 pub const ORTHONORMALITY_TOLERANCE: f64 = 1e-2;
 
-/// Up to this `‖MᵀM − I‖_F` a matrix counts as orthonormal to rounding and
-/// is used as it is: projecting it would only move it by rounding errors.
+/// Up to this `‖MᵀM − I‖_F` a matrix counts as orthonormal to rounding: its
+/// singular values are within a few ulps of 1, and one Newton step takes it
+/// to its nearest rotation. (Used as it was, Shepperd's method read such a
+/// matrix up to 1.1e-15 rad from its nearest rotation: the symmetric part
+/// of its error, a few ulps, goes straight into the quaternion.)
 pub(crate) const ORTHONORMAL_TO_ROUNDING: f64 = 8.0 * f64::EPSILON;
 
 /// Up to this `‖MᵀM − I‖_F` (a float32 matrix is about 1e-7 off) three
@@ -48,12 +51,19 @@ pub(crate) fn orthonormality<L: Lanes>(m: &[L; 9]) -> (L, L) {
 }
 
 /// The nearest rotation of a row-major matrix within [`NEWTON_LIMIT`] of
-/// orthonormal with positive determinant: three Newton steps
-/// `X ← (X + X⁻ᵀ)/2` (the polar iteration unscaled, which near the answer
-/// converges as fast as Higham's scaled one), `X⁻ᵀ = cof(X)/det X`.
+/// orthonormal with positive determinant: Newton steps `X ← (X + X⁻ᵀ)/2`
+/// (the polar iteration unscaled, which near the answer converges as fast
+/// as Higham's scaled one), `X⁻ᵀ = cof(X)/det X`: one for a matrix
+/// orthonormal to rounding ([`ORTHONORMAL_TO_ROUNDING`]), three for the
+/// lanes in `rough`, which are farther.
 #[inline(always)]
-pub(crate) fn newton_polar<L: Lanes>(m: [L; 9]) -> [L; 9] {
-    newton_step(newton_step(newton_step(m)))
+pub(crate) fn newton_polar<L: Lanes>(m: [L; 9], rough: L::Mask) -> [L; 9] {
+    let once = newton_step(m);
+    if !L::any(rough) {
+        return once;
+    }
+    let thrice = newton_step(newton_step(once));
+    std::array::from_fn(|k| L::select(rough, thrice[k], once[k]))
 }
 
 /// One step of [`newton_polar`]; not inlined, to keep the wasm small.
@@ -204,18 +214,15 @@ pub fn analyze_matrix(m: [f64; 9]) -> Result<MatrixAnalysis, Error> {
 pub fn from_matrix(m: [f64; 9], orthonormalize: bool) -> Result<Rotation, Error> {
     ensure_finite("m", &m)?;
     let mm = from_row_major(m);
-    // Exactly orthonormal input (to rounding) needs no projection, and
-    // skipping it keeps such matrices to the last bit; nearly orthonormal
-    // input needs three Newton steps. Decided as the batch decides. Such
-    // a matrix has entries of order 1, so these plain sums are accurate
-    // and it is a rotation whatever `orthonormalize` says: the careful
-    // measures below are for the others.
+    // Input orthonormal to rounding needs one Newton step, nearly
+    // orthonormal input three. Decided as the batch decides. Such a matrix
+    // has entries of order 1, so these plain sums are accurate and it is a
+    // rotation whatever `orthonormalize` says: the careful measures below
+    // are for the others.
     let (error2, det) = orthonormality(&m);
-    if det > 0.0 && error2 <= ORTHONORMAL_TO_ROUNDING * ORTHONORMAL_TO_ROUNDING {
-        return shepperd(mm);
-    }
     if det > 0.0 && error2 <= NEWTON_LIMIT * NEWTON_LIMIT {
-        return shepperd(from_row_major(newton_polar(m)));
+        let rough = error2 > ORTHONORMAL_TO_ROUNDING * ORTHONORMAL_TO_ROUNDING;
+        return shepperd(from_row_major(newton_polar(m, rough)));
     }
     let Measures {
         positive,
@@ -452,7 +459,7 @@ mod tests {
                 if !(error2 <= NEWTON_LIMIT * NEWTON_LIMIT && det > 0.0) {
                     continue;
                 }
-                let newton = from_row_major(newton_polar(m));
+                let newton = from_row_major(newton_polar(m, true));
                 let higham = nearest_rotation(from_row_major(m)).unwrap();
                 let diff = frobenius(newton - higham);
                 let orth = frobenius(newton.transpose() * newton - DMat3::IDENTITY);

@@ -18,7 +18,7 @@ use rotkit::{
 };
 
 mod common;
-use common::Rng;
+use common::{Dd, Rng};
 
 /// The angle of q1⁻¹q2 in [0, π], by atan2, from the quaternions alone.
 fn angle_between(a: Rotation, b: Rotation) -> f64 {
@@ -504,6 +504,128 @@ fn matrices_that_are_not_rotations() {
     // Badly scaled but positive determinant: still projected with orthonormalize.
     let stretched = matmul(rm, [[1e6, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1e-6]]);
     assert!(angle_between(r0, from_matrix(flat(stretched), true).unwrap()) <= 1e-15);
+}
+
+/// The quaternion `[x, y, z, w]` of the nearest rotation (the orthogonal
+/// polar factor) of a row-major matrix near orthonormal, in double-double:
+/// Newton's iteration `X ← (X + X⁻ᵀ)/2` (`X⁻ᵀ = cof X / det X`), four steps
+/// from within 1e-14, then Shepperd's column for the largest of 4w², 4x²,
+/// 4y², 4z², normalized.
+fn dd_polar_quaternion(m: [f64; 9]) -> [Dd; 4] {
+    let mut x = m.map(|v| Dd(v, 0.0));
+    let half = Dd(0.5, 0.0);
+    for _ in 0..4 {
+        let [a, b, c, d, e, f, g, h, i] = x;
+        let dif = |p: Dd, q: Dd, r: Dd, s: Dd| p.mul(q).sub(r.mul(s));
+        let cof = [
+            dif(e, i, f, h),
+            dif(f, g, d, i),
+            dif(d, h, e, g),
+            dif(h, c, i, b),
+            dif(i, a, g, c),
+            dif(g, b, h, a),
+            dif(b, f, c, e),
+            dif(c, d, a, f),
+            dif(a, e, b, d),
+        ];
+        let det = a.mul(cof[0]).add(b.mul(cof[1])).add(c.mul(cof[2]));
+        x = std::array::from_fn(|k| x[k].add(cof[k].div(det)).mul(half));
+    }
+    let [r11, r12, r13, r21, r22, r23, r31, r32, r33] = x;
+    let one = Dd(1.0, 0.0);
+    let t = [
+        one.add(r11).sub(r22).sub(r33),
+        one.sub(r11).add(r22).sub(r33),
+        one.sub(r11).sub(r22).add(r33),
+        one.add(r11).add(r22).add(r33),
+    ];
+    let largest = (0..4).fold(0, |k, j| if t[j].0 > t[k].0 { j } else { k });
+    let column = match largest {
+        0 => [t[0], r12.add(r21), r13.add(r31), r32.sub(r23)],
+        1 => [r12.add(r21), t[1], r23.add(r32), r13.sub(r31)],
+        2 => [r13.add(r31), r23.add(r32), t[2], r21.sub(r12)],
+        _ => [r32.sub(r23), r13.sub(r31), r21.sub(r12), t[3]],
+    };
+    let n = column.iter().fold(Dd(0.0, 0.0), |s, c| s.add(c.mul(*c))).sqrt();
+    column.map(|c| c.div(n))
+}
+
+/// The angle between the double-double quaternion `p` and the rotation of
+/// `q` (`[x, y, z, w]`), from `p⁻¹q` in double-double.
+fn dd_angle(p: [Dd; 4], q: [f64; 4]) -> f64 {
+    let [x1, y1, z1, w1] = p;
+    let [x2, y2, z2, w2] = q.map(|v| Dd(v, 0.0));
+    let sum = |terms: [Dd; 4]| terms[0].add(terms[1]).add(terms[2]).add(terms[3]).0;
+    let w = sum([w1.mul(w2), x1.mul(x2), y1.mul(y2), z1.mul(z2)]);
+    let x = sum([w1.mul(x2), x1.mul(w2).neg(), y1.mul(z2).neg(), z1.mul(y2)]);
+    let y = sum([w1.mul(y2), x1.mul(z2), y1.mul(w2).neg(), z1.mul(x2).neg()]);
+    let z = sum([w1.mul(z2), x1.mul(y2).neg(), y1.mul(x2), z1.mul(w2).neg()]);
+    2.0 * (x * x + y * y + z * z).sqrt().atan2(w.abs())
+}
+
+#[test]
+fn matrices_orthonormal_to_rounding_give_their_nearest_rotation() {
+    // Matrices a few ulps from orthonormal: products of 30 rotation
+    // matrices multiplied in f64, and R·(I + S) for a symmetric S with
+    // ‖2S‖_F up to 8 ulps (whose nearest rotation is R, but rounded to f64
+    // it is the double-double polar factor). Shepperd's method on such a
+    // matrix as it is was up to 1.1e-15 rad from the nearest rotation, 4×
+    // more than on the same data 1e-14 farther out, which took a Newton
+    // step.
+    let mut rng = Rng(40);
+    let mut matrices = Vec::new();
+    for _ in 0..300 {
+        let product = (0..30).fold(elemental_matrix(0, 0.0), |p, _| {
+            let m = to_matrix(rng.rotation());
+            matmul(p, [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]])
+        });
+        matrices.push(flat(product));
+    }
+    for _ in 0..3000 {
+        let r = to_matrix(rng.rotation());
+        let mut s = [[0.0; 3]; 3];
+        for i in 0..3 {
+            for j in i..3 {
+                s[i][j] = rng.signed();
+                s[j][i] = s[i][j];
+            }
+        }
+        let size = s.iter().flatten().map(|v| v * v).sum::<f64>().sqrt();
+        let k = rng.uniform(0.3, 0.97) * 4.0 * f64::EPSILON / size;
+        let m: [f64; 9] = std::array::from_fn(|e| {
+            let (i, j) = (e / 3, e % 3);
+            (0..3)
+                .fold(Dd(r[e], 0.0), |acc, l| {
+                    acc.add(Dd(r[3 * i + l], 0.0).mul(Dd(k * s[l][j], 0.0)))
+                })
+                .0
+        });
+        matrices.push(m);
+    }
+    let flat_input: Vec<f64> = matrices.iter().flatten().copied().collect();
+    let mut batch = vec![0.0; 4 * matrices.len()];
+    rotkit::batch::convert(
+        rotkit::batch::Representation::Matrix,
+        rotkit::batch::Representation::Quaternion,
+        &flat_input,
+        &mut batch,
+        None,
+        Default::default(),
+    )
+    .unwrap();
+    let (mut worst, mut worst_batch) = (0.0f64, 0.0f64);
+    for (n, m) in matrices.iter().enumerate() {
+        let reference = dd_polar_quaternion(*m);
+        let single = dd_angle(reference, from_matrix(*m, false).unwrap().to_quaternion(false));
+        let batched = dd_angle(reference, std::array::from_fn(|k| batch[4 * n + k]));
+        worst = worst.max(single);
+        worst_batch = worst_batch.max(batched);
+        assert!(
+            single <= 5e-16 && batched <= 5e-16,
+            "{m:?}: {single:e}, batch {batched:e}"
+        );
+    }
+    println!("matrices orthonormal to rounding vs their nearest rotation: worst {worst:e} rad (batch {worst_batch:e})");
 }
 
 #[test]
