@@ -31,9 +31,7 @@ use crate::error::Error;
 use crate::euler::{elementals_product, one_to_euler, quaternion_to_euler, EulerSequence, Plan};
 use crate::kernels::{self, SIN_COS_LIMIT};
 use crate::lanes::{build, each, to_scalar_last, Lanes, Wide};
-use crate::matrix::{
-    newton_polar, orthonormality, quaternion_to_matrix, unit_column, NEWTON_LIMIT, ORTHONORMAL_TO_ROUNDING,
-};
+use crate::matrix::{decode_matrix, quaternion_to_matrix};
 use crate::quaternion::{in_range, is_unit, norm3_lanes, unit_lanes};
 use crate::rotation::Rotation;
 use crate::{
@@ -316,63 +314,6 @@ fn decode_quaternion(q: [Lane; 4], unit: bool) -> ([Lane; 4], Lane) {
     (if unit { unit_lanes(q) } else { q }, accepted(in_range(&q)))
 }
 
-/// Shepperd's method, without branches (all four candidate columns are
-/// formed and the one for the largest of 4w², 4x², 4y², 4z² is selected),
-/// after one Newton step on matrices that are orthonormal to rounding, or
-/// three on nearly orthonormal ones (float32 data): the choices
-/// [`from_matrix`] makes, decided the same way. Farther matrices take the
-/// exact path.
-#[inline(always)]
-fn decode_matrix(m: [Lane; 9]) -> ([Lane; 4], Lane) {
-    let one = Lane::splat(1.0);
-    let (error2, det) = orthonormality(&m);
-    let near = Lane::and(
-        error2.le(Lane::splat(NEWTON_LIMIT * NEWTON_LIMIT)),
-        Lane::splat(0.0).lt(det),
-    );
-    // Near but not orthonormal to rounding: these need three Newton steps.
-    // Most data is orthonormal to rounding, so only a pair with such a
-    // matrix in it pays for the other two.
-    let rough = Lane::and(
-        near,
-        Lane::splat(ORTHONORMAL_TO_ROUNDING * ORTHONORMAL_TO_ROUNDING).lt(error2),
-    );
-    let m = newton_polar(m, rough);
-    let [r11, r12, r13, r21, r22, r23, r31, r32, r33] = m;
-    let ok = near;
-    let t = [
-        one + r11 + r22 + r33,
-        one + r11 - r22 - r33,
-        one - r11 + r22 - r33,
-        one - r11 - r22 + r33,
-    ];
-    let (sx, sy, sz) = (r32 - r23, r13 - r31, r21 - r12);
-    let (pxy, pxz, pyz) = (r12 + r21, r13 + r31, r23 + r32);
-    let columns = [
-        [sx, sy, sz, t[0]],
-        [t[1], pxy, pxz, sx],
-        [pxy, t[2], pyz, sy],
-        [pxz, pyz, t[3], sz],
-    ];
-    // The scalar path prefers w, then x, then y, then z on ties.
-    let w_max = Lane::and(Lane::and(t[1].le(t[0]), t[2].le(t[0])), t[3].le(t[0]));
-    let x_max = Lane::and(t[2].le(t[1]), t[3].le(t[1]));
-    let y_max = t[3].le(t[2]);
-    let q: [Lane; 4] = build(|k| {
-        Lane::select(
-            w_max,
-            columns[0][k],
-            Lane::select(
-                x_max,
-                columns[1][k],
-                Lane::select(y_max, columns[2][k], columns[3][k]),
-            ),
-        )
-    });
-    // `ok` bounds ‖MᵀM − I‖, which is NaN or ∞ unless every entry is finite.
-    (unit_column(q), accepted(ok))
-}
-
 #[inline(always)]
 fn decode_euler(plan: &Plan, a: [Lane; 3], to_radians: f64) -> ([Lane; 4], Lane) {
     let (rad, half, limit) = (
@@ -615,9 +556,10 @@ impl Job {
             Representation::RotationVector => each_item::<3, 4, _>(input, q, status, |a: [Lane; 3]| {
                 quaternion(decode_rotation_vector(a, rad))
             }),
-            Representation::Matrix => {
-                each_item::<9, 4, _>(input, q, status, |a: [Lane; 9]| quaternion(decode_matrix(a)))
-            }
+            Representation::Matrix => each_item::<9, 4, _>(input, q, status, |a: [Lane; 9]| {
+                let (q, ok) = decode_matrix(a);
+                quaternion((q, accepted(ok)))
+            }),
         }
     }
 

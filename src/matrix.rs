@@ -7,7 +7,7 @@
 use glam::{DMat3, DQuat};
 
 use crate::error::{ensure_finite, Error};
-use crate::lanes::{each, Lanes};
+use crate::lanes::{build, each, Lanes, Wide};
 use crate::quaternion::{norm2, norm_n};
 use crate::rotation::Rotation;
 
@@ -213,17 +213,15 @@ pub fn analyze_matrix(m: [f64; 9]) -> Result<MatrixAnalysis, Error> {
 /// ```
 pub fn from_matrix(m: [f64; 9], orthonormalize: bool) -> Result<Rotation, Error> {
     ensure_finite("m", &m)?;
-    let mm = from_row_major(m);
-    // Input orthonormal to rounding needs one Newton step, nearly
-    // orthonormal input three. Decided as the batch decides. Such a matrix
-    // has entries of order 1, so these plain sums are accurate and it is a
-    // rotation whatever `orthonormalize` says: the careful measures below
-    // are for the others.
-    let (error2, det) = orthonormality(&m);
-    if det > 0.0 && error2 <= NEWTON_LIMIT * NEWTON_LIMIT {
-        let rough = error2 > ORTHONORMAL_TO_ROUNDING * ORTHONORMAL_TO_ROUNDING;
-        return shepperd(from_row_major(newton_polar(m, rough)));
+    // A matrix near orthonormal takes the batch's path, the same code.
+    // Such a matrix has entries of order 1, so its plain sums are accurate
+    // and it is a rotation whatever `orthonormalize` says: the careful
+    // measures below are for the others.
+    let (q, near) = decode_matrix(m.map(Wide::splat));
+    if Wide::all(near) {
+        return Ok(rotation_of(q));
     }
+    let mm = from_row_major(m);
     let Measures {
         positive,
         determinant,
@@ -238,7 +236,8 @@ pub fn from_matrix(m: [f64; 9], orthonormalize: bool) -> Result<Rotation, Error>
     if !positive || (!orthonormalize && orthonormality_error > ORTHONORMALITY_TOLERANCE) {
         return Err(refuse);
     }
-    shepperd(nearest_rotation(mm).ok_or(refuse)?)
+    let nearest = to_row_major(nearest_rotation(mm).ok_or(refuse)?);
+    Ok(rotation_of(decode_matrix(nearest.map(Wide::splat)).0))
 }
 
 /// The largest absolute entry.
@@ -394,36 +393,75 @@ fn nearest_rotation(m: DMat3) -> Option<DMat3> {
     Some(x)
 }
 
-/// Shepperd's matrix → quaternion for an orthonormal matrix (glam columns).
-fn shepperd(m: DMat3) -> Result<Rotation, Error> {
-    // Row-major names: rRC = row R, column C.
-    let [r11, r21, r31, r12, r22, r32, r13, r23, r33] = m.to_cols_array();
-    let four_w2: f64 = 1.0 + r11 + r22 + r33;
-    let four_x2 = 1.0 + r11 - r22 - r33;
-    let four_y2 = 1.0 - r11 + r22 - r33;
-    let four_z2 = 1.0 - r11 - r22 + r33;
-    let largest = four_w2.max(four_x2).max(four_y2).max(four_z2);
-    // Each line is 4·(that component)·q, as [x, y, z, w].
-    let q = if largest == four_w2 {
-        [r32 - r23, r13 - r31, r21 - r12, four_w2]
-    } else if largest == four_x2 {
-        [four_x2, r12 + r21, r13 + r31, r32 - r23]
-    } else if largest == four_y2 {
-        [r12 + r21, four_y2, r23 + r32, r13 - r31]
-    } else {
-        [r13 + r31, r23 + r32, four_z2, r21 - r12]
-    };
-    let [x, y, z, w] = unit_column(q);
-    Ok(Rotation::from_unit(DQuat::from_xyzw(x, y, z, w)))
+/// The unit quaternion `[x, y, z, w]` (its sign as it comes) of matrix
+/// lanes within [`NEWTON_LIMIT`] of orthonormal with positive determinant,
+/// and those lanes: [`newton_polar`] to the nearest rotation, then
+/// Shepperd's method without branches (all four candidate columns are formed
+/// and the one for the largest of 4w², 4x², 4y², 4z² is selected, w, then
+/// x, then y first on ties), so that nothing is divided by a small number.
+/// Not inlined: the one copy that [`from_matrix`] and the batch share, so
+/// that they give the same bits.
+#[inline(never)]
+pub(crate) fn decode_matrix(m: [Wide; 9]) -> ([Wide; 4], <Wide as Lanes>::Mask) {
+    let one = Wide::splat(1.0);
+    let (error2, det) = orthonormality(&m);
+    let near = Wide::and(
+        error2.le(Wide::splat(NEWTON_LIMIT * NEWTON_LIMIT)),
+        Wide::splat(0.0).lt(det),
+    );
+    // Near but not orthonormal to rounding: these need three Newton steps.
+    // Most data is orthonormal to rounding, so only a pair with such a
+    // matrix in it pays for the other two.
+    let rough = Wide::and(
+        near,
+        Wide::splat(ORTHONORMAL_TO_ROUNDING * ORTHONORMAL_TO_ROUNDING).lt(error2),
+    );
+    let [r11, r12, r13, r21, r22, r23, r31, r32, r33] = newton_polar(m, rough);
+    let t = [
+        one + r11 + r22 + r33,
+        one + r11 - r22 - r33,
+        one - r11 + r22 - r33,
+        one - r11 - r22 + r33,
+    ];
+    let (sx, sy, sz) = (r32 - r23, r13 - r31, r21 - r12);
+    let (pxy, pxz, pyz) = (r12 + r21, r13 + r31, r23 + r32);
+    // Each is 4·(that component)·q, as [x, y, z, w].
+    let columns = [
+        [sx, sy, sz, t[0]],
+        [t[1], pxy, pxz, sx],
+        [pxy, t[2], pyz, sy],
+        [pxz, pyz, t[3], sz],
+    ];
+    let w_max = Wide::and(Wide::and(t[1].le(t[0]), t[2].le(t[0])), t[3].le(t[0]));
+    let x_max = Wide::and(t[2].le(t[1]), t[3].le(t[1]));
+    let y_max = t[3].le(t[2]);
+    let q: [Wide; 4] = build(|k| {
+        Wide::select(
+            w_max,
+            columns[0][k],
+            Wide::select(
+                x_max,
+                columns[1][k],
+                Wide::select(y_max, columns[2][k], columns[3][k]),
+            ),
+        )
+    });
+    // `near` bounds ‖MᵀM − I‖, which is NaN or ∞ unless every entry is finite.
+    (unit_column(q), near)
+}
+
+/// The rotation of [`decode_matrix`]'s quaternion (lane 0).
+fn rotation_of(q: [Wide; 4]) -> Rotation {
+    let [x, y, z, w] = q.map(|c| c.lane(0));
+    Rotation::from_unit(DQuat::from_xyzw(x, y, z, w))
 }
 
 /// The unit quaternion of a Shepperd column `4·|q_max|·q` (never unit, and
-/// far from zero for the matrices [`shepperd`] and the batch take): one
-/// division by its norm and four products, in both, so that they agree to
-/// the bit. (Four divisions cost the batch 15%; the reciprocal rounds by
-/// at most an ulp more.)
+/// far from zero for the matrices [`decode_matrix`] takes): one division by
+/// its norm and four products. (Four divisions cost the batch 15%; the
+/// reciprocal rounds by at most an ulp more.)
 #[inline(always)]
-pub(crate) fn unit_column<L: Lanes>(q: [L; 4]) -> [L; 4] {
+fn unit_column<L: Lanes>(q: [L; 4]) -> [L; 4] {
     let inv = L::splat(1.0) / norm2(&q).sqrt();
     each(q, |c| c * inv)
 }

@@ -583,13 +583,13 @@ fn matrices_orthonormal_to_rounding_give_their_nearest_rotation() {
     }
     for _ in 0..3000 {
         let r = to_matrix(rng.rotation());
-        let mut s = [[0.0; 3]; 3];
-        for i in 0..3 {
-            for j in i..3 {
-                s[i][j] = rng.signed();
-                s[j][i] = s[i][j];
-            }
-        }
+        // Symmetric: the upper triangle drawn, the lower one mirrored.
+        let upper: [f64; 6] = std::array::from_fn(|_| rng.signed());
+        let s = [
+            [upper[0], upper[1], upper[2]],
+            [upper[1], upper[3], upper[4]],
+            [upper[2], upper[4], upper[5]],
+        ];
         let size = s.iter().flatten().map(|v| v * v).sum::<f64>().sqrt();
         let k = rng.uniform(0.3, 0.97) * 4.0 * f64::EPSILON / size;
         let m: [f64; 9] = std::array::from_fn(|e| {
