@@ -315,7 +315,7 @@ fn decode_quaternion(q: [Lane; 4], unit: bool) -> ([Lane; 4], Lane) {
 }
 
 #[inline(always)]
-fn decode_euler(plan: &Plan, a: [Lane; 3], to_radians: f64) -> ([Lane; 4], Lane) {
+fn decode_euler(plan: &Plan, a: [Lane; 3], to_radians: f64, degrees: bool) -> ([Lane; 4], Lane) {
     let (rad, half, limit) = (
         Lane::splat(to_radians),
         Lane::splat(0.5),
@@ -326,6 +326,13 @@ fn decode_euler(plan: &Plan, a: [Lane; 3], to_radians: f64) -> ([Lane; 4], Lane)
         Lane::and(h[0].abs().le(limit), h[1].abs().le(limit)),
         h[2].abs().le(limit),
     );
+    // Degrees lose their whole turns first, as in `degrees_to_radians`
+    // (exactly: `small` holds them below 9.4e7).
+    let h = if degrees {
+        each(a, |x| kernels::whole_turns_off(x) * rad * half)
+    } else {
+        h
+    };
     let sc = [
         kernels::sin_cos(h[0]),
         kernels::sin_cos(h[1]),
@@ -336,11 +343,18 @@ fn decode_euler(plan: &Plan, a: [Lane; 3], to_radians: f64) -> ([Lane; 4], Lane)
 }
 
 #[inline(always)]
-fn decode_axis_angle(a: [Lane; 4], to_radians: f64) -> ([Lane; 4], Lane) {
+fn decode_axis_angle(a: [Lane; 4], to_radians: f64, degrees: bool) -> ([Lane; 4], Lane) {
     let axis = [a[0], a[1], a[2]];
-    let h = a[3] * Lane::splat(to_radians * 0.5);
+    let half = Lane::splat(to_radians * 0.5);
+    let h = a[3] * half;
     let len = norm3_lanes(axis);
     let ok = Lane::and(Lane::splat(0.0).lt(len), h.abs().le(Lane::splat(SIN_COS_LIMIT)));
+    // As in `decode_euler`.
+    let h = if degrees {
+        kernels::whole_turns_off(a[3]) * half
+    } else {
+        h
+    };
     (
         axis_angle_to_quaternion(each(axis, |c| c / len), kernels::sin_cos_pair(h)),
         valid(&a, ok),
@@ -547,11 +561,11 @@ impl Job {
             Representation::Euler(seq) => {
                 let plan = seq.plan();
                 each_item::<3, 4, _>(input, q, status, |a: [Lane; 3]| {
-                    quaternion(decode_euler(&plan, a, rad))
+                    quaternion(decode_euler(&plan, a, rad, self.opts.degrees))
                 })
             }
             Representation::AxisAngle => each_item::<4, 4, _>(input, q, status, |a: [Lane; 4]| {
-                quaternion(decode_axis_angle(a, rad))
+                quaternion(decode_axis_angle(a, rad, self.opts.degrees))
             }),
             Representation::RotationVector => each_item::<3, 4, _>(input, q, status, |a: [Lane; 3]| {
                 quaternion(decode_rotation_vector(a, rad))
@@ -618,14 +632,21 @@ impl Job {
     ) -> Result<(), BatchError> {
         let so = self.to.stride();
         let rad = |x: f64| x * self.to_radians;
+        let angle = |x: f64| {
+            if self.opts.degrees {
+                kernels::degrees_to_radians(x)
+            } else {
+                x
+            }
+        };
         let [a, b, c, d, ..] = item;
         let rotation = match self.from {
             Representation::Quaternion => {
                 Rotation::from_quaternion_shared([a, b, c, d], self.opts.scalar_first)
             }
-            Representation::Euler(seq) => from_euler(seq, [rad(a), rad(b), rad(c)]),
+            Representation::Euler(seq) => from_euler(seq, [angle(a), angle(b), angle(c)]),
             Representation::Matrix => from_matrix(item, self.opts.orthonormalize),
-            Representation::AxisAngle => from_axis_angle([a, b, c], rad(d)),
+            Representation::AxisAngle => from_axis_angle([a, b, c], angle(d)),
             Representation::RotationVector => from_rotation_vector([rad(a), rad(b), rad(c)]),
         };
         let (values, locked) = match rotation {

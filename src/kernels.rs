@@ -192,6 +192,46 @@ pub(crate) fn sin_cos_pair(x: Wide) -> (Wide, Wide) {
     sin_cos(x)
 }
 
+/// 2^53: from here on every f64 is a whole number.
+const TWO_53: f64 = 9_007_199_254_740_992.0;
+
+/// `x` less its whole turns of 360 (`x − 360·k`, `k` the whole number
+/// nearest `x/360`), exactly for `|x| < 2^53`, where `360·k` and the
+/// difference are representable: within ±180 (an ulp beyond where `x/360`
+/// rounds to a half).
+#[inline(always)]
+pub(crate) fn whole_turns_off<L: Lanes>(x: L) -> L {
+    let turn = L::splat(360.0);
+    x - turn * (x / turn).round_even()
+}
+
+/// An angle of `x` degrees in radians, its whole turns taken off first,
+/// exactly, at any size, so that the conversion rounds as that of an angle
+/// within ±180°: `x.to_radians()` (`x · π/180`) rounds in proportion to `x`
+/// (1e6° comes out 1.3e-12 rad off, 3600° 6e-15). The angles in degrees that
+/// rotkit takes (`{ degrees: true }`, [`crate::batch::BatchOptions`]) are
+/// converted so; rotation vectors' components, which are no angles on their
+/// own, are not. NaN for NaN and ±∞.
+///
+/// ```
+/// use rotkit::degrees_to_radians;
+/// // 1e6° is 2778 turns less 80°: the angle of −80°, to the bit.
+/// assert_eq!(degrees_to_radians(1e6), (-80f64).to_radians());
+/// assert_eq!(degrees_to_radians(-3600.0), 0.0);
+/// assert!(degrees_to_radians(f64::NAN).is_nan());
+/// ```
+#[inline(never)]
+pub fn degrees_to_radians(x: f64) -> f64 {
+    let mut r = x;
+    // 2^s ≤ |r|/2^53 keeps the quotient below 2^46, so that 360·2^s·k and
+    // the difference are exact; each step takes 44 or more binary orders off.
+    while r.abs() >= TWO_53 {
+        let turns = 360.0 * f64::from_bits((r / TWO_53).to_bits() & (0x7ff << 52));
+        r -= turns * (r / turns).round_ties_even();
+    }
+    whole_turns_off(r).to_radians()
+}
+
 /// `(sin x, cos x)` for one f64 of any size: the kernel where its
 /// reduction is exact, a Payne–Hanek reduction ([`reduce_large`]) beyond;
 /// NaNs for NaN and ±∞.

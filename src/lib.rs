@@ -79,6 +79,7 @@ pub use davenport::{
 };
 pub use error::Error;
 pub use euler::{from_euler, to_euler, EulerAngles, EulerSequence, GIMBAL_LOCK_TOLERANCE};
+pub use kernels::degrees_to_radians;
 pub use keyframes::Slerp;
 pub use look::{look_at, rotate_towards, LookAxes, SignedAxis};
 pub use matrix::{analyze_matrix, from_matrix, to_matrix, MatrixAnalysis, ORTHONORMALITY_TOLERANCE};

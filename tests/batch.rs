@@ -392,6 +392,92 @@ fn large_angles_take_the_exact_path() {
 }
 
 #[test]
+fn degree_angles_lose_their_whole_turns_exactly() {
+    // x degrees is the rotation of x mod 360 (std's `%` is exact), within
+    // ±180, to rounding: the whole turns come off before the conversion to
+    // radians, whose rounding would otherwise grow with x (1e6° was 1.3e-12
+    // rad off, 3600° 6e-15). In the SIMD loops up to 9.4e7°, beyond in the
+    // exact path, also past 2^53 and up to f64::MAX.
+    let reduced = |x: f64| {
+        let r = x % 360.0;
+        (if r > 180.0 {
+            r - 360.0
+        } else if r < -180.0 {
+            r + 360.0
+        } else {
+            r
+        })
+        .to_radians()
+    };
+    let mut rng = Lcg(23);
+    let mut angles = vec![
+        400.5,
+        -3600.25,
+        1e6,
+        -123_456_789.123,
+        2f64.powi(53) + 2.0,
+        -1e17,
+        7.5e200,
+        f64::MAX,
+    ];
+    for k in 3..16 {
+        let size = 10f64.powi(k);
+        angles.extend((0..6).map(|_| rng.uniform(-size, size)));
+    }
+    let opts = BatchOptions {
+        degrees: true,
+        ..BatchOptions::default()
+    };
+    for seq in ["ZYX", "zxz"] {
+        let seq = EulerSequence::parse("seq", seq).unwrap();
+        let items: Vec<[f64; 3]> = angles
+            .iter()
+            .map(|&a| [a, rng.uniform(-1e4, 1e4), angles[(a.to_bits() % 7) as usize]])
+            .collect();
+        let input: Vec<f64> = items.iter().flatten().copied().collect();
+        let mut out = vec![0.0; 4 * items.len()];
+        convert(
+            Representation::Euler(seq),
+            Representation::Quaternion,
+            &input,
+            &mut out,
+            None,
+            opts,
+        )
+        .unwrap();
+        for (i, item) in items.iter().enumerate() {
+            let want = from_euler(seq, item.map(reduced)).unwrap();
+            let got = Rotation::from_quaternion(out[4 * i..4 * i + 4].try_into().unwrap(), false).unwrap();
+            assert!(
+                got.angle_to(want) <= 2e-16,
+                "{seq} {item:?}: {:e} rad",
+                got.angle_to(want)
+            );
+        }
+    }
+    let input: Vec<f64> = angles.iter().flat_map(|&a| [0.3, -0.5, 0.8, a]).collect();
+    let mut out = vec![0.0; input.len()];
+    convert(
+        Representation::AxisAngle,
+        Representation::Quaternion,
+        &input,
+        &mut out,
+        None,
+        opts,
+    )
+    .unwrap();
+    for (i, &a) in angles.iter().enumerate() {
+        let want = from_axis_angle([0.3, -0.5, 0.8], reduced(a)).unwrap();
+        let got = Rotation::from_quaternion(out[4 * i..4 * i + 4].try_into().unwrap(), false).unwrap();
+        assert!(
+            got.angle_to(want) <= 2e-16,
+            "axis-angle {a}: {:e} rad",
+            got.angle_to(want)
+        );
+    }
+}
+
+#[test]
 fn matrices_fast_and_exact_paths_agree_with_from_matrix() {
     // Exactly orthonormal ones take the branch-free Shepperd path; typed,
     // float32-rounded and half-turn ones the exact path with projection.

@@ -89,9 +89,15 @@ fn single_calls_are_the_core_bit_for_bit() {
                     bits(&core.to_quaternion(false)),
                     "{lambda} {intrinsic} {t:?}"
                 );
-                // Degrees are converted as the rest of the binding does.
+                // Degrees are converted as the rest of the binding does,
+                // whole turns off first.
                 assert_eq!(from9(flat(a), intrinsic, t.map(f64::to_degrees), true), 0);
-                let deg = core_from(a, order(intrinsic), t.map(|x| x.to_degrees().to_radians())).unwrap();
+                let deg = core_from(
+                    a,
+                    order(intrinsic),
+                    t.map(|x| rotkit::degrees_to_radians(x.to_degrees())),
+                )
+                .unwrap();
                 assert_eq!(bits(&out::<4>()), bits(&deg.to_quaternion(false)));
 
                 let lock = to9(flat(a), intrinsic, ours, false);

@@ -106,10 +106,11 @@ fn sequence(code: u32) -> EulerSequence {
     EulerSequence::from_index(code as usize).unwrap_or(EulerSequence::from_valid_axes([0, 1, 2], true))
 }
 
-/// Radians from degrees where `degrees` is set.
+/// The angle `x` in radians, from degrees where `degrees` is set (whole
+/// turns taken off first, [`crate::kernels::degrees_to_radians`]).
 fn radians(x: f64, degrees: bool) -> f64 {
     if degrees {
-        x.to_radians()
+        crate::kernels::degrees_to_radians(x)
     } else {
         x
     }

@@ -75,9 +75,9 @@ pub fn from_axis_angle(x: f64, y: f64, z: f64, angle: f64, degrees: bool) -> i32
 /// A rotation vector (axis × angle) → rotation.
 #[wasm_bindgen]
 pub fn from_rotation_vector(x: f64, y: f64, z: f64, degrees: bool) -> i32 {
-    rotation(axis_angle::from_rotation_vector(
-        [x, y, z].map(|c| radians(c, degrees)),
-    ))
+    // Components, not angles: no whole turns to take off.
+    let v = [x, y, z].map(|c| if degrees { c.to_radians() } else { c });
+    rotation(axis_angle::from_rotation_vector(v))
 }
 
 /// The smallest rotation taking the direction of `a` to that of `b` (see

@@ -94,6 +94,35 @@ test('fromEuler with { degrees: true } matches radians', () => {
   assert.ok(rotErr(q(r), refEuler('ZYX', [0.1, 0.2, 0.3])) <= COMPOSE_TOL);
 });
 
+test('degrees lose their whole turns exactly: x° is the rotation of x mod 360° at any size (Euler, axis-angle)', () => {
+  // JS's % is exact; the conversion to radians then rounds as for an angle
+  // within ±180°. (x · π/180 rounded in proportion to x: 3600° was 6e-15
+  // rad off, 1e6° 1.3e-12.) A rotation vector's components are no angles:
+  // [300, 300, 0]° is 300√2° about (1, 1, 0), not [−60, −60, 0]°.
+  const reduce = (x) => {
+    const r = x % 360;
+    return r > 180 ? r - 360 : r < -180 ? r + 360 : r;
+  };
+  const rand = mulberry32(11);
+  const sizes = [400.5, -3600.25, 1e6, -123456789.123, 2 ** 53 + 2, -1e17, 7.5e200, Number.MAX_VALUE];
+  for (let k = 3; k < 16; k++) for (let i = 0; i < 3; i++) sizes.push(uniform(rand, -(10 ** k), 10 ** k));
+  for (const seq of ['ZYX', 'zxz', 'YXY']) {
+    for (const x of sizes) {
+      const angles = [x, uniform(rand, -1e4, 1e4), sizes[Math.floor(uniform(rand, 0, sizes.length))]];
+      const got = q(Rotation.fromEuler(seq, angles, { degrees: true }));
+      const want = q(Rotation.fromEuler(seq, angles.map(reduce), { degrees: true }));
+      assert.ok(rotErr(got, want) <= 2e-16, `${seq} [${angles}]: ${rotErr(got, want)} rad`);
+    }
+  }
+  for (const x of sizes) {
+    const got = q(Rotation.fromAxisAngle([0.3, -0.5, 0.8], x, { degrees: true }));
+    const want = q(Rotation.fromAxisAngle([0.3, -0.5, 0.8], reduce(x), { degrees: true }));
+    assert.ok(rotErr(got, want) <= 2e-16, `axis-angle ${x}: ${rotErr(got, want)} rad`);
+  }
+  const vector = q(Rotation.fromRotationVector([300, 300, 0], { degrees: true }));
+  assert.ok(rotErr(vector, q(Rotation.fromAxisAngle([1, 1, 0], 300 * Math.SQRT2, { degrees: true }))) <= 1e-15);
+});
+
 test('fromEuler accepts Float64Array and other array-likes', () => {
   const angles = [0.1, -0.2, 0.3];
   const a = q(Rotation.fromEuler('XYZ', angles));
