@@ -63,7 +63,7 @@ pub(crate) fn newton_polar<L: Lanes>(m: [L; 9], rough: L::Mask) -> [L; 9] {
         return once;
     }
     let thrice = newton_step(newton_step(once));
-    std::array::from_fn(|k| L::select(rough, thrice[k], once[k]))
+    build(|k| L::select(rough, thrice[k], once[k]))
 }
 
 /// One step of [`newton_polar`]; not inlined, to keep the wasm small.
