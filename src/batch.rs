@@ -31,9 +31,7 @@ use crate::error::Error;
 use crate::euler::{elementals_product, one_to_euler, quaternion_to_euler, EulerSequence, Plan};
 use crate::kernels::{self, SIN_COS_LIMIT};
 use crate::lanes::{build, each, to_scalar_last, Lanes, Wide};
-use crate::matrix::{
-    newton_polar, orthonormality, quaternion_to_matrix, unit_column, NEWTON_LIMIT, ORTHONORMAL_TO_ROUNDING,
-};
+use crate::matrix::{decode_matrix, quaternion_to_matrix};
 use crate::quaternion::{in_range, is_unit, norm3_lanes, unit_lanes};
 use crate::rotation::Rotation;
 use crate::{
@@ -316,70 +314,8 @@ fn decode_quaternion(q: [Lane; 4], unit: bool) -> ([Lane; 4], Lane) {
     (if unit { unit_lanes(q) } else { q }, accepted(in_range(&q)))
 }
 
-/// Shepperd's method, without branches (all four candidate columns are
-/// formed and the one for the largest of 4w², 4x², 4y², 4z² is selected),
-/// on matrices that are orthonormal to rounding, or after three Newton
-/// steps on nearly orthonormal ones (float32 data): the choices
-/// [`from_matrix`] makes, decided the same way. Farther matrices take the
-/// exact path.
 #[inline(always)]
-fn decode_matrix(m: [Lane; 9]) -> ([Lane; 4], Lane) {
-    let one = Lane::splat(1.0);
-    let (error2, det) = orthonormality(&m);
-    let near = Lane::and(
-        error2.le(Lane::splat(NEWTON_LIMIT * NEWTON_LIMIT)),
-        Lane::splat(0.0).lt(det),
-    );
-    // Near but not orthonormal to rounding: these need the Newton steps.
-    // Most data is orthonormal to rounding, so only a pair with such a
-    // matrix in it pays for them.
-    let rough = Lane::and(
-        near,
-        Lane::splat(ORTHONORMAL_TO_ROUNDING * ORTHONORMAL_TO_ROUNDING).lt(error2),
-    );
-    let m = if Lane::any(rough) {
-        let projected = newton_polar(m);
-        build(|k| Lane::select(rough, projected[k], m[k]))
-    } else {
-        m
-    };
-    let [r11, r12, r13, r21, r22, r23, r31, r32, r33] = m;
-    let ok = near;
-    let t = [
-        one + r11 + r22 + r33,
-        one + r11 - r22 - r33,
-        one - r11 + r22 - r33,
-        one - r11 - r22 + r33,
-    ];
-    let (sx, sy, sz) = (r32 - r23, r13 - r31, r21 - r12);
-    let (pxy, pxz, pyz) = (r12 + r21, r13 + r31, r23 + r32);
-    let columns = [
-        [sx, sy, sz, t[0]],
-        [t[1], pxy, pxz, sx],
-        [pxy, t[2], pyz, sy],
-        [pxz, pyz, t[3], sz],
-    ];
-    // The scalar path prefers w, then x, then y, then z on ties.
-    let w_max = Lane::and(Lane::and(t[1].le(t[0]), t[2].le(t[0])), t[3].le(t[0]));
-    let x_max = Lane::and(t[2].le(t[1]), t[3].le(t[1]));
-    let y_max = t[3].le(t[2]);
-    let q: [Lane; 4] = build(|k| {
-        Lane::select(
-            w_max,
-            columns[0][k],
-            Lane::select(
-                x_max,
-                columns[1][k],
-                Lane::select(y_max, columns[2][k], columns[3][k]),
-            ),
-        )
-    });
-    // `ok` bounds ‖MᵀM − I‖, which is NaN or ∞ unless every entry is finite.
-    (unit_column(q), accepted(ok))
-}
-
-#[inline(always)]
-fn decode_euler(plan: &Plan, a: [Lane; 3], to_radians: f64) -> ([Lane; 4], Lane) {
+fn decode_euler(plan: &Plan, a: [Lane; 3], to_radians: f64, degrees: bool) -> ([Lane; 4], Lane) {
     let (rad, half, limit) = (
         Lane::splat(to_radians),
         Lane::splat(0.5),
@@ -390,6 +326,13 @@ fn decode_euler(plan: &Plan, a: [Lane; 3], to_radians: f64) -> ([Lane; 4], Lane)
         Lane::and(h[0].abs().le(limit), h[1].abs().le(limit)),
         h[2].abs().le(limit),
     );
+    // Degrees lose their whole turns first, as in `degrees_to_radians`
+    // (exactly: `small` holds them below 9.4e7).
+    let h = if degrees {
+        each(a, |x| kernels::whole_turns_off(x) * rad * half)
+    } else {
+        h
+    };
     let sc = [
         kernels::sin_cos(h[0]),
         kernels::sin_cos(h[1]),
@@ -400,11 +343,18 @@ fn decode_euler(plan: &Plan, a: [Lane; 3], to_radians: f64) -> ([Lane; 4], Lane)
 }
 
 #[inline(always)]
-fn decode_axis_angle(a: [Lane; 4], to_radians: f64) -> ([Lane; 4], Lane) {
+fn decode_axis_angle(a: [Lane; 4], to_radians: f64, degrees: bool) -> ([Lane; 4], Lane) {
     let axis = [a[0], a[1], a[2]];
-    let h = a[3] * Lane::splat(to_radians * 0.5);
+    let half = Lane::splat(to_radians * 0.5);
+    let h = a[3] * half;
     let len = norm3_lanes(axis);
     let ok = Lane::and(Lane::splat(0.0).lt(len), h.abs().le(Lane::splat(SIN_COS_LIMIT)));
+    // As in `decode_euler`.
+    let h = if degrees {
+        kernels::whole_turns_off(a[3]) * half
+    } else {
+        h
+    };
     (
         axis_angle_to_quaternion(each(axis, |c| c / len), kernels::sin_cos_pair(h)),
         valid(&a, ok),
@@ -611,18 +561,19 @@ impl Job {
             Representation::Euler(seq) => {
                 let plan = seq.plan();
                 each_item::<3, 4, _>(input, q, status, |a: [Lane; 3]| {
-                    quaternion(decode_euler(&plan, a, rad))
+                    quaternion(decode_euler(&plan, a, rad, self.opts.degrees))
                 })
             }
             Representation::AxisAngle => each_item::<4, 4, _>(input, q, status, |a: [Lane; 4]| {
-                quaternion(decode_axis_angle(a, rad))
+                quaternion(decode_axis_angle(a, rad, self.opts.degrees))
             }),
             Representation::RotationVector => each_item::<3, 4, _>(input, q, status, |a: [Lane; 3]| {
                 quaternion(decode_rotation_vector(a, rad))
             }),
-            Representation::Matrix => {
-                each_item::<9, 4, _>(input, q, status, |a: [Lane; 9]| quaternion(decode_matrix(a)))
-            }
+            Representation::Matrix => each_item::<9, 4, _>(input, q, status, |a: [Lane; 9]| {
+                let (q, ok) = decode_matrix(a);
+                quaternion((q, accepted(ok)))
+            }),
         }
     }
 
@@ -681,14 +632,21 @@ impl Job {
     ) -> Result<(), BatchError> {
         let so = self.to.stride();
         let rad = |x: f64| x * self.to_radians;
+        let angle = |x: f64| {
+            if self.opts.degrees {
+                kernels::degrees_to_radians(x)
+            } else {
+                x
+            }
+        };
         let [a, b, c, d, ..] = item;
         let rotation = match self.from {
             Representation::Quaternion => {
                 Rotation::from_quaternion_shared([a, b, c, d], self.opts.scalar_first)
             }
-            Representation::Euler(seq) => from_euler(seq, [rad(a), rad(b), rad(c)]),
+            Representation::Euler(seq) => from_euler(seq, [angle(a), angle(b), angle(c)]),
             Representation::Matrix => from_matrix(item, self.opts.orthonormalize),
-            Representation::AxisAngle => from_axis_angle([a, b, c], rad(d)),
+            Representation::AxisAngle => from_axis_angle([a, b, c], angle(d)),
             Representation::RotationVector => from_rotation_vector([rad(a), rad(b), rad(c)]),
         };
         let (values, locked) = match rotation {
