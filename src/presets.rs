@@ -500,7 +500,7 @@ impl Preset {
         let mut angles = [0.0; 3];
         for (s, value) in e.shown.iter().zip(shown) {
             let v = match e.unit {
-                AngleUnit::Degrees => value.to_radians(),
+                AngleUnit::Degrees => crate::degrees_to_radians(value),
                 AngleUnit::Radians => value,
             };
             *angles.get_mut(s.index).ok_or(BAD_INDEX)? = s.sign * v;

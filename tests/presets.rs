@@ -490,3 +490,24 @@ fn babylon_rotation_yaw_pitch_roll_closed_form() {
         }
     }
 }
+
+#[test]
+fn shown_degrees_lose_their_whole_turns_exactly() {
+    // Degrees are converted as everywhere else (rotkit::degrees_to_radians):
+    // whole turns taken off exactly first, so 3630° is 30° to the bit; by
+    // x·π/180 alone it was 6e-15 rad off, 1e6° 1.3e-12.
+    let degrees = presets::PRESETS
+        .iter()
+        .filter(|p| p.euler.is_some_and(|e| e.unit == AngleUnit::Degrees));
+    for p in degrees {
+        let id = p.id;
+        for (big, small) in [
+            ([3630.0, -700.0, 1e6], [30.0, 20.0, -80.0]),
+            ([-1080.0, 360.0, 7200.5], [0.0, 0.0, 0.5]),
+        ] {
+            let (a, b) = (from_shown(id, big), from_shown(id, small));
+            assert_eq!(a.to_quaternion(false), b.to_quaternion(false), "{id} {big:?}");
+            assert_eq!(p.rotation_from_shown_angles(big).unwrap(), a);
+        }
+    }
+}
