@@ -47,7 +47,7 @@ export function typeName(v) {
   }
   if (array) return 'an array';
   const kind = typedKind(v);
-  if (kind) return `a ${kind}`;
+  if (kind) return `${kind[0] === 'I' ? 'an' : 'a'} ${kind}`;
   return typeof v;
 }
 

@@ -176,7 +176,7 @@ test('every refusal names its argument, with its class and message', () => {
   const list = (p, got) => `${p} must be an array of 3-vectors or a Float64Array (or Float32Array) of 3 numbers per vector, got ${got}`;
   refuses(() => alignVectors('abc', b), TypeError, list('a', 'string'), 'vectorList');
   refuses(() => alignVectors(a, null), TypeError, list('b', 'null'), 'vectorList');
-  refuses(() => alignVectors(new Int32Array(3), b), TypeError, list('a', 'a Int32Array'), 'vectorList');
+  refuses(() => alignVectors(new Int32Array(3), b), TypeError, list('a', 'an Int32Array'), 'vectorList');
   refuses(() => alignVectors(new Float64Array(4), b), RangeError, 'a: length 4 is not a multiple of 3, the numbers per item', 'lengthMultiple');
   refuses(() => alignVectors([1, 0, 0], [0, 1, 0]), TypeError, 'a[0] must be an array or typed array of 3 numbers, got number', 'list');
   refuses(() => alignVectors([[1, 0]], [[1, 0, 0]]), TypeError, 'a[0] must have 3 numbers, got 2', 'count');

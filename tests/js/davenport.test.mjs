@@ -273,7 +273,7 @@ test('every error, with its class and message', () => {
   throwsExactly(() => d.toAngles(r, { scalarFirst: true }), TypeError, /^opts: unknown option 'scalarFirst'/);
   // Batches.
   throwsExactly(() => d.quaternionsFromAngles([0, 0, 0]), TypeError, 'angles must be a Float64Array or Float32Array, got an array');
-  throwsExactly(() => d.anglesFromQuaternions(new Int32Array(4)), TypeError, 'quaternions must be a Float64Array or Float32Array, got a Int32Array');
+  throwsExactly(() => d.anglesFromQuaternions(new Int32Array(4)), TypeError, 'quaternions must be a Float64Array or Float32Array, got an Int32Array');
   throwsExactly(() => d.quaternionsFromAngles(new Float64Array(4)), RangeError, 'angles: length 4 is not a multiple of 3, the numbers per item');
   throwsExactly(() => d.anglesFromQuaternions(new Float64Array(6)), RangeError, 'quaternions: length 6 is not a multiple of 4, the numbers per item');
   const n = 4096 + 10;

@@ -175,7 +175,7 @@ test('every error names its parameter, quotes the text, and has the right class'
     [() => changeFrames(new Float64Array(4), 'FLU', 'FLV'), RangeError, 'invalidFrame', 'to', /^to: 'FLV'/],
     [() => changeFrameVectors(new Float64Array(4), 'FLU', 'RUF'), RangeError, 'lengthMultiple', 'v', 'v: length 4 is not a multiple of 3, the numbers per item'],
     [() => changeFrameVectors(new Float64Array([1, Infinity, 0]), 'FLU', 'RUF'), RangeError, 'nonFinite', 'v', 'v: every component must be finite (found NaN or ±Infinity)'],
-    [() => changeFrameVectors(new Int32Array(3), 'FLU', 'RUF'), TypeError, 'typedArray', 'v', 'v must be a Float64Array or Float32Array, got a Int32Array'],
+    [() => changeFrameVectors(new Int32Array(3), 'FLU', 'RUF'), TypeError, 'typedArray', 'v', 'v must be a Float64Array or Float32Array, got an Int32Array'],
   ];
   for (const [f, Kind, kind, param, message] of cases) {
     const e = thrown(f);

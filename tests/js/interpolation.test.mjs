@@ -145,7 +145,7 @@ test('every refusal: TypeError or RangeError, with its message', () => {
     [() => new Slerp([0, '1'], two), TypeError, 'times[1] must be a number, got string'],
     [() => new Slerp([0, , 2], [z(0), z(1), z(2)]), TypeError, 'times[1] must be a number, got undefined'],
     [() => new Slerp('01', two), TypeError, 'times must be an array of numbers, a Float64Array or a Float32Array, got string'],
-    [() => new Slerp(new Int32Array(2), two), TypeError, /^times must be an array of numbers.*got a Int32Array$/],
+    [() => new Slerp(new Int32Array(2), two), TypeError, /^times must be an array of numbers.*got an Int32Array$/],
     [() => new Slerp(undefined, two), TypeError, /^times must be an array/],
     // Keyframes.
     [() => new Slerp([0], [z(0)]), RangeError, 'rotations: at least 2 are needed, got 1'],
