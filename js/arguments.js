@@ -307,14 +307,16 @@ export function numbers(v, n, param) {
 
 /**
  * A 3×3 matrix, 9 numbers row-major or 3 rows of 3, every length and
- * element read once.
+ * element read once, into the pool's array as `numbers` reads (a new
+ * Float64Array per call cost V8 about a microsecond): take the numbers out
+ * before reading anything else.
  * @param {unknown} m @param {string} param
  * @returns {Float64Array}
  */
 export function matrix(m, param) {
+  const out = enter();
   try {
     const len = listLength(m, 9, param);
-    const out = new Float64Array(9);
     if (len === 9) {
       readInto(/** @type {ArrayLike<unknown>} */ (m), 9, param, out, 0);
       return out;
@@ -333,6 +335,8 @@ export function matrix(m, param) {
     throw raise('matrix', { param, got: `${len} items` });
   } catch (e) {
     throw unreadable(e, param);
+  } finally {
+    readDepth--;
   }
 }
 

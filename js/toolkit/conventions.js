@@ -90,7 +90,9 @@ function readExpected(expected) {
   }
   if (m !== undefined) {
     if (order !== undefined) throw raise('optionUnused', { param, key: 'order', why: 'a matrix has no component order' });
-    return [matrix(m, 'expected.matrix'), 3];
+    // A copy: reading the options next may run code that calls rotkit.
+    const v = matrix(m, 'expected.matrix');
+    return [[v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]], 3];
   }
   let kind = 0;
   if (order !== undefined) {
