@@ -74,7 +74,9 @@ pub struct BatchOptions {
     pub degrees: bool,
     /// Quaternions (in and out) as `[w, x, y, z]`.
     pub scalar_first: bool,
-    /// Accept any matrix with positive determinant (its nearest rotation).
+    /// Accept any matrix with positive determinant (its nearest rotation),
+    /// and take matrices orthonormal to rounding to theirs exactly too
+    /// ([`crate::from_matrix`]).
     pub orthonormalize: bool,
     /// An item that cannot be converted gives NaNs (and gimbal-lock flag 0)
     /// instead of stopping the batch with an error.
@@ -571,7 +573,7 @@ impl Job {
                 quaternion(decode_rotation_vector(a, rad))
             }),
             Representation::Matrix => each_item::<9, 4, _>(input, q, status, |a: [Lane; 9]| {
-                let (q, ok) = decode_matrix(a);
+                let (q, ok) = decode_matrix(a, self.opts.orthonormalize);
                 quaternion((q, accepted(ok)))
             }),
         }

@@ -20,10 +20,12 @@ use crate::rotation::Rotation;
 pub const ORTHONORMALITY_TOLERANCE: f64 = 1e-2;
 
 /// Up to this `‖MᵀM − I‖_F` a matrix counts as orthonormal to rounding: its
-/// singular values are within a few ulps of 1, and one Newton step takes it
-/// to its nearest rotation. (Used as it was, Shepperd's method read such a
-/// matrix up to 1.1e-15 rad from its nearest rotation: the symmetric part
-/// of its error, a few ulps, goes straight into the quaternion.)
+/// singular values are within a few ulps of 1. It is read as it is, unless
+/// `orthonormalize` asks for its nearest rotation, which one Newton step
+/// gives: as it is, Shepperd's method reads it up to 1.1e-15 rad from its
+/// nearest rotation (the symmetric part of its error, a few ulps, goes
+/// straight into the quaternion), 3.6e-16 after the step; the step made
+/// the batch 45% slower, so it is asked for, not taken always.
 pub(crate) const ORTHONORMAL_TO_ROUNDING: f64 = 8.0 * f64::EPSILON;
 
 /// Up to this `‖MᵀM − I‖_F` (a float32 matrix is about 1e-7 off) three
@@ -53,11 +55,20 @@ pub(crate) fn orthonormality<L: Lanes>(m: &[L; 9]) -> (L, L) {
 /// The nearest rotation of a row-major matrix within [`NEWTON_LIMIT`] of
 /// orthonormal with positive determinant: Newton steps `X ← (X + X⁻ᵀ)/2`
 /// (the polar iteration unscaled, which near the answer converges as fast
-/// as Higham's scaled one), `X⁻ᵀ = cof(X)/det X`: one for a matrix
-/// orthonormal to rounding ([`ORTHONORMAL_TO_ROUNDING`]), three for the
-/// lanes in `rough`, which are farther.
+/// as Higham's scaled one), `X⁻ᵀ = cof(X)/det X`: three for the lanes in
+/// `rough`, farther than [`ORTHONORMAL_TO_ROUNDING`]; for the others one
+/// where `polish`, else none.
 #[inline(always)]
-pub(crate) fn newton_polar<L: Lanes>(m: [L; 9], rough: L::Mask) -> [L; 9] {
+pub(crate) fn newton_polar<L: Lanes>(m: [L; 9], rough: L::Mask, polish: bool) -> [L; 9] {
+    // The two cases written out apart: one branch holding both measured
+    // the batch 70% slower (28 against 16.5 ns a matrix).
+    if !polish {
+        if !L::any(rough) {
+            return m;
+        }
+        let thrice = newton_step(newton_step(newton_step(m)));
+        return build(|k| L::select(rough, thrice[k], m[k]));
+    }
     let once = newton_step(m);
     if !L::any(rough) {
         return once;
@@ -193,7 +204,11 @@ pub fn analyze_matrix(m: [f64; 9]) -> Result<MatrixAnalysis, Error> {
 /// A matrix within [`ORTHONORMALITY_TOLERANCE`] of orthonormal is projected
 /// to its nearest rotation (the orthogonal polar factor, which minimizes the
 /// Frobenius distance); with `orthonormalize`, any matrix with positive
-/// determinant is. The quaternion then comes from Shepperd's method: of
+/// determinant is. A matrix orthonormal to rounding (a few ulps, as any
+/// computed in f64) is read as it is, within 1.1e-15 rad of its nearest
+/// rotation; with `orthonormalize` it is projected too, to within 3.6e-16
+/// rad (one Newton step, which the batch pays per item). The quaternion
+/// then comes from Shepperd's method: of
 /// `4w², 4x², 4y², 4z²` (each a sum of diagonal entries) build the column for
 /// the largest, so nothing is divided by a small number — exact 180°
 /// rotations (trace −1, where `w = 0`) included.
@@ -217,7 +232,7 @@ pub fn from_matrix(m: [f64; 9], orthonormalize: bool) -> Result<Rotation, Error>
     // Such a matrix has entries of order 1, so its plain sums are accurate
     // and it is a rotation whatever `orthonormalize` says: the careful
     // measures below are for the others.
-    let (q, near) = decode_matrix(m.map(Wide::splat));
+    let (q, near) = decode_matrix(m.map(Wide::splat), orthonormalize);
     if Wide::all(near) {
         return Ok(rotation_of(q));
     }
@@ -237,7 +252,7 @@ pub fn from_matrix(m: [f64; 9], orthonormalize: bool) -> Result<Rotation, Error>
         return Err(refuse);
     }
     let nearest = to_row_major(nearest_rotation(mm).ok_or(refuse)?);
-    Ok(rotation_of(decode_matrix(nearest.map(Wide::splat)).0))
+    Ok(rotation_of(decode_matrix(nearest.map(Wide::splat), false).0))
 }
 
 /// The largest absolute entry.
@@ -395,14 +410,15 @@ fn nearest_rotation(m: DMat3) -> Option<DMat3> {
 
 /// The unit quaternion `[x, y, z, w]` (its sign as it comes) of matrix
 /// lanes within [`NEWTON_LIMIT`] of orthonormal with positive determinant,
-/// and those lanes: [`newton_polar`] to the nearest rotation, then
-/// Shepperd's method without branches (all four candidate columns are formed
+/// and those lanes: [`newton_polar`] to the nearest rotation (those
+/// orthonormal to rounding only where `polish`), then Shepperd's method
+/// without branches (all four candidate columns are formed
 /// and the one for the largest of 4w², 4x², 4y², 4z² is selected, w, then
 /// x, then y first on ties), so that nothing is divided by a small number.
 /// Not inlined: the one copy that [`from_matrix`] and the batch share, so
 /// that they give the same bits.
 #[inline(never)]
-pub(crate) fn decode_matrix(m: [Wide; 9]) -> ([Wide; 4], <Wide as Lanes>::Mask) {
+pub(crate) fn decode_matrix(m: [Wide; 9], polish: bool) -> ([Wide; 4], <Wide as Lanes>::Mask) {
     let one = Wide::splat(1.0);
     let (error2, det) = orthonormality(&m);
     let near = Wide::and(
@@ -411,12 +427,12 @@ pub(crate) fn decode_matrix(m: [Wide; 9]) -> ([Wide; 4], <Wide as Lanes>::Mask) 
     );
     // Near but not orthonormal to rounding: these need three Newton steps.
     // Most data is orthonormal to rounding, so only a pair with such a
-    // matrix in it pays for the other two.
+    // matrix in it pays for them.
     let rough = Wide::and(
         near,
         Wide::splat(ORTHONORMAL_TO_ROUNDING * ORTHONORMAL_TO_ROUNDING).lt(error2),
     );
-    let [r11, r12, r13, r21, r22, r23, r31, r32, r33] = newton_polar(m, rough);
+    let [r11, r12, r13, r21, r22, r23, r31, r32, r33] = newton_polar(m, rough, polish);
     let t = [
         one + r11 + r22 + r33,
         one + r11 - r22 - r33,
@@ -497,7 +513,7 @@ mod tests {
                 if !(error2 <= NEWTON_LIMIT * NEWTON_LIMIT && det > 0.0) {
                     continue;
                 }
-                let newton = from_row_major(newton_polar(m, true));
+                let newton = from_row_major(newton_polar(m, true, false));
                 let higham = nearest_rotation(from_row_major(m)).unwrap();
                 let diff = frobenius(newton - higham);
                 let orth = frobenius(newton.transpose() * newton - DMat3::IDENTITY);

@@ -568,10 +568,9 @@ fn matrices_orthonormal_to_rounding_give_their_nearest_rotation() {
     // Matrices a few ulps from orthonormal: products of 30 rotation
     // matrices multiplied in f64, and R·(I + S) for a symmetric S with
     // ‖2S‖_F up to 8 ulps (whose nearest rotation is R, but rounded to f64
-    // it is the double-double polar factor). Shepperd's method on such a
-    // matrix as it is was up to 1.1e-15 rad from the nearest rotation, 4×
-    // more than on the same data 1e-14 farther out, which took a Newton
-    // step.
+    // it is the double-double polar factor). Read as it is (the default),
+    // Shepperd's method is up to 1.1e-15 rad from the nearest rotation;
+    // with `orthonormalize`, one Newton step first gives 3.6e-16.
     let mut rng = Rng(40);
     let mut matrices = Vec::new();
     for _ in 0..300 {
@@ -603,29 +602,37 @@ fn matrices_orthonormal_to_rounding_give_their_nearest_rotation() {
         matrices.push(m);
     }
     let flat_input: Vec<f64> = matrices.iter().flatten().copied().collect();
-    let mut batch = vec![0.0; 4 * matrices.len()];
-    rotkit::batch::convert(
-        rotkit::batch::Representation::Matrix,
-        rotkit::batch::Representation::Quaternion,
-        &flat_input,
-        &mut batch,
-        None,
-        Default::default(),
-    )
-    .unwrap();
-    let (mut worst, mut worst_batch) = (0.0f64, 0.0f64);
-    for (n, m) in matrices.iter().enumerate() {
-        let reference = dd_polar_quaternion(*m);
-        let single = dd_angle(reference, from_matrix(*m, false).unwrap().to_quaternion(false));
-        let batched = dd_angle(reference, std::array::from_fn(|k| batch[4 * n + k]));
-        worst = worst.max(single);
-        worst_batch = worst_batch.max(batched);
-        assert!(
-            single <= 5e-16 && batched <= 5e-16,
-            "{m:?}: {single:e}, batch {batched:e}"
-        );
+    let references: Vec<[Dd; 4]> = matrices.iter().map(|m| dd_polar_quaternion(*m)).collect();
+    for (orthonormalize, bound) in [(true, 5e-16), (false, 1.2e-15)] {
+        let mut batch = vec![0.0; 4 * matrices.len()];
+        rotkit::batch::convert(
+            rotkit::batch::Representation::Matrix,
+            rotkit::batch::Representation::Quaternion,
+            &flat_input,
+            &mut batch,
+            None,
+            rotkit::batch::BatchOptions {
+                orthonormalize,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let (mut worst, mut worst_batch) = (0.0f64, 0.0f64);
+        for (n, (m, reference)) in matrices.iter().zip(&references).enumerate() {
+            let single = dd_angle(
+                *reference,
+                from_matrix(*m, orthonormalize).unwrap().to_quaternion(false),
+            );
+            let batched = dd_angle(*reference, std::array::from_fn(|k| batch[4 * n + k]));
+            worst = worst.max(single);
+            worst_batch = worst_batch.max(batched);
+            assert!(
+                single <= bound && batched <= bound,
+                "orthonormalize {orthonormalize}, {m:?}: {single:e}, batch {batched:e}"
+            );
+        }
+        println!("matrices orthonormal to rounding vs their nearest rotation, orthonormalize {orthonormalize}: worst {worst:e} rad (batch {worst_batch:e})");
     }
-    println!("matrices orthonormal to rounding vs their nearest rotation: worst {worst:e} rad (batch {worst_batch:e})");
 }
 
 #[test]
