@@ -158,9 +158,11 @@ export class Rotation {
   /**
    * From a rotation matrix for column vectors: 9 numbers row-major or 3
    * rows of 3. A matrix within 1e-2 of orthonormal (‖MᵀM − I‖_F) is
-   * projected to the nearest rotation; `{ orthonormalize: true }` accepts
-   * any matrix with positive determinant and returns its nearest
-   * rotation.
+   * projected to the nearest rotation, except one orthonormal to rounding
+   * (within 8 ulps, as any computed in f64), which is read as it is, within
+   * 1.1e-15 rad of it; `{ orthonormalize: true }` projects every matrix
+   * (that one to within 3.6e-16 rad) and accepts any with positive
+   * determinant.
    *
    * Throws `TypeError` for a wrong shape, `RangeError` for non-finite
    * entries, a reflection or singular matrix (det ≤ 0), or a matrix too
