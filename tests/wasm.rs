@@ -961,8 +961,13 @@ fn tables_json_holds_the_rust_tables() {
         }
     }
     let messages = field(&parsed, "messages");
-    assert_eq!(js_sys::Array::from(&messages).length() as usize, MESSAGES.len());
-    for (i, m) in MESSAGES.iter().enumerate() {
+    // The conversions' build (no `toolkit` feature) leaves the toolkit's out.
+    let built: Vec<_> = MESSAGES
+        .iter()
+        .filter(|m| cfg!(feature = "toolkit") || !m.toolkit)
+        .collect();
+    assert_eq!(js_sys::Array::from(&messages).length() as usize, built.len());
+    for (i, m) in built.iter().enumerate() {
         let row = at(&messages, i as u32);
         assert_eq!(at(&row, 0).as_string().as_deref(), Some(m.id));
         assert_eq!(at(&row, 1).as_string().as_deref(), Some(m.class.name()));
