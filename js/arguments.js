@@ -89,12 +89,12 @@ function message(id) {
 }
 
 /**
- * The text of message `id` with its fields filled in.
- * @param {string} id
+ * The text of message row `m` with its fields filled in.
+ * @param {[string, string, string]} m
  * @param {Record<string, string | number>} fields
  */
-function text(id, fields) {
-  return message(id)[2].replace(/\{([A-Za-z0-9]+)\}/g, (_, name) => (hasOwn.call(fields, name) ? String(fields[name]) : ''));
+function text(m, fields) {
+  return m[2].replace(/\{([A-Za-z0-9]+)\}/g, (_, name) => (hasOwn.call(fields, name) ? String(fields[name]) : ''));
 }
 
 /**
@@ -104,8 +104,8 @@ function text(id, fields) {
  * @param {Record<string, string | number>} fields
  */
 export function raise(id, fields) {
-  const m = text(id, fields);
-  const error = message(id)[1] === 'RangeError' ? new RangeError(m) : new TypeError(m);
+  const m = message(id);
+  const error = m[1] === 'RangeError' ? new RangeError(text(m, fields)) : new TypeError(text(m, fields));
   return mark(error, id, fields.param);
 }
 
@@ -121,7 +121,7 @@ function reasonOf(e) {
   try {
     s = e instanceof Error ? String(e.message) : String(e);
   } catch {
-    s = text('thrown', { got: typeName(e) });
+    s = text(message('thrown'), { got: typeName(e) });
   }
   return s.length > 200 ? `${s.slice(0, 200)}…` : s;
 }

@@ -350,4 +350,3 @@ export class DavenportAxes {
     return this.toString();
   }
 }
-
