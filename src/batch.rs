@@ -634,13 +634,7 @@ impl Job {
     ) -> Result<(), BatchError> {
         let so = self.to.stride();
         let rad = |x: f64| x * self.to_radians;
-        let angle = |x: f64| {
-            if self.opts.degrees {
-                kernels::degrees_to_radians(x)
-            } else {
-                x
-            }
-        };
+        let angle = |x: f64| kernels::radians(x, self.opts.degrees);
         let [a, b, c, d, ..] = item;
         let rotation = match self.from {
             Representation::Quaternion => {

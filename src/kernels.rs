@@ -232,6 +232,16 @@ pub fn degrees_to_radians(x: f64) -> f64 {
     whole_turns_off(r).to_radians()
 }
 
+/// The angle `x` in radians: converted from degrees where `degrees` is set
+/// ([`degrees_to_radians`]), else as it is.
+pub(crate) fn radians(x: f64, degrees: bool) -> f64 {
+    if degrees {
+        degrees_to_radians(x)
+    } else {
+        x
+    }
+}
+
 /// `(sin x, cos x)` for one f64 of any size: the kernel where its
 /// reduction is exact, a Payne–Hanek reduction ([`reduce_large`]) beyond;
 /// NaNs for NaN and ±∞.

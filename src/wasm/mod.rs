@@ -43,6 +43,7 @@ use self::object::{object, Value};
 use crate::error::Error;
 use crate::error::Field;
 use crate::euler::EulerSequence;
+use crate::kernels::radians;
 
 /// Numbers in the output area: enough for the largest result, a DirectX
 /// 4×4 matrix.
@@ -104,16 +105,6 @@ fn report<const N: usize>(result: Result<[f64; N], Error>) -> i32 {
 /// (which the façade never passes) falls back to intrinsic XYZ.
 fn sequence(code: u32) -> EulerSequence {
     EulerSequence::from_index(code as usize).unwrap_or(EulerSequence::from_valid_axes([0, 1, 2], true))
-}
-
-/// The angle `x` in radians, from degrees where `degrees` is set (whole
-/// turns taken off first, [`crate::kernels::degrees_to_radians`]).
-fn radians(x: f64, degrees: bool) -> f64 {
-    if degrees {
-        crate::kernels::degrees_to_radians(x)
-    } else {
-        x
-    }
 }
 
 /// Degrees from radians where `degrees` is set.
