@@ -1131,7 +1131,10 @@ function keep(view, holder) {
  */
 function keptSubarray(begin, end) {
   // `undefined` bounds mean what they mean to subarray itself.
-  return keep(typedSubarray(this, /** @type {number} */ (begin), /** @type {number} */ (end)), this[HOLDER]);
+  const view = typedSubarray(this, /** @type {number} */ (begin), /** @type {number} */ (end));
+  // Borrowed by another array (`v.subarray.call(other)`): nothing to keep.
+  const holder = this[HOLDER];
+  return holder === undefined ? view : keep(view, holder);
 }
 
 /** The largest Batch: 2^24 items (of 9 + 9 numbers, 2.4 GB, about what wasm32 allows). */
@@ -1207,7 +1210,6 @@ export class Batch {
   static #view(b, part) {
     return keep(part(Batch.#live(b)), /** @type {Batch} */ (b).#holder);
   }
-
 
   /** The number of items. */
   get capacity() {

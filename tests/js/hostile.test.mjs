@@ -1402,6 +1402,9 @@ test("16. a subarray of a Batch view, kept after free() and its view's collectio
   assert.ok(parts.every((p) => p.length > 0), 'the subarrays are not detached (the memory did not grow)');
   for (const p of parts) scribble(p, p instanceof Uint8Array ? 1 : NaN);
   batches.forEach((b, i) => assertSameBits(Array.from(b.input), Array.from(data), `Batch ${i}'s input after writes through old subarrays`));
+  // Borrowed by an array of the caller's own, the view's subarray is that array's.
+  const borrowed = batches[0].input.subarray.call(Float64Array.of(1, 2, 3, 4), 1, 3);
+  assert.deepEqual([...borrowed], [2, 3]);
   batches.forEach((b) => b.free());
   assertStillWorks('after the stale subarrays');
 });
