@@ -74,7 +74,7 @@ pub fn from_unit_vectors(a: [f64; 3], b: [f64; 3]) -> Result<Rotation, Error> {
             axis[(e + 1) % 3] = a[(e + 2) % 3];
             axis[(e + 2) % 3] = -a[(e + 1) % 3];
             let [x, y, z] = axis;
-            return Rotation::from_quaternion_shared([x, y, z, 0.0], false);
+            return Rotation::from_quaternion([x, y, z, 0.0], false);
         }
     }
     let r = (aa * bb).sqrt();
@@ -354,7 +354,7 @@ fn wahba(
     let tie = 64.0 * f64::EPSILON * size;
     let unique = eig.gap() > tie;
     let [x, y, z, w] = eig.top_vector(tie);
-    let rotation = Rotation::from_quaternion_shared([x, y, z, w], false)?;
+    let rotation = Rotation::from_quaternion([x, y, z, w], false)?;
     if !unique {
         return Ok((rotation, false, None));
     }

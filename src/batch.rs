@@ -638,7 +638,7 @@ impl Job {
         let [a, b, c, d, ..] = item;
         let rotation = match self.from {
             Representation::Quaternion => {
-                Rotation::from_quaternion_shared([a, b, c, d], self.opts.scalar_first)
+                Rotation::from_quaternion([a, b, c, d], self.opts.scalar_first)
             }
             Representation::Euler(seq) => from_euler(seq, [angle(a), angle(b), angle(c)]),
             Representation::Matrix => from_matrix(item, self.opts.orthonormalize),

@@ -25,7 +25,7 @@ use glam::DQuat;
 
 use crate::error::{ensure_finite, Error};
 use crate::kernels;
-use crate::lanes::{pick, Lanes, Wide};
+use crate::lanes::{on_wide, pick, Lanes, Wide};
 use crate::quaternion::{hamilton, unit_lanes};
 use crate::rotation::{canonical_sign, Rotation};
 
@@ -259,8 +259,10 @@ impl EulerSequence {
 /// ```
 pub fn from_euler(seq: EulerSequence, angles: [f64; 3]) -> Result<Rotation, Error> {
     let q = euler_product(seq, angles)?;
-    let [x, y, z, w] = unit_canonical(q);
-    Ok(Rotation::from_unit(DQuat::from_xyzw(x, y, z, w)))
+    // On the widest lanes, branch-free (see `on_wide`): on one f64, the
+    // sign's selects are branches that random angles mispredict.
+    let [x, y, z, w] = on_wide(q, unit_canonical);
+    Ok(Rotation::from_canonical(DQuat::from_xyzw(x, y, z, w)))
 }
 
 /// The quaternion product of the three elemental rotations, as computed
@@ -272,7 +274,7 @@ pub(crate) fn euler_product(seq: EulerSequence, angles: [f64; 3]) -> Result<[f64
     ensure_finite("angles", &angles)?;
     Ok(elementals_product(
         &seq.plan(),
-        angles.map(|a| kernels::sin_cos_f64(0.5 * a)),
+        kernels::sin_cos3(angles.map(|a| 0.5 * a)),
     ))
 }
 

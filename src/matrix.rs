@@ -9,7 +9,7 @@ use glam::{DMat3, DQuat};
 use crate::error::{ensure_finite, Error};
 use crate::lanes::{build, each, Lanes, Wide};
 use crate::quaternion::{norm2, norm_n};
-use crate::rotation::Rotation;
+use crate::rotation::{canonical_sign, Rotation};
 
 /// How far from orthonormal a matrix may be, as `‖MᵀM − I‖_F`, and still be
 /// read as a rotation (projected to the nearest one). 1e-2 accepts matrices
@@ -468,8 +468,11 @@ pub(crate) fn decode_matrix(m: [Wide; 9], polish: bool) -> ([Wide; 4], <Wide as 
 
 /// The rotation of [`decode_matrix`]'s quaternion (lane 0).
 fn rotation_of(q: [Wide; 4]) -> Rotation {
-    let [x, y, z, w] = q.map(|c| c.lane(0));
-    Rotation::from_unit(DQuat::from_xyzw(x, y, z, w))
+    // Its sign made canonical on the lanes it is in (through
+    // `Rotation::from_unit`, out of them and back, a single `fromMatrix`
+    // took 5 ns more).
+    let [x, y, z, w] = canonical_sign(q).map(|c| c.lane(0));
+    Rotation::from_canonical(DQuat::from_xyzw(x, y, z, w))
 }
 
 /// The unit quaternion of a Shepperd column `4·|q_max|·q` (never unit, and

@@ -504,7 +504,7 @@ impl Sums {
         ];
         let eig = symmetric_eigen(k);
         let v = eig.top_vector(64.0 * f64::EPSILON * eig.values[0].abs());
-        Rotation::from_quaternion_shared(v, false)
+        Rotation::from_quaternion(v, false)
     }
 }
 

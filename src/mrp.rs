@@ -47,7 +47,7 @@ pub fn from_mrp(p: [f64; 3]) -> Result<Rotation, Error> {
         let [x, y, z] = p.map(|c| c / n * (2.0 * t));
         [x, y, z, t * t - 1.0]
     };
-    Rotation::from_quaternion_shared(q, false)
+    Rotation::from_quaternion(q, false)
 }
 
 /// The modified Rodrigues parameters of `r` with `|p| ≤ 1` (angle in

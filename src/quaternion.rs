@@ -12,7 +12,8 @@ use glam::{DQuat, DVec3};
 
 use crate::error::{ensure_finite, Error};
 use crate::kernels::{self, TWO_600};
-use crate::lanes::{each, on_wide, Lanes};
+use crate::lanes::{each, on_wide, Lanes, Wide};
+use crate::rotation::canonical_sign;
 
 /// A quaternion `w + x i + y j + z k` with f64 components.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -349,9 +350,29 @@ pub(crate) fn norm4(a: [f64; 4]) -> f64 {
 /// # Errors
 /// [`Error::NonFinite`] or [`Error::ZeroNorm`], naming `param`.
 pub(crate) fn normalize_n<const N: usize>(param: &'static str, a: [f64; N]) -> Result<[f64; N], Error> {
+    normalized(param, a, unit_lanes)
+}
+
+/// The canonical unit quaternion of `[x, y, z, w]`: [`normalize_n`], then
+/// [`canonical_sign`] on the same lanes (apart, out of the lanes and back,
+/// they cost a single `fromQuaternion` 3 ns more in wasm).
+///
+/// # Errors
+/// As [`normalize_n`].
+pub(crate) fn canonical_unit(param: &'static str, q: [f64; 4]) -> Result<[f64; 4], Error> {
+    normalized(param, q, |l| canonical_sign(unit_lanes(l)))
+}
+
+/// [`normalize_n`] with `unit` in place of [`unit_lanes`].
+#[inline(always)]
+fn normalized<const N: usize>(
+    param: &'static str,
+    a: [f64; N],
+    unit: impl Fn([Wide; N]) -> [Wide; N],
+) -> Result<[f64; N], Error> {
     ensure_finite(param, &a)?;
     if in_range(&a) {
-        return Ok(on_wide(a, unit_lanes));
+        return Ok(on_wide(a, &unit));
     }
     let m = max_abs(&a);
     if m == 0.0 {
@@ -360,7 +381,7 @@ pub(crate) fn normalize_n<const N: usize>(param: &'static str, a: [f64; N]) -> R
     // The scaled largest component lies within 2.6e-143 and 4.3e128: in
     // range.
     let s = range_scale(m);
-    Ok(on_wide(a.map(|v| v * s), unit_lanes))
+    Ok(on_wide(a.map(|v| v * s), unit))
 }
 
 pub(crate) fn normalize4(param: &'static str, a: [f64; 4]) -> Result<[f64; 4], Error> {

@@ -11,7 +11,7 @@ use glam::{DQuat, DVec3};
 use crate::error::{ensure_finite, Error};
 use crate::kernels;
 use crate::lanes::{each, on_wide, Lanes};
-use crate::quaternion::{hamilton, norm3, norm_n, normalize4, unit_lanes, Quaternion};
+use crate::quaternion::{canonical_unit, hamilton, norm3, norm_n, unit_lanes, Quaternion};
 
 /// A rotation of 3D space. Always holds a unit quaternion in canonical form:
 /// `w > 0`, or where `w = 0`, the first non-zero of `x, y, z` positive, so
@@ -58,18 +58,14 @@ impl Rotation {
     /// assert!((z - 0.5f64.sqrt()).abs() < 2e-16 && (w - 0.5f64.sqrt()).abs() < 2e-16);
     /// assert_eq!((x, y), (0.0, 0.0));
     /// ```
+    // One copy for every caller: inlined where it was called (the export,
+    // the batch's exact path, the toolkit), it cost the conversions' wasm
+    // 0.9 KB of gzip, and the export was no faster for it.
+    #[inline(never)]
     pub fn from_quaternion(q: [f64; 4], scalar_first: bool) -> Result<Self, Error> {
         let [x, y, z, w] = Quaternion::from_array(q, scalar_first).to_array(false);
-        let [x, y, z, w] = normalize4("q", [x, y, z, w])?;
-        Ok(Self::from_unit(DQuat::from_xyzw(x, y, z, w)))
-    }
-
-    /// [`Rotation::from_quaternion`] out of line, for callers off the hot
-    /// paths, which then share one copy in the wasm build (1.6 KB of gzip
-    /// there; inlined in the `fromQuaternion` export it is 5 ns faster).
-    #[inline(never)]
-    pub(crate) fn from_quaternion_shared(q: [f64; 4], scalar_first: bool) -> Result<Self, Error> {
-        Self::from_quaternion(q, scalar_first)
+        let [x, y, z, w] = canonical_unit("q", [x, y, z, w])?;
+        Ok(Self::from_canonical(DQuat::from_xyzw(x, y, z, w)))
     }
 
     /// The canonical unit quaternion, `[x, y, z, w]` or, with
