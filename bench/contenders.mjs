@@ -186,9 +186,13 @@ const rkObjectLoops = {
       const s = 4 * i, d = 9 * i;
       t[0] = src[s]; t[1] = src[s + 1]; t[2] = src[s + 2]; t[3] = src[s + 3];
       // toMatrix(out): a new 9-number Float64Array is a V8 off-heap
-      // allocation (about 0.7 µs); hot loops pass their own.
+      // allocation (about 0.7 µs); hot loops pass their own. Copied out by
+      // index, as three.js's loop copies its elements (dst.set(m9, d), a
+      // builtin call, took 9 ns more an item).
       Rotation.fromQuaternion(t).toMatrix(m9);
-      dst.set(m9, d);
+      dst[d] = m9[0]; dst[d + 1] = m9[1]; dst[d + 2] = m9[2];
+      dst[d + 3] = m9[3]; dst[d + 4] = m9[4]; dst[d + 5] = m9[5];
+      dst[d + 6] = m9[6]; dst[d + 7] = m9[7]; dst[d + 8] = m9[8];
     }
   },
   m2q(src, dst, n, t) {

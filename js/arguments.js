@@ -283,15 +283,52 @@ let readDepth = 0;
 /** The pool's array for the current depth, which the caller enters (and leaves: `readDepth--`). */
 const enter = () => (readPool[readDepth++] ??= new Float64Array(16));
 
+/** What `numbers` returns for an array, outside a nested call. */
+const arrayArea = new Float64Array(16);
+/** Whether an array is being read into `arrayArea`: a getter of its elements that calls rotkit reads through the pool instead. */
+let arrayBusy = false;
+
+/** `Array.isArray(v)`, false for a revoked Proxy (whose error `listNumbers` gives). @param {unknown} v */
+function isArray(v) {
+  try {
+    return Array.isArray(v);
+  } catch {
+    return false;
+  }
+}
+
 /**
  * The `n` numbers (at most 16) of the array or typed array `v`, its length
- * and each element read once. The array returned is reused by the next
- * call at the same depth: take the numbers out of it before reading
- * anything else.
+ * and each element read once: a typed array itself, or an array the next
+ * call reuses. Take the numbers out of it before reading anything else.
+ *
+ * The common cases are written small enough for V8 to inline into the
+ * caller (one call that it did not inline, to the general reader below,
+ * was 10 of the 50 ns of a `fromQuaternion`).
  * @param {unknown} v @param {number} n @param {string} param
- * @returns {Float64Array}
+ * @returns {ArrayLike<number>}
  */
 export function numbers(v, n, param) {
+  const a = /** @type {ArrayLike<unknown>} */ (v);
+  // A real typed array of n numbers (a detached one has length 0) as it
+  // is: reading its elements runs no code.
+  if (typedKind(v) !== undefined && typedLength(v) === n && typeof a[0] === 'number') return /** @type {ArrayLike<number>} */ (a);
+  if (arrayBusy || !isArray(v)) return listNumbers(v, n, param);
+  arrayBusy = true;
+  try {
+    const len = a.length;
+    if (len !== n) throw raise('count', { param, n, got: len });
+    readInto(a, n, param, arrayArea, 0);
+    return arrayArea;
+  } catch (e) {
+    throw unreadable(e, param);
+  } finally {
+    arrayBusy = false;
+  }
+}
+
+/** `numbers` for the other cases, through the pool. @param {unknown} v @param {number} n @param {string} param */
+function listNumbers(v, n, param) {
   const out = enter();
   try {
     const len = listLength(v, n, param);
@@ -307,13 +344,14 @@ export function numbers(v, n, param) {
 
 /**
  * A 3×3 matrix, 9 numbers row-major or 3 rows of 3, every length and
- * element read once, into the pool's array as `numbers` reads (a new
- * Float64Array per call cost V8 about a microsecond): take the numbers out
- * before reading anything else.
+ * element read once, as `numbers` reads (a typed array as it is, the rest
+ * into the pool: a new Float64Array per call cost V8 about a
+ * microsecond): take the numbers out before reading anything else.
  * @param {unknown} m @param {string} param
- * @returns {Float64Array}
+ * @returns {ArrayLike<number>}
  */
 export function matrix(m, param) {
+  if (typedKind(m) !== undefined && typedLength(m) === 9) return numbers(m, 9, param);
   const out = enter();
   try {
     const len = listLength(m, 9, param);
@@ -347,8 +385,9 @@ export function matrix(m, param) {
  * @returns {number[] | Float64Array | Float32Array}
  */
 export function outArray(out, n, param) {
+  const kind = typedKind(out);
+  if ((kind === 'Float64Array' || kind === 'Float32Array') && typedLength(out) === n) return /** @type {Float64Array | Float32Array} */ (out);
   try {
-    const kind = typedKind(out);
     const ok = Array.isArray(out) || kind === 'Float64Array' || kind === 'Float32Array';
     const len = ok ? listLength(out, n, param) : -1;
     if (len !== n) throw raise('outArray', { param, n, got: ok ? `${len} numbers` : typeName(out) });
@@ -359,28 +398,37 @@ export function outArray(out, n, param) {
 }
 
 /**
- * Writes the first `n` numbers of the output area into `out` (checked by
- * `outArray`). They are copied first, so a setter of `out` that calls
- * rotkit (and so overwrites the output area) changes nothing; an element
- * that cannot be written (a frozen array) or a setter that throws is a
- * TypeError naming `param`.
+ * Writes the 9 numbers of a matrix from the output area into `out`
+ * (checked by `outArray`). They are copied first, so a setter of `out` that
+ * calls rotkit (and so overwrites the output area) changes nothing; an
+ * element that cannot be written (a frozen array) or a setter that throws
+ * is a TypeError naming `param`.
  * @template {number[] | Float64Array | Float32Array} T
- * @param {T} out @param {Float64Array} area @param {number} n @param {string} param
+ * @param {T} out @param {Float64Array} area @param {string} param
  * @returns {T}
  */
-export function fill(out, area, n, param) {
+export function fillMatrix(out, area, param) {
   if (typedKind(out) !== undefined) {
     // A typed array's elements run no code and cannot be frozen; its
-    // buffer was checked not to be detached.
-    for (let i = 0; i < n; i++) out[i] = area[i];
+    // buffer was checked not to be detached. Written out: a loop over the
+    // nine measured 25 ns in V8, the nine assignments 10.
+    out[0] = area[0];
+    out[1] = area[1];
+    out[2] = area[2];
+    out[3] = area[3];
+    out[4] = area[4];
+    out[5] = area[5];
+    out[6] = area[6];
+    out[7] = area[7];
+    out[8] = area[8];
     return out;
   }
   const copy = enter();
   let i = 0;
   try {
-    for (let k = 0; k < n; k++) copy[k] = area[k];
+    for (let k = 0; k < 9; k++) copy[k] = area[k];
     // Strict code: a read-only element throws rather than being skipped.
-    for (; i < n; i++) out[i] = copy[i];
+    for (; i < 9; i++) out[i] = copy[i];
   } catch (e) {
     if (ours.has(/** @type {object} */ (e))) throw e;
     if (readOnly(out, i)) throw raise('readOnly', { param, index: i });

@@ -15,7 +15,7 @@
 // JSON.stringify show as numbers; where a caller passes `out`, that array
 // is filled and returned; batch results are Float64Arrays.
 
-import { raw, typedSet, typedSubarray, hasOwn, raise, refusal, ok, reading, listLength, number, readInto, numbers, matrix, outArray, fill, strides, sequence, NO_OPTIONS, options, outArea, instanceError, INSPECT, INTERNAL, rotationParts } from './arguments.js';
+import { raw, typedSet, typedSubarray, hasOwn, raise, refusal, ok, reading, listLength, number, readInto, numbers, matrix, outArray, fillMatrix, strides, sequence, NO_OPTIONS, options, outArea, instanceError, INSPECT, INTERNAL, rotationParts } from './arguments.js';
 import { conversion, typedNumbers, allocate, withBuffers, outOption, notWhole, CHUNK, chunks, convertChunks } from './buffers.js';
 
 /** @typedef {import('./rotkit_raw.js').EulerSequenceName} EulerSequenceName */
@@ -55,10 +55,12 @@ import { conversion, typedNumbers, allocate, withBuffers, outOption, notWhole, C
  */
 export class Rotation {
   // The canonical unit quaternion the core returned; w is NaN after free().
-  #x;
-  #y;
-  #z;
-  #w;
+  // Declared as numbers, so that V8 keeps them as such (declared without a
+  // value, a fromEuler took 6 ns more).
+  #x = 0;
+  #y = 0;
+  #z = 0;
+  #w = 0;
 
   /**
    * Not public: use `Rotation.identity()` or a `from…` function.
@@ -346,7 +348,7 @@ export class Rotation {
     const area = outArea();
     raw.to_matrix(r.#x, r.#y, r.#z, r.#w);
     if (target === undefined) return [area[0], area[1], area[2], area[3], area[4], area[5], area[6], area[7], area[8]];
-    return fill(target, area, 9, 'out');
+    return fillMatrix(target, area, 'out');
   }
 
   /**
