@@ -55,12 +55,19 @@ import { conversion, typedNumbers, allocate, withBuffers, outOption, notWhole, C
  */
 export class Rotation {
   // The canonical unit quaternion the core returned; w is NaN after free().
-  // Declared as numbers, so that V8 keeps them as such (declared without a
-  // value, a fromEuler took 6 ns more).
-  #x = 0;
-  #y = 0;
-  #z = 0;
-  #w = 0;
+  // Declared as (non-integer) numbers, so that V8 stores them as such from
+  // the first (declared without a value, a fromEuler took 6 ns more).
+  #x = NaN;
+  #y = NaN;
+  #z = NaN;
+  #w = NaN;
+
+  // One Rotation alive as long as the module: it keeps the class's hidden
+  // class alive. Without it, a full garbage collection after every Rotation
+  // had died dropped that, and with it V8's code optimized for it, which
+  // was deoptimized and rebuilt: fromUnitVectors(a, b).toQuaternion() took
+  // 102 ns a call instead of 63 in a loop after gc().
+  static #shape = new Rotation(INTERNAL, 0.5, 0.5, 0.5, 0.5);
 
   /**
    * Not public: use `Rotation.identity()` or a `from…` function.
@@ -541,10 +548,12 @@ export class Rotation {
  */
 export class Quaternion {
   // Always finite (the core checks every result); w is NaN after free().
-  #x;
-  #y;
-  #z;
-  #w;
+  // Declared as numbers, and one kept alive, as in Rotation.
+  #x = NaN;
+  #y = NaN;
+  #z = NaN;
+  #w = NaN;
+  static #shape = Quaternion.#result(new Float64Array([0.5, 0.5, 0.5, 0.5]));
 
   /**
    * `w + x i + y j + z k`.
