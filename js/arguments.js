@@ -467,10 +467,19 @@ function optionSet(name) {
     // map behind for the calls after it.
     const all = tables().optionSets;
     optionSets = new Map();
-    for (const [setName, rows] of all) {
+    // By index, here and wherever the façade walks an array: no iterator
+    // (nor destructuring, spread or `for…of`, which call it) that a page
+    // may have replaced.
+    for (let i = 0; i < all.length; i++) {
+      const setName = all[i][0], rows = all[i][1];
       /** @type {Map<string, OptionSpec>} */
-      const options = new Map(rows.map(([key, type, required]) => [key, { type, required }]));
-      optionSets.set(setName, { name: setName, keys: [...options.keys()].join(', '), options });
+      const options = new Map();
+      let keys = '';
+      for (let k = 0; k < rows.length; k++) {
+        options.set(rows[k][0], { type: rows[k][1], required: rows[k][2] });
+        keys += `${k === 0 ? '' : ', '}${rows[k][0]}`;
+      }
+      optionSets.set(setName, { name: setName, keys, options });
     }
   }
   return /** @type {OptionSet} */ (optionSets.get(name));
@@ -493,9 +502,12 @@ export function representations() {
 
 /** Edit distance, for "did you mean". @param {string} a @param {string} b */
 export function distance(a, b) {
-  let row = Array.from({ length: b.length + 1 }, (_, i) => i);
+  // Typed rows: writing an Array past its end would run a setter a page put on Array.prototype.
+  let row = new Float64Array(b.length + 1);
+  for (let j = 0; j <= b.length; j++) row[j] = j;
   for (let i = 1; i <= a.length; i++) {
-    const next = [i];
+    const next = new Float64Array(b.length + 1);
+    next[0] = i;
     for (let j = 1; j <= b.length; j++) {
       next[j] = Math.min(row[j] + 1, next[j - 1] + 1, row[j - 1] + (a[i - 1] === b[j - 1] ? 0 : 1));
     }

@@ -50,15 +50,16 @@ export function conversion(o, param) {
 }
 
 /**
- * `v`, a Float64Array or Float32Array, and its real length.
+ * `v`, a Float64Array or Float32Array, and its real length (an object: an
+ * array destructured would go through an iterator a page may replace).
  * @param {unknown} v @param {string} param
- * @returns {[Float64Array | Float32Array, number]}
+ * @returns {{ array: Float64Array | Float32Array, length: number }}
  */
 export function typedNumbers(v, param) {
   const kind = typedKind(v);
   if (kind !== 'Float64Array' && kind !== 'Float32Array') throw raise('typedArray', { param, got: typeName(v) });
   const array = /** @type {Float64Array | Float32Array} */ (v);
-  return [array, realLength(array, param)];
+  return { array, length: realLength(array, param) };
 }
 
 /**

@@ -989,7 +989,7 @@ export function convert(input, opts) {
   const c = conversion(o, 'opts');
   // The length only: the array is `input` (destructuring would call an
   // iterator a page may replace).
-  const len = typedNumbers(input, 'input')[1];
+  const len = typedNumbers(input, 'input').length;
   const si = strides[c.from];
   if (len % si !== 0) throw notWhole('input', len, si);
   const n = len / si;
@@ -1013,8 +1013,8 @@ export function convert(input, opts) {
  */
 export function applyRotations(quaternions, vectors, opts) {
   const o = options(opts, 'ComposeOptions');
-  const nq = typedNumbers(quaternions, 'quaternions')[1];
-  const nv = typedNumbers(vectors, 'vectors')[1];
+  const nq = typedNumbers(quaternions, 'quaternions').length;
+  const nv = typedNumbers(vectors, 'vectors').length;
   if (nq % 4 !== 0) throw notWhole('quaternions', nq, 4);
   if (nv % 3 !== 0) throw notWhole('vectors', nv, 3);
   const out = outOption(o.out, nv, 'opts.out');
@@ -1037,8 +1037,8 @@ export function applyRotations(quaternions, vectors, opts) {
  */
 export function composeRotations(a, b, opts) {
   const o = options(opts, 'ComposeOptions');
-  const na = typedNumbers(a, 'a')[1];
-  const nb = typedNumbers(b, 'b')[1];
+  const na = typedNumbers(a, 'a').length;
+  const nb = typedNumbers(b, 'b').length;
   if (na % 4 !== 0) throw notWhole('a', na, 4);
   if (nb % 4 !== 0) throw notWhole('b', nb, 4);
   const outLen = na === 4 ? nb : nb === 4 ? na : Math.max(na, nb);

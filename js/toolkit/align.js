@@ -4,7 +4,7 @@
 
 import { options, NO_OPTIONS, outArea, rotationParts } from '../arguments.js';
 import { withBuffers } from '../buffers.js';
-import { vectorsOf, weightsOf, unchanged } from './lists.js';
+import { vectorsOf, weightsOf, unchanged, NO_WEIGHTS } from './lists.js';
 
 /** @typedef {import('../rotkit_raw.js').AlignOptions} AlignOptions */
 /** @typedef {import('../index.js').Rotation} Rotation */
@@ -68,9 +68,9 @@ import { vectorsOf, weightsOf, unchanged } from './lists.js';
  */
 export function alignVectors(a, b, opts) {
   const o = opts === undefined ? NO_OPTIONS : options(opts, 'AlignOptions');
-  const [av, na] = vectorsOf(a, 'a');
-  const [bv, nb] = vectorsOf(b, 'b');
-  const [w, nw] = o.weights === undefined ? [undefined, 0] : weightsOf(o.weights, 'opts.weights');
+  const { array: av, count: na } = vectorsOf(a, 'a');
+  const { array: bv, count: nb } = vectorsOf(b, 'b');
+  const { array: w, count: nw } = o.weights === undefined ? NO_WEIGHTS : weightsOf(o.weights, 'opts.weights');
   unchanged(av, 3 * na, 'a');
   unchanged(bv, 3 * nb, 'b');
   let status = 0;

@@ -66,7 +66,7 @@ const KEYS = new Set(['quaternion', 'order', 'matrix']);
  * `expected` read once: the numbers (4 or 9) and the finder's kind (0 a
  * quaternion of unknown order, 1 xyzw, 2 wxyz, 3 a matrix).
  * @param {unknown} expected
- * @returns {[ArrayLike<number>, number]}
+ * @returns {{ values: number[], kind: number }}
  */
 function readExpected(expected) {
   const param = 'expected';
@@ -79,7 +79,9 @@ function readExpected(expected) {
   /** @type {Record<string, unknown>} */
   const values = Object.create(null);
   reading(param, () => {
-    for (const key of Reflect.ownKeys(e)) {
+    const keys = Reflect.ownKeys(e);
+    for (let i = 0; i < keys.length; i++) {
+      const key = keys[i];
       if (typeof key !== 'string' || !KEYS.has(key)) throw raise('expectedShape', { param, got: `an object with the key '${String(key).slice(0, 40)}'` });
       values[key] = e[key];
     }
@@ -92,7 +94,7 @@ function readExpected(expected) {
     if (order !== undefined) throw raise('optionUnused', { param, key: 'order', why: 'a matrix has no component order' });
     // A copy: reading the options next may run code that calls rotkit.
     const v = matrix(m, 'expected.matrix');
-    return [[v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]], 3];
+    return { values: [v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]], kind: 3 };
   }
   let kind = 0;
   if (order !== undefined) {
@@ -101,7 +103,7 @@ function readExpected(expected) {
     if (kind === 0) throw raise('optionValue', { param, key: 'order', value: `'${order.slice(0, 24)}'`, choices: "'xyzw', 'wxyz'" });
   }
   const n = numbers(q, 4, 'expected.quaternion');
-  return [[n[0], n[1], n[2], n[3], 0, 0, 0, 0, 0], kind];
+  return { values: [n[0], n[1], n[2], n[3], 0, 0, 0, 0, 0], kind };
 }
 
 /**
@@ -143,7 +145,7 @@ function readExpected(expected) {
 export function findConventions(angles, expected, opts) {
   const a = numbers(angles, 3, 'angles');
   const a0 = a[0], a1 = a[1], a2 = a[2];
-  const [e, kind] = readExpected(expected);
+  const { values: e, kind } = readExpected(expected);
   const o = opts === undefined ? NO_OPTIONS : options(opts, 'FindConventionsOptions');
   const both = o.decimals ?? -1;
   const angleDecimals = o.angleDecimals ?? both;

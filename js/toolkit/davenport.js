@@ -272,7 +272,7 @@ export class DavenportAxes {
   quaternionsFromAngles(angles, opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'DavenportArrayOptions');
     const d = DavenportAxes.#live(this, 'this');
-    const [array, len] = typedNumbers(angles, 'angles');
+    const { array, length: len } = typedNumbers(angles, 'angles');
     if (len % 3 !== 0) throw notWhole('angles', len, 3);
     const n = len / 3;
     const result = new Float64Array(4 * n);
@@ -311,7 +311,7 @@ export class DavenportAxes {
   anglesFromQuaternions(quaternions, opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'DavenportArrayOptions');
     const d = DavenportAxes.#live(this, 'this');
-    const [array, len] = typedNumbers(quaternions, 'quaternions');
+    const { array, length: len } = typedNumbers(quaternions, 'quaternions');
     if (len % 4 !== 0) throw notWhole('quaternions', len, 4);
     const n = len / 4;
     const angles = new Float64Array(3 * n);

@@ -153,7 +153,7 @@ export function changeFrameVector(v, from, to) {
  */
 export function changeFrames(q, from, to, opts) {
   const o = opts === undefined ? NO_OPTIONS : options(opts, 'QuaternionOptions');
-  const [array, len] = typedNumbers(q, 'q');
+  const { array, length: len } = typedNumbers(q, 'q');
   if (len % 4 !== 0) throw notWhole('q', len, 4);
   frames(from, to);
   const f = fromCode, t = toCode, scalarFirst = o.scalarFirst === true;
@@ -175,7 +175,7 @@ export function changeFrames(q, from, to, opts) {
  * @returns {Float64Array}
  */
 export function changeFrameVectors(v, from, to) {
-  const [array, len] = typedNumbers(v, 'v');
+  const { array, length: len } = typedNumbers(v, 'v');
   if (len % 3 !== 0) throw notWhole('v', len, 3);
   frames(from, to);
   const f = fromCode, t = toCode;

@@ -9,9 +9,10 @@ import { notWhole } from '../buffers.js';
  * The vectors of `v` as numbers to copy into wasm memory, and their count:
  * a Float64Array or Float32Array of 3 numbers per vector as it is (its
  * real length), or an array of 3-vectors (arrays or typed arrays) read
- * into a new Float64Array, every length and element once.
+ * into a new Float64Array, every length and element once; and how many
+ * vectors.
  * @param {unknown} v @param {string} param
- * @returns {[Float64Array | Float32Array, number]}
+ * @returns {{ array: Float64Array | Float32Array, count: number }}
  */
 export function vectorsOf(v, param) {
   return reading(param, () => {
@@ -20,7 +21,7 @@ export function vectorsOf(v, param) {
       const array = /** @type {Float64Array | Float32Array} */ (v);
       const len = realLength(array, param);
       if (len % 3 !== 0) throw notWhole(param, len, 3);
-      return [array, len / 3];
+      return { array, count: len / 3 };
     }
     if (!Array.isArray(v)) throw raise('vectorList', { param, got: typeName(v) });
     const list = /** @type {unknown[]} */ (v);
@@ -32,9 +33,12 @@ export function vectorsOf(v, param) {
       out[3 * i + 1] = p[1];
       out[3 * i + 2] = p[2];
     }
-    return [out, n];
+    return { array: out, count: n };
   });
 }
+
+/** What `weightsOf` gives where there are no weights. */
+export const NO_WEIGHTS = Object.freeze({ array: undefined, count: 0 });
 
 /**
  * The weights `w` (already checked by the option set to be an array,
@@ -42,17 +46,17 @@ export function vectorsOf(v, param) {
  * typed array as it is (with its real length), an array read into a new Float64Array, each
  * element once and checked to be a number (the core checks the values).
  * @param {unknown} w @param {string} param
- * @returns {[Float64Array | Float32Array, number]}
+ * @returns {{ array: Float64Array | Float32Array, count: number }}
  */
 export function weightsOf(w, param) {
   return reading(param, () => {
     const kind = typedKind(w);
     if (kind === 'Float64Array' || kind === 'Float32Array') {
       const array = /** @type {Float64Array | Float32Array} */ (w);
-      return [array, realLength(array, param)];
+      return { array, count: realLength(array, param) };
     }
     const list = numberList(/** @type {unknown[]} */ (w), param);
-    return [list, list.length];
+    return { array: list, count: list.length };
   });
 }
 

@@ -18,12 +18,20 @@ let axisCodes = null;
 /** @type {Map<string, number>} The presets' codes (6 · forward + up) by name. */
 let presetCodes = new Map();
 
+/** The name → code object `o` as a Map, by index (`new Map(entries)` would call an iterator a page may replace). @param {Record<string, number>} o */
+function codeMap(o) {
+  const m = new Map();
+  const keys = Object.keys(o);
+  for (let i = 0; i < keys.length; i++) m.set(keys[i], o[keys[i]]);
+  return m;
+}
+
 /** Reads the wasm's tables of names once. */
 function names() {
   if (axisCodes === null) {
     outArea();
-    presetCodes = new Map(Object.entries(raw.look_axes_names(true)));
-    axisCodes = new Map(Object.entries(raw.look_axes_names(false)));
+    presetCodes = codeMap(raw.look_axes_names(true));
+    axisCodes = codeMap(raw.look_axes_names(false));
   }
   return axisCodes;
 }
@@ -46,18 +54,21 @@ toolkitOptionTypes.signedAxis = {
   choices: () => listed(names()),
 };
 
-// `opts.axes`: a preset name or a `{ forward, up }` pair → [forward, up] codes.
+/** The axes `lookAt` takes without `opts.axes` (6: see src/wasm/toolkit/look.rs). */
+const DEFAULT_AXES = Object.freeze({ forward: 6, up: 0 });
+
+// `opts.axes`: a preset name or a `{ forward, up }` pair → their codes, `{ forward, up }`.
 toolkitOptionTypes.lookAxes = {
   check(v, key, param) {
     const choices = presetChoices();
     if (typeof v === 'string') {
       const c = presetCodes.get(v);
       if (c === undefined) throw raise('optionValue', { param, key, value: quoted(v), choices });
-      return [Math.floor(c / 6), c % 6];
+      return { forward: Math.floor(c / 6), up: c % 6 };
     }
     if (typeof v !== 'object' || v === null) throw raise('optionType', { param, key, type: `one of ${choices}`, got: typeName(v) });
     const pair = options(v, 'LookAxesPair', `${param}.${key}`);
-    return [pair.forward, pair.up];
+    return { forward: pair.forward, up: pair.up };
   },
   choices: presetChoices,
 };
@@ -121,8 +132,7 @@ export function lookAt(forward, up, opts) {
     ux = u[0]; uy = u[1]; uz = u[2];
   }
   const o = opts === undefined ? NO_OPTIONS : options(opts, 'LookAtOptions');
-  // 6: the default axes (see src/wasm/toolkit/look.rs).
-  const [fa, ua] = /** @type {[number, number]} */ (o.axes ?? [6, 0]);
+  const { forward: fa, up: ua } = /** @type {{ forward: number, up: number }} */ (o.axes ?? DEFAULT_AXES);
   const area = outArea();
   ok(raw.look_at(fx, fy, fz, ux, uy, uz, fa, ua, up === undefined));
   return rotationParts.make(area[0], area[1], area[2], area[3]);

@@ -4,13 +4,12 @@
 
 import { ok, options, NO_OPTIONS, outArea, raise, raw, realLength, refusal, rotationParts, typedKind, typedSet, typedSubarray } from '../arguments.js';
 import { CHUNK, chunks, notWhole, outsideWasm } from '../buffers.js';
-import { weightsOf, unchanged } from './lists.js';
+import { weightsOf, unchanged, NO_WEIGHTS } from './lists.js';
 import { rotationsParts, quaternionsOfList } from './rotations.js';
 
 /** @typedef {import('../rotkit_raw.js').MeanOptions} MeanOptions */
 /** @typedef {import('../index.js').Rotation} Rotation */
 /** @typedef {import('./rotations.js').Rotations} Rotations */
-
 
 /**
  * The weighted chordal L2 mean of rotations (SciPy's `Rotation.mean`,
@@ -75,9 +74,10 @@ export function mean(rotations, opts) {
     n = len / 4;
     scalarFirst = o.scalarFirst === true;
   } else {
-    [q, n] = rotationList(rotations);
+    q = quaternionsOfList(rotations, 'meanInput');
+    n = q.length / 4;
   }
-  const [w, nw] = o.weights === undefined ? [undefined, 0] : weightsOf(o.weights, 'opts.weights');
+  const { array: w, count: nw } = o.weights === undefined ? NO_WEIGHTS : weightsOf(o.weights, 'opts.weights');
   unchanged(q, 4 * n, 'rotations');
   return meanOf(q, n, scalarFirst, w, nw);
 }
@@ -118,14 +118,4 @@ function meanOf(q, n, scalarFirst, w, nw) {
   }
   const area = outArea();
   return rotationParts.make(area[0], area[1], area[2], area[3]);
-}
-
-/**
- * The quaternions of an array of `Rotation`s, read once each, in order.
- * @param {unknown} v
- * @returns {[Float64Array, number]}
- */
-function rotationList(v) {
-  const q = quaternionsOfList(v, 'meanInput');
-  return [q, q.length / 4];
 }

@@ -92,7 +92,8 @@ export function nearestId(text, candidates) {
   const limit = lower.length <= 3 ? 1 : Math.max(2, Math.floor(lower.length / 3));
   let near = '';
   let best = Infinity;
-  for (const p of candidates) {
+  for (let i = 0; i < candidates.length; i++) {
+    const p = candidates[i];
     // Too long or short to be near: not compared (a huge text would take seconds).
     if (Math.abs(p.id.length - lower.length) > limit) continue;
     const d = distance(p.id, lower);

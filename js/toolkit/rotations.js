@@ -76,12 +76,12 @@ function reorder(q, toFirst) {
  * `input` as a Float64Array or Float32Array of whole items of `stride`
  * numbers, and its item count.
  * @param {unknown} input @param {number} stride @param {string} param
- * @returns {[Float64Array | Float32Array, number]}
+ * @returns {{ array: Float64Array | Float32Array, count: number }}
  */
 function items(input, stride, param) {
-  const [array, len] = typedNumbers(input, param);
+  const { array, length: len } = typedNumbers(input, param);
   if (len % stride !== 0) throw notWhole(param, len, stride);
-  return [array, len / stride];
+  return { array, count: len / stride };
 }
 
 /**
@@ -141,7 +141,7 @@ export class Rotations {
    */
   static fromQuaternions(q, opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'QuaternionOptions');
-    const [array, n] = items(q, 4, 'q');
+    const { array, count: n } = items(q, 4, 'q');
     const result = batch(array, n, 'quaternion', 'quaternion', { scalarFirst: o.scalarFirst }, 'q');
     return new Rotations(INTERNAL, o.scalarFirst === true ? reorder(result, false) : result);
   }
@@ -163,7 +163,7 @@ export class Rotations {
   static fromEuler(seq, angles, opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'AngleOptions');
     const s = sequence(seq, 'seq');
-    const [array, n] = items(angles, 3, 'angles');
+    const { array, count: n } = items(angles, 3, 'angles');
     return new Rotations(INTERNAL, batch(array, n, 'euler', 'quaternion', { seq: s, degrees: o.degrees }, 'angles'));
   }
 
@@ -179,7 +179,7 @@ export class Rotations {
    */
   static fromMatrices(m, opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'MatrixOptions');
-    const [array, n] = items(m, 9, 'm');
+    const { array, count: n } = items(m, 9, 'm');
     return new Rotations(INTERNAL, batch(array, n, 'matrix', 'quaternion', { orthonormalize: o.orthonormalize }, 'm'));
   }
 
@@ -194,7 +194,7 @@ export class Rotations {
    */
   static fromAxisAngles(axisAngles, opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'AngleOptions');
-    const [array, n] = items(axisAngles, 4, 'axisAngles');
+    const { array, count: n } = items(axisAngles, 4, 'axisAngles');
     return new Rotations(INTERNAL, batch(array, n, 'axisAngle', 'quaternion', { degrees: o.degrees }, 'axisAngles'));
   }
 
@@ -208,7 +208,7 @@ export class Rotations {
    */
   static fromRotationVectors(v, opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'AngleOptions');
-    const [array, n] = items(v, 3, 'v');
+    const { array, count: n } = items(v, 3, 'v');
     return new Rotations(INTERNAL, batch(array, n, 'rotationVector', 'quaternion', { degrees: o.degrees }, 'v'));
   }
 
@@ -328,9 +328,9 @@ export class Rotations {
     if (total > 4 * MAX_LENGTH) throw raise('wholeNumber', { param: 'length', max: MAX_LENGTH, got: total / 4 });
     const q = new Float64Array(total);
     let at = 0;
-    for (const p of parts) {
-      q.set(p, at);
-      at += p.length;
+    for (let i = 0; i < parts.length; i++) {
+      q.set(parts[i], at);
+      at += parts[i].length;
     }
     return new Rotations(INTERNAL, q);
   }

@@ -1373,6 +1373,65 @@ test('15. a replaced Array.prototype[Symbol.iterator] changes no result', () => 
   assert.deepEqual(got, expected);
 });
 
+test('15. a replaced Array.prototype[Symbol.iterator] changes no result of the toolkit, even in its first calls', () => {
+  // Typed arrays made before the iterator is replaced: their constructor iterates an array.
+  const typed = (a) => new Float64Array(a);
+  const [q, a6, b6, w2, zyx, m9, aa, rv, angles, frameQ, frameV] = [
+    [0, 0, 1, 1, 1, 2, 3, 4], [1, 0, 0, 0, 1, 0], [0, 1, 0, -1, 0, 0], [1, 2], [0.1, 0.2, 0.3, 1, 2, 3],
+    [0, -1, 0, 1, 0, 0, 0, 0, 1], [0, 0, 1, 0.5], [0, 0, 0.5], [0.1, 0.2, 0.3], [0.5, 0.5, 0.5, 0.5], [1, 2, 3],
+  ].map(typed);
+  const run = (k) => {
+    const davenport = new k.DavenportAxes([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'intrinsic');
+    return [
+      k.alignVectors([[1, 0, 0], [0, 1, 0]], [[0, 1, 0], [-1, 0, 0]], { weights: [1, 2] }).rotation.toQuaternion(),
+      k.alignVectors(a6, b6, { weights: w2 }).rssd,
+      k.mean(q, { weights: [1, 3] }).toQuaternion(),
+      k.mean([k.Rotation.fromQuaternion([0, 0, 1, 1]), k.Rotation.identity()]).toQuaternion(),
+      k.Rotations.fromQuaternions(q).toQuaternions(),
+      k.Rotations.fromEuler('ZYX', zyx).toQuaternions(),
+      k.Rotations.fromMatrices(m9).toQuaternions(),
+      k.Rotations.fromAxisAngles(aa).toQuaternions(),
+      k.Rotations.fromRotationVectors(rv).toQuaternions(),
+      k.findConventions([0.1, 0.2, 0.3], { quaternion: [0.0342708, 0.1060205, 0.1435722, 0.9833474] }, { decimals: 7 }).length,
+      k.findConventions([0.1, 0.2, 0.3], { matrix: [1, 0, 0, 0, 1, 0, 0, 0, 1] }).length,
+      k.lookAt([0, 1, 0], undefined, { axes: 'ros' }).toQuaternion(),
+      k.lookAt([0, 1, 0], [0, 0, 1], { axes: { forward: '+X', up: '+Z' } }).toQuaternion(),
+      davenport.quaternionsFromAngles(angles),
+      davenport.anglesFromQuaternions(q),
+      k.changeFrames(frameQ, 'FLU', 'RUF'),
+      k.changeFrameVectors(frameV, 'FLU', 'RDF'),
+      k.Rotation.fromEuler('ZYX', [1, 2, 3], { degrees: true }).toQuaternion(),
+    ];
+  };
+  const toolkit = require('../../pkg/toolkit');
+  const expected = outcome(() => run(toolkit));
+  assert.ok(expected.value !== undefined, expected.message);
+  for (const key of Object.keys(require.cache)) if (/[\\/]pkg[\\/]/.test(key)) delete require.cache[key];
+  const fresh = require('../../pkg/toolkit');
+  for (const [label, k] of [['an instance already used', toolkit], ['a fresh instance (its tables read under the replaced iterator)', fresh]]) {
+    const original = Array.prototype[Symbol.iterator];
+    let raw;
+    try {
+      // Yields the right number of items, of the wrong values.
+      const fake = new Float64Array(9).fill(0.25);
+      Array.prototype[Symbol.iterator] = function poisoned() { // eslint-disable-line no-extend-native
+        let i = 0;
+        return { next: () => (i++ < 2 ? { value: i === 1 ? fake : 1, done: false } : { value: undefined, done: true }) };
+      };
+      try {
+        raw = { value: run(k) };
+      } catch (e) {
+        raw = { error: e };
+      }
+    } finally {
+      Array.prototype[Symbol.iterator] = original; // eslint-disable-line no-extend-native
+    }
+    // Made plain after: plain() iterates arrays itself.
+    const got = raw.error === undefined ? { value: plain(raw.value) } : { error: raw.error?.constructor?.name, message: String(raw.error?.message) };
+    assert.deepEqual(got, expected, label);
+  }
+});
+
 // ---- 16. a subarray of a Batch view ------------------------------------------------
 
 test("16. a subarray of a Batch view, kept after free() and its view's collection, cannot change another Batch's data", async () => {
