@@ -39,17 +39,25 @@ pub struct AxisAngle {
 /// assert!(v[0].abs() < 1e-15 && (v[1] - 1.0).abs() < 1e-15);
 /// ```
 pub fn from_axis_angle(axis: [f64; 3], angle: f64) -> Result<Rotation, Error> {
+    from_axis_angle_in(axis, angle, false)
+}
+
+/// [`from_axis_angle`] of an angle in radians, or in degrees where
+/// `degrees` (see [`kernels::half_sin_cos`]: whole turns off exactly,
+/// quarter turns exact; a zero axis takes any whole number of turns).
+#[inline(never)]
+pub(crate) fn from_axis_angle_in(axis: [f64; 3], angle: f64, degrees: bool) -> Result<Rotation, Error> {
     ensure_finite("axis", &axis)?;
     ensure_finite("angle", &[angle])?;
     if axis == [0.0; 3] {
-        return if angle == 0.0 {
+        return if kernels::radians(angle, degrees) == 0.0 {
             Ok(Rotation::IDENTITY)
         } else {
             Err(Error::ZeroAxis { param: "axis" })
         };
     }
     let n = normalize_n("axis", axis)?;
-    let [x, y, z, w] = axis_angle_to_quaternion(n, sin_cos_f64(0.5 * angle));
+    let [x, y, z, w] = axis_angle_to_quaternion(n, kernels::half_sin_cos(angle, degrees));
     Ok(Rotation::from_unit(DQuat::from_xyzw(x, y, z, w)))
 }
 

@@ -24,20 +24,20 @@
 
 use std::fmt;
 
+use crate::axis_angle::from_axis_angle_in;
 use crate::axis_angle::{
     axis_angle_to_quaternion, rotation_vector_to_quaternion, wide_axis_angle, wide_rotation_vector,
 };
 use crate::error::Error;
-use crate::euler::{elementals_product, one_to_euler, quaternion_to_euler, EulerSequence, Plan};
+use crate::euler::{
+    elementals_product, from_euler_in, one_to_euler, quaternion_to_euler, EulerSequence, Plan,
+};
 use crate::kernels::{self, SIN_COS_LIMIT};
 use crate::lanes::{build, each, to_scalar_last, Lanes, Wide};
 use crate::matrix::{decode_matrix, quaternion_to_matrix};
 use crate::quaternion::{in_range, is_unit, norm3_lanes, unit_lanes};
 use crate::rotation::Rotation;
-use crate::{
-    from_axis_angle, from_euler, from_matrix, from_rotation_vector, to_axis_angle, to_euler, to_matrix,
-    to_rotation_vector,
-};
+use crate::{from_matrix, from_rotation_vector, to_axis_angle, to_euler, to_matrix, to_rotation_vector};
 
 /// A rotation representation and how many numbers one item takes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -329,17 +329,25 @@ fn decode_euler(plan: &Plan, a: [Lane; 3], to_radians: f64, degrees: bool) -> ([
         h[2].abs().le(limit),
     );
     // Degrees lose their whole turns first, as in `degrees_to_radians`
-    // (exactly: `small` holds them below 9.4e7).
-    let h = if degrees {
-        each(a, |x| kernels::whole_turns_off(x) * rad * half)
+    // (exactly: `small` holds them below 9.4e7), and their quarter turns
+    // are exact, as in `kernels::half_sin_cos3`.
+    let d = if degrees {
+        each(a, kernels::whole_turns_off)
     } else {
-        h
+        a
     };
+    let h = if degrees { each(d, |x| x * rad * half) } else { h };
     let sc = [
         kernels::sin_cos(h[0]),
         kernels::sin_cos(h[1]),
         kernels::sin_cos(h[2]),
     ];
+    let sc = if degrees {
+        let one = |k: usize| kernels::quarter_turns_exact(d[k], sc[k]);
+        [one(0), one(1), one(2)]
+    } else {
+        sc
+    };
     // `small` bounds every angle, so it fails on NaN and ±∞.
     (unit_lanes(elementals_product(plan, sc)), accepted(small))
 }
@@ -352,13 +360,15 @@ fn decode_axis_angle(a: [Lane; 4], to_radians: f64, degrees: bool) -> ([Lane; 4]
     let len = norm3_lanes(axis);
     let ok = Lane::and(Lane::splat(0.0).lt(len), h.abs().le(Lane::splat(SIN_COS_LIMIT)));
     // As in `decode_euler`.
-    let h = if degrees {
-        kernels::whole_turns_off(a[3]) * half
+    let d = kernels::whole_turns_off(a[3]);
+    let sc = kernels::sin_cos_pair(if degrees { d * half } else { h });
+    let sc = if degrees {
+        kernels::quarter_turns_exact(d, sc)
     } else {
-        h
+        sc
     };
     (
-        axis_angle_to_quaternion(each(axis, |c| c / len), kernels::sin_cos_pair(h)),
+        axis_angle_to_quaternion(each(axis, |c| c / len), sc),
         valid(&a, ok),
     )
 }
@@ -634,15 +644,12 @@ impl Job {
     ) -> Result<(), BatchError> {
         let so = self.to.stride();
         let rad = |x: f64| x * self.to_radians;
-        let angle = |x: f64| kernels::radians(x, self.opts.degrees);
         let [a, b, c, d, ..] = item;
         let rotation = match self.from {
-            Representation::Quaternion => {
-                Rotation::from_quaternion([a, b, c, d], self.opts.scalar_first)
-            }
-            Representation::Euler(seq) => from_euler(seq, [angle(a), angle(b), angle(c)]),
+            Representation::Quaternion => Rotation::from_quaternion([a, b, c, d], self.opts.scalar_first),
+            Representation::Euler(seq) => from_euler_in(seq, [a, b, c], self.opts.degrees),
             Representation::Matrix => from_matrix(item, self.opts.orthonormalize),
-            Representation::AxisAngle => from_axis_angle([a, b, c], angle(d)),
+            Representation::AxisAngle => from_axis_angle_in([a, b, c], d, self.opts.degrees),
             Representation::RotationVector => from_rotation_vector([rad(a), rad(b), rad(c)]),
         };
         let (values, locked) = match rotation {

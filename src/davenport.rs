@@ -89,9 +89,8 @@ fn unit_axes(axes: [[f64; 3]; 3]) -> Result<[DVec3; 3], Error> {
 }
 
 /// `[sin(a/2) n, cos(a/2)]`, the quaternion `[x, y, z, w]` of the turn by
-/// `a` about the unit axis `n`.
-fn elemental(n: DVec3, a: f64) -> [f64; 4] {
-    let (s, c) = kernels::sin_cos_f64(0.5 * a);
+/// `a` about the unit axis `n`, from `(sin(a/2), cos(a/2))`.
+fn elemental(n: DVec3, (s, c): (f64, f64)) -> [f64; 4] {
     [s * n.x, s * n.y, s * n.z, c]
 }
 
@@ -125,13 +124,22 @@ pub fn from_davenport(
     order: DavenportOrder,
     angles: [f64; 3],
 ) -> Result<Rotation, Error> {
+    from_davenport_in(axes, order, angles, false)
+}
+
+/// [`from_davenport`] of angles in radians, or in degrees where `degrees`
+/// (see [`kernels::half_sin_cos3`]: whole turns off exactly, quarter turns
+/// exact).
+pub(crate) fn from_davenport_in(
+    axes: [[f64; 3]; 3],
+    order: DavenportOrder,
+    angles: [f64; 3],
+    degrees: bool,
+) -> Result<Rotation, Error> {
     let [n1, n2, n3] = unit_axes(axes)?;
     ensure_finite("angles", &angles)?;
-    let [e1, e2, e3] = [
-        elemental(n1, angles[0]),
-        elemental(n2, angles[1]),
-        elemental(n3, angles[2]),
-    ];
+    let [h1, h2, h3] = kernels::half_sin_cos3(angles, degrees);
+    let [e1, e2, e3] = [elemental(n1, h1), elemental(n2, h2), elemental(n3, h3)];
     let q = match order {
         DavenportOrder::Intrinsic => hamilton(hamilton(e1, e2), e3),
         DavenportOrder::Extrinsic => hamilton(hamilton(e3, e2), e1),
@@ -198,7 +206,10 @@ pub fn to_davenport(
     // a proper sequence n₁, n₂, n₁, whose angles Bernardes & Viollet read
     // off the quaternion's components along w, n₁, n₂ and n₁ × n₂.
     let q = r.quat();
-    let t = hamilton(elemental(n2, lambda), [q.x, q.y, q.z, q.w]);
+    let t = hamilton(
+        elemental(n2, kernels::sin_cos_f64(0.5 * lambda)),
+        [q.x, q.y, q.z, q.w],
+    );
     let v = DVec3::new(t[0], t[1], t[2]);
     let (a, b, c, d) = (t[3], dot(v, n1), dot(v, n2), dot(v, cross));
     let middle = 2.0 * kernels::atan2_in_range(kernels::hypot(c, d), kernels::hypot(a, b));

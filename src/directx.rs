@@ -91,9 +91,7 @@ pub fn quaternion_rotation_matrix(m: [f64; 9]) -> Result<[f64; 4], Error> {
 /// # Errors
 /// As [`Rotation::from_quaternion`], naming `q`.
 pub fn matrix_rotation_quaternion(q: [f64; 4]) -> Result<[f64; 16], Error> {
-    Ok(to_xm_matrix(to_matrix(Rotation::from_quaternion(
-        q, false,
-    )?)))
+    Ok(to_xm_matrix(to_matrix(Rotation::from_quaternion(q, false)?)))
 }
 
 /// `XMQuaternionRotationRollPitchYaw(pitch, yaw, roll)`: pitch about x, yaw
@@ -104,7 +102,7 @@ pub fn matrix_rotation_quaternion(q: [f64; 4]) -> Result<[f64; 16], Error> {
 /// # Errors
 /// [`Error::NonFinite`] naming `pitch`, `yaw` or `roll`.
 pub fn quaternion_rotation_roll_pitch_yaw(pitch: f64, yaw: f64, roll: f64) -> Result<[f64; 4], Error> {
-    euler_product(ROLL_PITCH_YAW, roll_pitch_yaw_angles(pitch, yaw, roll)?)
+    euler_product(ROLL_PITCH_YAW, roll_pitch_yaw_angles(pitch, yaw, roll)?, false)
 }
 
 /// `[yaw, pitch, roll]` for intrinsic YXZ, each checked under its own name.
@@ -122,9 +120,7 @@ fn roll_pitch_yaw_angles(pitch: f64, yaw: f64, roll: f64) -> Result<[f64; 3], Er
 /// [`Error::NonFinite`] naming `pitch`, `yaw` or `roll`.
 pub fn matrix_rotation_roll_pitch_yaw(pitch: f64, yaw: f64, roll: f64) -> Result<[f64; 16], Error> {
     let q = quaternion_rotation_roll_pitch_yaw(pitch, yaw, roll)?;
-    Ok(to_xm_matrix(to_matrix(Rotation::from_quaternion(
-        q, false,
-    )?)))
+    Ok(to_xm_matrix(to_matrix(Rotation::from_quaternion(q, false)?)))
 }
 
 /// `XMQuaternionToAxisAngle(q)`: axis and angle of a quaternion, without

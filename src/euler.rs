@@ -258,7 +258,15 @@ impl EulerSequence {
 /// assert!((y - 0.6532814824381883).abs() < 1e-15 && (z - 0.2705980500730985).abs() < 1e-15);
 /// ```
 pub fn from_euler(seq: EulerSequence, angles: [f64; 3]) -> Result<Rotation, Error> {
-    let q = euler_product(seq, angles)?;
+    from_euler_in(seq, angles, false)
+}
+
+/// [`from_euler`] of angles in radians, or in degrees where `degrees` (see
+/// [`kernels::half_sin_cos3`]: whole turns off exactly, quarter turns
+/// exact).
+#[inline(never)]
+pub(crate) fn from_euler_in(seq: EulerSequence, angles: [f64; 3], degrees: bool) -> Result<Rotation, Error> {
+    let q = euler_product(seq, angles, degrees)?;
     // On the widest lanes, branch-free (see `on_wide`): on one f64, the
     // sign's selects are branches that random angles mispredict.
     let [x, y, z, w] = on_wide(q, unit_canonical);
@@ -266,15 +274,16 @@ pub fn from_euler(seq: EulerSequence, angles: [f64; 3]) -> Result<Rotation, Erro
 }
 
 /// The quaternion product of the three elemental rotations, as computed
-/// (unit to rounding, sign not made canonical), `[x, y, z, w]`.
+/// (unit to rounding, sign not made canonical), `[x, y, z, w]`; the angles
+/// in radians, or in degrees where `degrees`.
 ///
 /// # Errors
 /// [`Error::NonFinite`] naming `angles`.
-pub(crate) fn euler_product(seq: EulerSequence, angles: [f64; 3]) -> Result<[f64; 4], Error> {
+pub(crate) fn euler_product(seq: EulerSequence, angles: [f64; 3], degrees: bool) -> Result<[f64; 4], Error> {
     ensure_finite("angles", &angles)?;
     Ok(elementals_product(
         &seq.plan(),
-        kernels::sin_cos3(angles.map(|a| 0.5 * a)),
+        kernels::half_sin_cos3(angles, degrees),
     ))
 }
 

@@ -220,8 +220,13 @@ pub(crate) fn whole_turns_off<L: Lanes>(x: L) -> L {
 /// assert_eq!(degrees_to_radians(-3600.0), 0.0);
 /// assert!(degrees_to_radians(f64::NAN).is_nan());
 /// ```
-#[inline(never)]
 pub fn degrees_to_radians(x: f64) -> f64 {
+    turns_off_degrees(x).to_radians()
+}
+
+/// `x` degrees less its whole turns, exactly, at any size: within ±180.
+#[inline(never)]
+fn turns_off_degrees(x: f64) -> f64 {
     let mut r = x;
     // 2^s ≤ |r|/2^53 keeps the quotient below 2^46, so that 360·2^s·k and
     // the difference are exact; each step takes 44 or more binary orders off.
@@ -229,7 +234,7 @@ pub fn degrees_to_radians(x: f64) -> f64 {
         let turns = 360.0 * f64::from_bits((r / TWO_53).to_bits() & (0x7ff << 52));
         r -= turns * (r / turns).round_ties_even();
     }
-    whole_turns_off(r).to_radians()
+    whole_turns_off(r)
 }
 
 /// The angle `x` in radians: converted from degrees where `degrees` is set
@@ -240,6 +245,51 @@ pub(crate) fn radians(x: f64, degrees: bool) -> f64 {
     } else {
         x
     }
+}
+
+/// `(sin, cos)` of half of each angle of `x`, in radians or, where
+/// `degrees`, in degrees (their whole turns taken off exactly first, as
+/// [`degrees_to_radians`] does, and their quarter turns exact: see
+/// [`quarter_turns_exact`]). Through [`sin_cos3`].
+pub(crate) fn half_sin_cos3(x: [f64; 3], degrees: bool) -> [(f64, f64); 3] {
+    let d = x.map(|a| if degrees { turns_off_degrees(a) } else { a });
+    let sc = sin_cos3(d.map(|a| 0.5 * if degrees { a.to_radians() } else { a }));
+    if !degrees {
+        return sc;
+    }
+    std::array::from_fn(|i| quarter_turns_exact(d[i], sc[i]))
+}
+
+/// [`half_sin_cos3`] of one angle.
+pub(crate) fn half_sin_cos(x: f64, degrees: bool) -> (f64, f64) {
+    let d = if degrees { turns_off_degrees(x) } else { x };
+    let sc = sin_cos_f64(0.5 * if degrees { d.to_radians() } else { d });
+    if degrees {
+        quarter_turns_exact(d, sc)
+    } else {
+        sc
+    }
+}
+
+/// The sine and cosine `(s, c)` of half of the angle `d` in degrees (within
+/// ±180, its whole turns off), as computed from its radians, made exact
+/// where `d` is a quarter turn: ±90° gives `±√½, √½` (computed, the rounded
+/// π/4 put them an ulp apart, so a quarter turn's matrix had 2.2e-16 for
+/// its zeros) and ±180° a cosine of 0 (not 6.1e-17). The sines of 0 and
+/// ±90° (half of ±180°) are exact as computed.
+#[inline(always)]
+pub(crate) fn quarter_turns_exact<L: Lanes>(d: L, (s, c): (L, L)) -> (L, L) {
+    let a = d.abs();
+    let quarter = a.eq(L::splat(90.0));
+    let half = a.eq(L::splat(180.0));
+    if !L::any(L::or(quarter, half)) {
+        return (s, c);
+    }
+    let root = L::splat(std::f64::consts::FRAC_1_SQRT_2);
+    (
+        L::select(quarter, root.copysign(d), s),
+        L::select(quarter, root, L::select(half, L::splat(0.0), c)),
+    )
 }
 
 /// `(sin x, cos x)` for one f64 of any size: the kernel where its
@@ -276,7 +326,11 @@ pub(crate) fn sin_cos3(x: [f64; 3]) -> [(f64, f64); 3] {
     }
     let (s, c) = sin_cos_pair(Wide::from_fn(|lane| if lane == 0 { x[0] } else { x[1] }));
     let (s2, c2) = sin_cos_pair(Wide::splat(x[2]));
-    [(s.lane(0), c.lane(0)), (s.lane(1), c.lane(1)), (s2.lane(0), c2.lane(0))]
+    [
+        (s.lane(0), c.lane(0)),
+        (s.lane(1), c.lane(1)),
+        (s2.lane(0), c2.lane(0)),
+    ]
 }
 
 /// 2/π to 1216 bits: bit `i` of the fraction (`2/π = Σ b_i 2^-i`) is bit
@@ -373,6 +427,63 @@ fn two_product(a: f64, b: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The integer matrix (row-major) of a quarter-turn count `k` about axis `axis`.
+    fn quarter_turn_matrix(axis: usize, k: i64) -> [i64; 9] {
+        let (c, s) = [(1, 0), (0, 1), (-1, 0), (0, -1)][k.rem_euclid(4) as usize];
+        match axis {
+            0 => [1, 0, 0, 0, c, -s, 0, s, c],
+            1 => [c, 0, s, 0, 1, 0, -s, 0, c],
+            _ => [c, -s, 0, s, c, 0, 0, 0, 1],
+        }
+    }
+
+    fn product(a: [i64; 9], b: [i64; 9]) -> [i64; 9] {
+        std::array::from_fn(|k| (0..3).map(|j| a[3 * (k / 3) + j] * b[3 * j + k % 3]).sum())
+    }
+
+    #[test]
+    fn quarter_turns_in_degrees_are_exact() {
+        // Every sequence, every triple of multiples of 90° from −270° to
+        // 450°: the matrix is the integer product of the elemental ones,
+        // exactly (computed from the radians, 90° had w an ulp from z, and
+        // the zeros came out as 2.2e-16).
+        let angles: Vec<i64> = (-3..=5).collect();
+        let mut checked = 0;
+        for code in 0..24 {
+            let seq = crate::EulerSequence::from_index(code).unwrap();
+            let axes = seq.axes();
+            for &a in &angles {
+                for &b in &angles {
+                    for &c in &angles {
+                        let k = [a, b, c];
+                        let r = crate::euler::from_euler_in(seq, k.map(|k| 90.0 * k as f64), true).unwrap();
+                        let m: [i64; 3 * 3] = {
+                            let e = |i: usize| quarter_turn_matrix(axes[i], k[i]);
+                            if seq.is_intrinsic() {
+                                product(product(e(0), e(1)), e(2))
+                            } else {
+                                product(product(e(2), e(1)), e(0))
+                            }
+                        };
+                        assert_eq!(crate::to_matrix(r), m.map(|v| v as f64), "{seq} {k:?}");
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(checked, 24 * 9 * 9 * 9);
+        // One axis: the quaternion's equal components are √½ rounded.
+        let r = crate::axis_angle::from_axis_angle_in([0.0, 0.0, 2.0], 90.0, true).unwrap();
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert_eq!(r.to_quaternion(false), [0.0, 0.0, h, h]);
+        assert_eq!(r.apply([1.0, 0.0, 0.0]).unwrap(), [0.0, 1.0, 0.0]);
+        let r = crate::axis_angle::from_axis_angle_in([0.0, 0.0, 1.0], -180.0, true).unwrap();
+        assert_eq!(r.to_quaternion(false), [0.0, 0.0, 1.0, 0.0]);
+        // Not in radians, where fl(π/2) is no quarter turn.
+        let r = crate::axis_angle::from_axis_angle([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_2).unwrap();
+        assert_ne!(r.to_quaternion(false)[2], r.to_quaternion(false)[3]);
+    }
 
     /// Distance in units in the last place, relative to the reference.
     fn ulps(got: f64, want: f64) -> f64 {

@@ -94,7 +94,9 @@ impl Rotation {
         Rotation::from_unit(self.q.conjugate())
     }
 
-    /// Rotates the vector `v` (`R v`).
+    /// Rotates the vector `v` (`R v`), by the rotation matrix: exact where
+    /// the matrix is (a quarter turn takes `[1, 0, 0]` to `[0, 1, 0]`, not
+    /// to `[0, 1.0000000000000002, 0]` as the quaternion sandwich did).
     ///
     /// # Errors
     /// [`Error::NonFinite`] naming `v`; [`Error::Overflow`] when a component
@@ -106,7 +108,10 @@ impl Rotation {
         // two (exactly) and scale back.
         let big = v.iter().any(|c| c.abs() > 1e300);
         let scale = if big { 2f64.powi(-600) } else { 1.0 };
-        let r = self.q.mul_vec3(DVec3::from_array(v) * scale) / scale;
+        let m = crate::matrix::to_matrix(self);
+        let [x, y, z] = v.map(|c| c * scale);
+        let row = |k: usize| m[k] * x + m[k + 1] * y + m[k + 2] * z;
+        let r = DVec3::new(row(0), row(3), row(6)) / scale;
         if r.is_finite() {
             Ok(r.to_array())
         } else {
@@ -130,6 +135,14 @@ impl Rotation {
     /// bisector `a + b`; that part, `(|a|² − |b|²)/|a + b|`, is removed,
     /// or it would add a relative error of up to 1e-12 at 1e-10 rad.
     pub fn angle_to(self, other: Rotation) -> f64 {
+        // To the identity it is the magnitude, whose formula is exact about
+        // a coordinate axis (this one gave 90.00000000000003° for 90°).
+        if other == Rotation::IDENTITY {
+            return self.magnitude();
+        }
+        if self == Rotation::IDENTITY {
+            return other.magnitude();
+        }
         let (a, b) = (self.q.to_array(), other.q.to_array());
         let minus: [f64; 4] = std::array::from_fn(|i| a[i] - b[i]);
         let plus: [f64; 4] = std::array::from_fn(|i| a[i] + b[i]);
@@ -209,7 +222,14 @@ impl Rotation {
     /// assert!((r.magnitude() - 1e-9).abs() < 1e-24);
     /// ```
     pub fn magnitude(self) -> f64 {
-        let s = norm3(DVec3::new(self.q.x, self.q.y, self.q.z));
+        let v = [self.q.x, self.q.y, self.q.z];
+        // About a coordinate axis, |v| is that component's size exactly:
+        // √(h²) of h = √½ rounded is an ulp above h, and a quarter turn came
+        // out 90.00000000000003°.
+        let s = match v.iter().filter(|c| **c != 0.0).count() {
+            0 | 1 => v[0].abs().max(v[1].abs()).max(v[2].abs()),
+            _ => norm3(DVec3::from_array(v)),
+        };
         2.0 * kernels::atan2_f64(s, self.q.w)
     }
 

@@ -351,7 +351,32 @@ fn products_inverses_vectors_and_interpolation() {
     let v = out::<3>();
     same(&v, &ra.apply([1.0, 0.0, 0.0]).unwrap(), "apply");
     close(&v, &[0.0, 1.0, 0.0], 1e-15, "x turned to y");
-    assert_eq!(apply(a[0], a[1], a[2], a[3], f64::MAX, f64::MAX, 0.0), FAILED);
+    // A quarter turn takes (MAX, MAX, 0) to (−MAX, MAX, 0), exactly; an
+    // eighth of a turn takes it to (0, √2·MAX, 0), which overflows.
+    assert_eq!(apply(a[0], a[1], a[2], a[3], f64::MAX, f64::MAX, 0.0), 0);
+    same(
+        &out::<3>(),
+        &[-f64::MAX, f64::MAX, 0.0],
+        "a quarter turn of (MAX, MAX, 0)",
+    );
+    let eighth = [
+        0.0,
+        0.0,
+        (std::f64::consts::PI / 8.0).sin(),
+        (std::f64::consts::PI / 8.0).cos(),
+    ];
+    assert_eq!(
+        apply(
+            eighth[0],
+            eighth[1],
+            eighth[2],
+            eighth[3],
+            f64::MAX,
+            f64::MAX,
+            0.0
+        ),
+        FAILED
+    );
     refusal("overflow", "v");
 
     assert_eq!(

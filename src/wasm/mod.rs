@@ -43,7 +43,6 @@ use self::object::{object, Value};
 use crate::error::Error;
 use crate::error::Field;
 use crate::euler::EulerSequence;
-use crate::kernels::radians;
 
 /// Numbers in the output area: enough for the largest result, a DirectX
 /// 4×4 matrix.

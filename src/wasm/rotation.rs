@@ -8,7 +8,7 @@ use glam::DQuat;
 use wasm_bindgen::prelude::*;
 
 use super::object::{object, Value};
-use super::{degrees_of, fail, radians, report, sequence, write};
+use super::{degrees_of, fail, report, sequence, write};
 use crate::random::{random_rotation as random, SplitMix64};
 use crate::{align, axis_angle, euler, matrix, Rotation};
 
@@ -41,8 +41,7 @@ pub fn from_quaternion(a: f64, b: f64, c: f64, d: f64, scalar_first: bool) -> i3
 /// code) → rotation.
 #[wasm_bindgen]
 pub fn from_euler(seq: u32, a: f64, b: f64, c: f64, degrees: bool) -> i32 {
-    let angles = [a, b, c].map(|x| radians(x, degrees));
-    rotation(euler::from_euler(sequence(seq), angles))
+    rotation(euler::from_euler_in(sequence(seq), [a, b, c], degrees))
 }
 
 /// A row-major 3×3 matrix → rotation.
@@ -69,7 +68,7 @@ pub fn from_matrix(
 /// Axis and angle → rotation.
 #[wasm_bindgen]
 pub fn from_axis_angle(x: f64, y: f64, z: f64, angle: f64, degrees: bool) -> i32 {
-    rotation(axis_angle::from_axis_angle([x, y, z], radians(angle, degrees)))
+    rotation(axis_angle::from_axis_angle_in([x, y, z], angle, degrees))
 }
 
 /// A rotation vector (axis × angle) → rotation.

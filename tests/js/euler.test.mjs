@@ -307,3 +307,38 @@ test('intrinsic seq with angles [a,b,c] equals extrinsic reversed seq with [c,b,
     }
   }
 });
+
+test('quarter turns in degrees are exact, single and batch, in every sequence', () => {
+  // Computed from the radians, 90° had w an ulp from z: the matrix had
+  // 2.2e-16 for its zeros, and apply([1, 0, 0]) gave [2.2e-16, 1, 0].
+  const { convert, applyRotations } = require('../../pkg');
+  const toolkit = require('../../pkg/toolkit');
+  const seqs = toolkit.eulerSequences();
+  const steps = [-270, -180, -90, 0, 90, 180, 270, 360, 450];
+  const integral = (m) => Array.from(m).every((v) => v === 0 || v === 1 || v === -1);
+  for (const seq of seqs) {
+    const angles = [];
+    for (const a of steps) for (const b of steps) for (const c of steps) angles.push(a, b, c);
+    const batch = convert(new Float64Array(angles), { from: 'euler', to: 'matrix', seq, degrees: true });
+    const set = toolkit.Rotations.fromEuler(seq, new Float64Array(angles), { degrees: true }).toMatrices();
+    for (let i = 0; i < angles.length / 3; i++) {
+      const e = angles.slice(3 * i, 3 * i + 3);
+      const single = Rotation.fromEuler(seq, e, { degrees: true }).toMatrix();
+      assert.ok(integral(single), `${seq} ${e}: ${single}`);
+      assert.deepEqual(Array.from(batch.subarray(9 * i, 9 * i + 9)), single, `${seq} ${e} batch`);
+      assert.deepEqual(Array.from(set.subarray(9 * i, 9 * i + 9)), single, `${seq} ${e} Rotations`);
+    }
+  }
+  const h = Math.SQRT1_2;
+  const z90 = Rotation.fromAxisAngle([0, 0, 5], 90, { degrees: true });
+  assert.deepEqual(z90.toQuaternion(), [0, 0, h, h]);
+  assert.deepEqual(z90.toMatrix(), [0, -1, 0, 1, 0, 0, 0, 0, 1]);
+  assert.deepEqual(z90.apply([1, 0, 0]), [0, 1, 0]);
+  assert.deepEqual(Array.from(applyRotations(new Float64Array(z90.toQuaternion()), new Float64Array([1, 0, 0]))), [0, 1, 0]);
+  assert.deepEqual(Array.from(convert(new Float64Array([0, 0, 1, 90]), { from: 'axisAngle', to: 'quaternion', degrees: true })), [0, 0, h, h]);
+  assert.deepEqual(Rotation.fromEuler('ZYX', [180, 0, 0], { degrees: true }).toQuaternion(), [0, 0, 1, 0]);
+  assert.deepEqual(toolkit.fromDavenport([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'intrinsic', [90, 0, 0], { degrees: true }).toQuaternion(), [0, 0, h, h]);
+  // In radians Math.PI / 2 is not a quarter turn: its sine and cosine of a half stay as rounded.
+  const q = Rotation.fromAxisAngle([0, 0, 1], Math.PI / 2).toQuaternion();
+  assert.notEqual(q[2], q[3]);
+});

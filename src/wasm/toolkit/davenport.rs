@@ -6,10 +6,10 @@
 
 use wasm_bindgen::prelude::*;
 
-use crate::davenport::{from_davenport as from, to_davenport as to, DavenportOrder};
+use crate::davenport::{from_davenport_in as from, to_davenport as to, DavenportOrder};
 use crate::wasm::batch::{input_output, prefix, Buffers};
 use crate::wasm::rotation::{held, rotation};
-use crate::wasm::{degrees_of, fail, radians, write};
+use crate::wasm::{degrees_of, fail, write};
 use crate::Rotation;
 
 fn order(intrinsic: bool) -> DavenportOrder {
@@ -41,7 +41,7 @@ pub fn davenport_axes_check(
     a8: f64,
 ) -> i32 {
     let a = axes([a0, a1, a2, a3, a4, a5, a6, a7, a8]);
-    match from(a, DavenportOrder::Extrinsic, [0.0; 3]) {
+    match from(a, DavenportOrder::Extrinsic, [0.0; 3], false) {
         Ok(_) => 0,
         Err(e) => fail(e, None),
     }
@@ -68,11 +68,11 @@ pub fn from_davenport(
     b2: f64,
     degrees: bool,
 ) -> i32 {
-    let angles = [b0, b1, b2].map(|x| radians(x, degrees));
     rotation(from(
         axes([a0, a1, a2, a3, a4, a5, a6, a7, a8]),
         order(intrinsic),
-        angles,
+        [b0, b1, b2],
+        degrees,
     ))
 }
 
@@ -123,7 +123,7 @@ fn axes_and_items(
 ) -> Result<Batch<'_>, i32> {
     let a = prefix(&mut b.input, 9, "input")?;
     let a = axes([a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8]]);
-    if let Err(e) = from(a, DavenportOrder::Extrinsic, [0.0; 3]) {
+    if let Err(e) = from(a, DavenportOrder::Extrinsic, [0.0; 3], false) {
         return Err(fail(e, None));
     }
     let (input, output) = input_output(
@@ -160,8 +160,7 @@ impl Buffers {
         };
         let order = order(intrinsic);
         for (i, (t, q)) in input.chunks_exact(3).zip(output.chunks_exact_mut(4)).enumerate() {
-            let angles = [t[0], t[1], t[2]].map(|x| radians(x, degrees));
-            match from(a, order, angles) {
+            match from(a, order, [t[0], t[1], t[2]], degrees) {
                 Ok(r) => put_quaternion(q, r.to_quaternion(false), scalar_first),
                 Err(e) => return fail(e, Some(i)),
             }
