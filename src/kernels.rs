@@ -458,7 +458,7 @@ mod tests {
                     for &c in &angles {
                         let k = [a, b, c];
                         let r = crate::euler::from_euler_in(seq, k.map(|k| 90.0 * k as f64), true).unwrap();
-                        let m: [i64; 3 * 3] = {
+                        let m: [i64; 9] = {
                             let e = |i: usize| quarter_turn_matrix(axes[i], k[i]);
                             if seq.is_intrinsic() {
                                 product(product(e(0), e(1)), e(2))
