@@ -9,8 +9,7 @@ import { notWhole } from '../buffers.js';
  * The vectors of `v` as numbers to copy into wasm memory, and their count:
  * a Float64Array or Float32Array of 3 numbers per vector as it is (its
  * real length), or an array of 3-vectors (arrays or typed arrays) read
- * into a new Float64Array, every length and element once; and how many
- * vectors.
+ * into a new Float64Array, every length and element once.
  * @param {unknown} v @param {string} param
  * @returns {{ array: Float64Array | Float32Array, count: number }}
  */
