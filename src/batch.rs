@@ -360,7 +360,11 @@ fn decode_axis_angle(a: [Lane; 4], to_radians: f64, degrees: bool) -> ([Lane; 4]
     let len = norm3_lanes(axis);
     let ok = Lane::and(Lane::splat(0.0).lt(len), h.abs().le(Lane::splat(SIN_COS_LIMIT)));
     // As in `decode_euler`.
-    let d = kernels::whole_turns_off(a[3]);
+    let d = if degrees {
+        kernels::whole_turns_off(a[3])
+    } else {
+        a[3]
+    };
     let sc = kernels::sin_cos_pair(if degrees { d * half } else { h });
     let sc = if degrees {
         kernels::quarter_turns_exact(d, sc)
