@@ -1340,6 +1340,26 @@ test('14. accessors for indices on Array.prototype change no result, in a fresh 
 
 // ---- 15. a replaced array iterator -----------------------------------------------
 
+/**
+ * What `run` gives (as `outcome` shows it) while `Array.prototype[Symbol.iterator]`
+ * is `iterator`; made plain after it is put back, since plain() iterates arrays itself.
+ */
+function underIterator(iterator, run) {
+  const original = Array.prototype[Symbol.iterator];
+  let raw;
+  try {
+    Array.prototype[Symbol.iterator] = iterator; // eslint-disable-line no-extend-native
+    try {
+      raw = { value: run() };
+    } catch (e) {
+      raw = { error: e };
+    }
+  } finally {
+    Array.prototype[Symbol.iterator] = original; // eslint-disable-line no-extend-native
+  }
+  return raw.error === undefined ? { value: plain(raw.value) } : { error: raw.error?.constructor?.name, message: String(raw.error?.message) };
+}
+
 test('15. a replaced Array.prototype[Symbol.iterator] changes no result', () => {
   // Made before the iterator is replaced: the constructor iterates the array.
   const angles = new Float64Array([30, 20, 10]);
@@ -1355,21 +1375,9 @@ test('15. a replaced Array.prototype[Symbol.iterator] changes no result', () => 
   ];
   const expected = outcome(run);
   assert.ok(expected.value !== undefined, expected.message);
-  const original = Array.prototype[Symbol.iterator];
-  let raw;
-  try {
-    Array.prototype[Symbol.iterator] = function* poisoned() { // eslint-disable-line no-extend-native
-      yield 0.5;
-    };
-    try {
-      raw = { value: run() };
-    } catch (e) {
-      raw = { error: e };
-    }
-  } finally {
-    Array.prototype[Symbol.iterator] = original; // eslint-disable-line no-extend-native
-  }
-  const got = raw.error === undefined ? { value: plain(raw.value) } : { error: raw.error?.constructor?.name, message: String(raw.error?.message) };
+  const got = underIterator(function* poisoned() {
+    yield 0.5;
+  }, run);
   assert.deepEqual(got, expected);
 });
 
@@ -1408,27 +1416,14 @@ test('15. a replaced Array.prototype[Symbol.iterator] changes no result of the t
   assert.ok(expected.value !== undefined, expected.message);
   for (const key of Object.keys(require.cache)) if (/[\\/]pkg[\\/]/.test(key)) delete require.cache[key];
   const fresh = require('../../pkg/toolkit');
+  // Yields the right number of items, of the wrong values.
+  const fake = new Float64Array(9).fill(0.25);
+  function poisoned() {
+    let i = 0;
+    return { next: () => (i++ < 2 ? { value: i === 1 ? fake : 1, done: false } : { value: undefined, done: true }) };
+  }
   for (const [label, k] of [['an instance already used', toolkit], ['a fresh instance (its tables read under the replaced iterator)', fresh]]) {
-    const original = Array.prototype[Symbol.iterator];
-    let raw;
-    try {
-      // Yields the right number of items, of the wrong values.
-      const fake = new Float64Array(9).fill(0.25);
-      Array.prototype[Symbol.iterator] = function poisoned() { // eslint-disable-line no-extend-native
-        let i = 0;
-        return { next: () => (i++ < 2 ? { value: i === 1 ? fake : 1, done: false } : { value: undefined, done: true }) };
-      };
-      try {
-        raw = { value: run(k) };
-      } catch (e) {
-        raw = { error: e };
-      }
-    } finally {
-      Array.prototype[Symbol.iterator] = original; // eslint-disable-line no-extend-native
-    }
-    // Made plain after: plain() iterates arrays itself.
-    const got = raw.error === undefined ? { value: plain(raw.value) } : { error: raw.error?.constructor?.name, message: String(raw.error?.message) };
-    assert.deepEqual(got, expected, label);
+    assert.deepEqual(underIterator(poisoned, () => run(k)), expected, label);
   }
 });
 
