@@ -34,6 +34,55 @@ export const typedSubarray = /** @type {<T extends ArrayBufferView>(v: T, begin:
   Function.prototype.call.bind(TypedArrayPrototype.subarray)
 );
 export const hasOwn = Object.prototype.hasOwnProperty;
+const ownKeys = Object.keys;
+const defineProperty = Object.defineProperty;
+
+/**
+ * Appends `value` to the array `list` as its own element. (`push` and
+ * `list[i] = value` run a setter that a page may have defined on
+ * `Array.prototype` for that index, which would take the value.)
+ * @template T @param {T[]} list @param {T} value
+ */
+export function append(list, value) {
+  define(list, list.length, value);
+}
+
+/**
+ * Sets `o[key]` to `value` as an own property, as an object literal does
+ * (an assignment runs a setter a page may have defined on the prototype).
+ * @param {object} o @param {PropertyKey} key @param {unknown} value
+ */
+export function define(o, key, value) {
+  defineProperty(o, key, { value, writable: true, enumerable: true, configurable: true });
+}
+
+/** The own entries of `v` (fields and elements, nested ones included). @param {unknown} v @returns {number} */
+function entries(v) {
+  if (typeof v !== 'object' || v === null) return 0;
+  const keys = ownKeys(v);
+  let n = keys.length;
+  for (let i = 0; i < keys.length; i++) n += entries(/** @type {Record<string, unknown>} */ (v)[keys[i]]);
+  return n;
+}
+
+/**
+ * `value`, an object or array the raw layer built with serde-wasm-bindgen
+ * (src/wasm/object.rs), checked to hold every entry the core put in it:
+ * serde-wasm-bindgen assigns them, so a setter on `Object.prototype` or
+ * `Array.prototype` for one of their names or indices takes the value,
+ * and what is left would be silently wrong. A TypeError naming `param`
+ * (the function) then.
+ * @template T @param {T} value @param {string} param @returns {T}
+ */
+export function built(value, param) {
+  if (!whole(value)) throw raise('intercepted', { param });
+  return value;
+}
+
+/** Whether `value` (as `built` takes) holds every entry the core put in it. @param {unknown} value */
+export function whole(value) {
+  return typeof value !== 'object' || value === null || entries(value) === raw.built_entries();
+}
 
 /** How a message describes a value. @param {unknown} v */
 export function typeName(v) {
@@ -135,8 +184,8 @@ function reasonOf(e) {
  */
 function mark(error, kind, param) {
   const e = /** @type {E & { kind: string, param?: string, item?: number }} */ (error);
-  e.kind = kind;
-  if (typeof param === 'string') e.param = param;
+  define(e, 'kind', kind);
+  if (typeof param === 'string') define(e, 'param', param);
   ours.add(e);
   return e;
 }
@@ -158,19 +207,23 @@ function short(x) {
 export function refusal(prefix = 'input', subject, param, first = 0) {
   const r = raw.take_error();
   if (r === undefined) return raise('unreadable', { param: prefix, reason: 'the core refused it' });
+  if (!whole(r)) return raise('intercepted', { param: param ?? prefix });
   /** @type {Record<string, string | number>} */
   const fields = { param: param ?? r.param, subject: subject === undefined ? '' : `${quoted(subject)} is ` };
   // The template's other fields (src/error.rs, `Error::fields`): texts,
-  // and numbers as `short` shows them.
-  Object.keys(r).forEach((key) => {
-    const v = r[key];
-    if (key !== 'kind' && key !== 'param' && key !== 'item') fields[key] = typeof v === 'number' ? short(v) : v;
-  });
+  // and numbers as `short` shows them; defined, not assigned (see `append`).
+  const keys = ownKeys(r);
+  for (let i = 0; i < keys.length; i++) {
+    const key = keys[i], v = r[key];
+    if (key !== 'kind' && key !== 'param' && key !== 'item') {
+      define(fields, key, typeof v === 'number' ? short(v) : v);
+    }
+  }
   const inner = raise(r.kind, fields);
   if (typeof r.item !== 'number') return inner;
   const item = first + r.item;
   const e = mark(new RangeError(raise('batchItem', { param: prefix, item, message: inner.message }).message), r.kind, fields.param);
-  e.item = item;
+  define(e, 'item', item);
   return e;
 }
 
@@ -189,7 +242,7 @@ export function ok(status, prefix) {
 function unreadable(e, param) {
   if (ours.has(/** @type {object} */ (e))) return e;
   const error = raise('unreadable', { param, reason: reasonOf(e) });
-  error.cause = e;
+  define(error, 'cause', e);
   return error;
 }
 
@@ -433,7 +486,7 @@ export function fillMatrix(out, area, param) {
     if (ours.has(/** @type {object} */ (e))) throw e;
     if (readOnly(out, i)) throw raise('readOnly', { param, index: i });
     const error = raise('unwritable', { param, reason: reasonOf(e) });
-    error.cause = e;
+    define(error, 'cause', e);
     throw error;
   } finally {
     readDepth--;

@@ -15,7 +15,7 @@
 // JSON.stringify show as numbers; where a caller passes `out`, that array
 // is filled and returned; batch results are Float64Arrays.
 
-import { raw, typedSet, typedSubarray, hasOwn, raise, refusal, ok, reading, listLength, number, readInto, numbers, matrix, outArray, fillMatrix, strides, sequence, NO_OPTIONS, options, outArea, instanceError, INSPECT, INTERNAL, rotationParts } from './arguments.js';
+import { raw, built, typedSet, typedSubarray, hasOwn, raise, refusal, ok, reading, listLength, number, readInto, numbers, matrix, outArray, fillMatrix, strides, sequence, NO_OPTIONS, options, outArea, instanceError, INSPECT, INTERNAL, rotationParts } from './arguments.js';
 import { conversion, typedNumbers, allocate, withBuffers, outOption, notWhole, CHUNK, chunks, convertChunks } from './buffers.js';
 
 /** @typedef {import('./rotkit_raw.js').EulerSequenceName} EulerSequenceName */
@@ -799,7 +799,7 @@ export function analyzeMatrix(m) {
   outArea();
   const report = raw.analyze_matrix(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]);
   if (report === null) throw refusal();
-  return report;
+  return built(report, 'analyzeMatrix');
 }
 
 /**

@@ -472,6 +472,11 @@ pub const MESSAGES: &[Message] = &[
          the wasm memory grew: get the view again)",
     ),
     type_error("thrown", "what was thrown ({got}) has no readable message"),
+    type_error(
+        "intercepted",
+        "{param}: a setter on Object.prototype or Array.prototype (an accessor a page defined there for a name or \
+         index rotkit uses) took part of what the core gave back, so none of it is used",
+    ),
     type_error("string", "{param} must be a string, got {got}"),
     type_error("options", "{param} must be an object of options ({keys}), got {got}"),
     type_error("unknownOption", "{param}: unknown option '{key}'; the options here are {keys}"),

@@ -2,7 +2,7 @@
 // convention finder (src/convention_finder.rs), the matching tool presets
 // (src/presets.rs) named by the core.
 
-import { numbers, matrix, options, NO_OPTIONS, raise, refusal, outArea, raw, reading, typeName, typedKind } from '../arguments.js';
+import { numbers, matrix, options, NO_OPTIONS, raise, refusal, outArea, raw, built, append, reading, typeName, typedKind } from '../arguments.js';
 
 /** @typedef {import('../rotkit_raw.js').FindConventionsOptions} FindConventionsOptions */
 /** @typedef {import('../rotkit_raw.js').EulerSequenceName} EulerSequenceName */
@@ -52,7 +52,7 @@ export function eulerSequences() {
     for (let code = 0; ; code++) {
       const name = raw.euler_sequence_name(code);
       if (name === undefined) break;
-      names.push(/** @type {EulerSequenceName} */ (name));
+      append(names, /** @type {EulerSequenceName} */ (name));
     }
     sequenceNames = Object.freeze(names);
   }
@@ -153,5 +153,5 @@ export function findConventions(angles, expected, opts) {
   outArea();
   const found = raw.find_conventions(a0, a1, a2, e[0], e[1], e[2], e[3], e[4], e[5], e[6], e[7], e[8], kind, angleDecimals, expectedDecimals);
   if (found === null) throw refusal();
-  return found;
+  return built(found, 'findConventions');
 }

@@ -29,14 +29,14 @@ import { typedNumbers, notWhole, chunks, CHUNK, outsideWasm } from '../buffers.j
 /**
  * The axes `v` as 9 numbers, every length and element read once.
  * @param {unknown} v @param {string} param
- * @returns {number[]}
+ * @returns {Float64Array}
  */
 function readAxes(v, param) {
   return reading(param, () => {
     const array = Array.isArray(v);
     if (!array && typedKind(v) === undefined) throw raise('davenportAxes', { param, got: typeName(v) });
     const len = listLength(v, 9, param);
-    const out = new Array(9);
+    const out = new Float64Array(9);
     if (len === 9) {
       readInto(/** @type {ArrayLike<unknown>} */ (v), 9, param, out, 0);
       return out;
@@ -106,7 +106,7 @@ export function fromDavenport(axes, order, angles, opts) {
 }
 
 /**
- * @param {number[]} a @param {boolean} intrinsic @param {unknown} angles @param {boolean} degrees
+ * @param {ArrayLike<number>} a @param {boolean} intrinsic @param {unknown} angles @param {boolean} degrees
  * @returns {Rotation}
  */
 function make(a, intrinsic, angles, degrees) {
@@ -153,7 +153,7 @@ export function toDavenport(r, axes, order, opts) {
 }
 
 /**
- * @param {number[]} a @param {boolean} intrinsic @param {unknown} r @param {boolean} degrees
+ * @param {ArrayLike<number>} a @param {boolean} intrinsic @param {unknown} r @param {boolean} degrees
  * @returns {{ angles: Vector3, gimbalLock: boolean }}
  */
 function anglesOf(a, intrinsic, r, degrees) {
@@ -177,7 +177,7 @@ function anglesOf(a, intrinsic, r, degrees) {
  * yawPitchRoll.toAngles(yawPitchRoll.fromAngles([0.3, 0.2, 0.1])).angles // ≈ [0.3, 0.2, 0.1]
  */
 export class DavenportAxes {
-  /** The 9 numbers of the axes as given. @type {number[]} */
+  /** The 9 numbers of the axes as given. @type {Float64Array} */
   #axes;
   /** @type {boolean} */
   #intrinsic;

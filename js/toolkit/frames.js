@@ -2,7 +2,7 @@
 // in another tool's axes. Frames are texts ('FLU', '+X-Z+Y') or preset ids
 // ('unity': its world frame), parsed by the core once each and cached.
 
-import { raw, raise, refusal, outArea, numbers, rotationParts, typeName, options, NO_OPTIONS } from '../arguments.js';
+import { raw, whole, raise, refusal, outArea, numbers, rotationParts, typeName, options, NO_OPTIONS } from '../arguments.js';
 import { typedNumbers, withBuffers, notWhole } from '../buffers.js';
 import { quote, nearestId, worldPresets, presets } from './presets.js';
 
@@ -53,6 +53,7 @@ function notAFrame(text, param) {
   const near = nearestId(text, worldPresets());
   if (near === '' || presets().some((p) => p.id === text)) return refusal(undefined, text, param);
   const r = raw.take_error();
+  if (!whole(r)) return raise('intercepted', { param });
   return raise('frameNear', { param, value: quote(text), reason: r === undefined ? '' : String(r.reason), near });
 }
 

@@ -4,7 +4,7 @@
 // `Quaternion.rotateTowards`), over src/look.rs. The names of the body
 // axes and their presets are the wasm's (src/wasm/toolkit/look.rs).
 
-import { numbers, number, options, NO_OPTIONS, raise, ok, outArea, raw, rotationParts, toolkitOptionTypes, typeName, quoted } from '../arguments.js';
+import { numbers, number, options, NO_OPTIONS, raise, ok, outArea, raw, built, rotationParts, toolkitOptionTypes, typeName, quoted } from '../arguments.js';
 
 /** @typedef {import('../index.js').Rotation} Rotation */
 /** @typedef {import('../index.js').Vector3Input} Vector3Input */
@@ -30,8 +30,8 @@ function codeMap(o) {
 function names() {
   if (axisCodes === null) {
     outArea();
-    presetCodes = codeMap(raw.look_axes_names(true));
-    axisCodes = codeMap(raw.look_axes_names(false));
+    presetCodes = codeMap(built(raw.look_axes_names(true), 'lookAt'));
+    axisCodes = codeMap(built(raw.look_axes_names(false), 'lookAt'));
   }
   return axisCodes;
 }

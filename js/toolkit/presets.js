@@ -2,7 +2,7 @@
 // presets, read from the core once, and conversions through a preset —
 // angles as the tool shows them, quaternions in its component order.
 
-import { raw, raise, refusal, outArea, numbers, rotationParts, typeName, distance } from '../arguments.js';
+import { raw, built, append, raise, refusal, outArea, numbers, rotationParts, typeName, distance } from '../arguments.js';
 
 /** @typedef {import('../rotkit_raw.js').EulerSequenceName} EulerSequenceName */
 /** @typedef {import('../index.js').Rotation} Rotation */
@@ -58,12 +58,12 @@ function all() {
     /** @type {Preset[]} */
     const list = [];
     for (let i = 0; ; i++) {
-      const o = raw.preset_info(i);
+      const o = built(raw.preset_info(i), 'presets');
       if (o === undefined) break;
       // Own fields only: a polluted Object.prototype fills no missing one.
       /** @param {string} key */
       const field = (key) => (hasOwn.call(o, key) ? o[key] : null);
-      list.push(Object.freeze({
+      append(list, Object.freeze({
         id: o.id, name: o.name, handedness: o.handedness, world: field('world'),
         quaternionOrder: field('quaternionOrder'), eulerCall: field('eulerCall'), eulerSequence: field('eulerSequence'),
         shownOrder: field('shownOrder'), angleUnit: field('angleUnit'), passive: o.passive === true, source: o.source,

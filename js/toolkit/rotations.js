@@ -2,7 +2,7 @@
 // quaternions in one Float64Array and does everything through the batch
 // path (SciPy's `Rotation` holding many, three.js has no counterpart).
 
-import { number, options, NO_OPTIONS, sequence, representations, representationNames, raise, instanceError, INSPECT, INTERNAL, rotationParts, reading, typedSet, typedSubarray, realLength, typedKind, typeName } from '../arguments.js';
+import { append, number, options, NO_OPTIONS, sequence, representations, representationNames, raise, instanceError, INSPECT, INTERNAL, rotationParts, reading, typedSet, typedSubarray, realLength, typedKind, typeName } from '../arguments.js';
 import { typedNumbers, convertChunks, withBuffers, notWhole } from '../buffers.js';
 import { Rotation, composeRotations, applyRotations, randomQuaternions } from '../index.js';
 import { mean as meanOf } from './mean.js';
@@ -319,9 +319,9 @@ export class Rotations {
       if (isRotation(s, param)) {
         const one = new Float64Array(4);
         rotationParts.write(s, param, one, 0);
-        parts.push(one);
+        append(parts, one);
       } else {
-        parts.push(Rotations.#quaternions(s, param));
+        append(parts, Rotations.#quaternions(s, param));
       }
     });
     const total = parts.reduce((a, p) => a + p.length, 0);
@@ -510,8 +510,9 @@ export class Rotations {
    */
   toJSON() {
     const q = Rotations.#quaternions(this, 'this');
+    /** @type {{ x: number, y: number, z: number, w: number }[]} */
     const out = [];
-    for (let i = 0; i < q.length; i += 4) out.push({ x: q[i], y: q[i + 1], z: q[i + 2], w: q[i + 3] });
+    for (let i = 0; i < q.length; i += 4) append(out, { x: q[i], y: q[i + 1], z: q[i + 2], w: q[i + 3] });
     return out;
   }
 

@@ -24,7 +24,10 @@
 //  13. views left out of bounds by a shrunk resizable ArrayBuffer;
 //  14. accessors for indices on Array.prototype;
 //  15. a replaced Array.prototype[Symbol.iterator];
-//  16. a subarray of a Batch view keeps the Batch's memory alive, as the view does.
+//  16. a subarray of a Batch view keeps the Batch's memory alive, as the view does;
+//  17. accessors on Array.prototype and Object.prototype for the indices and names of
+//      the toolkit's results and of the core's refusals: the same result, or a
+//      TypeError saying so, never a result with parts missing.
 // No assertion is about time; the cases are seeded (mulberry32).
 
 import test from 'node:test';
@@ -1461,4 +1464,93 @@ test("16. a subarray of a Batch view, kept after free() and its view's collectio
   assert.deepEqual([...borrowed], [2, 3]);
   batches.forEach((b) => b.free());
   assertStillWorks('after the stale subarrays');
+});
+
+// ---- 17. accessors for the names of results ------------------------------------------
+
+/**
+ * What `run` gives while `proto` has, for each of `keys`, an accessor whose
+ * setter drops the value and whose getter reads `0.5`: the raw result
+ * (or error) is made plain only after the accessors are gone.
+ */
+function underAccessors(proto, keys, run) {
+  let raw;
+  try {
+    for (const key of keys) Object.defineProperty(proto, key, { get: () => 0.5, set() {}, configurable: true });
+    try {
+      raw = { value: run() };
+    } catch (e) {
+      raw = { error: e };
+    }
+  } finally {
+    for (const key of keys) delete proto[key];
+  }
+  if (raw.error === undefined) return { value: plain(raw.value) };
+  const e = raw.error;
+  return { error: e?.constructor?.name, kind: Object.hasOwn(e, 'kind') ? e.kind : undefined, param: Object.hasOwn(e, 'param') ? e.param : undefined };
+}
+
+/** The refusal `fn` throws as data (its own fields); a refusal rotkit marks 'intercepted' thrown on. */
+function refused(fn) {
+  try {
+    fn();
+  } catch (e) {
+    if (e.kind === 'intercepted') throw e;
+    return { name: e.constructor.name, kind: e.kind, param: e.param, message: e.message };
+  }
+  throw new Error('not refused');
+}
+
+test('17. accessors on Array.prototype and Object.prototype for the names of results: the same result, or a TypeError saying so', () => {
+  const q = new Float64Array([0, 0, 1, 1, 1, 0, 0, 1]);
+  const seen = [0.1, 0.2, 0.3];
+  const expected = { quaternion: [0.0342708, 0.1060205, 0.1435722, 0.9833474] };
+  // Each call, and whether what crosses from the core (built by
+  // serde-wasm-bindgen, which assigns) is refused rather than returned
+  // with holes; what the façade builds itself comes out the same.
+  const cases = (k) => [
+    ['eulerSequences', () => k.eulerSequences(), false],
+    ['Rotations concat', () => k.Rotations.fromQuaternions(q).concat(k.Rotations.fromQuaternions(q), k.Rotation.identity()).toQuaternions(), false],
+    ['Rotations toJSON', () => k.Rotations.fromQuaternions(q).toJSON(), false],
+    ['Rotations.of', () => k.Rotations.of(k.Rotation.identity(), k.Rotation.fromQuaternion([0, 0, 1, 1])).toQuaternions(), false],
+    ['DavenportAxes', () => new k.DavenportAxes([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'intrinsic').quaternionsFromAngles(new Float64Array([0.1, 0.2, 0.3])), false],
+    ['toEuler', () => k.Rotation.fromQuaternion([0.1, -0.2, 0.3, 0.9]).toEuler('ZYX'), false],
+    ['analyzeMatrix', () => k.analyzeMatrix([2, 0, 0, 0, 1, 0, 0, 0, 1]), true],
+    ['findConventions', () => k.findConventions(seen, expected, { decimals: 7 }), true],
+    ['presets', () => k.presets().map((p) => p.id), true],
+    ['lookAt', () => k.lookAt([0, 1, 0], undefined, { axes: 'ros' }).toQuaternion(), true],
+    ['a refusal', () => refused(() => k.Rotation.fromQuaternion([0, 0, 0, 0])), true],
+  ];
+  const toolkit = require('../../pkg/toolkit');
+  const fresh = () => {
+    for (const key of Object.keys(require.cache)) if (/[\\/]pkg[\\/]/.test(key)) delete require.cache[key];
+    return require('../../pkg/toolkit');
+  };
+  const attacks = [
+    ['Array.prototype indices 0–15', Array.prototype, Array.from({ length: 16 }, (_, i) => String(i))],
+    ['Object.prototype names', Object.prototype, ['determinant', 'sequence', 'residual', 'id', 'passive', 'ros', 'param', 'kind', 'x', 'w']],
+  ];
+  const want = cases(toolkit).map(([, call]) => outcome(call));
+  for (const w of want) assert.ok(w.value !== undefined, w.message);
+  for (const [attack, proto, keys] of attacks) {
+    // An instance already used (its tables read), then a fresh one, whose
+    // first calls read the core's tables under the accessors.
+    for (const [which, k] of [['used', toolkit], ['fresh', fresh()]]) {
+      cases(k).forEach(([label, call, crosses], i) => {
+        const got = underAccessors(proto, keys, call);
+        if (got.value !== undefined) {
+          assert.deepEqual(got, want[i], `${attack}, ${which}: ${label} gives the same result`);
+        } else {
+          assert.ok(crosses, `${attack}, ${which}: ${label} threw ${got.error} (${got.kind})`);
+          assert.equal(got.error, 'TypeError', `${attack}, ${which}: ${label}`);
+          assert.equal(got.kind, 'intercepted', `${attack}, ${which}: ${label}`);
+          assert.equal(typeof got.param, 'string', `${attack}, ${which}: ${label} names its parameter`);
+        }
+      });
+    }
+  }
+  // Under the Array.prototype accessors, the core's arrays are refused: at
+  // least one case must have met the attack (else the test proves nothing).
+  const met = cases(fresh()).filter(([label, call, crosses]) => crosses && underAccessors(Array.prototype, ['0'], call).kind === 'intercepted');
+  assert.ok(met.length > 0, 'some result crossed with an array under attack');
 });

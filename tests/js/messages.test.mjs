@@ -64,6 +64,15 @@ test('every message the façade throws is its kind\'s template from the core, fi
     () => Rotation.identity().equals(Rotation.identity(), -1),
     () => new rotkit.Batch(-1, { from: 'quaternion', to: 'matrix' }),
     () => new Rotation(),
+    () => {
+      // A page's setter for a name of the report takes its value.
+      Object.defineProperty(Object.prototype, 'determinant', { set() {}, configurable: true }); // eslint-disable-line no-extend-native
+      try {
+        return rotkit.analyzeMatrix([1, 0, 0, 0, 1, 0, 0, 0, 1]);
+      } finally {
+        delete Object.prototype.determinant;
+      }
+    },
   ];
   const escape = (s) => s.replace(/[.*+?^$()|[\]\\]/g, '\\$&');
   for (const f of cases) {

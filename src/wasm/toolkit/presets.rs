@@ -3,7 +3,6 @@
 //! [`crate::presets`]). A preset crosses the boundary as its place in
 //! [`presets::all`], which the façade learns from [`preset_info`].
 
-use js_sys::Reflect;
 use wasm_bindgen::prelude::*;
 
 use crate::error::Error;
@@ -35,14 +34,14 @@ fn letters(f: crate::frame::Frame) -> [u8; 3] {
     })
 }
 
-/// Sets `key` of `target` to `value` (a plain object just made: cannot fail).
-fn set(target: &JsValue, key: &str, value: JsValue) {
-    let _ = Reflect::set(target, &JsValue::from_str(key), &value);
+/// Text from ASCII bytes made here.
+fn ascii(bytes: &[u8]) -> &str {
+    std::str::from_utf8(bytes).unwrap_or("")
 }
 
-/// Text from ASCII bytes made here.
-fn text(bytes: &[u8]) -> JsValue {
-    JsValue::from_str(std::str::from_utf8(bytes).unwrap_or(""))
+/// A text field, absent for `None`.
+fn text(t: Option<&str>) -> Value<'_> {
+    t.map_or(Value::Absent, Value::Text)
 }
 
 /// Preset `index` of [`presets::all`] as a plain object, or `undefined`
@@ -58,50 +57,47 @@ pub fn preset_info(index: usize) -> JsValue {
         return JsValue::UNDEFINED;
     };
     let e = p.euler;
-    let o = object(&[
-        ("id", Value::Text(p.id)),
-        ("name", Value::Text(p.name)),
-        (
-            "handedness",
-            Value::Text(if p.right_handed { "right" } else { "left" }),
-        ),
-        (
-            "quaternionOrder",
-            p.quaternion_order.map_or(Value::Absent, |q| {
-                Value::Text(match q {
-                    QuaternionOrder::Xyzw => "xyzw",
-                    QuaternionOrder::Wxyz => "wxyz",
-                })
-            }),
-        ),
-        ("eulerCall", e.map_or(Value::Absent, |e| Value::Text(e.call))),
-        (
-            "angleUnit",
-            e.map_or(Value::Absent, |e| {
-                Value::Text(match e.unit {
-                    AngleUnit::Radians => "radians",
-                    AngleUnit::Degrees => "degrees",
-                })
-            }),
-        ),
-        ("source", Value::Text(p.source)),
-    ]);
-    if let Some(world) = p.world {
-        set(&o, "world", text(&letters(world)));
-    }
-    if let Some(e) = e {
-        let name = e.seq.name();
-        set(&o, "eulerSequence", JsValue::from_str(&name));
+    let world = p.world.map(letters);
+    let sequence = e.map(|e| e.seq.name());
+    let shown = e.zip(sequence.as_deref()).map(|(e, name)| {
         let axes = name.as_bytes();
         let mut shown = [b'?'; 6];
         for (k, s) in e.shown.iter().enumerate() {
             shown[2 * k] = if s.sign < 0.0 { b'-' } else { b'+' };
             shown[2 * k + 1] = axes.get(s.index).copied().unwrap_or(b'?');
         }
-        set(&o, "shownOrder", text(&shown));
-    }
-    set(&o, "passive", JsValue::from_bool(p.passive));
-    o
+        shown
+    });
+    // One object with every field in it, so that the count of its entries
+    // the façade checks is whole (see `crate::wasm::object`).
+    object(&[
+        ("id", Value::Text(p.id)),
+        ("name", Value::Text(p.name)),
+        (
+            "handedness",
+            Value::Text(if p.right_handed { "right" } else { "left" }),
+        ),
+        ("world", text(world.as_ref().map(|w| ascii(w)))),
+        (
+            "quaternionOrder",
+            text(p.quaternion_order.map(|q| match q {
+                QuaternionOrder::Xyzw => "xyzw",
+                QuaternionOrder::Wxyz => "wxyz",
+            })),
+        ),
+        ("eulerCall", text(e.map(|e| e.call))),
+        ("eulerSequence", text(sequence.as_deref())),
+        ("shownOrder", text(shown.as_ref().map(|s| ascii(s)))),
+        (
+            "angleUnit",
+            text(e.map(|e| match e.unit {
+                AngleUnit::Radians => "radians",
+                AngleUnit::Degrees => "degrees",
+            })),
+        ),
+        ("passive", Value::Bool(p.passive)),
+        ("source", Value::Text(p.source)),
+    ])
 }
 
 /// The rotation preset `index`'s tool makes of the angles it shows `(a,
