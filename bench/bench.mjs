@@ -478,7 +478,7 @@ for (const [name, r] of Object.entries(sets)) {
 }
 goals.push([
   'mean of 1e6 rotations ≥ 2× a plain-JS loop of the same formula (10 sums, 4×4 Jacobi)',
-  `${fr(meanBench.ours / meanBench.plain)} (${fx(meanBench.ours, 1)} vs ${fx(meanBench.plain, 1)} Mops/s; Rotations.mean ${fr(meanBench.set / meanBench.plain)}; results ${fmtE(meanBench.angle)} rad apart)`,
+  `${fr(meanBench.ours / meanBench.plain)} (${fx(meanBench.ours, 1)} vs ${fx(meanBench.plain, 1)} Mops/s; Rotations.mean ${fr(meanBench.set / meanBench.plain)}; results ${fmtE(meanBench.angle)} rad apart; bounds: copying the quaternions alone, as into wasm memory, ${fx(meanBench.copy, 1)} Mops/s, ${fr(meanBench.copy / meanBench.plain)} the plain loop's speed; reading each number once ${fx(meanBench.read, 1)})`,
   '—',
   meanBench.ours / meanBench.plain >= 2 ? 'met' : 'not met',
 ]);

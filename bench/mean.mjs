@@ -76,11 +76,20 @@ export function meanBenchmark(toolkit, n = 1e6, rounds = 9) {
     for (let k = 0; k < 4; k++) q[4 * i + k] = v[k] / s;
   }
   const set = Rotations.fromQuaternions(q);
+  const copy = new Float64Array(q.length);
   let sink = 0;
   const contenders = {
     ours: () => { sink += mean(q).toQuaternion()[3]; },
     set: () => { sink += set.mean().toQuaternion()[3]; },
     plain: () => { sink += plainMean(q)[3]; },
+    // Bounds, not contenders: what copying the quaternions (as into wasm
+    // memory) costs alone, and what reading each number once does.
+    copy: () => { copy.set(q); sink += copy[q.length - 1]; },
+    read: () => {
+      let a = 0, b = 0, c = 0, d = 0;
+      for (let i = 0; i < q.length; i += 4) { a += q[i]; b += q[i + 1]; c += q[i + 2]; d += q[i + 3]; }
+      sink += a + b + c + d;
+    },
   };
   const angle = mean(q).angleTo(Rotation.fromQuaternion(plainMean(q)));
   const times = Object.fromEntries(Object.keys(contenders).map((k) => [k, []]));
@@ -92,10 +101,10 @@ export function meanBenchmark(toolkit, n = 1e6, rounds = 9) {
     }
   }
   const mops = (k) => n / median(times[k]) / 1e3;
-  return { n, ours: mops('ours'), set: mops('set'), plain: mops('plain'), angle, sink };
+  return { n, ours: mops('ours'), set: mops('set'), plain: mops('plain'), copy: mops('copy'), read: mops('read'), angle, sink };
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const r = meanBenchmark(require('../pkg/node/toolkit/rotkit.cjs'), Number(process.env.BENCH_N ?? 1e6));
-  console.log(`mean over ${r.n}: Float64Array ${r.ours.toFixed(1)} Mops/s, Rotations ${r.set.toFixed(1)}, plain JS ${r.plain.toFixed(1)}: ${(r.ours / r.plain).toFixed(2)}× (set ${(r.set / r.plain).toFixed(2)}×); results ${r.angle.toExponential(1)} rad apart`);
+  console.log(`mean over ${r.n}: Float64Array ${r.ours.toFixed(1)} Mops/s, Rotations ${r.set.toFixed(1)}, plain JS ${r.plain.toFixed(1)}: ${(r.ours / r.plain).toFixed(2)}× (set ${(r.set / r.plain).toFixed(2)}×); results ${r.angle.toExponential(1)} rad apart; copying the data alone ${r.copy.toFixed(1)} Mops/s, reading it once ${r.read.toFixed(1)}`);
 }
