@@ -34,6 +34,15 @@ export const typedSubarray = /** @type {<T extends ArrayBufferView>(v: T, begin:
   Function.prototype.call.bind(TypedArrayPrototype.subarray)
 );
 export const hasOwn = Object.prototype.hasOwnProperty;
+/**
+ * `Array.prototype.slice` as a function of its receiver, bound now: numbers
+ * `begin` … `end − 1` of a typed array as a new plain array, element by
+ * element (defined, not assigned; `Array.from` would call the typed
+ * array's iterator, which a page may replace).
+ */
+export const plainSlice = /** @type {(v: ArrayLike<number>, begin: number, end: number) => number[]} */ (
+  Function.prototype.call.bind(Array.prototype.slice)
+);
 const ownKeys = Object.keys;
 const defineProperty = Object.defineProperty;
 

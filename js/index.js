@@ -15,7 +15,7 @@
 // JSON.stringify show as numbers; where a caller passes `out`, that array
 // is filled and returned; batch results are Float64Arrays.
 
-import { raw, built, typedSet, typedSubarray, hasOwn, raise, refusal, ok, reading, listLength, number, readInto, numbers, matrix, outArray, fillMatrix, strides, sequence, NO_OPTIONS, options, outArea, instanceError, INSPECT, INTERNAL, rotationParts } from './arguments.js';
+import { raw, built, plainSlice, typedSet, typedSubarray, hasOwn, raise, refusal, ok, reading, listLength, number, readInto, numbers, matrix, outArray, fillMatrix, strides, sequence, NO_OPTIONS, options, outArea, instanceError, INSPECT, INTERNAL, rotationParts } from './arguments.js';
 import { conversion, typedNumbers, allocate, withBuffers, outOption, notWhole, CHUNK, chunks, convertChunks } from './buffers.js';
 
 /** @typedef {import('./rotkit_raw.js').EulerSequenceName} EulerSequenceName */
@@ -820,7 +820,7 @@ function rollPitchYaw(f, pitch, yaw, roll, n) {
  */
 function result(status, n) {
   ok(status);
-  return Array.from(outArea().subarray(0, n));
+  return plainSlice(outArea(), 0, n);
 }
 
 /**

@@ -2,7 +2,7 @@
 // (Wahba's problem, SciPy's `Rotation.align_vectors`), over the core's
 // `align_vectors` (src/align.rs).
 
-import { options, NO_OPTIONS, outArea, rotationParts } from '../arguments.js';
+import { options, NO_OPTIONS, outArea, rotationParts, plainSlice } from '../arguments.js';
 import { withBuffers } from '../buffers.js';
 import { vectorsOf, weightsOf, unchanged, NO_WEIGHTS } from './lists.js';
 
@@ -80,6 +80,6 @@ export function alignVectors(a, b, opts) {
     (buffers) => (status = buffers.align_vectors(na, nb, nw, w !== undefined)), 'a');
   const area = outArea();
   const rssd = area[4];
-  const sensitivity = (status & 2) !== 0 ? Array.from(area.subarray(5, 14)) : null;
+  const sensitivity = (status & 2) !== 0 ? plainSlice(area, 5, 14) : null;
   return { rotation: rotationParts.make(area[0], area[1], area[2], area[3]), rssd, sensitivity, unique: (status & 1) !== 0 };
 }

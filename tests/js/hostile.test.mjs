@@ -23,7 +23,7 @@
 //  12. a typed array's species (own constructor, subclass) is never run;
 //  13. views left out of bounds by a shrunk resizable ArrayBuffer;
 //  14. accessors for indices on Array.prototype;
-//  15. a replaced Array.prototype[Symbol.iterator];
+//  15. a replaced Array.prototype[Symbol.iterator], or typed arrays' iterator;
 //  16. a subarray of a Batch view keeps the Batch's memory alive, as the view does;
 //  17. accessors on Array.prototype and Object.prototype for the indices and names of
 //      the toolkit's results and of the core's refusals: the same result, or a
@@ -1428,6 +1428,38 @@ test('15. a replaced Array.prototype[Symbol.iterator] changes no result of the t
   for (const [label, k] of [['an instance already used', toolkit], ['a fresh instance (its tables read under the replaced iterator)', fresh]]) {
     assert.deepEqual(underIterator(poisoned, () => run(k)), expected, label);
   }
+});
+
+test('15. a replaced typed-array iterator changes no result', () => {
+  const TypedArrayPrototype = Object.getPrototypeOf(Int8Array.prototype);
+  const toolkit = require('../../pkg/toolkit');
+  const run = () => [
+    directx.quaternionRotationRollPitchYaw(0.1, 0.2, 0.3),
+    directx.matrixRotationX(0.3),
+    directx.quaternionRotationMatrix([0, 1, 0, -1, 0, 0, 0, 0, 1]),
+    toolkit.alignVectors([[1, 0, 0], [0, 1, 0]], [[0, 1, 0], [-1, 0, 0]]).sensitivity,
+    toolkit.mean(new Float64Array([0, 0, 1, 1, 1, 0, 0, 1])).toQuaternion(),
+  ];
+  const expected = outcome(run);
+  assert.ok(expected.value !== undefined, expected.message);
+  const { [Symbol.iterator]: iterator, values } = TypedArrayPrototype;
+  let got;
+  try {
+    const poisoned = function* () {
+      yield 0.25;
+    };
+    TypedArrayPrototype[Symbol.iterator] = poisoned;
+    TypedArrayPrototype.values = poisoned;
+    try {
+      got = { raw: run() };
+    } catch (e) {
+      got = { error: e?.constructor?.name, message: String(e?.message) };
+    }
+  } finally {
+    TypedArrayPrototype[Symbol.iterator] = iterator;
+    TypedArrayPrototype.values = values;
+  }
+  assert.deepEqual(got.raw === undefined ? got : { value: plain(got.raw) }, expected);
 });
 
 // ---- 16. a subarray of a Batch view ------------------------------------------------
