@@ -68,6 +68,29 @@ const banner = `/* rotkit ${meta.version} | MIT OR Apache-2.0 | source: js/, src
 // esnext.disposable lib: the directive brings it for every consumer (tsc
 // does not keep the façade's own directive in its output).
 const disposable = '/// <reference lib="esnext.disposable" />\n';
+
+/**
+ * `d` without the static `#private` members tsc writes into declarations
+ * emitted from JavaScript as `static "__#private@#name"` (microsoft/TypeScript
+ * #52127): a public-looking member that exists nowhere at run time. Each
+ * goes with the doc comment just above it; the class keeps its `#private;`
+ * brand where it has private instance fields. @param {string} d
+ */
+function withoutPrivateStatics(d) {
+  const lines = d.split('\n');
+  const kept = [];
+  for (const line of lines) {
+    if (!/^\s*static "__#private@/.test(line)) {
+      kept.push(line);
+      continue;
+    }
+    if (/^\s*\*\/\s*$|^\s*\/\*\*.*\*\/\s*$/.test(kept.at(-1) ?? '')) {
+      while (!/^\s*\/\*\*/.test(kept.at(-1) ?? '/**')) kept.pop();
+      kept.pop();
+    }
+  }
+  return kept.join('\n');
+}
 /**
  * The façade's declarations, one per module under its own name (modules
  * import each other's types), the entry's re-exported by rotkit.d.ts, and
@@ -79,7 +102,7 @@ function declarations(s, entry, into) {
     if (!name.endsWith('.d.ts')) continue;
     const to = join(into, name);
     mkdirSync(dirname(to), { recursive: true });
-    writeFileSync(to, disposable + readFileSync(join(s.types, name), 'utf8'));
+    writeFileSync(to, disposable + withoutPrivateStatics(readFileSync(join(s.types, name), 'utf8')));
   }
   const module = `./${entry.source}`;
   writeFileSync(join(into, 'rotkit.d.ts'), `${disposable}export * from '${module}';\nexport { default } from '${module}';\n`);

@@ -2,11 +2,16 @@
 // from the Rust doc comments) name exactly what the built package exports
 // at run time: every export, and every static and instance member of every
 // class (Symbol.dispose included), for the Node and the web builds of both
-// entries, rotkit and rotkit/toolkit.
+// entries, rotkit and rotkit/toolkit. A class's `#private` brand is no
+// member; tsc also declares its static private members, as
+// `static "__#private@#name"` (microsoft/TypeScript#52127), which
+// scripts/assemble-package.mjs removes, so they count as members here.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import ts from 'typescript';
 
 const require = createRequire(import.meta.url);
@@ -32,7 +37,7 @@ function declared(file) {
     .filter((e) => resolve(e).flags & ts.SymbolFlags.Value);
   const members = {};
   const named = (symbols) =>
-    symbols.map((s) => (s.escapedName.startsWith('__@dispose') ? 'Symbol.dispose' : s.name)).filter((n) => !n.startsWith('__@') && n !== 'prototype' && !n.includes('#private')).sort();
+    symbols.map((s) => (s.escapedName.startsWith('__@dispose') ? 'Symbol.dispose' : s.name)).filter((n) => !n.startsWith('__@') && n !== 'prototype' && n !== '#private').sort();
   for (const e of exports) {
     const s = resolve(e);
     if (!(s.flags & ts.SymbolFlags.Class)) continue;
@@ -85,4 +90,11 @@ test('the toolkit entry is the conversions and more: every export of rotkit, and
   assert.deepEqual(core.filter((n) => !toolkit.includes(n)), []);
   assert.ok(toolkit.includes('Rotations'));
   assert.ok(!core.includes('Rotations'));
+});
+
+test('no declaration names a private member (tsc writes static ones as "__#private@…")', () => {
+  const dir = fileURLToPath(new URL('../../pkg/', import.meta.url));
+  const files = readdirSync(dir, { recursive: true }).map(String).filter((f) => f.endsWith('.d.ts'));
+  assert.ok(files.length >= 8, `${files.length} declaration files`);
+  for (const f of files) assert.doesNotMatch(readFileSync(join(dir, f), 'utf8'), /__#private@/, f);
 });
