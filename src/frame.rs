@@ -40,7 +40,7 @@
 //! let unity: Frame = "RUF".parse().unwrap(); // x right, y up, z forward
 //! assert!(flu.is_right_handed() && !unity.is_right_handed());
 //! // One metre forward and two to the left, in Unity's axes:
-//! assert_eq!(change_frame_vector([1.0, 2.0, 0.0], flu, unity), [-2.0, 0.0, 1.0]);
+//! assert_eq!(change_frame_vector([1.0, 2.0, 0.0], flu, unity), Ok([-2.0, 0.0, 1.0]));
 //! ```
 
 use std::str::FromStr;
@@ -324,17 +324,22 @@ pub fn change_frame(r: Rotation, from: Frame, to: Frame) -> Rotation {
 }
 
 /// The coordinates in `to` of the vector whose coordinates in `from` are
-/// `v`: `P v`, exact (a shuffle and sign flips; NaN and infinities pass
-/// through as they are).
+/// `v`: `P v`, exact (a shuffle and sign flips).
+///
+/// # Errors
+/// [`Error::NonFinite`] naming `v` for a NaN or infinite component, as
+/// [`change_frame_vectors`] refuses one.
 ///
 /// ```
 /// use rotkit::frame::{change_frame_vector, Frame};
 /// let (ned, enu): (Frame, Frame) = ("NED".parse().unwrap(), "ENU".parse().unwrap());
 /// // 1 north, 2 east, 3 down is 2 east, 1 north, −3 up.
-/// assert_eq!(change_frame_vector([1.0, 2.0, 3.0], ned, enu), [2.0, 1.0, -3.0]);
+/// assert_eq!(change_frame_vector([1.0, 2.0, 3.0], ned, enu), Ok([2.0, 1.0, -3.0]));
+/// assert!(change_frame_vector([f64::NAN, 0.0, 0.0], ned, enu).is_err());
 /// ```
-pub fn change_frame_vector(v: [f64; 3], from: Frame, to: Frame) -> [f64; 3] {
-    change(from, to).apply(v)
+pub fn change_frame_vector(v: [f64; 3], from: Frame, to: Frame) -> Result<[f64; 3], Error> {
+    ensure_finite("v", &v)?;
+    Ok(change(from, to).apply(v))
 }
 
 /// Checks a flat batch: `input` whole items of `stride`, `out` as long.

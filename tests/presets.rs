@@ -332,7 +332,8 @@ fn blender_documented() {
         assert!(matrix_error(from_shown("blender", [x, y, z]), mul3(rz(z), ry(y), rx(x))) < 1e-15);
     }
     let v =
-        rotkit::frame::change_frame_vector([1.0, 2.0, 3.0], b.world.unwrap(), preset("gltf").world.unwrap());
+        rotkit::frame::change_frame_vector([1.0, 2.0, 3.0], b.world.unwrap(), preset("gltf").world.unwrap())
+            .unwrap();
     assert_eq!(v, [1.0, 3.0, -2.0]);
 }
 

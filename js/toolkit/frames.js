@@ -2,7 +2,7 @@
 // in another tool's axes. Frames are texts ('FLU', '+X-Z+Y') or preset ids
 // ('unity': its world frame), parsed by the core once each and cached.
 
-import { raw, whole, raise, refusal, outArea, numbers, rotationParts, typeName, options, NO_OPTIONS } from '../arguments.js';
+import { raw, whole, raise, refusal, ok, outArea, numbers, rotationParts, typeName, options, NO_OPTIONS } from '../arguments.js';
 import { typedNumbers, withBuffers, notWhole } from '../buffers.js';
 import { quote, nearestId, worldPresets, presets } from './presets.js';
 
@@ -113,10 +113,11 @@ export function changeFrame(r, from, to) {
 /**
  * The coordinates in frame `to` of the vector whose coordinates in `from`
  * are `v`: `P v`, exact (a shuffle and sign flips, so a zero can come out
- * as −0; NaN and infinities pass through as they are). A plain array.
+ * as −0). A plain array.
  *
- * Throws as `changeFrame` does for the frames, and `TypeError` unless `v`
- * is 3 numbers.
+ * Throws as `changeFrame` does for the frames, `TypeError` unless `v` is 3
+ * numbers, and `RangeError` for a NaN or infinite component (as
+ * `changeFrameVectors` does).
  *
  * @example changeFrameVector([1, 2, 3], 'NED', 'ENU') // [2, 1, -3]: 1 north, 2 east, 3 down
  * @example changeFrameVector([1, 2, 0], 'ros', 'unity') // [-2, 0, 1]: forward and left, in Unity's axes
@@ -130,7 +131,7 @@ export function changeFrameVector(v, from, to) {
   const x = n[0], y = n[1], z = n[2];
   frames(from, to);
   const area = outArea();
-  raw.change_frame_vector(x, y, z, fromCode, toCode);
+  ok(raw.change_frame_vector(x, y, z, fromCode, toCode));
   return [area[0], area[1], area[2]];
 }
 

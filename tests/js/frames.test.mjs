@@ -165,6 +165,8 @@ test('every error names its parameter, quotes the text, and has the right class'
     [() => changeFrame([0, 0, 0, 1], 'FLU', 'RUF'), TypeError, 'instance', 'r', 'r must be a Rotation, got object'],
     [() => changeFrameVector([1, 2], 'FLU', 'RUF'), TypeError, 'count', 'v', 'v must have 3 numbers, got 2'],
     [() => changeFrameVector([1, 2, '3'], 'FLU', 'RUF'), TypeError, 'number', 'v[2]', 'v[2] must be a number, got string'],
+    [() => changeFrameVector([1, NaN, 3], 'FLU', 'RUF'), RangeError, 'nonFinite', 'v', 'v: every component must be finite (found NaN or ±Infinity)'],
+    [() => changeFrameVector([-Infinity, 2, 3], 'ENU', 'NED'), RangeError, 'nonFinite', 'v', 'v: every component must be finite (found NaN or ±Infinity)'],
     [() => changeFrameVector([1, 2, 3], 'FLU', 'XYZ'), RangeError, 'invalidFrame', 'to', /^to: 'XYZ' is not a coordinate frame \(unknown letter/],
     [() => changeFrames([0, 0, 0, 1], 'FLU', 'RUF'), TypeError, 'typedArray', 'q', 'q must be a Float64Array or Float32Array, got an array'],
     [() => changeFrames(new Float64Array(5), 'FLU', 'RUF'), RangeError, 'lengthMultiple', 'q', 'q: length 5 is not a multiple of 4, the numbers per item'],

@@ -12,7 +12,7 @@ use crate::frame::{self, Frame};
 use crate::presets;
 use crate::wasm::batch::{input_output, Buffers};
 use crate::wasm::rotation::{give, held};
-use crate::wasm::{fail, write};
+use crate::wasm::{fail, report};
 
 /// Why a preset id is not a frame: its tool has no world axes.
 pub const NO_WORLD: &str = "a preset without world axes, as math libraries have none";
@@ -77,15 +77,14 @@ pub fn change_frame(x: f64, y: f64, z: f64, w: f64, from: u32, to: u32) {
 }
 
 /// The coordinates in `to` of the vector with coordinates `(x, y, z)` in
-/// `from` ([`frame::change_frame_vector`]: exact, NaN passes through), to
-/// the output area.
+/// `from` ([`frame::change_frame_vector`]), to the output area.
 #[wasm_bindgen]
-pub fn change_frame_vector(x: f64, y: f64, z: f64, from: u32, to: u32) {
-    write(&frame::change_frame_vector(
+pub fn change_frame_vector(x: f64, y: f64, z: f64, from: u32, to: u32) -> i32 {
+    report(frame::change_frame_vector(
         [x, y, z],
         frame_of(from),
         frame_of(to),
-    ));
+    ))
 }
 
 #[wasm_bindgen]
