@@ -78,7 +78,8 @@ function entries(v) {
  * `value`, an object or array the raw layer built with serde-wasm-bindgen
  * (src/wasm/object.rs), checked to hold every entry the core put in it:
  * serde-wasm-bindgen assigns them, so a setter on `Object.prototype` or
- * `Array.prototype` for one of their names or indices takes the value,
+ * `Array.prototype` for one of their names or indices takes the value (a
+ * read-only one there refuses it, silently in the glue's sloppy mode),
  * and what is left would be silently wrong. A TypeError naming `param`
  * (the function) then.
  * @template T @param {T} value @param {string} param @returns {T}

@@ -474,8 +474,8 @@ pub const MESSAGES: &[Message] = &[
     type_error("thrown", "what was thrown ({got}) has no readable message"),
     type_error(
         "intercepted",
-        "{param}: a setter on Object.prototype or Array.prototype (an accessor a page defined there for a name or \
-         index rotkit uses) took part of what the core gave back, so none of it is used",
+        "{param}: a property a page defined on Object.prototype or Array.prototype (a setter or a read-only value \
+         for a name or index rotkit uses) kept part of what the core gave back from being set, so none of it is used",
     ),
     type_error("string", "{param} must be a string, got {got}"),
     type_error("options", "{param} must be an object of options ({keys}), got {got}"),

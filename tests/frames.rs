@@ -199,7 +199,7 @@ fn vectors_are_p_v_and_commute_with_rotation() {
             let p = p_matrix(a, b);
             assert_eq!(
                 change_frame_vector(v, frame(a), frame(b)),
-                matvec(p, v),
+                Ok(matvec(p, v)),
                 "{a} -> {b}"
             );
         }
@@ -214,17 +214,25 @@ fn vectors_are_p_v_and_commute_with_rotation() {
         ] {
             let (fa, fb) = (frame(a), frame(b));
             let lhs = change_frame(r, fa, fb)
-                .apply(change_frame_vector(v, fa, fb))
+                .apply(change_frame_vector(v, fa, fb).unwrap())
                 .unwrap();
-            let rhs = change_frame_vector(r.apply(v).unwrap(), fa, fb);
+            let rhs = change_frame_vector(r.apply(v).unwrap(), fa, fb).unwrap();
             for k in 0..3 {
                 assert!((lhs[k] - rhs[k]).abs() < 4e-15, "{a} -> {b}: {lhs:?} vs {rhs:?}");
             }
         }
     }
-    // NaN and infinities pass through the shuffle.
-    let out = change_frame_vector([f64::NAN, f64::INFINITY, 1.0], frame("FLU"), frame("RUF"));
-    assert!(out[0] == -f64::INFINITY && out[1] == 1.0 && out[2].is_nan());
+    // NaN and infinities are refused, naming the vector, as the batch's are.
+    for bad in [
+        [f64::NAN, 0.0, 1.0],
+        [0.0, f64::INFINITY, 1.0],
+        [0.0, 1.0, f64::NEG_INFINITY],
+    ] {
+        assert_eq!(
+            change_frame_vector(bad, frame("FLU"), frame("RUF")),
+            Err(rotkit::Error::NonFinite { param: "v" })
+        );
+    }
 }
 
 #[test]

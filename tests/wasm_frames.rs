@@ -151,13 +151,21 @@ fn change_frame_is_the_core_bit_for_bit_and_round_trips() {
             b.name()
         );
         let v = [q[0] * 3.0, -q[1], q[2] * 1e300];
-        change_frame_vector(v[0], v[1], v[2], frame_code(a), frame_code(b));
-        assert_eq!(bits(&out::<3>()), bits(&core::change_frame_vector(v, a, b)));
+        assert_eq!(
+            change_frame_vector(v[0], v[1], v[2], frame_code(a), frame_code(b)),
+            0
+        );
+        assert_eq!(
+            bits(&out::<3>()),
+            bits(&core::change_frame_vector(v, a, b).unwrap())
+        );
     }
-    // NaN passes through the single-vector form, as in the core.
-    change_frame_vector(f64::NAN, 1.0, 2.0, code("FLU"), code("RUF"));
-    let v: [f64; 3] = out();
-    assert!(v[2].is_nan() && v[0] == -1.0 && v[1] == 2.0, "{v:?}");
+    // NaN is refused, naming the vector, as in the core.
+    assert_eq!(
+        change_frame_vector(f64::NAN, 1.0, 2.0, code("FLU"), code("RUF")),
+        FAILED
+    );
+    refusal("nonFinite", "v");
 }
 
 #[test]

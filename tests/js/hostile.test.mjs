@@ -1500,15 +1500,18 @@ test("16. a subarray of a Batch view, kept after free() and its view's collectio
 
 // ---- 17. accessors for the names of results ------------------------------------------
 
+/** An accessor whose setter drops the value and whose getter reads 0.5. */
+const SWALLOWING = { get: () => 0.5, set() {}, configurable: true };
+
 /**
- * What `run` gives while `proto` has, for each of `keys`, an accessor whose
- * setter drops the value and whose getter reads `0.5`: the raw result
- * (or error) is made plain only after the accessors are gone.
+ * What `run` gives while `proto` has the property `descriptor` (by default
+ * SWALLOWING) for each of `keys`: the raw result (or error) is made plain
+ * only after the properties are gone.
  */
-function underAccessors(proto, keys, run) {
+function underAccessors(proto, keys, run, descriptor = SWALLOWING) {
   let raw;
   try {
-    for (const key of keys) Object.defineProperty(proto, key, { get: () => 0.5, set() {}, configurable: true });
+    for (const key of keys) Object.defineProperty(proto, key, descriptor);
     try {
       raw = { value: run() };
     } catch (e) {
@@ -1558,18 +1561,20 @@ test('17. accessors on Array.prototype and Object.prototype for the names of res
     for (const key of Object.keys(require.cache)) if (/[\\/]pkg[\\/]/.test(key)) delete require.cache[key];
     return require('../../pkg/toolkit');
   };
+  const names = ['determinant', 'sequence', 'residual', 'id', 'passive', 'ros', 'param', 'kind', 'x', 'w'];
   const attacks = [
-    ['Array.prototype indices 0–15', Array.prototype, Array.from({ length: 16 }, (_, i) => String(i))],
-    ['Object.prototype names', Object.prototype, ['determinant', 'sequence', 'residual', 'id', 'passive', 'ros', 'param', 'kind', 'x', 'w']],
+    ['Array.prototype indices 0–15', Array.prototype, Array.from({ length: 16 }, (_, i) => String(i)), SWALLOWING],
+    ['Object.prototype names', Object.prototype, names, SWALLOWING],
+    ['Object.prototype read-only names', Object.prototype, names, { value: 0.5, writable: false, configurable: true }],
   ];
   const want = cases(toolkit).map(([, call]) => outcome(call));
   for (const w of want) assert.ok(w.value !== undefined, w.message);
-  for (const [attack, proto, keys] of attacks) {
+  for (const [attack, proto, keys, descriptor] of attacks) {
     // An instance already used (its tables read), then a fresh one, whose
     // first calls read the core's tables under the accessors.
     for (const [which, k] of [['used', toolkit], ['fresh', fresh()]]) {
       cases(k).forEach(([label, call, crosses], i) => {
-        const got = underAccessors(proto, keys, call);
+        const got = underAccessors(proto, keys, call, descriptor);
         if (got.value !== undefined) {
           assert.deepEqual(got, want[i], `${attack}, ${which}: ${label} gives the same result`);
         } else {
