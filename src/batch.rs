@@ -651,7 +651,7 @@ impl Job {
         let [a, b, c, d, ..] = item;
         let rotation = match self.from {
             Representation::Quaternion => Rotation::from_quaternion([a, b, c, d], self.opts.scalar_first),
-            Representation::Euler(seq) => from_euler_in(seq, [a, b, c], self.opts.degrees),
+            Representation::Euler(seq) => from_euler_in(&seq.plan(), [a, b, c], self.opts.degrees),
             Representation::Matrix => from_matrix(item, self.opts.orthonormalize),
             Representation::AxisAngle => from_axis_angle_in([a, b, c], d, self.opts.degrees),
             Representation::RotationVector => from_rotation_vector([rad(a), rad(b), rad(c)]),

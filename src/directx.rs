@@ -102,7 +102,11 @@ pub fn matrix_rotation_quaternion(q: [f64; 4]) -> Result<[f64; 16], Error> {
 /// # Errors
 /// [`Error::NonFinite`] naming `pitch`, `yaw` or `roll`.
 pub fn quaternion_rotation_roll_pitch_yaw(pitch: f64, yaw: f64, roll: f64) -> Result<[f64; 4], Error> {
-    euler_product(ROLL_PITCH_YAW, roll_pitch_yaw_angles(pitch, yaw, roll)?, false)
+    euler_product(
+        &ROLL_PITCH_YAW.plan(),
+        roll_pitch_yaw_angles(pitch, yaw, roll)?,
+        false,
+    )
 }
 
 /// `[yaw, pitch, roll]` for intrinsic YXZ, each checked under its own name.

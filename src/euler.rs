@@ -221,24 +221,55 @@ pub(crate) struct Plan {
     sign: f64,
 }
 
-impl EulerSequence {
-    pub(crate) fn plan(self) -> Plan {
+impl Plan {
+    /// The plan of the sequence of `axes`, intrinsic or extrinsic.
+    const fn of(axes: [usize; 3], intrinsic: bool) -> Plan {
         // The method is stated for extrinsic sequences; an intrinsic one is
         // the reversed extrinsic sequence with the angles reversed.
-        let ext = if self.intrinsic { self.reversed() } else { self };
-        let [i, j, k0] = ext.axes;
+        let [i, j, k0] = if intrinsic {
+            [axes[2], axes[1], axes[0]]
+        } else {
+            axes
+        };
         let proper = i == k0;
         let k = if proper { 3 - i - j } else { k0 };
         let sign = ((i as i32 - j as i32) * (j as i32 - k as i32) * (k as i32 - i as i32) / 2) as f64;
         Plan {
-            axes: self.axes,
-            intrinsic: self.intrinsic,
+            axes,
+            intrinsic,
             i,
             j,
             k,
             proper,
             sign,
         }
+    }
+}
+
+/// The plans of the 24 sequences, in the order of [`EulerSequence::index`],
+/// worked out at compile time: a single conversion looks its plan up by the
+/// sequence's code (working it out was 5 of a `to_euler` export's ~55 ns).
+const PLANS: [Plan; 24] = {
+    let mut plans = [Plan::of(AXIS_PATTERNS[0], true); 24];
+    let mut i = 0;
+    while i < plans.len() {
+        plans[i] = Plan::of(AXIS_PATTERNS[i % AXIS_PATTERNS.len()], i < AXIS_PATTERNS.len());
+        i += 1;
+    }
+    plans
+};
+
+impl EulerSequence {
+    pub(crate) fn plan(self) -> Plan {
+        *Plan::of_index(self.index())
+    }
+}
+
+impl Plan {
+    /// The plan of the sequence with [`EulerSequence::index`] `i`, or that of
+    /// `XYZ` (index 0) beyond 23.
+    pub(crate) fn of_index(i: usize) -> &'static Plan {
+        PLANS.get(i).unwrap_or(&PLANS[0])
     }
 }
 
@@ -258,15 +289,15 @@ impl EulerSequence {
 /// assert!((y - 0.6532814824381883).abs() < 1e-15 && (z - 0.2705980500730985).abs() < 1e-15);
 /// ```
 pub fn from_euler(seq: EulerSequence, angles: [f64; 3]) -> Result<Rotation, Error> {
-    from_euler_in(seq, angles, false)
+    from_euler_in(&seq.plan(), angles, false)
 }
 
 /// [`from_euler`] of angles in radians, or in degrees where `degrees` (see
 /// [`kernels::half_sin_cos3`]: whole turns off exactly, quarter turns
 /// exact).
 #[inline(never)]
-pub(crate) fn from_euler_in(seq: EulerSequence, angles: [f64; 3], degrees: bool) -> Result<Rotation, Error> {
-    let q = euler_product(seq, angles, degrees)?;
+pub(crate) fn from_euler_in(plan: &Plan, angles: [f64; 3], degrees: bool) -> Result<Rotation, Error> {
+    let q = euler_product(plan, angles, degrees)?;
     // On the widest lanes, branch-free (see `on_wide`): on one f64, the
     // sign's selects are branches that random angles mispredict.
     let [x, y, z, w] = on_wide(q, unit_canonical);
@@ -279,12 +310,9 @@ pub(crate) fn from_euler_in(seq: EulerSequence, angles: [f64; 3], degrees: bool)
 ///
 /// # Errors
 /// [`Error::NonFinite`] naming `angles`.
-pub(crate) fn euler_product(seq: EulerSequence, angles: [f64; 3], degrees: bool) -> Result<[f64; 4], Error> {
+pub(crate) fn euler_product(plan: &Plan, angles: [f64; 3], degrees: bool) -> Result<[f64; 4], Error> {
     ensure_finite("angles", &angles)?;
-    Ok(elementals_product(
-        &seq.plan(),
-        kernels::half_sin_cos3(angles, degrees),
-    ))
+    Ok(elementals_product(plan, kernels::half_sin_cos3(angles, degrees)))
 }
 
 /// `q_A · q_B · q_C` (intrinsic) or `q_C · q_B · q_A` (extrinsic) from the

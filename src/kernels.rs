@@ -457,7 +457,8 @@ mod tests {
                 for &b in &angles {
                     for &c in &angles {
                         let k = [a, b, c];
-                        let r = crate::euler::from_euler_in(seq, k.map(|k| 90.0 * k as f64), true).unwrap();
+                        let r = crate::euler::from_euler_in(&seq.plan(), k.map(|k| 90.0 * k as f64), true)
+                            .unwrap();
                         let m: [i64; 9] = {
                             let e = |i: usize| quarter_turn_matrix(axes[i], k[i]);
                             if seq.is_intrinsic() {

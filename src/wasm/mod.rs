@@ -42,7 +42,7 @@ use wasm_bindgen::prelude::*;
 use self::object::{object, Value};
 use crate::error::Error;
 use crate::error::Field;
-use crate::euler::EulerSequence;
+use crate::euler::{EulerSequence, Plan};
 
 /// Numbers in the output area: enough for the largest result, a DirectX
 /// 4×4 matrix.
@@ -104,6 +104,12 @@ fn report<const N: usize>(result: Result<[f64; N], Error>) -> i32 {
 /// (which the façade never passes) falls back to intrinsic XYZ.
 fn sequence(code: u32) -> EulerSequence {
     EulerSequence::from_index(code as usize).unwrap_or(EulerSequence::from_valid_axes([0, 1, 2], true))
+}
+
+/// The plan of the sequence with `code` (as [`sequence`]: `XYZ` for an
+/// unknown code), looked up rather than worked out, for single conversions.
+fn plan(code: u32) -> &'static Plan {
+    Plan::of_index(code as usize)
 }
 
 /// Degrees from radians where `degrees` is set.

@@ -8,7 +8,7 @@ use glam::DQuat;
 use wasm_bindgen::prelude::*;
 
 use super::object::{object, Value};
-use super::{degrees_of, fail, report, sequence, write};
+use super::{degrees_of, fail, plan, report, write};
 use crate::random::{random_rotation as random, SplitMix64};
 use crate::{align, axis_angle, euler, matrix, Rotation};
 
@@ -41,7 +41,7 @@ pub fn from_quaternion(a: f64, b: f64, c: f64, d: f64, scalar_first: bool) -> i3
 /// code) → rotation.
 #[wasm_bindgen]
 pub fn from_euler(seq: u32, a: f64, b: f64, c: f64, degrees: bool) -> i32 {
-    rotation(euler::from_euler_in(sequence(seq), [a, b, c], degrees))
+    rotation(euler::from_euler_in(plan(seq), [a, b, c], degrees))
 }
 
 /// A row-major 3×3 matrix → rotation.
@@ -97,9 +97,10 @@ pub fn random_rotation(seed: f64) {
 /// gimbal-lock flag (0 or 1).
 #[wasm_bindgen]
 pub fn to_euler(seq: u32, x: f64, y: f64, z: f64, w: f64, degrees: bool) -> i32 {
-    let e = euler::to_euler(held(x, y, z, w), sequence(seq));
-    write(&e.angles.map(|a| degrees_of(a, degrees)));
-    i32::from(e.gimbal_lock)
+    // The core's `to_euler` of `held(x, y, z, w)`, with the plan looked up.
+    let (angles, gimbal_lock) = euler::one_to_euler(plan(seq), [x, y, z, w]);
+    write(&angles.map(|a| degrees_of(a, degrees)));
+    i32::from(gimbal_lock)
 }
 
 /// The row-major matrix, 9 numbers, to the output area.
