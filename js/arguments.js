@@ -325,9 +325,27 @@ export function number(x, param) {
 export function readInto(a, n, param, out, at) {
   for (let i = 0; i < n; i++) {
     const x = a[i];
-    if (typeof x !== 'number') throw raise('number', { param: `${param}[${i}]`, got: typeName(x) });
+    if (typeof x !== 'number') throw notNumber(param, i, x);
     out[at + i] = x;
   }
+}
+
+// The errors of the readers, made out of line: their object literals and
+// template strings would be most of the readers' bytecode, and V8 inlines
+// a call's callees only within a budget of bytecode (920 bytes in all for
+// one optimized function), which the readers, inlined into every `from…`,
+// exhausted: whether `numbers` got inlined then depended on the order V8
+// happened to compile in, and `fromUnitVectors` took 83 ns a call in some
+// processes and 62–68 in others.
+
+/** @param {string} param @param {number} i @param {unknown} x */
+function notNumber(param, i, x) {
+  return raise('number', { param: `${param}[${i}]`, got: typeName(x) });
+}
+
+/** @param {string} param @param {number} n @param {number} got */
+function countError(param, n, got) {
+  return raise('count', { param, n, got });
 }
 
 /**
@@ -376,11 +394,15 @@ export function numbers(v, n, param) {
   // A real typed array of n numbers (a detached one has length 0) as it
   // is: reading its elements runs no code.
   if (typedKind(v) !== undefined && typedLength(v) === n && typeof a[0] === 'number') return /** @type {ArrayLike<number>} */ (a);
-  if (arrayBusy || !isArray(v)) return listNumbers(v, n, param);
+  return arrayBusy || !isArray(v) ? listNumbers(v, n, param) : arrayNumbers(a, n, param);
+}
+
+/** `numbers` of an array, into `arrayArea`. @param {ArrayLike<unknown>} a @param {number} n @param {string} param */
+function arrayNumbers(a, n, param) {
   arrayBusy = true;
   try {
     const len = a.length;
-    if (len !== n) throw raise('count', { param, n, got: len });
+    if (len !== n) throw countError(param, n, len);
     readInto(a, n, param, arrayArea, 0);
     return arrayArea;
   } catch (e) {
@@ -395,7 +417,7 @@ function listNumbers(v, n, param) {
   const out = enter();
   try {
     const len = listLength(v, n, param);
-    if (len !== n) throw raise('count', { param, n, got: len });
+    if (len !== n) throw countError(param, n, len);
     readInto(/** @type {ArrayLike<unknown>} */ (v), n, param, out, 0);
     return out;
   } catch (e) {
@@ -414,7 +436,11 @@ function listNumbers(v, n, param) {
  * @returns {ArrayLike<number>}
  */
 export function matrix(m, param) {
-  if (typedKind(m) !== undefined && typedLength(m) === 9) return numbers(m, 9, param);
+  return typedKind(m) !== undefined && typedLength(m) === 9 ? numbers(m, 9, param) : listMatrix(m, param);
+}
+
+/** `matrix` of anything but a typed array of 9, through the pool (out of line: see `notNumber`). @param {unknown} m @param {string} param */
+function listMatrix(m, param) {
   const out = enter();
   try {
     const len = listLength(m, 9, param);
@@ -450,6 +476,11 @@ export function matrix(m, param) {
 export function outArray(out, n, param) {
   const kind = typedKind(out);
   if ((kind === 'Float64Array' || kind === 'Float32Array') && typedLength(out) === n) return /** @type {Float64Array | Float32Array} */ (out);
+  return listOut(out, kind, n, param);
+}
+
+/** `outArray` for the other cases (out of line: see `notNumber`). @param {unknown} out @param {string | undefined} kind @param {number} n @param {string} param */
+function listOut(out, kind, n, param) {
   try {
     const ok = Array.isArray(out) || kind === 'Float64Array' || kind === 'Float32Array';
     const len = ok ? listLength(out, n, param) : -1;
@@ -471,21 +502,21 @@ export function outArray(out, n, param) {
  * @returns {T}
  */
 export function fillMatrix(out, area, param) {
-  if (typedKind(out) !== undefined) {
-    // A typed array's elements run no code and cannot be frozen; its
-    // buffer was checked not to be detached. Written out: a loop over the
-    // nine measured 25 ns in V8, the nine assignments 10.
-    out[0] = area[0];
-    out[1] = area[1];
-    out[2] = area[2];
-    out[3] = area[3];
-    out[4] = area[4];
-    out[5] = area[5];
-    out[6] = area[6];
-    out[7] = area[7];
-    out[8] = area[8];
-    return out;
-  }
+  if (typedKind(out) === undefined) return fillList(out, area, param);
+  // A typed array's elements run no code and cannot be frozen; its buffer
+  // was checked not to be detached. A loop, not nine assignments: those
+  // took `toMatrix` past V8's inlining budget (see `notNumber`).
+  for (let k = 0; k < 9; k++) out[k] = area[k];
+  return out;
+}
+
+/**
+ * `fillMatrix` for an Array (out of line: see `notNumber`).
+ * @template {number[] | Float64Array | Float32Array} T
+ * @param {T} out @param {Float64Array} area @param {string} param
+ * @returns {T}
+ */
+function fillList(out, area, param) {
   const copy = enter();
   let i = 0;
   try {
@@ -622,7 +653,11 @@ let recentCode = -1;
  * @param {unknown} seq @param {string} param
  */
 export function sequence(seq, param) {
-  if (seq === recentSequence) return recentCode;
+  return seq === recentSequence ? recentCode : lookUpSequence(seq, param);
+}
+
+/** `sequence` for another sequence than the last (out of line: see `notNumber`). @param {unknown} seq @param {string} param */
+function lookUpSequence(seq, param) {
   if (typeof seq !== 'string') throw raise('string', { param, got: typeName(seq) });
   let code = sequenceCodes.get(seq);
   if (code === undefined) {
@@ -753,19 +788,27 @@ export function quoted(s) {
 
 let outView = new Float64Array(0);
 
-/** The output area, viewed anew after the wasm memory grew (or at first use). */
+/**
+ * The output area, viewed anew after the wasm memory grew (or at first
+ * use); the rare view is made out of line, so that V8 inlines this into
+ * every caller (see `notNumber`).
+ */
 export function outArea() {
-  if (outView.length === 0) {
-    /** @type {WebAssembly.Memory} */
-    let memory;
-    try {
-      memory = raw.wasm_memory();
-    } catch {
-      // The one message the wasm cannot give: it is not loaded yet.
-      throw mark(new TypeError('rotkit: await init() (or call initSync()) before using it'), 'uninitialized', undefined);
-    }
-    outView = new Float64Array(memory.buffer, raw.out_ptr(), raw.out_len());
+  // A length as a condition: the comparison with 0 took its bytecode past
+  // V8's 27 bytes of a "small function", inlined outside the budget.
+  return outView.length ? outView : newOutArea();
+}
+
+function newOutArea() {
+  /** @type {WebAssembly.Memory} */
+  let memory;
+  try {
+    memory = raw.wasm_memory();
+  } catch {
+    // The one message the wasm cannot give: it is not loaded yet.
+    throw mark(new TypeError('rotkit: await init() (or call initSync()) before using it'), 'uninitialized', undefined);
   }
+  outView = new Float64Array(memory.buffer, raw.out_ptr(), raw.out_len());
   return outView;
 }
 
@@ -778,6 +821,11 @@ export function inWasmMemory(v) {
 export function instanceError(v, param, cls) {
   const got = v !== null && typeof v === 'object' ? (typedKind(v) ?? 'object') : typeName(v);
   return raise('instance', { param, class: cls, got });
+}
+
+/** The error for an object of class `cls` used after `free()`. @param {string} param @param {string} cls */
+export function freedError(param, cls) {
+  return raise('freed', { param, class: cls });
 }
 
 export const INSPECT = Symbol.for('nodejs.util.inspect.custom');

@@ -15,7 +15,7 @@
 // JSON.stringify show as numbers; where a caller passes `out`, that array
 // is filled and returned; batch results are Float64Arrays.
 
-import { raw, built, plainSlice, typedSet, typedSubarray, hasOwn, raise, refusal, ok, reading, listLength, number, readInto, numbers, matrix, outArray, fillMatrix, strides, sequence, NO_OPTIONS, options, outArea, instanceError, INSPECT, INTERNAL, rotationParts } from './arguments.js';
+import { raw, built, plainSlice, freedError, typedSet, typedSubarray, hasOwn, raise, refusal, ok, reading, listLength, number, readInto, numbers, matrix, outArray, fillMatrix, strides, sequence, NO_OPTIONS, options, outArea, instanceError, INSPECT, INTERNAL, rotationParts } from './arguments.js';
 import { conversion, typedNumbers, allocate, withBuffers, outOption, notWhole, CHUNK, chunks, convertChunks } from './buffers.js';
 
 /** @typedef {import('./rotkit_raw.js').EulerSequenceName} EulerSequenceName */
@@ -53,6 +53,15 @@ import { conversion, typedNumbers, allocate, withBuffers, outOption, notWhole, C
  * Printing: `String(r)` and Node's `console.log(r)` show
  * `Rotation([x, y, z, w])`; `JSON.stringify(r)` gives `{"x":…,"y":…,"z":…,"w":…}`.
  */
+// Rotation's helpers, set by its static block (which can read its fields):
+// plain functions, not static `#` methods, since every call of one of those
+// checks the class's brand in 25 bytes of bytecode, which count against
+// V8's inlining budget (see `notNumber` in js/arguments.js).
+/** The rotation the core wrote to the output area. @type {(o: Float64Array) => Rotation} */
+let rotationResult;
+/** `r`, checked to be a live Rotation. @type {(r: unknown, param: string) => Rotation} */
+let liveRotation;
+
 export class Rotation {
   // The canonical unit quaternion the core returned; w is NaN after free().
   // Declared as (non-integer) numbers, so that V8 stores them as such from
@@ -75,33 +84,24 @@ export class Rotation {
    * @hideconstructor
    */
   constructor(token, x, y, z, w) {
-    if (token !== INTERNAL) throw raise('noConstructor', {});
+    if (token !== INTERNAL) throw noConstructor();
     this.#x = x;
     this.#y = y;
     this.#z = z;
     this.#w = w;
   }
 
-  /** The rotation the core wrote to the output area. @param {Float64Array} o */
-  static #result(o) {
-    return new Rotation(INTERNAL, o[0], o[1], o[2], o[3]);
-  }
-
-  /**
-   * `r`, checked to be a live Rotation.
-   * @param {unknown} r @param {string} param
-   * @returns {Rotation}
-   */
-  static #live(r, param) {
-    if (typeof r !== 'object' || r === null || !(#w in r)) throw instanceError(r, param, 'Rotation');
-    if (Number.isNaN(r.#w)) throw raise('freed', { param, class: 'Rotation' });
-    return r;
-  }
-
   static {
+    rotationResult = (o) => new Rotation(INTERNAL, o[0], o[1], o[2], o[3]);
+    liveRotation = (r, param) => {
+      if (typeof r !== 'object' || r === null || !(#w in r)) throw instanceError(r, param, 'Rotation');
+      // NaN after free(): the one value not equal to itself.
+      if (r.#w !== r.#w) throw freedError(param, 'Rotation');
+      return r;
+    };
     rotationParts.make = (x, y, z, w) => new Rotation(INTERNAL, x, y, z, w);
     rotationParts.write = (r, param, out, at) => {
-      const l = Rotation.#live(r, param);
+      const l = liveRotation(r, param);
       out[at] = l.#x;
       out[at + 1] = l.#y;
       out[at + 2] = l.#z;
@@ -134,7 +134,7 @@ export class Rotation {
     const a = qN[0], b = qN[1], c = qN[2], d = qN[3];
     const area = outArea();
     ok(raw.from_quaternion(a, b, c, d, o.scalarFirst === true));
-    return Rotation.#result(area);
+    return rotationResult(area);
   }
 
   /**
@@ -161,7 +161,7 @@ export class Rotation {
     const a = anglesN[0], b = anglesN[1], c = anglesN[2];
     const area = outArea();
     ok(raw.from_euler(code, a, b, c, o.degrees === true));
-    return Rotation.#result(area);
+    return rotationResult(area);
   }
 
   /**
@@ -187,7 +187,7 @@ export class Rotation {
     const v = matrix(m, 'm');
     const area = outArea();
     ok(raw.from_matrix(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], o.orthonormalize === true));
-    return Rotation.#result(area);
+    return rotationResult(area);
   }
 
   /**
@@ -211,7 +211,7 @@ export class Rotation {
     const t = number(angle, 'angle');
     const area = outArea();
     ok(raw.from_axis_angle(x, y, z, t, o.degrees === true));
-    return Rotation.#result(area);
+    return rotationResult(area);
   }
 
   /**
@@ -233,7 +233,7 @@ export class Rotation {
     const x = vN[0], y = vN[1], z = vN[2];
     const area = outArea();
     ok(raw.from_rotation_vector(x, y, z, o.degrees === true));
-    return Rotation.#result(area);
+    return rotationResult(area);
   }
 
   /**
@@ -255,7 +255,7 @@ export class Rotation {
     const seed = o.seed ?? randomSeed();
     const area = outArea();
     raw.random_rotation(seed);
-    return Rotation.#result(area);
+    return rotationResult(area);
   }
 
   /**
@@ -282,7 +282,7 @@ export class Rotation {
     const bx = bN[0], by = bN[1], bz = bN[2];
     const area = outArea();
     ok(raw.from_unit_vectors(ax, ay, az, bx, by, bz));
-    return Rotation.#result(area);
+    return rotationResult(area);
   }
 
   /**
@@ -295,7 +295,7 @@ export class Rotation {
    */
   toQuaternion(opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'QuaternionOptions');
-    const r = Rotation.#live(this, 'this');
+    const r = liveRotation(this, 'this');
     return o.scalarFirst === true ? [r.#w, r.#x, r.#y, r.#z] : [r.#x, r.#y, r.#z, r.#w];
   }
 
@@ -319,7 +319,7 @@ export class Rotation {
   toEuler(seq, opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'AngleOptions');
     const code = sequence(seq, 'seq');
-    const r = Rotation.#live(this, 'this');
+    const r = liveRotation(this, 'this');
     const area = outArea();
     const lock = raw.to_euler(code, r.#x, r.#y, r.#z, r.#w, o.degrees === true);
     return { angles: [area[0], area[1], area[2]], gimbalLock: lock === 1 };
@@ -351,11 +351,10 @@ export class Rotation {
    */
   toMatrix(out) {
     const target = out === undefined ? undefined : outArray(out, 9, 'out');
-    const r = Rotation.#live(this, 'this');
+    const r = liveRotation(this, 'this');
     const area = outArea();
     raw.to_matrix(r.#x, r.#y, r.#z, r.#w);
-    if (target === undefined) return [area[0], area[1], area[2], area[3], area[4], area[5], area[6], area[7], area[8]];
-    return fillMatrix(target, area, 'out');
+    return target === undefined ? matrixArray(area) : fillMatrix(target, area, 'out');
   }
 
   /**
@@ -366,7 +365,7 @@ export class Rotation {
    */
   toAxisAngle(opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'AngleOptions');
-    const r = Rotation.#live(this, 'this');
+    const r = liveRotation(this, 'this');
     const area = outArea();
     raw.to_axis_angle(r.#x, r.#y, r.#z, r.#w, o.degrees === true);
     return { axis: [area[0], area[1], area[2]], angle: area[3] };
@@ -379,7 +378,7 @@ export class Rotation {
    */
   toRotationVector(opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'AngleOptions');
-    const r = Rotation.#live(this, 'this');
+    const r = liveRotation(this, 'this');
     const area = outArea();
     raw.to_rotation_vector(r.#x, r.#y, r.#z, r.#w, o.degrees === true);
     return [area[0], area[1], area[2]];
@@ -392,11 +391,11 @@ export class Rotation {
    * @returns {Rotation}
    */
   multiply(other) {
-    const a = Rotation.#live(this, 'this');
-    const b = Rotation.#live(other, 'other');
+    const a = liveRotation(this, 'this');
+    const b = liveRotation(other, 'other');
     const area = outArea();
     raw.multiply(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w);
-    return Rotation.#result(area);
+    return rotationResult(area);
   }
 
   /**
@@ -404,10 +403,10 @@ export class Rotation {
    * @returns {Rotation}
    */
   inverse() {
-    const a = Rotation.#live(this, 'this');
+    const a = liveRotation(this, 'this');
     const area = outArea();
     raw.inverse(a.#x, a.#y, a.#z, a.#w);
-    return Rotation.#result(area);
+    return rotationResult(area);
   }
 
   /**
@@ -424,7 +423,7 @@ export class Rotation {
     // `v` first: its getters may run any code (free this rotation, too).
     const vN = numbers(v, 3, 'v');
     const x = vN[0], y = vN[1], z = vN[2];
-    const a = Rotation.#live(this, 'this');
+    const a = liveRotation(this, 'this');
     const area = outArea();
     ok(raw.apply(a.#x, a.#y, a.#z, a.#w, x, y, z));
     return [area[0], area[1], area[2]];
@@ -437,8 +436,8 @@ export class Rotation {
    * @returns {number}
    */
   angleTo(other) {
-    const a = Rotation.#live(this, 'this');
-    const b = Rotation.#live(other, 'other');
+    const a = liveRotation(this, 'this');
+    const b = liveRotation(other, 'other');
     outArea();
     return raw.angle_to(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w, false);
   }
@@ -455,7 +454,7 @@ export class Rotation {
    */
   magnitude(opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'AngleOptions');
-    const a = Rotation.#live(this, 'this');
+    const a = liveRotation(this, 'this');
     outArea();
     return raw.angle_to(a.#x, a.#y, a.#z, a.#w, 0, 0, 0, 1, o.degrees === true);
   }
@@ -471,12 +470,12 @@ export class Rotation {
    * @returns {Rotation}
    */
   slerp(other, t) {
-    const a = Rotation.#live(this, 'this');
-    const b = Rotation.#live(other, 'other');
+    const a = liveRotation(this, 'this');
+    const b = liveRotation(other, 'other');
     const s = number(t, 't');
     const area = outArea();
     ok(raw.slerp(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w, s));
-    return Rotation.#result(area);
+    return rotationResult(area);
   }
 
   /**
@@ -491,8 +490,8 @@ export class Rotation {
    * @returns {boolean}
    */
   equals(other, tol) {
-    const a = Rotation.#live(this, 'this');
-    const b = Rotation.#live(other, 'other');
+    const a = liveRotation(this, 'this');
+    const b = liveRotation(other, 'other');
     const t = tol === undefined ? 1e-12 : number(tol, 'tol');
     if (!(t >= 0)) throw raise('tolerance', { param: 'tol', got: t });
     outArea();
@@ -525,7 +524,7 @@ export class Rotation {
    * @returns {{ x: number, y: number, z: number, w: number }}
    */
   toJSON() {
-    const r = Rotation.#live(this, 'this');
+    const r = liveRotation(this, 'this');
     return { x: r.#x, y: r.#y, z: r.#z, w: r.#w };
   }
 
@@ -595,7 +594,7 @@ export class Quaternion {
    */
   static #live(q, param) {
     if (typeof q !== 'object' || q === null || !(#w in q)) throw instanceError(q, param, 'Quaternion');
-    if (Number.isNaN(q.#w)) throw raise('freed', { param, class: 'Quaternion' });
+    if (Number.isNaN(q.#w)) throw freedError(param, 'Quaternion');
     return q;
   }
 
@@ -812,6 +811,20 @@ function rollPitchYaw(f, pitch, yaw, roll, n) {
   const p = number(pitch, 'pitch'), y = number(yaw, 'yaw'), r = number(roll, 'roll');
   outArea();
   return result(f(p, y, r), n);
+}
+
+/** The TypeError for `new Rotation()` (out of line: see `matrixArray`). */
+function noConstructor() {
+  return raise('noConstructor', {});
+}
+
+/**
+ * The 9 numbers of a matrix in the output area as a new array (out of line,
+ * so that `toMatrix` stays within V8's inlining budget: see `notNumber` in
+ * js/arguments.js). @param {Float64Array} area @returns {Matrix9}
+ */
+function matrixArray(area) {
+  return [area[0], area[1], area[2], area[3], area[4], area[5], area[6], area[7], area[8]];
 }
 
 /**
