@@ -545,6 +545,21 @@ export class Rotation {
  * Printing: `String(q)` is `Quaternion([x, y, z, w])`; `JSON.stringify(q)`
  * gives `{"x":…,"y":…,"z":…,"w":…}`.
  */
+// Quaternion's helpers, set by its static block, as Rotation's are (a
+// foreign `this` gets rotkit's TypeError from them, not the engine's brand
+// check).
+/** The quaternion the core wrote to the output area. @type {(o: Float64Array) => Quaternion} */
+let quaternionResult;
+/** `q`, checked to be a live Quaternion. @type {(q: unknown, param: string) => Quaternion} */
+let liveQuaternion;
+/**
+ * Runs the raw binary operation `op` on `q` (the `this` of a method) and `o`.
+ * @type {(op: (x: number, y: number, z: number, w: number, bx: number, by: number, bz: number, bw: number) => number, q: unknown, o: unknown) => Quaternion}
+ */
+let binary;
+/** Runs the raw unary operation `op` on `q` (the `this` of a method). @type {(op: (x: number, y: number, z: number, w: number) => number, q: unknown) => Quaternion} */
+let unary;
+
 export class Quaternion {
   // Always finite (the core checks every result); w is NaN after free().
   // Declared as numbers, and one kept alive, as in Rotation.
@@ -552,7 +567,30 @@ export class Quaternion {
   #y = NaN;
   #z = NaN;
   #w = NaN;
-  static #shape = Quaternion.#result(new Float64Array([0.5, 0.5, 0.5, 0.5]));
+
+  static {
+    quaternionResult = (o) => new Quaternion(/** @type {any} */ (INTERNAL), /** @type {any} */ (o), 0, 0);
+    liveQuaternion = (q, param) => {
+      if (typeof q !== 'object' || q === null || !(#w in q)) throw instanceError(q, param, 'Quaternion');
+      if (q.#w !== q.#w) throw freedError(param, 'Quaternion');
+      return q;
+    };
+    binary = (op, q, o) => {
+      const a = liveQuaternion(q, 'this');
+      const b = liveQuaternion(o, 'o');
+      const area = outArea();
+      ok(op(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w));
+      return quaternionResult(area);
+    };
+    unary = (op, q) => {
+      const a = liveQuaternion(q, 'this');
+      const area = outArea();
+      ok(op(a.#x, a.#y, a.#z, a.#w));
+      return quaternionResult(area);
+    };
+  }
+
+  static #shape = quaternionResult(new Float64Array([0.5, 0.5, 0.5, 0.5]));
 
   /**
    * `w + x i + y j + z k`.
@@ -582,22 +620,6 @@ export class Quaternion {
     this.#w = d;
   }
 
-  /** The quaternion the core wrote to the output area. @param {Float64Array} o */
-  static #result(o) {
-    return new Quaternion(/** @type {any} */ (INTERNAL), /** @type {any} */ (o), 0, 0);
-  }
-
-  /**
-   * `q`, checked to be a live Quaternion.
-   * @param {unknown} q @param {string} param
-   * @returns {Quaternion}
-   */
-  static #live(q, param) {
-    if (typeof q !== 'object' || q === null || !(#w in q)) throw instanceError(q, param, 'Quaternion');
-    if (Number.isNaN(q.#w)) throw freedError(param, 'Quaternion');
-    return q;
-  }
-
   /**
    * From `[x, y, z, w]`, or `[w, x, y, z]` with `{ scalarFirst: true }`.
    * @param {QuaternionInput} a
@@ -612,84 +634,57 @@ export class Quaternion {
     const x = v[s], y = v[s + 1], z = v[s + 2], w = v[3 - 3 * s];
     outArea();
     ok(raw.quaternion_check(x, y, z, w, true));
-    return Quaternion.#result(Float64Array.of(x, y, z, w));
+    return quaternionResult(Float64Array.of(x, y, z, w));
   }
 
   /** The i component. */
   get x() {
-    return Quaternion.#live(this, 'this').#x;
+    return liveQuaternion(this, 'this').#x;
   }
 
   /** The j component. */
   get y() {
-    return Quaternion.#live(this, 'this').#y;
+    return liveQuaternion(this, 'this').#y;
   }
 
   /** The k component. */
   get z() {
-    return Quaternion.#live(this, 'this').#z;
+    return liveQuaternion(this, 'this').#z;
   }
 
   /** The scalar part. */
   get w() {
-    return Quaternion.#live(this, 'this').#w;
-  }
-
-  /**
-   * Runs the raw binary operation `op` on `q` (the `this` of a method) and
-   * `o`. Static, so that a foreign `this` gets rotkit's TypeError rather
-   * than the engine's brand check.
-   * @param {(x: number, y: number, z: number, w: number, bx: number, by: number, bz: number, bw: number) => number} op
-   * @param {unknown} q @param {unknown} o
-   */
-  static #binary(op, q, o) {
-    const a = Quaternion.#live(q, 'this');
-    const b = Quaternion.#live(o, 'o');
-    const area = outArea();
-    ok(op(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w));
-    return Quaternion.#result(area);
-  }
-
-  /**
-   * Runs the raw unary operation `op` on `q` (the `this` of a method).
-   * @param {(x: number, y: number, z: number, w: number) => number} op
-   * @param {unknown} q
-   */
-  static #unary(op, q) {
-    const a = Quaternion.#live(q, 'this');
-    const area = outArea();
-    ok(op(a.#x, a.#y, a.#z, a.#w));
-    return Quaternion.#result(area);
+    return liveQuaternion(this, 'this').#w;
   }
 
   /** `this + o`. @param {Quaternion} o @returns {Quaternion} */
   add(o) {
-    return Quaternion.#binary(raw.quaternion_add, this, o);
+    return binary(raw.quaternion_add, this, o);
   }
 
   /** `this − o`. @param {Quaternion} o @returns {Quaternion} */
   sub(o) {
-    return Quaternion.#binary(raw.quaternion_sub, this, o);
+    return binary(raw.quaternion_sub, this, o);
   }
 
   /** The Hamilton product `this · o`. @param {Quaternion} o @returns {Quaternion} */
   mul(o) {
-    return Quaternion.#binary(raw.quaternion_mul, this, o);
+    return binary(raw.quaternion_mul, this, o);
   }
 
   /** `this · s` for a number `s`. @param {number} s @returns {Quaternion} */
   scale(s) {
-    const a = Quaternion.#live(this, 'this');
+    const a = liveQuaternion(this, 'this');
     const k = number(s, 's');
     const area = outArea();
     ok(raw.quaternion_scale(a.#x, a.#y, a.#z, a.#w, k));
-    return Quaternion.#result(area);
+    return quaternionResult(area);
   }
 
   /** The conjugate `w − x i − y j − z k`. @returns {Quaternion} */
   conjugate() {
-    const a = Quaternion.#live(this, 'this');
-    return Quaternion.#result(Float64Array.of(-a.#x, -a.#y, -a.#z, a.#w));
+    const a = liveQuaternion(this, 'this');
+    return quaternionResult(Float64Array.of(-a.#x, -a.#y, -a.#z, a.#w));
   }
 
   /**
@@ -698,12 +693,12 @@ export class Quaternion {
    * @returns {Quaternion}
    */
   inverse() {
-    return Quaternion.#unary(raw.quaternion_inverse, this);
+    return unary(raw.quaternion_inverse, this);
   }
 
   /** `|q|`. @returns {number} */
   norm() {
-    const a = Quaternion.#live(this, 'this');
+    const a = liveQuaternion(this, 'this');
     outArea();
     const n = raw.quaternion_norm(a.#x, a.#y, a.#z, a.#w);
     if (Number.isNaN(n)) throw refusal();
@@ -712,13 +707,13 @@ export class Quaternion {
 
   /** `q / |q|`; `RangeError` for zero. @returns {Quaternion} */
   normalize() {
-    return Quaternion.#unary(raw.quaternion_normalize, this);
+    return unary(raw.quaternion_normalize, this);
   }
 
   /** The 4D dot product. @param {Quaternion} o @returns {number} */
   dot(o) {
-    const a = Quaternion.#live(this, 'this');
-    const b = Quaternion.#live(o, 'o');
+    const a = liveQuaternion(this, 'this');
+    const b = liveQuaternion(o, 'o');
     outArea();
     const d = raw.quaternion_dot(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w);
     if (Number.isNaN(d)) throw refusal();
@@ -727,12 +722,12 @@ export class Quaternion {
 
   /** The quaternion exponential. @returns {Quaternion} */
   exp() {
-    return Quaternion.#unary(raw.quaternion_exp, this);
+    return unary(raw.quaternion_exp, this);
   }
 
   /** The quaternion logarithm; `RangeError` for zero. @returns {Quaternion} */
   log() {
-    return Quaternion.#unary(raw.quaternion_log, this);
+    return unary(raw.quaternion_log, this);
   }
 
   /**
@@ -742,13 +737,13 @@ export class Quaternion {
    */
   toArray(opts) {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'QuaternionOptions');
-    const q = Quaternion.#live(this, 'this');
+    const q = liveQuaternion(this, 'this');
     return o.scalarFirst === true ? [q.#w, q.#x, q.#y, q.#z] : [q.#x, q.#y, q.#z, q.#w];
   }
 
   /** The rotation this quaternion represents (normalized); `RangeError` for zero. @returns {Rotation} */
   toRotation() {
-    const q = Quaternion.#live(this, 'this');
+    const q = liveQuaternion(this, 'this');
     return Rotation.fromQuaternion([q.#x, q.#y, q.#z, q.#w]);
   }
 
@@ -771,7 +766,7 @@ export class Quaternion {
 
   /** `{ x, y, z, w }`, for `JSON.stringify`. @returns {{ x: number, y: number, z: number, w: number }} */
   toJSON() {
-    const q = Quaternion.#live(this, 'this');
+    const q = liveQuaternion(this, 'this');
     return { x: q.#x, y: q.#y, z: q.#z, w: q.#w };
   }
 
