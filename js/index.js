@@ -39,6 +39,15 @@ import { conversion, typedNumbers, allocate, withBuffers, outOption, notWhole, C
 
 // ---- Rotation -------------------------------------------------------------
 
+// Rotation's helpers, set by its static block (which can read its fields):
+// plain functions, not static `#` methods, since every call of one of those
+// checks the class's brand in 25 bytes of bytecode, which count against
+// V8's inlining budget (see `notNumber` in js/arguments.js).
+/** The rotation the core wrote to the output area. @type {(o: Float64Array) => Rotation} */
+let rotationResult;
+/** `r`, checked to be a live Rotation. @type {(r: unknown, param: string) => Rotation} */
+let liveRotation;
+
 /**
  * A 3D rotation. Immutable: every method returns a new object. A plain
  * JavaScript object holding its canonical unit quaternion (no wasm memory
@@ -53,15 +62,6 @@ import { conversion, typedNumbers, allocate, withBuffers, outOption, notWhole, C
  * Printing: `String(r)` and Node's `console.log(r)` show
  * `Rotation([x, y, z, w])`; `JSON.stringify(r)` gives `{"x":…,"y":…,"z":…,"w":…}`.
  */
-// Rotation's helpers, set by its static block (which can read its fields):
-// plain functions, not static `#` methods, since every call of one of those
-// checks the class's brand in 25 bytes of bytecode, which count against
-// V8's inlining budget (see `notNumber` in js/arguments.js).
-/** The rotation the core wrote to the output area. @type {(o: Float64Array) => Rotation} */
-let rotationResult;
-/** `r`, checked to be a live Rotation. @type {(r: unknown, param: string) => Rotation} */
-let liveRotation;
-
 export class Rotation {
   // The canonical unit quaternion the core returned; w is NaN after free().
   // Declared as (non-integer) numbers, so that V8 stores them as such from
@@ -536,15 +536,6 @@ export class Rotation {
 
 // ---- Quaternion -------------------------------------------------------------
 
-/**
- * A general quaternion `w + x i + y j + z k` (not necessarily unit), with
- * the algebra: Hamilton product, inverse, exp, log. Immutable; every
- * result is checked to be finite (`RangeError` naming the operation where
- * it overflows).
- *
- * Printing: `String(q)` is `Quaternion([x, y, z, w])`; `JSON.stringify(q)`
- * gives `{"x":…,"y":…,"z":…,"w":…}`.
- */
 // Quaternion's helpers, set by its static block, as Rotation's are (a
 // foreign `this` gets rotkit's TypeError from them, not the engine's brand
 // check).
@@ -560,6 +551,15 @@ let binary;
 /** Runs the raw unary operation `op` on `q` (the `this` of a method). @type {(op: (x: number, y: number, z: number, w: number) => number, q: unknown) => Quaternion} */
 let unary;
 
+/**
+ * A general quaternion `w + x i + y j + z k` (not necessarily unit), with
+ * the algebra: Hamilton product, inverse, exp, log. Immutable; every
+ * result is checked to be finite (`RangeError` naming the operation where
+ * it overflows).
+ *
+ * Printing: `String(q)` is `Quaternion([x, y, z, w])`; `JSON.stringify(q)`
+ * gives `{"x":…,"y":…,"z":…,"w":…}`.
+ */
 export class Quaternion {
   // Always finite (the core checks every result); w is NaN after free().
   // Declared as numbers, and one kept alive, as in Rotation.

@@ -98,3 +98,35 @@ test('no declaration names a private member (tsc writes static ones as "__#priva
   assert.ok(files.length >= 8, `${files.length} declaration files`);
   for (const f of files) assert.doesNotMatch(readFileSync(join(dir, f), 'utf8'), /__#private@/, f);
 });
+
+/** The exports and class members of a declaration file that have no doc comment. */
+function undocumented(file) {
+  const program = ts.createProgram([file], {
+    strict: true,
+    noEmit: true,
+    target: ts.ScriptTarget.ES2022,
+    module: ts.ModuleKind.ESNext,
+    moduleResolution: ts.ModuleResolutionKind.Bundler,
+    lib: ['lib.es2022.d.ts', 'lib.dom.d.ts', 'lib.esnext.disposable.d.ts'],
+  });
+  const checker = program.getTypeChecker();
+  const resolve = (e) => (e.flags & ts.SymbolFlags.Alias ? checker.getAliasedSymbol(e) : e);
+  const bare = (s) => ts.displayPartsToString(s.getDocumentationComment(checker)).trim() === '';
+  const missing = [];
+  for (const e of checker.getExportsOfModule(checker.getSymbolAtLocation(program.getSourceFile(file)))) {
+    const s = resolve(e);
+    if (!(s.flags & ts.SymbolFlags.Value)) continue;
+    if (bare(s)) missing.push(e.name);
+    if (!(s.flags & ts.SymbolFlags.Class)) continue;
+    const members = [...checker.getTypeOfSymbolAtLocation(s, s.valueDeclaration).getProperties(), ...checker.getDeclaredTypeOfSymbol(s).getProperties()];
+    for (const m of members) if (m.name !== 'prototype' && m.name !== '#private' && bare(m)) missing.push(`${e.name}.${m.name}`);
+  }
+  return missing;
+}
+
+test('every export and class member the declarations name has its doc comment (both entries)', () => {
+  // A class's doc comment must sit right above it in the source: tsc drops
+  // one that something else separates from the class.
+  assert.deepEqual(undocumented(pkg('node/rotkit.d.ts')), []);
+  assert.deepEqual(undocumented(pkg('node/toolkit/rotkit.d.ts')), []);
+});
