@@ -547,9 +547,9 @@ let liveQuaternion;
  * Runs the raw binary operation `op` on `q` (the `this` of a method) and `o`.
  * @type {(op: (x: number, y: number, z: number, w: number, bx: number, by: number, bz: number, bw: number) => number, q: unknown, o: unknown) => Quaternion}
  */
-let binary;
+let quaternionBinary;
 /** Runs the raw unary operation `op` on `q` (the `this` of a method). @type {(op: (x: number, y: number, z: number, w: number) => number, q: unknown) => Quaternion} */
-let unary;
+let quaternionUnary;
 
 /**
  * A general quaternion `w + x i + y j + z k` (not necessarily unit), with
@@ -575,14 +575,14 @@ export class Quaternion {
       if (q.#w !== q.#w) throw freedError(param, 'Quaternion');
       return q;
     };
-    binary = (op, q, o) => {
+    quaternionBinary = (op, q, o) => {
       const a = liveQuaternion(q, 'this');
       const b = liveQuaternion(o, 'o');
       const area = outArea();
       ok(op(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w));
       return quaternionResult(area);
     };
-    unary = (op, q) => {
+    quaternionUnary = (op, q) => {
       const a = liveQuaternion(q, 'this');
       const area = outArea();
       ok(op(a.#x, a.#y, a.#z, a.#w));
@@ -659,17 +659,17 @@ export class Quaternion {
 
   /** `this + o`. @param {Quaternion} o @returns {Quaternion} */
   add(o) {
-    return binary(raw.quaternion_add, this, o);
+    return quaternionBinary(raw.quaternion_add, this, o);
   }
 
   /** `this − o`. @param {Quaternion} o @returns {Quaternion} */
   sub(o) {
-    return binary(raw.quaternion_sub, this, o);
+    return quaternionBinary(raw.quaternion_sub, this, o);
   }
 
   /** The Hamilton product `this · o`. @param {Quaternion} o @returns {Quaternion} */
   mul(o) {
-    return binary(raw.quaternion_mul, this, o);
+    return quaternionBinary(raw.quaternion_mul, this, o);
   }
 
   /** `this · s` for a number `s`. @param {number} s @returns {Quaternion} */
@@ -693,7 +693,7 @@ export class Quaternion {
    * @returns {Quaternion}
    */
   inverse() {
-    return unary(raw.quaternion_inverse, this);
+    return quaternionUnary(raw.quaternion_inverse, this);
   }
 
   /** `|q|`. @returns {number} */
@@ -707,7 +707,7 @@ export class Quaternion {
 
   /** `q / |q|`; `RangeError` for zero. @returns {Quaternion} */
   normalize() {
-    return unary(raw.quaternion_normalize, this);
+    return quaternionUnary(raw.quaternion_normalize, this);
   }
 
   /** The 4D dot product. @param {Quaternion} o @returns {number} */
@@ -722,12 +722,12 @@ export class Quaternion {
 
   /** The quaternion exponential. @returns {Quaternion} */
   exp() {
-    return unary(raw.quaternion_exp, this);
+    return quaternionUnary(raw.quaternion_exp, this);
   }
 
   /** The quaternion logarithm; `RangeError` for zero. @returns {Quaternion} */
   log() {
-    return unary(raw.quaternion_log, this);
+    return quaternionUnary(raw.quaternion_log, this);
   }
 
   /**
