@@ -1159,6 +1159,16 @@ function keptSubarray(begin, end) {
 /** The largest Batch: 2^24 items (of 9 + 9 numbers, 2.4 GB, about what wasm32 allows). */
 const MAX_CAPACITY = 2 ** 24;
 
+// Batch's helpers, set by its static block, as Rotation's are.
+/** The batch's raw buffers, checking it (the `this` of a method). @type {(b: unknown) => import('./rotkit_raw.js').Buffers} */
+let liveBatch;
+/**
+ * A view of `part` of batch `b`'s buffers, checking `b` (a getter's `this`)
+ * first; the view keeps the batch's memory alive.
+ * @type {<V extends Float64Array | Uint8Array>(b: unknown, part: (buffers: import('./rotkit_raw.js').Buffers) => V) => V}
+ */
+let batchView;
+
 /**
  * A prepared batch conversion whose input and output buffers live in wasm
  * memory: fill `batch.input`, call `batch.run(count)`, read
@@ -1207,48 +1217,35 @@ export class Batch {
     batchesGone.register(this, this.#holder, this);
   }
 
-  /**
-   * This batch's raw buffers, checking `this`.
-   * @param {unknown} b
-   */
-  static #live(b) {
-    if (typeof b !== 'object' || b === null || !(#holder in b)) throw instanceError(b, 'this', 'Batch');
-    if (b.#holder.freed || b.#holder.buffers === null) throw raise('freed', { param: 'this', class: 'Batch' });
-    outArea();
-    return /** @type {import('./rotkit_raw.js').Buffers} */ (b.#holder.buffers);
-  }
-
-  /**
-   * A view of `part` of batch `b`'s buffers, checking `b` (a getter's
-   * `this`) first; the view keeps the batch's memory alive.
-   * @template {Float64Array | Uint8Array} V
-   * @param {unknown} b
-   * @param {(buffers: import('./rotkit_raw.js').Buffers) => V} part
-   * @returns {V}
-   */
-  static #view(b, part) {
-    return keep(part(Batch.#live(b)), /** @type {Batch} */ (b).#holder);
+  static {
+    liveBatch = (b) => {
+      if (typeof b !== 'object' || b === null || !(#holder in b)) throw instanceError(b, 'this', 'Batch');
+      if (b.#holder.freed || b.#holder.buffers === null) throw freedError('this', 'Batch');
+      outArea();
+      return /** @type {import('./rotkit_raw.js').Buffers} */ (b.#holder.buffers);
+    };
+    batchView = (b, part) => keep(part(liveBatch(b)), /** @type {Batch} */ (b).#holder);
   }
 
   /** The number of items. */
   get capacity() {
-    Batch.#live(this);
+    liveBatch(this);
     return this.#capacity;
   }
 
   /** The input numbers: a view on wasm memory (see the class docs). */
   get input() {
-    return Batch.#view(this, (b) => b.input());
+    return batchView(this, (b) => b.input());
   }
 
   /** The output numbers: a view on wasm memory. */
   get output() {
-    return Batch.#view(this, (b) => b.output());
+    return batchView(this, (b) => b.output());
   }
 
   /** One byte per item, 1 where an Euler output is at gimbal lock. */
   get gimbalLock() {
-    return Batch.#view(this, (b) => b.lock());
+    return batchView(this, (b) => b.lock());
   }
 
   /**
@@ -1257,7 +1254,7 @@ export class Batch {
    * @returns {boolean}
    */
   runOne() {
-    const b = Batch.#live(this);
+    const b = liveBatch(this);
     if (this.#capacity === 0) throw raise('emptyBatch', {});
     const c = /** @type {Conversion} */ (this.#c);
     return ok(b.convert_one(c.from, c.fromSeq, c.to, c.toSeq, c.degrees, c.scalarFirst, c.orthonormalize, c.invalid)) === 1;
@@ -1268,7 +1265,7 @@ export class Batch {
    * @param {number} [count]
    */
   run(count) {
-    const b = Batch.#live(this);
+    const b = liveBatch(this);
     let n = this.#capacity;
     if (count !== undefined) {
       number(count, 'count');
