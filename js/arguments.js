@@ -799,6 +799,7 @@ export function outArea() {
   return outView.length ? outView : newOutArea();
 }
 
+/** A new view of the output area, kept for the calls after this one. */
 function newOutArea() {
   /** @type {WebAssembly.Memory} */
   let memory;
