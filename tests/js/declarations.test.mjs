@@ -17,9 +17,9 @@ import ts from 'typescript';
 const require = createRequire(import.meta.url);
 const pkg = (f) => fileURLToPath(new URL(`../../pkg/${f}`, import.meta.url));
 
-/** Exports and class members a declaration file declares. */
-function declared(file) {
-  const program = ts.createProgram([file], {
+/** A TypeScript program of one declaration file, as a strict consumer compiles it. */
+function programOf(file) {
+  return ts.createProgram([file], {
     strict: true,
     noEmit: true,
     target: ts.ScriptTarget.ES2022,
@@ -27,6 +27,11 @@ function declared(file) {
     moduleResolution: ts.ModuleResolutionKind.Bundler,
     lib: ['lib.es2022.d.ts', 'lib.dom.d.ts', 'lib.esnext.disposable.d.ts'],
   });
+}
+
+/** Exports and class members a declaration file declares. */
+function declared(file) {
+  const program = programOf(file);
   const checker = program.getTypeChecker();
   const diagnostics = ts.getPreEmitDiagnostics(program).map((d) => ts.flattenDiagnosticMessageText(d.messageText, '\n'));
   assert.deepEqual(diagnostics, [], `${file} type-checks`);
@@ -101,14 +106,7 @@ test('no declaration names a private member (tsc writes static ones as "__#priva
 
 /** The exports and class members of a declaration file that have no doc comment. */
 function undocumented(file) {
-  const program = ts.createProgram([file], {
-    strict: true,
-    noEmit: true,
-    target: ts.ScriptTarget.ES2022,
-    module: ts.ModuleKind.ESNext,
-    moduleResolution: ts.ModuleResolutionKind.Bundler,
-    lib: ['lib.es2022.d.ts', 'lib.dom.d.ts', 'lib.esnext.disposable.d.ts'],
-  });
+  const program = programOf(file);
   const checker = program.getTypeChecker();
   const resolve = (e) => (e.flags & ts.SymbolFlags.Alias ? checker.getAliasedSymbol(e) : e);
   const bare = (s) => ts.displayPartsToString(s.getDocumentationComment(checker)).trim() === '';
