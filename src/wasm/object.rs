@@ -70,22 +70,22 @@ impl Serialize for Value<'_> {
 /// The fields of one object.
 struct Fields<'a>(&'a [(&'static str, Value<'a>)]);
 
-impl Fields<'_> {
+impl<'a> Fields<'a> {
+    /// The fields that are not `Absent`: those the object gets.
+    fn present(&self) -> impl Iterator<Item = &'a (&'static str, Value<'a>)> {
+        self.0.iter().filter(|(_, v)| !matches!(v, Value::Absent))
+    }
+
     /// The object's fields and their values' elements.
     fn entries(&self) -> usize {
-        self.0
-            .iter()
-            .filter(|(_, v)| !matches!(v, Value::Absent))
-            .map(|(_, v)| 1 + v.entries())
-            .sum()
+        self.present().map(|(_, v)| 1 + v.entries()).sum()
     }
 }
 
 impl Serialize for Fields<'_> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let present = || self.0.iter().filter(|(_, v)| !matches!(v, Value::Absent));
-        let mut map = s.serialize_map(Some(present().count()))?;
-        for (name, value) in present() {
+        let mut map = s.serialize_map(Some(self.present().count()))?;
+        for (name, value) in self.present() {
             map.serialize_entry(name, value)?;
         }
         map.end()
