@@ -20,9 +20,9 @@
 use glam::DVec3;
 
 use crate::error::{ensure_finite, Error};
-use crate::euler::{angles_from_halves, unit_canonical};
+use crate::euler::angles_from_halves;
 use crate::kernels;
-use crate::quaternion::{hamilton, normalize_n};
+use crate::quaternion::{hamilton, normalize_n, unit_canonical};
 use crate::rotation::Rotation;
 
 /// How far from orthogonal two consecutive axes may be: the largest

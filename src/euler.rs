@@ -25,9 +25,9 @@ use glam::DQuat;
 
 use crate::error::{ensure_finite, Error};
 use crate::kernels;
-use crate::lanes::{on_wide, pick, Lanes, Wide};
-use crate::quaternion::{hamilton, unit_lanes};
-use crate::rotation::{canonical_sign, Rotation};
+use crate::lanes::{pick, Lanes, Wide};
+use crate::quaternion::{hamilton, unit_canonical};
+use crate::rotation::Rotation;
 
 /// Where the middle angle is within this many radians of its singular value
 /// (±π/2 for Tait-Bryan, 0 or π for proper sequences), [`to_euler`] reports
@@ -298,9 +298,7 @@ pub fn from_euler(seq: EulerSequence, angles: [f64; 3]) -> Result<Rotation, Erro
 #[inline(never)]
 pub(crate) fn from_euler_in(plan: &Plan, angles: [f64; 3], degrees: bool) -> Result<Rotation, Error> {
     let q = euler_product(plan, angles, degrees)?;
-    // On the widest lanes, branch-free (see `on_wide`): on one f64, the
-    // sign's selects are branches that random angles mispredict.
-    let [x, y, z, w] = on_wide(q, unit_canonical);
+    let [x, y, z, w] = unit_canonical(q);
     Ok(Rotation::from_canonical(DQuat::from_xyzw(x, y, z, w)))
 }
 
@@ -334,14 +332,6 @@ pub(crate) fn elementals_product<L: Lanes>(plan: &Plan, half: [(L, L); 3]) -> [L
     } else {
         hamilton(hamilton(c, b), a)
     }
-}
-
-/// Normalizes a quaternion that is already unit to within rounding and
-/// makes its sign canonical (w > 0, or where w = 0 the first non-zero of
-/// x, y, z positive); −0 becomes +0.
-#[inline(always)]
-pub(crate) fn unit_canonical<L: Lanes>(q: [L; 4]) -> [L; 4] {
-    canonical_sign(unit_lanes(q))
 }
 
 /// The Euler angles of `r` in convention `seq` (radians, sequence order),

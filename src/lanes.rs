@@ -81,10 +81,11 @@ pub(crate) fn to_scalar_last<L: Copy>(a: [L; 4], scalar_first: bool) -> [L; 4] {
 }
 
 /// `f` on `a` in every lane of the widest lanes, and lane 0 of what it
-/// gives: how the single-rotation functions run a kernel branch-free (in
-/// wasm, V8 compiles a scalar `select` to a branch, which random rotations
-/// mispredict: `Rotation::from_quaternion` took 23 ns on one quaternion
-/// repeated and 63 ns on random ones).
+/// gives: how a single rotation runs a kernel that has many `select`s
+/// branch-free (in wasm, V8 compiles a scalar f64 `select` to a branch,
+/// which random rotations mispredict). The splat and the lane read go
+/// through memory, so where a kernel has few selects, plain f64 is faster
+/// (see [`crate::rotation::canonical_sign`]).
 #[inline(always)]
 pub(crate) fn on_wide<const N: usize, const M: usize>(
     a: [f64; N],

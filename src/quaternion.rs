@@ -12,7 +12,7 @@ use glam::{DQuat, DVec3};
 
 use crate::error::{ensure_finite, Error};
 use crate::kernels::{self, TWO_600};
-use crate::lanes::{each, on_wide, Lanes, Wide};
+use crate::lanes::{each, Lanes};
 use crate::rotation::canonical_sign;
 
 /// A quaternion `w + x i + y j + z k` with f64 components.
@@ -354,13 +354,29 @@ pub(crate) fn normalize_n<const N: usize>(param: &'static str, a: [f64; N]) -> R
 }
 
 /// The canonical unit quaternion of `[x, y, z, w]`: [`normalize_n`], then
-/// [`canonical_sign`] on the same lanes (apart, out of the lanes and back,
-/// they cost a single `fromQuaternion` 3 ns more in wasm).
+/// [`canonical_sign`] ([`unit_canonical`]).
 ///
 /// # Errors
 /// As [`normalize_n`].
 pub(crate) fn canonical_unit(param: &'static str, q: [f64; 4]) -> Result<[f64; 4], Error> {
-    normalized(param, q, |l| canonical_sign(unit_lanes(l)))
+    normalized(param, q, unit_canonical)
+}
+
+/// [`canonical_unit`] of `q` where its components are within 1e±150, the
+/// common case, else `None`; inline, for the export that takes one
+/// quaternion (about a fifth faster than through the out-of-line
+/// [`crate::Rotation::from_quaternion`], whose result comes back through
+/// memory).
+#[inline(always)]
+pub(crate) fn canonical_unit_in_range(q: [f64; 4]) -> Option<[f64; 4]> {
+    in_range(&q).then(|| unit_canonical(q))
+}
+
+/// Lanes within 1e±150 ([`in_range`]) normalized ([`unit_lanes`]) with
+/// their sign made canonical ([`canonical_sign`]; −0 becomes +0).
+#[inline(always)]
+pub(crate) fn unit_canonical<L: Lanes>(q: [L; 4]) -> [L; 4] {
+    canonical_sign(unit_lanes(q))
 }
 
 /// [`normalize_n`] with `unit` in place of [`unit_lanes`].
@@ -368,11 +384,11 @@ pub(crate) fn canonical_unit(param: &'static str, q: [f64; 4]) -> Result<[f64; 4
 fn normalized<const N: usize>(
     param: &'static str,
     a: [f64; N],
-    unit: impl Fn([Wide; N]) -> [Wide; N],
+    unit: impl Fn([f64; N]) -> [f64; N],
 ) -> Result<[f64; N], Error> {
     ensure_finite(param, &a)?;
     if in_range(&a) {
-        return Ok(on_wide(a, &unit));
+        return Ok(unit(a));
     }
     let m = max_abs(&a);
     if m == 0.0 {
@@ -381,7 +397,7 @@ fn normalized<const N: usize>(
     // The scaled largest component lies within 2.6e-143 and 4.3e128: in
     // range.
     let s = range_scale(m);
-    Ok(on_wide(a.map(|v| v * s), unit))
+    Ok(unit(a.map(|v| v * s)))
 }
 
 pub(crate) fn normalize4(param: &'static str, a: [f64; 4]) -> Result<[f64; 4], Error> {

@@ -10,7 +10,7 @@ use glam::{DQuat, DVec3};
 
 use crate::error::{ensure_finite, Error};
 use crate::kernels;
-use crate::lanes::{each, on_wide, Lanes};
+use crate::lanes::{each, Lanes};
 use crate::quaternion::{canonical_unit, hamilton, norm3, norm_n, unit_lanes, Quaternion};
 
 /// A rotation of 3D space. Always holds a unit quaternion in canonical form:
@@ -295,25 +295,29 @@ impl Rotation {
 /// `x, y, z` positive. Also turns `-0.0` components into `+0.0`.
 #[inline(never)]
 pub(crate) fn canonical(q: DQuat) -> DQuat {
-    let [x, y, z, w] = on_wide([q.x, q.y, q.z, q.w], canonical_sign);
+    let [x, y, z, w] = canonical_sign([q.x, q.y, q.z, q.w]);
     DQuat::from_xyzw(x, y, z, w)
 }
 
-/// [`canonical`] on `[x, y, z, w]` lanes.
+/// [`canonical`] on `[x, y, z, w]` lanes of finite components.
+///
+/// Branch-free where it matters, on one f64 too: the sign is applied by
+/// multiplying with `±1` from `copysign`, not chosen by a `select` (V8
+/// compiles a scalar f64 `select` to a branch, which the signs of random
+/// rotations mispredict); the selects left pick which component decides,
+/// and only an exact `w = 0` takes them the other way. On one f64 this is
+/// also what lets the single-rotation functions stay off the SIMD lanes,
+/// whose round trips through memory cost them more than the mispredictions
+/// (measured in wasm, side by side: `inverse` and `multiply` 5–20% and a
+/// normalizing `fromQuaternion` 10–25% faster than on the lanes).
 #[inline(always)]
 pub(crate) fn canonical_sign<L: Lanes>(q: [L; 4]) -> [L; 4] {
     let [x, y, z, w] = q;
     let zero = L::splat(0.0);
-    let neg = |v: L| v.lt(zero);
-    let is0 = |v: L| v.eq(zero);
-    let flip = L::or(
-        neg(w),
-        L::and(
-            is0(w),
-            L::or(neg(x), L::and(is0(x), L::or(neg(y), L::and(is0(y), neg(z))))),
-        ),
-    );
-    each(q, |c| L::select(flip, -c, c) + zero)
+    let first_non_zero = |v: L, rest: L| L::select(v.eq(zero), rest, v);
+    let key = first_non_zero(w, first_non_zero(x, first_non_zero(y, z)));
+    let sign = L::splat(1.0).copysign(key);
+    each(q, |c| c * sign + zero)
 }
 
 #[cfg(test)]
@@ -329,6 +333,16 @@ mod tests {
         assert_eq!(r.to_quaternion(false), [0.0, 1.0, 0.0, 0.0]);
         let r = Rotation::from_quaternion([-0.0, 0.0, -3.0, 4.0], false).unwrap();
         assert_eq!(r.to_quaternion(true), [0.8, 0.0, 0.0, -0.6]);
+        // w = ±0: the first non-zero of x, y, z decides; every zero is +0.
+        for (q, want) in [
+            ([-0.0, -0.6, 0.8, -0.0], [0.0, 0.6, -0.8, 0.0]),
+            ([0.0, 0.0, -1.0, -0.0], [0.0, 0.0, 1.0, 0.0]),
+            ([-0.6, 0.8, 0.0, 0.0], [0.6, -0.8, 0.0, 0.0]),
+        ] {
+            let got = Rotation::from_quaternion(q, false).unwrap().to_quaternion(false);
+            assert_eq!(got, want);
+            assert!(got.iter().all(|c| c.is_sign_positive() || *c < 0.0), "{got:?}");
+        }
     }
 
     #[test]

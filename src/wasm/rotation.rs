@@ -9,6 +9,8 @@ use wasm_bindgen::prelude::*;
 
 use super::object::{object, Value};
 use super::{degrees_of, fail, plan, report, write};
+use crate::lanes::to_scalar_last;
+use crate::quaternion::canonical_unit_in_range;
 use crate::random::{random_rotation as random, SplitMix64};
 use crate::{align, axis_angle, euler, matrix, Rotation};
 
@@ -34,6 +36,10 @@ pub(crate) fn rotation(result: Result<Rotation, crate::Error>) -> i32 {
 /// quaternion of its rotation.
 #[wasm_bindgen]
 pub fn from_quaternion(a: f64, b: f64, c: f64, d: f64, scalar_first: bool) -> i32 {
+    if let Some(q) = canonical_unit_in_range(to_scalar_last([a, b, c, d], scalar_first)) {
+        write(&q);
+        return 0;
+    }
     rotation(Rotation::from_quaternion([a, b, c, d], scalar_first))
 }
 
