@@ -357,8 +357,11 @@ fn decode_axis_angle(a: [Lane; 4], to_radians: f64, degrees: bool) -> ([Lane; 4]
     let axis = [a[0], a[1], a[2]];
     let half = Lane::splat(to_radians * 0.5);
     let h = a[3] * half;
-    let len = norm3_lanes(axis);
-    let ok = Lane::and(Lane::splat(0.0).lt(len), h.abs().le(Lane::splat(SIN_COS_LIMIT)));
+    // The axis as the single call normalizes it (`normalize_n`): here only
+    // where it is within 1e±150; the exact path takes the rest, zero axes
+    // included (a division by the norm made an axis of 1.3e308 components,
+    // whose norm overflows, a zero one).
+    let ok = Lane::and(in_range(&axis), h.abs().le(Lane::splat(SIN_COS_LIMIT)));
     // As in `decode_euler`.
     let d = if degrees {
         kernels::whole_turns_off(a[3])
@@ -371,10 +374,7 @@ fn decode_axis_angle(a: [Lane; 4], to_radians: f64, degrees: bool) -> ([Lane; 4]
     } else {
         sc
     };
-    (
-        axis_angle_to_quaternion(each(axis, |c| c / len), sc),
-        valid(&a, ok),
-    )
+    (axis_angle_to_quaternion(unit_lanes(axis), sc), valid(&a, ok))
 }
 
 #[inline(always)]
