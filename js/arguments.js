@@ -158,14 +158,16 @@ function text(m, fields) {
 
 /**
  * The error of message `id` (src/error.rs, `MESSAGES`) with its fields
- * filled in, and `kind` and `param` properties.
+ * filled in, and `kind` and `param` properties. A message about one
+ * option (its text starts `{param}.{key}`) names that option in `param`
+ * too: `'opts.degrees'`, as the message does.
  * @param {string} id
  * @param {Record<string, string | number>} fields
  */
 export function raise(id, fields) {
   const m = message(id);
   const error = m[1] === 'RangeError' ? new RangeError(text(m, fields)) : new TypeError(text(m, fields));
-  return mark(error, id, fields.param);
+  return mark(error, id, m[2].startsWith('{param}.{key}') ? `${fields.param}.${fields.key}` : fields.param);
 }
 
 /**
@@ -209,7 +211,8 @@ function short(x) {
  * The core's last refusal as the error to throw: the core gives the
  * message id and its fields, filled here like every other message. A
  * refusal about one batch item is prefixed with `prefix` and the item
- * ("input item 3: …") and has an `item` property. `subject` is the refused
+ * ("input item 3: q: …"), names `prefix` as its `param` and has an `item`
+ * property. `subject` is the refused
  * text of a sequence, `param` the name to report instead of the core's,
  * `first` the index of the first item the core was given.
  * @param {string} [prefix] @param {string} [subject] @param {string} [param] @param {number} [first]
@@ -232,7 +235,9 @@ export function refusal(prefix = 'input', subject, param, first = 0) {
   const inner = raise(r.kind, fields);
   if (typeof r.item !== 'number') return inner;
   const item = first + r.item;
-  const e = mark(new RangeError(raise('batchItem', { param: prefix, item, message: inner.message }).message), r.kind, fields.param);
+  // The parameter is the batch (`input`, `quaternions`); the item's own
+  // field (`q`, `axis`) is in the message.
+  const e = mark(new RangeError(raise('batchItem', { param: prefix, item, message: inner.message }).message), r.kind, prefix);
   define(e, 'item', item);
   return e;
 }

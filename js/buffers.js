@@ -78,12 +78,19 @@ export function allocate(input, output, lock, param) {
 
 /**
  * Refuses `out` and `lock` where they are views of rotkit's own memory (a
- * Batch's buffers), which the call may grow, and so detach them.
- * @param {ArrayBufferView | undefined} out @param {ArrayBufferView | undefined} lock
+ * Batch's buffers), which the call may grow, and so detach them, or where
+ * they overlap, so that the flags would overwrite bytes of the results.
+ * @param {Float64Array | undefined} out @param {Uint8Array | undefined} lock
  */
 function refuseMemoryViews(out, lock) {
   if (out !== undefined && inWasmMemory(out)) throw raise('memoryView', { param: 'opts.out' });
   if (lock !== undefined && inWasmMemory(lock)) throw raise('memoryView', { param: 'opts.gimbalLock' });
+  if (out !== undefined && lock !== undefined && typedBuffer(out) === typedBuffer(lock)) {
+    const outAt = typedOffset(out), lockAt = typedOffset(lock);
+    if (outAt < lockAt + typedLength(lock) && lockAt < outAt + 8 * typedLength(out)) {
+      throw raise('overlap', { param: 'opts.gimbalLock', other: 'opts.out' });
+    }
+  }
 }
 
 /**
@@ -162,7 +169,7 @@ let chunkBuffers = null;
 
 /** The chunk buffers, allocated at the first call that needs them. */
 export function chunks() {
-  if (chunkBuffers === null) chunkBuffers = allocate(9 * CHUNK, 9 * CHUNK, CHUNK, 'convert');
+  if (chunkBuffers === null) chunkBuffers = allocate(9 * CHUNK, 9 * CHUNK, CHUNK, 'input');
   return chunkBuffers;
 }
 

@@ -174,8 +174,9 @@ export class Rotation {
    * determinant.
    *
    * Throws `TypeError` for a wrong shape, `RangeError` for non-finite
-   * entries, a reflection or singular matrix (det ≤ 0), or a matrix too
-   * far from a rotation.
+   * entries, a reflection or singular matrix (det ≤ 0), a matrix too far
+   * from a rotation, or (with `orthonormalize`) one too ill-conditioned for
+   * its nearest rotation to be computed in f64 (entries over 1e400 apart).
    *
    * @example Rotation.fromMatrix([[1, 0, 0], [0, 0, -1], [0, 1, 0]]) // 90° about x
    * @param {MatrixInput} m
@@ -192,10 +193,12 @@ export class Rotation {
 
   /**
    * From an axis (any non-zero length) and an angle, right-handed. A zero
-   * axis is allowed only with angle 0.
+   * axis is allowed only where the angle turns by nothing: 0, or in
+   * degrees a whole number of turns (360°, −720°), which are the identity
+   * exactly (2π radians is not: `2 * Math.PI` is not exactly a turn).
    *
    * Throws `TypeError` unless `axis` is 3 numbers and `angle` a number,
-   * `RangeError` for non-finite values or a zero axis with a non-zero
+   * `RangeError` for non-finite values or a zero axis with any other
    * angle.
    *
    * @example Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true })
@@ -220,7 +223,8 @@ export class Rotation {
    * precision.
    *
    * Throws `TypeError` unless `v` is 3 numbers, `RangeError` for
-   * non-finite values.
+   * non-finite values or a vector whose length exceeds the largest f64
+   * (about 1.8e308).
    *
    * @example Rotation.fromRotationVector([Math.PI / 2, 0, 0]) // 90° about x
    * @param {Vector3Input} v
@@ -689,7 +693,8 @@ export class Quaternion {
 
   /**
    * `this⁻¹ = conj / |q|²`, scaled so that huge and tiny quaternions work.
-   * `RangeError` for zero.
+   * `RangeError` naming `inverse` for zero, or where the inverse overflows
+   * (components below about 1e-308).
    * @returns {Quaternion}
    */
   inverse() {
@@ -782,7 +787,10 @@ export class Quaternion {
  * How far a 3×3 matrix is from a rotation: its determinant, its
  * orthonormality error ‖MᵀM − I‖_F, and its Frobenius distance to the
  * nearest rotation (the polar factor; Infinity-free: a `RangeError` where
- * a figure overflows f64, e.g. for 1e200 · I).
+ * a figure overflows f64, e.g. for 1e200 · I). The distance is NaN where
+ * det ≤ 0, its sign decided on the matrix scaled to unit largest entry: a
+ * determinant too small for f64 is reported as 0 (`1e-110 · I`), yet has
+ * its distance.
  *
  * @example analyzeMatrix([1, 0, 0, 0, 1, 0, 0, 0, -1]).determinant // -1
  * @param {MatrixInput} m
@@ -916,8 +924,15 @@ export class directx {
   }
 
   /**
-   * `XMQuaternionToAxisAngle(q)`, with the axis normalized and the angle
-   * in [0, π] computed accurately.
+   * `XMQuaternionToAxisAngle(q)`: the quaternion's sign is kept, so the
+   * angle is DirectXMath's `2·acos(w)`, in [0, 2π] (computed accurately as
+   * `2·atan2(|v|, w)`); the axis is normalized (`[1, 0, 0]` where the
+   * vector part is zero), which DirectXMath leaves to the caller.
+   *
+   * Throws `TypeError` unless `q` is 4 numbers, `RangeError` for a zero,
+   * NaN or infinite quaternion.
+   *
+   * @example directx.quaternionToAxisAngle([0, 0, 0, -1]) // { axis: [1, 0, 0], angle: 6.283185307179586 } (2π)
    * @param {QuaternionInput} q
    * @returns {{ axis: Vector3, angle: number }}
    */
@@ -978,8 +993,11 @@ export class directx {
  * in place. Conventions and checks are those of `Rotation`.
  *
  * Every option is checked: an unknown key, a wrong type, or an option that
- * does nothing here (`seq` with no Euler side, `gimbalLock` for a
- * non-Euler output) is a `TypeError`.
+ * asks for something this conversion cannot do (`seq` with no Euler side,
+ * `gimbalLock` for a non-Euler output) is a `TypeError`. Flags with
+ * nothing to act on (`degrees` for quaternion → matrix, `orthonormalize`
+ * for a non-matrix input) are accepted, so that one options object can
+ * serve every step of a pipeline.
  *
  * Throws `RangeError` for a length that is not a whole number of items
  * (naming `input`), a wrong `out` or `gimbalLock` length, or an item that
@@ -1210,7 +1228,7 @@ export class Batch {
       throw raise('wholeNumber', { param: 'capacity', max: MAX_CAPACITY, got: capacity });
     }
     const c = conversion(options(opts, 'ConversionOptions'), 'opts');
-    const buffers = allocate(capacity * strides[c.from], capacity * strides[c.to], capacity, `Batch(${capacity})`);
+    const buffers = allocate(capacity * strides[c.from], capacity * strides[c.to], capacity, 'capacity');
     this.#holder = { buffers, views: 0, freed: false };
     this.#capacity = capacity;
     this.#c = c;
@@ -1255,7 +1273,7 @@ export class Batch {
    */
   runOne() {
     const b = liveBatch(this);
-    if (this.#capacity === 0) throw raise('emptyBatch', {});
+    if (this.#capacity === 0) throw raise('emptyBatch', { param: 'this' });
     const c = /** @type {Conversion} */ (this.#c);
     return ok(b.convert_one(c.from, c.fromSeq, c.to, c.toSeq, c.degrees, c.scalarFirst, c.orthonormalize, c.invalid)) === 1;
   }

@@ -460,6 +460,10 @@ pub const MESSAGES: &[Message] = &[
         "memoryView",
         "{param} must not be a view on rotkit's wasm memory (a Batch's buffers): this call may grow that memory and detach it",
     ),
+    type_error(
+        "overlap",
+        "{param} shares memory with {other}: the results written to one would overwrite the other's",
+    ),
     type_error("unwritable", "{param} could not be written: {reason}"),
     type_error(
         "readOnly",

@@ -367,6 +367,7 @@ pub(crate) fn canonical_unit(param: &'static str, q: [f64; 4]) -> Result<[f64; 4
 /// quaternion (about a fifth faster than through the out-of-line
 /// [`crate::Rotation::from_quaternion`], whose result comes back through
 /// memory).
+#[cfg(target_arch = "wasm32")]
 #[inline(always)]
 pub(crate) fn canonical_unit_in_range(q: [f64; 4]) -> Option<[f64; 4]> {
     in_range(&q).then(|| unit_canonical(q))

@@ -465,7 +465,9 @@ fn quaternion_algebra_refuses_overflow() {
     assert_eq!(quaternion_scale(1.0, 0.0, 0.0, 0.0, f64::NAN), FAILED);
     refusal("nonFinite", "s");
     assert_eq!(quaternion_inverse(0.0, 0.0, 0.0, 0.0), FAILED);
-    refusal("zeroNorm", "q");
+    refusal("zeroNorm", "inverse");
+    assert_eq!(quaternion_inverse(1e-310, 0.0, 0.0, 0.0), FAILED);
+    refusal("overflow", "inverse");
     assert_eq!(quaternion_check(1.0, 2.0, 3.0, 4.0, false), 0);
     assert_eq!(quaternion_check(1.0, f64::NAN, 3.0, f64::INFINITY, false), FAILED);
     refusal("nonFinite", "y");

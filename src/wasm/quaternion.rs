@@ -74,7 +74,9 @@ pub fn quaternion_scale(x: f64, y: f64, z: f64, w: f64, s: f64) -> i32 {
 /// `a⁻¹ = a* / |a|²`.
 #[wasm_bindgen]
 pub fn quaternion_inverse(x: f64, y: f64, z: f64, w: f64) -> i32 {
-    match quaternion(x, y, z, w).inverse("q") {
+    // Named as the other operations' refusals are (`mul`, `exp`): the
+    // quaternion is the method's `this`, no parameter.
+    match quaternion(x, y, z, w).inverse("inverse") {
         Ok(r) => finite(r, "inverse"),
         Err(e) => fail(e, None),
     }

@@ -48,6 +48,21 @@ test('convert: quaternion → every representation → quaternion matches the si
   }
 });
 
+test('convert from axisAngle gives the single API\'s bits, for axes of any length (1.3e308 components included)', () => {
+  const M = Number.MAX_VALUE;
+  const r = rng(9);
+  const items = [[M, M, M, 1], [1.3e308, 1.3e308, 0, 1], [1e-300, 0, 1e-300, 2], [5e-324, 0, 0, 3], [0, 0, 0, 0]];
+  for (let i = 0; i < 64; i++) items.push([2 * r() - 1, 2 * r() - 1, 2 * r() - 1, 8 * r() - 4]);
+  const input = new Float64Array(items.flat());
+  for (const degrees of [false, true]) {
+    const out = convert(input, { from: 'axisAngle', to: 'quaternion', degrees });
+    items.forEach(([x, y, z, angle], i) => {
+      const single = Rotation.fromAxisAngle([x, y, z], angle, { degrees }).toQuaternion();
+      assert.deepEqual([...out.subarray(4 * i, 4 * i + 4)], single, `item ${i}, degrees ${degrees}`);
+    });
+  }
+});
+
 test('convert: Float32Array input, scalarFirst, out and gimbalLock options', () => {
   const q32 = new Float32Array([0.653, -0.271, 0.653, 0.271, 1, 0, 0, 0]);
   const flags = new Uint8Array(2);
@@ -60,6 +75,23 @@ test('convert: Float32Array input, scalarFirst, out and gimbalLock options', () 
   assert.deepEqual(Array.from(out.subarray(3)), [0, 0, 0]);
   const wxyz = convert(new Float64Array([1, 0, 0, 1]), { from: 'quaternion', to: 'quaternion', scalarFirst: true });
   assert.ok(Math.abs(wxyz[0] - Math.SQRT1_2) < 2e-16 && Math.abs(wxyz[3] - Math.SQRT1_2) < 2e-16 && wxyz[1] === 0);
+});
+
+test('convert: out and gimbalLock in one buffer: refused where they overlap, filled where they do not', () => {
+  const q = new Float64Array([-0.271, 0.653, 0.271, 0.653, 0, 0, 0, 1]);
+  const opts = { from: 'quaternion', to: 'euler', seq: 'ZYX' };
+  const wantLock = new Uint8Array(2);
+  const want = convert(q, { ...opts, gimbalLock: wantLock });
+  assert.deepEqual([...wantLock], [1, 0], 'the first item is at gimbal lock');
+  const buf = new ArrayBuffer(56);
+  for (const at of [0, 7, 46]) {
+    assert.throws(() => convert(q, { ...opts, out: new Float64Array(buf, 0, 6), gimbalLock: new Uint8Array(buf, at, 2) }),
+      (e) => e instanceof TypeError && e.kind === 'overlap' && e.param === 'opts.gimbalLock' && /opts\.out/.test(e.message), `flags at byte ${at}`);
+  }
+  const out = new Float64Array(buf, 0, 6), lock = new Uint8Array(buf, 48, 2);
+  convert(q, { ...opts, out, gimbalLock: lock });
+  assert.deepEqual([...out], [...want]);
+  assert.deepEqual([...lock], [...wantLock]);
 });
 
 test('convert: Euler to Euler between sequences, and matrices with orthonormalize', () => {
@@ -75,7 +107,8 @@ test('convert: bad items name their index; invalid: "nan" marks them instead', (
   const q = randomQuaternions(5, 2);
   q.set([0, 0, 0, 0], 8);
   q[16] = Infinity;
-  assert.throws(() => convert(q, { from: 'quaternion', to: 'matrix' }), (e) => e instanceof RangeError && /^input item 2: q:/.test(e.message));
+  assert.throws(() => convert(q, { from: 'quaternion', to: 'matrix' }),
+    (e) => e instanceof RangeError && /^input item 2: q:/.test(e.message) && e.param === 'input' && e.item === 2 && e.kind === 'zeroNorm');
   const m = convert(q, { from: 'quaternion', to: 'matrix', invalid: 'nan' });
   for (let i = 0; i < 5; i++) {
     const bad = i === 2 || i === 4;

@@ -140,6 +140,8 @@ test('quaternionToAxisAngle for w < 0: DirectXMath\'s 2·acos(w) in (π, 2π), t
     assertArrayClose(axis, n, 1e-13, 'axis');
     assertClose(got, angle, 1e-13, 'angle');
   }
+  // The documented example: −1 is a whole turn, 2π, about the fallback axis.
+  assert.deepEqual(directx.quaternionToAxisAngle([0, 0, 0, -1]), { axis: [1, 0, 0], angle: 2 * PI });
 });
 
 test('matrixRotationX/Y/Z: DirectXMath layout [[1,0,0],[0,c,s],[0,-s,c]] etc.', () => {

@@ -9,7 +9,7 @@ import { PI, qmul, qx, qy, qz, refEuler, rotErr, assertThrowsKind } from './refe
 
 const require = createRequire(import.meta.url);
 const rotkit = require('../../pkg');
-const { Rotation, Quaternion, directx, analyzeMatrix } = rotkit;
+const { Rotation, Quaternion, directx, analyzeMatrix, convert } = rotkit;
 
 const I9 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 const diag = (a, b, c) => [a, 0, 0, 0, b, 0, 0, 0, c];
@@ -361,6 +361,31 @@ test('after many errors the module still works (no leak, no poisoned state)', ()
     try { new Quaternion(NaN, 0, 0, 0); } catch { /* expected */ }
   }
   assertStillWorks('after 10000 errors');
+});
+
+test('an error about one option names that option in param, as its message does', () => {
+  const q = new Float64Array([0, 0, 0, 1]);
+  const cases = [
+    [() => r0().toEuler('ZYX', { degrees: 1 }), 'opts.degrees'],
+    [() => Rotation.fromQuaternion([0, 0, 0, 1], { scalarFirst: 'yes' }), 'opts.scalarFirst'],
+    [() => convert(q, { from: 'quaternion', to: 'matrix', out: new Float32Array(9) }), 'opts.out'],
+    [() => convert(q, { from: 'quaternion', to: 'matrix', invalid: 'NaN' }), 'opts.invalid'],
+    [() => convert(q, { from: 'Quaternion', to: 'matrix' }), 'opts.from'],
+    [() => convert(q, { from: 'quaternion' }), 'opts.to'],
+    [() => convert(q, { from: 'quaternion', to: 'matrix', gimbalLock: new Uint8Array(1) }), 'opts.gimbalLock'],
+    [() => Rotation.random({ seed: '1' }), 'opts.seed'],
+    [() => Rotation.random({ seed: -1 }), 'opts.seed'],
+    // An unknown key is the options object's fault: it names opts.
+    [() => r0().toEuler('ZYX', { degree: true }), 'opts'],
+  ];
+  for (const [f, param] of cases) assert.throws(f, (e) => (e instanceof TypeError || e instanceof RangeError) && e.param === param && e.message.startsWith(param), String(f));
+});
+
+test('refusals of a method name its operation (as mul and exp do) or this, never a parameter it does not have', () => {
+  for (const q of [new Quaternion(1e-310, 0, 0, 0), new Quaternion(0, 0, 0, 0)]) {
+    assert.throws(() => q.inverse(), (e) => e instanceof RangeError && e.param === 'inverse' && /^inverse: /.test(e.message), String(q));
+  }
+  assert.throws(() => new rotkit.Batch(0, { from: 'quaternion', to: 'matrix' }).runOne(), (e) => e instanceof RangeError && e.param === 'this' && e.kind === 'emptyBatch');
 });
 
 test('freed objects: using one throws a JS error (not a RuntimeError); others keep working', () => {

@@ -172,7 +172,7 @@ test('every error names its parameter, quotes the text, and has the right class'
     [() => changeFrames(new Float64Array(5), 'FLU', 'RUF'), RangeError, 'lengthMultiple', 'q', 'q: length 5 is not a multiple of 4, the numbers per item'],
     [() => changeFrames(new Float64Array([0, 0, NaN, 1]), 'FLU', 'RUF'), RangeError, 'nonFinite', 'q', 'q: every component must be finite (found NaN or ±Infinity)'],
     [() => changeFrames(new Float64Array(4), 'FLU', 'RUF', { scalarfirst: true }), TypeError, 'unknownOptionNear', 'opts', "opts: unknown option 'scalarfirst'; did you mean 'scalarFirst'? (the options here are scalarFirst)"],
-    [() => changeFrames(new Float64Array(4), 'FLU', 'RUF', { scalarFirst: 1 }), TypeError, 'optionType', 'opts', 'opts.scalarFirst must be a boolean, got number'],
+    [() => changeFrames(new Float64Array(4), 'FLU', 'RUF', { scalarFirst: 1 }), TypeError, 'optionType', 'opts.scalarFirst', 'opts.scalarFirst must be a boolean, got number'],
     [() => changeFrames(new Float64Array(4), 'FLU', 'RUF', new Map()), TypeError, 'options', 'opts', /^opts must be an object of options/],
     [() => changeFrames(new Float64Array(4), 'FLU', 'FLV'), RangeError, 'invalidFrame', 'to', /^to: 'FLV'/],
     [() => changeFrameVectors(new Float64Array(4), 'FLU', 'RUF'), RangeError, 'lengthMultiple', 'v', 'v: length 4 is not a multiple of 3, the numbers per item'],

@@ -46,6 +46,6 @@ test('batches above 2 GiB of wasm memory work; one that cannot fit is a RangeErr
   assert.deepEqual(r.lastItem.slice(0, 2), [0, 0]);
   assert.ok(Math.abs(r.lastItem[2] - Math.SQRT1_2) < 2e-16 && Math.abs(r.lastItem[3] - Math.SQRT1_2) < 2e-16);
   assert.deepEqual(r.firstItem, [1, 0, 0, 0]);
-  assert.match(r.refused, /^RangeError: Batch\(16777216\): not enough wasm memory for \d+ bytes$/);
+  assert.match(r.refused, /^RangeError: capacity: not enough wasm memory for \d+ bytes$/);
   assert.deepEqual(r.after, [1, 0, 0, 0, 1, 0, 0, 0, 1]);
 });

@@ -62,6 +62,10 @@ test('every message the façade throws is its kind\'s template from the core, fi
     () => Rotation.identity().toMatrix(new Int32Array(9)),
     () => Rotation.identity().toMatrix(Object.freeze([0, 0, 0, 0, 0, 0, 0, 0, 0])),
     () => Rotation.identity().equals(Rotation.identity(), -1),
+    () => {
+      const buf = new ArrayBuffer(80);
+      return convert(new Float64Array(4), { from: 'quaternion', to: 'euler', seq: 'ZYX', out: new Float64Array(buf, 0, 3), gimbalLock: new Uint8Array(buf, 8, 1) });
+    },
     () => new rotkit.Batch(-1, { from: 'quaternion', to: 'matrix' }),
     () => new Rotation(),
     () => {
