@@ -402,8 +402,8 @@ pub const MESSAGES: &[Message] = &[
     ),
     range(
         "notRotationOrthonormality",
-        "{param}: not a rotation: ‖MᵀM − I‖ = {value} exceeds the tolerance {tolerance}; pass \
-         { orthonormalize: true } to use the nearest rotation",
+        "{param}: not a rotation: ‖MᵀM − I‖ = {value} exceeds the tolerance {tolerance}; fromMatrix, convert \
+         and Batch take its nearest rotation with { orthonormalize: true }",
     ),
     toolkit(range(
         "notIncreasing",
@@ -793,8 +793,8 @@ mod tests {
                  neighbours equal, all UPPERCASE for intrinsic (e.g. 'ZYX') or all lowercase for extrinsic (e.g. 'xyz')",
                 "m: not a rotation: its determinant is -1 (a rotation has +1; a value <= 0 means a reflection or a \
                  singular matrix, which no rotation can represent)",
-                "m: not a rotation: ‖MᵀM − I‖ = 3 exceeds the tolerance 0.01; pass { orthonormalize: true } to use \
-                 the nearest rotation",
+                "m: not a rotation: ‖MᵀM − I‖ = 3 exceeds the tolerance 0.01; fromMatrix, convert and Batch take \
+                 its nearest rotation with { orthonormalize: true }",
                 "axes: axes 1 and 2 must be orthogonal (consecutive axes of a Davenport sequence), but the cosine \
                  of the angle between them is -0.25, beyond the tolerance 1e-7",
                 "times: must be strictly increasing, but times[3] is not greater than times[2]",

@@ -216,7 +216,9 @@ pub fn analyze_matrix(m: [f64; 9]) -> Result<MatrixAnalysis, Error> {
 /// # Errors
 /// [`Error::NonFinite`] and [`Error::NotRotation`] (a reflection or singular
 /// matrix, `det ≤ 0`, always; too far from orthonormal unless
-/// `orthonormalize`), naming `m`.
+/// `orthonormalize`), naming `m`; [`Error::Overflow`] naming `m` for a
+/// matrix with positive determinant too ill-conditioned for its nearest
+/// rotation to be computed in f64 (entries over 1e400 apart).
 ///
 /// ```
 /// use rotkit::{from_matrix, to_matrix};
@@ -251,7 +253,9 @@ pub fn from_matrix(m: [f64; 9], orthonormalize: bool) -> Result<Rotation, Error>
     if !positive || (!orthonormalize && orthonormality_error > ORTHONORMALITY_TOLERANCE) {
         return Err(refuse);
     }
-    let nearest = to_row_major(nearest_rotation(mm).ok_or(refuse)?);
+    // Positive, yet so ill-conditioned (entries some 400 orders of
+    // magnitude apart) that the polar iteration cannot proceed in f64.
+    let nearest = to_row_major(nearest_rotation(mm).ok_or(Error::Overflow { param: "m" })?);
     Ok(rotation_of(decode_matrix(nearest.map(Wide::splat), false).0))
 }
 
@@ -260,13 +264,26 @@ fn max_entry(m: DMat3) -> f64 {
     m.to_cols_array().iter().fold(0.0_f64, |a, v| a.max(v.abs()))
 }
 
-/// `m` divided by its largest absolute entry (`None` for the zero matrix).
-/// Rotation-related properties that ignore a positive scale — the sign of
-/// the determinant, the polar factor — are computed on it, out of reach of
-/// overflow and underflow.
-fn unit_scaled(m: DMat3) -> Option<DMat3> {
-    let scale = max_entry(m);
-    (scale > 0.0).then(|| DMat3::from_cols_array(&m.to_cols_array().map(|v| v / scale)))
+/// Where the polar iteration keeps its matrix's largest absolute entry:
+/// out of reach of overflow in its products and sums.
+const POLAR_RANGE: std::ops::RangeInclusive<f64> = 1e-100..=1e100;
+
+/// `m` times the positive factor that brings its largest absolute entry to
+/// the nearer end of [`POLAR_RANGE`] (`m` itself where it is inside), or
+/// `None` for the zero matrix. The polar factor ignores a positive scale;
+/// scaling to the range's end rather than to 1 keeps entries up to 1e408
+/// times smaller than the largest from underflowing to 0, which made
+/// `diag(1e200, 1e-200, 1)` (det 1, nearest rotation I) look singular.
+fn into_polar_range(m: DMat3) -> Option<DMat3> {
+    let largest = max_entry(m);
+    let scale = if largest > *POLAR_RANGE.end() {
+        0.5 * POLAR_RANGE.end() / largest
+    } else if largest < *POLAR_RANGE.start() {
+        2.0 * POLAR_RANGE.start() / largest
+    } else {
+        return (largest > 0.0).then_some(m);
+    };
+    Some(m * scale)
 }
 
 /// What the checks need to know about a finite matrix.
@@ -357,12 +374,12 @@ fn frobenius(m: DMat3) -> f64 {
 /// matrix. `None` where `det m ≤ 0` (then the polar factor is no rotation).
 fn nearest_rotation(m: DMat3) -> Option<DMat3> {
     // The polar factor does not depend on a positive scale.
-    let mut x = unit_scaled(m)?;
+    let mut x = into_polar_range(m)?;
     for _ in 0..100 {
         // Each step may grow or shrink the scale (X ← γX/2 + X⁻ᵀ/2γ); bring
         // it back before the determinant or inverse can overflow.
-        if !(1e-100..1e100).contains(&max_entry(x)) {
-            x = unit_scaled(x)?;
+        if !POLAR_RANGE.contains(&max_entry(x)) {
+            x = into_polar_range(x)?;
         }
         // X⁻ᵀ from the column-scaled Y = X D⁻¹ (D = diag of the columns'
         // largest entries c_j): X⁻ᵀ = Y⁻ᵀ D⁻¹ = cof(Y) D⁻¹ / det Y. It is
@@ -576,6 +593,34 @@ mod tests {
             let r = Rotation::from_quaternion(q, false).unwrap();
             assert_eq!(to_matrix(r), want, "{q:?} (stored {:?})", r.to_quaternion(false));
         }
+    }
+
+    #[test]
+    fn orthonormalize_takes_matrices_with_entries_far_apart() {
+        let diag = |a: f64, b: f64, c: f64| [a, 0.0, 0.0, 0.0, b, 0.0, 0.0, 0.0, c];
+        // det = 1, nearest rotation I: scaled to a largest entry of 1, the
+        // 1e-200 underflowed and the matrix looked singular.
+        let i = from_matrix(diag(1e200, 1e-200, 1.0), true).unwrap();
+        assert_eq!(i.to_quaternion(false), [0.0, 0.0, 0.0, 1.0]);
+        // R · diag(1e200, 1, 1e-200) has the polar factor R.
+        let r = crate::from_euler(
+            crate::EulerSequence::parse("seq", "ZYX").unwrap(),
+            [0.3, -0.2, 0.1],
+        )
+        .unwrap();
+        let m = to_matrix(r);
+        let scaled: [f64; 9] = std::array::from_fn(|k| m[k] * [1e200, 1.0, 1e-200][k % 3]);
+        assert!(from_matrix(scaled, true).unwrap().angle_to(r) <= 1e-15);
+        // Beyond what f64 can hold apart: refused as an overflow, not with
+        // advice to pass the option already passed.
+        assert_eq!(
+            from_matrix(diag(1e300, 1e-300, 1.0), true),
+            Err(Error::Overflow { param: "m" })
+        );
+        assert_eq!(
+            analyze_matrix(diag(1e300, 1e-300, 1.0)),
+            Err(Error::Overflow { param: "m" })
+        );
     }
 
     #[test]

@@ -29,7 +29,7 @@ const CORE = [
   ['notRotationDeterminant', () => Rotation.fromMatrix([-1, 0, 0, 0, 1, 0, 0, 0, 1]),
     'm: not a rotation: its determinant is -1 (a rotation has +1; a value <= 0 means a reflection or a singular matrix, which no rotation can represent)'],
   ['notRotationOrthonormality', () => Rotation.fromMatrix([2, 0, 0, 0, 1, 0, 0, 0, 1]),
-    'm: not a rotation: ‖MᵀM − I‖ = 3 exceeds the tolerance 0.01; pass { orthonormalize: true } to use the nearest rotation'],
+    'm: not a rotation: ‖MᵀM − I‖ = 3 exceeds the tolerance 0.01; fromMatrix, convert and Batch take its nearest rotation with { orthonormalize: true }'],
 ];
 
 test("every core refusal reads exactly as the core's Display writes it", () => {
