@@ -2,6 +2,7 @@
 //! to another ([`from_unit_vectors`]), and the rotation that best aligns two
 //! sets of vectors ([`align_vectors`], Wahba's problem).
 
+use crate::double_double::{two_product, DoubleDouble};
 use crate::eigen::symmetric_eigen;
 use crate::error::{ensure_finite, Error};
 use crate::kernels::{atan2_f64, sin_cos_f64};
@@ -142,8 +143,11 @@ pub struct Alignment {
 ///   or all of zero weight), the angle is 0 and `unique` is false.
 /// - **Otherwise**: Davenport's q-method, the eigenvector of the largest
 ///   eigenvalue of the 4×4 matrix `K` built from `B = Σ wᵢ aᵢ bᵢᵀ`, by
-///   Jacobi (accurate to rounding; SciPy's SVD solves the same problem and
-///   agrees to rounding where the answer is unique). Collinear or otherwise
+///   Jacobi, refined by Newton steps whose gradient is computed in
+///   double-double (see `refined`): within a few 1e-16 rad of the best
+///   rotation of the data as given (measured against an 80-digit SVD),
+///   nearly collinear pairs included, where the eigenvector alone (like
+///   SciPy's SVD of `B` formed in f64) loses `ε/d²` for pairs `d` apart. Collinear or otherwise
 ///   degenerate sets give the smallest of the best rotations with
 ///   `unique == false` (see [`Alignment::unique`]); SciPy there returns an
 ///   SVD-dependent one. Vectors of zero length are allowed and count for
@@ -322,18 +326,20 @@ fn wahba(
     sw: &dyn Fn(f64) -> f64,
     scale_b: i32,
 ) -> Result<(Rotation, bool, Option<[f64; 9]>), Error> {
-    let mut m = [[0.0; 3]; 3];
+    // B in double-double, for the refinement's torque (see `refined`).
+    let mut b_dd = [[DoubleDouble::ZERO; 3]; 3];
     let mut weight_sum = 0.0;
     for i in 0..a.len() {
         let w = sw(weight(i));
         weight_sum += w;
         let (ai, bi) = (sa(a[i]), sb(b[i]));
-        for (row, &aj) in m.iter_mut().zip(&ai) {
+        for (row, &aj) in b_dd.iter_mut().zip(&ai) {
             for (cell, &bk) in row.iter_mut().zip(&bi) {
-                *cell += w * aj * bk;
+                *cell = cell.add(DoubleDouble::product(aj, bk).times(w));
             }
         }
     }
+    let m = b_dd.map(|row| row.map(DoubleDouble::value));
     // K = [[S − σI, z], [zᵀ, σ]] for quaternions [x, y, z, w]: qᵀKq is
     // tr(R(q) Bᵀ) = Σ wᵢ aᵢ·R bᵢ.
     let sigma = m[0][0] + m[1][1] + m[2][2];
@@ -358,6 +364,7 @@ fn wahba(
     if !unique {
         return Ok((rotation, false, None));
     }
+    let rotation = refined(rotation, &b_dd);
     // The singular values of B (the last signed by det B) from K's
     // eigenvalues λ₁ = s₁+s₂+s₃, λ₂ = s₁−s₂−s₃, λ₃ = −s₁+s₂−s₃,
     // λ₄ = −s₁−s₂+s₃.
@@ -375,6 +382,89 @@ fn wahba(
     }
     let sensitivity = out.iter().all(|v| v.is_finite()).then_some(out);
     Ok((rotation, true, sensitivity))
+}
+
+/// `r` refined by Newton's method on Wahba's objective `f(R) = Σ wᵢ aᵢ·R bᵢ`
+/// itself, its gradient (the torque `Σ wᵢ R bᵢ × aᵢ`) in double-double from
+/// `B` in double-double.
+///
+/// The q-method's eigenvector carries the rounding of `B` and `K`, about
+/// `ε‖K‖`, divided by the eigengap, which is the second and third singular
+/// values of `B` together: for pairs nearly collinear (two pairs `d` apart,
+/// gap `d²`) it lost `ε/d²`, 6e-9 rad at `d` = 1e-4, where the answer
+/// itself moves only `ε/d` with the data. The torque is what vanishes at
+/// the optimum: with `P = R Bᵀ = Σ wᵢ cᵢ aᵢᵀ` (`cᵢ = R bᵢ`), it is
+/// `τⱼ = P_ln − P_nl` (`j, l, n` cyclic); computed to 2⁻¹⁰⁴ it steers the
+/// step, the rotation vector `M⁻¹τ` for the objective's negative Hessian
+/// `M = tr(P) I − sym(P)` (in plain f64: it only scales the step), to the
+/// optimum of the data as given, within rounding. Each step costs a few
+/// dozen operations, whatever the number of pairs. Steps stop below 2⁻⁵⁵
+/// rad, after four (the first is most of it), or where `M` is singular.
+fn refined(mut r: Rotation, b: &[[DoubleDouble; 3]; 3]) -> Rotation {
+    for _ in 0..4 {
+        let q = r.quat();
+        let (x, y, z, w) = (q.x, q.y, q.z, q.w);
+        let dd = DoubleDouble::product;
+        // |q|² R(q), exactly from q's products (the factor |q|², 1 to
+        // rounding, scales τ and M alike).
+        let (xx, yy, zz, ww) = (dd(x, x), dd(y, y), dd(z, z), dd(w, w));
+        let twice = |p: DoubleDouble, m: DoubleDouble, sign: f64| p.add(m.times(sign)).times(2.0);
+        let rot = [
+            [
+                ww.add(xx).sub(yy).sub(zz),
+                twice(dd(x, y), dd(w, z), -1.0),
+                twice(dd(x, z), dd(w, y), 1.0),
+            ],
+            [
+                twice(dd(x, y), dd(w, z), 1.0),
+                ww.sub(xx).add(yy).sub(zz),
+                twice(dd(y, z), dd(w, x), -1.0),
+            ],
+            [
+                twice(dd(x, z), dd(w, y), -1.0),
+                twice(dd(y, z), dd(w, x), 1.0),
+                ww.sub(xx).sub(yy).add(zz),
+            ],
+        ];
+        let p: [[DoubleDouble; 3]; 3] = std::array::from_fn(|l| {
+            std::array::from_fn(|n| (0..3).fold(DoubleDouble::ZERO, |s, k| s.add(rot[l][k].mul(b[n][k]))))
+        });
+        let torque: [f64; 3] = std::array::from_fn(|j| {
+            let (l, n) = ((j + 1) % 3, (j + 2) % 3);
+            p[l][n].sub(p[n][l]).value()
+        });
+        let pf = p.map(|row| row.map(DoubleDouble::value));
+        let trace = pf[0][0] + pf[1][1] + pf[2][2];
+        let m: [[f64; 3]; 3] = std::array::from_fn(|j| {
+            std::array::from_fn(|l| if j == l { trace } else { 0.0 } - 0.5 * (pf[j][l] + pf[l][j]))
+        });
+        // A step as large as the q-method's own error can be (near its
+        // tie, where `unique` would turn false) is no refinement.
+        let Some(step) = solve_symmetric(m, torque).filter(|s| dot(*s, *s) < 1e-2) else {
+            break;
+        };
+        let Ok(turn) = crate::axis_angle::from_rotation_vector(step) else {
+            break;
+        };
+        r = turn.multiply(r);
+        if dot(step, step) < 2f64.powi(-110) {
+            break;
+        }
+    }
+    r
+}
+
+/// `M⁻¹ t` for a symmetric 3×3 `M` (by its adjugate), or `None` where `M`
+/// is singular or the result not finite.
+fn solve_symmetric(m: [[f64; 3]; 3], t: [f64; 3]) -> Option<[f64; 3]> {
+    let cof = |j: usize, l: usize| {
+        let (j1, j2, l1, l2) = ((j + 1) % 3, (j + 2) % 3, (l + 1) % 3, (l + 2) % 3);
+        m[j1][l1] * m[j2][l2] - m[j1][l2] * m[j2][l1]
+    };
+    let adj: [[f64; 3]; 3] = std::array::from_fn(|j| std::array::from_fn(|l| cof(l, j)));
+    let det = m[0][0] * adj[0][0] + m[0][1] * adj[1][0] + m[0][2] * adj[2][0];
+    let x = adj.map(|row| dot(row, t) / det);
+    (det != 0.0 && x.iter().all(|c| c.is_finite())).then_some(x)
 }
 
 /// The binary exponent of `m ≥ 0` (0 for 0).
@@ -457,23 +547,6 @@ fn least_aligned(v: [f64; 3]) -> usize {
     } else {
         2
     }
-}
-
-/// `x` split into high and low halves whose products are exact (Veltkamp).
-fn split(x: f64) -> (f64, f64) {
-    const FACTOR: f64 = 134_217_729.0; // 2^27 + 1
-    let t = FACTOR * x;
-    let hi = t - (t - x);
-    (hi, x - hi)
-}
-
-/// `x·y` as an unevaluated sum `p + e`, exact (Dekker's two-product).
-fn two_product(x: f64, y: f64) -> (f64, f64) {
-    let p = x * y;
-    let (xh, xl) = split(x);
-    let (yh, yl) = split(y);
-    let e = ((xh * yh - p) + xh * yl + xl * yh) + xl * yl;
-    (p, e)
 }
 
 /// `a·b − c·d` to about one rounding of the result (not of the products):

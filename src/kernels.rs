@@ -13,6 +13,7 @@
 
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, FRAC_PI_4, PI};
 
+use crate::double_double::two_product;
 use crate::lanes::{Lanes, Wide};
 
 /// Largest `|x|` for which [`sin_cos`]'s reduction is exact (2^19 quadrants).
@@ -410,18 +411,6 @@ fn reduce_large(x: f64) -> (u32, f64) {
     let (p, e) = two_product(f_hi, FRAC_PI_2);
     let r = p + (e + (f_hi * FRAC_PI_2_LO + f_lo * FRAC_PI_2));
     (n & 3, r)
-}
-
-/// `a·b` as `p + e` exactly (Dekker's product, no fused multiply-add).
-fn two_product(a: f64, b: f64) -> (f64, f64) {
-    let split = |v: f64| {
-        let t = v * 134217729.0; // 2^27 + 1
-        let hi = t - (t - v);
-        (hi, v - hi)
-    };
-    let p = a * b;
-    let ((ah, al), (bh, bl)) = (split(a), split(b));
-    (p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
 }
 
 #[cfg(test)]

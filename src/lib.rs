@@ -49,6 +49,7 @@ pub mod batch;
 pub mod convention_finder;
 pub mod davenport;
 pub mod directx;
+mod double_double;
 mod eigen;
 pub mod error;
 pub mod euler;

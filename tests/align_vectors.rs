@@ -198,6 +198,35 @@ fn noise_free_data_recovers_the_rotation() {
 }
 
 #[test]
+fn nearly_collinear_pairs_lose_only_what_the_data_does() {
+    // Two (or three) pairs d apart: the answer moves with the data's
+    // rounding by about ε/d; the q-method alone lost ε/d² (6e-9 rad at
+    // d = 1e-4, 3e-5 at 1e-6), as any solver of B formed in f64 does.
+    let mut rng = Rng(11);
+    let mut worst = [0.0f64; 5];
+    for trial in 0..400 {
+        let truth = rng.rotation_from_cube();
+        let frame = rng.rotation_from_cube();
+        let k = trial % 5;
+        let d = [1e-2, 1e-3, 1e-4, 1e-5, 1e-6][k];
+        let mut b = vec![
+            frame.apply([1.0, 0.0, 0.0]).unwrap(),
+            frame.apply([1.0, d, 0.0]).unwrap(),
+        ];
+        if trial % 2 == 1 {
+            b.push(frame.apply([1.0, -0.5 * d, 0.25 * d]).unwrap());
+        }
+        let a: Vec<[f64; 3]> = b.iter().map(|&v| truth.apply(v).unwrap()).collect();
+        let fit = align_vectors(&a, &b, None).unwrap();
+        let angle = fit.rotation.angle_to(truth);
+        assert!(fit.unique, "trial {trial}, d {d}");
+        assert!(angle <= 4e-16 / d + 2e-15, "trial {trial}, d {d}: {angle:e} rad");
+        worst[k] = worst[k].max(angle);
+    }
+    println!("nearly collinear pairs, d = 1e-2 … 1e-6: worst {worst:?} rad");
+}
+
+#[test]
 fn noisy_rssd_is_the_closed_form() {
     let mut rng = Rng(11);
     for trial in 0..500 {

@@ -18,7 +18,9 @@ import { vectorsOf, weightsOf, unchanged, NO_WEIGHTS } from './lists.js';
  *   pair left out). SciPy ≥ 1.11 `rssd`; before 1.11 SciPy called it `rmsd`, though it is not a mean.
  * @property {number[] | null} sensitivity SciPy's sensitivity matrix, 9 numbers row-major (symmetric): the
  *   covariance of the rotation's error as a small rotation vector in frame A, per unit of observation variance.
- *   `null` for one pair, an infinite weight, or a rotation that is not unique (where SciPy raises or warns).
+ *   `null` for one pair, an infinite weight, or a rotation that is not unique (where SciPy raises or warns), and
+ *   where an entry does not fit in an f64 (vectors around 1e-155 and shorter: it grows as the inverse of their
+ *   lengths squared).
  * @property {boolean} unique Whether the best rotation is unique (it is not for collinear vectors, for example:
  *   then `rotation` is the smallest of the best ones).
  */
@@ -38,7 +40,11 @@ import { vectorsOf, weightsOf, unchanged, NO_WEIGHTS } from './lists.js';
  *
  * - One pair: `Rotation.fromUnitVectors(b[0], a[0])` (the smallest
  *   rotation), `rssd` the difference of their lengths (times √w).
- * - Otherwise Davenport's q-method, accurate to rounding. Where the best
+ * - Otherwise Davenport's q-method, then Newton steps on the objective
+ *   with its gradient in double-double: within a few 1e-16 rad of the
+ *   best rotation of the data as given, nearly collinear pairs included
+ *   (the q-method alone, like an SVD of `B` formed in f64, lost ε/d² for
+ *   pairs `d` apart: 6e-9 rad at `d` = 1e-4). Where the best
  *   rotation is not unique (all pairs on one line, say), `unique` is false
  *   and the rotation is the smallest of the best ones, deterministically
  *   (SciPy gives an SVD-dependent one and warns).

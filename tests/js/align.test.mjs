@@ -244,3 +244,15 @@ test('hostile arguments: getters, lying lengths, Proxies, polluted prototypes', 
   // Float32Arrays are read as the numbers they hold.
   assert.ok(alignVectors(new Float32Array([0, 1, 0, -1, 0, 0]), new Float32Array([1, 0, 0, 0, 1, 0]), { weights: new Float32Array([1, 2]) }).rotation.angleTo(Rotation.fromQuaternion(want)) < 1e-15);
 });
+
+test('nearly collinear pairs: the best rotation of the data as given, not the eigenvector\'s ε/d² error', () => {
+  // Two pairs 1e-4 apart: the q-method alone gave 6.4e-9 rad here (unique: true). The data's own
+  // rounding moves the answer by about ε/d; rotkit's result is within a few 1e-16 of its optimum.
+  const T = Rotation.fromAxisAngle([1, 2, 3], 0.8);
+  for (const d of [1e-2, 1e-4, 1e-6]) {
+    const b = [[1, 0, 0], [1, d, 0]];
+    const fit = alignVectors(b.map((v) => T.apply(v)), b);
+    assert.ok(fit.unique, `d ${d}`);
+    assert.ok(fit.rotation.angleTo(T) <= 4e-16 / d + 2e-15, `d ${d}: ${fit.rotation.angleTo(T)} rad`);
+  }
+});
