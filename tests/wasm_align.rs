@@ -16,7 +16,7 @@ use rotkit::wasm::{take_error, FAILED};
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 mod common;
-use common::{bits, out, refusal};
+use common::{bits, number, out, refusal};
 
 /// Buffers holding `input`, as the façade fills them.
 fn buffers(input: &[f64]) -> Buffers {
@@ -176,8 +176,10 @@ fn mean_refusals_name_the_facade_parameters() {
     let one = [0.0, 0.0, 0.0, 1.0];
     assert!(MeanSums::start(0, 0, false).is_none());
     refusal("empty", "rotations");
+    // An item's refusal keeps the core's name for it, with its index in
+    // the chunk added (the façade names `rotations` and the whole index).
     assert_eq!(streamed_mean(&[one, [0.0; 4]].concat(), false, None, 2), FAILED);
-    refusal("zeroNorm", "rotations");
+    assert_eq!(number(&refusal("zeroNorm", "q"), "item"), 1.0);
     assert!(MeanSums::start(1, 2, true).is_none());
     refusal("length", "opts.weights");
     assert_eq!(streamed_mean(&one, false, Some(&[-1.0]), 2), FAILED);
@@ -191,7 +193,7 @@ fn mean_refusals_name_the_facade_parameters() {
     let mut long = [one; 7].concat();
     long[26] = f64::NAN;
     assert_eq!(streamed_mean(&long, false, None, 2), FAILED);
-    refusal("nonFinite", "rotations");
+    assert_eq!(number(&refusal("nonFinite", "q"), "item"), 0.0);
     // Counts past the buffers are refused, never read.
     let mut sums = MeanSums::start(1, 0, false).unwrap();
     let mut b = buffers(&one);

@@ -110,7 +110,7 @@ function meanOf(q, n, scalarFirst, w, nw) {
       const k = Math.min(CHUNK, n - first);
       typedSet(input, typedSubarray(qs, 4 * first, 4 * (first + k)));
       if (ws !== undefined) typedSet(input, typedSubarray(ws, first, first + k), 4 * k);
-      ok(sums.add(b, k), 'rotations');
+      if (sums.add(b, k) < 0) throw refusal('rotations', undefined, undefined, first);
     }
     ok(sums.mean(scalarFirst), 'rotations');
   } finally {

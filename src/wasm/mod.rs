@@ -88,6 +88,19 @@ fn fail(error: Error, item: Option<usize>) -> i32 {
     FAILED
 }
 
+/// [`fail`] for a refusal of the items of a flat batch, `stride` numbers
+/// each, where the core's check of the whole batch says only what is wrong
+/// (a number not finite, a zero item): the first item it applies to, for
+/// the error's `item`.
+pub(crate) fn fail_item(error: Error, items: &[f64], stride: usize) -> i32 {
+    let bad = |item: &[f64]| match error {
+        Error::NonFinite { .. } => item.iter().any(|v| !v.is_finite()),
+        Error::ZeroNorm { .. } => item.iter().all(|v| *v == 0.0),
+        _ => false,
+    };
+    fail(error, items.chunks(stride.max(1)).position(bad))
+}
+
 /// Writes an `Ok` result's numbers to the output area (status 0), or
 /// records the error.
 fn report<const N: usize>(result: Result<[f64; N], Error>) -> i32 {

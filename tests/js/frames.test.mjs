@@ -170,13 +170,14 @@ test('every error names its parameter, quotes the text, and has the right class'
     [() => changeFrameVector([1, 2, 3], 'FLU', 'XYZ'), RangeError, 'invalidFrame', 'to', /^to: 'XYZ' is not a coordinate frame \(unknown letter/],
     [() => changeFrames([0, 0, 0, 1], 'FLU', 'RUF'), TypeError, 'typedArray', 'q', 'q must be a Float64Array or Float32Array, got an array'],
     [() => changeFrames(new Float64Array(5), 'FLU', 'RUF'), RangeError, 'lengthMultiple', 'q', 'q: length 5 is not a multiple of 4, the numbers per item'],
-    [() => changeFrames(new Float64Array([0, 0, NaN, 1]), 'FLU', 'RUF'), RangeError, 'nonFinite', 'q', 'q: every component must be finite (found NaN or ±Infinity)'],
+    [() => changeFrames(new Float64Array([0, 0, 0, 1, 0, 0, NaN, 1]), 'FLU', 'RUF'), RangeError, 'nonFinite', 'q', 'q item 1: q: every component must be finite (found NaN or ±Infinity)'],
+    [() => changeFrameVectors(new Float64Array([1, 2, 3, 4, 5, 6, Infinity, 0, 0]), 'FLU', 'RUF'), RangeError, 'nonFinite', 'v', 'v item 2: v: every component must be finite (found NaN or ±Infinity)'],
     [() => changeFrames(new Float64Array(4), 'FLU', 'RUF', { scalarfirst: true }), TypeError, 'unknownOptionNear', 'opts', "opts: unknown option 'scalarfirst'; did you mean 'scalarFirst'? (the options here are scalarFirst)"],
     [() => changeFrames(new Float64Array(4), 'FLU', 'RUF', { scalarFirst: 1 }), TypeError, 'optionType', 'opts.scalarFirst', 'opts.scalarFirst must be a boolean, got number'],
     [() => changeFrames(new Float64Array(4), 'FLU', 'RUF', new Map()), TypeError, 'options', 'opts', /^opts must be an object of options/],
     [() => changeFrames(new Float64Array(4), 'FLU', 'FLV'), RangeError, 'invalidFrame', 'to', /^to: 'FLV'/],
     [() => changeFrameVectors(new Float64Array(4), 'FLU', 'RUF'), RangeError, 'lengthMultiple', 'v', 'v: length 4 is not a multiple of 3, the numbers per item'],
-    [() => changeFrameVectors(new Float64Array([1, Infinity, 0]), 'FLU', 'RUF'), RangeError, 'nonFinite', 'v', 'v: every component must be finite (found NaN or ±Infinity)'],
+    [() => changeFrameVectors(new Float64Array([1, Infinity, 0]), 'FLU', 'RUF'), RangeError, 'nonFinite', 'v', 'v item 0: v: every component must be finite (found NaN or ±Infinity)'],
     [() => changeFrameVectors(new Int32Array(3), 'FLU', 'RUF'), TypeError, 'typedArray', 'v', 'v must be a Float64Array or Float32Array, got an Int32Array'],
   ];
   for (const [f, Kind, kind, param, message] of cases) {

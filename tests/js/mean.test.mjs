@@ -105,8 +105,8 @@ test('every refusal names its argument, with its class and message', () => {
   refuses(() => mean(Rotations.identity(0)), RangeError, empty, 'empty');
   refuses(() => Rotations.identity(0).mean(), RangeError, empty, 'empty');
   refuses(() => mean(new Float64Array(6)), RangeError, 'rotations: length 6 is not a multiple of 4, the numbers per item', 'lengthMultiple');
-  refuses(() => mean(new Float64Array([0, 0, 0, 1, 0, 0, 0, 0])), RangeError, 'rotations: is zero (norm 0), which gives no direction and no rotation', 'zeroNorm');
-  refuses(() => mean(new Float64Array([0, 0, 0, 1, 0, NaN, 0, 1])), RangeError, 'rotations: every component must be finite (found NaN or ±Infinity)', 'nonFinite');
+  refuses(() => mean(new Float64Array([0, 0, 0, 1, 0, 0, 0, 0])), RangeError, 'rotations item 1: q: is zero (norm 0), which gives no direction and no rotation', 'zeroNorm');
+  refuses(() => mean(new Float64Array([0, 0, 0, 1, 0, NaN, 0, 1])), RangeError, 'rotations item 1: q: every component must be finite (found NaN or ±Infinity)', 'nonFinite');
   refuses(() => mean(two, { weights: [1] }), RangeError, 'opts.weights: length must be 2, got 1', 'length');
   refuses(() => Rotations.identity(3).mean({ weights: new Float64Array(2) }), RangeError, 'opts.weights: length must be 3, got 2', 'length');
   const invalid = 'opts.weights: every weight must be a number ≥ 0 (found a negative value or NaN, or an Infinity where none is allowed)';
@@ -188,11 +188,13 @@ test('long inputs stream through the chunk buffers: refusals in a later chunk, B
   for (const [at, value, kind] of [[4 * 9000 + 2, NaN, 'nonFinite'], [4 * 10000, Infinity, 'nonFinite']]) {
     const bad = q.slice();
     bad[at] = value;
-    assert.equal(thrown(() => mean(bad)).kind, kind);
+    const e = thrown(() => mean(bad));
+    assert.ok(e.kind === kind && e.param === 'rotations' && e.item === Math.floor(at / 4), `${e.message}`);
   }
   const zero = q.slice();
   zero.fill(0, 4 * 5000, 4 * 5001);
-  refuses(() => mean(zero), RangeError, 'rotations: is zero (norm 0), which gives no direction and no rotation', 'zeroNorm');
+  refuses(() => mean(zero), RangeError, 'rotations item 5000: q: is zero (norm 0), which gives no direction and no rotation', 'zeroNorm');
+  assert.equal(thrown(() => mean(zero)).item, 5000);
   const w = new Float64Array(10001).fill(2);
   assert.deepEqual(mean(q, { weights: w }).toQuaternion(), want.toQuaternion());
   w[9999] = -1;

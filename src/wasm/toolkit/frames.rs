@@ -12,7 +12,7 @@ use crate::frame::{self, Frame};
 use crate::presets;
 use crate::wasm::batch::{input_output, Buffers};
 use crate::wasm::rotation::{give, held};
-use crate::wasm::{fail, report};
+use crate::wasm::{fail, fail_item, report};
 
 /// Why a preset id is not a frame: its tool has no world axes.
 pub const NO_WORLD: &str = "a preset without world axes, as math libraries have none";
@@ -100,7 +100,7 @@ impl Buffers {
         };
         let result =
             frame::change_frame_quaternions(input, scalar_first, frame_of(from), frame_of(to), output);
-        result.map_or_else(|e| fail(e, None), |()| 0)
+        result.map_or_else(|e| fail_item(e, input, 4), |()| 0)
     }
 
     /// [`frame::change_frame_vectors`] of the first `count` vectors of the
@@ -112,6 +112,6 @@ impl Buffers {
             Err(e) => return e,
         };
         let result = frame::change_frame_vectors(input, frame_of(from), frame_of(to), output);
-        result.map_or_else(|e| fail(e, None), |()| 0)
+        result.map_or_else(|e| fail_item(e, input, 3), |()| 0)
     }
 }

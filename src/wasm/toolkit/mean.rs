@@ -9,8 +9,8 @@ use wasm_bindgen::prelude::*;
 use crate::error::Error;
 use crate::mean::{largest_weight, quaternion_count, scale_for, QuaternionSums};
 use crate::wasm::batch::{prefix, Buffers};
-use crate::wasm::fail;
 use crate::wasm::rotation::rotation;
+use crate::wasm::{fail, fail_item};
 
 /// The running mean of one call: every weight first ([`MeanSums::weigh`],
 /// then [`MeanSums::scale_weights`]), then the quaternions with their
@@ -81,7 +81,9 @@ impl MeanSums {
         let (q, w) = input.split_at(len);
         match self.sums.add(q, self.weighted.then_some(w)) {
             Ok(()) => 0,
-            Err(e) => fail(facade_names(e), None),
+            // An item's refusal keeps the core's name for it (`q`), as
+            // convert's do: the façade names the batch and the item.
+            Err(e) => fail_item(e, q, 4),
         }
     }
 
