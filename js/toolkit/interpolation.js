@@ -197,8 +197,9 @@ class Keyframed {
  * axis at a constant rate, the shorter way round (a step of more than half
  * a turn goes the other way).
  *
- * Keyframe times are finite and strictly increasing, any unit and origin;
- * at least two keyframes. Evaluation times must lie within the keyframes'
+ * Keyframe times are finite and strictly increasing, any unit and origin,
+ * and span at most the largest f64 (1.8e308: `[-1.7e308, 1.7e308]` is a
+ * `RangeError`, their difference overflowing); at least two keyframes. Evaluation times must lie within the keyframes'
  * range, both ends included (as SciPy). At a keyframe's time the result is
  * that keyframe's rotation exactly.
  *

@@ -285,8 +285,12 @@ export class Rotations {
   }
 
   /**
-   * The rotations from `start` up to, not including, `end` (negative
-   * counts from the end; as `Array.prototype.slice`), as a new set.
+   * The rotations from `start` up to, not including, `end`, as a new set,
+   * with `Array.prototype.slice`'s reading of numbers: negative counts
+   * from the end, fractions are truncated, NaN is 0, bounds beyond the
+   * ends are clamped. A bound that is not a number (`null`, `'1'`) is a
+   * `TypeError`, as everywhere in rotkit.
+   * @example Rotations.identity(5).slice(-2).length // 2
    * @param {number} [start]
    * @param {number} [end]
    * @returns {Rotations}
@@ -297,8 +301,8 @@ export class Rotations {
     /** @param {number | undefined} v @param {number} fallback @param {string} param */
     const bound = (v, fallback, param) => {
       if (v === undefined) return fallback;
-      const x = Math.trunc(number(v, param));
-      if (Number.isNaN(x)) throw notIndex(param, x, n);
+      // ToIntegerOrInfinity, as Array.prototype.slice reads its bounds.
+      const x = Math.trunc(number(v, param)) || 0;
       return x < 0 ? Math.max(0, x + n) : Math.min(x, n);
     };
     const from = bound(start, 0, 'start');

@@ -118,7 +118,7 @@ test('indexing, slicing, concat and iteration behave as Array does', () => {
   assert.equal(list.length, 5);
   const same = (r, s) => assert.deepEqual(r.toQuaternion(), s.toQuaternion());
   for (let i = -5; i < 5; i++) same(set.at(i), list.at(i));
-  for (const [s, e] of [[undefined, undefined], [1, 3], [-2, undefined], [3, 1], [-10, 10], [2.7, 4.2], [0, -1]]) {
+  for (const [s, e] of [[undefined, undefined], [1, 3], [-2, undefined], [3, 1], [-10, 10], [2.7, 4.2], [0, -1], [NaN, 2], [1, NaN], [-Infinity, Infinity], [-0.5, 2]]) {
     const got = [...set.slice(s, e)];
     const want = list.slice(s, e);
     assert.equal(got.length, want.length, `${s}, ${e}`);
