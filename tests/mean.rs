@@ -57,6 +57,12 @@ fn matches_scipy() {
 /// in double-double (K + c·I shifted to make it positive definite and the
 /// iteration converge on the largest eigenvalue).
 fn reference_mean(q: &[[f64; 4]], w: &[f64]) -> Rotation {
+    reference_mean_after(q, w, 2000)
+}
+
+/// [`reference_mean`] with `steps` steps of the power iteration (enough
+/// for eigenvalues `r` apart relative to the largest: about 37/r).
+fn reference_mean_after(q: &[[f64; 4]], w: &[f64], steps: usize) -> Rotation {
     let zero = Dd(0.0, 0.0);
     let mut k = [[zero; 4]; 4];
     for (qi, &wi) in q.iter().zip(w) {
@@ -70,7 +76,7 @@ fn reference_mean(q: &[[f64; 4]], w: &[f64]) -> Rotation {
         }
     }
     let mut v = [Dd(0.5, 0.0); 4];
-    for _ in 0..2000 {
+    for _ in 0..steps {
         let mut next = [zero; 4];
         for i in 0..4 {
             for j in 0..4 {
@@ -110,6 +116,27 @@ fn well_separated_means_match_double_double_power_iteration() {
         assert!(unweighted.angle_to(reference_mean(&q, &vec![1.0; n])) <= 1e-14);
     }
     println!("worst vs double-double power iteration: {worst:e} rad");
+}
+
+#[test]
+fn long_spread_out_lists_keep_their_digits() {
+    // Uniform rotations: the eigenvalues of Σ qqᵀ lie within about √n of
+    // n/4, so the eigenvector is as sensitive to the sums' rounding as it
+    // gets. Summed in one running total, 1e5 of them ended 2.0e-12 rad
+    // from the exact sums' eigenvector and 1e6 1.2e-11; in runs added with
+    // two-sum, 6.1e-14 and 1.3e-14, what the 4×4 eigensolve's own
+    // rounding over this eigengap leaves.
+    let mut rng = Rng(17);
+    for (n, bound) in [(10_000, 6e-14), (100_000, 1.5e-13), (1_000_000, 1e-13)] {
+        let q: Vec<[f64; 4]> = (0..n)
+            .map(|_| rng.rotation_from_cube().to_quaternion(false))
+            .collect();
+        let flat: Vec<f64> = q.iter().flatten().copied().collect();
+        let got = mean_of_quaternions(&flat, false, None).unwrap();
+        let angle = got.angle_to(reference_mean_after(&q, &vec![1.0; n], 400_000));
+        println!("{n} uniform rotations: {angle:e} rad from the double-double mean");
+        assert!(angle <= bound, "{n}: {angle} rad");
+    }
 }
 
 #[test]
