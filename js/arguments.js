@@ -212,9 +212,9 @@ function short(x) {
  * message id and its fields, filled here like every other message. A
  * refusal about one batch item is prefixed with `prefix` and the item
  * ("input item 3: q: …"), names `prefix` as its `param` and has an `item`
- * property. `subject` is the refused
- * text of a sequence, `param` the name to report instead of the core's,
- * `first` the index of the first item the core was given.
+ * property. `subject` is the refused text of a sequence, `param` the name
+ * to report instead of the core's, `first` the index of the first item the
+ * core was given.
  * @param {string} [prefix] @param {string} [subject] @param {string} [param] @param {number} [first]
  */
 export function refusal(prefix = 'input', subject, param, first = 0) {

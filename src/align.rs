@@ -147,11 +147,12 @@ pub struct Alignment {
 ///   double-double (see `refined`): within a few 1e-16 rad of the best
 ///   rotation of the data as given (measured against an 80-digit SVD),
 ///   nearly collinear pairs included, where the eigenvector alone (like
-///   SciPy's SVD of `B` formed in f64) loses `ε/d²` for pairs `d` apart. Collinear or otherwise
-///   degenerate sets give the smallest of the best rotations with
-///   `unique == false` (see [`Alignment::unique`]); SciPy there returns an
-///   SVD-dependent one. Vectors of zero length are allowed and count for
-///   nothing (as in SciPy); if nothing is left (`B = 0`), the identity.
+///   SciPy's SVD of `B` formed in f64) loses `ε/d²` for pairs `d` apart.
+///   Collinear or otherwise degenerate sets give the smallest of the best
+///   rotations with `unique == false` (see [`Alignment::unique`]); SciPy
+///   there returns an SVD-dependent one. Vectors of zero length are allowed
+///   and count for nothing (as in SciPy); if nothing is left (`B = 0`), the
+///   identity.
 ///
 /// Vectors and weights are scaled by powers of two (exactly) before use,
 /// so lengths from 1e-300 to 1e300 work.

@@ -199,9 +199,10 @@ class Keyframed {
  *
  * Keyframe times are finite and strictly increasing, any unit and origin,
  * and span at most the largest f64 (1.8e308: `[-1.7e308, 1.7e308]` is a
- * `RangeError`, their difference overflowing); at least two keyframes. Evaluation times must lie within the keyframes'
- * range, both ends included (as SciPy). At a keyframe's time the result is
- * that keyframe's rotation exactly.
+ * `RangeError`, their difference overflowing); at least two keyframes.
+ * Evaluation times must lie within the keyframes' range, both ends
+ * included (as SciPy). At a keyframe's time the result is that keyframe's
+ * rotation exactly.
  *
  * Holds wasm memory: call `free()` (or `using s = new Slerp(…)`) when done;
  * one that is forgotten is released once garbage-collected.
