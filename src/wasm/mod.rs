@@ -92,6 +92,7 @@ fn fail(error: Error, item: Option<usize>) -> i32 {
 /// each, where the core's check of the whole batch says only what is wrong
 /// (a number not finite, a zero item): the first item it applies to, for
 /// the error's `item`.
+#[cfg(feature = "toolkit")]
 pub(crate) fn fail_item(error: Error, items: &[f64], stride: usize) -> i32 {
     let bad = |item: &[f64]| match error {
         Error::NonFinite { .. } => item.iter().any(|v| !v.is_finite()),
