@@ -72,7 +72,11 @@ function readPanel(panel) {
       ok = false;
     }
   }
-  if (!ok) focusFirstInvalid(panel);
+  if (!ok) {
+    // The panel's notices were about the input before this one.
+    setNotices(panel, []);
+    focusFirstInvalid(panel);
+  }
   return ok ? values : null;
 }
 
@@ -309,25 +313,40 @@ function fitFields() {
 // ------------------------------------------------------------------------------------------
 // Applying panels
 
+/** `Math.hypot` of `v` scaled by its largest magnitude first, so that it underflows nowhere and overflows only where the norm itself does. */
+function norm(v) {
+  const m = Math.max(...v.map(Math.abs));
+  return m === 0 ? 0 : m * Math.hypot(...v.map((c) => c / m));
+}
+
+/** A norm for prose: beyond double precision (2e308), as its two factors. */
+function proseNorm(v) {
+  const n = norm(v);
+  if (Number.isFinite(n)) return prose(n, 8);
+  const m = Math.max(...v.map(Math.abs));
+  return `${prose(Math.hypot(...v.map((c) => c / m)), 8)} × ${prose(m, 8)}`;
+}
+
+/** Each apply function returns whether the panel's input became the rotation. */
 function applyQuat() {
   const v = readPanel('quat'); // [w, x, y, z] by id order
-  if (!v) return;
+  if (!v) return false;
   const [w, x, y, z] = v;
-  const n = Math.hypot(w, x, y, z);
+  const n = norm(v);
   if (n === 0) {
     panelProblem('quat', 'Not a rotation.', 'All four components are 0: a zero quaternion has no direction, so it is not a rotation. Nothing was changed.', PANELS.quat);
-    return;
+    return false;
   }
   let r;
   try {
     r = Rotation.fromQuaternion([x, y, z, w]);
   } catch (e) {
     panelProblem('quat', 'Rejected.', errText(e), PANELS.quat);
-    return;
+    return false;
   }
   const notices = [];
   if (Math.abs(n - 1) > 1e-12) {
-    notices.push({ kind: 'info', title: 'Normalized.', text: `The quaternion you entered has norm ${prose(n, 8)}, not 1, so it was divided by its norm (only unit quaternions are rotations).` });
+    notices.push({ kind: 'info', title: 'Normalized.', text: `The quaternion you entered has norm ${proseNorm(v)}, not 1, so it was divided by its norm (only unit quaternions are rotations).` });
   }
   setRotation(r, { notices, source: 'quat' });
   const c = state.rot.toQuaternion();
@@ -335,17 +354,18 @@ function applyQuat() {
     notices.push({ kind: 'info', title: 'Sign flipped.', text: 'Shown as −q, with W ≥ 0: q and −q are the same rotation.' });
     setNotices('quat', notices);
   }
+  return true;
 }
 
 function applyEuler() {
   const v = readPanel('euler');
-  if (!v) return;
+  if (!v) return false;
   let r;
   try {
     r = Rotation.fromEuler(state.seq, v, { degrees: degrees() });
   } catch (e) {
     panelProblem('euler', 'Rejected.', errText(e), PANELS.euler);
-    return;
+    return false;
   }
   setRotation(r, { notices: [], source: 'euler' });
   const notices = [];
@@ -360,39 +380,50 @@ function applyEuler() {
     notices.push({ kind: 'info', title: 'Re-expressed.', text: `The same rotation is shown with the first and third angles in ${outer} and the middle one in ${mid}.` });
   }
   if (notices.length) setNotices('euler', notices);
+  return true;
 }
 
 function applyMatrix(force = false) {
   const v = readPanel('matrix');
-  if (!v) return;
+  if (!v) return false;
   let a = null;
+  let huge = false;
   if (typeof rk.analyzeMatrix === 'function') {
-    try { a = rk.analyzeMatrix(v); } catch { a = null; }
+    // A RangeError where a figure of the report overflows f64 (entries
+    // around 1e103 and beyond): far from a rotation, whatever its sign.
+    try { a = rk.analyzeMatrix(v); } catch (e) { huge = e instanceof RangeError; }
   }
   const notices = [];
   if (a) {
     const d = a.determinant;
     if (d < 0) {
       panelProblem('matrix', 'Rejected: a reflection.', `The determinant is ${prose(d, 4)} < 0, so this matrix mirrors space; no rotation matches it. Nothing was changed.`, PANELS.matrix);
-      return;
+      return false;
     }
-    if (!(d > 0)) {
+    // The distance is NaN exactly where det ≤ 0 (its sign decided on the
+    // scaled matrix); a positive determinant can underflow to 0 (1e-300·I).
+    if (Number.isNaN(a.distance)) {
       panelProblem('matrix', 'Rejected: singular.', 'The determinant is 0, so this matrix flattens space; it is not a rotation. Nothing was changed.', PANELS.matrix);
-      return;
+      return false;
     }
     if (a.orthonormalityError > 1e-2 && !force) {
+      const tiny = d === 0 ? ' (its determinant is positive, too small for double precision)' : '';
       panelProblem('matrix', 'Rejected: not a rotation.',
-        `Its columns are not orthonormal: ‖MᵀM − I‖ = ${prose(a.orthonormalityError, 4)}, more than the 0.01 allowed for rounding. ` +
+        `Its columns are not orthonormal: ‖MᵀM − I‖ = ${prose(a.orthonormalityError, 4)}, more than the 0.01 allowed for rounding${tiny}. ` +
         `The nearest rotation is ${prose(a.distance, 4)} away (Frobenius norm). Nothing was changed.`, PANELS.matrix, { force: true });
-      return;
+      return false;
     }
+  } else if (huge && !force) {
+    panelProblem('matrix', 'Rejected: not a rotation.',
+      'Its entries are so large that its distance from a rotation does not fit in double precision. Nothing was changed.', PANELS.matrix, { force: true });
+    return false;
   }
   let r;
   try {
     r = Rotation.fromMatrix(v, force ? { orthonormalize: true } : undefined);
   } catch (e) {
     panelProblem('matrix', 'Rejected.', errText(e), PANELS.matrix);
-    return;
+    return false;
   }
   if (a && a.distance > 1e-12) {
     notices.push({
@@ -400,53 +431,56 @@ function applyMatrix(force = false) {
       title: force ? 'Replaced by the nearest rotation.' : 'Orthonormalized.',
       text: `The matrix you entered is ${prose(a.distance, 4)} away from the nearest rotation (Frobenius norm; ‖MᵀM − I‖ = ${prose(a.orthonormalityError, 4)}), which is what is used and shown.`,
     });
+  } else if (huge) {
+    notices.push({ kind: 'warn', title: 'Replaced by the nearest rotation.', text: 'The matrix you entered is farther from it than double precision can say; the nearest rotation is what is used and shown.' });
   }
   setRotation(r, { notices, source: 'matrix' });
+  return true;
 }
 
 function applyAxis() {
   const v = readPanel('axis');
-  if (!v) return;
+  if (!v) return false;
   const axis = v.slice(0, 3);
   const angle = v[3];
-  const len = Math.hypot(...axis);
-  if (len === 0 && angle !== 0) {
-    panelProblem('axis', 'No axis.', 'The axis is (0, 0, 0): with a non-zero angle it has no direction to turn about. Nothing was changed.', ['axis-x', 'axis-y', 'axis-z']);
-    return;
-  }
+  const len = norm(axis);
   let r;
   try {
     r = Rotation.fromAxisAngle(axis, angle, { degrees: degrees() });
   } catch (e) {
-    panelProblem('axis', 'Rejected.', errText(e), PANELS.axis);
-    return;
+    // The library accepts a zero axis where the angle turns by nothing (0, or whole turns in degrees).
+    if (len === 0) panelProblem('axis', 'No axis.', 'The axis is (0, 0, 0): with this angle it has no direction to turn about. Nothing was changed.', ['axis-x', 'axis-y', 'axis-z']);
+    else panelProblem('axis', 'Rejected.', errText(e), PANELS.axis);
+    return false;
   }
   const notices = [];
-  if (len === 0) notices.push({ kind: 'info', title: 'Identity.', text: 'A zero angle is no rotation at all, whatever the axis.' });
-  else if (Math.abs(len - 1) > 1e-12) notices.push({ kind: 'info', title: 'Axis normalized.', text: `The axis you entered has length ${prose(len, 8)}; only its direction counts.` });
+  if (len === 0) notices.push({ kind: 'info', title: 'Identity.', text: `${angle === 0 ? 'A zero angle' : 'A whole number of turns'} is no rotation at all, whatever the axis.` });
+  else if (Math.abs(len - 1) > 1e-12) notices.push({ kind: 'info', title: 'Axis normalized.', text: `The axis you entered has length ${proseNorm(axis)}; only its direction counts.` });
   const half = degrees() ? 180 : Math.PI;
   if (len !== 0 && (angle < 0 || angle > half)) {
     notices.push({ kind: 'info', title: 'Re-expressed.', text: `The same rotation is shown with an angle between 0 and ${degrees() ? '180°' : 'π'} (turning the other way about the opposite axis when needed).` });
   }
   setRotation(r, { notices, source: 'axis' });
+  return true;
 }
 
 function applyRotvec() {
   const v = readPanel('rotvec');
-  if (!v) return;
+  if (!v) return false;
   let r;
   try {
     r = Rotation.fromRotationVector(v, { degrees: degrees() });
   } catch (e) {
     panelProblem('rotvec', 'Rejected.', errText(e), PANELS.rotvec);
-    return;
+    return false;
   }
-  const len = Math.hypot(...v);
+  const len = norm(v);
   const notices = [];
   if (len > (degrees() ? 180 : Math.PI) * (1 + 1e-12)) {
     notices.push({ kind: 'info', title: 'Re-expressed.', text: `Its length, ${prose(len, 6)}${unitSym()}, is more than half a turn; the same rotation is shown as the shorter one.` });
   }
   setRotation(r, { notices, source: 'rotvec' });
+  return true;
 }
 
 // ------------------------------------------------------------------------------------------
@@ -850,9 +884,17 @@ function downloadBatch() {
 
 /** The questions a paste can raise, and the answers offered (the first is the default). */
 const PASTE_QUESTIONS = {
-  'quaternion?': { question: 'Four numbers without names: in which order are they?', answers: [['xyzw', 'x, y, z, w (Unity, three.js, ROS, SciPy)'], ['wxyz', 'w, x, y, z (MATLAB, Eigen)']] },
-  'euler?': { question: 'Three numbers: Euler angles in the convention chosen above, in which unit?', answers: [['deg', 'Degrees'], ['rad', 'Radians']] },
+  'quaternion?': { question: () => 'Four numbers without names: in which order are they?', answers: [['xyzw', 'x, y, z, w (Unity, three.js, ROS, SciPy)'], ['wxyz', 'w, x, y, z (MATLAB, Eigen)']] },
+  'euler?': {
+    question: (res) => (res.seq ? 'Roll, pitch and yaw: ZYX intrinsic (yaw about z, then pitch about y′, then roll about x″), in which unit?'
+      : res.byAxis ? 'Angles named by axis, with no order: turned in the convention chosen above, in which unit?'
+        : 'Three numbers: Euler angles in the convention chosen above, in which unit?'),
+    answers: [['deg', 'Degrees'], ['rad', 'Radians']],
+  },
 };
+
+/** What a paste's question is about: a new question (and its default answer) when it changes. */
+const pasteKey = (res) => `${res.kind} ${res.seq ?? ''} ${res.byAxis ? 'byAxis' : ''}`;
 
 /** Fill the panel a pasted text belongs to, asking first when it is ambiguous. */
 function fillFromPaste() {
@@ -863,9 +905,9 @@ function fillFromPaste() {
   const ask = PASTE_QUESTIONS[res.kind];
   if (ask) {
     const picked = choice.querySelector('input[name="paste-answer"]:checked');
-    if (choice.hidden || choice.dataset.kind !== res.kind || !picked) {
-      choice.dataset.kind = res.kind;
-      $('paste-question').textContent = ask.question;
+    if (choice.hidden || choice.dataset.kind !== pasteKey(res) || !picked) {
+      choice.dataset.kind = pasteKey(res);
+      $('paste-question').textContent = ask.question(res);
       const box = $('paste-options');
       box.replaceChildren();
       ask.answers.forEach(([value, label], i) => {
@@ -884,8 +926,15 @@ function fillFromPaste() {
     if (res.kind === 'quaternion?') {
       const n = res.numbers;
       fillQuat(picked.value === 'xyzw' ? n : [n[1], n[2], n[3], n[0]]);
+    } else if (res.byAxis) {
+      // Each angle turns about its own axis: the convention must name three different ones.
+      if (new Set(state.seq.toLowerCase()).size !== 3) {
+        say(`Angles named x, y, z need a convention that turns about three different axes; ${state.seq} turns about ${state.seq[0]} twice. Choose one above, or paste the angles in order.`);
+        return;
+      }
+      fillEuler([...state.seq.toLowerCase()].map((k) => res.byAxis[k]), picked.value);
     } else {
-      fillEuler(res.angles, picked.value);
+      fillEuler(res.angles, picked.value, res.seq);
     }
     return;
   }
@@ -894,10 +943,16 @@ function fillFromPaste() {
   else if (res.kind === 'euler') fillEuler(res.angles, 'rad', res.seq);
   else {
     PANELS.matrix.forEach((id, i) => { $(id).value = String(res.m[i]); });
-    applyMatrix(false);
     const how = res.columnMajor ? 'read column by column, as three.js and OpenGL store it' : 'row-major';
-    say(res.from === 9 ? `Filled the matrix (${how}).` : `Filled the matrix with the upper 3×3 of the 4×4 (${how}).`);
+    say(filled(applyMatrix(false), 'matrix', res.from === 9 ? `Filled the matrix (${how}).` : `Filled the matrix with the upper 3×3 of the 4×4 (${how}).`));
   }
+}
+
+/** What the paste says once a panel was filled: `done`, or where the panel said why it refused. */
+function filled(accepted, panel, done) {
+  if (accepted) return done;
+  $(panel + '-notice').scrollIntoView({ block: 'nearest' });
+  return `Put into the ${panel === 'quat' ? 'quaternion' : panel === 'euler' ? 'Euler' : 'matrix'} panel, which refused it: see its message.`;
 }
 
 /** Fill and apply the Euler panel from angles in `units`, in sequence `seq` (selected first). */
@@ -906,16 +961,14 @@ function fillEuler(angles, units, seq = state.seq) {
     if ($(id).value !== v) { $(id).value = v; $(id).dispatchEvent(new Event('change')); }
   }
   PANELS.euler.forEach((id, i) => { $(id).value = String(angles[i]); });
-  applyEuler();
-  $('paste-status').textContent = `Filled the Euler angles (${seq}, ${units === 'deg' ? 'degrees' : 'radians'}).`;
+  $('paste-status').textContent = filled(applyEuler(), 'euler', `Filled the Euler angles (${seq}, ${units === 'deg' ? 'degrees' : 'radians'}).`);
 }
 
 /** Fill and apply the quaternion panel from [x, y, z, w]. */
 function fillQuat([x, y, z, w]) {
   const byId = { 'quat-x': x, 'quat-y': y, 'quat-z': z, 'quat-w': w };
   for (const [id, v] of Object.entries(byId)) $(id).value = String(v);
-  applyQuat();
-  $('paste-status').textContent = `Filled the quaternion (x ${x}, y ${y}, z ${z}, w ${w}).`;
+  $('paste-status').textContent = filled(applyQuat(), 'quat', `Filled the quaternion (x ${x}, y ${y}, z ${z}, w ${w}).`);
 }
 
 // ------------------------------------------------------------------------------------------

@@ -68,6 +68,7 @@ export function parseNumber(raw) {
   if (DEC.test(s)) {
     v = Number(s);
     if (!Number.isFinite(v)) return { ok: false, message: `${quote(s)} is too large: it overflows double precision.` };
+    if (v === 0 && /[1-9]/.test(s.replace(/e.*$/i, ''))) return { ok: false, message: `${quote(s)} is too small: double precision would read it as 0.` };
     return { ok: true, value: v };
   }
   const m = piMultiple(s);

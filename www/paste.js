@@ -21,9 +21,16 @@
 //   the 13th to 15th numbers instead, refused when it is neither;
 // - three.js's Euler (`Euler {_x: …, _y: …, _z: …, _order: 'XYZ'}`): its
 //   angles by axis, in radians, in its (intrinsic) order, unambiguous;
+// - roll, pitch and yaw by name: ZYX intrinsic (yaw about z, then pitch,
+//   then roll), whose unit the user must say;
+// - x, y, z angles by name without an order: angles by axis, taken in the
+//   convention chosen on the page (which must turn about three different
+//   axes), whose unit the user must say;
 // - 3 numbers: Euler angles whose unit the user must say.
-// Anything else is refused with the count it found. The text is scanned in
-// one pass (capped at MAX_PASTE_LENGTH characters), so no input is slow.
+// NaN, infinities, hexadecimal, a dangling exponent (`1.5e`) and numbers
+// that underflow to 0 are refused, never read as other numbers. Anything
+// else is refused with the count it found. The text is scanned in one pass
+// (capped at MAX_PASTE_LENGTH characters), so no input is slow.
 
 /** The longest paste read. */
 export const MAX_PASTE_LENGTH = 10000;
@@ -35,6 +42,25 @@ const NAMED = /(?:^|[^A-Za-z0-9])_?([wxyzWXYZ])["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\
 const BETWEEN_NAMED = /^[\s,;"'_]*$/;
 /** three.js's Euler order, as it prints it (`_order: 'XYZ'`). */
 const THREE_ORDER = /\b_?order["']?\s*:\s*["']([XYZ]{3})["']/;
+/** Roll, pitch and yaw by name (`roll: 10`, `"yaw"=30`). */
+const RPY = /(?:^|[^A-Za-z0-9])["']?(roll|pitch|yaw)["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)/gi;
+/** Texts that look like numbers but are none of the ones read: refused with what they are. */
+const NOT_NUMBERS = [
+  [/(?:^|[^A-Za-z0-9_])[-+]?(?:nan|inf|infinity)(?![A-Za-z0-9_])|∞/i, () => 'NaN and infinities are not numbers of a rotation: paste finite numbers.'],
+  [/(?:^|[^A-Za-z0-9_.])[-+]?0[xX][0-9a-fA-F]+/, (m) => `${quoted(m)} is hexadecimal, which is not read: paste decimals.`],
+  [/(?:^|[^A-Za-z0-9_.])[-+]?(?:\d+(?:\.\d*)?|\.\d+)[eE](?![-+]?\d)/, (m) => `${quoted(m)} is not a number: its exponent is missing.`],
+];
+
+/** A text as a message quotes it: trimmed, cut to 24 characters. */
+function quoted(m) {
+  const t = m.replace(/^[^-+0-9.∞A-Za-z]+/, '');
+  return `“${t.length > 24 ? `${t.slice(0, 23)}…` : t}”`;
+}
+
+/** The word for `n` things: `1 number`, `6 numbers`. */
+function count(n, what) {
+  return `${n} ${what}${n === 1 ? '' : 's'}`;
+}
 
 /**
  * The runs of named components in `s`, as {x, y, …} each: components with
@@ -97,24 +123,41 @@ function upper3x3(n, byColumns) {
  *   | { kind: 'quaternion?', numbers: number[] }
  *   | { kind: 'matrix', m: number[], from: 9 | 16, columnMajor?: true }
  *   | { kind: 'euler', seq: string, angles: number[] } (radians, in sequence order)
- *   | { kind: 'euler?', angles: number[] }
+ *   | { kind: 'euler?', angles: number[], seq?: string } (in sequence order; in `seq` where given)
+ *   | { kind: 'euler?', byAxis: { x: number, y: number, z: number } } (angles by axis, no order)
  *   | { kind: 'error', message: string }}
  */
 export function readPaste(text) {
   const s = String(text ?? '').replace(/\u2212/g, '-');
   if (s.length > MAX_PASTE_LENGTH) return { kind: 'error', message: `Too long: paste at most ${MAX_PASTE_LENGTH} characters.` };
+  for (const [pattern, message] of NOT_NUMBERS) {
+    const m = pattern.exec(s);
+    if (m) return { kind: 'error', message: message(m[0]) };
+  }
+  const matches = [...s.matchAll(NUMBER_OR_NAME)].filter((m) => !/^[A-Za-z_]/.test(m[0]));
+  const numbers = matches.map((m) => Number(m[0]));
+  if (!numbers.every(Number.isFinite)) return { kind: 'error', message: 'A number is too large for double precision.' };
+  const lost = matches.find((m) => Number(m[0]) === 0 && /[1-9]/.test(m[0].replace(/[eE].*$/, '')));
+  if (lost) return { kind: 'error', message: `${quoted(lost[0])} is too small for double precision: it would be read as 0.` };
   const runs = namedRuns(s);
   const named = runs.filter((r) => Object.keys(r).length === 4);
   if (named.length === 1) return { kind: 'quaternion', xyzw: ['x', 'y', 'z', 'w'].map((k) => named[0][k]) };
   if (named.length > 1) return { kind: 'error', message: `Found ${named.length} quaternions with named components: paste one.` };
+  const rpy = [...s.matchAll(RPY)];
+  if (rpy.length > 0) {
+    const by = Object.fromEntries(rpy.map((m) => [m[1].toLowerCase(), Number(m[2])]));
+    if (rpy.length !== 3 || Object.keys(by).length !== 3) {
+      return { kind: 'error', message: 'Found roll, pitch or yaw by name, but not each of the three once: paste all three.' };
+    }
+    return { kind: 'euler?', seq: 'ZYX', angles: [by.yaw, by.pitch, by.roll] };
+  }
   const order = THREE_ORDER.exec(s)?.[1];
   const byAxis = runs.filter((r) => Object.keys(r).length === 3 && !('w' in r));
   if (order && new Set(order).size === 3 && byAxis.length === 1) {
     return { kind: 'euler', seq: order, angles: [...order.toLowerCase()].map((k) => byAxis[0][k]) };
   }
-  const matches = [...s.matchAll(NUMBER_OR_NAME)].filter((m) => !/^[A-Za-z_]/.test(m[0]));
-  const numbers = matches.map((m) => Number(m[0]));
-  if (!numbers.every(Number.isFinite)) return { kind: 'error', message: 'A number is too large for double precision.' };
+  // Angles named by axis, with no order given: by axis, never by position.
+  if (byAxis.length === 1 && numbers.length === 3) return { kind: 'euler?', byAxis: { ...byAxis[0] } };
   const ijk = ijkQuaternion(s, matches);
   if (ijk) return { kind: 'quaternion', xyzw: ijk };
   const byColumns = THREE_ELEMENTS.test(s);
@@ -128,7 +171,9 @@ export function readPaste(text) {
     }
     case 3: return { kind: 'euler?', angles: numbers };
     case 0: return { kind: 'error', message: 'No numbers found: paste a quaternion, a matrix or Euler angles.' };
-    default:
-      return { kind: 'error', message: `Found ${numbers.length} numbers: a rotation is 3 (Euler angles), 4 (a quaternion), 9 (a 3×3 matrix) or 16 (a 4×4 matrix).` };
+    default: {
+      const commas = /\d,\d/.test(s) ? ' If your numbers have decimal commas (0,7071), write points (0.7071).' : '';
+      return { kind: 'error', message: `Found ${count(numbers.length, 'number')}: a rotation is 3 (Euler angles), 4 (a quaternion), 9 (a 3×3 matrix) or 16 (a 4×4 matrix).${commas}` };
+    }
   }
 }

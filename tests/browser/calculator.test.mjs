@@ -288,6 +288,43 @@ test('matrices: reflections and far matrices are rejected, near ones orthonormal
     assert.match(t, /away from the nearest rotation/);
     const angle = Number(await page.$eval('#axis-angle', (el) => el.value));
     assert.ok(Math.abs(angle - 30) < 0.01, `about 30°: ${angle}`);
+
+    // Scaled identities: 1e-300·I is no singular matrix (its determinant underflows), 1e300·I's distance
+    // overflows; both are refused in words, with the nearest rotation offered.
+    for (const [k, says] of [['1e-300', /not orthonormal.*determinant is positive, too small/], ['1e300', /so large that its distance/]]) {
+      await set([k, 0, 0, 0, k, 0, 0, 0, k]);
+      await page.click('#matrix-apply');
+      t = await page.$eval('#matrix-notice', (el) => el.textContent);
+      assert.match(t, says, k);
+      assert.doesNotMatch(t, /singular|orthonormalize: true/, k);
+      await page.click('#matrix-force');
+      assert.deepEqual(await values(page, QUAT), ['1.000', '0.000', '0.000', '0.000'], k);
+      assert.match(await page.$eval('#matrix-notice', (el) => el.textContent), /Replaced by the nearest rotation/, k);
+    }
+  });
+});
+
+test('panels: a norm without overflow, a zero axis for whole turns, no notice left from the input before', async () => {
+  await withPage(async (page) => {
+    await fill(page, { 'quat-w': '1e308', 'quat-x': '1e308', 'quat-y': '1e308', 'quat-z': '1e308' });
+    await page.click('#quat-apply');
+    let t = await page.$eval('#quat-notice', (el) => el.textContent);
+    assert.match(t, /norm 2 × 1e\+308, not 1/);
+    // A field that does not parse: the notice about the quaternion before it goes.
+    await page.fill('#quat-w', 'abc');
+    await page.click('#quat-apply');
+    t = await page.$eval('#quat-notice', (el) => el.textContent);
+    assert.doesNotMatch(t, /Normalized/);
+    assert.match((await errorFor(page, 'quat-w')).text, /is not a number/);
+    // 360° about no axis is the identity, as the library says; 45° is refused.
+    await fill(page, { 'axis-x': '0', 'axis-y': '0', 'axis-z': '0', 'axis-angle': '360' });
+    await page.click('#axis-apply');
+    assert.match(await page.$eval('#axis-notice', (el) => el.textContent), /Identity\. A whole number of turns/);
+    assert.deepEqual(await values(page, QUAT), ['1.000', '0.000', '0.000', '0.000']);
+    // (The panel now shows the identity's own axis, x: give the zero axis again.)
+    await fill(page, { 'axis-x': '0', 'axis-y': '0', 'axis-z': '0', 'axis-angle': '45' });
+    await page.click('#axis-apply');
+    assert.match((await errorFor(page, 'axis-x')).text, /no direction/);
   });
 });
 

@@ -85,7 +85,7 @@ test('nothing matches, ambiguous input, and refusals in words', async () => {
     r = await find(page, UNITY_ANGLES, '1 0 0 0 1 0 0 0 -1');
     assert.match(r.status, /^expected: not a rotation/);
     r = await find(page, UNITY_ANGLES, '<img src=x onerror=alert(1)>');
-    assert.match(r.status, /^Found 1 numbers/);
+    assert.match(r.status, /^Found 1 number:/);
     assert.equal(await page.$$eval('#finder img', (els) => els.length), 0);
   });
 });

@@ -21,7 +21,11 @@ test('what is not a number says why', () => {
     ['', /^Empty/], ['NaN', /NaN/], ['-Infinity', /finite/], ['1e999', /too large/], ['pi/0', /Division by zero/],
     ['1,5', /use a point/], ['1.2.3', /is not a number/], ['pi/', /is not a number/], ['pi/.', /is not a number/],
     ['2 pi pi', /is not a number/], ['<img src=x>', /is not a number/],
+    // Underflow to 0 would be another number than the one typed; 0 written any way is 0.
+    ['1e-400', /too small/], ['-2.5e-330', /too small/], ['1.5e', /is not a number/], ['0x1', /is not a number/],
   ];
+  for (const zero of ['0', '-0', '0.000', '0e-400', '.0e5']) assert.equal(Math.abs(parseNumber(zero).value), 0, zero);
+  assert.equal(parseNumber('5e-324').value, 5e-324);
   for (const [text, message] of cases) {
     const r = parseNumber(text);
     assert.equal(r.ok, false, text);

@@ -94,8 +94,31 @@ test("three.js's Euler printout: its angles by axis in its own order, in radians
   // console.log(mesh.rotation): x, y, z are per axis, whatever the order; the order is the sequence.
   assert.deepEqual(readPaste("Euler {isEuler: true, _x: 0.1, _y: 0.2, _z: 0.3, _order: 'ZYX', _onChangeCallback: ƒ}"), { kind: 'euler', seq: 'ZYX', angles: [0.3, 0.2, 0.1] });
   assert.deepEqual(readPaste('{"isEuler":true,"_x":0.1,"_y":0.2,"_z":0.3,"_order":"YXZ"}'), { kind: 'euler', seq: 'YXZ', angles: [0.2, 0.1, 0.3] });
-  // Without a three.js order, three named numbers are plain angles whose unit is asked.
-  assert.deepEqual(readPaste('x: 0.1, y: 0.2, z: 0.3'), { kind: 'euler?', angles: [0.1, 0.2, 0.3] });
+  // Without a three.js order, three angles named by axis stay by axis (never by position: in ZYX that
+  // put x's angle about z); the page takes them in its convention and asks their unit.
+  assert.deepEqual(readPaste('x: 0.1, y: 0.2, z: 0.3'), { kind: 'euler?', byAxis: { x: 0.1, y: 0.2, z: 0.3 } });
+  assert.deepEqual(readPaste('z: 0.3\ny: 0.2\nx: 0.1'), { kind: 'euler?', byAxis: { x: 0.1, y: 0.2, z: 0.3 } });
+});
+
+test('roll, pitch and yaw by name are ZYX intrinsic, [yaw, pitch, roll], whatever their order', () => {
+  for (const text of ['roll: 10, pitch: 20, yaw: 30', '{"yaw": 30, "pitch": 20, "roll": 10}', 'Yaw=30 Pitch=20 Roll=10']) {
+    assert.deepEqual(readPaste(text), { kind: 'euler?', seq: 'ZYX', angles: [30, 20, 10] }, text);
+  }
+  assert.match(readPaste('yaw: 1, pitch: 2').message, /not each of the three once/);
+  assert.match(readPaste('yaw: 1, pitch: 2, roll: 3, yaw: 4').message, /not each of the three once/);
+});
+
+test('what is no number is refused, never read as other numbers', () => {
+  const cases = [
+    ['NaN, 0, 0, 1', /^NaN and infinities/], ['Infinity, 0, 0, 1', /^NaN and infinities/], ['0, 0, -inf', /^NaN and infinities/],
+    ['∞ 0 0', /^NaN and infinities/], ['0x1, 0, 0, 1', /^“0x1” is hexadecimal/], ['q = 1.5e, 0, 0, 1', /^“1.5e” is not a number/],
+    ['1e-400, 0, 0, 1', /^“1e-400” is too small/], ['5', /^Found 1 number:/],
+    ['0,7071; 0; 0; 0,7071', /^Found 6 numbers: .* If your numbers have decimal commas \(0,7071\), write points/],
+  ];
+  for (const [text, message] of cases) assert.match(readPaste(text).message ?? '', message, text);
+  // Words that merely contain those letters are names, as before.
+  assert.deepEqual(readPaste('information: 1, 2, 3'), { kind: 'euler?', angles: [1, 2, 3] });
+  assert.deepEqual(readPaste('0 0 0 1 # nanometres'), { kind: 'quaternion?', numbers: [0, 0, 0, 1] });
 });
 
 test('digits in names are not numbers: NumPy float32 arrays, three.js Matrix4, q1 = …', () => {
@@ -167,5 +190,35 @@ test('the page fills the panel, and asks when four or three numbers are ambiguou
     await page.fill('#paste-input', '1 2 3 4 5');
     await page.click('#paste-fill');
     assert.match(await page.$eval('#paste-status', (el) => el.textContent), /^Found 5 numbers/);
+
+    // Roll, pitch and yaw by name: ZYX intrinsic, yaw first, whatever the convention shown.
+    await page.selectOption('#euler-seq', 'XYZ');
+    await page.fill('#paste-input', 'roll: 10, pitch: 20, yaw: 30');
+    await page.click('#paste-fill');
+    assert.match(await page.$eval('#paste-question', (el) => el.textContent), /^Roll, pitch and yaw: ZYX intrinsic/);
+    await page.click('#paste-fill');
+    assert.equal(await page.$eval('#euler-seq', (el) => el.value), 'ZYX');
+    assert.deepEqual(await values(page, EULER), ['30.000', '20.000', '10.000']);
+
+    // Angles named by axis go to their axes in the convention shown (in ZYX: z first), never by position.
+    await page.fill('#paste-input', 'x: 10\ny: 20\nz: 30');
+    await page.click('#paste-fill');
+    assert.match(await page.$eval('#paste-question', (el) => el.textContent), /^Angles named by axis/);
+    await page.click('#paste-fill');
+    assert.deepEqual(await values(page, EULER), ['30.000', '20.000', '10.000']);
+    await page.selectOption('#euler-seq', 'ZXZ');
+    await page.fill('#paste-input', 'x: 1, y: 2, z: 3');
+    await page.click('#paste-fill');
+    await page.click('#paste-fill');
+    assert.match(await page.$eval('#paste-status', (el) => el.textContent), /need a convention that turns about three different axes; ZXZ/);
+    await page.selectOption('#euler-seq', 'ZYX');
+
+    // What a panel refuses is not reported as filled.
+    await page.fill('#paste-input', '{"x": 0, "y": 0, "z": 0, "w": 0}');
+    await page.click('#paste-fill');
+    assert.match(await page.$eval('#paste-status', (el) => el.textContent), /^Put into the quaternion panel, which refused it/);
+    await page.fill('#paste-input', 'NaN, 0, 0, 1');
+    await page.click('#paste-fill');
+    assert.match(await page.$eval('#paste-status', (el) => el.textContent), /^NaN and infinities/);
   });
 });
