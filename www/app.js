@@ -551,7 +551,7 @@ function readHash() {
     else problems.push('bad precision');
   }
   const qo = p.get('qorder');
-  if (qo === 'xyzw' || qo === 'wxyz') state.qorder = qo;
+  if (qo !== null) { if (qo === 'xyzw' || qo === 'wxyz') state.qorder = qo; else problems.push('qorder must be wxyz or xyzw'); }
   linked.length = 0;
   for (const [key, id, fallback] of LINKED_FIELDS) {
     const v = p.get(key) ?? fallback;

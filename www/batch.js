@@ -1,6 +1,6 @@
 // Batch conversion of CSV text: one rotation per line. Pure logic; the page wires the UI.
 
-import { parseNumber, splitLine, full, prose } from './numparse.js';
+import { parseNumber, splitLine, full, prose, decimalCommaHint } from './numparse.js';
 
 export const REPS = [
   { value: 'quat-wxyz', label: 'Quaternion w, x, y, z', n: 4 },
@@ -99,7 +99,7 @@ export function convertBatch(rk, text, opts, onProgress) {
     total++;
     const toks = splitLine(line);
     if (toks.length !== rep.n) {
-      errors.push({ line: lineNo, message: `expected ${rep.n} numbers, found ${toks.length}` });
+      errors.push({ line: lineNo, message: `expected ${rep.n} numbers, found ${toks.length}.${decimalCommaHint(line)}` });
       return;
     }
     const vals = [];

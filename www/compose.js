@@ -5,7 +5,7 @@
 // fromNumbers, the same checks the batch converter makes. User text reaches the DOM only
 // through textContent / value.
 
-import { parseNumber, splitLine, fmt, full, prose } from './numparse.js';
+import { parseNumber, splitLine, fmt, full, prose, decimalCommaHint } from './numparse.js';
 import { isSequence, fillSeqSelect, isIntrinsic } from './conventions.js';
 import { REPS, fromNumbers } from './batch.js';
 import { readPaste } from './paste.js';
@@ -41,9 +41,10 @@ export function factorsFromLink(values) {
     const [rep, seq, units, inverted] = parts;
     const text = parts.slice(4).join('~');
     const ok = parts.length >= 5 && REPS.some((r) => r.value === rep) && isSequence(seq)
-      && (units === 'deg' || units === 'rad') && (inverted === '0' || inverted === '1') && text.length <= MAX_TEXT;
-    if (ok) factors.push({ rep, seq, units, inverted: inverted === '1', text });
-    else problems.push(`Compose factor ${i + 1} in the link is not of the form representation~convention~units~inverted~numbers`);
+      && (units === 'deg' || units === 'rad') && (inverted === '0' || inverted === '1');
+    if (!ok) problems.push(`Compose factor ${i + 1} in the link is not of the form representation~convention~units~inverted~numbers`);
+    else if (text.length > MAX_TEXT) problems.push(`Compose factor ${i + 1} in the link is longer than ${MAX_TEXT} characters`);
+    else factors.push({ rep, seq, units, inverted: inverted === '1', text });
   });
   return { factors, problems };
 }
@@ -80,13 +81,13 @@ export function factorNumbers(text, rep, what = '') {
   const n = REPS.find((r) => r.value === rep).n;
   const s = String(text ?? '');
   if (s.trim() === '') return { ok: false, message: `Empty: enter ${n} numbers.` };
-  if (s.length > 10000) return { ok: false, message: 'Too long.' };
+  if (s.length > MAX_TEXT) return { ok: false, message: `Too long: a factor has at most ${MAX_TEXT} characters.` };
   const toks = splitLine(s.replace(/\n/g, ' '));
   const parsed = toks.map((t) => parseNumber(t));
   if (parsed.every((p) => p.ok)) {
     if (parsed.length === n) return { ok: true, values: parsed.map((p) => p.value) };
     if (!(rep === 'matrix' && parsed.length === 16)) {
-      return { ok: false, message: `Expected ${n} numbers${what ? ` (${what})` : ''}, found ${parsed.length}.` };
+      return { ok: false, message: `Expected ${n} numbers${what ? ` (${what})` : ''}, found ${parsed.length}.${decimalCommaHint(s)}` };
     }
   }
   // A printed form: Paste anything reads it, if nothing else is in the text.

@@ -103,6 +103,14 @@ export function prose(v, sig = 6) {
   return String(Number(v.toPrecision(sig)));
 }
 
+/**
+ * The hint for a count of numbers that decimal commas may have thrown off (`0,7071` read as
+ * two numbers), to add to its message: '' when `text` has no digit, comma, digit in it.
+ */
+export function decimalCommaHint(text) {
+  return /\d,\d/.test(text) ? ' If your numbers have decimal commas (0,7071), write points (0.7071).' : '';
+}
+
 /** Split one CSV/TSV/space separated line into tokens; brackets and parentheses are ignored. */
 export function splitLine(line) {
   const t = line.replace(/[\[\]\(\)\{\}]/g, ' ').trim();

@@ -32,6 +32,8 @@
 // else is refused with the count it found. The text is scanned in one pass
 // (capped at MAX_PASTE_LENGTH characters), so no input is slow.
 
+import { decimalCommaHint } from './numparse.js';
+
 /** The longest paste read. */
 export const MAX_PASTE_LENGTH = 10000;
 
@@ -171,9 +173,7 @@ export function readPaste(text) {
     }
     case 3: return { kind: 'euler?', angles: numbers };
     case 0: return { kind: 'error', message: 'No numbers found: paste a quaternion, a matrix or Euler angles.' };
-    default: {
-      const commas = /\d,\d/.test(s) ? ' If your numbers have decimal commas (0,7071), write points (0.7071).' : '';
-      return { kind: 'error', message: `Found ${count(numbers.length, 'number')}: a rotation is 3 (Euler angles), 4 (a quaternion), 9 (a 3×3 matrix) or 16 (a 4×4 matrix).${commas}` };
-    }
+    default:
+      return { kind: 'error', message: `Found ${count(numbers.length, 'number')}: a rotation is 3 (Euler angles), 4 (a quaternion), 9 (a 3×3 matrix) or 16 (a 4×4 matrix).${decimalCommaHint(s)}` };
   }
 }

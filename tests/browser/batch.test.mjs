@@ -194,3 +194,13 @@ test('a file opened while a large batch runs replaces it: the large result never
     assert.deepEqual(rows, [['1', '0', '0', '90', 'false']], "the file's one line: 90° about x");
   });
 });
+
+test('a row miscounted by decimal commas says so', async () => {
+  const rk = (await import('node:module')).createRequire(import.meta.url)('../../pkg');
+  const { convertBatch } = await import('../../www/batch.js');
+  const r = convertBatch(rk, '0,5;0,5;0,5;0,5\n0.5;0.5;0.5', { from: 'quat-xyzw', to: 'matrix', seq: 'ZYX', units: 'deg' });
+  assert.deepEqual(r.errors, [
+    { line: 1, message: 'expected 4 numbers, found 8. If your numbers have decimal commas (0,7071), write points (0.7071).' },
+    { line: 2, message: 'expected 4 numbers, found 3.' },
+  ]);
+});

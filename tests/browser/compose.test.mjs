@@ -242,14 +242,23 @@ test('the link keeps the factors: a copied link restores them, a bad one is repo
     near(await product(page), qmul(rz, conj(rx)));
     assert.equal(await page.$eval('#page-notice', (el) => el.hidden), true);
   }, { hash });
-  const bad = '#f=euler~ZYX~deg~0~90, 0, 0&f=spin~ZYX~deg~0~1&f=euler~ZZZ~deg~0~1, 2, 3';
+  const bad = `#f=euler~ZYX~deg~0~90, 0, 0&f=spin~ZYX~deg~0~1&f=euler~ZZZ~deg~0~1, 2, 3&f=euler~ZYX~deg~0~${'1'.repeat(10001)}&qorder=zzzz`;
   await withPage(async (page) => {
     assert.equal(await page.$$eval('#compose-list > li', (l) => l.length), 1);
     near(await product(page), rz);
     assert.match(await text(page, '#page-notice'), /Compose factor 2 in the link is not of the form .*Compose factor 3 in the link/);
+    assert.match(await text(page, '#page-notice'), /qorder must be wxyz or xyzw; .*Compose factor 4 in the link is longer than 10000 characters/);
     // A hash changed while the page is open is applied too.
     await page.evaluate(() => { location.hash = '#f=rotvec~ZYX~deg~0~0, 0, 90&f=axisangle~ZYX~rad~1~1, 0, 0, pi/2'; });
     await page.waitForFunction(() => document.querySelectorAll('#compose-list > li').length === 2);
     near(await product(page), qmul(rz, conj(rx)));
   }, { hash: bad });
+});
+
+test('a factor miscounted by decimal commas says so; one over the length cap says the cap', async () => {
+  const { factorNumbers } = await import('../../www/compose.js');
+  assert.deepEqual(factorNumbers('1,5, 2, 3', 'euler'),
+    { ok: false, message: 'Expected 3 numbers, found 4. If your numbers have decimal commas (0,7071), write points (0.7071).' });
+  assert.deepEqual(factorNumbers('1, 2', 'euler'), { ok: false, message: 'Expected 3 numbers, found 2.' });
+  assert.deepEqual(factorNumbers('1'.repeat(10001), 'euler'), { ok: false, message: 'Too long: a factor has at most 10000 characters.' });
 });
