@@ -581,7 +581,8 @@ function readHash() {
         state.linkQ = [x, y, z, w];
         got = true;
       } catch (e) {
-        problems.push(errText(e));
+        // The library names its parameter (`q: is zero …`); the link's reader knows it as the link's quaternion.
+        problems.push(`the quaternion in the link: ${errText(e).replace(/^q: /, '')}`);
       }
     }
   }

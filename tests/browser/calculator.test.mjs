@@ -377,6 +377,11 @@ test('URL round trip restores the exact rotation and settings', async () => {
     assert.match(t, /could not be read/);
     assert.deepEqual(await values(page, QUAT), ['1.000', '0.000', '0.000', '0.000']);
   }, { hash: '#wxyz=1,abc,0,0&seq=QQQ' });
+  // A zero quaternion: named as the link's, not by the library's parameter name.
+  await withPage(async (page) => {
+    const t = await page.$eval('#page-notice', (el) => (el.hidden ? '' : el.textContent));
+    assert.match(t, /\(the quaternion in the link: is zero \(norm 0\)/);
+  }, { hash: '#wxyz=0,0,0,0' });
 });
 
 test("back and forward show each link's own page: what a link leaves out is the default, not the later page's", async () => {
