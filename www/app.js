@@ -3,7 +3,7 @@
 // User input reaches the DOM only through textContent / value, never as HTML.
 
 import * as rk from './pkg/toolkit/rotkit.js';
-import { parseNumber, fmt, full, prose, splitLine } from './numparse.js';
+import { parseNumber, fmt, full, prose, splitLine, otherUnitLook } from './numparse.js';
 import { isSequence, fillSeqSelect, isProper, isIntrinsic, seqDescription } from './conventions.js';
 import { REPS, convertBatch, toCsv } from './batch.js';
 import { readPaste } from './paste.js';
@@ -226,14 +226,11 @@ function otherSolutionText(seq, angles) {
 
 /** A notice when the angles typed look like the other unit. */
 function unitsNotice(v) {
-  const TAU = 2 * Math.PI;
-  if (degrees() && v.some((x) => x !== 0) && v.every((x) => Math.abs(x) <= TAU) && v.some((x) => !Number.isInteger(x))) {
-    return { kind: 'warn', title: 'Radians?', text: 'Every angle is within ±2π and not all are whole numbers: these look like radians. Units are set to Degrees; switch them if the angles are radians.' };
+  switch (otherUnitLook(v, degrees())) {
+    case 'radians': return { kind: 'warn', title: 'Radians?', text: 'Every angle is within ±2π and not all are whole numbers: these look like radians. Units are set to Degrees; switch them if the angles are radians.' };
+    case 'degrees': return { kind: 'warn', title: 'Degrees?', text: 'An angle is beyond ±2π: these look like degrees. Units are set to Radians; switch them if the angles are degrees.' };
+    default: return null;
   }
-  if (!degrees() && v.some((x) => Math.abs(x) > TAU)) {
-    return { kind: 'warn', title: 'Degrees?', text: 'An angle is beyond ±2π: these look like degrees. Units are set to Radians; switch them if the angles are degrees.' };
-  }
-  return null;
 }
 
 /** Explain the lost degree of freedom, in words. */

@@ -5,7 +5,7 @@
 // fromNumbers, the same checks the batch converter makes. User text reaches the DOM only
 // through textContent / value.
 
-import { parseNumber, splitLine, fmt, full, prose, decimalCommaHint } from './numparse.js';
+import { parseNumber, splitLine, fmt, full, prose, decimalCommaHint, otherUnitLook } from './numparse.js';
 import { isSequence, fillSeqSelect, isIntrinsic } from './conventions.js';
 import { REPS, fromNumbers } from './batch.js';
 import { readPaste } from './paste.js';
@@ -119,6 +119,10 @@ export function factorRotation(rk, f) {
   const notes = [];
   if (got.byName) notes.push('read by component names');
   if (got.from16) notes.push(`the upper 3×3 of a ${got.columnMajor ? 'column-major ' : ''}4×4`);
+  // The angles of the factor, for the same warning as the Euler panel's: `pi/2` in degrees is 1.57°.
+  const angles = f.rep === 'euler' ? v : f.rep === 'axisangle' ? [v[3]] : f.rep === 'rotvec' ? v : null;
+  const look = angles && otherUnitLook(angles, f.units === 'deg');
+  if (look) notes.push(`these look like ${look}, but the units are ${f.units === 'deg' ? 'degrees' : 'radians'}`);
   if (isQuat(f.rep)) {
     const q = f.rep === 'quat-wxyz' ? v.slice(1).concat(v[0]) : v;
     const nq = Math.hypot(...q);

@@ -111,6 +111,18 @@ export function decimalCommaHint(text) {
   return /\d,\d/.test(text) ? ' If your numbers have decimal commas (0,7071), write points (0.7071).' : '';
 }
 
+/**
+ * Which other unit `angles` look like: 'radians' where they are taken as degrees but every one
+ * is within ±2π and not all are whole numbers (and not all 0), 'degrees' where they are taken
+ * as radians but one is beyond ±2π, else null. The Euler panel and Compose warn with it.
+ */
+export function otherUnitLook(angles, degrees) {
+  const TAU = 2 * Math.PI;
+  if (degrees && angles.some((x) => x !== 0) && angles.every((x) => Math.abs(x) <= TAU) && angles.some((x) => !Number.isInteger(x))) return 'radians';
+  if (!degrees && angles.some((x) => Math.abs(x) > TAU)) return 'degrees';
+  return null;
+}
+
 /** Split one CSV/TSV/space separated line into tokens; brackets and parentheses are ignored. */
 export function splitLine(line) {
   const t = line.replace(/[\[\]\(\)\{\}]/g, ' ').trim();

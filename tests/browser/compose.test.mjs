@@ -262,3 +262,14 @@ test('a factor miscounted by decimal commas says so; one over the length cap say
   assert.deepEqual(factorNumbers('1, 2', 'euler'), { ok: false, message: 'Expected 3 numbers, found 2.' });
   assert.deepEqual(factorNumbers('1'.repeat(10001), 'euler'), { ok: false, message: 'Too long: a factor has at most 10000 characters.' });
 });
+
+test('a factor whose angles look like the other unit says so, as the Euler panel does', async () => {
+  const rk = (await import('node:module')).createRequire(import.meta.url)('../../pkg');
+  const { factorRotation } = await import('../../www/compose.js');
+  const notes = (rep, units, text) => factorRotation(rk, { rep, units, seq: 'ZYX', text }).notes;
+  assert.deepEqual(notes('euler', 'deg', 'pi/2, 0, 0'), ['these look like radians, but the units are degrees']);
+  assert.deepEqual(notes('axisangle', 'deg', '0, 0, 1, 1.5708'), ['these look like radians, but the units are degrees']);
+  assert.deepEqual(notes('rotvec', 'rad', '0, 0, 90'), ['these look like degrees, but the units are radians']);
+  assert.deepEqual(notes('euler', 'deg', '90, 0, 0'), []);
+  assert.deepEqual(notes('quat-wxyz', 'deg', '0.5, 0.5, 0.5, 0.5'), []);
+});
