@@ -212,7 +212,10 @@ export function createFinder({ rk, use }) {
         ...(e.decimals === null ? {} : { expectedDecimals: e.decimals }),
       });
     } catch (err) {
-      say(err instanceof Error ? err.message : String(err));
+      // The library's message starts with its parameter's name; the card's fields have their own.
+      const field = { expected: 'The quaternion or matrix', angles: 'The angles' }[err?.param];
+      const text = err instanceof Error ? err.message : String(err);
+      say(field && text.startsWith(`${err.param}: `) ? `${field}: ${text.slice(err.param.length + 2)}` : text);
       return;
     }
     render(found, a.angles, a.decimals, e.decimals, e.what);

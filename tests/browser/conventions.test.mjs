@@ -81,9 +81,9 @@ test('nothing matches, ambiguous input, and refusals in words', async () => {
     r = await find(page, UNITY_ANGLES, '1 2 3');
     assert.match(r.status, /^Found 3 numbers where the quaternion or matrix goes/);
     r = await find(page, UNITY_ANGLES, '0 0 0 0');
-    assert.match(r.status, /^expected: is zero/);
+    assert.match(r.status, /^The quaternion or matrix: is zero/);
     r = await find(page, UNITY_ANGLES, '1 0 0 0 1 0 0 0 -1');
-    assert.match(r.status, /^expected: not a rotation/);
+    assert.match(r.status, /^The quaternion or matrix: not a rotation/);
     r = await find(page, UNITY_ANGLES, '<img src=x onerror=alert(1)>');
     assert.match(r.status, /^Found 1 number:/);
     assert.equal(await page.$$eval('#finder img', (els) => els.length), 0);
