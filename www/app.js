@@ -3,9 +3,9 @@
 // User input reaches the DOM only through textContent / value, never as HTML.
 
 import * as rk from './pkg/toolkit/rotkit.js';
-import { parseNumber, fmt, full, prose, splitLine, otherUnitLook } from './numparse.js';
+import { parseNumber, fmt, full, prose, splitLine, otherUnitLook, norm, proseNorm } from './numparse.js';
 import { isSequence, fillSeqSelect, isProper, isIntrinsic, seqDescription } from './conventions.js';
-import { REPS, convertBatch, toCsv } from './batch.js';
+import { REPS, convertBatch, toCsv, matrixProblem } from './batch.js';
 import { readPaste } from './paste.js';
 import { createCompose, factorsFromLink, factorLink } from './compose.js';
 import { createFinder } from './finder.js';
@@ -310,20 +310,6 @@ function fitFields() {
 // ------------------------------------------------------------------------------------------
 // Applying panels
 
-/** `Math.hypot` of `v` scaled by its largest magnitude first, so that it underflows nowhere and overflows only where the norm itself does. */
-function norm(v) {
-  const m = Math.max(...v.map(Math.abs));
-  return m === 0 ? 0 : m * Math.hypot(...v.map((c) => c / m));
-}
-
-/** A norm for prose: beyond double precision (2e308), as its two factors. */
-function proseNorm(v) {
-  const n = norm(v);
-  if (Number.isFinite(n)) return prose(n, 8);
-  const m = Math.max(...v.map(Math.abs));
-  return `${prose(Math.hypot(...v.map((c) => c / m)), 8)} × ${prose(m, 8)}`;
-}
-
 /** Each apply function returns whether the panel's input became the rotation. */
 function applyQuat() {
   const v = readPanel('quat'); // [w, x, y, z] by id order
@@ -383,34 +369,24 @@ function applyEuler() {
 function applyMatrix(force = false) {
   const v = readPanel('matrix');
   if (!v) return false;
-  let a = null;
-  let huge = false;
-  if (typeof rk.analyzeMatrix === 'function') {
-    // A RangeError where a figure of the report overflows f64 (entries
-    // around 1e103 and beyond): far from a rotation, whatever its sign.
-    try { a = rk.analyzeMatrix(v); } catch (e) { huge = e instanceof RangeError; }
-  }
+  const { problem, analysis: a } = matrixProblem(rk, v);
   const notices = [];
-  if (a) {
-    const d = a.determinant;
-    if (d < 0) {
-      panelProblem('matrix', 'Rejected: a reflection.', `The determinant is ${prose(d, 4)} < 0, so this matrix mirrors space; no rotation matches it. Nothing was changed.`, PANELS.matrix);
-      return false;
-    }
-    // The distance is NaN exactly where det ≤ 0 (its sign decided on the
-    // scaled matrix); a positive determinant can underflow to 0 (1e-300·I).
-    if (Number.isNaN(a.distance)) {
-      panelProblem('matrix', 'Rejected: singular.', 'The determinant is 0, so this matrix flattens space; it is not a rotation. Nothing was changed.', PANELS.matrix);
-      return false;
-    }
-    if (a.orthonormalityError > 1e-2 && !force) {
-      const tiny = d === 0 ? ' (its determinant is positive, too small for double precision)' : '';
-      panelProblem('matrix', 'Rejected: not a rotation.',
-        `Its columns are not orthonormal: ‖MᵀM − I‖ = ${prose(a.orthonormalityError, 4)}, more than the 0.01 allowed for rounding${tiny}. ` +
-        `The nearest rotation is ${prose(a.distance, 4)} away (Frobenius norm). Nothing was changed.`, PANELS.matrix, { force: true });
-      return false;
-    }
-  } else if (huge && !force) {
+  if (problem === 'reflection') {
+    panelProblem('matrix', 'Rejected: a reflection.', `The determinant is ${prose(a.determinant, 4)} < 0, so this matrix mirrors space; no rotation matches it. Nothing was changed.`, PANELS.matrix);
+    return false;
+  }
+  if (problem === 'singular') {
+    panelProblem('matrix', 'Rejected: singular.', 'The determinant is 0, so this matrix flattens space; it is not a rotation. Nothing was changed.', PANELS.matrix);
+    return false;
+  }
+  if (problem === 'far' && !force) {
+    const tiny = a.determinant === 0 ? ' (its determinant is positive, too small for double precision)' : '';
+    panelProblem('matrix', 'Rejected: not a rotation.',
+      `Its columns are not orthonormal: ‖MᵀM − I‖ = ${prose(a.orthonormalityError, 4)}, more than the 0.01 allowed for rounding${tiny}. ` +
+      `The nearest rotation is ${prose(a.distance, 4)} away (Frobenius norm). Nothing was changed.`, PANELS.matrix, { force: true });
+    return false;
+  }
+  if (problem === 'huge' && !force) {
     panelProblem('matrix', 'Rejected: not a rotation.',
       'Its entries are so large that its distance from a rotation does not fit in double precision. Nothing was changed.', PANELS.matrix, { force: true });
     return false;
@@ -428,7 +404,7 @@ function applyMatrix(force = false) {
       title: force ? 'Replaced by the nearest rotation.' : 'Orthonormalized.',
       text: `The matrix you entered is ${prose(a.distance, 4)} away from the nearest rotation (Frobenius norm; ‖MᵀM − I‖ = ${prose(a.orthonormalityError, 4)}), which is what is used and shown.`,
     });
-  } else if (huge) {
+  } else if (problem === 'huge') {
     notices.push({ kind: 'warn', title: 'Replaced by the nearest rotation.', text: 'The matrix you entered is farther from it than double precision can say; the nearest rotation is what is used and shown.' });
   }
   setRotation(r, { notices, source: 'matrix' });

@@ -1,6 +1,6 @@
 // Batch conversion of CSV text: one rotation per line. Pure logic; the page wires the UI.
 
-import { parseNumber, splitLine, full, prose, decimalCommaHint } from './numparse.js';
+import { parseNumber, splitLine, full, prose, decimalCommaHint, norm } from './numparse.js';
 
 export const REPS = [
   { value: 'quat-wxyz', label: 'Quaternion w, x, y, z', n: 4 },
@@ -24,11 +24,31 @@ export function columns(rep, seq, units) {
   }
 }
 
-function norm(a) { return Math.hypot(...a); }
+/**
+ * What keeps matrix `v` from being a rotation, by `analyzeMatrix`: 'reflection' (det < 0),
+ * 'singular' (det = 0; the distance is NaN exactly there, the sign decided on the scaled matrix,
+ * so a positive determinant that underflows, as 1e-300·I's, is none), 'far' (‖MᵀM − I‖ over the
+ * 0.01 allowed for rounding), 'huge' (a figure of the report overflows f64: entries around 1e103
+ * and beyond), or null; with the analysis where there is one. The matrix panel and the batch
+ * judge matrices by it.
+ */
+export function matrixProblem(rk, v) {
+  let analysis;
+  try {
+    analysis = rk.analyzeMatrix(v);
+  } catch (e) {
+    if (e instanceof RangeError) return { problem: 'huge', analysis: null };
+    throw e;
+  }
+  const problem = analysis.determinant < 0 ? 'reflection'
+    : Number.isNaN(analysis.distance) ? 'singular'
+      : analysis.orthonormalityError > 1e-2 ? 'far' : null;
+  return { problem, analysis };
+}
 
 /** Build a Rotation from numbers; throws Error with a readable message. */
 export function fromNumbers(rk, rep, v, seq, degrees, notes) {
-  const { Rotation, analyzeMatrix } = rk;
+  const { Rotation } = rk;
   switch (rep) {
     case 'quat-wxyz':
     case 'quat-xyzw': {
@@ -40,20 +60,26 @@ export function fromNumbers(rk, rep, v, seq, degrees, notes) {
     }
     case 'euler': return Rotation.fromEuler(seq, v, { degrees });
     case 'matrix': {
-      const a = analyzeMatrix(v);
-      if (!(a.determinant > 0)) {
-        throw new Error(a.determinant < 0
-          ? `determinant ${prose(a.determinant, 4)} < 0: a reflection, not a rotation`
-          : 'determinant 0: a singular matrix, not a rotation');
+      const { problem, analysis: a } = matrixProblem(rk, v);
+      switch (problem) {
+        case 'reflection': throw new Error(`determinant ${prose(a.determinant, 4)} < 0: a reflection, not a rotation`);
+        case 'singular': throw new Error('determinant 0: a singular matrix, not a rotation');
+        case 'far': throw new Error(`too far from a rotation (‖MᵀM − I‖ = ${prose(a.orthonormalityError, 3)} > 0.01)`);
+        case 'huge': throw new Error('too far from a rotation (its distance does not fit in double precision)');
+        default: break;
       }
-      if (a.orthonormalityError > 1e-2) throw new Error(`too far from a rotation (‖MᵀM − I‖ = ${prose(a.orthonormalityError, 3)} > 0.01)`);
       if (a.distance > 1e-12) { notes.orthonormalized++; notes.maxDistance = Math.max(notes.maxDistance, a.distance); }
       return Rotation.fromMatrix(v);
     }
     case 'axisangle': {
       const axis = v.slice(0, 3);
-      if (norm(axis) === 0 && v[3] !== 0) throw new Error('zero axis with a non-zero angle: the axis has no direction');
-      return Rotation.fromAxisAngle(axis, v[3], { degrees });
+      // The library takes a zero axis where the angle turns by nothing (0, or whole turns in degrees).
+      try {
+        return Rotation.fromAxisAngle(axis, v[3], { degrees });
+      } catch (e) {
+        if (norm(axis) === 0) throw new Error('zero axis with this angle: the axis has no direction');
+        throw e;
+      }
     }
     case 'rotvec': return Rotation.fromRotationVector(v, { degrees });
     default: throw new Error('unknown representation ' + rep);

@@ -5,7 +5,7 @@
 // fromNumbers, the same checks the batch converter makes. User text reaches the DOM only
 // through textContent / value.
 
-import { parseNumber, splitLine, fmt, full, prose, decimalCommaHint, otherUnitLook } from './numparse.js';
+import { parseNumber, splitLine, fmt, full, prose, decimalCommaHint, otherUnitLook, norm, proseNorm } from './numparse.js';
 import { isSequence, fillSeqSelect, isIntrinsic } from './conventions.js';
 import { REPS, fromNumbers } from './batch.js';
 import { readPaste } from './paste.js';
@@ -125,8 +125,8 @@ export function factorRotation(rk, f) {
   if (look) notes.push(`these look like ${look}, but the units are ${f.units === 'deg' ? 'degrees' : 'radians'}`);
   if (isQuat(f.rep)) {
     const q = f.rep === 'quat-wxyz' ? v.slice(1).concat(v[0]) : v;
-    const nq = Math.hypot(...q);
-    if (nq !== 0 && Math.abs(nq - 1) > 1e-12) notes.push(`norm ${prose(nq, 6)}: normalized`);
+    const nq = norm(q);
+    if (nq !== 0 && Math.abs(nq - 1) > 1e-12) notes.push(`norm ${proseNorm(q, 6)}: normalized`);
   }
   const tally = { normalized: 0, orthonormalized: 0, maxDistance: 0 };
   try {

@@ -123,6 +123,20 @@ export function otherUnitLook(angles, degrees) {
   return null;
 }
 
+/** `Math.hypot` of `v` scaled by its largest magnitude first, so that it underflows nowhere and overflows only where the norm itself does. */
+export function norm(v) {
+  const m = Math.max(...v.map(Math.abs));
+  return m === 0 ? 0 : m * Math.hypot(...v.map((c) => c / m));
+}
+
+/** A norm for prose, `sig` significant digits: beyond double precision (2e308), as its two factors. */
+export function proseNorm(v, sig = 8) {
+  const n = norm(v);
+  if (Number.isFinite(n)) return prose(n, sig);
+  const m = Math.max(...v.map(Math.abs));
+  return `${prose(Math.hypot(...v.map((c) => c / m)), sig)} × ${prose(m, sig)}`;
+}
+
 /** Split one CSV/TSV/space separated line into tokens; brackets and parentheses are ignored. */
 export function splitLine(line) {
   const t = line.replace(/[\[\]\(\)\{\}]/g, ' ').trim();

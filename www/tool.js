@@ -6,7 +6,7 @@
 // into another tool's axes is the Frames card's job. User text reaches the DOM only through
 // textContent / value.
 
-import { parseNumber, fmt, full, prose } from './numparse.js';
+import { parseNumber, fmt, full, norm, proseNorm } from './numparse.js';
 import { isIntrinsic, isProper, seqDescription } from './conventions.js';
 
 const DIR = { F: 'forward', B: 'back', L: 'left', R: 'right', U: 'up', D: 'down', N: 'north', S: 'south', E: 'east', W: 'west' };
@@ -255,7 +255,7 @@ export function createTool(ctx) {
     const p = tool();
     const v = read(QUAT);
     if (!v) return;
-    const n = Math.hypot(...v);
+    const n = norm(v);
     let r;
     try {
       r = rk.readQuaternion(p.id, v);
@@ -264,7 +264,7 @@ export function createTool(ctx) {
       return;
     }
     const notes = [];
-    if (Math.abs(n - 1) > 1e-12) notes.push({ kind: 'info', title: 'Normalized.', text: `The quaternion you entered has norm ${prose(n, 8)}, not 1, so it was divided by its norm.` });
+    if (Math.abs(n - 1) > 1e-12) notes.push({ kind: 'info', title: 'Normalized.', text: `The quaternion you entered has norm ${proseNorm(v)}, not 1, so it was divided by its norm.` });
     ctx.set(r, `the quaternion typed in the Tool card (${p.name}, ${[...p.quaternionOrder].join(', ')})`);
     setNotices(notes);
   }

@@ -198,9 +198,25 @@ test('a file opened while a large batch runs replaces it: the large result never
 test('a row miscounted by decimal commas says so', async () => {
   const rk = (await import('node:module')).createRequire(import.meta.url)('../../pkg');
   const { convertBatch } = await import('../../www/batch.js');
-  const r = convertBatch(rk, '0,5;0,5;0,5;0,5\n0.5;0.5;0.5', { from: 'quat-xyzw', to: 'matrix', seq: 'ZYX', units: 'deg' });
+  const r = convertBatch(rk, '0,5;0,5;0,5;0,5\n0.5;0.5;0.5', { from: 'quat-xyzw', to: 'matrix' });
   assert.deepEqual(r.errors, [
     { line: 1, message: 'expected 4 numbers, found 8. If your numbers have decimal commas (0,7071), write points (0.7071).' },
     { line: 2, message: 'expected 4 numbers, found 3.' },
   ]);
+});
+
+test('rows judged as the panels judge them: scaled identities, a zero axis for whole turns', async () => {
+  const rk = (await import('node:module')).createRequire(import.meta.url)('../../pkg');
+  const { convertBatch } = await import('../../www/batch.js');
+  const matrices = convertBatch(rk, '1e-300 0 0 0 1e-300 0 0 0 1e-300\n1e300 0 0 0 1e300 0 0 0 1e300\n-1 0 0 0 1 0 0 0 1\n0 0 0 0 1 0 0 0 1',
+    { from: 'matrix', to: 'quat-xyzw' });
+  assert.deepEqual(matrices.errors.map((e) => e.message), [
+    'too far from a rotation (‖MᵀM − I‖ = 1.73 > 0.01)',
+    'too far from a rotation (its distance does not fit in double precision)',
+    'determinant -1 < 0: a reflection, not a rotation',
+    'determinant 0: a singular matrix, not a rotation',
+  ]);
+  const axes = convertBatch(rk, '0 0 0 360\n0 0 0 45', { from: 'axisangle', fromUnits: 'deg', to: 'quat-xyzw', toUnits: 'deg' });
+  assert.deepEqual(axes.errors, [{ line: 2, message: 'zero axis with this angle: the axis has no direction' }]);
+  assert.deepEqual(axes.rows.map((row) => row.map(Number)), [[0, 0, 0, 1]]);
 });
