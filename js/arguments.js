@@ -208,6 +208,20 @@ function short(x) {
 }
 
 /**
+ * The fields of one message as it shows them (as src/error.rs
+ * `shown_numbers`): texts as they are, numbers `short`, except one that
+ * would then read the same as another number of different value
+ * (`‖MᵀM − I‖ = 0.01 exceeds the tolerance 0.01`), which is shown in full.
+ * @param {unknown[]} values
+ */
+function shownFields(values) {
+  const brief = values.map((v) => (typeof v === 'number' ? short(v) : v));
+  const clash = (/** @type {unknown} */ x, /** @type {number} */ i) =>
+    typeof x === 'number' && values.some((y, j) => typeof y === 'number' && y !== x && brief[j] === brief[i]);
+  return values.map((x, i) => (clash(x, i) ? String(x) : brief[i]));
+}
+
+/**
  * The core's last refusal as the error to throw: the core gives the
  * message id and its fields, filled here like every other message. A
  * refusal about one batch item is prefixed with `prefix` and the item
@@ -223,15 +237,11 @@ export function refusal(prefix = 'input', subject, param, first = 0) {
   if (!whole(r)) return raise('intercepted', { param: param ?? prefix });
   /** @type {Record<string, string | number>} */
   const fields = { param: param ?? r.param, subject: subject === undefined ? '' : `${quoted(subject)} is ` };
-  // The template's other fields (src/error.rs, `Error::fields`): texts,
-  // and numbers as `short` shows them; defined, not assigned (see `append`).
-  const keys = ownKeys(r);
-  for (let i = 0; i < keys.length; i++) {
-    const key = keys[i], v = r[key];
-    if (key !== 'kind' && key !== 'param' && key !== 'item') {
-      define(fields, key, typeof v === 'number' ? short(v) : v);
-    }
-  }
+  // The template's other fields (src/error.rs, `Error::fields`), as
+  // `shownFields` shows them; defined, not assigned (see `append`).
+  const keys = ownKeys(r).filter((key) => key !== 'kind' && key !== 'param' && key !== 'item');
+  const shown = shownFields(keys.map((key) => r[key]));
+  for (let i = 0; i < keys.length; i++) define(fields, keys[i], shown[i]);
   const inner = raise(r.kind, fields);
   if (typeof r.item !== 'number') return inner;
   const item = first + r.item;

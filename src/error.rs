@@ -281,11 +281,14 @@ impl Error {
     /// about 6 KB to the wasm build.
     pub fn message(&self, subject: Option<&str>) -> String {
         let fields = self.fields();
-        let shown = fields.map(|f| match f {
-            Some((_, Field::Count(n))) => short(n as f64),
-            Some((_, Field::Number(x))) => short(x),
+        let numbers = shown_numbers(fields.map(|f| match f {
+            Some((_, Field::Count(n))) => Some(n as f64),
+            Some((_, Field::Number(x))) => Some(x),
+            _ => None,
+        }));
+        let shown = std::array::from_fn::<String, 4, _>(|i| match fields[i] {
             Some((_, Field::Text(t))) => t.into(),
-            None => String::new(),
+            _ => numbers[i].clone(),
         });
         let quoted = match (self, subject) {
             (Error::InvalidSequence { .. } | Error::InvalidFrame { .. }, Some(text)) => quote(text) + " is ",
@@ -623,62 +626,99 @@ pub(crate) fn push_uint(out: &mut String, n: u64) {
 /// templates that way): plain from 1e-6 to below 1e21, else `1.234e-9`,
 /// `5e+21`. Integer arithmetic only, no float formatting machinery.
 pub(crate) fn short(x: f64) -> String {
+    shown(x, |a| {
+        let mut exp = a.log10().floor() as i32;
+        // Scaled in two steps below 1e-290, where 10^(exp - 3) would underflow.
+        let scaled = if exp < -290 {
+            a * 1e300 / 10f64.powi(exp + 300 - 3)
+        } else {
+            a / 10f64.powi(exp - 3)
+        };
+        let mut digits = scaled.round() as u32;
+        if digits >= 10_000 {
+            digits = (digits + 5) / 10;
+            exp += 1;
+        }
+        let mut d = String::new();
+        push_uint(&mut d, u64::from(digits));
+        (d, exp)
+    })
+}
+
+/// A number in full, as JavaScript's `String(x)` writes it: the shortest
+/// digits that read back as `x`, laid out as [`short`] lays them out. For
+/// a number that four digits would show equal to another of its message
+/// (a value just past its tolerance); it uses Rust's float formatting,
+/// which only the Rust API's messages reach (the wasm build's are filled
+/// by the façade).
+pub(crate) fn full(x: f64) -> String {
+    shown(x, |a| {
+        let e = format!("{a:e}");
+        let (mantissa, exp) = e.split_once('e').unwrap_or((&e, "0"));
+        (mantissa.replace('.', ""), exp.parse().unwrap_or(0))
+    })
+}
+
+/// `x` as [`short`] and [`full`] write it, from `digits(|x|)`: the
+/// significant digits of a finite, non-zero, non-whole `|x|` and the
+/// decimal exponent of the first.
+fn shown(x: f64, digits: impl Fn(f64) -> (String, i32)) -> String {
     if x.is_nan() {
         return "NaN".into();
     }
-    if x.fract() == 0.0 && x.abs() < 9_007_199_254_740_992.0 {
-        let mut out = String::from(if x < 0.0 { "-" } else { "" });
-        push_uint(&mut out, x.abs() as u64);
-        return out;
-    }
     let mut out = String::from(if x < 0.0 { "-" } else { "" });
     let a = x.abs();
+    if x.fract() == 0.0 && a < 9_007_199_254_740_992.0 {
+        push_uint(&mut out, a as u64);
+        return out;
+    }
     if a.is_infinite() || a == 0.0 {
         out.push_str(if a == 0.0 { "0" } else { "Infinity" });
         return out;
     }
-    let mut exp = a.log10().floor() as i32;
-    // Scaled in two steps below 1e-290, where 10^(exp - 3) would underflow.
-    let scaled = if exp < -290 {
-        a * 1e300 / 10f64.powi(exp + 300 - 3)
-    } else {
-        a / 10f64.powi(exp - 3)
-    };
-    let mut digits = scaled.round() as u32;
-    if digits >= 10_000 {
-        digits = (digits + 5) / 10;
-        exp += 1;
-    }
-    // The four significant digits, most significant first.
-    let d =
-        [digits / 1000, digits / 100 % 10, digits / 10 % 10, digits % 10].map(|v| char::from(b'0' + v as u8));
-    let significant = d.iter().rposition(|c| *c != '0').unwrap_or(0) + 1;
-    let digits_in = |from: usize, to: usize| d.iter().take(to).skip(from);
+    let (d, exp) = digits(a);
+    let d = d.trim_end_matches('0');
+    let d = if d.is_empty() { "0" } else { d };
     if (-6..21).contains(&exp) {
         if exp < 0 {
             out.push_str("0.");
             out.extend(std::iter::repeat_n('0', (-exp - 1) as usize));
-            out.extend(digits_in(0, significant));
+            out.push_str(d);
         } else {
             let int_digits = exp as usize + 1;
-            out.extend(digits_in(0, int_digits));
-            out.extend(std::iter::repeat_n('0', int_digits.saturating_sub(4)));
-            if significant > int_digits {
+            out.push_str(&d[..int_digits.min(d.len())]);
+            out.extend(std::iter::repeat_n('0', int_digits.saturating_sub(d.len())));
+            if d.len() > int_digits {
                 out.push('.');
-                out.extend(digits_in(int_digits, significant));
+                out.push_str(&d[int_digits..]);
             }
         }
     } else {
-        out.extend(digits_in(0, 1));
-        if significant > 1 {
+        out.push_str(&d[..1]);
+        if d.len() > 1 {
             out.push('.');
-            out.extend(digits_in(1, significant));
+            out.push_str(&d[1..]);
         }
         out.push('e');
         out.push(if exp < 0 { '-' } else { '+' });
         push_uint(&mut out, u64::from(exp.unsigned_abs()));
     }
     out
+}
+
+/// The numbers (counts included) of a message as it shows them: each to 4
+/// significant digits ([`short`]), except those that would then read the
+/// same as another of different value (`‖MᵀM − I‖ = 0.01 exceeds the tolerance
+/// 0.01`), which are shown in [`full`]. The façade's `shownFields`
+/// follows the same rule.
+pub(crate) fn shown_numbers<const N: usize>(values: [Option<f64>; N]) -> [String; N] {
+    let brief = values.map(|v| v.map_or_else(String::new, short));
+    std::array::from_fn(|i| match values[i] {
+        Some(x) if (0..N).any(|j| j != i && values[j].is_some_and(|y| y != x) && brief[j] == brief[i]) => {
+            full(x)
+        }
+        _ => brief[i].clone(),
+    })
 }
 
 /// Checks that every value is finite, naming `param` if not.
@@ -870,5 +910,51 @@ mod tests {
         ] {
             assert_eq!(short(x), s, "{x}");
         }
+    }
+
+    #[test]
+    fn full_numbers_read_as_javascript_writes_them() {
+        for (x, s) in [
+            (0.010000099999999979, "0.010000099999999979"),
+            (1.0000000000000002, "1.0000000000000002"),
+            (-2.5e-7, "-2.5e-7"),
+            (1.2345678901234566e25, "1.2345678901234566e+25"),
+            (123456789.125, "123456789.125"),
+            (1e21, "1e+21"),
+            (0.000001, "0.000001"),
+            (5e-324, "5e-324"),
+            (4.0, "4"),
+        ] {
+            assert_eq!(full(x), s, "{x:e}");
+        }
+    }
+
+    #[test]
+    fn a_value_that_would_read_as_its_bound_is_shown_in_full() {
+        let e = Error::NotRotation {
+            param: "m",
+            determinant: 1.0,
+            orthonormality_error: 0.010000099999999979,
+            positive_determinant: true,
+        };
+        assert!(
+            e.to_string()
+                .contains("= 0.010000099999999979 exceeds the tolerance 0.01;"),
+            "{e}"
+        );
+        let e = Error::OutOfRange {
+            param: "t",
+            value: 1.0000000000000002,
+            low: 0.0,
+            high: 1.0,
+        };
+        assert_eq!(
+            e.to_string(),
+            "t: 1.0000000000000002 is 2.22e-16 outside the range [0, 1] of the keyframe times (both inclusive)"
+        );
+        assert_eq!(
+            shown_numbers([Some(0.0100003), None, Some(0.01), Some(3.0)]),
+            ["0.0100003", "", "0.01", "3"]
+        );
     }
 }

@@ -168,7 +168,7 @@ test('every refusal: TypeError or RangeError, with its message', () => {
     [() => new RotationSpline([0, 1], two, new Map()), TypeError, /^opts must be an object of options \(maxIterations\)/],
     // Evaluation.
     // Four digits cannot tell 2.0000000000000004 from the end of the range: how far out it is can.
-    [() => s.at(2.0000000000000004), RangeError, 't: 2 is 4.441e-16 outside the range [0, 2] of the keyframe times (both inclusive)'],
+    [() => s.at(2.0000000000000004), RangeError, 't: 2.0000000000000004 is 4.441e-16 outside the range [0, 2] of the keyframe times (both inclusive)'],
     [() => s.at(-1e-300), RangeError, /^t: -1e-300 is 1e-300 outside the range \[0, 2\]/],
     [() => s.at(NaN), RangeError, 't: every component must be finite (found NaN or ±Infinity)'],
     [() => s.at('1'), TypeError, 't must be a number, got string'],

@@ -89,3 +89,13 @@ test('every message the façade throws is its kind\'s template from the core, fi
     assert.match(e.message, pattern, `${f}`);
   }
 });
+
+test('a value that four digits would show as its bound is shown in full, as the core shows it', () => {
+  // ‖MᵀM − I‖ of diag(s, 1, 1) is s² − 1, here just past the tolerance 0.01.
+  const e = thrown(() => Rotation.fromMatrix([Math.sqrt(1.0100001), 0, 0, 0, 1, 0, 0, 0, 1]));
+  const shown = /= (\S+) exceeds the tolerance 0\.01;/.exec(e.message)?.[1];
+  assert.ok(shown !== undefined && shown !== '0.01', e.message);
+  assert.ok(Number(shown) > 0.01 && Number(shown) < 0.0100002, e.message);
+  // Far from the bound, four digits.
+  assert.match(thrown(() => Rotation.fromMatrix([2, 0, 0, 0, 1, 0, 0, 0, 1])).message, /= 3 exceeds the tolerance 0\.01;/);
+});
