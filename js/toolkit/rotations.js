@@ -2,7 +2,7 @@
 // quaternions in one Float64Array and does everything through the batch
 // path (SciPy's `Rotation` holding many, three.js has no counterpart).
 
-import { append, number, options, NO_OPTIONS, sequence, representations, representationNames, raise, instanceError, INSPECT, INTERNAL, rotationParts, reading, typedSet, typedSubarray, realLength, typedKind, typeName } from '../arguments.js';
+import { append, hasOwn, number, options, NO_OPTIONS, sequence, representations, representationNames, raise, instanceError, INSPECT, INTERNAL, rotationParts, reading, typedSet, typedSubarray, realLength, typedKind, typeName } from '../arguments.js';
 import { typedNumbers, convertChunks, withBuffers, notWhole } from '../buffers.js';
 import { Rotation, composeRotations, applyRotations, randomQuaternions } from '../index.js';
 import { mean as meanOf } from './mean.js';
@@ -42,14 +42,18 @@ function code(name) {
  * @param {string} param @param {Uint8Array} [lock]
  */
 function batch(array, n, from, to, how, param, lock) {
+  // Only the keys the caller wrote: one it left out must not be read from
+  // a page's Object.prototype.
+  const own = (/** @type {string} */ key) => hasOwn.call(how, key);
+  const seq = own('seq') ? (how.seq ?? 0) : 0;
   const c = {
     from: code(from),
-    fromSeq: from === 'euler' ? (how.seq ?? 0) : 0,
+    fromSeq: from === 'euler' ? seq : 0,
     to: code(to),
-    toSeq: to === 'euler' ? (how.seq ?? 0) : 0,
-    degrees: how.degrees === true,
-    scalarFirst: how.scalarFirst === true,
-    orthonormalize: how.orthonormalize === true,
+    toSeq: to === 'euler' ? seq : 0,
+    degrees: own('degrees') && how.degrees === true,
+    scalarFirst: own('scalarFirst') && how.scalarFirst === true,
+    orthonormalize: own('orthonormalize') && how.orthonormalize === true,
     invalid: false,
   };
   return convertChunks(array, n, c, undefined, lock, param);

@@ -1006,6 +1006,63 @@ test('5. options: misspelt keys are named, a polluted Object.prototype changes n
   assertStillWorks('after the options cases');
 });
 
+test('5. options: every option name the core defines, set on Object.prototype, changes no result of the toolkit', () => {
+  const k = require('../../pkg/toolkit');
+  const typed = (a) => new Float64Array(a);
+  const q = typed([0, 0, 1, 1, 1, 2, 3, 4]);
+  const set = k.Rotations.fromQuaternions(q);
+  const spline = () => new k.RotationSpline([0, 1, 2], k.Rotations.fromEuler('ZYX', typed([0, 0, 0, 1, 0.5, 0.2, 2, 0.1, -0.3])));
+  const davenport = new k.DavenportAxes([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'intrinsic');
+  const r = k.Rotation.fromEuler('ZYX', [0.3, -0.2, 0.1]);
+  const calls = [
+    ['Rotations.fromQuaternions', () => k.Rotations.fromQuaternions(q, {}).toQuaternions({})],
+    ['Rotations.fromEuler', () => k.Rotations.fromEuler('ZYX', typed([0.1, 0.2, 0.3, 1, 2, 3])).toQuaternions()],
+    ['Rotations.fromMatrices', () => k.Rotations.fromMatrices(typed([0, -1, 0, 1, 0, 0, 0, 0, 1])).toQuaternions()],
+    ['Rotations.fromAxisAngles', () => k.Rotations.fromAxisAngles(typed([0, 0, 1, 0.5])).toQuaternions()],
+    ['Rotations.fromRotationVectors', () => k.Rotations.fromRotationVectors(typed([0, 0, 0.5])).toQuaternions()],
+    ['Rotations.toEuler', () => set.toEuler('ZYX')],
+    ['Rotations.toMatrices', () => set.toMatrices()],
+    ['Rotations.toAxisAngles', () => set.toAxisAngles()],
+    ['Rotations.toRotationVectors', () => set.toRotationVectors()],
+    ['Rotations.magnitude', () => set.magnitude()],
+    ['Rotations.mean', () => set.mean().toQuaternion()],
+    ['Rotations.multiply', () => set.multiply(set.inverse()).toQuaternions()],
+    ['Rotations.apply', () => set.apply([1, 2, 3])],
+    ['Rotations.random', () => k.Rotations.random(2, { seed: 3 }).toQuaternions()],
+    ['mean', () => k.mean(q).toQuaternion()],
+    ['alignVectors', () => k.alignVectors([[1, 0, 0], [0, 1, 0]], [[0, 1, 0], [-1, 0, 0]]).rotation.toQuaternion()],
+    ['lookAt', () => k.lookAt([0, 1, 0]).toQuaternion()],
+    ['rotateTowards', () => k.rotateTowards(k.Rotation.identity(), r, 0.1).toQuaternion()],
+    ['RotationSpline', () => [spline().at(0.5).toQuaternion(), spline().angularRate(0.5)]],
+    ['Slerp', () => new k.Slerp([0, 1], [k.Rotation.identity(), r]).at(0.25).toQuaternion()],
+    ['Davenport', () => [davenport.toAngles(r), davenport.quaternionsFromAngles(typed([0.1, 0.2, 0.3])), k.toDavenport(r, [[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'e')]],
+    ['MRP and pow', () => [k.toMrp(r), k.pow(r, 0.5).toQuaternion()]],
+    ['frames', () => [k.changeFrames(typed([0.5, 0.5, 0.5, 0.5]), 'FLU', 'RUF'), k.changeFrameVectors(typed([1, 2, 3]), 'FLU', 'RDF')]],
+    ['findConventions', () => k.findConventions([0.1, 0.2, 0.3], { quaternion: [0.0342708, 0.1060205, 0.1435722, 0.9833474] }).length],
+  ];
+  const before = calls.map(([, call]) => outcome(call));
+  // A value of the right type for every option the core's tables define
+  // (src/wasm/tables.rs), so that reading one that was not passed would
+  // change something.
+  const polluting = {
+    boolean: true, representation: 'matrix', sequence: 'xzx', invalid: 'nan', seed: 7, iterations: 1,
+    lookAxes: 'ros', signedAxis: '-Z', weights: [5, 1], decimals: 1,
+    out: new Float64Array(64), gimbalLock: new Uint8Array(64),
+  };
+  const { optionSets } = JSON.parse(require('../../pkg/node/toolkit/rotkit_raw.js').tables());
+  const names = new Map(optionSets.flatMap(([, keys]) => keys.map(([key, type]) => [key, type])));
+  for (const type of names.values()) assert.ok(type in polluting, `a polluting value for options of type ${type}`);
+  let after;
+  try {
+    for (const [key, type] of names) Object.defineProperty(Object.prototype, key, { value: polluting[type], configurable: true, writable: true }); // eslint-disable-line no-extend-native
+    after = calls.map(([, call]) => outcome(call));
+  } finally {
+    for (const key of names.keys()) delete Object.prototype[key];
+  }
+  for (const [i, [label]] of calls.entries()) assert.deepEqual(after[i], before[i], `${label} with a polluted Object.prototype`);
+  assert.ok(polluting.out.every((x) => x === 0) && polluting.gimbalLock.every((x) => x === 0), 'nothing wrote into a polluting out');
+});
+
 // ---- 6. huge strings -------------------------------------------------------------
 
 test('6. million-character strings give short messages', () => {
