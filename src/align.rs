@@ -112,16 +112,19 @@ pub struct Alignment {
     /// pair, an infinite weight (SciPy raises for both), or a rotation that
     /// is not unique (`unique == false`).
     pub sensitivity: Option<[f64; 9]>,
-    /// Whether the best rotation is unique. It is not when the data leave a
-    /// rotation free, e.g. all pairs on one line (collinear `a`s and `b`s),
-    /// or every secondary pair along the infinitely weighted one; rotkit
-    /// then returns the *smallest* of the best rotations (nearest the
-    /// identity: for collinear sets, the [`from_unit_vectors`] rotation of
-    /// their common direction), deterministically. SciPy returns whichever
-    /// one its SVD happens to give and warns "Optimal rotation is not
-    /// uniquely or poorly defined" (for `s₂ + s₃ < 1e-16 s₁`); rotkit's
-    /// test is the same, with a tolerance of 64 ulps of the largest
-    /// eigenvalue so that rounding in exactly collinear input counts too.
+    /// Whether the data determine the best rotation to f64 precision. It is
+    /// false where SciPy warns "Optimal rotation is not uniquely or poorly
+    /// defined": `s₂ + s₃ < 1e-16 s₁` for the singular values of
+    /// `B = Σ wᵢ aᵢ bᵢᵀ` (`s₃` signed by `det B`), computed from `B` in
+    /// double-double, e.g. pairs within about 1e-8 of collinear; and where
+    /// every secondary pair lies along the infinitely weighted one. The
+    /// rotation is then still the best for the data as given, to what they
+    /// resolve (about 2⁻¹⁰⁴ `s₁/(s₂ + s₃)` rad), except where the data
+    /// leave a rotation free to rounding (`s₂ + s₃` under 2⁻⁹⁶ `s₁`: all
+    /// pairs on one line): then it is the *smallest* of the best rotations
+    /// (nearest the identity: for collinear sets, the [`from_unit_vectors`]
+    /// rotation of their common direction), deterministically, where SciPy
+    /// returns whichever one its SVD happens to give.
     pub unique: bool,
 }
 
@@ -143,14 +146,16 @@ pub struct Alignment {
 ///   or all of zero weight), the angle is 0 and `unique` is false.
 /// - **Otherwise**: Davenport's q-method, the eigenvector of the largest
 ///   eigenvalue of the 4×4 matrix `K` built from `B = Σ wᵢ aᵢ bᵢᵀ`, by
-///   Jacobi, refined by Newton steps whose gradient is computed in
-///   double-double (see `refined`): within a few 1e-16 rad of the best
-///   rotation of the data as given (measured against an 80-digit SVD),
-///   nearly collinear pairs included, where the eigenvector alone (like
-///   SciPy's SVD of `B` formed in f64) loses `ε/d²` for pairs `d` apart.
-///   Collinear or otherwise degenerate sets give the smallest of the best
-///   rotations with `unique == false` (see [`Alignment::unique`]); SciPy
-///   there returns an SVD-dependent one. Vectors of zero length are allowed
+///   Jacobi, refined by Newton steps computed in double-double (see
+///   `refined`): within a few 1e-16 rad of the best rotation of the data
+///   as given (tested against an 80-digit SVD), nearly collinear pairs
+///   included, where the eigenvector alone (like SciPy's SVD of `B` formed
+///   in f64) loses `ε/d²` for pairs `d` apart, and below `d` ≈ 3e-7 any
+///   angle about their direction (then the angle comes from `B` in
+///   double-double: see `about_soft_axis`). Collinear or otherwise
+///   degenerate sets give the smallest of the best rotations with
+///   `unique == false` (see [`Alignment::unique`]); SciPy there returns an
+///   SVD-dependent one. Vectors of zero length are allowed
 ///   and count for nothing (as in SciPy); if nothing is left (`B = 0`), the
 ///   identity.
 ///
@@ -359,19 +364,31 @@ fn wahba(
     let l = eig.values;
     let size = l.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let tie = 64.0 * f64::EPSILON * size;
-    let unique = eig.gap() > tie;
     let [x, y, z, w] = eig.top_vector(tie);
-    let rotation = Rotation::from_quaternion([x, y, z, w], false)?;
-    if !unique {
-        return Ok((rotation, false, None));
-    }
-    let rotation = refined(rotation, &b_dd);
+    let smallest = Rotation::from_quaternion([x, y, z, w], false)?;
     // The singular values of B (the last signed by det B) from K's
     // eigenvalues λ₁ = s₁+s₂+s₃, λ₂ = s₁−s₂−s₃, λ₃ = −s₁+s₂−s₃,
-    // λ₄ = −s₁−s₂+s₃.
+    // λ₄ = −s₁−s₂+s₃; s₂ + s₃, the curvature of the objective about the
+    // axis B leaves softest, is half the gap λ₁ − λ₂.
     let s = [0.5 * (l[0] + l[1]), 0.5 * (l[0] + l[2]), 0.5 * (l[0] + l[3])];
-    let zeta = (s[0] + s[1]) * (s[1] + s[2]) * (s[2] + s[0]);
-    let kappa = s[0] * s[1] + s[1] * s[2] + s[2] * s[0];
+    let (rotation, soft) = if eig.gap() > tie {
+        (refined(smallest, &b_dd), s[1] + s[2])
+    } else {
+        // A gap at f64's rounding of K: its eigenvector is any of the
+        // rotations about that axis, and the gap itself is rounding. Both
+        // from B in double-double instead (see `about_soft_axis`).
+        match about_soft_axis(&eig, smallest, &b_dd, tie) {
+            Some((best, curvature)) => (refined(best, &b_dd), curvature),
+            None => return Ok((smallest, false, None)),
+        }
+    };
+    // SciPy's line for "not uniquely or poorly defined".
+    if soft < 1e-16 * s[0] {
+        return Ok((rotation, false, None));
+    }
+    let zeta = (s[0] + s[1]) * soft * (s[2] + s[0]);
+    // s₁s₂ + s₂s₃ + s₃s₁, with s₂ + s₃ as accurate as it was found.
+    let kappa = s[0] * soft + s[1] * s[2];
     let mean_w = weight_sum / a.len() as f64;
     let mut out = [0.0; 9];
     for i in 0..3 {
@@ -385,63 +402,77 @@ fn wahba(
     Ok((rotation, true, sensitivity))
 }
 
+/// `P = |q|² R(q) Bᵀ = Σ wᵢ cᵢ aᵢᵀ` (`cᵢ = R bᵢ`) in double-double, from
+/// `B` in double-double and the exact products of `q` (the factor `|q|²`,
+/// 1 to rounding, scales what is computed from it alike).
+fn aligned(q: DQuat, b: &[[DoubleDouble; 3]; 3]) -> [[DoubleDouble; 3]; 3] {
+    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
+    let dd = DoubleDouble::product;
+    let (xx, yy, zz, ww) = (dd(x, x), dd(y, y), dd(z, z), dd(w, w));
+    let twice = |p: DoubleDouble, m: DoubleDouble, sign: f64| p.add(m.times(sign)).times(2.0);
+    let rot = [
+        [
+            ww.add(xx).sub(yy).sub(zz),
+            twice(dd(x, y), dd(w, z), -1.0),
+            twice(dd(x, z), dd(w, y), 1.0),
+        ],
+        [
+            twice(dd(x, y), dd(w, z), 1.0),
+            ww.sub(xx).add(yy).sub(zz),
+            twice(dd(y, z), dd(w, x), -1.0),
+        ],
+        [
+            twice(dd(x, z), dd(w, y), -1.0),
+            twice(dd(y, z), dd(w, x), 1.0),
+            ww.sub(xx).sub(yy).add(zz),
+        ],
+    ];
+    std::array::from_fn(|l| {
+        std::array::from_fn(|n| (0..3).fold(DoubleDouble::ZERO, |s, k| s.add(rot[l][k].mul(b[n][k]))))
+    })
+}
+
+/// The torque `Σ wᵢ cᵢ × aᵢ` of `P` ([`aligned`]): `τⱼ = P_ln − P_nl`
+/// (`j, l, n` cyclic), which vanishes at the optimum.
+fn torque(p: &[[DoubleDouble; 3]; 3]) -> [DoubleDouble; 3] {
+    std::array::from_fn(|j| {
+        let (l, n) = ((j + 1) % 3, (j + 2) % 3);
+        p[l][n].sub(p[n][l])
+    })
+}
+
 /// `r` refined by Newton's method on Wahba's objective `f(R) = Σ wᵢ aᵢ·R bᵢ`
-/// itself, its gradient (the torque `Σ wᵢ R bᵢ × aᵢ`) in double-double from
-/// `B` in double-double.
+/// itself, in double-double from `B` in double-double.
 ///
 /// The q-method's eigenvector carries the rounding of `B` and `K`, about
 /// `ε‖K‖`, divided by the eigengap, which is the second and third singular
 /// values of `B` together: for pairs nearly collinear (two pairs `d` apart,
 /// gap `d²`) it lost `ε/d²`, 6e-9 rad at `d` = 1e-4, where the answer
-/// itself moves only `ε/d` with the data. The torque is what vanishes at
-/// the optimum: with `P = R Bᵀ = Σ wᵢ cᵢ aᵢᵀ` (`cᵢ = R bᵢ`), it is
-/// `τⱼ = P_ln − P_nl` (`j, l, n` cyclic); computed to 2⁻¹⁰⁴ it steers the
-/// step, the rotation vector `M⁻¹τ` for the objective's negative Hessian
-/// `M = tr(P) I − sym(P)` (in plain f64: it only scales the step), to the
-/// optimum of the data as given, within rounding. Each step costs a few
-/// dozen operations, whatever the number of pairs. Steps stop below 2⁻⁵⁵
-/// rad, after four (the first is most of it), or where `M` is singular.
+/// itself moves only `ε/d` with the data. The torque ([`torque`]) is what
+/// vanishes at the optimum, and the step is the rotation vector `M⁻¹τ` for
+/// the objective's negative Hessian `M = tr(P) I − sym(P)`, both to about
+/// 2⁻¹⁰⁴ of `‖B‖`: in f64, `M`'s smallest eigenvalue (that curvature, `d²`)
+/// was itself rounding below `d` ≈ 1e-7, and the steps went astray. Each
+/// step costs a few hundred operations, whatever the number of pairs.
+/// Steps stop below 2⁻⁵⁵ rad, after four (the first is most of it), or
+/// where `M` is singular.
 fn refined(mut r: Rotation, b: &[[DoubleDouble; 3]; 3]) -> Rotation {
     for _ in 0..4 {
-        let q = r.quat();
-        let (x, y, z, w) = (q.x, q.y, q.z, q.w);
-        let dd = DoubleDouble::product;
-        // |q|² R(q), exactly from q's products (the factor |q|², 1 to
-        // rounding, scales τ and M alike).
-        let (xx, yy, zz, ww) = (dd(x, x), dd(y, y), dd(z, z), dd(w, w));
-        let twice = |p: DoubleDouble, m: DoubleDouble, sign: f64| p.add(m.times(sign)).times(2.0);
-        let rot = [
-            [
-                ww.add(xx).sub(yy).sub(zz),
-                twice(dd(x, y), dd(w, z), -1.0),
-                twice(dd(x, z), dd(w, y), 1.0),
-            ],
-            [
-                twice(dd(x, y), dd(w, z), 1.0),
-                ww.sub(xx).add(yy).sub(zz),
-                twice(dd(y, z), dd(w, x), -1.0),
-            ],
-            [
-                twice(dd(x, z), dd(w, y), -1.0),
-                twice(dd(y, z), dd(w, x), 1.0),
-                ww.sub(xx).sub(yy).add(zz),
-            ],
-        ];
-        let p: [[DoubleDouble; 3]; 3] = std::array::from_fn(|l| {
-            std::array::from_fn(|n| (0..3).fold(DoubleDouble::ZERO, |s, k| s.add(rot[l][k].mul(b[n][k]))))
-        });
-        let torque: [f64; 3] = std::array::from_fn(|j| {
-            let (l, n) = ((j + 1) % 3, (j + 2) % 3);
-            p[l][n].sub(p[n][l]).value()
-        });
-        let pf = p.map(|row| row.map(DoubleDouble::value));
-        let trace = pf[0][0] + pf[1][1] + pf[2][2];
-        let m: [[f64; 3]; 3] = std::array::from_fn(|j| {
-            std::array::from_fn(|l| if j == l { trace } else { 0.0 } - 0.5 * (pf[j][l] + pf[l][j]))
+        let p = aligned(r.quat(), b);
+        let trace = p[0][0].add(p[1][1]).add(p[2][2]);
+        let m: [[DoubleDouble; 3]; 3] = std::array::from_fn(|j| {
+            std::array::from_fn(|l| {
+                let half = p[j][l].add(p[l][j]).times(-0.5);
+                if j == l {
+                    trace.add(half)
+                } else {
+                    half
+                }
+            })
         });
         // A step as large as the q-method's own error can be (near its
-        // tie, where `unique` would turn false) is no refinement.
-        let Some(step) = solve_symmetric(m, torque).filter(|s| dot(*s, *s) < 1e-2) else {
+        // tie, where `about_soft_axis` takes over) is no refinement.
+        let Some(step) = solve_symmetric(m, torque(&p)).filter(|s| dot(*s, *s) < 1e-2) else {
             break;
         };
         let Ok(turn) = crate::axis_angle::from_rotation_vector(step) else {
@@ -455,16 +486,74 @@ fn refined(mut r: Rotation, b: &[[DoubleDouble; 3]; 3]) -> Rotation {
     r
 }
 
-/// `M⁻¹ t` for a symmetric 3×3 `M` (by its adjugate), or `None` where `M`
-/// is singular or the result not finite.
-fn solve_symmetric(m: [[f64; 3]; 3], t: [f64; 3]) -> Option<[f64; 3]> {
+/// Where `K`'s two largest eigenvalues tie to f64's rounding (the pairs
+/// nearly collinear, to within about 1e-7): the best rotation of the data
+/// as given, and `s₂ + s₃`, from `B` in double-double, or `None` where the
+/// data leave that rotation free to rounding (collinear pairs) or the tie
+/// is of three eigenvalues.
+///
+/// The tied eigenvectors `q₁`, `q₂` span the rotations `rot(u, θ)·q₁` about
+/// one axis `u` (the half turn `q₂ q₁*` is about it), of which `smallest`
+/// is one. Along them the objective is exactly `f₀ + C cos θ + S sin θ` for
+/// `rot(u, θ)·smallest`, with `S = u·τ` and `C = tr(P) − uᵀPu` ([`aligned`],
+/// [`torque`]): its best is at `θ = atan2(S, C)`, and `√(S² + C²)` is the
+/// curvature `s₂ + s₃`, both accurate where `K` in f64 had rounded them
+/// away.
+fn about_soft_axis(
+    eig: &crate::eigen::Eigen,
+    smallest: Rotation,
+    b: &[[DoubleDouble; 3]; 3],
+    tie: f64,
+) -> Option<(Rotation, f64)> {
+    if eig.values[1] - eig.values[2] <= tie {
+        return None;
+    }
+    let [q1, q2] = [0, 1].map(|i| {
+        let [x, y, z, w] = eig.vectors[i];
+        DQuat::from_xyzw(x, y, z, w)
+    });
+    let u = (q2 * q1.conjugate()).xyz().try_normalize()?;
+    let p = aligned(smallest.quat(), b);
+    let t = torque(&p);
+    let [u0, u1, u2] = u.to_array();
+    let along = |v: [DoubleDouble; 3]| v[0].times(u0).add(v[1].times(u1)).add(v[2].times(u2));
+    // C |u|²: `u` is a unit vector only to rounding, which `C` (a
+    // difference of terms of size ‖B‖) would take on whole.
+    let uu = along(u.to_array().map(DoubleDouble::from_f64));
+    let sin = along(t).value();
+    let cos = p[0][0]
+        .add(p[1][1])
+        .add(p[2][2])
+        .mul(uu)
+        .sub(along(std::array::from_fn(|j| along([p[0][j], p[1][j], p[2][j]]))))
+        .value();
+    let curvature = sin.hypot(cos);
+    // Rounding of B in double-double: the data are collinear to it.
+    if curvature <= 2f64.powi(-96) * eig.values[0] {
+        return None;
+    }
+    let (s, c) = sin_cos_f64(0.5 * atan2_f64(sin, cos));
+    let about = DQuat::from_xyzw(u.x * s, u.y * s, u.z * s, c);
+    Some((Rotation::from_unit(about).multiply(smallest), curvature))
+}
+
+/// `M⁻¹ t` for a symmetric 3×3 `M` (by its adjugate, in double-double), or
+/// `None` where `M` is singular or the result not finite.
+fn solve_symmetric(m: [[DoubleDouble; 3]; 3], t: [DoubleDouble; 3]) -> Option<[f64; 3]> {
     let cof = |j: usize, l: usize| {
         let (j1, j2, l1, l2) = ((j + 1) % 3, (j + 2) % 3, (l + 1) % 3, (l + 2) % 3);
-        m[j1][l1] * m[j2][l2] - m[j1][l2] * m[j2][l1]
+        m[j1][l1].mul(m[j2][l2]).sub(m[j1][l2].mul(m[j2][l1]))
     };
-    let adj: [[f64; 3]; 3] = std::array::from_fn(|j| std::array::from_fn(|l| cof(l, j)));
-    let det = m[0][0] * adj[0][0] + m[0][1] * adj[1][0] + m[0][2] * adj[2][0];
-    let x = adj.map(|row| dot(row, t) / det);
+    let adj: [[DoubleDouble; 3]; 3] = std::array::from_fn(|j| std::array::from_fn(|l| cof(l, j)));
+    let det = (0..3)
+        .fold(DoubleDouble::ZERO, |s, k| s.add(m[0][k].mul(adj[k][0])))
+        .value();
+    let x = adj.map(|row| {
+        (0..3)
+            .fold(DoubleDouble::ZERO, |s, k| s.add(row[k].mul(t[k])))
+            .value()
+            / det
+    });
     (det != 0.0 && x.iter().all(|c| c.is_finite())).then_some(x)
 }
 

@@ -43,6 +43,12 @@ pub(crate) struct DoubleDouble {
 impl DoubleDouble {
     pub(crate) const ZERO: DoubleDouble = DoubleDouble { hi: 0.0, lo: 0.0 };
 
+    /// `x`, exactly.
+    #[inline(always)]
+    pub(crate) fn from_f64(x: f64) -> DoubleDouble {
+        DoubleDouble { hi: x, lo: 0.0 }
+    }
+
     /// `x·y`, exactly.
     #[inline(always)]
     pub(crate) fn product(x: f64, y: f64) -> DoubleDouble {

@@ -226,6 +226,60 @@ fn nearly_collinear_pairs_lose_only_what_the_data_does() {
     println!("nearly collinear pairs, d = 1e-2 … 1e-6: worst {worst:?} rad");
 }
 
+/// Against the exact best rotation of the data as given (80-digit SVD,
+/// tests/fixtures/align_exact.json from scripts/fixtures/align_exact.py):
+/// pairs d = 1e-3 … 1e-16 apart, `a = R b` rounded to f64. Wherever the
+/// data determine the rotation to f64 (`soft` = (s₂+s₃)/s₁ ≥ 1e-16,
+/// SciPy's line) it is unique and within a few 1e-16 rad of the best;
+/// below, it is flagged not unique and still the best, to what double-double
+/// `B` resolves (about 2⁻¹⁰⁴/soft rad); at rounding level (collinear), one
+/// of the best. Before, pairs under about 3e-7 apart came back up to 3 rad
+/// from the best, and 3e-7 apart 2.2e-11 rad.
+#[test]
+fn nearly_collinear_pairs_give_the_best_rotation_of_the_data() {
+    let cases = common::fixture("align_exact");
+    let cases = cases["cases"].as_array().unwrap();
+    let mut worst = [0.0f64; 2];
+    for (i, case) in cases.iter().enumerate() {
+        let (a, b, w) = (
+            vectors(&case["a"]),
+            vectors(&case["b"]),
+            weights(&case["weights"]),
+        );
+        let best = Rotation::from_quaternion(numbers(&case["best"]), false).unwrap();
+        let soft = case["soft"].as_f64().unwrap();
+        let fit = align_vectors(&a, &b, w.as_deref()).unwrap();
+        let angle = fit.rotation.angle_to(best);
+        assert_eq!(fit.unique, soft >= 1e-16, "case {i}: soft {soft:e}");
+        assert_eq!(fit.sensitivity.is_some(), fit.unique, "case {i}");
+        if soft >= 1e-16 {
+            assert!(angle <= 4e-16, "case {i}: soft {soft:e}: {angle:e} rad");
+            worst[0] = worst[0].max(angle);
+        } else if soft >= 1e-28 {
+            assert!(
+                angle <= 4e-16 + 2f64.powi(-102) / soft,
+                "case {i}: soft {soft:e}: {angle:e} rad"
+            );
+            worst[1] = worst[1].max(angle * soft);
+        } else {
+            // Every rotation about the common direction is as good, to
+            // the curvature the library takes for rounding (2⁻⁹⁶ of
+            // Σ wᵢ|aᵢ||bᵢ|, which moves Σ wᵢ‖aᵢ − R bᵢ‖² by up to 4 times
+            // that): the rssd is the best one's, to that.
+            let best_rssd = rssd_by_matrix(best, &a, &b, w.as_deref());
+            let total: f64 = (0..a.len())
+                .map(|k| w.as_ref().map_or(1.0, |w| w[k]) * norm(a[k]) * norm(b[k]))
+                .sum();
+            let bound = best_rssd.hypot((2f64.powi(-94) * total).sqrt()) + 1e-15 * norm(b[0]);
+            assert!(fit.rssd <= bound, "case {i}: {} vs {best_rssd}", fit.rssd);
+        }
+    }
+    println!(
+        "exact best: unique within {:e} rad; below SciPy's line, error × soft ≤ {:e}",
+        worst[0], worst[1]
+    );
+}
+
 #[test]
 fn noisy_rssd_is_the_closed_form() {
     let mut rng = Rng(11);

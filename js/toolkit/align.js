@@ -21,8 +21,11 @@ import { vectorsOf, weightsOf, unchanged, NO_WEIGHTS } from './lists.js';
  *   `null` for one pair, an infinite weight, or a rotation that is not unique (where SciPy raises or warns), and
  *   where an entry does not fit in an f64 (vectors around 1e-155 and shorter: it grows as the inverse of their
  *   lengths squared).
- * @property {boolean} unique Whether the best rotation is unique (it is not for collinear vectors, for example:
- *   then `rotation` is the smallest of the best ones).
+ * @property {boolean} unique Whether the data determine the rotation to f64 precision: false below SciPy's line
+ *   for "not uniquely or poorly defined", `s₂ + s₃ < 1e-16 s₁` for the singular values of `B = Σ wᵢ aᵢ bᵢᵀ`
+ *   (pairs within about 1e-8 of collinear). `rotation` is then still the best one for the data as given, to
+ *   what they resolve, except for data collinear to rounding (`s₂ + s₃` under 2⁻⁹⁶ `s₁`): then it is the
+ *   smallest of the best ones.
  */
 
 /**
@@ -41,13 +44,15 @@ import { vectorsOf, weightsOf, unchanged, NO_WEIGHTS } from './lists.js';
  * - One pair: `Rotation.fromUnitVectors(b[0], a[0])` (the smallest
  *   rotation), `rssd` the difference of their lengths (times √w).
  * - Otherwise Davenport's q-method, then Newton steps on the objective
- *   with its gradient in double-double: within a few 1e-16 rad of the
- *   best rotation of the data as given, nearly collinear pairs included
- *   (the q-method alone, like an SVD of `B` formed in f64, lost ε/d² for
- *   pairs `d` apart: 6e-9 rad at `d` = 1e-4). Where the best
- *   rotation is not unique (all pairs on one line, say), `unique` is false
- *   and the rotation is the smallest of the best ones, deterministically
- *   (SciPy gives an SVD-dependent one and warns).
+ *   in double-double: within a few 1e-16 rad of the best rotation of the
+ *   data as given (checked against an 80-digit SVD), nearly collinear
+ *   pairs included (the q-method alone, like an SVD of `B` formed in f64,
+ *   lost ε/d² for pairs `d` apart, 6e-9 rad at `d` = 1e-4, and any angle
+ *   about their direction below `d` ≈ 3e-7). Where the data leave the
+ *   rotation about one direction free (all pairs on one line, to
+ *   rounding), `unique` is false and the rotation is the smallest of the
+ *   best ones, deterministically (SciPy gives an SVD-dependent one and
+ *   warns).
  *
  * Throws `TypeError` for an `a` or `b` that is not such a list, a vector
  * that is not 3 numbers, weights that are not numbers, or an unknown
