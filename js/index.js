@@ -222,9 +222,12 @@ export class Rotation {
    * degrees with `{ degrees: true }`). Tiny vectors keep full relative
    * precision.
    *
+   * In degrees the length is an angle like any other: its whole turns
+   * are taken off exactly and quarter turns are exact.
+   *
    * Throws `TypeError` unless `v` is 3 numbers, `RangeError` for
    * non-finite values or a vector whose length exceeds the largest f64
-   * (about 1.8e308).
+   * (about 1.8e308, in the vector's unit).
    *
    * @example Rotation.fromRotationVector([Math.PI / 2, 0, 0]) // 90° about x
    * @param {Vector3Input} v

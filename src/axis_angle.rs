@@ -110,12 +110,26 @@ pub(crate) fn wide_axis_angle(q: [Wide; 4]) -> ([Wide; 3], Wide) {
 /// assert_eq!(to_rotation_vector(r), [1e-10, 0.0, 0.0]);
 /// ```
 pub fn from_rotation_vector(v: [f64; 3]) -> Result<Rotation, Error> {
+    from_rotation_vector_in(v, false)
+}
+
+/// [`from_rotation_vector`] of a vector in radians, or in degrees where
+/// `degrees`: then its length is an angle in degrees, whose whole turns are
+/// taken off exactly and whose quarter turns are exact, as for every angle
+/// in degrees (see [`kernels::half_sin_cos`]); converting the components
+/// to radians first rounded in proportion to the length (1e10° came out
+/// 1.1e-8 rad off). [`Error::Overflow`] when that length exceeds f64::MAX.
+pub(crate) fn from_rotation_vector_in(v: [f64; 3], degrees: bool) -> Result<Rotation, Error> {
     ensure_finite("v", &v)?;
     let theta = norm3_lanes(v);
     if theta.is_infinite() {
         return Err(Error::Overflow { param: "v" });
     }
-    let q = rotation_vector_to_quaternion(v, theta, sin_cos_f64(0.5 * theta));
+    let q = if degrees {
+        degrees_vector_to_quaternion(v, theta, kernels::half_sin_cos(theta, true))
+    } else {
+        rotation_vector_to_quaternion(v, theta, sin_cos_f64(0.5 * theta))
+    };
     let [x, y, z, w] = unit_lanes(q);
     Ok(Rotation::from_unit(DQuat::from_xyzw(x, y, z, w)))
 }
@@ -133,24 +147,43 @@ pub(crate) fn rotation_vector_to_quaternion<L: Lanes>(v: [L; 3], theta: L, half:
     [v[0] * k, v[1] * k, v[2] * k, c]
 }
 
-/// The rotation vector of `r`: unit axis times angle, the angle in `[0, π]`.
-pub fn to_rotation_vector(r: Rotation) -> [f64; 3] {
-    let q = r.quat();
-    on_wide([q.x, q.y, q.z, q.w], wide_rotation_vector)
+/// The quaternion (unit to rounding) of rotation vector lanes `v` in
+/// degrees, with length `theta` degrees and `half` the sine and cosine of
+/// half that angle: the vector part is `v · sin(θ/2)/θ`, 0 where `θ` is
+/// (no series is needed: `θ` and the sine keep their relative precision).
+#[inline(always)]
+pub(crate) fn degrees_vector_to_quaternion<L: Lanes>(v: [L; 3], theta: L, half: (L, L)) -> [L; 4] {
+    let (s, c) = half;
+    let zero = L::splat(0.0);
+    let k = L::select(theta.eq(zero), zero, s / theta);
+    [v[0] * k, v[1] * k, v[2] * k, c]
 }
 
-/// The rotation vector of unit quaternion lanes (any sign): the vector part
-/// times `θ / sin(θ/2) = 2·atan2(s, w)/s`, which keeps full relative
-/// precision for every `s > 0` (atan2 does); at `s = 0` its limit is 2. Out
-/// of line, as [`wide_axis_angle`].
+/// The rotation vector of `r`: unit axis times angle, the angle in `[0, π]`.
+pub fn to_rotation_vector(r: Rotation) -> [f64; 3] {
+    to_rotation_vector_in(r, false)
+}
+
+/// [`to_rotation_vector`] in radians, or in degrees where `degrees`.
+pub(crate) fn to_rotation_vector_in(r: Rotation, degrees: bool) -> [f64; 3] {
+    let q = r.quat();
+    let unit = Wide::splat(if degrees { 1f64.to_degrees() } else { 1.0 });
+    on_wide([q.x, q.y, q.z, q.w], |q| wide_rotation_vector(q, unit))
+}
+
+/// The rotation vector of unit quaternion lanes (any sign), its angle
+/// times `unit` (1, or 180/π for degrees): the unit axis `v/s` times the
+/// angle `2·atan2(s, w)`, which keeps full relative precision for every
+/// `s > 0` (atan2 does), so that a turn about a coordinate axis comes out
+/// as its angle, to the bit (90° as 90, where `v · (angle/s)` gave
+/// 90.00000000000001); at `s = 0` the limit `2v`. Out of line, as
+/// [`wide_axis_angle`].
 #[inline(never)]
-pub(crate) fn wide_rotation_vector(q: [Wide; 4]) -> [Wide; 3] {
+pub(crate) fn wide_rotation_vector(q: [Wide; 4], unit: Wide) -> [Wide; 3] {
     let [x, y, z, w] = canonical_sign(q);
     let s = norm3_lanes([x, y, z]);
-    let f = Wide::select(
-        s.eq(Wide::splat(0.0)),
-        Wide::splat(2.0),
-        Wide::splat(2.0) * kernels::atan2_pair(s, w) / s,
-    );
-    [x * f, y * f, z * f]
+    let none = s.eq(Wide::splat(0.0));
+    let angle = Wide::splat(2.0) * kernels::atan2_pair(s, w) * unit;
+    let limit = Wide::splat(2.0) * unit;
+    [x, y, z].map(|c| Wide::select(none, c * limit, c / s * angle))
 }

@@ -26,7 +26,8 @@ use std::fmt;
 
 use crate::axis_angle::from_axis_angle_in;
 use crate::axis_angle::{
-    axis_angle_to_quaternion, rotation_vector_to_quaternion, wide_axis_angle, wide_rotation_vector,
+    axis_angle_to_quaternion, degrees_vector_to_quaternion, from_rotation_vector_in,
+    rotation_vector_to_quaternion, to_rotation_vector_in, wide_axis_angle, wide_rotation_vector,
 };
 use crate::error::Error;
 use crate::euler::{
@@ -37,7 +38,7 @@ use crate::lanes::{build, each, to_scalar_last, Lanes, Wide};
 use crate::matrix::{decode_matrix, quaternion_to_matrix};
 use crate::quaternion::{in_range, is_unit, norm3_lanes, unit_lanes};
 use crate::rotation::Rotation;
-use crate::{from_matrix, from_rotation_vector, to_axis_angle, to_euler, to_matrix, to_rotation_vector};
+use crate::{from_matrix, to_axis_angle, to_euler, to_matrix};
 
 /// A rotation representation and how many numbers one item takes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -378,19 +379,30 @@ fn decode_axis_angle(a: [Lane; 4], to_radians: f64, degrees: bool) -> ([Lane; 4]
 }
 
 #[inline(always)]
-fn decode_rotation_vector(a: [Lane; 3], to_radians: f64) -> ([Lane; 4], Lane) {
-    let rad = Lane::splat(to_radians);
-    let v = each(a, |c| c * rad);
-    let theta = norm3_lanes(v);
+fn decode_rotation_vector(a: [Lane; 3], to_radians: f64, degrees: bool) -> ([Lane; 4], Lane) {
+    let theta = norm3_lanes(a);
+    if degrees {
+        // As the single call (`from_rotation_vector_in`): the length's
+        // whole turns off, as in `decode_axis_angle`; the exact path takes
+        // lengths whose radians pass the reduction's limit.
+        let half = Lane::splat(to_radians * 0.5);
+        let ok = (theta * half).le(Lane::splat(SIN_COS_LIMIT));
+        let d = kernels::whole_turns_off(theta);
+        let sc = kernels::quarter_turns_exact(d, kernels::sin_cos_pair(d * half));
+        return (
+            unit_lanes(degrees_vector_to_quaternion(a, theta, sc)),
+            valid(&a, ok),
+        );
+    }
     let half = theta * Lane::splat(0.5);
     let ok = half.le(Lane::splat(SIN_COS_LIMIT));
     (
         unit_lanes(rotation_vector_to_quaternion(
-            v,
+            a,
             theta,
             kernels::sin_cos_pair(half),
         )),
-        valid(&v, ok),
+        valid(&a, ok),
     )
 }
 
@@ -584,7 +596,7 @@ impl Job {
                 quaternion(decode_axis_angle(a, rad, self.opts.degrees))
             }),
             Representation::RotationVector => each_item::<3, 4, _>(input, q, status, |a: [Lane; 3]| {
-                quaternion(decode_rotation_vector(a, rad))
+                quaternion(decode_rotation_vector(a, rad, self.opts.degrees))
             }),
             Representation::Matrix => each_item::<9, 4, _>(input, q, status, |a: [Lane; 9]| {
                 let (q, ok) = decode_matrix(a, self.opts.orthonormalize);
@@ -631,7 +643,7 @@ impl Job {
             }),
             Representation::RotationVector => each_item::<4, 3, _>(q, output, status, |a: [Lane; 4]| {
                 let (q, ok) = decode(a);
-                (each(wide_rotation_vector(q), |x| x * deg), ok)
+                (wide_rotation_vector(q, deg), ok)
             }),
         }
     }
@@ -647,14 +659,13 @@ impl Job {
         flag: Option<&mut u8>,
     ) -> Result<(), BatchError> {
         let so = self.to.stride();
-        let rad = |x: f64| x * self.to_radians;
         let [a, b, c, d, ..] = item;
         let rotation = match self.from {
             Representation::Quaternion => Rotation::from_quaternion([a, b, c, d], self.opts.scalar_first),
             Representation::Euler(seq) => from_euler_in(&seq.plan(), [a, b, c], self.opts.degrees),
             Representation::Matrix => from_matrix(item, self.opts.orthonormalize),
             Representation::AxisAngle => from_axis_angle_in([a, b, c], d, self.opts.degrees),
-            Representation::RotationVector => from_rotation_vector([rad(a), rad(b), rad(c)]),
+            Representation::RotationVector => from_rotation_vector_in([a, b, c], self.opts.degrees),
         };
         let (values, locked) = match rotation {
             Ok(r) => self.outputs(r),
@@ -687,7 +698,9 @@ impl Job {
                 let [x, y, z] = aa.axis;
                 write(&mut out, 0, &[x, y, z, deg(aa.angle)]);
             }
-            Representation::RotationVector => write(&mut out, 0, &to_rotation_vector(r).map(deg)),
+            Representation::RotationVector => {
+                write(&mut out, 0, &to_rotation_vector_in(r, self.opts.degrees))
+            }
         }
         (out, locked)
     }

@@ -211,8 +211,8 @@ pub(crate) fn whole_turns_off<L: Lanes>(x: L) -> L {
 /// within ±180°: `x.to_radians()` (`x · π/180`) rounds in proportion to `x`
 /// (1e6° comes out 1.3e-12 rad off, 3600° 6e-15). The angles in degrees that
 /// rotkit takes (`{ degrees: true }`, [`crate::batch::BatchOptions`]) are
-/// converted so; rotation vectors' components, which are no angles on their
-/// own, are not. NaN for NaN and ±∞.
+/// converted so, a rotation vector's length (its angle) included. NaN for
+/// NaN and ±∞.
 ///
 /// ```
 /// use rotkit::degrees_to_radians;

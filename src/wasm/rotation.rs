@@ -80,9 +80,7 @@ pub fn from_axis_angle(x: f64, y: f64, z: f64, angle: f64, degrees: bool) -> i32
 /// A rotation vector (axis × angle) → rotation.
 #[wasm_bindgen]
 pub fn from_rotation_vector(x: f64, y: f64, z: f64, degrees: bool) -> i32 {
-    // Components, not angles: no whole turns to take off.
-    let v = [x, y, z].map(|c| if degrees { c.to_radians() } else { c });
-    rotation(axis_angle::from_rotation_vector(v))
+    rotation(axis_angle::from_rotation_vector_in([x, y, z], degrees))
 }
 
 /// The smallest rotation taking the direction of `a` to that of `b` (see
@@ -126,7 +124,7 @@ pub fn to_axis_angle(x: f64, y: f64, z: f64, w: f64, degrees: bool) {
 /// The rotation vector, 3 numbers, to the output area.
 #[wasm_bindgen]
 pub fn to_rotation_vector(x: f64, y: f64, z: f64, w: f64, degrees: bool) {
-    write(&axis_angle::to_rotation_vector(held(x, y, z, w)).map(|c| degrees_of(c, degrees)));
+    write(&axis_angle::to_rotation_vector_in(held(x, y, z, w), degrees));
 }
 
 /// `a · b` (b applied first), to the output area.

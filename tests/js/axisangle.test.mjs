@@ -175,6 +175,45 @@ test('rotation vector with { degrees: true }', () => {
   assertArrayClose(Rotation.fromRotationVector([0, 270, 0], { degrees: true }).toRotationVector({ degrees: true }), [0, -90, 0], 1e-12);
 });
 
+test('rotation vector in degrees: the length is an angle, its whole turns off exactly; quarter turns exact', () => {
+  // Before, the components went to radians first, which rounded in
+  // proportion to the length: 1e10° was 1.1e-8 rad off, 1e15° 8.5e-4, 1e20° arbitrary.
+  const { convert, Batch } = require('../../pkg');
+  // Vectors whose length is exact in f64 (along an axis, or 13·2^k along
+  // (3, 4, 12)): one ulp of a length of 1e5° is already 2.5e-13 rad.
+  const vectors = [1e5, 1e10, 1e15, 1e20, 1e300, 3600 + 1e-9, 720 * 1e12 + 90].map((len) => [0, 0, len]);
+  for (const k of [10, 40, 60, 200, 1000]) vectors.push(vscale([3, 4, 12], 2 ** k));
+  vectors.push([-(2 ** 30) * 3, 2 ** 30 * 4, -(2 ** 30) * 12]);
+  for (const v of vectors) {
+    const len = Math.hypot(...v);
+    // The same rotation as an axis and an angle, whose degrees are reduced exactly.
+    const r = Rotation.fromRotationVector(v, { degrees: true });
+    const want = Rotation.fromAxisAngle(v, len, { degrees: true });
+    assert.ok(r.angleTo(want) <= 4.5e-16, `|v| = ${len}: ${r.angleTo(want)} rad`);
+    // convert and Batch give the same bits.
+    const batch = convert(new Float64Array(v), { from: 'rotationVector', to: 'quaternion', degrees: true });
+    assert.deepEqual(Array.from(batch), r.toQuaternion(), `convert, |v| = ${len}`);
+    const b = new Batch(1, { from: 'rotationVector', to: 'quaternion', degrees: true });
+    b.input.set(v);
+    b.runOne();
+    assert.deepEqual(Array.from(b.output), r.toQuaternion(), `Batch, |v| = ${len}`);
+    b.free();
+  }
+  // Quarter turns about an axis give the integer matrix, as fromAxisAngle does.
+  assert.deepEqual(Rotation.fromRotationVector([0, 0, 90], { degrees: true }).toMatrix(), [0, -1, 0, 1, 0, 0, 0, 0, 1]);
+  assert.deepEqual(Rotation.fromRotationVector([0, -180, 0], { degrees: true }).toQuaternion(), [0, 1, 0, 0]);
+  // And out: a turn about a coordinate axis is its angle, to the bit.
+  for (const [axis, angle] of [[[0, 0, 1], 90], [[1, 0, 0], 45], [[0, 1, 0], 180], [[0, 0, -1], 30]]) {
+    const r = Rotation.fromAxisAngle(axis, angle, { degrees: true });
+    const angleDeg = r.toAxisAngle({ degrees: true }).angle;
+    const rv = r.toRotationVector({ degrees: true });
+    const fromAxis = r.toAxisAngle({ degrees: true }).axis.map((c) => c * angleDeg);
+    assert.deepEqual(rv, fromAxis, `${angle}° about ${axis}`);
+    assert.deepEqual(Array.from(convert(new Float64Array(r.toQuaternion()), { from: 'quaternion', to: 'rotationVector', degrees: true })), rv);
+  }
+  assert.deepEqual(Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true }).toRotationVector({ degrees: true }), [0, 0, 90]);
+});
+
 test('axis-angle and rotation vector agree', () => {
   const rand = mulberry32(45);
   for (let i = 0; i < 200; i++) {
