@@ -160,7 +160,16 @@ impl Quaternion {
                 [0.0; 3]
             }
         } else {
-            dir.map(|d| d * kernels::atan2_f64(s, self.0.w))
+            // The angle of |v| and w, both scaled by 2^600 where they are
+            // tiny: |v| of subnormal components rounds to a subnormal,
+            // which lost most of its bits (an angle 8% off).
+            let k = if m < 1e-150 { TWO_600 } else { 1.0 };
+            let s = if k == 1.0 {
+                s
+            } else {
+                unit3_lanes([a[0] * k, a[1] * k, a[2] * k]).1
+            };
+            dir.map(|d| d * kernels::atan2_f64(s, self.0.w * k))
         };
         Ok(Self::new(v[0], v[1], v[2], ln_norm))
     }
@@ -574,6 +583,30 @@ mod tests {
         assert_eq!(
             Quaternion::new(0.0, 0.0, 0.0, -2.0).log("q").unwrap().0.x,
             std::f64::consts::PI
+        );
+    }
+
+    #[test]
+    fn log_of_subnormal_quaternions_keeps_the_angle() {
+        // References: mpmath, 50 digits, of the exact doubles. The vector
+        // part was 8% off ([0.26296…, 0.52593…]): |v| rounded to a subnormal.
+        let l = Quaternion::new(5e-324, 1e-323, 0.0, 1.5e-323).log("q").unwrap();
+        let want = [0.28645028645131376, 0.5729005729026275, 0.0, -743.1205432565737];
+        for (got, want) in l.to_array(false).iter().zip(want) {
+            assert!(
+                (got - want).abs() <= 4.0 * f64::EPSILON * want.abs(),
+                "{got} vs {want}"
+            );
+        }
+        let l = Quaternion::new(2.5e-320, 2.5e-320, 2.5e-320, 2.5e-320)
+            .log("q")
+            .unwrap();
+        // atan2(√3, 1)/√3 = π/(3√3) for each component.
+        let want = std::f64::consts::PI / (3.0 * 3f64.sqrt());
+        assert!(
+            (l.0.x - want).abs() <= 4.0 * f64::EPSILON * want,
+            "{} vs {want}",
+            l.0.x
         );
     }
 }
