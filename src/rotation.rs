@@ -85,7 +85,16 @@ impl Rotation {
         // A product of unit quaternions drifts from unit norm by a few ulps;
         // renormalizing keeps long chains of products exact.
         let q = |r: Rotation| [r.q.x, r.q.y, r.q.z, r.q.w];
-        let [x, y, z, w] = unit_lanes(hamilton(q(self), q(other)));
+        let u = unit_lanes(hamilton(q(self), q(other)));
+        // A product with one non-zero component (two quarter turns about
+        // one axis: a half turn) is ±1 there, exactly: its norm is within
+        // rounding of 1, which `unit_lanes` leaves as it is, and
+        // [0, 0, 1.0000000000000002, 0] would be shown.
+        let [x, y, z, w] = if u.iter().filter(|c| **c == 0.0).count() == 3 {
+            u.map(|c| if c == 0.0 { c } else { 1f64.copysign(c) })
+        } else {
+            u
+        };
         Rotation::from_unit(DQuat::from_xyzw(x, y, z, w))
     }
 
@@ -355,6 +364,28 @@ mod tests {
             (v[0] - 1.0).abs() < 1e-15 && v[1].abs() < 1e-15 && v[2].abs() < 1e-15,
             "{v:?}"
         );
+    }
+
+    #[test]
+    fn quarter_turns_about_one_axis_compose_exactly() {
+        for axis in 0..3 {
+            let mut q = [0.0; 4];
+            q[axis] = std::f64::consts::FRAC_1_SQRT_2;
+            q[3] = std::f64::consts::FRAC_1_SQRT_2;
+            let quarter = Rotation::from_quaternion(q, false).unwrap();
+            let mut half = [0.0; 4];
+            half[axis] = 1.0;
+            // Was 1.0000000000000002 where the product is 2·(√½)² in f64.
+            assert_eq!(quarter.multiply(quarter).to_quaternion(false), half);
+            assert_eq!(
+                quarter.inverse().multiply(quarter.inverse()).to_quaternion(false),
+                half
+            );
+            assert_eq!(
+                quarter.multiply(quarter.inverse()).to_quaternion(false),
+                [0.0, 0.0, 0.0, 1.0]
+            );
+        }
     }
 
     #[test]
