@@ -537,7 +537,12 @@ function fillList(out, area, param) {
   try {
     for (let k = 0; k < 9; k++) copy[k] = area[k];
     // Strict code: a read-only element throws rather than being skipped.
-    for (; i < 9; i++) out[i] = copy[i];
+    // A hole is defined, not assigned: an assignment would go to a setter
+    // a page put on Array.prototype for that index, and leave it a hole.
+    for (; i < 9; i++) {
+      if (hasOwn.call(out, i)) out[i] = copy[i];
+      else defineProperty(out, i, { value: copy[i], writable: true, enumerable: true, configurable: true });
+    }
   } catch (e) {
     if (ours.has(/** @type {object} */ (e))) throw e;
     if (readOnly(out, i)) throw raise('readOnly', { param, index: i });
@@ -554,7 +559,8 @@ function fillList(out, area, param) {
 function readOnly(out, i) {
   try {
     const d = Reflect.getOwnPropertyDescriptor(out, i);
-    return d !== undefined && (d.writable === false || (d.get !== undefined && d.set === undefined));
+    if (d === undefined) return !Reflect.isExtensible(out);
+    return d.writable === false || (d.get !== undefined && d.set === undefined);
   } catch {
     return false;
   }

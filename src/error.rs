@@ -470,8 +470,8 @@ pub const MESSAGES: &[Message] = &[
     type_error("unwritable", "{param} could not be written: {reason}"),
     type_error(
         "readOnly",
-        "{param}[{index}] could not be written: it is read-only (a frozen array, or an element with a getter \
-         and no setter)",
+        "{param}[{index}] could not be written: it is read-only (a frozen array, an element with a getter and \
+         no setter, or a hole in an array that cannot grow: a sealed one)",
     ),
     type_error(
         "detached",

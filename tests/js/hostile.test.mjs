@@ -1374,6 +1374,8 @@ test('14. accessors for indices on Array.prototype change no result, in a fresh 
       k.Rotation.fromUnitVectors([1, 0, 0], [0, 1, 0]).toQuaternion(),
       r.apply([1, 2, 3]),
       r.toMatrix([9, 9, 9, 9, 9, 9, 9, 9, 9]),
+      // Holes are filled, not assigned (which would call the setters).
+      r.toMatrix(new Array(9)),
       k.Quaternion.fromArray([1, 2, 3, 4]).toArray(),
       k.analyzeMatrix([2, 0, 0, 0, 1, 0, 0, 0, 1]),
       k.directx.quaternionRotationMatrix([0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]),
@@ -1396,6 +1398,9 @@ test('14. accessors for indices on Array.prototype change no result, in a fresh 
   }
   assert.deepEqual(used, expected, 'an instance already used');
   assert.deepEqual(fresh, expected, 'a fresh instance');
+  // A hole that cannot be filled (a sealed array) is refused in rotkit's words.
+  const e = assertRefuses(() => Rotation.identity().toMatrix(Object.seal(new Array(9))), /^out\[0\] could not be written: it is read-only/, 'sealed', TypeError);
+  assert.equal(e.kind, 'readOnly');
 });
 
 // ---- 15. a replaced array iterator -----------------------------------------------
