@@ -226,17 +226,25 @@ function shownFields(values) {
  * message id and its fields, filled here like every other message. A
  * refusal about one batch item is prefixed with `prefix` and the item
  * ("input item 3: q: …"), names `prefix` as its `param` and has an `item`
- * property. `subject` is the refused text of a sequence, `param` the name
- * to report instead of the core's, `first` the index of the first item the
- * core was given.
- * @param {string} [prefix] @param {string} [subject] @param {string} [param] @param {number} [first]
+ * property. For a batch of several inputs, `prefix` maps each input's name
+ * (which the core gives as the refusal's parameter) to what its items are
+ * called: `{ quaternions: 'q', vectors: 'v' }` gives "quaternions item 3:
+ * q: …" naming `quaternions`. `subject` is the refused text of a sequence,
+ * `param` the name to report instead of the core's, `first` the index of
+ * the first item the core was given.
+ * @param {string | Record<string, string>} [batch] @param {string} [subject] @param {string} [param] @param {number} [first]
  */
-export function refusal(prefix = 'input', subject, param, first = 0) {
+export function refusal(batch = 'input', subject, param, first = 0) {
   const r = raw.take_error();
+  const several = typeof batch === 'object' && r !== undefined && typeof r.item === 'number' && hasOwn.call(batch, r.param);
+  const prefix = typeof batch === 'string' ? batch : several ? /** @type {string} */ (r.param) : 'input';
   if (r === undefined) return raise('unreadable', { param: prefix, reason: 'the core refused it' });
   if (!whole(r)) return raise('intercepted', { param: param ?? prefix });
   /** @type {Record<string, string | number>} */
-  const fields = { param: param ?? r.param, subject: subject === undefined ? '' : `${quoted(subject)} is ` };
+  const fields = {
+    param: param ?? (several ? /** @type {Record<string, string>} */ (batch)[r.param] : r.param),
+    subject: subject === undefined ? '' : `${quoted(subject)} is `,
+  };
   // The template's other fields (src/error.rs, `Error::fields`), as
   // `shownFields` shows them; defined, not assigned (see `append`).
   const keys = ownKeys(r).filter((key) => key !== 'kind' && key !== 'param' && key !== 'item');
@@ -252,7 +260,7 @@ export function refusal(prefix = 'input', subject, param, first = 0) {
   return e;
 }
 
-/** A raw call's status, or its refusal thrown. @param {number} status @param {string} [prefix] */
+/** A raw call's status, or its refusal thrown. @param {number} status @param {string | Record<string, string>} [prefix] */
 export function ok(status, prefix) {
   if (status < 0) throw refusal(prefix);
   return status;

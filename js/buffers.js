@@ -102,7 +102,7 @@ function refuseMemoryViews(out, lock) {
  * @param {(Float64Array | Float32Array)[]} inputs @param {number[]} lens
  * @param {number} outLen @param {Float64Array | undefined} outOpt @param {Uint8Array | undefined} lock
  * @param {number} lockLen
- * @param {string} param @param {(b: import('./rotkit_raw.js').Buffers) => number} call @param {string} prefix
+ * @param {string} param @param {(b: import('./rotkit_raw.js').Buffers) => number} call @param {string | Record<string, string>} prefix
  */
 export function withBuffers(inputs, lens, outLen, outOpt, lock, lockLen, param, call, prefix) {
   refuseMemoryViews(outOpt, lock);

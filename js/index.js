@@ -713,7 +713,7 @@ export class Quaternion {
     return n;
   }
 
-  /** `q / |q|`; `RangeError` for zero. @returns {Quaternion} */
+  /** `q / |q|`; `RangeError` naming `normalize` for zero. @returns {Quaternion} */
   normalize() {
     return quaternionUnary(raw.quaternion_normalize, this);
   }
@@ -733,7 +733,7 @@ export class Quaternion {
     return quaternionUnary(raw.quaternion_exp, this);
   }
 
-  /** The quaternion logarithm; `RangeError` for zero. @returns {Quaternion} */
+  /** The quaternion logarithm; `RangeError` naming `log` for zero. @returns {Quaternion} */
   log() {
     return quaternionUnary(raw.quaternion_log, this);
   }
@@ -749,10 +749,12 @@ export class Quaternion {
     return o.scalarFirst === true ? [q.#w, q.#x, q.#y, q.#z] : [q.#x, q.#y, q.#z, q.#w];
   }
 
-  /** The rotation this quaternion represents (normalized); `RangeError` for zero. @returns {Rotation} */
+  /** The rotation this quaternion represents (normalized); `RangeError` naming `toRotation` for zero. @returns {Rotation} */
   toRotation() {
     const q = liveQuaternion(this, 'this');
-    return Rotation.fromQuaternion([q.#x, q.#y, q.#z, q.#w]);
+    const area = outArea();
+    if (raw.from_quaternion(q.#x, q.#y, q.#z, q.#w, false) < 0) throw refusal(undefined, undefined, 'toRotation');
+    return rotationResult(area);
   }
 
   /** Marks this quaternion as disposed (optional; nothing to release). */
@@ -858,6 +860,8 @@ export class directx {
 
   /**
    * `XMQuaternionMultiply(q1, q2)` = `q2 · q1`: `q1` applied first.
+   * General quaternions, not normalized. `RangeError` naming
+   * `quaternionMultiply` where the product overflows.
    *
    * @example directx.quaternionMultiply(directx.quaternionMultiply(q3, q2), q1) // q1·q2·q3
    * @param {QuaternionInput} q1 @param {QuaternionInput} q2
@@ -1049,7 +1053,7 @@ export function applyRotations(quaternions, vectors, opts) {
   const out = outOption(o.out, nv, 'opts.out');
   return withBuffers([quaternions, vectors], [nq, nv], nv, out, undefined, 0, 'applyRotations', (b) =>
     b.apply_rotations(nq, o.scalarFirst === true, o.invalid === true),
-  'vectors');
+  { quaternions: 'q', vectors: 'v' });
 }
 
 /**
@@ -1074,7 +1078,7 @@ export function composeRotations(a, b, opts) {
   const out = outOption(o.out, outLen, 'opts.out');
   return withBuffers([a, b], [na, nb], outLen, out, undefined, 0, 'composeRotations', (buffers) =>
     buffers.compose_rotations(na, o.scalarFirst === true, o.invalid === true),
-  'a·b');
+  { a: 'q', b: 'q' });
 }
 
 /** A seed for the generator when none is given: 53 random bits. */

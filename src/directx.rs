@@ -41,8 +41,9 @@ fn to_xm_matrix(m: [f64; 9]) -> [f64; 16] {
 /// rotation `q1` followed by `q2`. General quaternions, no normalization.
 ///
 /// # Errors
-/// [`Error::NonFinite`] naming `q1` or `q2`; [`Error::Overflow`] when the
-/// product does not fit in f64.
+/// [`Error::NonFinite`] naming `q1` or `q2`; [`Error::Overflow`] naming the
+/// operation, `quaternionMultiply`, when the product does not fit in f64
+/// (no one argument is at fault: as the JavaScript `Quaternion#mul` does).
 pub fn quaternion_multiply(q1: [f64; 4], q2: [f64; 4]) -> Result<[f64; 4], Error> {
     ensure_finite("q1", &q1)?;
     ensure_finite("q2", &q2)?;
@@ -51,7 +52,9 @@ pub fn quaternion_multiply(q1: [f64; 4], q2: [f64; 4]) -> Result<[f64; 4], Error
         Quaternion::from_array(q2, false),
     );
     let p = (b * a).to_array(false);
-    ensure_finite("q1·q2", &p).map_err(|_| Error::Overflow { param: "q1·q2" })?;
+    ensure_finite("", &p).map_err(|_| Error::Overflow {
+        param: "quaternionMultiply",
+    })?;
     Ok(p)
 }
 

@@ -216,7 +216,8 @@ impl Slerp {
     /// # Errors
     /// [`Error::Length`] naming `out` (index [`usize::MAX`]) when `out` is
     /// not `4 · ts.len()` long; otherwise the first time refused by
-    /// [`Slerp::at`], with its index and the error naming `ts`. Items before
+    /// [`Slerp::at`], with its index and the error naming `t` (as [`Slerp::at`]
+    /// does: the item, as a batch's errors name their items). Items before
     /// it are written.
     ///
     /// ```
@@ -244,7 +245,7 @@ impl Slerp {
         for (index, (&t, item)) in ts.iter().zip(out.chunks_exact_mut(4)).enumerate() {
             let (r, k) = self.at_from(t, hint).map_err(|error| BatchError {
                 index,
-                error: error.renamed("ts"),
+                error: error.renamed("t"),
             })?;
             hint = k;
             item.copy_from_slice(&r.to_quaternion(false));

@@ -493,7 +493,8 @@ impl RotationSpline {
     /// # Errors
     /// [`Error::Length`] naming `out` (index [`usize::MAX`]) when `out` is
     /// not `4 · ts.len()` long; otherwise the first time refused, with its
-    /// index and the error naming `ts`. Items before it are written.
+    /// index and the error naming `t` (the item, as [`RotationSpline::at`]
+    /// names it). Items before it are written.
     ///
     /// ```
     /// use rotkit::{from_axis_angle, spline::RotationSpline, Rotation};
@@ -557,7 +558,7 @@ fn many<const N: usize>(
     for (index, (&t, item)) in ts.iter().zip(out.chunks_exact_mut(N)).enumerate() {
         let (value, k) = f(t, hint).map_err(|error| BatchError {
             index,
-            error: error.renamed("ts"),
+            error: error.renamed("t"),
         })?;
         hint = k;
         item.copy_from_slice(&value);

@@ -220,6 +220,6 @@ fn refusals() {
     );
     let e = slerp.at_many(&[0.5, 3.0], &mut out).unwrap_err();
     assert_eq!(e.index, 1);
-    assert_eq!(e.error.param(), "ts");
+    assert_eq!(e.error.param(), "t");
     assert!(slerp.at_many(&[], &mut []).is_ok());
 }

@@ -367,7 +367,7 @@ fn refusals() {
     let e = spline
         .angular_acceleration_many(&[0.0, f64::NAN], &mut out)
         .unwrap_err();
-    assert_eq!((e.index, e.error), (1, Error::NonFinite { param: "ts" }));
+    assert_eq!((e.index, e.error), (1, Error::NonFinite { param: "t" }));
     assert!(spline.at_many(&[], &mut []).is_ok());
 }
 

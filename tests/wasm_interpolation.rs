@@ -209,7 +209,7 @@ fn refusals_are_recorded_with_their_parameter() {
     let mut m = Buffers::allocate(3, 12, 0).unwrap();
     m.input().copy_from(&[0.0, 1.0, 3.0]);
     assert_eq!(s.at_many(&mut m, 3), FAILED);
-    refusal("outOfRange", "ts", Some(2.0));
+    refusal("outOfRange", "t", Some(2.0));
     assert_eq!(s.at_many(&mut m, 4), FAILED);
     refusal("length", "input", None);
     let mut short = Buffers::allocate(3, 11, 0).unwrap();
@@ -225,7 +225,7 @@ fn refusals_are_recorded_with_their_parameter() {
     refusal("overflow", "t", None);
     m.input().copy_from(&[0.0, f64::NAN, 1.0]);
     assert_eq!(spline.evaluate_many(&mut m, 3, 2), FAILED);
-    refusal("nonFinite", "ts", Some(1.0));
+    refusal("nonFinite", "t", Some(1.0));
     let mut short = Buffers::allocate(3, 8, 0).unwrap();
     assert_eq!(spline.evaluate_many(&mut short, 3, 1), FAILED);
     refusal("length", "out", None);

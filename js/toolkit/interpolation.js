@@ -90,10 +90,11 @@ function build(t, q, spline, make) {
 /**
  * `call(buffers, k)` over the times `ts`, a chunk of `k` at a time through
  * the shared chunk buffers, `stride` results per time into a new
- * Float64Array; a refused time thrown as `ts item i: …`.
+ * Float64Array; a refused time thrown as `param item i: …`.
  * @param {Float64Array} ts @param {number} stride @param {(b: Buffers, k: number) => number} call
+ * @param {string} param the caller's name for the times
  */
-function many(ts, stride, call) {
+function many(ts, stride, call, param) {
   const n = ts.length;
   const result = new Float64Array(stride * n);
   const b = chunks();
@@ -102,7 +103,7 @@ function many(ts, stride, call) {
   for (let first = 0; first < n; first += CHUNK) {
     const k = Math.min(CHUNK, n - first);
     typedSet(input, ts.subarray(first, first + k));
-    if (call(b, k) < 0) throw refusal('ts', undefined, undefined, first);
+    if (call(b, k) < 0) throw refusal(param, undefined, undefined, first);
     typedSet(result, output.subarray(0, stride * k), stride * first);
   }
   return result;
@@ -265,7 +266,7 @@ export class Slerp extends Keyframed {
     // Live again: reading `ts` may have run a getter that freed this.
     const r = held(this, 'Slerp');
     outArea();
-    return new Rotations(INTERNAL, many(times, 4, (b, k) => r.at_many(b, k)));
+    return new Rotations(INTERNAL, many(times, 4, (b, k) => r.at_many(b, k), 'ts'));
   }
 }
 
@@ -331,11 +332,12 @@ export class RotationSpline extends Keyframed {
       ok(r.evaluate(/** @type {number} */ (t), order));
       return order === 0 ? rotationAt(area) : [area[0], area[1], area[2]];
     }
-    const times = timeList(t, order === 0 ? 'ts' : 't', order === 0 ? 'timeList' : 'timeOrList');
+    const param = order === 0 ? 'ts' : 't';
+    const times = timeList(t, param, order === 0 ? 'timeList' : 'timeOrList');
     // Live again: reading the times may have run a getter that freed it.
     r = held(s, 'RotationSpline');
     outArea();
-    const out = many(times, stride, (b, k) => r.evaluate_many(b, k, order));
+    const out = many(times, stride, (b, k) => r.evaluate_many(b, k, order), param);
     return order === 0 ? new Rotations(INTERNAL, out) : out;
   }
 

@@ -97,7 +97,12 @@ pub fn quaternion_norm(x: f64, y: f64, z: f64, w: f64) -> f64 {
 /// `a / |a|`.
 #[wasm_bindgen]
 pub fn quaternion_normalize(x: f64, y: f64, z: f64, w: f64) -> i32 {
-    report(quaternion(x, y, z, w).normalize("q").map(|q| q.to_array(false)))
+    // Named as `inverse` is: the quaternion is the method's `this`.
+    report(
+        quaternion(x, y, z, w)
+            .normalize("normalize")
+            .map(|q| q.to_array(false)),
+    )
 }
 
 /// The 4D dot product `a · b`, or NaN where it overflows.
@@ -122,5 +127,5 @@ pub fn quaternion_exp(x: f64, y: f64, z: f64, w: f64) -> i32 {
 /// The quaternion logarithm.
 #[wasm_bindgen]
 pub fn quaternion_log(x: f64, y: f64, z: f64, w: f64) -> i32 {
-    report(quaternion(x, y, z, w).log("q").map(|q| q.to_array(false)))
+    report(quaternion(x, y, z, w).log("log").map(|q| q.to_array(false)))
 }

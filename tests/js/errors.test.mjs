@@ -385,7 +385,27 @@ test('refusals of a method name its operation (as mul and exp do) or this, never
   for (const q of [new Quaternion(1e-310, 0, 0, 0), new Quaternion(0, 0, 0, 0)]) {
     assert.throws(() => q.inverse(), (e) => e instanceof RangeError && e.param === 'inverse' && /^inverse: /.test(e.message), String(q));
   }
+  const zero = new Quaternion(0, 0, 0, 0);
+  for (const op of ['normalize', 'log', 'toRotation']) {
+    assert.throws(() => zero[op](), (e) => e instanceof RangeError && e.param === op && e.message.startsWith(`${op}: is zero`), op);
+  }
+  assert.throws(() => directx.quaternionMultiply([1e200, 0, 0, 0], [1e200, 0, 0, 0]),
+    (e) => e instanceof RangeError && e.param === 'quaternionMultiply' && /^quaternionMultiply: the result does not fit/.test(e.message));
   assert.throws(() => new rotkit.Batch(0, { from: 'quaternion', to: 'matrix' }).runOne(), (e) => e instanceof RangeError && e.param === 'this' && e.kind === 'emptyBatch');
+});
+
+test('a refused item of a batch of several inputs names the input that holds it, with the item', () => {
+  const { applyRotations, composeRotations } = rotkit;
+  const F = (...v) => new Float64Array(v);
+  const cases = [
+    [() => applyRotations(F(0, 0, 0, 1, 0, 0, 0, 0), F(1, 0, 0, 1, 0, 0)), 'quaternions', 1, 'quaternions item 1: q: is zero'],
+    [() => applyRotations(F(0, 0, 0, 1), F(1, 0, 0, NaN, 0, 0)), 'vectors', 1, 'vectors item 1: v: every component must be finite'],
+    [() => composeRotations(F(0, 0, 0, 1, 0, 0, 0, 0), F(0, 0, 0, 1, 0, 0, 0, 1)), 'a', 1, 'a item 1: q: is zero'],
+    [() => composeRotations(F(0, 0, 0, 1), F(0, 0, 0, 1, NaN, 0, 0, 1)), 'b', 1, 'b item 1: q: every component must be finite'],
+  ];
+  for (const [call, param, item, start] of cases) {
+    assert.throws(call, (e) => e instanceof RangeError && e.param === param && e.item === item && e.message.startsWith(start), start);
+  }
 });
 
 test('freed objects: using one throws a JS error (not a RuntimeError); others keep working', () => {

@@ -173,7 +173,7 @@ test('every refusal: TypeError or RangeError, with its message', () => {
     [() => s.at(NaN), RangeError, 't: every component must be finite (found NaN or ±Infinity)'],
     [() => s.at('1'), TypeError, 't must be a number, got string'],
     [() => s.at([1]), TypeError, 't must be a number, got an array'],
-    [() => s.atTimes([0, 1, 3]), RangeError, 'ts item 2: ts: 3 is 1 outside the range [0, 2] of the keyframe times (both inclusive)'],
+    [() => s.atTimes([0, 1, 3]), RangeError, 'ts item 2: t: 3 is 1 outside the range [0, 2] of the keyframe times (both inclusive)'],
     [() => s.atTimes(1), TypeError, 'ts must be an array of numbers, a Float64Array or a Float32Array, got number'],
     [() => s.atTimes([0, null]), TypeError, 'ts[1] must be a number, got null'],
     [() => sp.at(Infinity), RangeError, 't: every component must be finite (found NaN or ±Infinity)'],
@@ -181,7 +181,7 @@ test('every refusal: TypeError or RangeError, with its message', () => {
     [() => sp.angularRate('1'), TypeError, 't must be a number, or an array of numbers, a Float64Array or a Float32Array, got string'],
     [() => sp.angularAcceleration(null), TypeError, /^t must be a number, or an array/],
     [() => sp.atTimes(0.5), TypeError, /^ts must be an array of numbers/],
-    [() => sp.angularRate(new Float64Array([0, NaN])), RangeError, 'ts item 1: ts: every component must be finite (found NaN or ±Infinity)'],
+    [() => sp.angularRate(new Float64Array([0, NaN])), RangeError, 't item 1: t: every component must be finite (found NaN or ±Infinity)'],
     // Not an interpolator.
     [() => Slerp.prototype.at.call({}, 0), TypeError, 'this must be a Slerp, got object'],
     [() => Slerp.prototype.atTimes.call(sp, [0]), TypeError, 'this must be a Slerp, got object'],
