@@ -849,8 +849,7 @@ export function inWasmMemory(v) {
 
 /** @param {unknown} v @param {string} param @param {string} cls */
 export function instanceError(v, param, cls) {
-  const got = v !== null && typeof v === 'object' ? (typedKind(v) ?? 'object') : typeName(v);
-  return raise('instance', { param, class: cls, got });
+  return raise('instance', { param, class: cls, got: typeName(v) });
 }
 
 /** The error for an object of class `cls` used after `free()`. @param {string} param @param {string} cls */

@@ -31,8 +31,13 @@ export function conversion(o, param) {
   };
   const fromSeq = seqOf(o.from, 'fromSeq');
   const toSeq = seqOf(o.to, 'toSeq');
-  if (o.seq !== undefined && o.from !== EULER && o.to !== EULER) {
-    throw raise('optionUnused', { param, key: 'seq', why: "neither side is 'euler'" });
+  // seq is for an Euler side without a sequence of its own.
+  const fromEuler = o.from === EULER, toEuler = o.to === EULER;
+  if (o.seq !== undefined && (!fromEuler || o.fromSeq !== undefined) && (!toEuler || o.toSeq !== undefined)) {
+    const why = !fromEuler && !toEuler ? "neither side is 'euler'"
+      : fromEuler && toEuler ? 'opts.fromSeq and opts.toSeq are both given'
+        : `opts.${fromEuler ? 'fromSeq' : 'toSeq'} is given`;
+    throw raise('optionUnused', { param, key: 'seq', why });
   }
   if (o.gimbalLock !== undefined && o.to !== EULER) {
     throw raise('optionUnused', { param, key: 'gimbalLock', why: "gimbal lock is reported only for opts.to = 'euler'" });

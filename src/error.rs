@@ -501,7 +501,7 @@ pub const MESSAGES: &[Message] = &[
     type_error(
         "noConstructor",
         "Rotation has no public constructor: use Rotation.identity(), fromQuaternion, fromEuler, fromMatrix, \
-         fromAxisAngle or fromRotationVector",
+         fromAxisAngle, fromRotationVector, fromUnitVectors or random",
     ),
     type_error("namespace", "{class} is a namespace of static functions, not a class to construct"),
     range("wholeNumber", "{param} must be a whole number from 0 to {max}, got {got}"),
@@ -526,7 +526,7 @@ pub const MESSAGES: &[Message] = &[
         "resultMemory",
         "{param}: cannot allocate a result of {bytes} bytes; pass opts.out, or convert in parts",
     ),
-    range("emptyBatch", "runOne needs a batch of capacity 1 or more"),
+    range("emptyBatch", "{param}: runOne needs a batch of capacity 1 or more, and this one has 0"),
     toolkit(type_error(
         "timeList",
         "{param} must be an array of numbers, a Float64Array or a Float32Array, got {got}",

@@ -135,6 +135,11 @@ test('convert: wrong types and lengths', () => {
     [() => convert(q, { from: 'quaternion', to: 'matrix', out: new Float64Array(8) }), RangeError, /opts\.out/],
     [() => convert(q, { from: 'quaternion', to: 'matrix', out: [] }), TypeError, /opts\.out/],
     [() => convert(q, { from: 'quaternion', to: 'euler', seq: 'ZYX', gimbalLock: new Uint8Array(2) }), RangeError, /gimbalLock/],
+    // seq with every Euler side's own sequence given does nothing: refused, not ignored.
+    [() => convert(new Float64Array(3), { from: 'euler', to: 'euler', seq: 'ZYX', fromSeq: 'ZYX', toSeq: 'xyz' }), TypeError,
+      /^opts\.seq does nothing here: opts\.fromSeq and opts\.toSeq are both given$/],
+    [() => convert(q, { from: 'quaternion', to: 'euler', seq: 'ZYX', toSeq: 'xyz' }), TypeError, /^opts\.seq does nothing here: opts\.toSeq is given$/],
+    [() => new Batch(1, { from: 'euler', to: 'matrix', seq: 'ZYX', fromSeq: 'xyz' }), TypeError, /^opts\.seq does nothing here: opts\.fromSeq is given$/],
     [() => applyRotations(new Float64Array(8), new Float64Array(9)), RangeError, /quaternions/],
     [() => composeRotations(new Float64Array([0, 0, 0, 0]), q), RangeError, /item 0/],
   ];

@@ -162,7 +162,7 @@ test('every error names its parameter, quotes the text, and has the right class'
     [() => changeFrame(r, 42, 'FLU'), TypeError, 'string', 'from', 'from must be a string, got number'],
     [() => changeFrame(r, 'FLU', new String('FLU')), TypeError, 'string', 'to', 'to must be a string, got object'],
     [() => changeFrame(r, 'FLU'), TypeError, 'string', 'to', 'to must be a string, got undefined'],
-    [() => changeFrame([0, 0, 0, 1], 'FLU', 'RUF'), TypeError, 'instance', 'r', 'r must be a Rotation, got object'],
+    [() => changeFrame([0, 0, 0, 1], 'FLU', 'RUF'), TypeError, 'instance', 'r', 'r must be a Rotation, got an array'],
     [() => changeFrameVector([1, 2], 'FLU', 'RUF'), TypeError, 'count', 'v', 'v must have 3 numbers, got 2'],
     [() => changeFrameVector([1, 2, '3'], 'FLU', 'RUF'), TypeError, 'number', 'v[2]', 'v[2] must be a number, got string'],
     [() => changeFrameVector([1, NaN, 3], 'FLU', 'RUF'), RangeError, 'nonFinite', 'v', 'v: every component must be finite (found NaN or ±Infinity)'],

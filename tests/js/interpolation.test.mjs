@@ -153,7 +153,7 @@ test('every refusal: TypeError or RangeError, with its message', () => {
     [() => new Slerp([], Rotations.identity(0)), RangeError, 'rotations: at least 2 are needed, got 0'],
     [() => new Slerp([0, 1, 2], two), RangeError, 'times: length must be 2, got 3'],
     [() => new RotationSpline([0, 1], Rotations.identity(3)), RangeError, 'times: length must be 3, got 2'],
-    [() => new Slerp([0, 1], [z(0), [0, 0, 0, 1]]), TypeError, 'rotations[1] must be a Rotation, got object'],
+    [() => new Slerp([0, 1], [z(0), [0, 0, 0, 1]]), TypeError, 'rotations[1] must be a Rotation, got an array'],
     [() => new Slerp([0, 1], new Float64Array(8)), TypeError, 'rotations must be a Rotations or an array of Rotation, got a Float64Array'],
     [() => new Slerp([0, 1]), TypeError, 'rotations must be a Rotations or an array of Rotation, got undefined'],
     [() => { const r = z(1); r.free(); return new Slerp([0, 1], [z(0), r]); }, TypeError, 'rotations[1]: this Rotation was freed by free() and cannot be used any more'],

@@ -252,7 +252,7 @@ test('every refusal: its class, message and param', () => {
     [() => rotateTowards(r, r, '1'), TypeError, 'maxAngle must be a number, got string', 'maxAngle'],
     [() => rotateTowards(r, r, 1n), TypeError, 'maxAngle must be a number, got bigint', 'maxAngle'],
     [() => rotateTowards(r, r), TypeError, 'maxAngle must be a number, got undefined', 'maxAngle'],
-    [() => rotateTowards([0, 0, 0, 1], r, 1), TypeError, 'from must be a Rotation, got object', 'from'],
+    [() => rotateTowards([0, 0, 0, 1], r, 1), TypeError, 'from must be a Rotation, got an array', 'from'],
     [() => rotateTowards(r, {}, 1), TypeError, 'to must be a Rotation, got object', 'to'],
     [() => rotateTowards(r, Object.create(Rotation.prototype), 1), TypeError, 'to must be a Rotation, got object', 'to'],
   ];

@@ -118,14 +118,14 @@ test('every refusal names its argument, with its class and message', () => {
   refuses(() => mean(null), TypeError, input('null'), 'meanInput');
   refuses(() => mean({ length: 1 }), TypeError, input('object'), 'meanInput');
   refuses(() => mean(new Int8Array(4)), TypeError, input('an Int8Array'), 'meanInput');
-  refuses(() => mean([Rotation.identity(), [0, 0, 0, 1]]), TypeError, 'rotations[1] must be a Rotation, got object', 'instance');
+  refuses(() => mean([Rotation.identity(), [0, 0, 0, 1]]), TypeError, 'rotations[1] must be a Rotation, got an array', 'instance');
   refuses(() => mean(two, { scalarFirst: true }), TypeError, 'opts.scalarFirst does nothing here: rotations are not a Float64Array of quaternions', 'optionUnused');
   refuses(() => Rotations.identity(1).mean({ scalarFirst: false }), TypeError, 'opts.scalarFirst does nothing here: rotations are not a Float64Array of quaternions', 'optionUnused');
   refuses(() => mean(two, { weights: 'ab' }), TypeError, 'opts.weights must be an array or Float64Array of numbers, got string', 'optionType');
   refuses(() => mean(two, { weights: [1, null] }), TypeError, 'opts.weights[1] must be a number, got null', 'number');
   refuses(() => mean(two, { wieghts: [1, 1] }), TypeError, "opts: unknown option 'wieghts'; did you mean 'weights'? (the options here are weights, scalarFirst)", 'unknownOptionNear');
   refuses(() => Rotations.prototype.mean.call({}), TypeError, 'this must be a Rotations, got object', 'instance');
-  refuses(() => Rotations.prototype.mean.call(new Float64Array([0, 0, 0, 1])), TypeError, 'this must be a Rotations, got Float64Array', 'instance');
+  refuses(() => Rotations.prototype.mean.call(new Float64Array([0, 0, 0, 1])), TypeError, 'this must be a Rotations, got a Float64Array', 'instance');
 });
 
 test('hostile arguments: getters, lying lengths, Proxies, polluted prototypes', () => {
