@@ -1009,7 +1009,10 @@ export class directx {
  * Throws `RangeError` for a length that is not a whole number of items
  * (naming `input`), a wrong `out` or `gimbalLock` length, or an item that
  * cannot be converted (naming its index, e.g. `input item 3: q: is zero …`;
- * the error's `item` property holds the index).
+ * the error's `item` property holds the index). After such a refusal,
+ * `opts.out` and `opts.gimbalLock` may hold the results of items before
+ * the refused one (the conversion runs in chunks of 4096 items), and
+ * nothing is returned; with `invalid: 'nan'` such items come out as NaN instead.
  *
  * @example convert(new Float64Array([0, 0, 0, 1, 0, 0, Math.SQRT1_2, Math.SQRT1_2]), { from: 'quaternion', to: 'euler', seq: 'ZYX', degrees: true })
  * // Float64Array [0, 0, 0, 90, 0, 0]
