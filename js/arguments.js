@@ -47,6 +47,16 @@ const ownKeys = Object.keys;
 const defineProperty = Object.defineProperty;
 
 /**
+ * The index of `value` in `list`, or −1: `indexOf` by a loop, since a page
+ * may have replaced `Array.prototype.indexOf`.
+ * @template T @param {readonly T[]} list @param {T} value
+ */
+export function position(list, value) {
+  for (let i = 0; i < list.length; i++) if (list[i] === value) return i;
+  return -1;
+}
+
+/**
  * Appends `value` to the array `list` as its own element. (`push` and
  * `list[i] = value` run a setter that a page may have defined on
  * `Array.prototype` for that index, which would take the value.)
@@ -141,7 +151,8 @@ let messageTable = null;
 function message(id) {
   if (messageTable === null) {
     const table = new Map();
-    tables().messages.forEach((m) => table.set(m[0], m));
+    const rows = tables().messages;
+    for (let i = 0; i < rows.length; i++) table.set(rows[i][0], rows[i]);
     messageTable = table;
   }
   return messageTable.get(id) ?? [id, 'TypeError', id];
@@ -215,10 +226,21 @@ function short(x) {
  * @param {unknown[]} values
  */
 function shownFields(values) {
-  const brief = values.map((v) => (typeof v === 'number' ? short(v) : v));
-  const clash = (/** @type {unknown} */ x, /** @type {number} */ i) =>
-    typeof x === 'number' && values.some((y, j) => typeof y === 'number' && y !== x && brief[j] === brief[i]);
-  return values.map((x, i) => (clash(x, i) ? String(x) : brief[i]));
+  const n = values.length;
+  /** @type {unknown[]} */
+  const brief = [];
+  for (let i = 0; i < n; i++) append(brief, typeof values[i] === 'number' ? short(/** @type {number} */ (values[i])) : values[i]);
+  /** @type {unknown[]} */
+  const shown = [];
+  for (let i = 0; i < n; i++) {
+    const x = values[i];
+    let clash = false;
+    for (let j = 0; j < n && typeof x === 'number'; j++) {
+      if (typeof values[j] === 'number' && values[j] !== x && brief[j] === brief[i]) clash = true;
+    }
+    append(shown, clash ? String(x) : brief[i]);
+  }
+  return shown;
 }
 
 /**
@@ -247,9 +269,19 @@ export function refusal(batch = 'input', subject, param, first = 0) {
   };
   // The template's other fields (src/error.rs, `Error::fields`), as
   // `shownFields` shows them; defined, not assigned (see `append`).
-  const keys = ownKeys(r).filter((key) => key !== 'kind' && key !== 'param' && key !== 'item');
-  const shown = shownFields(keys.map((key) => r[key]));
-  for (let i = 0; i < keys.length; i++) define(fields, keys[i], shown[i]);
+  const all = ownKeys(r);
+  /** @type {string[]} */
+  const keys = [];
+  /** @type {unknown[]} */
+  const values = [];
+  for (let i = 0; i < all.length; i++) {
+    if (all[i] !== 'kind' && all[i] !== 'param' && all[i] !== 'item') {
+      append(keys, all[i]);
+      append(values, r[all[i]]);
+    }
+  }
+  const shown = shownFields(values);
+  for (let i = 0; i < keys.length; i++) define(fields, keys[i], /** @type {string | number} */ (shown[i]));
   const inner = raise(r.kind, fields);
   if (typeof r.item !== 'number') return inner;
   const item = first + r.item;
@@ -617,8 +649,16 @@ export let strides = [];
 export function representations() {
   if (representationNames === null) {
     const rows = tables().representations;
-    representationNames = rows.map((r) => r[0]);
-    strides = rows.map((r) => r[1]);
+    /** @type {string[]} */
+    const names = [];
+    /** @type {number[]} */
+    const numbers = [];
+    for (let i = 0; i < rows.length; i++) {
+      append(names, rows[i][0]);
+      append(numbers, rows[i][1]);
+    }
+    representationNames = names;
+    strides = numbers;
   }
   return /** @type {string[]} */ (representationNames);
 }
@@ -767,7 +807,7 @@ function checkOption(v, spec, key, param) {
       return sequence(v, `${param}.${key}`);
     case 'representation': {
       if (typeof v !== 'string') throw raise('optionType', { param, key, type: 'a string', got: typeName(v) });
-      const code = representations().indexOf(v);
+      const code = position(representations(), v);
       if (code < 0) throw raise('optionValue', { param, key, value: quoted(v), choices: choices('representation') });
       return code;
     }

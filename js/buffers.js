@@ -2,7 +2,7 @@
 // a conversion, input checks, and raw buffers that copy inputs into wasm
 // memory, run one raw call and copy the results out. Internal.
 
-import { raw, typedKind, typedBuffer, typedOffset, typedLength, typedSet, typedSubarray, typeName, raise, refusal, ok, realLength, representationNames, strides, representations, outArea, inWasmMemory } from './arguments.js';
+import { raw, append, position, typedKind, typedBuffer, typedOffset, typedLength, typedSet, typedSubarray, typeName, raise, refusal, ok, realLength, representationNames, strides, representations, outArea, inWasmMemory } from './arguments.js';
 
 /**
  * The decoded conversion options: codes and flags for the raw calls.
@@ -18,7 +18,7 @@ import { raw, typedKind, typedBuffer, typedOffset, typedLength, typedSet, typedS
  */
 export function conversion(o, param) {
   representations();
-  const EULER = /** @type {string[]} */ (representationNames).indexOf('euler');
+  const EULER = position(/** @type {string[]} */ (representationNames), 'euler');
   /** @param {number} rep @param {string} key */
   const seqOf = (rep, key) => {
     if (rep !== EULER) {
@@ -113,16 +113,22 @@ export function withBuffers(inputs, lens, outLen, outOpt, lock, lockLen, param, 
   refuseMemoryViews(outOpt, lock);
   // Inputs that are views of rotkit's own memory (a Batch's buffers) are
   // copied first: the allocation below may grow that memory and detach them.
-  const sources = inputs.map((a) => outsideWasm(a));
-  const total = lens.reduce((a, b) => a + b, 0);
+  // By index, not map/reduce/forEach, which a page may have replaced.
+  /** @type {(Float64Array | Float32Array)[]} */
+  const sources = [];
+  let total = 0;
+  for (let i = 0; i < inputs.length; i++) {
+    append(sources, outsideWasm(inputs[i]));
+    total += lens[i];
+  }
   const buffers = allocate(total, outLen, lock === undefined ? 0 : lockLen, param);
   try {
     const input = buffers.input();
     let at = 0;
-    sources.forEach((a, i) => {
-      typedSet(input, a, at);
+    for (let i = 0; i < sources.length; i++) {
+      typedSet(input, sources[i], at);
       at += lens[i];
-    });
+    }
     ok(call(buffers), prefix);
     // The caller's arrays are filled by TypedArray.prototype.set itself: a
     // `set` of their own (a subclass's) would be handed views on wasm

@@ -2,7 +2,7 @@
 // convention finder (src/convention_finder.rs), the matching tool presets
 // (src/presets.rs) named by the core.
 
-import { numbers, matrix, options, NO_OPTIONS, raise, refusal, outArea, raw, built, append, reading, typeName, typedKind } from '../arguments.js';
+import { numbers, matrix, options, NO_OPTIONS, raise, refusal, outArea, raw, built, append, position, quoted, reading, typeName, typedKind } from '../arguments.js';
 
 /** @typedef {import('../rotkit_raw.js').FindConventionsOptions} FindConventionsOptions */
 /** @typedef {import('../rotkit_raw.js').EulerSequenceName} EulerSequenceName */
@@ -99,8 +99,8 @@ function readExpected(expected) {
   let kind = 0;
   if (order !== undefined) {
     if (typeof order !== 'string') throw raise('optionType', { param, key: 'order', type: 'a string', got: typeName(order) });
-    kind = ORDERS.indexOf(order) + 1;
-    if (kind === 0) throw raise('optionValue', { param, key: 'order', value: `'${order.slice(0, 24)}'`, choices: "'xyzw', 'wxyz'" });
+    kind = position(ORDERS, order) + 1;
+    if (kind === 0) throw raise('optionValue', { param, key: 'order', value: quoted(order), choices: "'xyzw', 'wxyz'" });
   }
   const n = numbers(q, 4, 'expected.quaternion');
   return { values: [n[0], n[1], n[2], n[3], 0, 0, 0, 0, 0], kind };

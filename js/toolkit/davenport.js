@@ -5,7 +5,7 @@
 // many rotations about the same axes, and has the batch forms over typed
 // arrays.
 
-import { raw, raise, reading, listLength, readInto, typedKind, typeName, numbers, options, NO_OPTIONS, ok, refusal, outArea, rotationParts, instanceError, INSPECT, typedSet, typedSubarray } from '../arguments.js';
+import { raw, raise, quoted, reading, listLength, readInto, typedKind, typeName, numbers, options, NO_OPTIONS, ok, refusal, outArea, rotationParts, instanceError, INSPECT, typedSet, typedSubarray } from '../arguments.js';
 import { typedNumbers, notWhole, chunks, CHUNK, outsideWasm } from '../buffers.js';
 
 /** @typedef {import('../rotkit_raw.js').AngleOptions} AngleOptions */
@@ -65,7 +65,7 @@ function intrinsicOf(order, param) {
   if (order === 'intrinsic' || order === 'i') return true;
   if (order === 'extrinsic' || order === 'e') return false;
   if (typeof order !== 'string') throw raise('string', { param, got: typeName(order) });
-  throw raise('davenportOrder', { param, value: `'${order.length > 24 ? `${order.slice(0, 24)}…` : order}'` });
+  throw raise('davenportOrder', { param, value: quoted(order) });
 }
 
 /** A rotation's quaternion, read out of the `Rotation` (which runs no code of the caller's). */

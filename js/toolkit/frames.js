@@ -2,9 +2,9 @@
 // in another tool's axes. Frames are texts ('FLU', '+X-Z+Y') or preset ids
 // ('unity': its world frame), parsed by the core once each and cached.
 
-import { raw, whole, raise, refusal, ok, outArea, numbers, rotationParts, typeName, options, NO_OPTIONS } from '../arguments.js';
+import { raw, whole, quoted, raise, refusal, ok, outArea, numbers, rotationParts, typeName, options, NO_OPTIONS } from '../arguments.js';
 import { typedNumbers, withBuffers, notWhole } from '../buffers.js';
-import { quote, nearestId, worldPresets, presets } from './presets.js';
+import { nearestId, worldPresets, presets } from './presets.js';
 
 /** @typedef {import('../index.js').Rotation} Rotation */
 /** @typedef {import('../rotkit_raw.js').QuaternionOptions} QuaternionOptions */
@@ -54,7 +54,7 @@ function notAFrame(text, param) {
   if (near === '' || presets().some((p) => p.id === text)) return refusal(undefined, text, param);
   const r = raw.take_error();
   if (!whole(r)) return raise('intercepted', { param });
-  return raise('frameNear', { param, value: quote(text), reason: r === undefined ? '' : String(r.reason), near });
+  return raise('frameNear', { param, value: quoted(text), reason: r === undefined ? '' : String(r.reason), near });
 }
 
 /** The last `from` and `to` and their codes: most code changes between two frames. */

@@ -5,7 +5,7 @@
 // garbage-collected. Times are read once into a Float64Array of our own
 // before any raw call, so no getter of the caller's runs while wasm works.
 
-import { raw, number, readInto, options, NO_OPTIONS, raise, refusal, ok, outArea, reading, typedKind, typedSet, typeName, realLength, instanceError, rotationParts, INTERNAL, INSPECT } from '../arguments.js';
+import { raw, number, readInto, options, NO_OPTIONS, raise, refusal, ok, outArea, reading, typedKind, typedSet, typedSubarray, typeName, realLength, instanceError, rotationParts, INTERNAL, INSPECT } from '../arguments.js';
 import { allocate, chunks, CHUNK } from '../buffers.js';
 import { Rotations, rotationsParts, quaternionsOfList } from './rotations.js';
 
@@ -102,9 +102,9 @@ function many(ts, stride, call, param) {
   const output = b.output();
   for (let first = 0; first < n; first += CHUNK) {
     const k = Math.min(CHUNK, n - first);
-    typedSet(input, ts.subarray(first, first + k));
+    typedSet(input, typedSubarray(ts, first, first + k));
     if (call(b, k) < 0) throw refusal(param, undefined, undefined, first);
-    typedSet(result, output.subarray(0, stride * k), stride * first);
+    typedSet(result, typedSubarray(output, 0, stride * k), stride * first);
   }
   return result;
 }

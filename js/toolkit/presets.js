@@ -2,7 +2,7 @@
 // presets, read from the core once, and conversions through a preset —
 // angles as the tool shows them, quaternions in its component order.
 
-import { raw, built, append, raise, refusal, outArea, numbers, rotationParts, typeName, distance } from '../arguments.js';
+import { raw, built, append, quoted, raise, refusal, outArea, numbers, rotationParts, typeName, distance } from '../arguments.js';
 
 /** @typedef {import('../rotkit_raw.js').EulerSequenceName} EulerSequenceName */
 /** @typedef {import('../index.js').Rotation} Rotation */
@@ -76,11 +76,6 @@ function all() {
   return table;
 }
 
-/** A string as a message quotes it, cut to 24 characters. @param {string} s */
-export function quote(s) {
-  return `'${s.length > 24 ? `${s.slice(0, 24)}…` : s}'`;
-}
-
 /**
  * The id among `candidates` nearest to `text` (ignoring case), if near
  * enough to suggest (an edit or two away, or a prefix of it), else ''.
@@ -119,8 +114,8 @@ function place(id, param) {
   const i = places.get(id);
   if (i !== undefined) return i;
   const near = nearestId(id, list);
-  if (near !== '') throw raise('unknownPresetNear', { param, value: quote(id), near, ids });
-  throw raise('unknownPreset', { param, value: quote(id), ids });
+  if (near !== '') throw raise('unknownPresetNear', { param, value: quoted(id), near, ids });
+  throw raise('unknownPreset', { param, value: quoted(id), ids });
 }
 
 /**
@@ -272,5 +267,9 @@ function refused(p, part) {
 
 /** The presets with a world frame, for `changeFrame`'s suggestions. */
 export function worldPresets() {
-  return all().filter((p) => p.world !== null);
+  const list = all();
+  /** @type {Preset[]} */
+  const world = [];
+  for (let i = 0; i < list.length; i++) if (list[i].world !== null) append(world, list[i]);
+  return world;
 }

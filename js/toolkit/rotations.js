@@ -2,7 +2,7 @@
 // quaternions in one Float64Array and does everything through the batch
 // path (SciPy's `Rotation` holding many, three.js has no counterpart).
 
-import { append, hasOwn, number, options, NO_OPTIONS, sequence, representations, representationNames, raise, instanceError, INSPECT, INTERNAL, rotationParts, reading, typedSet, typedSubarray, realLength, typedKind, typeName } from '../arguments.js';
+import { append, hasOwn, position, number, options, NO_OPTIONS, sequence, representations, representationNames, raise, instanceError, INSPECT, INTERNAL, rotationParts, reading, typedSet, typedSubarray, realLength, typedKind, typeName } from '../arguments.js';
 import { typedNumbers, convertChunks, withBuffers, notWhole } from '../buffers.js';
 import { Rotation, composeRotations, applyRotations, randomQuaternions } from '../index.js';
 import { mean as meanOf } from './mean.js';
@@ -30,7 +30,7 @@ const MAX_LENGTH = 2 ** 24;
 /** The code of representation `name` (src/wasm/tables.rs). @param {RepresentationName} name */
 function code(name) {
   representations();
-  return /** @type {string[]} */ (representationNames).indexOf(name);
+  return position(/** @type {string[]} */ (representationNames), name);
 }
 
 /**
@@ -311,7 +311,7 @@ export class Rotations {
     };
     const from = bound(start, 0, 'start');
     const to = Math.max(from, bound(end, n, 'end'));
-    return new Rotations(INTERNAL, q.slice(4 * from, 4 * to));
+    return new Rotations(INTERNAL, new Float64Array(typedSubarray(q, 4 * from, 4 * to)));
   }
 
   /**
@@ -322,22 +322,25 @@ export class Rotations {
    */
   concat(...others) {
     const parts = [Rotations.#quaternions(this, 'this')];
-    others.forEach((s, i) => {
-      const param = `others[${i}]`;
+    let total = parts[0].length;
+    // By index: forEach and reduce may have been replaced by the page.
+    for (let i = 0; i < others.length; i++) {
+      const s = others[i], param = `others[${i}]`;
+      let part;
       if (isRotation(s, param)) {
-        const one = new Float64Array(4);
-        rotationParts.write(s, param, one, 0);
-        append(parts, one);
+        part = new Float64Array(4);
+        rotationParts.write(s, param, part, 0);
       } else {
-        append(parts, Rotations.#quaternions(s, param));
+        part = Rotations.#quaternions(s, param);
       }
-    });
-    const total = parts.reduce((a, p) => a + p.length, 0);
+      append(parts, part);
+      total += part.length;
+    }
     if (total > 4 * MAX_LENGTH) throw raise('wholeNumber', { param: 'length', max: MAX_LENGTH, got: total / 4 });
     const q = new Float64Array(total);
     let at = 0;
     for (let i = 0; i < parts.length; i++) {
-      q.set(parts[i], at);
+      typedSet(q, parts[i], at);
       at += parts[i].length;
     }
     return new Rotations(INTERNAL, q);
@@ -410,10 +413,15 @@ export class Rotations {
     if (len % 3 !== 0) throw notWhole('vectors', len, 3);
     pairs(len / 3, n, 'vectors', 'vectors');
     if (len === 3 && n !== 1) {
-      // Every rotation turns the one vector.
-      const one = v;
+      // Every rotation turns the one vector, read by index: a typed array's
+      // elements run no code, where its subarray() would call its species.
+      const x = v[0], y = v[1], z = v[2];
       const tiled = new Float64Array(3 * n);
-      for (let i = 0; i < tiled.length; i += 3) typedSet(tiled, typedSubarray(one, 0, 3), i);
+      for (let i = 0; i < tiled.length; i += 3) {
+        tiled[i] = x;
+        tiled[i + 1] = y;
+        tiled[i + 2] = z;
+      }
       v = tiled;
     }
     return applyRotations(q, v);
