@@ -180,6 +180,16 @@ let chunkBuffers = null;
 
 /** The chunk buffers, allocated at the first call that needs them. */
 export function chunks() {
+  if (chunkBuffers !== null) {
+    try {
+      chunkBuffers.check();
+    } catch {
+      // Held for good by a call that the stack ran out in, inside wasm
+      // (see Buffers::check): every later call would fail. Left as they
+      // are (they cannot be freed either); new ones are taken.
+      chunkBuffers = null;
+    }
+  }
   if (chunkBuffers === null) chunkBuffers = allocate(9 * CHUNK, 9 * CHUNK, CHUNK, 'input');
   return chunkBuffers;
 }

@@ -125,6 +125,13 @@ impl Buffers {
         })
     }
 
+    /// Nothing, through `&mut self`: the glue refuses that (it throws)
+    /// while another call holds these buffers, and a call that never
+    /// returned holds them for good (the stack ran out inside wasm: a trap,
+    /// which skips the release). The façade checks its shared chunk buffers
+    /// so before each use, and takes new ones where they are held.
+    pub fn check(&mut self) {}
+
     /// A view of the input numbers. Like every view of wasm memory, it is
     /// emptied (detached) when that memory grows.
     pub fn input(&mut self) -> Float64Array {

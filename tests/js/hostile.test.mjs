@@ -27,7 +27,12 @@
 //  16. a subarray of a Batch view keeps the Batch's memory alive, as the view does;
 //  17. accessors on Array.prototype and Object.prototype for the indices and names of
 //      the toolkit's results and of the core's refusals: the same result, or a
-//      TypeError saying so, never a result with parts missing.
+//      TypeError saying so, never a result with parts missing;
+//  18. built-ins a page replaces after rotkit loaded (Array.prototype.map, forEach,
+//      reduce and indexOf, TypedArray.prototype.set and slice), and a typed array's
+//      species where the toolkit tiles one vector;
+//  19. a stack that runs out inside a call, which leaves its object held for good:
+//      the shared chunk buffers are taken anew.
 // No assertion is about time; the cases are seeded (mulberry32).
 
 import test from 'node:test';
@@ -1652,4 +1657,80 @@ test('17. accessors on Array.prototype and Object.prototype for the names of res
   // least one case must have met the attack (else the test proves nothing).
   const met = cases(fresh()).filter(([label, call, crosses]) => crosses && underAccessors(Array.prototype, ['0'], call).kind === 'intercepted');
   assert.ok(met.length > 0, 'some result crossed with an array under attack');
+});
+
+// ---- 18. built-ins replaced after load ------------------------------------------------
+
+test('18. built-ins a page replaces after rotkit loaded change no result of the toolkit; nor does a species', () => {
+  const k = require('../../pkg/toolkit');
+  const a = k.Rotations.random(3, { seed: 1 });
+  const b = k.Rotations.random(3, { seed: 2 });
+  const spline = new k.RotationSpline([0, 1, 2], k.Rotations.random(3, { seed: 3 }));
+  const slerp = new k.Slerp([0, 1, 2], k.Rotations.random(3, { seed: 4 }));
+  const run = () => [
+    a.multiply(b).toQuaternions(), a.inverse().toQuaternions(), a.apply(new Float64Array([1, 2, 3])), a.magnitude(),
+    a.concat(b).toQuaternions(), a.slice(1, 3).toQuaternions(), k.Rotations.fromQuaternions(new Float64Array([0, 0, 1, 1, 1, 0, 0, 1])).toQuaternions(),
+    k.alignVectors(new Float64Array([1, 0, 0, 0, 1, 0]), new Float64Array([0, 1, 0, -1, 0, 0])).rotation.toQuaternion(),
+    k.changeFrames(new Float64Array([0.5, 0.5, 0.5, 0.5]), 'FLU', 'RUF'), k.changeFrameVectors(new Float64Array([1, 2, 3]), 'FLU', 'RDF'),
+    k.composeRotations(a.toQuaternions(), b.toQuaternions()), k.applyRotations(a.toQuaternions(), new Float64Array(9).fill(1)),
+    slerp.atTimes([0.5, 1.5]).toQuaternions(), spline.atTimes([0.5, 1.5]).toQuaternions(), spline.angularRate([0.5, 1.5]),
+    k.findConventions([0.1, 0.2, 0.3], { quaternion: [0.9833474, 0.0342708, 0.1060205, 0.1435722], order: 'wxyz' }, { decimals: 7 }).length,
+  ];
+  const expected = outcome(run);
+  assert.ok(expected.value !== undefined, expected.message);
+  const T = Object.getPrototypeOf(Float64Array.prototype);
+  // Each replacement misbehaves only when called: a reversed map, a set that writes nothing, ...
+  // (Not subarray: wasm-bindgen's generated glue calls it on the module's memory to pass strings.)
+  const replacements = [
+    [Array.prototype, 'map', (orig) => function (...args) { return orig.apply(this, args).reverse(); }],
+    [Array.prototype, 'forEach', () => function () {}],
+    [Array.prototype, 'reduce', () => function () { return 0; }],
+    [Array.prototype, 'indexOf', () => function () { return 0; }],
+    [T, 'set', () => function () {}],
+    [T, 'slice', () => function () { return new Float64Array(4); }],
+  ];
+  for (const [owner, key, make] of replacements) {
+    const orig = owner[key];
+    let result, error;
+    try {
+      owner[key] = make(orig);
+      result = run();
+    } catch (e) {
+      error = e;
+    } finally {
+      owner[key] = orig;
+    }
+    // Made plain after the built-in is back: plain() uses them itself.
+    assert.equal(error, undefined, `${key} replaced: ${error?.message}`);
+    assert.deepEqual({ value: plain(result) }, expected, `${key} replaced`);
+  }
+  // The caller's own species is not called where one vector is tiled for every rotation.
+  const v = new Float64Array([1, 2, 3]);
+  v.constructor = { [Symbol.species]: function () { return new Float64Array([9, 9, 9]); } };
+  class Short extends Float64Array {
+    static get [Symbol.species]() { return function () { return new Float64Array(1); }; }
+  }
+  const want = plain(k.Rotations.identity(2).apply(new Float64Array([1, 2, 3])));
+  assert.deepEqual(plain(k.Rotations.identity(2).apply(v)), want, 'an own constructor');
+  assert.deepEqual(plain(k.Rotations.identity(2).apply(new Short([1, 2, 3]))), want, 'a subclass');
+});
+
+// ---- 19. a stack that runs out inside wasm --------------------------------------------
+
+test('19. a stack that runs out inside a call leaves no shared state held: later calls work', () => {
+  const k = require('../../pkg/toolkit');
+  const q = new Float64Array([0, 0, 0, 1]);
+  const set = k.Rotations.fromQuaternions(q);
+  let max = 0;
+  const probe = (n) => { max = n; probe(n + 1); };
+  try { probe(0); } catch { /* the stack's depth */ }
+  const at = (n) => (n > 0 ? at(n - 1) : set.toEuler('ZYX'));
+  // Calls at every depth near the limit: some run out of stack inside wasm,
+  // which the glue's borrow of the chunk buffers then never releases.
+  for (let i = 0; i < 3000; i++) {
+    try { at(max - i); } catch { /* RangeError: Maximum call stack size exceeded */ }
+  }
+  assert.deepEqual(Array.from(k.Rotations.fromQuaternions(q).toQuaternions()), [0, 0, 0, 1]);
+  assert.equal(k.convert(q, { from: 'quaternion', to: 'matrix' }).length, 9);
+  assert.deepEqual(Array.from(k.mean(q).toQuaternion()), [0, 0, 0, 1]);
 });
