@@ -6,6 +6,7 @@ use crate::double_double::{two_product, DoubleDouble};
 use crate::eigen::symmetric_eigen;
 use crate::error::{ensure_finite, Error};
 use crate::kernels::{atan2_f64, sin_cos_f64};
+use crate::quaternion::norm3_lanes;
 use crate::rotation::Rotation;
 use glam::{DQuat, DVec3};
 
@@ -57,18 +58,23 @@ pub fn from_unit_vectors(a: [f64; 3], b: [f64; 3]) -> Result<Rotation, Error> {
         a[2] * b[0] - a[0] * b[2],
         a[0] * b[1] - a[1] * b[0],
     ];
-    let mut c2 = dot(c, c);
+    let c2 = dot(c, c);
     // Near antiparallel the rotation's axis is the direction of the small
     // a × b, which the products' rounding (about ε|a||b|) would turn by
     // ε / sin θ: there (sin θ < ½) the products are made exact.
     if d < 0.0 && 4.0 * c2 < aa * bb {
-        c = [
-            difference_of_products(a[1], b[2], a[2], b[1]),
-            difference_of_products(a[2], b[0], a[0], b[2]),
-            difference_of_products(a[0], b[1], a[1], b[0]),
-        ];
-        c2 = dot(c, c);
-        if c2 == 0.0 {
+        c = exact_cross(a, b);
+        // Below the normal range the cross product has lost its digits, or
+        // all of them: its direction is taken again from a and b 2^400
+        // times longer (for vectors within 1e±30 of unit, as `ordinary`
+        // leaves them, nothing overflows).
+        let big = 2f64.powi(400);
+        let dir = if c.iter().all(|v| v.abs() < 1e-290) {
+            exact_cross(a.map(|v| v * big), b.map(|v| v * big))
+        } else {
+            c
+        };
+        if dir == [0.0; 3] {
             // Antiparallel: the half turn about a × e.
             let e = least_aligned(a);
             let mut axis = [0.0; 3];
@@ -77,6 +83,16 @@ pub fn from_unit_vectors(a: [f64; 3], b: [f64; 3]) -> Result<Rotation, Error> {
             let [x, y, z] = axis;
             return Rotation::from_quaternion([x, y, z, 0.0], false);
         }
+        // [a × b, |a × b|²/(r − d)] divided by |a × b|, taken without
+        // squaring (|a × b|² underflows below about 1e-154, where it made
+        // a vector 1e-200 off antiparallel read as antiparallel, and one
+        // 1.6e-162 off a quaternion of norm 0.71).
+        let r = (aa * bb).sqrt();
+        let t = norm3_lanes(c) / (r - d);
+        let n = (1.0 + t * t).sqrt();
+        let nd = norm3_lanes(dir);
+        let [x, y, z] = dir.map(|v| v / nd / n + 0.0);
+        return Ok(Rotation::from_canonical(DQuat::from_xyzw(x, y, z, t / n)));
     }
     let r = (aa * bb).sqrt();
     let w = if d >= 0.0 { r + d } else { c2 / (r - d) };
@@ -555,6 +571,17 @@ fn solve_symmetric(m: [[DoubleDouble; 3]; 3], t: [DoubleDouble; 3]) -> Option<[f
             / det
     });
     (det != 0.0 && x.iter().all(|c| c.is_finite())).then_some(x)
+}
+
+/// `a × b` with each component to about one rounding of itself (see
+/// [`difference_of_products`]), where the products' rounding would swamp a
+/// small one.
+pub(crate) fn exact_cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        difference_of_products(a[1], b[2], a[2], b[1]),
+        difference_of_products(a[2], b[0], a[0], b[2]),
+        difference_of_products(a[0], b[1], a[1], b[0]),
+    ]
 }
 
 /// The binary exponent of `m ≥ 0` (0 for 0).

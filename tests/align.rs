@@ -123,6 +123,37 @@ fn parallel_is_the_identity_and_antiparallel_a_documented_half_turn() {
     assert!(x == 0.0 && w == 0.0 && (y - 0.5f64.sqrt()).abs() <= 2e-16 && (z + 0.5f64.sqrt()).abs() <= 2e-16);
 }
 
+/// Within 1e-154 of antiparallel, |a × b|² underflows: b = (−1, 0, t) read
+/// as antiparallel for t = 1e-200 (the half turn about z, π from the
+/// smallest rotation, about −y) and gave a quaternion of norm 0.71 for
+/// t = 1.6e-162. The smallest rotation is [0, −cos(t/2), 0, sin(t/2)].
+#[test]
+fn a_cross_product_too_small_to_square_still_gives_the_smallest_rotation() {
+    for t in [
+        1e-150,
+        1e-154,
+        1.586305994855124e-162,
+        1e-200,
+        1e-300,
+        1e-310,
+        5e-324,
+    ] {
+        let q = from_unit_vectors([1.0, 0.0, 0.0], [-1.0, 0.0, t])
+            .unwrap()
+            .to_quaternion(false);
+        assert_eq!([q[0], q[1], q[2]], [0.0, -1.0, 0.0], "t = {t:e}: {q:?}");
+        assert!(
+            (q[3] - t / 2.0).abs() <= 2.0 * f64::EPSILON * (t / 2.0),
+            "t = {t:e}: {q:?}"
+        );
+        // And scaled, or along another axis.
+        let q2 = from_unit_vectors([0.0, 3e-20, 0.0], [0.0, -5e40, t * 5e40])
+            .unwrap()
+            .to_quaternion(false);
+        assert_eq!([q2[0], q2[1], q2[2]], [1.0, 0.0, 0.0], "t = {t:e}: {q2:?}");
+    }
+}
+
 #[test]
 fn bad_vectors_are_refused_by_name() {
     use rotkit::Error;

@@ -108,6 +108,30 @@ fn random_directions_every_body_frame_within_1e_15_rad() {
     eprintln!("look_at, 3000 random pairs × 24 body frames: worst {all:.1e} rad");
 }
 
+/// An `up` whose cross product with `forward` is subnormal: that product
+/// had lost its digits, so the side axis was not perpendicular to forward
+/// and `look_at` refused its own matrix (`NotRotation` naming `m`) or
+/// projected it 2.1e-5 rad off forward. Here up − (up·f̂) f̂ points along +z,
+/// so the body's up goes to +z and its forward to f̂.
+#[test]
+fn up_off_forward_by_a_subnormal_amount() {
+    let f: [f64; 3] = [0.7055094499182382, 0.5992164098617254, 0.0];
+    let n = (f[0] * f[0] + f[1] * f[1]).sqrt();
+    for t in [5e-324, 1e-323, 2e-323, 1e-320, 2.37e-318, 1e-310, 1e-300] {
+        for axes in [LookAxes::OBJECT, LookAxes::CAMERA, LookAxes::ROS] {
+            let r = look_at(f, [f[0], f[1], t], axes).unwrap_or_else(|e| panic!("t = {t:e}: {e}"));
+            let fwd = r.apply(axes.forward.vector()).unwrap();
+            let up = r.apply(axes.up.vector()).unwrap();
+            let off = (0..3).map(|i| (fwd[i] - f[i] / n).abs()).fold(0.0, f64::max);
+            assert!(off <= 4e-16, "t = {t:e}, {axes:?}: forward off by {off:e}");
+            assert!(
+                up[0].abs() <= 4e-16 && up[1].abs() <= 4e-16 && (up[2] - 1.0).abs() <= 4e-16,
+                "t = {t:e}, {axes:?}: up {up:?}"
+            );
+        }
+    }
+}
+
 #[test]
 fn up_near_parallel_and_antiparallel_within_1e_15_rad() {
     let mut r = Rng(12);
