@@ -365,6 +365,14 @@ impl RotationSpline {
                     .map(|j| b0[j] - nonlinear(rv[j], dot[j] * rates[j]))
                     .collect();
                 let new = system.solve(&b);
+                // Diverged (rates past f64): no later iteration brings them
+                // back, and NaN would never pass the test below, so the
+                // loop would run all of `max_iterations` (usize::MAX: for
+                // ever) before the overflow is reported.
+                if !new.iter().all(|r| r.is_finite()) {
+                    rates.iter_mut().zip(&new).for_each(|(old, new)| *old = *new);
+                    break;
+                }
                 let mut done = true;
                 for (old, new) in rates.iter_mut().zip(&new) {
                     let delta = (*new - *old).abs();

@@ -426,3 +426,51 @@ fn hostile_inputs_never_panic() {
         }
     }
 }
+
+/// Uneven gaps and near-half-turn steps whose iteration diverges: the
+/// rates are NaN after a few solves, which no convergence test passes, so
+/// the loop ran all of `max_iterations` before reporting the overflow
+/// (with `usize::MAX`, for ever). It stops at the first non-finite rate.
+#[test]
+fn a_diverging_iteration_stops_at_once() {
+    let times = [
+        935.9653998247251,
+        935.9665451593653,
+        2117.6715185399535,
+        2683.63171168553,
+    ];
+    let q = [
+        [0.0, 0.0, 0.0, 1.0],
+        [
+            0.46011044665355577,
+            0.8817305634943601,
+            -0.10416112968571141,
+            0.0002221323485865299,
+        ],
+        [
+            -0.1297197330018859,
+            0.08220861675290592,
+            0.12635131184141177,
+            0.9800254487499026,
+        ],
+        [
+            0.9454789378228131,
+            -0.13196932811498813,
+            0.2803434874704691,
+            0.10030555120839026,
+        ],
+    ];
+    let keys: Vec<Rotation> = q
+        .iter()
+        .map(|q| Rotation::from_quaternion(*q, false).unwrap())
+        .collect();
+    assert_eq!(
+        RotationSpline::with_max_iterations(&times, &keys, 10).unwrap_err(),
+        Error::Overflow { param: "times" }
+    );
+    // Returns (with the same refusal) rather than iterating for ever.
+    assert_eq!(
+        RotationSpline::with_max_iterations(&times, &keys, usize::MAX).unwrap_err(),
+        Error::Overflow { param: "times" }
+    );
+}
