@@ -728,7 +728,7 @@ export class Quaternion {
     return d;
   }
 
-  /** The quaternion exponential. @returns {Quaternion} */
+  /** The quaternion exponential; `RangeError` naming `exp` where it overflows (`w` above about 709.78). @returns {Quaternion} */
   exp() {
     return quaternionUnary(raw.quaternion_exp, this);
   }

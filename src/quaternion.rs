@@ -119,9 +119,17 @@ impl Quaternion {
     /// Exponential `e^w (cos|v| + v̂ sin|v|)`; `v̂ sin|v|` is computed as
     /// `v · sin|v|/|v|` with a series near zero, so small vectors keep full
     /// relative precision.
-    pub fn exp(self) -> Self {
+    ///
+    /// # Errors
+    /// [`Error::Overflow`] naming `param` where the result does not fit in
+    /// f64: `e^w` beyond f64::MAX (`w` above about 709.78), or `|v|` itself
+    /// (its angle then has no value in f64). Both came out as NaN before.
+    pub fn exp(self, param: &'static str) -> Result<Self, Error> {
         let v = self.vector();
         let t = norm3(v);
+        if t.is_infinite() {
+            return Err(Error::Overflow { param });
+        }
         let ew = self.0.w.exp();
         let (sin_t, cos_t) = kernels::sin_cos_f64(t);
         // sin(t)/t, with its Taylor series where the quotient would lose
@@ -133,7 +141,12 @@ impl Quaternion {
             sin_t / t
         };
         let v = v * (ew * sinc);
-        Self::new(v.x, v.y, v.z, ew * cos_t)
+        let e = Self::new(v.x, v.y, v.z, ew * cos_t);
+        if e.to_array(false).iter().all(|c| c.is_finite()) {
+            Ok(e)
+        } else {
+            Err(Error::Overflow { param })
+        }
     }
 
     /// Natural logarithm `ln|q| + v̂ atan2(|v|, w)`. For a real negative `q`
@@ -570,12 +583,12 @@ mod tests {
     #[test]
     fn exp_log_inverse_pair() {
         let q = Quaternion::new(0.3, -0.2, 0.5, 1.7);
-        let back = q.log("q").unwrap().exp();
+        let back = q.log("q").unwrap().exp("q").unwrap();
         for (a, b) in back.to_array(false).iter().zip(q.to_array(false)) {
             assert!((a - b).abs() < 1e-15, "{back:?}");
         }
         // exp(θ/2 · i) is the rotation by θ about x.
-        let e = Quaternion::new(0.25, 0.0, 0.0, 0.0).exp();
+        let e = Quaternion::new(0.25, 0.0, 0.0, 0.0).exp("q").unwrap();
         assert!((e.0.x - 0.25f64.sin()).abs() < 1e-17 && (e.0.w - 0.25f64.cos()).abs() < 1e-17);
         // Tiny vector parts keep relative precision.
         let t = Quaternion::new(1e-20, 0.0, 0.0, 1.0).log("q").unwrap();
@@ -584,6 +597,23 @@ mod tests {
             Quaternion::new(0.0, 0.0, 0.0, -2.0).log("q").unwrap().0.x,
             std::f64::consts::PI
         );
+    }
+
+    #[test]
+    fn exp_refuses_what_does_not_fit() {
+        let over = Err(Error::Overflow { param: "q" });
+        // |v| beyond f64::MAX, and e^w beyond it: were NaN.
+        assert_eq!(Quaternion::new(1.7e308, 1.7e308, 1.7e308, 0.0).exp("q"), over);
+        assert_eq!(Quaternion::new(0.0, 0.0, 0.0, 1000.0).exp("q"), over);
+        assert_eq!(Quaternion::new(1.0, 0.0, 0.0, 1000.0).exp("q"), over);
+        let e = Quaternion::new(1.7e308, 0.0, 0.0, 0.0).exp("q").unwrap();
+        assert!(e.to_array(false).iter().all(|c| c.is_finite()) && (e.norm() - 1.0).abs() < 1e-15);
+        assert!(Quaternion::new(0.0, 0.0, 0.0, 709.0)
+            .exp("q")
+            .unwrap()
+            .0
+            .w
+            .is_finite());
     }
 
     #[test]

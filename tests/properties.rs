@@ -109,7 +109,7 @@ proptest! {
     #[test]
     fn quaternion_algebra(a in prop::array::uniform4(number()), b in prop::array::uniform4(number())) {
         let (p, q) = (Quaternion::from_array(a, false), Quaternion::from_array(b, false));
-        let _ = (p + q, p - q, p * q, p * 2.0, p.dot(q), p.norm(), p.exp(), p.conjugate());
+        let _ = (p + q, p - q, p * q, p * 2.0, p.dot(q), p.norm(), p.exp("q"), p.conjugate());
         if let Ok(n) = p.normalize("q") {
             prop_assert!((n.norm() - 1.0).abs() <= 4.0 * f64::EPSILON);
         }

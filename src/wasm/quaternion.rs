@@ -121,7 +121,7 @@ pub fn quaternion_dot(x: f64, y: f64, z: f64, w: f64, bx: f64, by: f64, bz: f64,
 /// The quaternion exponential.
 #[wasm_bindgen]
 pub fn quaternion_exp(x: f64, y: f64, z: f64, w: f64) -> i32 {
-    finite(quaternion(x, y, z, w).exp(), "exp")
+    report(quaternion(x, y, z, w).exp("exp").map(|q| q.to_array(false)))
 }
 
 /// The quaternion logarithm.
