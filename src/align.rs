@@ -30,7 +30,9 @@ use glam::{DQuat, DVec3};
 ///   rad);
 /// - the quaternion is `[a × b, |a||b| + a·b]` normalized, with the scalar
 ///   computed as `|a × b|² / (|a||b| − a·b)` when `a·b < 0`: the same number
-///   without the cancellation.
+///   without the cancellation (there, divided by `|a × b|`, which is not
+///   squared, so that it cannot underflow; and a cross product below the
+///   normal range is taken from `a` and `b` 2^400 times longer).
 ///
 /// # Errors
 /// [`Error::NonFinite`] or [`Error::ZeroNorm`] naming `a` or `b`.
@@ -69,7 +71,8 @@ pub fn from_unit_vectors(a: [f64; 3], b: [f64; 3]) -> Result<Rotation, Error> {
         // times longer (for vectors within 1e±30 of unit, as `ordinary`
         // leaves them, nothing overflows).
         let big = 2f64.powi(400);
-        let dir = if c.iter().all(|v| v.abs() < 1e-290) {
+        let rescaled = c.iter().all(|v| v.abs() < 1e-290);
+        let dir = if rescaled {
             exact_cross(a.map(|v| v * big), b.map(|v| v * big))
         } else {
             c
@@ -88,9 +91,14 @@ pub fn from_unit_vectors(a: [f64; 3], b: [f64; 3]) -> Result<Rotation, Error> {
         // a vector 1e-200 off antiparallel read as antiparallel, and one
         // 1.6e-162 off a quaternion of norm 0.71).
         let r = (aa * bb).sqrt();
-        let t = norm3_lanes(c) / (r - d);
-        let n = (1.0 + t * t).sqrt();
         let nd = norm3_lanes(dir);
+        // |a × b| from the cross product taken (c, or c·2^800).
+        let t = if rescaled {
+            nd / ((r - d) * big * big)
+        } else {
+            nd / (r - d)
+        };
+        let n = (1.0 + t * t).sqrt();
         let [x, y, z] = dir.map(|v| v / nd / n + 0.0);
         return Ok(Rotation::from_canonical(DQuat::from_xyzw(x, y, z, t / n)));
     }

@@ -356,8 +356,10 @@ fn decode_euler(plan: &Plan, a: [Lane; 3], to_radians: f64, degrees: bool) -> ([
 #[inline(always)]
 fn decode_axis_angle(a: [Lane; 4], to_radians: f64, degrees: bool) -> ([Lane; 4], Lane) {
     let axis = [a[0], a[1], a[2]];
-    let half = Lane::splat(to_radians * 0.5);
-    let h = a[3] * half;
+    // Radians, then halved, as the single call rounds them (`(π/180)·0.5`
+    // as one factor rounded differently once the product was subnormal).
+    let (rad, half) = (Lane::splat(to_radians), Lane::splat(0.5));
+    let h = a[3] * rad * half;
     // The axis as the single call normalizes it (`normalize_n`): here only
     // where it is within 1e±150; the exact path takes the rest, zero axes
     // included (a division by the norm made an axis of 1.3e308 components,
@@ -369,7 +371,7 @@ fn decode_axis_angle(a: [Lane; 4], to_radians: f64, degrees: bool) -> ([Lane; 4]
     } else {
         a[3]
     };
-    let sc = kernels::sin_cos_pair(if degrees { d * half } else { h });
+    let sc = kernels::sin_cos_pair(if degrees { d * rad * half } else { h });
     let sc = if degrees {
         kernels::quarter_turns_exact(d, sc)
     } else {
@@ -385,10 +387,10 @@ fn decode_rotation_vector(a: [Lane; 3], to_radians: f64, degrees: bool) -> ([Lan
         // As the single call (`from_rotation_vector_in`): the length's
         // whole turns off, as in `decode_axis_angle`; the exact path takes
         // lengths whose radians pass the reduction's limit.
-        let half = Lane::splat(to_radians * 0.5);
-        let ok = (theta * half).le(Lane::splat(SIN_COS_LIMIT));
+        let (rad, half) = (Lane::splat(to_radians), Lane::splat(0.5));
+        let ok = (theta * rad * half).le(Lane::splat(SIN_COS_LIMIT));
         let d = kernels::whole_turns_off(theta);
-        let sc = kernels::quarter_turns_exact(d, kernels::sin_cos_pair(d * half));
+        let sc = kernels::quarter_turns_exact(d, kernels::sin_cos_pair(d * rad * half));
         return (
             unit_lanes(degrees_vector_to_quaternion(a, theta, sc)),
             valid(&a, ok),

@@ -121,9 +121,10 @@ impl Quaternion {
     /// relative precision.
     ///
     /// # Errors
-    /// [`Error::Overflow`] naming `param` where the result does not fit in
-    /// f64: `e^w` beyond f64::MAX (`w` above about 709.78), or `|v|` itself
-    /// (its angle then has no value in f64). Both came out as NaN before.
+    /// [`Error::Overflow`] naming `param` where `e^w` exceeds f64::MAX (`w`
+    /// above about 709.78; a component `e^w cos|v|` could still fit up to
+    /// 710.13, but is refused), or `|v|` does (its angle then has no value
+    /// in f64). Both came out as NaN before.
     pub fn exp(self, param: &'static str) -> Result<Self, Error> {
         let v = self.vector();
         let t = norm3(v);
@@ -173,10 +174,13 @@ impl Quaternion {
                 [0.0; 3]
             }
         } else {
-            // The angle of |v| and w, both scaled by 2^600 where they are
-            // tiny: |v| of subnormal components rounds to a subnormal,
-            // which lost most of its bits (an angle 8% off).
-            let k = if m < 1e-150 { TWO_600 } else { 1.0 };
+            // The angle of |v| and w, both scaled by 2^600 where v is tiny:
+            // |v| of subnormal components rounds to a subnormal, which lost
+            // most of its bits (an angle 8% off). A w that then overflows
+            // gives the angle 0 or π, as the true one (|v|/|w| < 1e-277
+            // rad) is to f64.
+            let vmax = a[0].abs().max(a[1].abs()).max(a[2].abs());
+            let k = if vmax < 1e-150 { TWO_600 } else { 1.0 };
             let s = if k == 1.0 {
                 s
             } else {
@@ -628,6 +632,14 @@ mod tests {
                 "{got} vs {want}"
             );
         }
+        // Only the vector part subnormal: the angle is |v|/w, x = vx/w.
+        let l = Quaternion::new(5e-324, 1e-323, 0.0, 1e-140).log("q").unwrap();
+        let want = 5e-324 / 1e-140;
+        assert!(
+            (l.0.x - want).abs() <= 4.0 * f64::EPSILON * want,
+            "{} vs {want}",
+            l.0.x
+        );
         let l = Quaternion::new(2.5e-320, 2.5e-320, 2.5e-320, 2.5e-320)
             .log("q")
             .unwrap();

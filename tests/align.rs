@@ -134,23 +134,33 @@ fn a_cross_product_too_small_to_square_still_gives_the_smallest_rotation() {
         1e-154,
         1.586305994855124e-162,
         1e-200,
+        3e-266,
         1e-300,
         1e-310,
         5e-324,
     ] {
+        // sin(t/2) ≈ t/2, to 2 ulps, or to the last bit of a subnormal.
+        let near = |w: f64, k: f64| (w - t / 2.0).abs() <= k * f64::EPSILON * (t / 2.0) + 5e-324;
         let q = from_unit_vectors([1.0, 0.0, 0.0], [-1.0, 0.0, t])
             .unwrap()
             .to_quaternion(false);
         assert_eq!([q[0], q[1], q[2]], [0.0, -1.0, 0.0], "t = {t:e}: {q:?}");
-        assert!(
-            (q[3] - t / 2.0).abs() <= 2.0 * f64::EPSILON * (t / 2.0),
-            "t = {t:e}: {q:?}"
-        );
+        assert!(near(q[3], 2.0), "t = {t:e}: {q:?}");
         // And scaled, or along another axis.
         let q2 = from_unit_vectors([0.0, 3e-20, 0.0], [0.0, -5e40, t * 5e40])
             .unwrap()
             .to_quaternion(false);
         assert_eq!([q2[0], q2[1], q2[2]], [1.0, 0.0, 0.0], "t = {t:e}: {q2:?}");
+        // Scaled by powers of two: the same w, where it was taken from the
+        // cross product before its rescale (3e-266: 1.4999e-266, or 0).
+        assert!(near(q2[3], 4.0), "t = {t:e}: {q2:?}");
+        for k in [-100, -90, 90] {
+            let s = 2f64.powi(k);
+            let scaled = from_unit_vectors([s, 0.0, 0.0], [-s, 0.0, t * s]).unwrap();
+            if (t * s).is_normal() {
+                assert_eq!(scaled.to_quaternion(false), q, "t = {t:e}, scale 2^{k}");
+            }
+        }
     }
 }
 

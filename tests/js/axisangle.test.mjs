@@ -199,6 +199,14 @@ test('rotation vector in degrees: the length is an angle, its whole turns off ex
     assert.deepEqual(Array.from(b.output), r.toQuaternion(), `Batch, |v| = ${len}`);
     b.free();
   }
+  // Tiny lengths, whose radians are subnormal: the same bits on every path.
+  for (const v of [[1e-310, 0, 0], [0, 3e-320, 4e-320], [1e-300, 0, 0]]) {
+    const single = Rotation.fromRotationVector(v, { degrees: true }).toQuaternion();
+    assert.deepEqual(Array.from(convert(new Float64Array(v), { from: 'rotationVector', to: 'quaternion', degrees: true })), single, `${v}`);
+    const aa = [1, 0, 0, v[0] + v[1] + v[2]];
+    const one = Rotation.fromAxisAngle(aa.slice(0, 3), aa[3], { degrees: true }).toQuaternion();
+    assert.deepEqual(Array.from(convert(new Float64Array(aa), { from: 'axisAngle', to: 'quaternion', degrees: true })), one, `axis-angle ${aa}`);
+  }
   // Quarter turns about an axis give the integer matrix, as fromAxisAngle does.
   assert.deepEqual(Rotation.fromRotationVector([0, 0, 90], { degrees: true }).toMatrix(), [0, -1, 0, 1, 0, 0, 0, 0, 1]);
   assert.deepEqual(Rotation.fromRotationVector([0, -180, 0], { degrees: true }).toQuaternion(), [0, 1, 0, 0]);
