@@ -795,11 +795,13 @@ export class Quaternion {
  * a figure overflows f64, e.g. for 1e200 · I). The distance is NaN where
  * det ≤ 0, its sign decided on the matrix scaled to unit largest entry: a
  * determinant too small for f64 is reported as 0 (`1e-110 · I`), yet has
- * its distance.
+ * its distance. `tolerance` is the orthonormality error up to which
+ * `fromMatrix`, `convert` and `Batch` take a matrix without
+ * `{ orthonormalize: true }` (0.01).
  *
  * @example analyzeMatrix([1, 0, 0, 0, 1, 0, 0, 0, -1]).determinant // -1
  * @param {MatrixInput} m
- * @returns {{ determinant: number, orthonormalityError: number, distance: number }}
+ * @returns {{ determinant: number, orthonormalityError: number, distance: number, tolerance: number }}
  */
 export function analyzeMatrix(m) {
   const v = matrix(m, 'm');

@@ -3,7 +3,7 @@
 // User input reaches the DOM only through textContent / value, never as HTML.
 
 import * as rk from './pkg/toolkit/rotkit.js';
-import { parseNumber, fmt, full, prose, splitLine, otherUnitLook, norm, proseNorm } from './numparse.js';
+import { parseNumber, fmt, full, prose, proseBeyond, splitLine, otherUnitLook, norm, proseNorm } from './numparse.js';
 import { isSequence, fillSeqSelect, isProper, isIntrinsic, seqDescription } from './conventions.js';
 import { REPS, convertBatch, toCsv, matrixProblem } from './batch.js';
 import { readPaste } from './paste.js';
@@ -382,7 +382,7 @@ function applyMatrix(force = false) {
   if (problem === 'far' && !force) {
     const tiny = a.determinant === 0 ? ' (its determinant is positive, too small for double precision)' : '';
     panelProblem('matrix', 'Rejected: not a rotation.',
-      `Its columns are not orthonormal: ‖MᵀM − I‖ = ${prose(a.orthonormalityError, 4)}, more than the 0.01 allowed for rounding${tiny}. ` +
+      `Its columns are not orthonormal: ‖MᵀM − I‖ = ${proseBeyond(a.orthonormalityError, a.tolerance)}, more than the ${prose(a.tolerance, 4)} allowed for rounding${tiny}. ` +
       `The nearest rotation is ${prose(a.distance, 4)} away (Frobenius norm). Nothing was changed.`, PANELS.matrix, { force: true });
     return false;
   }

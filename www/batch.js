@@ -1,6 +1,6 @@
 // Batch conversion of CSV text: one rotation per line. Pure logic; the page wires the UI.
 
-import { parseNumber, splitLine, full, prose, decimalCommaHint, norm } from './numparse.js';
+import { parseNumber, splitLine, full, prose, proseBeyond, decimalCommaHint, norm } from './numparse.js';
 
 export const REPS = [
   { value: 'quat-wxyz', label: 'Quaternion w, x, y, z', n: 4 },
@@ -28,7 +28,7 @@ export function columns(rep, seq, units) {
  * What keeps matrix `v` from being a rotation, by `analyzeMatrix`: 'reflection' (det < 0),
  * 'singular' (det = 0; the distance is NaN exactly there, the sign decided on the scaled matrix,
  * so a positive determinant that underflows, as 1e-300·I's, is none), 'far' (‖MᵀM − I‖ over the
- * 0.01 allowed for rounding), 'huge' (a figure of the report overflows f64: entries around 1e103
+ * report's tolerance, the library's line, 0.01), 'huge' (a figure of the report overflows f64: entries around 1e103
  * and beyond), or null; with the analysis where there is one. The matrix panel and the batch
  * judge matrices by it.
  */
@@ -42,7 +42,7 @@ export function matrixProblem(rk, v) {
   }
   const problem = analysis.determinant < 0 ? 'reflection'
     : Number.isNaN(analysis.distance) ? 'singular'
-      : analysis.orthonormalityError > 1e-2 ? 'far' : null;
+      : analysis.orthonormalityError > analysis.tolerance ? 'far' : null;
   return { problem, analysis };
 }
 
@@ -64,7 +64,7 @@ export function fromNumbers(rk, rep, v, seq, degrees, notes) {
       switch (problem) {
         case 'reflection': throw new Error(`determinant ${prose(a.determinant, 4)} < 0: a reflection, not a rotation`);
         case 'singular': throw new Error('determinant 0: a singular matrix, not a rotation');
-        case 'far': throw new Error(`too far from a rotation (‖MᵀM − I‖ = ${prose(a.orthonormalityError, 3)} > 0.01)`);
+        case 'far': throw new Error(`too far from a rotation (‖MᵀM − I‖ = ${proseBeyond(a.orthonormalityError, a.tolerance, 3)} > ${prose(a.tolerance, 3)})`);
         case 'huge': throw new Error('too far from a rotation (its distance does not fit in double precision)');
         default: break;
       }

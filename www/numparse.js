@@ -104,6 +104,16 @@ export function prose(v, sig = 6) {
 }
 
 /**
+ * `v` as `prose` shows it to `sig` digits, or with as many more as tell it apart from `bound`
+ * where those would show the two alike (0.0100001 against the tolerance 0.01 is not "0.01").
+ */
+export function proseBeyond(v, bound, sig = 4) {
+  let p = sig;
+  while (p < 17 && v !== bound && prose(v, p) === prose(bound, p)) p++;
+  return prose(v, p);
+}
+
+/**
  * The hint for a count of numbers that decimal commas may have thrown off (`0,7071` read as
  * two numbers), to add to its message: '' when `text` has no digit, comma, digit in it.
  */

@@ -193,6 +193,9 @@ pub fn analyze_matrix(
             ("determinant", Value::Number(a.determinant)),
             ("orthonormalityError", Value::Number(a.orthonormality_error)),
             ("distance", Value::Number(a.distance)),
+            // The line the conversions draw, for a caller that explains a
+            // refusal in its own words (the calculator does).
+            ("tolerance", Value::Number(matrix::ORTHONORMALITY_TOLERANCE)),
         ]),
         Err(e) => {
             fail(e, None);

@@ -5,7 +5,7 @@
 // 12.5 s before are here.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { parseNumber, MAX_NUMBER_LENGTH } from '../../www/numparse.js';
+import { parseNumber, MAX_NUMBER_LENGTH, proseBeyond } from '../../www/numparse.js';
 
 test('numbers and multiples of pi', () => {
   const cases = [
@@ -49,4 +49,14 @@ test('hostile text: refused at once, over the length cap or not', () => {
     assert.ok(r.message.length < 200, 'the message does not echo the text');
   }
   assert.deepEqual(parseNumber(' '.repeat(40) + 'pi' + ' '.repeat(40)), { ok: true, value: Math.PI });
+});
+
+test('a value shown beside its bound gets the digits that tell them apart', () => {
+  // Four digits showed the orthonormality error 0.0100001 as the tolerance, "0.01".
+  assert.equal(proseBeyond(0.0100001, 0.01), '0.0100001');
+  assert.equal(proseBeyond(0.010000100000000067, 0.01), '0.0100001');
+  assert.equal(proseBeyond(3, 0.01), '3');
+  assert.equal(proseBeyond(0.0123456, 0.01), '0.01235');
+  assert.equal(proseBeyond(0.01, 0.01), '0.01');
+  assert.equal(proseBeyond(1.0000000000000002, 1), '1.0000000000000002');
 });

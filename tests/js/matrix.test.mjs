@@ -264,6 +264,16 @@ test('orthonormalize: true accepts any det > 0 (nearest rotation) but still reje
   assertThrowsKind(() => Rotation.fromMatrix(diag(2, 1, 1), { orthonormalize: false }), RangeError, /\bm\b/, 'orthonormalize false');
 });
 
+test("analyzeMatrix's tolerance is the line fromMatrix draws", () => {
+  const { tolerance } = analyzeMatrix(I3);
+  assert.equal(tolerance, 0.01);
+  // ‖MᵀM − I‖ of diag(s, 1, 1) is s² − 1: just under the line, taken; just over, refused.
+  const under = diag(Math.sqrt(1 + tolerance * 0.999), 1, 1), over = diag(Math.sqrt(1 + tolerance * 1.001), 1, 1);
+  assert.ok(analyzeMatrix(under).orthonormalityError < tolerance && analyzeMatrix(over).orthonormalityError > tolerance);
+  Rotation.fromMatrix(under);
+  assert.throws(() => Rotation.fromMatrix(over), (e) => e instanceof RangeError && e.kind === 'notRotationOrthonormality');
+});
+
 test('analyzeMatrix: determinant, ‖MᵀM − I‖_F, distance to the nearest rotation', () => {
   const a = analyzeMatrix(I3);
   assert.equal(a.determinant, 1);
