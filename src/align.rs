@@ -55,7 +55,7 @@ pub fn from_unit_vectors(a: [f64; 3], b: [f64; 3]) -> Result<Rotation, Error> {
     }
     let [a, b] = v;
     let (aa, bb, d) = (dot(a, a), dot(b, b), dot(a, b));
-    let mut c = [
+    let c = [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
         a[0] * b[1] - a[1] * b[0],
@@ -65,19 +65,14 @@ pub fn from_unit_vectors(a: [f64; 3], b: [f64; 3]) -> Result<Rotation, Error> {
     // a × b, which the products' rounding (about ε|a||b|) would turn by
     // ε / sin θ: there (sin θ < ½) the products are made exact.
     if d < 0.0 && 4.0 * c2 < aa * bb {
-        c = exact_cross(a, b);
-        // Below the normal range the cross product has lost its digits, or
-        // all of them: its direction is taken again from a and b 2^400
-        // times longer (for vectors within 1e±30 of unit, as `ordinary`
-        // leaves them, nothing overflows).
+        // The small a × b with exact products, from a and b 2^400 times
+        // longer: exactly 2^800 times it, so that it is never below the
+        // normal range, where it lost its digits, or all of them (for
+        // vectors within 2^±100 of unit, as `ordinary` leaves them, nothing
+        // overflows).
         let big = 2f64.powi(400);
-        let rescaled = c.iter().all(|v| v.abs() < 1e-290);
-        let dir = if rescaled {
-            exact_cross(a.map(|v| v * big), b.map(|v| v * big))
-        } else {
-            c
-        };
-        if dir == [0.0; 3] {
+        let c = exact_cross(a.map(|v| v * big), b.map(|v| v * big));
+        if c == [0.0; 3] {
             // Antiparallel: the half turn about a × e.
             let e = least_aligned(a);
             let mut axis = [0.0; 3];
@@ -86,20 +81,15 @@ pub fn from_unit_vectors(a: [f64; 3], b: [f64; 3]) -> Result<Rotation, Error> {
             let [x, y, z] = axis;
             return Rotation::from_quaternion([x, y, z, 0.0], false);
         }
-        // [a × b, |a × b|²/(r − d)] divided by |a × b|, taken without
-        // squaring (|a × b|² underflows below about 1e-154, where it made
+        // [a × b, |a × b|²/(r − d)] divided by |a × b|, which is not
+        // squared (|a × b|² underflows below about 1e-154, where it made
         // a vector 1e-200 off antiparallel read as antiparallel, and one
         // 1.6e-162 off a quaternion of norm 0.71).
         let r = (aa * bb).sqrt();
-        let nd = norm3_lanes(dir);
-        // |a × b| from the cross product taken (c, or c·2^800).
-        let t = if rescaled {
-            nd / ((r - d) * big * big)
-        } else {
-            nd / (r - d)
-        };
+        let nc = norm3_lanes(c);
+        let t = nc / ((r - d) * big * big);
         let n = (1.0 + t * t).sqrt();
-        let [x, y, z] = dir.map(|v| v / nd / n + 0.0);
+        let [x, y, z] = c.map(|v| v / nc / n + 0.0);
         return Ok(Rotation::from_canonical(DQuat::from_xyzw(x, y, z, t / n)));
     }
     let r = (aa * bb).sqrt();
