@@ -30,9 +30,9 @@ use glam::{DQuat, DVec3};
 ///   rad);
 /// - the quaternion is `[a × b, |a||b| + a·b]` normalized, with the scalar
 ///   computed as `|a × b|² / (|a||b| − a·b)` when `a·b < 0`: the same number
-///   without the cancellation (there, divided by `|a × b|`, which is not
-///   squared, so that it cannot underflow; and a cross product below the
-///   normal range is taken from `a` and `b` 2^400 times longer).
+///   without the cancellation (there `a × b` is taken from `a` and `b`
+///   2^400 times longer, and divided by `|a × b|` rather than squared, so
+///   that nothing underflows).
 ///
 /// # Errors
 /// [`Error::NonFinite`] or [`Error::ZeroNorm`] naming `a` or `b`.
