@@ -65,13 +65,10 @@ pub fn from_unit_vectors(a: [f64; 3], b: [f64; 3]) -> Result<Rotation, Error> {
     // a × b, which the products' rounding (about ε|a||b|) would turn by
     // ε / sin θ: there (sin θ < ½) the products are made exact.
     if d < 0.0 && 4.0 * c2 < aa * bb {
-        // The small a × b with exact products, from a and b 2^400 times
-        // longer: exactly 2^800 times it, so that it is never below the
-        // normal range, where it lost its digits, or all of them (for
-        // vectors within 2^±100 of unit, as `ordinary` leaves them, nothing
-        // overflows).
-        let big = 2f64.powi(400);
-        let c = exact_cross(a.map(|v| v * big), b.map(|v| v * big));
+        // The small a × b with exact products, scaled so that it is never
+        // below the normal range (`ordinary` leaves a and b within 2^±100
+        // of unit, as `scaled_cross` needs).
+        let c = scaled_cross(a, b);
         if c == [0.0; 3] {
             // Antiparallel: the half turn about a × e.
             let e = least_aligned(a);
@@ -87,7 +84,7 @@ pub fn from_unit_vectors(a: [f64; 3], b: [f64; 3]) -> Result<Rotation, Error> {
         // 1.6e-162 off a quaternion of norm 0.71).
         let r = (aa * bb).sqrt();
         let nc = norm3_lanes(c);
-        let t = nc / ((r - d) * big * big);
+        let t = nc / ((r - d) * CROSS_SCALE);
         let n = (1.0 + t * t).sqrt();
         let [x, y, z] = c.map(|v| v / nc / n + 0.0);
         return Ok(Rotation::from_canonical(DQuat::from_xyzw(x, y, z, t / n)));
@@ -571,10 +568,17 @@ fn solve_symmetric(m: [[DoubleDouble; 3]; 3], t: [DoubleDouble; 3]) -> Option<[f
     (det != 0.0 && x.iter().all(|c| c.is_finite())).then_some(x)
 }
 
-/// `a × b` with each component to about one rounding of itself (see
-/// [`difference_of_products`]), where the products' rounding would swamp a
-/// small one.
-pub(crate) fn exact_cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+/// The factor [`scaled_cross`] multiplies `a × b` by: 2^800.
+pub(crate) const CROSS_SCALE: f64 = 6.668014432879854e240;
+
+/// `a × b` times [`CROSS_SCALE`], each component to about one rounding of
+/// itself (see [`difference_of_products`]), where the products' rounding
+/// would swamp a small one: from `a` and `b` 2^400 times longer, exactly,
+/// so that a small cross product is never below the normal range, where
+/// it lost its digits, or all of them. For vectors within 2^±100 of unit
+/// (nothing overflows).
+pub(crate) fn scaled_cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    let (a, b) = (a.map(|v| v * 2f64.powi(400)), b.map(|v| v * 2f64.powi(400)));
     [
         difference_of_products(a[1], b[2], a[2], b[1]),
         difference_of_products(a[2], b[0], a[0], b[2]),
@@ -680,6 +684,7 @@ mod tests {
 
     #[test]
     fn exponent_and_scaling() {
+        assert_eq!(CROSS_SCALE, 2f64.powi(800));
         for x in [
             1.0,
             1.5,

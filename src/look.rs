@@ -8,7 +8,7 @@
 
 use glam::DQuat;
 
-use crate::align::{exact_cross, from_unit_vectors, scaled};
+use crate::align::{from_unit_vectors, scaled, scaled_cross};
 use crate::error::Error;
 use crate::kernels;
 use crate::matrix::from_matrix;
@@ -194,15 +194,12 @@ pub fn look_at(forward: [f64; 3], up: [f64; 3], axes: LookAxes) -> Result<Rotati
     let axes = LookAxes::new(axes.forward, axes.up)?;
     let f = scaled("forward", forward)?;
     let u = scaled("up", up)?;
-    let mut c = exact_cross(f, u);
-    // Below the normal range the cross product has lost its digits (its
-    // direction was then not perpendicular to forward, and the matrix was
-    // refused or projected off it): taken again from f and u 2^400 times
-    // longer (their largest components are in [1, 2): nothing overflows).
-    if c.iter().all(|v| v.abs() < 1e-290) {
-        let big = 2f64.powi(400);
-        c = exact_cross(f.map(|v| v * big), u.map(|v| v * big));
-    }
+    // Scaled, so that a small cross product is never below the normal
+    // range: there it had lost its digits, its direction was not
+    // perpendicular to forward, and the matrix was refused or projected off
+    // it (f and u have their largest components in [1, 2), as
+    // `scaled_cross` needs; normalizing undoes the scale to the bit).
+    let c = scaled_cross(f, u);
     if c == [0.0; 3] {
         return from_unit_vectors(axes.forward.vector(), f);
     }

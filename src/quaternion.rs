@@ -179,8 +179,7 @@ impl Quaternion {
             // most of its bits (an angle 8% off). A w that then overflows
             // gives the angle 0 or π, as the true one (|v|/|w| < 1e-277
             // rad) is to f64.
-            let vmax = a[0].abs().max(a[1].abs()).max(a[2].abs());
-            let k = if vmax < 1e-150 { TWO_600 } else { 1.0 };
+            let k = if max_abs(&a[..3]) < 1e-150 { TWO_600 } else { 1.0 };
             let s = if k == 1.0 {
                 s
             } else {
