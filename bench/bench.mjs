@@ -458,8 +458,14 @@ const userGoals = [
   ['Rotation per item: fromMatrix(m).toQuaternion() ≥ 0.5× three.js', ratio(mops('m2q', 'objects'), mops('m2q', 'three')), 0.5],
   ['convert() new array: quaternion → ZYX ≥ 2× plain JS', ratio(mops('q2e', 'convertAlloc'), mops('q2e', 'plain')), 2],
   ['convert() new array: ZYX → quaternion ≥ 2× plain JS', ratio(mops('e2q', 'convertAlloc'), mops('e2q', 'plain')), 2],
-  ['convert() new array: quaternion → matrix ≥ 1× three.js', ratio(mops('q2m', 'convertAlloc'), mops('q2m', 'three')), 1],
-].map(([goal, r, need]) => [goal, fr(r), '—', r === undefined ? '?' : r >= need ? 'met' : 'not met']);
+  ['convert() new array: quaternion → matrix ≥ 1× three.js', ratio(mops('q2m', 'convertAlloc'), mops('q2m', 'three')), 1, 'q2m'],
+].map(([goal, r, need, bound]) => [
+  // Where the new array alone is slower than the peer, the goal is out of
+  // reach of any kernel: say so with the measured allocation cost.
+  bound && ratio(mops(bound, 'alloc'), mops(bound, 'three')) < need
+    ? `${goal} (allocating the ${N}-item result alone: ${fx(mops(bound, 'alloc'), 1)} Mops/s, ${fr(ratio(mops(bound, 'alloc'), mops(bound, 'three')))})`
+    : goal,
+  fr(r), '—', r === undefined ? '?' : r >= need ? 'met' : 'not met']);
 goals.push(...userGoals);
 // Issue #11: from two vectors, per call (ns per call: lower is faster).
 goals.push([
@@ -515,21 +521,21 @@ const where = [];
 for (const conv of convIds) {
   const b = nsPer(mops(conv, 'batch')), cv = nsPer(mops(conv, 'convert')), ca = nsPer(mops(conv, 'convertAlloc'));
   const s = nsPer(mops(conv, 'single')), o = nsPer(mops(conv, 'objects'));
-  const fill = nsPer(mops(conv, 'fill')), read = nsPer(mops(conv, 'read'));
+  const fill = nsPer(mops(conv, 'fill')), read = nsPer(mops(conv, 'read')), alloc = nsPer(mops(conv, 'alloc'));
   where.push([
     CONVERSIONS[conv].title, fx(b, 1), fx(fill, 1), fx(read, 1),
     fx(cv !== undefined && b !== undefined ? cv - b : undefined, 1),
-    fx(ca !== undefined && b !== undefined ? ca - b : undefined, 1),
+    fx(ca !== undefined && b !== undefined ? ca - b : undefined, 1), fx(alloc, 1),
     fx(s !== undefined && b !== undefined ? s - b : undefined, 1),
     fx(o, 0),
   ]);
 }
-const whereHead = ['conversion', 'kernel (Batch.run)', 'fill view', 'read view', 'convert(out) − kernel', 'convert() − kernel', 'single-call − kernel', 'Rotation objects'];
+const whereHead = ['conversion', 'kernel (Batch.run)', 'fill view', 'read view', 'convert(out) − kernel', 'convert() − kernel', 'new result array alone', 'single-call − kernel', 'Rotation objects'];
 
 const checkRows = [];
 for (const conv of convIds) {
   for (const c of results[conv]) {
-    if (c.id === 'fill' || c.id === 'read') continue;
+    if (c.kind === 'aux') continue;
     checkRows.push([CONVERSIONS[conv].title, cellName(c),
       c.error ? `error: ${c.error}` : c.check ? (c.check.ok ? 'ok' : '**FAILED**') : '—', c.check ? c.check.note : '']);
   }
@@ -559,6 +565,7 @@ ${mdTable(throughputHead, throughputRows)}
 What each row times:
 - **Batch.run (zero-copy)**: \`batch.run(n)\` only, over a \`Batch(n)\` whose \`input\` view was filled once beforehand; outputs stay in wasm memory.
 - **↳ fill** / **↳ read**: \`batch.input.set(data)\` and \`out.set(batch.output)\` alone (what a caller pays to get data into and out of the views).
+- **↳ result allocation**: \`new Float64Array(n·k).fill(x)\` alone, what any function returning a new array of the results pays before computing anything. It depends on the size: V8 takes large buffers from the system allocator, and glibc maps one above its largest mmap threshold (32 MiB; the ${N} matrices here are ${fx((N * 72) / 1e6, 1)} MB) afresh each time, page faults included, while smaller ones reuse freed memory.
 - **convert(…, { out })**: \`convert(data, { …, out })\` into a preallocated Float64Array, copies included; **convert(…) new array** lets it allocate the result.
 - **single-call**: a JS loop over the items, each written into a capacity-1 Batch's \`input\` view, \`runOne()\`, and read back from \`output\` (views taken once per loop).
 - **Rotation objects**: \`Rotation.fromQuaternion/fromEuler/fromMatrix(t)\` then \`toEuler('ZYX')/toQuaternion()/toMatrix(m9)\` per item (two calls into wasm and a JS object per item; \`toMatrix\` fills a reused Float64Array(9), since V8 allocates a new one off its heap at about 0.7 µs).

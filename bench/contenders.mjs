@@ -103,6 +103,26 @@ function rkConvertAlloc(conv) {
   };
 }
 
+/**
+ * What any function returning a new Float64Array of the results pays before
+ * it computes anything: allocating it and writing each number once (the
+ * fresh memory's first touch). V8 takes large buffers from the system
+ * allocator, so this depends on the size: glibc maps a buffer above its
+ * largest mmap threshold (32 MiB) anew each time, page faults included.
+ */
+function allocation(conv) {
+  const { so } = CONVERSIONS[conv];
+  return () => {
+    let last;
+    return {
+      load() {},
+      exec(n) { last = new Float64Array(n * so).fill(0.5); },
+      result() { return null; },
+      free() { last = null; },
+    };
+  };
+}
+
 /** One rotation per wasm call through a reused capacity-1 Batch and its runOne(). */
 const rkSingleLoops = {
   q2e(b, src, dst, n) {
@@ -447,7 +467,7 @@ function plain(conv) {
 
 /**
  * The contenders of one conversion. kind: 'rotkit' variants are compared
- * with every 'peer'; 'aux' rows (fill / read costs) are shown, not compared.
+ * with every 'peer'; 'aux' rows (fill / read / allocation costs) are shown, not compared.
  * fewer: items per timed call as a fraction of N (slow contenders).
  */
 export function contendersOf(conv) {
@@ -457,6 +477,7 @@ export function contendersOf(conv) {
     { id: 'read', name: '  └ out.set(batch.output) (read only)', kind: 'aux', make: rkRead(conv) },
     { id: 'convert', name: 'rotkit convert(…, { out })', kind: 'rotkit', make: rkConvertOut(conv) },
     { id: 'convertAlloc', name: 'rotkit convert(…) new array', kind: 'rotkit', make: rkConvertAlloc(conv) },
+    { id: 'alloc', name: '  └ new Float64Array(n·k).fill(x) (result allocation only)', kind: 'aux', make: allocation(conv) },
     { id: 'single', name: 'rotkit single-call (capacity-1 Batch)', kind: 'rotkit', make: rkSingle(conv) },
     { id: 'objects', name: 'rotkit Rotation objects', kind: 'rotkit', make: rkObjects(conv) },
     { id: 'three', name: 'three.js 0.187', kind: 'peer', make: three(conv) },
