@@ -900,6 +900,14 @@ export function freedError(param, cls) {
 export const INSPECT = Symbol.for('nodejs.util.inspect.custom');
 
 /**
+ * The key of `using`'s dispose method: `Symbol.dispose`, or where the engine
+ * has none (Node 18, older browsers) the symbol the downlevel `using` of
+ * esbuild, Babel and core-js look up instead.
+ * @type {typeof Symbol.dispose}
+ */
+export const DISPOSE = Symbol.dispose ?? /** @type {typeof Symbol.dispose} */ (Symbol.for('Symbol.dispose'));
+
+/**
  * What the façade's other modules need of a `Rotation`, whose fields are
  * private to its class: index.js fills these in. `make` builds one from a
  * canonical unit quaternion the core returned; `write` checks that `r` is a

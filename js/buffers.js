@@ -11,6 +11,35 @@ import { raw, append, position, typedKind, typedBuffer, typedOffset, typedLength
  */
 
 /**
+ * What a Batch's views keep alive: its raw buffers, released only once the
+ * Batch is freed and no view of them is reachable any more, so that a view
+ * kept after `free()` can never write into another object's memory.
+ * @typedef {{ buffers: import('./rotkit_raw.js').Buffers | null, views: number, freed: boolean }} Holder
+ */
+
+/** @typedef {import('./rotkit_raw.js').EulerSequenceName} EulerSequenceName */
+/** @typedef {Exclude<import('./rotkit_raw.js').RepresentationName, 'euler'>} NotEuler */
+/**
+ * The sequence options a conversion's two sides take, as `conversion`
+ * checks them: each `'euler'` side its own `fromSeq` / `toSeq` or else
+ * `seq`; `seq` only where some Euler side has no sequence of its own;
+ * `fromSeq` / `toSeq` only on an Euler side.
+ * @typedef {{ readonly from: NotEuler, readonly to: NotEuler, readonly seq?: undefined, readonly fromSeq?: undefined, readonly toSeq?: undefined }
+ *   | ({ readonly from: 'euler', readonly to: NotEuler, readonly toSeq?: undefined }
+ *     & ({ readonly seq: EulerSequenceName, readonly fromSeq?: undefined } | { readonly seq?: undefined, readonly fromSeq: EulerSequenceName }))
+ *   | ({ readonly from: NotEuler, readonly to: 'euler', readonly fromSeq?: undefined }
+ *     & ({ readonly seq: EulerSequenceName, readonly toSeq?: undefined } | { readonly seq?: undefined, readonly toSeq: EulerSequenceName }))
+ *   | ({ readonly from: 'euler', readonly to: 'euler' }
+ *     & ({ readonly seq: EulerSequenceName, readonly fromSeq?: EulerSequenceName, readonly toSeq?: undefined }
+ *       | { readonly seq: EulerSequenceName, readonly fromSeq?: undefined, readonly toSeq?: EulerSequenceName }
+ *       | { readonly seq?: undefined, readonly fromSeq: EulerSequenceName, readonly toSeq: EulerSequenceName }))} EulerSides
+ */
+/**
+ * `gimbalLock` only for Euler output, as `conversion` checks it.
+ * @typedef {{ readonly to: 'euler' } | { readonly to: NotEuler, readonly gimbalLock?: undefined }} GimbalLockSide
+ */
+
+/**
  * The conversion `o` (decoded options) describes; nothing given may go
  * unused.
  * @param {Record<string, any>} o @param {string} param

@@ -15,7 +15,7 @@
 // JSON.stringify show as numbers; where a caller passes `out`, that array
 // is filled and returned; batch results are Float64Arrays.
 
-import { raw, built, plainSlice, freedError, typedSet, typedSubarray, hasOwn, raise, refusal, ok, reading, listLength, number, readInto, numbers, matrix, outArray, fillMatrix, strides, sequence, NO_OPTIONS, options, outArea, instanceError, INSPECT, INTERNAL, rotationParts } from './arguments.js';
+import { raw, built, plainSlice, freedError, typedSet, typedSubarray, hasOwn, raise, refusal, ok, reading, listLength, number, readInto, numbers, matrix, outArray, fillMatrix, strides, sequence, NO_OPTIONS, options, outArea, instanceError, INSPECT, INTERNAL, rotationParts, DISPOSE } from './arguments.js';
 import { conversion, typedNumbers, allocate, withBuffers, outOption, notWhole, CHUNK, chunks, convertChunks } from './buffers.js';
 
 /** @typedef {import('./rotkit_raw.js').EulerSequenceName} EulerSequenceName */
@@ -23,8 +23,17 @@ import { conversion, typedNumbers, allocate, withBuffers, outOption, notWhole, C
 /** @typedef {import('./rotkit_raw.js').QuaternionOptions} QuaternionOptions */
 /** @typedef {import('./rotkit_raw.js').AngleOptions} AngleOptions */
 /** @typedef {import('./rotkit_raw.js').MatrixOptions} MatrixOptions */
-/** @typedef {import('./rotkit_raw.js').ConversionOptions} ConversionOptions */
-/** @typedef {import('./rotkit_raw.js').ConvertOptions} ConvertOptions */
+/**
+ * What a `Batch` converts: the options' fields (`from`, `to`, …), with only
+ * the sequence options the two sides take.
+ * @typedef {import('./rotkit_raw.js').ConversionOptions & import('./buffers.js').EulerSides} ConversionOptions
+ */
+/**
+ * What `convert` converts and where its results go: the options' fields,
+ * with only the sequence options the two sides take, and `gimbalLock` only
+ * for Euler output.
+ * @typedef {import('./rotkit_raw.js').ConvertOptions & import('./buffers.js').EulerSides & import('./buffers.js').GimbalLockSide} ConvertOptions
+ */
 /** @typedef {import('./rotkit_raw.js').ComposeOptions} ComposeOptions */
 /** @typedef {import('./rotkit_raw.js').RandomOptions} RandomOptions */
 /** @typedef {import('./rotkit_raw.js').RandomQuaternionsOptions} RandomQuaternionsOptions */
@@ -81,7 +90,7 @@ export class Rotation {
   /**
    * Not public: use `Rotation.identity()` or a `from…` function.
    * @param {symbol} token @param {number} x @param {number} y @param {number} z @param {number} w
-   * @hideconstructor
+   * @private
    */
   constructor(token, x, y, z, w) {
     if (token !== INTERNAL) throw noConstructor();
@@ -339,6 +348,7 @@ export class Rotation {
    *
    * @example Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true }).toMatrix() // [0, -1, 0, 1, 0, 0, 0, 0, 1]
    * @overload
+   * @param {undefined} [out]
    * @returns {Matrix9}
    */
   /**
@@ -515,7 +525,7 @@ export class Rotation {
   }
 
   /** Same as `free()`, for `using r = …`. */
-  [Symbol.dispose]() {
+  [DISPOSE]() {
     // Like free(), a no-op for anything else (free.call(null) is one too).
     if (typeof this === 'object' && this !== null && #w in this) this.free();
   }
@@ -763,7 +773,7 @@ export class Quaternion {
   }
 
   /** Same as `free()`, for `using q = …`. */
-  [Symbol.dispose]() {
+  [DISPOSE]() {
     // Like free(), a no-op for anything else (free.call(null) is one too).
     if (typeof this === 'object' && this !== null && #w in this) this.free();
   }
@@ -855,8 +865,13 @@ function result(status, n) {
  * pitch, then yaw. Radians. Results are plain arrays.
  */
 export class directx {
-  /** Not constructible: a namespace. @hideconstructor */
-  constructor() {
+  /**
+   * Not constructible: a namespace.
+   * @private
+   * @param {never} [none] (declared: tsc leaves a private constructor
+   * without parameters out of the declarations, and with it `private`)
+   */
+  constructor(none) {
     throw raise('namespace', { class: 'directx' });
   }
 
@@ -990,7 +1005,6 @@ export class directx {
 
 // ---- Batch conversions ----------------------------------------------------
 
-/** @typedef {import('./buffers.js').Conversion} Conversion */
 
 
 /**
@@ -1133,14 +1147,8 @@ export function randomQuaternions(n, opts) {
   return result;
 }
 
-/**
- * What a Batch's views keep alive: its raw buffers, released only once the
- * Batch is freed and no view of them is reachable any more, so that a view
- * kept after `free()` can never write into another object's memory.
- * @typedef {{ buffers: import('./rotkit_raw.js').Buffers | null, views: number, freed: boolean }} Holder
- */
 
-/** @param {Holder} h */
+/** @param {import('./buffers.js').Holder} h */
 function release(h) {
   if (h.freed && h.views === 0 && h.buffers !== null) {
     h.buffers.free();
@@ -1148,11 +1156,11 @@ function release(h) {
   }
 }
 
-const viewsGone = new FinalizationRegistry((/** @type {Holder} */ h) => {
+const viewsGone = new FinalizationRegistry((/** @type {import('./buffers.js').Holder} */ h) => {
   h.views -= 1;
   release(h);
 });
-const batchesGone = new FinalizationRegistry((/** @type {Holder} */ h) => {
+const batchesGone = new FinalizationRegistry((/** @type {import('./buffers.js').Holder} */ h) => {
   h.freed = true;
   release(h);
 });
@@ -1162,7 +1170,7 @@ const HOLDER = Symbol('rotkit.batch');
  * `view`, made to keep `holder`'s memory alive, and so its subarrays,
  * which share that memory but would outlive the view otherwise.
  * @template {Float64Array | Uint8Array} V
- * @param {V} view @param {Holder} holder
+ * @param {V} view @param {import('./buffers.js').Holder} holder
  * @returns {V}
  */
 function keep(view, holder) {
@@ -1176,7 +1184,7 @@ function keep(view, holder) {
 /**
  * A Batch view's `subarray`: a view of the same memory, kept alive as the
  * view's is.
- * @this {(Float64Array | Uint8Array) & { [HOLDER]: Holder }} @param {number} [begin] @param {number} [end]
+ * @this {(Float64Array | Uint8Array) & { [HOLDER]: import('./buffers.js').Holder }} @param {number} [begin] @param {number} [end]
  */
 function keptSubarray(begin, end) {
   // `undefined` bounds mean what they mean to subarray itself.
@@ -1221,10 +1229,10 @@ let batchView;
  * const angles = b.output;         // 3 numbers per item
  */
 export class Batch {
-  /** @type {Holder} */
+  /** @type {import('./buffers.js').Holder} */
   #holder = { buffers: null, views: 0, freed: true };
   #capacity = 0;
-  /** @type {Conversion | null} */
+  /** @type {import('./buffers.js').Conversion | null} */
   #c = null;
 
   /**
@@ -1286,7 +1294,7 @@ export class Batch {
   runOne() {
     const b = liveBatch(this);
     if (this.#capacity === 0) throw raise('emptyBatch', { param: 'this' });
-    const c = /** @type {Conversion} */ (this.#c);
+    const c = /** @type {import('./buffers.js').Conversion} */ (this.#c);
     return ok(b.convert_one(c.from, c.fromSeq, c.to, c.toSeq, c.degrees, c.scalarFirst, c.orthonormalize, c.invalid)) === 1;
   }
 
@@ -1304,7 +1312,7 @@ export class Batch {
       }
       n = count;
     }
-    const c = /** @type {Conversion} */ (this.#c);
+    const c = /** @type {import('./buffers.js').Conversion} */ (this.#c);
     ok(b.convert(c.from, c.fromSeq, c.to, c.toSeq, c.degrees, c.scalarFirst, c.orthonormalize, c.invalid, n, true));
   }
 
@@ -1317,7 +1325,7 @@ export class Batch {
   }
 
   /** Same as `free()`, for `using b = …`. */
-  [Symbol.dispose]() {
+  [DISPOSE]() {
     // Like free(), a no-op for anything else (free.call(null) is one too).
     if (typeof this === 'object' && this !== null && #holder in this) this.free();
   }

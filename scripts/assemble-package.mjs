@@ -94,9 +94,9 @@ function withoutPrivateStatics(d) {
 /**
  * The façade's declarations, one per module under its own name (modules
  * import each other's types), the entry's re-exported by rotkit.d.ts, and
- * the glue's.
+ * the glue's; for Node, also the ES module entry's (`nodeEsm`).
  */
-function declarations(s, entry, into) {
+function declarations(s, entry, into, nodeEsm) {
   for (const file of readdirSync(s.types, { recursive: true })) {
     const name = String(file);
     if (!name.endsWith('.d.ts')) continue;
@@ -106,6 +106,10 @@ function declarations(s, entry, into) {
   }
   const module = `./${entry.source}`;
   writeFileSync(join(into, 'rotkit.d.ts'), `${disposable}export * from '${module}';\nexport { default } from '${module}';\n`);
+  // The Node ES module entry (rotkit.mjs) re-exports the CommonJS build:
+  // its types are that build's too, as an ES module's, so that a program
+  // mixing import and require sees one Rotation class, as at run time.
+  if (nodeEsm) writeFileSync(join(into, 'rotkit.d.mts'), `${disposable}export * from '${module}';\nimport { init } from '${module}';\nexport default init;\n`);
   writeFileSync(join(into, 'rotkit_raw.d.ts'), disposable + readFileSync(join(s.dir, 'rotkit_raw.d.ts'), 'utf8'));
 }
 
@@ -134,8 +138,8 @@ for (const entry of entries) {
   copyFileSync(join(web.glue, `${entry.wasm}_bg.wasm`), join(webOut, `${entry.wasm}_bg.wasm`));
   copyFileSync(join(node.glue, `${entry.wasm}_bg.wasm`), join(nodeOut, `${entry.wasm}_bg.wasm`));
   copyFileSync(join(node.dir, 'rotkit_raw.js'), join(nodeOut, 'rotkit_raw.js'));
-  declarations(web, entry, webOut);
-  declarations(node, entry, nodeOut);
+  declarations(web, entry, webOut, false);
+  declarations(node, entry, nodeOut, true);
 }
 
 // web/ is an ES module scope. Its main and types are for resolvers that do
@@ -175,7 +179,7 @@ const pkg = {
   exports: {
     '.': {
       node: {
-        import: { types: './web/rotkit.d.ts', default: './node/rotkit.mjs' },
+        import: { types: './node/rotkit.d.mts', default: './node/rotkit.mjs' },
         require: { types: './node/rotkit.d.ts', default: './node/rotkit.cjs' },
       },
       types: './web/rotkit.d.ts',
@@ -191,7 +195,7 @@ const pkg = {
     },
     './toolkit': {
       node: {
-        import: { types: './web/toolkit/rotkit.d.ts', default: './node/toolkit/rotkit.mjs' },
+        import: { types: './node/toolkit/rotkit.d.mts', default: './node/toolkit/rotkit.mjs' },
         require: { types: './node/toolkit/rotkit.d.ts', default: './node/toolkit/rotkit.cjs' },
       },
       types: './web/toolkit/rotkit.d.ts',

@@ -16,7 +16,7 @@ import { vectorsOf, weightsOf, unchanged, NO_WEIGHTS } from './lists.js';
  * @property {Rotation} rotation The rotation `R` that best takes the `b` vectors to the `a` vectors (`aᵢ ≈ R bᵢ`).
  * @property {number} rssd The root *sum* of squared distances, `√(Σ wᵢ ‖aᵢ − R bᵢ‖²)` (the infinitely weighted
  *   pair left out). SciPy ≥ 1.11 `rssd`; before 1.11 SciPy called it `rmsd`, though it is not a mean.
- * @property {number[] | null} sensitivity SciPy's sensitivity matrix, 9 numbers row-major (symmetric): the
+ * @property {import('../index.js').Matrix9 | null} sensitivity SciPy's sensitivity matrix, 9 numbers row-major (symmetric): the
  *   covariance of the rotation's error as a small rotation vector in frame A, per unit of observation variance.
  *   `null` for one pair, an infinite weight, or a rotation that is not unique (where SciPy raises or warns), and
  *   where an entry does not fit in an f64 (vectors around 1e-155 and shorter: it grows as the inverse of their
@@ -91,6 +91,6 @@ export function alignVectors(a, b, opts) {
     (buffers) => (status = buffers.align_vectors(na, nb, nw, w !== undefined)), 'a');
   const area = outArea();
   const rssd = area[4];
-  const sensitivity = (status & 2) !== 0 ? plainSlice(area, 5, 14) : null;
+  const sensitivity = (status & 2) !== 0 ? /** @type {import('../index.js').Matrix9} */ (plainSlice(area, 5, 14)) : null;
   return { rotation: rotationParts.make(area[0], area[1], area[2], area[3]), rssd, sensitivity, unique: (status & 1) !== 0 };
 }

@@ -11,7 +11,8 @@ import { numbers, matrix, options, NO_OPTIONS, raise, refusal, outArea, raw, bui
  * What the tool printed: a quaternion (component order `'xyzw'` or
  * `'wxyz'`, or unknown when `order` is left out: both are tried), or a
  * rotation matrix (9 numbers row-major, or 3 rows of 3).
- * @typedef {{ quaternion: ArrayLike<number>, order?: 'xyzw' | 'wxyz' } | { matrix: ArrayLike<number> | ArrayLike<ArrayLike<number>> }} ExpectedRotation
+ * @typedef {{ readonly quaternion: import('../index.js').QuaternionInput, readonly order?: 'xyzw' | 'wxyz', readonly matrix?: undefined }
+ *   | { readonly matrix: import('../index.js').MatrixInput, readonly quaternion?: undefined, readonly order?: undefined }} ExpectedRotation
  */
 
 /**
@@ -27,7 +28,7 @@ import { numbers, matrix, options, NO_OPTIONS, raise, refusal, outArea, raw, bui
  * @property {number} tolerance The bound the residual was held to: what the rounding can cause, in radians.
  * @property {number} group Interpretations with the same `group` are the same function of the printed numbers for every input; groups are numbered 0, 1, … best first.
  * @property {boolean} ambiguous More than one group matches: the numbers do not decide between conventions that differ in general.
- * @property {string[]} presets Ids of the tool presets (`'unity'`, `'ros'`, `'matlab'`, …) whose convention is this one or an equivalent in its group.
+ * @property {import('../rotkit_raw.js').PresetId[]} presets Ids of the tool presets (`'unity'`, `'ros'`, `'matlab'`, …) whose convention is this one or an equivalent in its group.
  */
 
 /** @type {readonly EulerSequenceName[] | null} */
@@ -137,7 +138,7 @@ function readExpected(expected) {
  * @example findConventions([0.1, 0.2, 0.3], { quaternion: [0.0342708, 0.1060205, 0.1435722, 0.9833474] }, { decimals: 7 })[0]
  * // { sequence: 'ZYX', shownOrder: [2, 1, 0], degrees: false, layout: 'xyzw', passive: false, leftHanded: false,
  * //   residual: 6.366…e-8, tolerance: 3.510…e-7, group: 0, ambiguous: false, presets: ['ros'] }
- * @param {ArrayLike<number>} angles the three angles, as shown
+ * @param {import('../index.js').Vector3Input} angles the three angles, as shown
  * @param {ExpectedRotation} expected
  * @param {FindConventionsOptions} [opts]
  * @returns {ConventionMatch[]}

@@ -20,8 +20,9 @@ import { nearestId, worldPresets, presets } from './presets.js';
  * `'LBU'`, `'unreal-engine'` = `'FRU'`, `'aerospace'` = `'NED'`, …; see
  * `presets()`). The letters sit in the reference as F = +X, L = +Y, U = +Z,
  * N = F, E = R; any other placement gives the same results, as long as
- * both frames are written in the same one.
- * @typedef {string} FrameName
+ * both frames are written in the same one. (Typed as any string, with the
+ * preset ids offered for completion.)
+ * @typedef {import('../rotkit_raw.js').WorldPresetId | (string & {})} FrameName
  */
 
 /** Frame texts already parsed, and their codes. @type {Map<string, number>} */

@@ -5,7 +5,7 @@
 // garbage-collected. Times are read once into a Float64Array of our own
 // before any raw call, so no getter of the caller's runs while wasm works.
 
-import { raw, number, readInto, options, NO_OPTIONS, raise, refusal, ok, outArea, reading, typedKind, typedSet, typedSubarray, typeName, realLength, instanceError, rotationParts, INTERNAL, INSPECT } from '../arguments.js';
+import { raw, number, readInto, options, NO_OPTIONS, raise, refusal, ok, outArea, reading, typedKind, typedSet, typedSubarray, typeName, realLength, instanceError, rotationParts, INSPECT, DISPOSE } from '../arguments.js';
 import { allocate, chunks, CHUNK } from '../buffers.js';
 import { Rotations, rotationsParts, quaternionsOfList } from './rotations.js';
 
@@ -136,7 +136,7 @@ class Keyframed {
   /**
    * @param {{ free(): void }} r @param {Float64Array} t @param {Float64Array} q
    * @param {string} cls
-   * @hideconstructor
+   * @protected
    */
   constructor(r, t, q, cls) {
     this.#raw = r;
@@ -163,7 +163,7 @@ class Keyframed {
   /** The keyframe rotations. @returns {Rotations} */
   get rotations() {
     held(this, ANY);
-    return new Rotations(INTERNAL, new Float64Array(this.#q));
+    return rotationsParts.make(new Float64Array(this.#q));
   }
 
   /** Releases the wasm memory; the interpolator cannot be used afterwards. */
@@ -175,7 +175,7 @@ class Keyframed {
   }
 
   /** Same as `free()`, for `using s = …`. */
-  [Symbol.dispose]() {
+  [DISPOSE]() {
     // Like free(), a no-op for anything else (free.call(null) is one too).
     if (typeof this === 'object' && this !== null && #raw in this) this.free();
   }
@@ -266,7 +266,7 @@ export class Slerp extends Keyframed {
     // Live again: reading `ts` may have run a getter that freed this.
     const r = held(this, 'Slerp');
     outArea();
-    return new Rotations(INTERNAL, many(times, 4, (b, k) => r.at_many(b, k), 'ts'));
+    return rotationsParts.make(many(times, 4, (b, k) => r.at_many(b, k), 'ts'));
   }
 }
 
@@ -338,7 +338,7 @@ export class RotationSpline extends Keyframed {
     r = held(s, 'RotationSpline');
     outArea();
     const out = many(times, stride, (b, k) => r.evaluate_many(b, k, order), param);
-    return order === 0 ? new Rotations(INTERNAL, out) : out;
+    return order === 0 ? rotationsParts.make(out) : out;
   }
 
   /**
@@ -396,6 +396,11 @@ export class RotationSpline extends Keyframed {
    * @returns {Float64Array}
    */
   /**
+   * @overload
+   * @param {number | Times} t
+   * @returns {[number, number, number] | Float64Array}
+   */
+  /**
    * @param {number | Times} t
    * @returns {[number, number, number] | Float64Array}
    */
@@ -417,6 +422,11 @@ export class RotationSpline extends Keyframed {
    * @overload
    * @param {Times} t
    * @returns {Float64Array}
+   */
+  /**
+   * @overload
+   * @param {number | Times} t
+   * @returns {[number, number, number] | Float64Array}
    */
   /**
    * @param {number | Times} t

@@ -5,6 +5,9 @@
 import { raw, built, append, quoted, raise, refusal, outArea, numbers, rotationParts, typeName, distance } from '../arguments.js';
 
 /** @typedef {import('../rotkit_raw.js').EulerSequenceName} EulerSequenceName */
+/** @typedef {import('../rotkit_raw.js').PresetId} PresetId */
+/** @typedef {import('../rotkit_raw.js').EulerPresetId} EulerPresetId */
+/** @typedef {import('../rotkit_raw.js').QuaternionPresetId} QuaternionPresetId */
 /** @typedef {import('../index.js').Rotation} Rotation */
 /** @typedef {readonly [number, number, number] | Float64Array | Float32Array} ShownAnglesInput */
 /** @typedef {readonly [number, number, number, number] | Float64Array | Float32Array} QuaternionInput */
@@ -35,7 +38,7 @@ import { raw, built, append, quoted, raise, refusal, outArea, numbers, rotationP
  * - `source`: the documentation page its facts come from (for ADAMS, a
  *   note that there is none).
  *
- * @typedef {{ readonly id: string, readonly name: string, readonly handedness: 'right' | 'left',
+ * @typedef {{ readonly id: PresetId, readonly name: string, readonly handedness: 'right' | 'left',
  *   readonly world: string | null, readonly quaternionOrder: 'xyzw' | 'wxyz' | null,
  *   readonly eulerCall: string | null, readonly eulerSequence: EulerSequenceName | null,
  *   readonly shownOrder: string | null, readonly angleUnit: 'radians' | 'degrees' | null,
@@ -125,7 +128,7 @@ function place(id, param) {
  * V-REP / CoppeliaSim. The same array at every call.
  *
  * @example presets().map((p) => p.id).includes('unity') // true
- * @example presets().find((p) => p.id === 'blender').quaternionOrder // 'wxyz'
+ * @example preset('blender').quaternionOrder // 'wxyz'
  * @returns {readonly Preset[]}
  */
 export function presets() {
@@ -144,7 +147,7 @@ export function presets() {
  * // { id: 'unity', name: 'Unity', handedness: 'left', world: 'RUF', quaternionOrder: 'xyzw',
  * //   eulerCall: 'Quaternion.Euler(x, y, z)', eulerSequence: 'YXZ', shownOrder: '+X+Y+Z',
  * //   angleUnit: 'degrees', passive: false, source: 'https://docs.unity3d.com/…' }
- * @param {string} id
+ * @param {PresetId} id
  * @returns {Preset}
  */
 export function preset(id) {
@@ -167,7 +170,7 @@ export function preset(id) {
  *
  * @example fromShownAngles('unity', [0, 90, 0]).toQuaternion() // ≈ [0, 0.7071, 0, 0.7071]
  * @example fromShownAngles('matlab', [0, Math.PI / 2, 0]).toQuaternion({ scalarFirst: true }) // ≈ [0.7071, 0, 0.7071, 0]
- * @param {string} presetId
+ * @param {EulerPresetId} presetId
  * @param {ShownAnglesInput} angles
  * @returns {Rotation}
  */
@@ -195,7 +198,7 @@ export function fromShownAngles(presetId, angles) {
  *
  * @example toShownAngles('unity', fromShownAngles('unity', [30, 45, 60]))
  * // { angles: [30.000…, 45.000…, 60.000…], gimbalLock: false }
- * @param {string} presetId
+ * @param {EulerPresetId} presetId
  * @param {Rotation} r
  * @returns {{ angles: [number, number, number], gimbalLock: boolean }}
  */
@@ -219,7 +222,7 @@ export function toShownAngles(presetId, r) {
  * or a zero, NaN or infinite quaternion.
  *
  * @example readQuaternion('blender', [0, 0, 0, 1]).toQuaternion() // [0, 0, 1, 0]: 180° about z
- * @param {string} presetId
+ * @param {QuaternionPresetId} presetId
  * @param {QuaternionInput} q
  * @returns {Rotation}
  */
@@ -241,7 +244,7 @@ export function readQuaternion(presetId, q) {
  * quaternion.
  *
  * @example writeQuaternion('blender', Rotation.identity()) // [1, 0, 0, 0]
- * @param {string} presetId
+ * @param {QuaternionPresetId} presetId
  * @param {Rotation} r
  * @returns {[number, number, number, number]}
  */

@@ -19,8 +19,9 @@ import { numberList } from './lists.js';
  * What the toolkit's other modules need of a `Rotations`, whose quaternions
  * are private to its class (filled in by its static block):
  * `quaternions(s)` is set `s`'s canonical quaternions (not a copy: never
- * write to them), or undefined when `s` is not a set.
- * @type {{ quaternions: (s: unknown) => Float64Array | undefined }}
+ * write to them), or undefined when `s` is not a set; `make(q)` is a new
+ * set holding `q` (canonical unit quaternions, not copied).
+ * @type {{ quaternions: (s: unknown) => Float64Array | undefined, make: (q: Float64Array) => Rotations }}
  */
 export const rotationsParts = /** @type {any} */ ({});
 
@@ -112,7 +113,7 @@ export class Rotations {
   /**
    * Not public: use `Rotations.fromQuaternions`, `fromEuler`, … or `of`.
    * @param {symbol} token @param {Float64Array} q
-   * @hideconstructor
+   * @private
    */
   constructor(token, q) {
     if (token !== INTERNAL) throw raise('noSetConstructor', {});
@@ -121,6 +122,7 @@ export class Rotations {
 
   static {
     rotationsParts.quaternions = (s) => (typeof s === 'object' && s !== null && #q in s ? s.#q : undefined);
+    rotationsParts.make = (q) => new Rotations(INTERNAL, q);
   }
 
   /** The quaternions of set `s`, checking that it is one. @param {unknown} s @param {string} param */

@@ -101,7 +101,7 @@ impl OptionType {
             OptionType::Seed => "number",
             OptionType::Iterations => "number",
             OptionType::SignedAxis => "SignedAxisName",
-            OptionType::LookAxes => "LookAxesName | LookAxesPair",
+            OptionType::LookAxes => "LookAxesName | PerpendicularAxes",
             OptionType::Weights => "readonly number[] | Float64Array | Float32Array",
             OptionType::Decimals => "number",
         }
@@ -302,7 +302,7 @@ pub fn euler_sequence_name(code: u32) -> Option<String> {
 
 /// Writes `s` at `at` (when `out` is long enough: counting passes an empty
 /// one); returns the position after it.
-const fn put(out: &mut [u8], at: usize, s: &str) -> usize {
+pub(crate) const fn put(out: &mut [u8], at: usize, s: &str) -> usize {
     let b = s.as_bytes();
     let mut i = 0;
     while i < b.len() {
@@ -478,6 +478,8 @@ macro_rules! rendered {
         }
     }};
 }
+#[cfg_attr(not(feature = "toolkit"), allow(unused_imports))]
+pub(crate) use rendered;
 
 /// [`tables`]' JSON.
 const TABLES: &str = rendered!(render_json);

@@ -61,17 +61,18 @@ test('the tarball holds only the package', () => {
   const files = JSON.parse(fs.readFileSync(path.join(work, 'files.json'), 'utf8')).sort();
   // The documents, and per build (node/, web/) and entry (the conversions
   // at the top, the toolkit under toolkit/): the bundle, its wasm, the glue
-  // (Node), the declarations of the façade's modules and of the glue.
+  // (Node), the declarations of the façade's modules and of the glue, and
+  // (Node) those of the ES module entry.
   const entry = (dir, wasm, bundle) => [`${dir}${bundle}`, `${dir}${wasm}_bg.wasm`, `${dir}rotkit.d.ts`, `${dir}rotkit_raw.d.ts`];
   for (const must of [
     'CHANGELOG.md', 'LICENSE-APACHE', 'LICENSE-MIT', 'README.md', 'package.json', 'web/package.json', 'toolkit/package.json',
-    ...entry('node/', 'rotkit', 'rotkit.cjs'), 'node/rotkit.mjs', 'node/rotkit_raw.js', ...entry('web/', 'rotkit', 'rotkit.js'),
-    ...entry('node/toolkit/', 'rotkit_toolkit', 'rotkit.cjs'), 'node/toolkit/rotkit.mjs', 'node/toolkit/rotkit_raw.js',
+    ...entry('node/', 'rotkit', 'rotkit.cjs'), 'node/rotkit.mjs', 'node/rotkit.d.mts', 'node/rotkit_raw.js', ...entry('web/', 'rotkit', 'rotkit.js'),
+    ...entry('node/toolkit/', 'rotkit_toolkit', 'rotkit.cjs'), 'node/toolkit/rotkit.mjs', 'node/toolkit/rotkit.d.mts', 'node/toolkit/rotkit_raw.js',
     ...entry('web/toolkit/', 'rotkit_toolkit', 'rotkit.js'),
   ]) {
     assert.ok(files.includes(must), `the tarball has ${must}`);
   }
-  const allowed = /^(CHANGELOG\.md|LICENSE-APACHE|LICENSE-MIT|README\.md|package\.json|(web|toolkit)\/package\.json|(node|web)\/(toolkit\/)?(rotkit\.(cjs|mjs|js)|rotkit_raw\.js|rotkit(_toolkit)?_bg\.wasm|([a-z]+\/)?[a-z_]+\.d\.ts))$/;
+  const allowed = /^(CHANGELOG\.md|LICENSE-APACHE|LICENSE-MIT|README\.md|package\.json|(web|toolkit)\/package\.json|(node|web)\/(toolkit\/)?(rotkit\.(cjs|mjs|js)|rotkit_raw\.js|rotkit(_toolkit)?_bg\.wasm|([a-z]+\/)?[a-z_]+\.d\.ts|rotkit\.d\.mts))$/;
   assert.deepEqual(files.filter((f) => !allowed.test(f)), []);
   const meta = JSON.parse(fs.readFileSync(path.join(ROOT, 'pkg', 'package.json'), 'utf8'));
   for (const key of ['name', 'version', 'description', 'license', 'repository', 'keywords', 'types', 'sideEffects', 'files', 'exports']) {
@@ -147,7 +148,31 @@ Rotation.fromEuler('ZYX', [1, 2, 3], { degrees: 'yes' });
 convert(new Float64Array(4), {});
 // @ts-expect-error multiply takes a Rotation
 r.multiply([0, 0, 0, 1]);
-export const used = [e, aa, q, mm, into, lie, same, m, v, p, dx, report];
+// The sequence options each side takes (the rule convert checks):
+const pipeline: ConvertOptions = { from: 'quaternion', to: 'euler', seq: 'ZYX', degrees: true };
+convert(new Float64Array(4), pipeline);
+convert(new Float64Array(3), { from: 'euler', to: 'euler', seq: 'ZYX' });
+convert(new Float64Array(3), { from: 'euler', to: 'euler', seq: 'ZYX', toSeq: 'xyz' });
+convert(new Float64Array(3), { from: 'euler', to: 'euler', fromSeq: 'ZYX', toSeq: 'xyz' });
+convert(new Float64Array(4), { from: 'quaternion', to: 'euler', toSeq: 'ZYX', gimbalLock: new Uint8Array(1) });
+// @ts-expect-error an Euler side needs a sequence
+convert(new Float64Array(4), { from: 'quaternion', to: 'euler' });
+// @ts-expect-error an Euler side needs a sequence
+new Batch(1, { from: 'euler', to: 'matrix' });
+// @ts-expect-error seq with no Euler side
+convert(new Float64Array(4), { from: 'quaternion', to: 'matrix', seq: 'ZYX' });
+// @ts-expect-error seq that fromSeq and toSeq both override
+convert(new Float64Array(3), { from: 'euler', to: 'euler', seq: 'ZYX', fromSeq: 'ZYX', toSeq: 'xyz' });
+// @ts-expect-error fromSeq on a side that is not Euler
+convert(new Float64Array(4), { from: 'quaternion', to: 'euler', seq: 'ZYX', fromSeq: 'XYZ' });
+// @ts-expect-error gimbalLock only for Euler output
+convert(new Float64Array(4), { from: 'quaternion', to: 'matrix', gimbalLock: new Uint8Array(1) });
+// @ts-expect-error not constructible
+new Rotation(Symbol(), 0, 0, 0, 1);
+// @ts-expect-error a namespace
+new directx();
+const fresh: [number, number, number, number, number, number, number, number, number] = r.toMatrix(undefined);
+export const used = [e, aa, q, mm, into, lie, same, m, v, p, dx, report, fresh];
 `;
   const typedToolkit = `
 const set: Rotations = Rotations.fromEuler('ZYX', new Float64Array(3), { degrees: true });
@@ -155,21 +180,47 @@ const first: Rotation = set.at(0);
 const n: number = set.inverse().multiply(first).length;
 // @ts-expect-error not one of the 24 sequences
 Rotations.fromEuler('ZYY', new Float64Array(3));
-export const usedToolkit = [first, n];
+const unity: Preset = preset('unity');
+const ids: PresetId[] = presets().map((p) => p.id);
+// @ts-expect-error not a preset id
+preset('threejs');
+// @ts-expect-error glTF has no Euler angles
+fromShownAngles('gltf', [0, 0, 0]);
+// @ts-expect-error ADAMS has no quaternion of its own
+readQuaternion('adams', [0, 0, 0, 1]);
+lookAt([1, 0, 0], [0, 0, 1], { axes: { forward: '+X', up: '+Z' } });
+// @ts-expect-error forward and up on one axis
+lookAt([1, 0, 0], [0, 0, 1], { axes: { forward: '+X', up: '-X' } });
+// @ts-expect-error not constructible
+new Rotations(Symbol(), new Float64Array(4));
+const fit: Alignment = alignVectors([[1, 0, 0], [0, 1, 0]], [[1, 0, 0], [0, 1, 0]]);
+const sensitivity: [number, number, number, number, number, number, number, number, number] | null = fit.sensitivity;
+const spline = new RotationSpline([0, 1], [first, first]);
+const someTimes: number | number[] = 0.5;
+const rate: [number, number, number] | Float64Array = spline.angularRate(someTimes);
+export const usedToolkit = [first, n, unity, ids, sensitivity, rate];
 `;
   const node = project('ts', {
-    'index.ts': `import { Rotation, Quaternion, Batch, convert, directx, analyzeMatrix } from 'rotkit';\n${typed}`,
+    'index.ts': `import { Rotation, Quaternion, Batch, convert, directx, analyzeMatrix, type ConvertOptions } from 'rotkit';\n${typed}`,
     'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'nodenext', moduleResolution: 'nodenext', target: 'es2022', types: [] }, files: ['index.ts'] }),
   });
   run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', node], node);
   const web = project('ts-web', {
-    'index.ts': `import init, { initSync, Rotation, Quaternion, Batch, convert, directx, analyzeMatrix } from 'rotkit';\nawait init();\nvoid initSync;\n${typed}`,
+    'index.ts': `import init, { initSync, Rotation, Quaternion, Batch, convert, directx, analyzeMatrix, type ConvertOptions } from 'rotkit';\nawait init();\nvoid initSync;\n${typed}`,
     'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'esnext', moduleResolution: 'bundler', target: 'es2022', lib: ['es2022', 'dom'], types: [] }, files: ['index.ts'] }),
   });
   run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', web], web);
+  // A Node program mixing require (a .cts helper) and import sees one
+  // Rotation class, as at run time (rotkit.mjs re-exports the CommonJS build).
+  const mixed = project('ts-mixed', {
+    'helper.cts': `import { Rotation } from 'rotkit';\nexport const make = (): Rotation => Rotation.identity();\n`,
+    'main.mts': `import init, { Rotation } from 'rotkit';\nimport helper = require('./helper.cjs');\nawait init();\nexport const r: Rotation = helper.make();\n`,
+    'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'nodenext', moduleResolution: 'nodenext', target: 'es2022', types: [] }, files: ['helper.cts', 'main.mts'] }),
+  });
+  run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', mixed], mixed);
   for (const [name, resolution] of [['ts-toolkit', { module: 'nodenext', moduleResolution: 'nodenext' }], ['ts-toolkit-web', { module: 'esnext', moduleResolution: 'bundler' }]]) {
     const dir = project(name, {
-      'index.ts': `import { Rotation, Rotations } from 'rotkit/toolkit';\n${typedToolkit}`,
+      'index.ts': `import { Rotation, Rotations, preset, presets, fromShownAngles, readQuaternion, lookAt, alignVectors, RotationSpline, type Preset, type PresetId, type Alignment } from 'rotkit/toolkit';\n${typedToolkit}`,
       'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, ...resolution, target: 'es2022', lib: ['es2022', 'dom'], types: [] }, files: ['index.ts'] }),
     });
     run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', dir], dir);

@@ -6,6 +6,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
+import { execFileSync } from 'node:child_process';
 
 const node = createRequire(import.meta.url)('../../pkg');
 const web = await import('../../pkg/web/rotkit.js');
@@ -58,4 +59,35 @@ test('web build: init before use, then the same results as the Node build', () =
     assert.ok(e, 'throws');
     assert.deepEqual(e, error(node, f));
   }
+});
+
+test('web build: `using` works on an engine without Symbol.dispose (the fallback symbol downlevel `using` looks up)', () => {
+  // A fresh realm has no Symbol.dispose (Node adds its own to the main
+  // one only): the build evaluated there must not key its dispose methods
+  // by the string "undefined".
+  const script = `
+    import vm from 'node:vm';
+    import { readFileSync } from 'node:fs';
+    const dir = ${JSON.stringify(new URL('../../pkg/web/', import.meta.url).href)};
+    const context = vm.createContext({ WebAssembly, TextDecoder, TextEncoder, FinalizationRegistry, WeakRef, URL, crypto });
+    const mod = new vm.SourceTextModule(readFileSync(new URL('rotkit.js', dir), 'utf8'), { context, initializeImportMeta(m) { m.url = new URL('rotkit.js', dir).href; } });
+    await mod.link(() => { throw new Error('no imports'); });
+    await mod.evaluate();
+    const { initSync, Rotation, Quaternion, Batch } = mod.namespace;
+    // The bytes alone: an options object from this realm would not be
+    // recognised as one by the glue in that realm.
+    initSync(readFileSync(new URL('rotkit_bg.wasm', dir)));
+    const key = vm.runInContext("Symbol.for('Symbol.dispose')", context);
+    const result = {
+      engineHasIt: vm.runInContext('typeof Symbol.dispose', context),
+      stringKeyed: [Rotation, Quaternion, Batch].filter((c) => Object.hasOwn(c.prototype, 'undefined')).length,
+      fallbackKeyed: [Rotation, Quaternion, Batch].filter((c) => typeof c.prototype[key] === 'function').length,
+    };
+    const r = Rotation.identity();
+    r[key]();
+    result.disposed = (() => { try { r.toQuaternion(); return false; } catch (e) { return e.kind === 'freed'; } })();
+    console.log(JSON.stringify(result));
+  `;
+  const out = execFileSync(process.execPath, ['--experimental-vm-modules', '--no-warnings', '--input-type=module', '-e', script], { encoding: 'utf8' });
+  assert.deepEqual(JSON.parse(out), { engineHasIt: 'undefined', stringKeyed: 0, fallbackKeyed: 3, disposed: true });
 });

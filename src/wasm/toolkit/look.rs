@@ -10,7 +10,7 @@ use crate::error::Error;
 use crate::look::{look_at as look, rotate_towards as towards, LookAxes, SignedAxis};
 use crate::wasm::object::{object, Value};
 use crate::wasm::rotation::{held, rotation};
-use crate::wasm::tables::{opt, Opt, OptionSet, OptionType};
+use crate::wasm::tables::{opt, put, rendered, Opt, OptionSet, OptionType};
 
 /// The signed axes by name, in the order of their codes (`'+X'` is 0).
 pub const AXES: [(&str, SignedAxis); 6] = [
@@ -154,20 +154,6 @@ pub fn rotate_towards(
     rotation(towards(held(x, y, z, w), held(bx, by, bz, bw), max_angle))
 }
 
-/// Writes `s` at `at` (when `out` is long enough: counting passes an empty
-/// one); returns the position after it.
-const fn put(out: &mut [u8], at: usize, s: &str) -> usize {
-    let b = s.as_bytes();
-    let mut i = 0;
-    while i < b.len() {
-        if at + i < out.len() {
-            out[at + i] = b[i];
-        }
-        i += 1;
-    }
-    at + b.len()
-}
-
 /// The TypeScript names of [`AXES`] and [`PRESETS`] as `SignedAxisName` and
 /// `LookAxesName`, rendered at compile time; returns the length.
 const fn render(out: &mut [u8]) -> usize {
@@ -195,19 +181,14 @@ const fn render(out: &mut [u8]) -> usize {
         at = put(out, at, "'");
         i += 1;
     }
-    put(out, at, ";\n")
+    // The pairs `lookAt` accepts: `up` on another coordinate axis than
+    // `forward` (the sign, then the axis letter, as AXES names them).
+    put(
+        out,
+        at,
+        ";\n/** Two perpendicular body axes for `lookAt`, `{ forward, up }`. */\nexport type PerpendicularAxes = LookAxesPair & { [F in SignedAxisName]: { readonly forward: F; readonly up: Exclude<SignedAxisName, `${'+' | '-'}${F extends `${'+' | '-'}${infer A}` ? A : never}`> } }[SignedAxisName];\n",
+    )
 }
 
-const TS_LEN: usize = render(&mut []);
-const TS_BYTES: [u8; TS_LEN] = {
-    let mut out = [0; TS_LEN];
-    render(&mut out);
-    out
-};
-const _: () = assert!(std::str::from_utf8(&TS_BYTES).is_ok());
-
 #[wasm_bindgen(typescript_custom_section)]
-const TYPES: &str = match std::str::from_utf8(&TS_BYTES) {
-    Ok(s) => s,
-    Err(_) => "",
-};
+const TYPES: &str = rendered!(render);

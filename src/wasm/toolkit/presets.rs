@@ -9,6 +9,7 @@ use crate::error::Error;
 use crate::presets::{self, AngleUnit, Preset, QuaternionOrder};
 use crate::wasm::object::{object, Value};
 use crate::wasm::rotation::{held, rotation};
+use crate::wasm::tables::{put, rendered};
 use crate::wasm::{fail, report, write};
 
 /// Preset `index` of [`presets::all`]; past the end (which the façade never
@@ -135,3 +136,79 @@ pub fn preset_read_quaternion(index: u32, a: f64, b: f64, c: f64, d: f64) -> i32
 pub fn preset_write_quaternion(index: u32, x: f64, y: f64, z: f64, w: f64) -> i32 {
     report(preset(index).and_then(|p| p.write_quaternion(held(x, y, z, w))))
 }
+
+/// The presets a TypeScript name stands for: every one, or those with
+/// Euler angles, a quaternion of their own, or world axes.
+#[derive(Clone, Copy)]
+enum Having {
+    Anything,
+    EulerAngles,
+    Quaternion,
+    World,
+}
+
+/// Whether preset `p` has what `having` asks for.
+const fn has(p: &Preset, having: Having) -> bool {
+    match having {
+        Having::Anything => true,
+        Having::EulerAngles => p.euler.is_some(),
+        Having::Quaternion => p.quaternion_order.is_some(),
+        Having::World => p.world.is_some(),
+    }
+}
+
+/// The preset ids as TypeScript unions, from [`presets::PRESETS`]: the
+/// functions that need angles, a quaternion or world axes take only the
+/// presets that have them. Returns the length.
+const fn render(out: &mut [u8]) -> usize {
+    const UNIONS: [(&str, &str, Having); 4] = [
+        (
+            "PresetId",
+            "The id of a tool preset (see `presets()`).",
+            Having::Anything,
+        ),
+        (
+            "EulerPresetId",
+            "A preset whose tool has Euler angles (`fromShownAngles`, `toShownAngles`).",
+            Having::EulerAngles,
+        ),
+        (
+            "QuaternionPresetId",
+            "A preset whose tool has a quaternion of its own (`readQuaternion`, `writeQuaternion`).",
+            Having::Quaternion,
+        ),
+        (
+            "WorldPresetId",
+            "A preset whose tool has world axes: a frame for `changeFrame` and its kin.",
+            Having::World,
+        ),
+    ];
+    let mut at = 0;
+    let mut u = 0;
+    while u < UNIONS.len() {
+        let (name, doc, having) = UNIONS[u];
+        at = put(out, at, "/** ");
+        at = put(out, at, doc);
+        at = put(out, at, " */\nexport type ");
+        at = put(out, at, name);
+        at = put(out, at, " =");
+        let mut first = true;
+        let mut i = 0;
+        while i < presets::PRESETS.len() {
+            let p = &presets::PRESETS[i];
+            if has(p, having) {
+                at = put(out, at, if first { " '" } else { " | '" });
+                at = put(out, at, p.id);
+                at = put(out, at, "'");
+                first = false;
+            }
+            i += 1;
+        }
+        at = put(out, at, ";\n");
+        u += 1;
+    }
+    at
+}
+
+#[wasm_bindgen(typescript_custom_section)]
+const TYPES: &str = rendered!(render);
