@@ -22,7 +22,7 @@ import { typedNumbers, notWhole, chunks, CHUNK, outsideWasm } from '../buffers.j
  * Three axes: an array of three 3-vectors, or 9 numbers (the axes one
  * after another).
  * @typedef {readonly [Readonly<Vector3> | Float64Array | Float32Array, Readonly<Vector3> | Float64Array | Float32Array, Readonly<Vector3> | Float64Array | Float32Array]
- *   | readonly number[] | Float64Array | Float32Array} DavenportAxesInput
+ *   | Readonly<import('../index.js').Matrix9> | Float64Array | Float32Array} DavenportAxesInput
  */
 /** @typedef {Readonly<Vector3> | Float64Array | Float32Array} AnglesInput */
 

@@ -144,7 +144,7 @@ const pair = new Float64Array(8);
 /**
  * A step from `from` towards `to` along the shortest arc, turning by at
  * most `maxAngle` radians (three.js `Quaternion.rotateTowards`): where `to`
- * is within `maxAngle` (`Infinity` included) the result is `to` itself;
+ * is within `maxAngle` (`Infinity` included) the result is `to`, bit for bit;
  * otherwise the rotation `maxAngle` from `from` on the way to `to`. The
  * distance is `from.angleTo(to)` (atan2-based, exact for tiny angles,
  * where three.js's `2·acos(|a·b|)` has no digits left below about 1e-8

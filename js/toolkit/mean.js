@@ -47,6 +47,20 @@ import { rotationsParts, quaternionsOfList } from './rotations.js';
  * // The mean of two rotations is their midpoint: 30° about z.
  * mean(new Float64Array([0, 0, 0, 1, 0, 0, Math.sin(Math.PI / 6), Math.cos(Math.PI / 6)])).toAxisAngle({ degrees: true });
  * // ≈ { axis: [0, 0, 1], angle: 30 }
+ * @overload
+ * @param {Float64Array | Float32Array} rotations
+ * @param {MeanOptions} [opts]
+ * @returns {Rotation}
+ */
+/**
+ * The mean of a `Rotations` or an array of `Rotation`s (`weights` only:
+ * their quaternions have no component order to choose).
+ * @overload
+ * @param {Rotations | readonly Rotation[]} rotations
+ * @param {Omit<MeanOptions, 'scalarFirst'>} [opts]
+ * @returns {Rotation}
+ */
+/**
  * @param {Rotations | readonly Rotation[] | Float64Array | Float32Array} rotations
  * @param {MeanOptions} [opts]
  * @returns {Rotation}

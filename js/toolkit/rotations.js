@@ -447,7 +447,7 @@ export class Rotations {
    * The weighted chordal mean of the set's rotations: `mean(this, opts)`
    * (SciPy's `Rotation.mean`), one pass over its quaternions.
    * @example Rotations.fromRotationVectors(new Float64Array([0, 0, 0.2, 0, 0, 0.4])).mean().toRotationVector() // ≈ [0, 0, 0.3]
-   * @param {import('../rotkit_raw.js').MeanOptions} [opts] `weights` (`scalarFirst` does not apply)
+   * @param {Omit<import('../rotkit_raw.js').MeanOptions, 'scalarFirst'>} [opts] `weights`
    * @returns {Rotation}
    */
   mean(opts) {

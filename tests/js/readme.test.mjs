@@ -86,3 +86,39 @@ for (const [index, code] of modules.entries()) {
     }
   });
 }
+
+test('README examples type-check under checkJs --strict against the package declarations', () => {
+  // As a user's editor checks them: each example in its own file of a
+  // project that depends on the package, ```js ones as CommonJS (`Rotation`,
+  // which the runner above provides, required like the rest), ```mjs ones as
+  // ES modules.
+  const dir = mkdtempSync(join(tmpdir(), 'rotkit-readme-types-'));
+  try {
+    mkdirSync(join(dir, 'node_modules'));
+    symlinkSync(fileURLToPath(new URL('../../pkg', import.meta.url)), join(dir, 'node_modules', 'rotkit'), 'dir');
+    symlinkSync(fileURLToPath(new URL('../../node_modules/@types', import.meta.url)), join(dir, 'node_modules', '@types'), 'dir');
+    const files = [];
+    for (const [i, code] of blocks.entries()) {
+      const body = code.replaceAll("require('./pkg')", "require('rotkit')");
+      const needsRotation = /\bRotation\b/.test(body) && !/\{[^}]*\bRotation\b[^}]*\}\s*=\s*require/.test(body);
+      files.push([`example${i + 1}.cjs`, `${needsRotation ? "const { Rotation } = require('rotkit');\n" : ''}${body}`]);
+    }
+    for (const [i, code] of modules.entries()) files.push([`module${i + 1}.mjs`, code]);
+    for (const [name, text] of files) writeFileSync(join(dir, name), text);
+    writeFileSync(join(dir, 'package.json'), JSON.stringify({ name: 'readme-types', private: true }));
+    writeFileSync(join(dir, 'tsconfig.json'), JSON.stringify({
+      compilerOptions: { allowJs: true, checkJs: true, strict: true, noEmit: true, module: 'nodenext', moduleResolution: 'nodenext', target: 'es2022', lib: ['es2022', 'dom'], types: ['node'] },
+      files: files.map(([name]) => name),
+    }));
+    const tsc = fileURLToPath(new URL('../../node_modules/typescript/bin/tsc', import.meta.url));
+    let out = '';
+    try {
+      execFileSync(process.execPath, [tsc, '-p', dir], { encoding: 'utf8' });
+    } catch (e) {
+      out = `${e.stdout}${e.stderr}`;
+    }
+    assert.equal(out, '', `tsc reports:\n${out}`);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});

@@ -81,6 +81,6 @@ const MEAN_WEIGHTS: Opt = opt(
     "One weight per rotation, each finite and ≥ 0, not all 0. Default: all 1.",
 );
 const SCALAR_FIRST_OF_QUATERNIONS: Opt = Opt {
-    doc: "Only for a Float64Array of quaternions: they are `[w, x, y, z]` instead of `[x, y, z, w]`. Default false.",
+    doc: "Only for quaternions in a Float64Array or Float32Array: they are `[w, x, y, z]` instead of `[x, y, z, w]`. Default false.",
     ..SCALAR_FIRST
 };
