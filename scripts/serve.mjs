@@ -38,6 +38,7 @@ const types = {
   '.csv': 'text/csv; charset=utf-8',
   '.txt': 'text/plain; charset=utf-8',
   '.ts': 'text/plain; charset=utf-8',
+  '.LICENSE': 'text/plain; charset=utf-8',
 };
 
 function readIndex() {
@@ -51,8 +52,8 @@ function readIndex() {
 /** The host name of a Host header (without the port), or null. @param {string | undefined} value */
 function hostName(value) {
   if (typeof value !== 'string') return null;
-  const m = /^(\[[0-9a-f:.]+\]|[a-z0-9.-]+)(?::\d{1,5})?$/i.exec(value);
-  return m ? m[1].toLowerCase() : null;
+  const m = /^(\[[0-9a-f:.]+\]|[a-z0-9.-]+)(?::(\d{1,5}))?$/i.exec(value);
+  return m && !(m[2] !== undefined && Number(m[2]) > 65535) ? m[1].toLowerCase() : null;
 }
 
 /**
@@ -62,7 +63,7 @@ function hostName(value) {
  * @param {string} target
  */
 function requestPath(target) {
-  if (!target.startsWith('/') || target.startsWith('//') || target.length > 2048) return null;
+  if (!target.startsWith('/') || target.startsWith('//')) return null;
   const raw = target.split(/[?#]/, 1)[0];
   let path;
   try {
@@ -101,6 +102,10 @@ const server = createServer(async (req, res) => {
       answer(res, 405, 'method not allowed', { Allow: 'GET, HEAD' });
       return;
     }
+    if ((req.url ?? '').length > 2048) {
+      answer(res, 414, 'URI too long');
+      return;
+    }
     const path = requestPath(req.url ?? '');
     if (path === null) {
       answer(res, 400, 'bad request');
@@ -126,11 +131,17 @@ const server = createServer(async (req, res) => {
   }
 });
 
-// A request Node's parser refuses: answer 400 (when the socket still can)
-// and go on.
+// A request Node's parser refuses: answer (when the socket still can), with
+// the security headers every answer carries, 431 for headers too large and
+// 400 for the rest, and go on.
 server.on('clientError', (err, socket) => {
-  if (socket.writable) socket.end('HTTP/1.1 400 Bad Request\r\nConnection: close\r\nContent-Length: 0\r\n\r\n');
-  else socket.destroy();
+  if (!socket.writable) {
+    socket.destroy();
+    return;
+  }
+  const status = err.code === 'HPE_HEADER_OVERFLOW' ? '431 Request Header Fields Too Large' : '400 Bad Request';
+  const headers = Object.entries(SECURITY_HEADERS).map(([k, v]) => `${k}: ${v}\r\n`).join('');
+  socket.end(`HTTP/1.1 ${status}\r\n${headers}Connection: close\r\nContent-Length: 0\r\n\r\n`);
 });
 server.on('error', (e) => {
   console.error(`serve: ${e.message}`);

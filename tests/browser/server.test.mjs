@@ -53,7 +53,7 @@ test('requests the server cannot parse get 400, and it keeps running after each'
 
 test('only 127.0.0.1 and localhost are answered (DNS rebinding)', async () => {
   for (const host of [`127.0.0.1:${port}`, `localhost:${port}`, 'localhost', `LOCALHOST:${port}`]) assert.equal((await get('/', host)).status, 200, host);
-  for (const host of ['evil.example', `evil.example:${port}`, `127.0.0.1.evil.example:${port}`, '', 'a b', '[::1]:1']) {
+  for (const host of ['evil.example', `evil.example:${port}`, `127.0.0.1.evil.example:${port}`, '', 'a b', '[::1]:1', '127.0.0.1:99999']) {
     assert.equal((await get('/', host)).status, 403, `Host: ${host}`);
   }
   assert.equal((await raw('GET / HTTP/1.0')).status, 403, 'no Host at all');
@@ -71,7 +71,17 @@ test('path escapes stay in www/', async () => {
 test("every answer carries the page's CSP with frame-ancestors 'none', X-Frame-Options and Referrer-Policy", async () => {
   const html = fs.readFileSync(path.join(ROOT, 'www', 'index.html'), 'utf8');
   const meta = /http-equiv="Content-Security-Policy" content="([^"]+)"/.exec(html)[1];
-  for (const r of [await get('/'), await get('/app.js'), await get('/nothing-here'), await get('//')]) {
+  // Also the answers to what Node's parser refuses (a malformed header, an unknown method, a
+  // header block too large: 431) and to a target too long (414).
+  const parserRefused = [
+    await raw('GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: x'),
+    await raw('FOO / HTTP/1.1\r\nHost: 127.0.0.1'),
+    await raw(`GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Big: ${'a'.repeat(20000)}`),
+  ];
+  assert.deepEqual(parserRefused.map((r) => r.status), [400, 400, 431]);
+  const long = await get(`/${'a'.repeat(3000)}`);
+  assert.equal(long.status, 414);
+  for (const r of [await get('/'), await get('/app.js'), await get('/nothing-here'), await get('//'), ...parserRefused, long]) {
     assert.equal(r.headers['content-security-policy'], `${meta}; frame-ancestors 'none'`);
     assert.equal(r.headers['x-frame-options'], 'DENY');
     assert.equal(r.headers['referrer-policy'], 'no-referrer');
