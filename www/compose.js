@@ -484,7 +484,9 @@ export function createCompose(ctx) {
       rebuild();
     },
     link() {
-      const links = factors.map(factorLink);
+      // A text too long to be read back from a link stays out of it (the factor keeps its place,
+      // empty): a 6 MB text made every edit slow and the browser drop the link.
+      const links = factors.map((f) => factorLink(f.text.length > MAX_TEXT ? { ...f, text: '' } : f));
       return links.length === defaultLinks.length && links.every((l, i) => l === defaultLinks[i]) ? [] : links;
     },
   };

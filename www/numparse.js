@@ -147,9 +147,18 @@ export function proseNorm(v, sig = 8) {
   return `${prose(Math.hypot(...v.map((c) => c / m)), sig)} × ${prose(m, sig)}`;
 }
 
-/** Split one CSV/TSV/space separated line into tokens; brackets and parentheses are ignored. */
+/**
+ * Split one CSV/TSV/space separated line into tokens; brackets and parentheses are ignored.
+ * Commas separate where they are the only separator (`1,2,3`) or touch a space (`1, 2`); in a
+ * line that also separates by spaces, tabs or semicolons, a comma between two digits is read as a
+ * decimal comma (`45 0,5`) and kept in its token, which parseNumber then refuses with a hint,
+ * rather than splitting it into two numbers that happen to make the expected count.
+ */
 export function splitLine(line) {
   const t = line.replace(/[\[\]\(\)\{\}]/g, ' ').trim();
   if (t === '') return [];
-  return t.split(/\s*[,;\t]\s*|\s+/).filter((x, i, arr) => !(x === '' && (i === arr.length - 1)));
+  // Whether the text itself (not the brackets, `[[1,0],[0,1]]`) separates by spaces or semicolons.
+  const spaced = /[\s;]/.test(line.replace(/[\[\]\(\)\{\}]/g, '').trim());
+  const separators = spaced ? /\s*;\s*|\s*,(?=\s)\s*|\s+,\s*|\s+/ : /\s*,\s*|\s+/;
+  return t.split(separators).filter((x, i, arr) => !(x === '' && (i === arr.length - 1)));
 }

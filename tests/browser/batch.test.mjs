@@ -195,13 +195,17 @@ test('a file opened while a large batch runs replaces it: the large result never
   });
 });
 
-test('a row miscounted by decimal commas says so', async () => {
+test('a row with decimal commas says so, miscounted or not', async () => {
   const rk = (await import('node:module')).createRequire(import.meta.url)('../../pkg');
   const { convertBatch } = await import('../../www/batch.js');
-  const r = convertBatch(rk, '0,5;0,5;0,5;0,5\n0.5;0.5;0.5', { from: 'quat-xyzw', to: 'matrix' });
+  const r = convertBatch(rk, '0,5;0,5;0,5;0,5\n45 0,5\n12,5; 30\n10,5 20 30', { from: 'euler', fromSeq: 'ZYX', fromUnits: 'deg', to: 'matrix' });
+  const hint = ' If your numbers have decimal commas (0,7071), write points (0.7071).';
   assert.deepEqual(r.errors, [
-    { line: 1, message: 'expected 4 numbers, found 8. If your numbers have decimal commas (0,7071), write points (0.7071).' },
-    { line: 2, message: 'expected 4 numbers, found 3.' },
+    { line: 1, message: 'expected 3 numbers, found 4.' + hint },
+    // These two were read as (45, 0, 5) and (12, 5, 30): their counts came out right.
+    { line: 2, message: 'expected 3 numbers, found 2.' + hint },
+    { line: 3, message: 'expected 3 numbers, found 2.' + hint },
+    { line: 4, message: 'column 1: “10,5”: use a point for decimals, e.g. 10.5.' },
   ]);
 });
 
@@ -219,4 +223,14 @@ test('rows judged as the panels judge them: scaled identities, a zero axis for w
   const axes = convertBatch(rk, '0 0 0 360\n0 0 0 45', { from: 'axisangle', fromUnits: 'deg', to: 'quat-xyzw', toUnits: 'deg' });
   assert.deepEqual(axes.errors, [{ line: 2, message: 'zero axis with this angle: the axis has no direction' }]);
   assert.deepEqual(axes.rows.map((row) => row.map(Number)), [[0, 0, 0, 1]]);
+});
+
+test('a matrix too large for its report is still refused as a reflection or as singular, never offered as a rotation', async () => {
+  const rk = (await import('node:module')).createRequire(import.meta.url)('../../pkg');
+  const { matrixProblem, convertBatch } = await import('../../www/batch.js');
+  assert.equal(matrixProblem(rk, [0, 1e308, 0, 1e308, 0, 0, 0, 0, 1e308]).problem, 'reflection');
+  assert.equal(matrixProblem(rk, [1e308, 1e308, 0, 1e308, 1e308, 0, 0, 0, 1e308]).problem, 'singular');
+  assert.equal(matrixProblem(rk, [1e308, 0, 0, 0, 1e308, 0, 0, 0, 1e308]).problem, 'huge');
+  const r = convertBatch(rk, '0 1e308 0 1e308 0 0 0 0 1e308', { from: 'matrix', to: 'quat-xyzw' });
+  assert.deepEqual(r.errors, [{ line: 1, message: 'determinant negative (beyond double precision): a reflection, not a rotation' }]);
 });

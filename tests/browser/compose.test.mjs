@@ -139,7 +139,7 @@ test('a bad factor is marked and no product is shown', async () => {
     const cases = [
       [2, '1, 0, 0, abc', 'axisangle', /“abc” is not a number/],
       [2, '1, 0', 'axisangle', /Expected 4 numbers \(axis x, y, z, angle \(°\)\), found 2/],
-      [2, '1,5, 0, 0', 'euler', /Expected 3 numbers/],
+      [2, '1,5, 0, 0', 'euler', /“1,5”: use a point for decimals, e\.g\. 1\.5/],
       [2, '90, 0, 0x', 'euler', /“0x” is not a number/],
       [2, '1 0 0  0 1 0  0 0 -1', 'matrix', /reflection/],
       [2, '1 0 0  0 2 0  0 0 1', 'matrix', /too far from a rotation/i],
@@ -255,10 +255,13 @@ test('the link keeps the factors: a copied link restores them, a bad one is repo
   }, { hash: bad });
 });
 
-test('a factor miscounted by decimal commas says so; one over the length cap says the cap', async () => {
+test('a factor with decimal commas says so, miscounted or not; one over the length cap says the cap', async () => {
   const { factorNumbers } = await import('../../www/compose.js');
-  assert.deepEqual(factorNumbers('1,5, 2, 3', 'euler'),
-    { ok: false, message: 'Expected 3 numbers, found 4. If your numbers have decimal commas (0,7071), write points (0.7071).' });
+  assert.deepEqual(factorNumbers('1,5, 2, 3', 'euler'), { ok: false, message: '“1,5”: use a point for decimals, e.g. 1.5.' });
+  // Once read as (45, 0, 5): the count happened to be right.
+  assert.deepEqual(factorNumbers('45 0,5', 'euler'), { ok: false, message: '“0,5”: use a point for decimals, e.g. 0.5.' });
+  assert.deepEqual(factorNumbers('45 0,5 1', 'euler'), { ok: false, message: '“0,5”: use a point for decimals, e.g. 0.5.' });
+  assert.deepEqual(factorNumbers('0,1,2', 'euler'), { ok: true, values: [0, 1, 2] });
   assert.deepEqual(factorNumbers('1, 2', 'euler'), { ok: false, message: 'Expected 3 numbers, found 2.' });
   assert.deepEqual(factorNumbers('1'.repeat(10001), 'euler'), { ok: false, message: 'Too long: a factor has at most 10000 characters.' });
 });

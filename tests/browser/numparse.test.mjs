@@ -5,7 +5,7 @@
 // 12.5 s before are here.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { parseNumber, MAX_NUMBER_LENGTH, proseBeyond } from '../../www/numparse.js';
+import { parseNumber, MAX_NUMBER_LENGTH, proseBeyond, splitLine } from '../../www/numparse.js';
 
 test('numbers and multiples of pi', () => {
   const cases = [
@@ -59,4 +59,16 @@ test('a value shown beside its bound gets the digits that tell them apart', () =
   assert.equal(proseBeyond(0.0123456, 0.01), '0.01235');
   assert.equal(proseBeyond(0.01, 0.01), '0.01');
   assert.equal(proseBeyond(1.0000000000000002, 1), '1.0000000000000002');
+});
+
+test('a line of numbers: commas separate, except a decimal comma among numbers apart by spaces', () => {
+  const cases = [
+    ['1,2,3', ['1', '2', '3']], ['1, 2, 3', ['1', '2', '3']], ['1 ,2 ,3', ['1', '2', '3']], ['1;2;3', ['1', '2', '3']],
+    ['1\t2\t3', ['1', '2', '3']], ['1 2 3', ['1', '2', '3']], ['1,2,3,', ['1', '2', '3']], ['(1,2,3)', ['1', '2', '3']],
+    ['[[1,0],[0,1]]', ['1', '0', '0', '1']], ['[1, 0], [0, 1]', ['1', '0', '0', '1']], ['0.5,0.25', ['0.5', '0.25']],
+    // Each of these once read as the expected count of other numbers.
+    ['1,5 2', ['1,5', '2']], ['45 0,5', ['45', '0,5']], ['12,5; 30', ['12,5', '30']], ['0,1, 0,2, 0,3', ['0,1', '0,2', '0,3']],
+  ];
+  for (const [text, tokens] of cases) assert.deepEqual(splitLine(text), tokens, text);
+  assert.match(parseNumber(splitLine('45 0,5')[1]).message, /use a point for decimals, e\.g\. 0\.5/);
 });

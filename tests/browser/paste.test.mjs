@@ -113,12 +113,23 @@ test('what is no number is refused, never read as other numbers', () => {
     ['NaN, 0, 0, 1', /^NaN and infinities/], ['Infinity, 0, 0, 1', /^NaN and infinities/], ['0, 0, -inf', /^NaN and infinities/],
     ['∞ 0 0', /^NaN and infinities/], ['0x1, 0, 0, 1', /^“0x1” is hexadecimal/], ['q = 1.5e, 0, 0, 1', /^“1.5e” is not a number/],
     ['1e-400, 0, 0, 1', /^“1e-400” is too small/], ['5', /^Found 1 number:/],
-    ['0,7071; 0; 0; 0,7071', /^Found 6 numbers: .* If your numbers have decimal commas \(0,7071\), write points/],
+    ['0,7071; 0; 0; 0,7071', /^“0,7071” among numbers apart by spaces: if it is one number with a decimal comma, write a point \(0\.7071\)/],
+    ['0,1, 0,2, 0,3, 0,9 0,5', /^“0,1” among numbers apart/],
+    // Decimal commas that happen to give a rotation's count of numbers: refused, not misread.
+    ['90 0 0,5', /^“0,5” among numbers apart by spaces/], ['0,1, 0,2', /^“0,1” among/], ['x: 1,5 y: 2', /^“1,5” among/],
+    ['1\t2\t3,5', /^“3,5” among/],
   ];
   for (const [text, message] of cases) assert.match(readPaste(text).message ?? '', message, text);
   // Words that merely contain those letters are names, as before.
   assert.deepEqual(readPaste('information: 1, 2, 3'), { kind: 'euler?', angles: [1, 2, 3] });
   assert.deepEqual(readPaste('0 0 0 1 # nanometres'), { kind: 'quaternion?', numbers: [0, 0, 0, 1] });
+  // Commas that are separators stay so: JSON with or without line breaks, CSV, decimals.
+  const identity = { kind: 'matrix', m: [1, 0, 0, 0, 1, 0, 0, 0, 1], from: 9 };
+  assert.deepEqual(readPaste('[[1,0,0],[0,1,0],[0,0,1]]'), identity);
+  assert.deepEqual(readPaste('[[1,0,0],\n [0,1,0],\n [0,0,1]]'), identity);
+  assert.deepEqual(readPaste('[1,0,0], [0,1,0], [0,0,1]'), identity);
+  assert.deepEqual(readPaste('0,0,0,1'), { kind: 'quaternion?', numbers: [0, 0, 0, 1] });
+  assert.deepEqual(readPaste('[0.1,0.2, 0.3, 0.9]'), { kind: 'quaternion?', numbers: [0.1, 0.2, 0.3, 0.9] });
 });
 
 test('digits in names are not numbers: NumPy float32 arrays, three.js Matrix4, q1 = …', () => {
