@@ -359,7 +359,7 @@ function applyEuler() {
   const tol = degrees() ? 1e-9 : 1e-11;
   if (!e.gimbalLock && e.angles.some((a, i) => Math.abs(a - v[i]) > tol)) {
     const mid = isProper(state.seq) ? (degrees() ? '[0°, 180°]' : '[0, π]') : (degrees() ? '[−90°, 90°]' : '[−π/2, π/2]');
-    const outer = degrees() ? '(−180°, 180°]' : '(−π, π]';
+    const outer = degrees() ? '[−180°, 180°]' : '[−π, π]';
     notices.push({ kind: 'info', title: 'Re-expressed.', text: `The same rotation is shown with the first and third angles in ${outer} and the middle one in ${mid}.` });
   }
   if (notices.length) setNotices('euler', notices);
@@ -372,7 +372,7 @@ function applyMatrix(force = false) {
   const { problem, analysis: a } = matrixProblem(rk, v);
   const notices = [];
   if (problem === 'reflection') {
-    panelProblem('matrix', 'Rejected: a reflection.', `The determinant is ${prose(a.determinant, 4)} < 0, so this matrix mirrors space; no rotation matches it. Nothing was changed.`, PANELS.matrix);
+    panelProblem('matrix', 'Rejected: a reflection.', `The determinant is ${Number.isFinite(a.determinant) ? `${prose(a.determinant, 4)} < 0` : 'negative (beyond double precision)'}, so this matrix mirrors space; no rotation matches it. Nothing was changed.`, PANELS.matrix);
     return false;
   }
   if (problem === 'singular') {
@@ -444,7 +444,10 @@ function applyRotvec() {
   try {
     r = Rotation.fromRotationVector(v, { degrees: degrees() });
   } catch (e) {
-    panelProblem('rotvec', 'Rejected.', errText(e), PANELS.rotvec);
+    const text = e?.kind === 'overflow'
+      ? `Its length is beyond the largest double-precision number (about 1.8e308${unitSym()}), so it gives no angle. Nothing was changed.`
+      : errText(e);
+    panelProblem('rotvec', 'Rejected.', text, PANELS.rotvec);
     return false;
   }
   const len = norm(v);
@@ -970,7 +973,10 @@ function wire() {
         if (toks.length === fields.length && toks.length > 1 && toks.every((t) => parseNumber(t).ok)) {
           ev.preventDefault();
           fields.forEach((f, i) => { f.value = toks[i]; clearInvalid(f.id); });
-          status(`Pasted ${toks.length} numbers; press Apply Rotation.`);
+          // Which field took which number: a quaternion printed x, y, z, w pasted into fields
+          // shown W, X, Y, Z would otherwise be misread without a word.
+          const names = fields.map((f) => form.querySelector(`label[for="${f.id}"]`)?.textContent?.trim() || f.id);
+          status(`Pasted ${toks.length} numbers into ${names.join(', ')}, in that order; press Apply Rotation.`);
         }
       });
     }
