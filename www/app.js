@@ -237,7 +237,12 @@ function unitsNotice(v) {
 function gimbalText(seq, angles) {
   const L = [...seq.toUpperCase()];
   const mid = angles[1];
-  const midText = degrees() ? `${prose(mid, 6)}°` : `${prose(mid, 6)} rad`;
+  // The singular value it is next to (the lock band is a little wide), and the digits that
+  // tell the two apart: 89.999999°, not a rounded 90°.
+  const half = degrees() ? 180 : Math.PI;
+  const lock = isProper(seq) ? (Math.abs(mid) < half / 2 ? 0 : half) : Math.sign(mid) * (half / 2);
+  const unit = (v) => (degrees() ? `${v}°` : `${v} rad`);
+  const midText = mid === lock ? unit(prose(mid, 6)) : `${unit(proseBeyond(mid, lock, 6))}, next to ${unit(prose(lock, 6))}`;
   // Which combination of the first and third angles is still determined? Try it.
   const toRad = degrees() ? DEG : 1;
   const a = angles.map((x) => x * toRad);
@@ -723,8 +728,12 @@ function syncBatchControls() {
   }
 }
 
-/** Batches longer than this run in a worker (batch-worker.js), with progress and Cancel. */
+/**
+ * Batches longer than this, in lines or in characters (one 50 MB line blocked the page for
+ * 4 s), run in a worker (batch-worker.js), with progress and Cancel.
+ */
 const WORKER_LINES = 2000;
+const WORKER_CHARS = 200000;
 /** The worker converting now, if any. */
 let batchWorker = null;
 
@@ -739,7 +748,7 @@ function runBatch() {
   const text = $('batch-input').value;
   // A batch still running (a file opened meanwhile) would land over this one's result.
   cancelBatch();
-  if (lineCount(text) <= WORKER_LINES || typeof Worker !== 'function') {
+  if ((text.length <= WORKER_CHARS && lineCount(text) <= WORKER_LINES) || typeof Worker !== 'function') {
     showBatch(convertBatch(rk, text, batchOptions()));
     return;
   }

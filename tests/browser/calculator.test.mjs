@@ -182,7 +182,14 @@ test('gimbal lock in a proper sequence (ZXZ with middle angle 0) is explained', 
     assert.equal(g.hidden, false);
     assert.match(g.text, /same axis/);
     assert.match(g.text, /sum/);
+    assert.match(g.text, /middle angle X is 0°, so/);
+    // Inside the lock band but not at the lock: the digits that tell the middle angle from 90°.
+    await page.selectOption('#euler-seq', 'ZYX');
+    await fill(page, { 'euler-1': '10', 'euler-2': '89.999999', 'euler-3': '20' });
+    await page.click('#euler-apply');
+    assert.match(await page.$eval('#gimbal-lock', (el) => el.textContent), /The middle angle Y is 89\.999999°, next to 90°, so/);
     // Moving away from the lock hides the notice again.
+    await page.selectOption('#euler-seq', 'ZXZ');
     await fill(page, { 'euler-1': '10', 'euler-2': '5', 'euler-3': '20' });
     await page.click('#euler-apply');
     assert.equal(await page.$eval('#gimbal-lock', (el) => el.hidden), true);
