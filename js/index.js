@@ -1337,6 +1337,21 @@ export class Batch {
 
 // ---- Loading ------------------------------------------------------------------
 
+// What the wasm loads from, typed structurally: with the DOM's own types
+// (`RequestInfo`, `BufferSource`, `WebAssembly.Module`) in them, the
+// declarations did not compile in a Node project without the DOM library
+// (`lib: ["es2022"]`, `skipLibCheck: false`).
+/**
+ * The wasm's bytes (an ArrayBuffer or a view of one) or a compiled
+ * `WebAssembly.Module`.
+ * @typedef {ArrayBuffer | ArrayBufferView | object} WasmSource
+ */
+/**
+ * Where `init` gets the wasm: a URL (a string or `URL`), a `Request`, a
+ * fetch `Response` (or a promise of one), or a `WasmSource`.
+ * @typedef {string | WasmSource | PromiseLike<unknown>} WasmLocation
+ */
+
 /**
  * Loads rotkit's wasm. In browsers, bundlers and workers it fetches
  * `rotkit_bg.wasm` next to this module (or takes the URL, `Response`,
@@ -1345,8 +1360,8 @@ export class Batch {
  * the API; calling it again does nothing. The same code runs everywhere:
  * `import init, { Rotation } from 'rotkit'; await init();`.
  * Resolves to the wasm instance's exports (`undefined` in Node).
- * @param {RequestInfo | URL | Response | BufferSource | WebAssembly.Module | { module_or_path: RequestInfo | URL | Response | BufferSource | WebAssembly.Module }} [input]
- * @returns {Promise<WebAssembly.Exports | undefined>}
+ * @param {WasmLocation | { module_or_path: WasmLocation }} [input]
+ * @returns {Promise<object | undefined>}
  */
 export async function init(input) {
   const load = /** @type {any} */ (raw).default;
@@ -1360,8 +1375,8 @@ export async function init(input) {
  * Loads rotkit's wasm synchronously from its bytes or a compiled
  * `WebAssembly.Module` (browsers, workers); does nothing in Node, where it
  * is already loaded. Returns the instance's exports (`undefined` in Node).
- * @param {BufferSource | WebAssembly.Module | { module: BufferSource | WebAssembly.Module }} [module]
- * @returns {WebAssembly.Exports | undefined}
+ * @param {WasmSource | { module: WasmSource }} [module]
+ * @returns {object | undefined}
  */
 export function initSync(module) {
   const load = /** @type {any} */ (raw).initSync;

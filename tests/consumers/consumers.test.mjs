@@ -205,6 +205,12 @@ export const usedToolkit = [first, n, unity, ids, sensitivity, rate];
     'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'nodenext', moduleResolution: 'nodenext', target: 'es2022', types: [] }, files: ['index.ts'] }),
   });
   run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', node], node);
+  // A Node project without the DOM library: the declarations name no DOM type.
+  const noDom = project('ts-no-dom', {
+    'index.mts': `import init, { Rotation, Quaternion, Batch, convert, directx, analyzeMatrix, type ConvertOptions } from 'rotkit';\nawait init();\n${typed}`,
+    'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'nodenext', moduleResolution: 'nodenext', target: 'es2022', lib: ['es2022'], types: [], skipLibCheck: false }, files: ['index.mts'] }),
+  });
+  run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', noDom], noDom);
   const web = project('ts-web', {
     'index.ts': `import init, { initSync, Rotation, Quaternion, Batch, convert, directx, analyzeMatrix, type ConvertOptions } from 'rotkit';\nawait init();\nvoid initSync;\n${typed}`,
     'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'esnext', moduleResolution: 'bundler', target: 'es2022', lib: ['es2022', 'dom'], types: [] }, files: ['index.ts'] }),
