@@ -1009,8 +1009,6 @@ export class directx {
 
 // ---- Batch conversions ----------------------------------------------------
 
-
-
 /**
  * Converts many rotations at once. `input` is a Float64Array (or
  * Float32Array) of items laid end to end: quaternion 4 numbers
@@ -1150,7 +1148,6 @@ export function randomQuaternions(n, opts) {
   }
   return result;
 }
-
 
 /** @param {import('./buffers.js').Holder} h */
 function release(h) {
