@@ -5,7 +5,7 @@
 import * as rk from './pkg/toolkit/rotkit.js';
 import { parseNumber, fmt, full, prose, proseBeyond, splitLine, otherUnitLook, norm, proseNorm } from './numparse.js';
 import { isSequence, fillSeqSelect, isProper, isIntrinsic, seqDescription } from './conventions.js';
-import { REPS, convertBatch, toCsv, matrixProblem } from './batch.js';
+import { REPS, convertBatch, shownBatch, LISTED_ERRORS, matrixProblem } from './batch.js';
 import { readPaste } from './paste.js';
 import { createCompose, factorsFromLink, factorLink } from './compose.js';
 import { createFinder } from './finder.js';
@@ -749,7 +749,7 @@ function runBatch() {
   // A batch still running (a file opened meanwhile) would land over this one's result.
   cancelBatch();
   if ((text.length <= WORKER_CHARS && lineCount(text) <= WORKER_LINES) || typeof Worker !== 'function') {
-    showBatch(convertBatch(rk, text, batchOptions()));
+    showBatch(shownBatch(convertBatch(rk, text, batchOptions())));
     return;
   }
   const worker = new Worker(new URL('./batch-worker.js', import.meta.url), { type: 'module' });
@@ -802,28 +802,28 @@ function cancelBatch() {
 function showBatch(res) {
   batchResult = res;
   const sum = $('batch-summary');
-  const n = res.rows.length;
+  const n = res.converted;
   const parts = [];
   if (res.total === 0) parts.push('Nothing to convert: paste rotations, one per line, or open a CSV file.');
-  else parts.push(`${n} of ${res.total} line${res.total === 1 ? '' : 's'} converted${res.errors.length ? `; ${res.errors.length} could not be read (listed below, by line number)` : ''}.`);
+  else parts.push(`${n} of ${res.total} line${res.total === 1 ? '' : 's'} converted${res.errorCount ? `; ${res.errorCount} could not be read (listed below, by line number)` : ''}.`);
   if (res.notes.headerSkipped) parts.push('The first line was skipped as a header.');
   if (res.notes.normalized) parts.push(`${res.notes.normalized} quaternion${res.notes.normalized === 1 ? ' was' : 's were'} not unit and ${res.notes.normalized === 1 ? 'was' : 'were'} normalized.`);
   if (res.notes.orthonormalized) parts.push(`${res.notes.orthonormalized} matri${res.notes.orthonormalized === 1 ? 'x was' : 'ces were'} orthonormalized (the farthest was ${prose(res.notes.maxDistance, 3)} from a rotation).`);
   sum.textContent = parts.join(' ');
-  sum.className = 'batch-summary' + (res.errors.length ? ' has-errors' : '');
+  sum.className = 'batch-summary' + (res.errorCount ? ' has-errors' : '');
 
   const ul = $('batch-errors');
   ul.replaceChildren();
-  for (const e of res.errors.slice(0, 200)) {
+  for (const e of res.errors) {
     const li = document.createElement('li');
     const b = document.createElement('strong');
     b.textContent = `Line ${e.line}: `;
     li.append(b, document.createTextNode(e.message));
     ul.append(li);
   }
-  if (res.errors.length > 200) {
+  if (res.errorCount > LISTED_ERRORS) {
     const li = document.createElement('li');
-    li.textContent = `… and ${res.errors.length - 200} more.`;
+    li.textContent = `… and ${res.errorCount - LISTED_ERRORS} more.`;
     ul.append(li);
   }
 
@@ -833,7 +833,7 @@ function showBatch(res) {
   const hr = document.createElement('tr');
   for (const h of res.header) { const th = document.createElement('th'); th.scope = 'col'; th.textContent = h; hr.append(th); }
   thead.append(hr);
-  const shown = res.rows.slice(0, 10);
+  const shown = res.rows;
   for (const row of shown) {
     const tr = document.createElement('tr');
     row.forEach((c, i) => {
@@ -852,9 +852,8 @@ function showBatch(res) {
 }
 
 function downloadBatch() {
-  if (!batchResult || batchResult.rows.length === 0) return;
-  const csv = toCsv(batchResult.header, batchResult.rows);
-  const blob = new Blob([csv], { type: 'text/csv' });
+  if (!batchResult || batchResult.converted === 0) return;
+  const blob = new Blob([batchResult.csv], { type: 'text/csv' });
   const url = URL.createObjectURL(blob);
   const a = document.createElement('a');
   a.href = url;

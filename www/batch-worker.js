@@ -3,7 +3,7 @@
 // cancel): the same convertBatch, posting progress as it goes. Cancelling
 // terminates the worker.
 import init, * as rk from './pkg/toolkit/rotkit.js';
-import { convertBatch } from './batch.js';
+import { convertBatch, shownBatch } from './batch.js';
 
 const ready = init();
 
@@ -12,7 +12,7 @@ self.onmessage = async (event) => {
   try {
     await ready;
     const result = convertBatch(rk, text, opts, (done, total) => self.postMessage({ type: 'progress', done, total }));
-    self.postMessage({ type: 'done', result });
+    self.postMessage({ type: 'done', result: shownBatch(result) });
   } catch (e) {
     self.postMessage({ type: 'error', message: e && e.message ? e.message : String(e) });
   }

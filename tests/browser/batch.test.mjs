@@ -176,6 +176,14 @@ test('CSV batch of 300,000 lines: converted in a worker with progress while the 
     assert.deepEqual(rows[0], ['1', '0', '0', '0', 'false']);
     assert.deepEqual(rows[1].slice(0, 2), ['2', '90']);
     await screenshot(page, 'batch-large.png', { fullPage: false });
+    // The worker sent the CSV text and the rows shown, not every row: the download has them all.
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#batch-download')]);
+    const file = path.join(OUT, 'batch-large.csv');
+    fs.mkdirSync(OUT, { recursive: true });
+    await download.saveAs(file);
+    const lines = fs.readFileSync(file, 'utf8').trim().split('\n');
+    assert.equal(lines.length, N, 'the header and every converted line');
+    assert.deepEqual(lines.slice(N - 2), [`${N - 2},90,0,0,false`, `${N - 1},0,0,0,false`]);
   });
 });
 
