@@ -377,7 +377,7 @@ function applyMatrix(force = false) {
   const { problem, analysis: a } = matrixProblem(rk, v);
   const notices = [];
   if (problem === 'reflection') {
-    panelProblem('matrix', 'Rejected: a reflection.', `The determinant is ${Number.isFinite(a.determinant) ? `${prose(a.determinant, 4)} < 0` : 'negative (beyond double precision)'}, so this matrix mirrors space; no rotation matches it. Nothing was changed.`, PANELS.matrix);
+    panelProblem('matrix', 'Rejected: a reflection.', `The determinant is ${prose(a.determinant, 4)} < 0, so this matrix mirrors space; no rotation matches it. Nothing was changed.`, PANELS.matrix);
     return false;
   }
   if (problem === 'singular') {
@@ -389,6 +389,14 @@ function applyMatrix(force = false) {
     panelProblem('matrix', 'Rejected: not a rotation.',
       `Its columns are not orthonormal: ‖MᵀM − I‖ = ${proseBeyond(a.orthonormalityError, a.tolerance)}, more than the ${prose(a.tolerance, 4)} allowed for rounding${tiny}. ` +
       `The nearest rotation is ${prose(a.distance, 4)} away (Frobenius norm). Nothing was changed.`, PANELS.matrix, { force: true });
+    return false;
+  }
+  if (problem === 'notPositive') {
+    panelProblem('matrix', 'Rejected: not a rotation.', 'Its entries are too large to report on, but its determinant is not positive: this matrix mirrors or flattens space, and no rotation matches it. Nothing was changed.', PANELS.matrix);
+    return false;
+  }
+  if (problem === 'incomputable') {
+    panelProblem('matrix', 'Rejected: not computable.', 'Its entries are too far apart in size for its nearest rotation to be computed in double precision. Nothing was changed.', PANELS.matrix);
     return false;
   }
   if (problem === 'huge' && !force) {

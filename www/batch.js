@@ -38,12 +38,18 @@ export function matrixProblem(rk, v) {
     analysis = rk.analyzeMatrix(v);
   } catch (e) {
     if (!(e instanceof RangeError)) throw e;
-    // Entries so large that the report overflows: the same matrix scaled by a power of two
-    // (exactly) still tells a reflection or a singular matrix, which no force can make a rotation.
-    const big = Math.max(...v.map(Math.abs));
-    const scaled = rk.analyzeMatrix(v.map((x) => x * 2 ** -Math.ceil(Math.log2(big))));
-    if (scaled.determinant < 0) return { problem: 'reflection', analysis: { ...scaled, determinant: -Infinity } };
-    if (Number.isNaN(scaled.distance)) return { problem: 'singular', analysis: scaled };
+    // Entries so large that the report overflows. Whether the nearest rotation can still be
+    // had, the core says: it refuses a determinant ≤ 0 (a reflection or a singular matrix,
+    // which no force can make a rotation) and entries too far apart for the computation.
+    let nearest;
+    try {
+      nearest = rk.Rotation.fromMatrix(v, { orthonormalize: true });
+    } catch (f) {
+      if (f?.kind === 'notRotationDeterminant') return { problem: 'notPositive', analysis: null };
+      if (f?.kind === 'overflow') return { problem: 'incomputable', analysis: null };
+      throw f;
+    }
+    nearest.free();
     return { problem: 'huge', analysis: null };
   }
   const problem = analysis.determinant < 0 ? 'reflection'
@@ -68,7 +74,9 @@ export function fromNumbers(rk, rep, v, seq, degrees, notes) {
     case 'matrix': {
       const { problem, analysis: a } = matrixProblem(rk, v);
       switch (problem) {
-        case 'reflection': throw new Error(`determinant ${Number.isFinite(a.determinant) ? `${prose(a.determinant, 4)} < 0` : 'negative (beyond double precision)'}: a reflection, not a rotation`);
+        case 'reflection': throw new Error(`determinant ${prose(a.determinant, 4)} < 0: a reflection, not a rotation`);
+        case 'notPositive': throw new Error('determinant not positive (a reflection or a singular matrix; its entries are too large to report more): not a rotation');
+        case 'incomputable': throw new Error('entries too far apart for the nearest rotation to be computed in double precision');
         case 'singular': throw new Error('determinant 0: a singular matrix, not a rotation');
         case 'far': throw new Error(`too far from a rotation (‖MᵀM − I‖ = ${proseBeyond(a.orthonormalityError, a.tolerance, 3)} > ${prose(a.tolerance, 3)})`);
         case 'huge': throw new Error('too far from a rotation (its distance does not fit in double precision)');

@@ -149,16 +149,21 @@ export function proseNorm(v, sig = 8) {
 
 /**
  * Split one CSV/TSV/space separated line into tokens; brackets and parentheses are ignored.
- * Commas separate where they are the only separator (`1,2,3`) or touch a space (`1, 2`); in a
- * line that also separates by spaces, tabs or semicolons, a comma between two digits is read as a
- * decimal comma (`45 0,5`) and kept in its token, which parseNumber then refuses with a hint,
- * rather than splitting it into two numbers that happen to make the expected count.
+ * In a line that also separates by spaces, tabs or semicolons, two whole numbers joined by a
+ * bare comma (`45 0,5`, `12,5; 30`) are one token, a decimal comma, which parseNumber then
+ * refuses with a hint, rather than two numbers that happen to make the expected count; every
+ * other comma separates (`1,2,3`, `1, 2`, `0.1,0.2 0.3`, `[1,0], [0,1]`, a trailing one).
  */
 export function splitLine(line) {
   const t = line.replace(/[\[\]\(\)\{\}]/g, ' ').trim();
   if (t === '') return [];
   // Whether the text itself (not the brackets, `[[1,0],[0,1]]`) separates by spaces or semicolons.
   const spaced = /[\s;]/.test(line.replace(/[\[\]\(\)\{\}]/g, '').trim());
-  const separators = spaced ? /\s*;\s*|\s*,(?=\s)\s*|\s+,\s*|\s+/ : /\s*,\s*|\s+/;
-  return t.split(separators).filter((x, i, arr) => !(x === '' && (i === arr.length - 1)));
+  const pieces = t.split(/\s*[;\t]\s*|\s+,\s*|\s*,\s+|\s+/);
+  const tokens = [];
+  for (const piece of pieces) {
+    if (spaced && /^[+-]?\d+,\d+$/.test(piece)) tokens.push(piece);
+    else tokens.push(...piece.split(','));
+  }
+  return tokens.filter((x, i, arr) => !(x === '' && (i === arr.length - 1)));
 }

@@ -137,15 +137,27 @@ export function readPaste(text) {
     if (m) return { kind: 'error', message: message(m[0]) };
   }
   const matches = [...s.matchAll(NUMBER_OR_NAME)].filter((m) => !/^[A-Za-z_]/.test(m[0]));
-  // Whole numbers joined by a bare comma (`0,5`) where other numbers are apart by spaces
-  // without a comma (`90 0 0,5`, `x: 1,5 y: 2`) or by a comma and a space (`0,1, 0,2`): the
-  // comma may be a decimal one, which would make two numbers of one. (`[1,0,0],\n [0,1,0]`
-  // has only commas between its numbers, and `[0.1,0.2, 0.3]` no whole numbers joined.)
+  // Whole numbers joined by a bare comma (`0,5`) in a text that separates its numbers some
+  // other way: the comma may be a decimal one, which would make two numbers of one. Some other
+  // way is spaces within a line (`90 0 0,5`, `x: 1,5 y: 2`), a comma and a space (`0,1, 0,2`),
+  // or rows (lines, or `;`) that are not a matrix's (`10,5;20;30`, `0,5;0,5`); rows of 3 or 4
+  // alike are (`1,0,0\n0,1,0\n0,0,1`, MATLAB's `[1,0,0;0,1,0;0,0,1]`), and `[0.1,0.2, 0.3]`
+  // joins no whole numbers.
   const gaps = matches.slice(1).map((m, i) => s.slice(matches[i].index + matches[i][0].length, m.index));
   const comma = matches.findIndex((m, i) => gaps[i] === ',' && /^[+-]?\d+$/.test(m[0]) && /^\d+$/.test(matches[i + 1][0]));
-  if (comma >= 0 && gaps.some((g) => (/\s/.test(g) && !g.includes(',')) || /^\s*[,;]\s+$/.test(g))) {
-    const written = `${matches[comma][0]},${matches[comma + 1][0]}`;
-    return { kind: 'error', message: `${quoted(written)} among numbers apart by spaces: if it is one number with a decimal comma, write a point (${written.replace(',', '.')}); else put a space after the comma.` };
+  if (comma >= 0) {
+    const rowBreak = (g) => /[\n\r;]/.test(g);
+    const rowCounts = [1];
+    for (const g of gaps) {
+      if (rowBreak(g)) rowCounts.push(1);
+      else rowCounts[rowCounts.length - 1]++;
+    }
+    const spacedInLine = gaps.some((g) => !rowBreak(g) && /[ \t]/.test(g) && (!g.includes(',') || /^\s*,\s+$|^\s+,\s*$/.test(g)));
+    const matrixRows = rowCounts.length === 1 || ((rowCounts[0] === 3 || rowCounts[0] === 4) && rowCounts.every((c) => c === rowCounts[0]));
+    if (spacedInLine || !matrixRows) {
+      const written = `${matches[comma][0]},${matches[comma + 1][0]}`;
+      return { kind: 'error', message: `${quoted(written)} among numbers separated otherwise: if it is one number with a decimal comma, write a point (${written.replace(',', '.')}); else put a space after the comma.` };
+    }
   }
   const numbers = matches.map((m) => Number(m[0]));
   if (!numbers.every(Number.isFinite)) return { kind: 'error', message: 'A number is too large for double precision.' };

@@ -233,12 +233,16 @@ test('rows judged as the panels judge them: scaled identities, a zero axis for w
   assert.deepEqual(axes.rows.map((row) => row.map(Number)), [[0, 0, 0, 1]]);
 });
 
-test('a matrix too large for its report is still refused as a reflection or as singular, never offered as a rotation', async () => {
+test('a matrix too large for its report is still refused when its determinant is not positive, never offered as a rotation', async () => {
   const rk = (await import('node:module')).createRequire(import.meta.url)('../../pkg');
   const { matrixProblem, convertBatch } = await import('../../www/batch.js');
-  assert.equal(matrixProblem(rk, [0, 1e308, 0, 1e308, 0, 0, 0, 0, 1e308]).problem, 'reflection');
-  assert.equal(matrixProblem(rk, [1e308, 1e308, 0, 1e308, 1e308, 0, 0, 0, 1e308]).problem, 'singular');
-  assert.equal(matrixProblem(rk, [1e308, 0, 0, 0, 1e308, 0, 0, 0, 1e308]).problem, 'huge');
+  const problem = (m) => matrixProblem(rk, m).problem;
+  // Reflections and singular matrices, whatever their scale and spread (the core judges them).
+  for (const m of [[0, 1e308, 0, 1e308, 0, 0, 0, 0, 1e308], [1e200, 0, 0, 0, 1, 0, 0, 0, -1], [1e200, 0, 0, 0, 1e50, 0, 0, 0, -1e50],
+    [1e308, 1e308, 0, 1e308, 1e308, 0, 0, 0, 1e308]]) assert.equal(problem(m), 'notPositive', String(m));
+  // A positive determinant: the nearest rotation can be had (force), or cannot be computed.
+  assert.equal(problem([1e308, 0, 0, 0, 1e308, 0, 0, 0, 1e308]), 'huge');
+  assert.equal(problem([1e308, 0, 0, 0, 1e-300, 0, 0, 0, 1e-300]), 'incomputable');
   const r = convertBatch(rk, '0 1e308 0 1e308 0 0 0 0 1e308', { from: 'matrix', to: 'quat-xyzw' });
-  assert.deepEqual(r.errors, [{ line: 1, message: 'determinant negative (beyond double precision): a reflection, not a rotation' }]);
+  assert.deepEqual(r.errors, [{ line: 1, message: 'determinant not positive (a reflection or a singular matrix; its entries are too large to report more): not a rotation' }]);
 });

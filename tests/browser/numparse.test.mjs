@@ -68,6 +68,12 @@ test('a line of numbers: commas separate, except a decimal comma among numbers a
     ['[[1,0],[0,1]]', ['1', '0', '0', '1']], ['[1, 0], [0, 1]', ['1', '0', '0', '1']], ['0.5,0.25', ['0.5', '0.25']],
     // Each of these once read as the expected count of other numbers.
     ['1,5 2', ['1,5', '2']], ['45 0,5', ['45', '0,5']], ['12,5; 30', ['12,5', '30']], ['0,1, 0,2, 0,3', ['0,1', '0,2', '0,3']],
+    ['10,5;20;30', ['10,5', '20', '30']],
+    // Commas that separate, with spaces or semicolons elsewhere in the line: trailing ones (Eigen's
+    // `<<` rows), after decimals, between bracketed rows.
+    ['1, 2, 3,', ['1', '2', '3']], ['0.1, 0.2, 0.3,', ['0.1', '0.2', '0.3']], ['1,2,3;', ['1', '2', '3']], ['[1,2,3];', ['1', '2', '3']],
+    ['0.5,0.5, 0.5', ['0.5', '0.5', '0.5']], ['[0.1,0.2, 0.3]', ['0.1', '0.2', '0.3']],
+    ['[[1,0,0], [0,1,0], [0,0,1]]', ['1', '0', '0', '0', '1', '0', '0', '0', '1']], ['-1,-2,-3', ['-1', '-2', '-3']], ['1e-3,2e-3', ['1e-3', '2e-3']],
   ];
   for (const [text, tokens] of cases) assert.deepEqual(splitLine(text), tokens, text);
   assert.match(parseNumber(splitLine('45 0,5')[1]).message, /use a point for decimals, e\.g\. 0\.5/);

@@ -113,11 +113,13 @@ test('what is no number is refused, never read as other numbers', () => {
     ['NaN, 0, 0, 1', /^NaN and infinities/], ['Infinity, 0, 0, 1', /^NaN and infinities/], ['0, 0, -inf', /^NaN and infinities/],
     ['∞ 0 0', /^NaN and infinities/], ['0x1, 0, 0, 1', /^“0x1” is hexadecimal/], ['q = 1.5e, 0, 0, 1', /^“1.5e” is not a number/],
     ['1e-400, 0, 0, 1', /^“1e-400” is too small/], ['5', /^Found 1 number:/],
-    ['0,7071; 0; 0; 0,7071', /^“0,7071” among numbers apart by spaces: if it is one number with a decimal comma, write a point \(0\.7071\)/],
-    ['0,1, 0,2, 0,3, 0,9 0,5', /^“0,1” among numbers apart/],
+    ['0,7071; 0; 0; 0,7071', /^“0,7071” among numbers separated otherwise: if it is one number with a decimal comma, write a point \(0\.7071\)/],
+    ['0,1, 0,2, 0,3, 0,9 0,5', /^“0,1” among numbers separated otherwise/],
     // Decimal commas that happen to give a rotation's count of numbers: refused, not misread.
-    ['90 0 0,5', /^“0,5” among numbers apart by spaces/], ['0,1, 0,2', /^“0,1” among/], ['x: 1,5 y: 2', /^“1,5” among/],
+    ['90 0 0,5', /^“0,5” among numbers separated otherwise/], ['0,1, 0,2', /^“0,1” among/], ['x: 1,5 y: 2', /^“1,5” among/],
     ['1\t2\t3,5', /^“3,5” among/],
+    // European CSV (semicolons), whose rows are no matrix's.
+    ['10,5;20;30', /^“10,5” among/], ['90;0,5', /^“0,5” among/], ['0,5;0,5', /^“0,5” among/], ['x: 0\ny: 0\nz: 0,5\nw: 1', /^“0,5” among/],
   ];
   for (const [text, message] of cases) assert.match(readPaste(text).message ?? '', message, text);
   // Words that merely contain those letters are names, as before.
@@ -130,6 +132,10 @@ test('what is no number is refused, never read as other numbers', () => {
   assert.deepEqual(readPaste('[1,0,0], [0,1,0], [0,0,1]'), identity);
   assert.deepEqual(readPaste('0,0,0,1'), { kind: 'quaternion?', numbers: [0, 0, 0, 1] });
   assert.deepEqual(readPaste('[0.1,0.2, 0.3, 0.9]'), { kind: 'quaternion?', numbers: [0.1, 0.2, 0.3, 0.9] });
+  // Rows of a matrix, on lines or after semicolons (MATLAB), are no decimal commas.
+  for (const text of ['1,0,0\n0,1,0\n0,0,1', '1,0,0\r\n0,1,0\r\n0,0,1', '[1,0,0;0,1,0;0,0,1]', '[1,0,0; 0,1,0; 0,0,1]']) assert.deepEqual(readPaste(text), identity, text);
+  assert.deepEqual(readPaste('0,-1,0\n1,0,0\n0,0,1'), { kind: 'matrix', m: [0, -1, 0, 1, 0, 0, 0, 0, 1], from: 9 });
+  assert.equal(readPaste('1,0,0,0\n0,1,0,0\n0,0,1,0\n0,0,0,1').kind, 'matrix');
 });
 
 test('digits in names are not numbers: NumPy float32 arrays, three.js Matrix4, q1 = …', () => {
