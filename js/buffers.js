@@ -38,6 +38,17 @@ import { raw, append, position, typedKind, typedBuffer, typedOffset, typedLength
  * `gimbalLock` only for Euler output, as `conversion` checks it.
  * @typedef {{ readonly to: 'euler' } | { readonly to: NotEuler, readonly gimbalLock?: undefined }} GimbalLockSide
  */
+/**
+ * The options of a conversion from `F` to `T`: `Refined` (only the options those two sides take)
+ * where the type checker knows both sides, `Fields` (every option, checked when called) where
+ * one is any `RepresentationName`, as in a helper generic over representations.
+ * @template {import('./rotkit_raw.js').RepresentationName} F
+ * @template {import('./rotkit_raw.js').RepresentationName} T
+ * @template Fields
+ * @template Refined
+ * @typedef {{ readonly from: F, readonly to: T } & (import('./rotkit_raw.js').RepresentationName extends F ? Fields
+ *   : import('./rotkit_raw.js').RepresentationName extends T ? Fields : Refined)} OptionsFor
+ */
 
 /**
  * The conversion `o` (decoded options) describes; nothing given may go

@@ -1034,8 +1034,10 @@ export class directx {
  *
  * @example convert(new Float64Array([0, 0, 0, 1, 0, 0, Math.SQRT1_2, Math.SQRT1_2]), { from: 'quaternion', to: 'euler', seq: 'ZYX', degrees: true })
  * // Float64Array [0, 0, 0, 90, 0, 0]
+ * @template {RepresentationName} F
+ * @template {RepresentationName} T
  * @param {Float64Array | Float32Array} input
- * @param {ConvertOptions} opts
+ * @param {import('./buffers.js').OptionsFor<F, T, import('./rotkit_raw.js').ConvertOptions, ConvertOptions>} opts
  * @returns {Float64Array}
  */
 export function convert(input, opts) {
@@ -1228,6 +1230,8 @@ let batchView;
  * b.input.set(myQuaternions);      // 4 numbers per item
  * b.run(1000);
  * const angles = b.output;         // 3 numbers per item
+ * @template {RepresentationName} [F=RepresentationName]
+ * @template {RepresentationName} [T=RepresentationName]
  */
 export class Batch {
   /** @type {import('./buffers.js').Holder} */
@@ -1241,7 +1245,7 @@ export class Batch {
    * `opts` says (`from`, `to`, `seq` / `fromSeq` / `toSeq`, `degrees`,
    * `scalarFirst`, `orthonormalize`, `invalid`).
    * @param {number} capacity
-   * @param {ConversionOptions} opts
+   * @param {import('./buffers.js').OptionsFor<F, T, import('./rotkit_raw.js').ConversionOptions, ConversionOptions>} opts
    */
   constructor(capacity, opts) {
     number(capacity, 'capacity');
@@ -1358,7 +1362,7 @@ export class Batch {
  * `import init, { Rotation } from 'rotkit'; await init();`.
  * Resolves to the wasm instance's exports (`undefined` in Node).
  * @param {WasmLocation | { module_or_path: WasmLocation }} [input]
- * @returns {Promise<object | undefined>}
+ * @returns {Promise<Record<string, unknown> | undefined>}
  */
 export async function init(input) {
   const load = /** @type {any} */ (raw).default;
@@ -1373,7 +1377,7 @@ export async function init(input) {
  * `WebAssembly.Module` (browsers, workers); does nothing in Node, where it
  * is already loaded. Returns the instance's exports (`undefined` in Node).
  * @param {WasmSource | { module: WasmSource }} [module]
- * @returns {object | undefined}
+ * @returns {Record<string, unknown> | undefined}
  */
 export function initSync(module) {
   const load = /** @type {any} */ (raw).initSync;

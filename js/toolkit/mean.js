@@ -54,9 +54,10 @@ import { rotationsParts, quaternionsOfList } from './rotations.js';
  */
 /**
  * The mean of a `Rotations` or an array of `Rotation`s (`weights` only:
- * their quaternions have no component order to choose).
+ * their quaternions have no component order to choose), or of any of
+ * these where the type checker does not know which.
  * @overload
- * @param {Rotations | readonly Rotation[]} rotations
+ * @param {Rotations | readonly Rotation[] | Float64Array | Float32Array} rotations
  * @param {Omit<MeanOptions, 'scalarFirst'>} [opts]
  * @returns {Rotation}
  */

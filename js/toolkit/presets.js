@@ -38,10 +38,7 @@ import { raw, built, append, quoted, raise, refusal, outArea, numbers, rotationP
  * - `source`: the documentation page its facts come from (for ADAMS, a
  *   note that there is none).
  *
- * @typedef {{ readonly id: PresetId, readonly name: string, readonly handedness: 'right' | 'left',
- *   readonly world: string | null, readonly quaternionOrder: 'xyzw' | 'wxyz' | null,
- *   readonly eulerCall: string | null, readonly eulerSequence: EulerSequenceName | null,
- *   readonly shownOrder: string | null, readonly angleUnit: 'radians' | 'degrees' | null,
+ * @typedef {import('../rotkit_raw.js').PresetFacts & { readonly name: string, readonly handedness: 'right' | 'left',
  *   readonly passive: boolean, readonly source: string }} Preset
  */
 

@@ -172,6 +172,13 @@ new Rotation(Symbol(), 0, 0, 0, 1);
 // @ts-expect-error a namespace
 new directx();
 const fresh: [number, number, number, number, number, number, number, number, number] = r.toMatrix(undefined);
+// Code generic over representations is checked when it runs, as before the sides were typed.
+function toMatrices(data: Float64Array, from: RepresentationName, seq?: EulerSequenceName): Float64Array {
+  return convert(data, { from, to: 'matrix', seq });
+}
+const reps: RepresentationName[] = ['quaternion', 'euler', 'matrix', 'axisAngle', 'rotationVector'];
+for (const from of reps) for (const to of reps) new Batch(1, { from, to, seq: from === 'euler' || to === 'euler' ? 'ZYX' : undefined }).free();
+void toMatrices;
 export const used = [e, aa, q, mm, into, lie, same, m, v, p, dx, report, fresh];
 `;
   const typedToolkit = `
@@ -198,21 +205,26 @@ const sensitivity: [number, number, number, number, number, number, number, numb
 const spline = new RotationSpline([0, 1], [first, first]);
 const someTimes: number | number[] = 0.5;
 const rate: [number, number, number] | Float64Array = spline.angularRate(someTimes);
-export const usedToolkit = [first, n, unity, ids, sensitivity, rate];
+// Testing a preset's facts narrows its id to the presets a function takes.
+for (const p of presets()) if (p.eulerSequence !== null) fromShownAngles(p.id, [0, 0, 0]);
+for (const p of presets()) if (p.quaternionOrder !== null) readQuaternion(p.id, [0, 0, 0, 1]);
+const either: Rotations | Float64Array = set;
+const average: Rotation = mean(either);
+export const usedToolkit = [first, n, unity, ids, sensitivity, rate, average];
 `;
   const node = project('ts', {
-    'index.ts': `import { Rotation, Quaternion, Batch, convert, directx, analyzeMatrix, type ConvertOptions } from 'rotkit';\n${typed}`,
+    'index.ts': `import { Rotation, Quaternion, Batch, convert, directx, analyzeMatrix, type ConvertOptions, type RepresentationName, type EulerSequenceName } from 'rotkit';\n${typed}`,
     'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'nodenext', moduleResolution: 'nodenext', target: 'es2022', types: [] }, files: ['index.ts'] }),
   });
   run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', node], node);
   // A Node project without the DOM library: the declarations name no DOM type.
   const noDom = project('ts-no-dom', {
-    'index.mts': `import init, { Rotation, Quaternion, Batch, convert, directx, analyzeMatrix, type ConvertOptions } from 'rotkit';\nawait init();\n${typed}`,
+    'index.mts': `import init, { Rotation, Quaternion, Batch, convert, directx, analyzeMatrix, type ConvertOptions, type RepresentationName, type EulerSequenceName } from 'rotkit';\nawait init();\n${typed}`,
     'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'nodenext', moduleResolution: 'nodenext', target: 'es2022', lib: ['es2022'], types: [], skipLibCheck: false }, files: ['index.mts'] }),
   });
   run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', noDom], noDom);
   const web = project('ts-web', {
-    'index.ts': `import init, { initSync, Rotation, Quaternion, Batch, convert, directx, analyzeMatrix, type ConvertOptions } from 'rotkit';\nawait init();\nvoid initSync;\n${typed}`,
+    'index.ts': `import init, { initSync, Rotation, Quaternion, Batch, convert, directx, analyzeMatrix, type ConvertOptions, type RepresentationName, type EulerSequenceName } from 'rotkit';\nawait init();\nvoid initSync;\n${typed}`,
     'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'esnext', moduleResolution: 'bundler', target: 'es2022', lib: ['es2022', 'dom'], types: [] }, files: ['index.ts'] }),
   });
   run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', web], web);
@@ -226,7 +238,7 @@ export const usedToolkit = [first, n, unity, ids, sensitivity, rate];
   run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', mixed], mixed);
   for (const [name, resolution] of [['ts-toolkit', { module: 'nodenext', moduleResolution: 'nodenext' }], ['ts-toolkit-web', { module: 'esnext', moduleResolution: 'bundler' }]]) {
     const dir = project(name, {
-      'index.ts': `import { Rotation, Rotations, preset, presets, fromShownAngles, readQuaternion, lookAt, alignVectors, RotationSpline, type Preset, type PresetId, type Alignment } from 'rotkit/toolkit';\n${typedToolkit}`,
+      'index.ts': `import { Rotation, Rotations, preset, presets, fromShownAngles, readQuaternion, lookAt, alignVectors, RotationSpline, mean, type Preset, type PresetId, type Alignment } from 'rotkit/toolkit';\n${typedToolkit}`,
       'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, ...resolution, target: 'es2022', lib: ['es2022', 'dom'], types: [] }, files: ['index.ts'] }),
     });
     run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', dir], dir);

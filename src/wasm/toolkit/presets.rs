@@ -207,7 +207,43 @@ const fn render(out: &mut [u8]) -> usize {
         at = put(out, at, ";\n");
         u += 1;
     }
-    at
+    // Each preset's id with the facts it has and those it lacks (null), so that testing one
+    // (`p.eulerSequence !== null`) narrows the id to the presets a function takes.
+    at = put(
+        out,
+        at,
+        "/** What each preset has: its id, and null for the facts its tool lacks. */\nexport type PresetFacts =",
+    );
+    let mut i = 0;
+    while i < presets::PRESETS.len() {
+        let p = &presets::PRESETS[i];
+        let euler = has(p, Having::EulerAngles);
+        at = put(out, at, "\n    | { readonly id: '");
+        at = put(out, at, p.id);
+        at = put(out, at, "'; readonly eulerCall: ");
+        at = put(out, at, if euler { "string" } else { "null" });
+        at = put(out, at, "; readonly eulerSequence: ");
+        at = put(out, at, if euler { "EulerSequenceName" } else { "null" });
+        at = put(out, at, "; readonly shownOrder: ");
+        at = put(out, at, if euler { "string" } else { "null" });
+        at = put(out, at, "; readonly angleUnit: ");
+        at = put(out, at, if euler { "'radians' | 'degrees'" } else { "null" });
+        at = put(out, at, "; readonly quaternionOrder: ");
+        at = put(
+            out,
+            at,
+            if has(p, Having::Quaternion) {
+                "'xyzw' | 'wxyz'"
+            } else {
+                "null"
+            },
+        );
+        at = put(out, at, "; readonly world: ");
+        at = put(out, at, if has(p, Having::World) { "string" } else { "null" });
+        at = put(out, at, " }");
+        i += 1;
+    }
+    put(out, at, ";\n")
 }
 
 #[wasm_bindgen(typescript_custom_section)]
