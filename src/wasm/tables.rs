@@ -314,6 +314,14 @@ pub(crate) const fn put(out: &mut [u8], at: usize, s: &str) -> usize {
     at + b.len()
 }
 
+/// Writes `'s'` as a member of a TypeScript union of string literals,
+/// after ` |` unless it is the `first`.
+pub(crate) const fn put_literal(out: &mut [u8], at: usize, first: bool, s: &str) -> usize {
+    let at = put(out, at, if first { " '" } else { " | '" });
+    let at = put(out, at, s);
+    put(out, at, "'")
+}
+
 /// Writes `s` as a JSON string (quoted, `"` and `\\` escaped).
 const fn put_json(out: &mut [u8], at: usize, s: &str) -> usize {
     let b = s.as_bytes();
@@ -427,9 +435,7 @@ const fn render(out: &mut [u8]) -> usize {
     );
     let mut r = 0;
     while r < REPRESENTATIONS.len() {
-        at = put(out, at, if r == 0 { " '" } else { " | '" });
-        at = put(out, at, REPRESENTATIONS[r]);
-        at = put(out, at, "'");
+        at = put_literal(out, at, r == 0, REPRESENTATIONS[r]);
         r += 1;
     }
     at = put(out, at, ";\n");

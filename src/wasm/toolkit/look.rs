@@ -10,7 +10,7 @@ use crate::error::Error;
 use crate::look::{look_at as look, rotate_towards as towards, LookAxes, SignedAxis};
 use crate::wasm::object::{object, Value};
 use crate::wasm::rotation::{held, rotation};
-use crate::wasm::tables::{opt, put, rendered, Opt, OptionSet, OptionType};
+use crate::wasm::tables::{opt, put, put_literal, rendered, Opt, OptionSet, OptionType};
 
 /// The signed axes by name, in the order of their codes (`'+X'` is 0).
 pub const AXES: [(&str, SignedAxis); 6] = [
@@ -164,9 +164,7 @@ const fn render(out: &mut [u8]) -> usize {
     );
     let mut i = 0;
     while i < AXES.len() {
-        at = put(out, at, if i == 0 { " '" } else { " | '" });
-        at = put(out, at, AXES[i].0);
-        at = put(out, at, "'");
+        at = put_literal(out, at, i == 0, AXES[i].0);
         i += 1;
     }
     at = put(
@@ -176,9 +174,7 @@ const fn render(out: &mut [u8]) -> usize {
     );
     let mut i = 0;
     while i < PRESETS.len() {
-        at = put(out, at, if i == 0 { " '" } else { " | '" });
-        at = put(out, at, PRESETS[i].0);
-        at = put(out, at, "'");
+        at = put_literal(out, at, i == 0, PRESETS[i].0);
         i += 1;
     }
     // The pairs `lookAt` accepts: `up` on another coordinate axis than

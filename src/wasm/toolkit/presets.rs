@@ -9,7 +9,7 @@ use crate::error::Error;
 use crate::presets::{self, AngleUnit, Preset, QuaternionOrder};
 use crate::wasm::object::{object, Value};
 use crate::wasm::rotation::{held, rotation};
-use crate::wasm::tables::{put, rendered};
+use crate::wasm::tables::{put, put_literal, rendered};
 use crate::wasm::{fail, report, write};
 
 /// Preset `index` of [`presets::all`]; past the end (which the façade never
@@ -197,9 +197,7 @@ const fn render(out: &mut [u8]) -> usize {
         while i < presets::PRESETS.len() {
             let p = &presets::PRESETS[i];
             if has(p, having) {
-                at = put(out, at, if first { " '" } else { " | '" });
-                at = put(out, at, p.id);
-                at = put(out, at, "'");
+                at = put_literal(out, at, first, p.id);
                 first = false;
             }
             i += 1;
