@@ -152,7 +152,7 @@ export function proseNorm(v, sig = 8) {
  * In a line that also separates by spaces, tabs or semicolons, two whole numbers joined by a
  * bare comma (`45 0,5`, `12,5; 30`) are one token, a decimal comma, which parseNumber then
  * refuses with a hint, rather than two numbers that happen to make the expected count; every
- * other comma separates (`1,2,3`, `1, 2`, `0.1,0.2 0.3`, `[1,0], [0,1]`, a trailing one).
+ * other comma separates (`1,2,3`, `1, 2`, `0.1,0.2 0.3`, `[1,0,0], [0,1,0]`, a trailing one).
  */
 export function splitLine(line) {
   const t = line.replace(/[\[\]\(\)\{\}]/g, ' ').trim();
