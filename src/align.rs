@@ -55,6 +55,7 @@ pub fn from_unit_vectors(a: [f64; 3], b: [f64; 3]) -> Result<Rotation, Error> {
     }
     let [a, b] = v;
     let (aa, bb, d) = (dot(a, a), dot(b, b), dot(a, b));
+    let r = (aa * bb).sqrt();
     let c = [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -82,14 +83,12 @@ pub fn from_unit_vectors(a: [f64; 3], b: [f64; 3]) -> Result<Rotation, Error> {
         // squared (|a × b|² underflows below about 1e-154, where it made
         // a vector 1e-200 off antiparallel read as antiparallel, and one
         // 1.6e-162 off a quaternion of norm 0.71).
-        let r = (aa * bb).sqrt();
         let nc = norm3_lanes(c);
         let t = nc / ((r - d) * CROSS_SCALE);
         let n = (1.0 + t * t).sqrt();
         let [x, y, z] = c.map(|v| v / nc / n + 0.0);
         return Ok(Rotation::from_canonical(DQuat::from_xyzw(x, y, z, t / n)));
     }
-    let r = (aa * bb).sqrt();
     let w = if d >= 0.0 { r + d } else { c2 / (r - d) };
     // w > 0: the quaternion is canonical once a −0 is made +0.
     let n = (c2 + w * w).sqrt();
