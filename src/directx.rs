@@ -52,10 +52,13 @@ pub fn quaternion_multiply(q1: [f64; 4], q2: [f64; 4]) -> Result<[f64; 4], Error
         Quaternion::from_array(q2, false),
     );
     let p = (b * a).to_array(false);
-    ensure_finite("", &p).map_err(|_| Error::Overflow {
-        param: "quaternionMultiply",
-    })?;
-    Ok(p)
+    if p.iter().all(|c| c.is_finite()) {
+        Ok(p)
+    } else {
+        Err(Error::Overflow {
+            param: "quaternionMultiply",
+        })
+    }
 }
 
 /// `XMQuaternionRotationMatrix(m)`: the unit quaternion of a DirectX matrix,
