@@ -211,7 +211,7 @@ pub(crate) type Wide = f64;
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 mod simd {
     use std::arch::wasm32::*;
-    use std::ops::{Add, Div, Mul, Neg, Sub};
+    use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub};
 
     use super::Lanes;
 
@@ -224,6 +224,12 @@ mod simd {
         #[inline(always)]
         fn add(self, o: Self) -> Self {
             F64x2(f64x2_add(self.0, o.0))
+        }
+    }
+    impl AddAssign for F64x2 {
+        #[inline(always)]
+        fn add_assign(&mut self, o: Self) {
+            *self = *self + o;
         }
     }
     impl Sub for F64x2 {

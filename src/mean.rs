@@ -175,7 +175,7 @@ impl QuaternionSums {
                     let total = self.pairs[s][e];
                     let t = total + x;
                     let v = t - total;
-                    self.errors[s][e] = self.errors[s][e] + ((total - (t - v)) + (x - v));
+                    self.errors[s][e] += (total - (t - v)) + (x - v);
                     self.pairs[s][e] = t;
                 }
             }
