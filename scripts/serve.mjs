@@ -92,7 +92,16 @@ function answer(res, status, text, extra = {}) {
   res.writeHead(status, { ...SECURITY_HEADERS, 'Content-Type': 'text/plain; charset=utf-8', ...extra }).end(`${text}\n`);
 }
 
+/**
+ * Each socket's latest answer, settled when it has been written: a later
+ * request the parser refuses is answered after it, so that the valid
+ * requests pipelined before a malformed one still get their answers.
+ * @type {WeakMap<import('node:net').Socket, Promise<void>>}
+ */
+const lastAnswer = new WeakMap();
+
 const server = createServer(async (req, res) => {
+  lastAnswer.set(req.socket, new Promise((settle) => res.once('close', settle)));
   try {
     if (!allowedHosts.has(hostName(req.headers.host))) {
       answer(res, 403, 'forbidden: this server answers only for 127.0.0.1 and localhost');
@@ -131,17 +140,22 @@ const server = createServer(async (req, res) => {
   }
 });
 
-// A request Node's parser refuses: answer (when the socket still can), with
-// the security headers every answer carries, 431 for headers too large and
-// 400 for the rest, and go on.
+// A request Node's parser refuses: answer (when the socket still can), after
+// the answers owed to the requests before it, with the security headers every
+// answer carries, 431 for headers too large and 400 for the rest, and go on.
 server.on('clientError', (err, socket) => {
-  if (!socket.writable) {
-    socket.destroy();
-    return;
-  }
   const status = err.code === 'HPE_HEADER_OVERFLOW' ? '431 Request Header Fields Too Large' : '400 Bad Request';
-  const headers = Object.entries(SECURITY_HEADERS).map(([k, v]) => `${k}: ${v}\r\n`).join('');
-  socket.end(`HTTP/1.1 ${status}\r\n${headers}Connection: close\r\nContent-Length: 0\r\n\r\n`);
+  const refuse = () => {
+    if (!socket.writable) {
+      socket.destroy();
+      return;
+    }
+    const headers = Object.entries(SECURITY_HEADERS).map(([k, v]) => `${k}: ${v}\r\n`).join('');
+    socket.end(`HTTP/1.1 ${status}\r\n${headers}Connection: close\r\nContent-Length: 0\r\n\r\n`);
+  };
+  const owed = lastAnswer.get(socket);
+  if (owed) owed.then(refuse);
+  else refuse();
 });
 server.on('error', (e) => {
   console.error(`serve: ${e.message}`);

@@ -51,6 +51,20 @@ test('requests the server cannot parse get 400, and it keeps running after each'
   assert.equal((await get('/')).status, 200);
 });
 
+test('valid requests pipelined before one the server cannot parse still get their answers, in order', async () => {
+  const statuses = await new Promise((resolve, reject) => {
+    const socket = net.connect(port, '127.0.0.1');
+    let data = '';
+    socket.setEncoding('latin1');
+    socket.on('data', (d) => (data += d));
+    socket.on('error', reject);
+    socket.on('end', () => resolve(data.match(/^HTTP\/1\.1 \d+/gm).map((l) => Number(l.slice(9)))));
+    const host = `Host: 127.0.0.1:${port}\r\n`;
+    socket.write(`GET /favicon.svg HTTP/1.1\r\n${host}\r\nGET /nowhere HTTP/1.1\r\n${host}\r\nGET / HTTP/1.1\r\n${host}\r\nBAD\x01 / HTTP/1.1\r\n\r\n`);
+  });
+  assert.deepEqual(statuses, [200, 404, 200, 400]);
+});
+
 test('only 127.0.0.1 and localhost are answered (DNS rebinding)', async () => {
   for (const host of [`127.0.0.1:${port}`, `localhost:${port}`, 'localhost', `LOCALHOST:${port}`]) assert.equal((await get('/', host)).status, 200, host);
   for (const host of ['evil.example', `evil.example:${port}`, `127.0.0.1.evil.example:${port}`, '', 'a b', '[::1]:1', '127.0.0.1:99999']) {
