@@ -205,13 +205,13 @@ function renderEuler() {
 /**
  * The other Euler triple of the same rotation, in words: the middle angle
  * reflected (π − θ₂ for Tait-Bryan, −θ₂ for proper sequences) and the outer
- * ones turned by a half turn. Shown only once rotkit confirms it is the same
+ * ones turned by a half turn, each in (−π, π]. Shown only once rotkit confirms it is the same
  * rotation.
  */
 function otherSolutionText(seq, angles) {
   const half = degrees() ? 180 : Math.PI;
   const wrap = (x) => { const y = x - 2 * half * Math.round(x / (2 * half)); return y <= -half ? y + 2 * half : y; };
-  const other = [wrap(angles[0] + half), isProper(seq) ? -angles[1] : half - angles[1], wrap(angles[2] + half)];
+  const other = [wrap(angles[0] + half), isProper(seq) ? -angles[1] : wrap(half - angles[1]), wrap(angles[2] + half)];
   try {
     if (!Rotation.fromEuler(seq, other, { degrees: degrees() }).equals(state.rot, 1e-9)) return '';
   } catch {
@@ -224,8 +224,24 @@ function otherSolutionText(seq, angles) {
   return `The other solution, the same rotation: (${other.map((x) => `${fmt(x, state.prec)}${u}`).join(', ')}); ${range}, so it is not the one shown.`;
 }
 
-/** A notice when the angles typed look like the other unit. */
-function unitsNotice(v) {
+/**
+ * A notice when a field of `ids` read in degrees holds a multiple of π: π is the number
+ * 3.14159… there, so `pi/4` is 0.785°, which someone typing it rarely means.
+ */
+function piNotice(ids) {
+  if (!degrees()) return null;
+  const id = ids.find((i) => parseNumber($(i).value).pi);
+  if (!id) return null;
+  const typed = $(id).value.trim();
+  const v = parseNumber(typed).value;
+  const meant = prose(v * 180 / Math.PI, 6);
+  return { kind: 'warn', title: 'π in degrees?', text: `“${typed}” is the number ${prose(v, 6)}, read as ${prose(v, 6)}° because the units are Degrees. For ${typed} radians (${meant}°), switch Units to Radians, or type ${meant}.` };
+}
+
+/** A notice when the angles typed look like the other unit (or a field in degrees holds π: see piNotice). */
+function unitsNotice(v, ids) {
+  const pi = piNotice(ids);
+  if (pi) return pi;
   switch (otherUnitLook(v, degrees())) {
     case 'radians': return { kind: 'warn', title: 'Radians?', text: 'Every angle is within ±2π and not all are whole numbers: these look like radians. Units are set to Degrees; switch them if the angles are radians.' };
     case 'degrees': return { kind: 'warn', title: 'Degrees?', text: 'An angle is beyond ±2π: these look like degrees. Units are set to Radians; switch them if the angles are degrees.' };
@@ -355,9 +371,10 @@ function applyEuler() {
     panelProblem('euler', 'Rejected.', errText(e), PANELS.euler);
     return false;
   }
+  // Read from the fields as typed, before they show the rotation.
+  const units = unitsNotice(v, PANELS.euler);
   setRotation(r, { notices: [], source: 'euler' });
   const notices = [];
-  const units = unitsNotice(v);
   if (units) notices.push(units);
   // Say so when the angles shown differ from the ones typed (another triple, same rotation).
   const e = state.rot.toEuler(state.seq, { degrees: degrees() });
@@ -439,7 +456,7 @@ function applyAxis() {
     else panelProblem('axis', 'Rejected.', errText(e), PANELS.axis);
     return false;
   }
-  const notices = [];
+  const notices = [piNotice(['axis-angle'])].filter(Boolean);
   if (len === 0) notices.push({ kind: 'info', title: 'Identity.', text: `${angle === 0 ? 'A zero angle' : 'A whole number of turns'} is no rotation at all, whatever the axis.` });
   else if (Math.abs(len - 1) > 1e-12) notices.push({ kind: 'info', title: 'Axis normalized.', text: `The axis you entered has length ${proseNorm(axis)}; only its direction counts.` });
   const half = degrees() ? 180 : Math.PI;
@@ -464,7 +481,7 @@ function applyRotvec() {
     return false;
   }
   const len = norm(v);
-  const notices = [];
+  const notices = [piNotice(PANELS.rotvec)].filter(Boolean);
   if (len > (degrees() ? 180 : Math.PI) * (1 + 1e-12)) {
     notices.push({ kind: 'info', title: 'Re-expressed.', text: `Its length, ${prose(len, 6)}${unitSym()}, is more than half a turn; the same rotation is shown as the shorter one.` });
   }
@@ -903,11 +920,14 @@ function fillFromPaste() {
       $('paste-question').textContent = ask.question(res);
       const box = $('paste-options');
       box.replaceChildren();
-      ask.answers.forEach(([value, label], i) => {
+      // Angles that look like radians (all within ±2π, not all whole) have that unit ticked.
+      const angles = res.kind === 'euler?' ? res.angles ?? Object.values(res.byAxis) : null;
+      const first = angles && otherUnitLook(angles, true) === 'radians' ? 'rad' : ask.answers[0][0];
+      ask.answers.forEach(([value, label]) => {
         const l = document.createElement('label');
         l.className = 'check';
         const input = document.createElement('input');
-        input.type = 'radio'; input.name = 'paste-answer'; input.value = value; input.checked = i === 0;
+        input.type = 'radio'; input.name = 'paste-answer'; input.value = value; input.checked = value === first;
         l.append(input, document.createTextNode(' ' + label));
         box.append(l);
       });
@@ -932,8 +952,8 @@ function fillFromPaste() {
     return;
   }
   choice.hidden = true;
-  if (res.kind === 'quaternion') fillQuat(res.xyzw);
-  else if (res.kind === 'euler') fillEuler(res.angles, 'rad', res.seq);
+  if (res.kind === 'quaternion') fillQuat(res.xyzw, res.tool);
+  else if (res.kind === 'euler') fillEuler(res.angles, res.degrees ? 'deg' : 'rad', res.seq, res.tool);
   else {
     PANELS.matrix.forEach((id, i) => { $(id).value = String(res.m[i]); });
     const how = res.columnMajor ? 'read column by column, as three.js and OpenGL store it' : 'row-major';
@@ -948,20 +968,31 @@ function filled(accepted, panel, done) {
   return `Put into the ${panel === 'quat' ? 'quaternion' : panel === 'euler' ? 'Euler' : 'matrix'} panel, which refused it: see its message.`;
 }
 
-/** Fill and apply the Euler panel from angles in `units`, in sequence `seq` (selected first). */
-function fillEuler(angles, units, seq = state.seq) {
+/** `done`, and the panel's warnings by title where it gave any (the panel may be a screen away). */
+function withWarnings(panel, done) {
+  const warned = [...$(panel + '-notice').querySelectorAll('.notice.warn strong')].map((b) => b.textContent.trim());
+  return warned.length ? `${done} The panel warns: ${warned.join(' ')}` : done;
+}
+
+/**
+ * Fill and apply the Euler panel from angles in `units`, in sequence `seq` (selected first);
+ * `tool` names the code form they were read from.
+ */
+function fillEuler(angles, units, seq = state.seq, tool) {
   for (const [id, v] of [['euler-seq', seq], ['euler-units', units]]) {
     if ($(id).value !== v) { $(id).value = v; $(id).dispatchEvent(new Event('change')); }
   }
   PANELS.euler.forEach((id, i) => { $(id).value = String(angles[i]); });
-  $('paste-status').textContent = filled(applyEuler(), 'euler', `Filled the Euler angles (${seq}, ${units === 'deg' ? 'degrees' : 'radians'}).`);
+  const done = `${tool ? `Read as ${tool}: f` : 'F'}illed the Euler angles (${seq}, ${units === 'deg' ? 'degrees' : 'radians'}).`;
+  $('paste-status').textContent = filled(applyEuler(), 'euler', withWarnings('euler', done));
 }
 
-/** Fill and apply the quaternion panel from [x, y, z, w]. */
-function fillQuat([x, y, z, w]) {
+/** Fill and apply the quaternion panel from [x, y, z, w]; `tool` names the code form read. */
+function fillQuat([x, y, z, w], tool) {
   const byId = { 'quat-x': x, 'quat-y': y, 'quat-z': z, 'quat-w': w };
   for (const [id, v] of Object.entries(byId)) $(id).value = String(v);
-  $('paste-status').textContent = filled(applyQuat(), 'quat', `Filled the quaternion (x ${x}, y ${y}, z ${z}, w ${w}).`);
+  const done = `${tool ? `Read as ${tool}: f` : 'F'}illed the quaternion (x ${x}, y ${y}, z ${z}, w ${w}).`;
+  $('paste-status').textContent = filled(applyQuat(), 'quat', withWarnings('quat', done));
 }
 
 // ------------------------------------------------------------------------------------------
@@ -1074,14 +1105,27 @@ function wire() {
 async function loadView() {
   try {
     const { createView } = await import('./view3d.js');
+    // The rotation before a drag, as the link holds it, for a drag the browser cancels.
+    let beforeDrag = null;
     view = createView($('view3d'), {
+      onRotateStart() { beforeDrag = state.linkQ; },
       onRotate(axis, angle) {
         const d = Rotation.fromAxisAngle(axis, angle);
         const next = d.multiply(state.rot);
         d.free();
         setRotation(next, { notices: [], updateUrl: false });
       },
-      onRotateEnd() { writeHash(); },
+      onRotateEnd() { beforeDrag = null; writeHash(); },
+      onRotateCancel() {
+        // Back to exactly the rotation the link still holds (it is written only at a drag's end).
+        if (beforeDrag && beforeDrag !== state.linkQ) {
+          if (state.rot) state.rot.free();
+          state.rot = Rotation.fromQuaternion(beforeDrag);
+          state.linkQ = beforeDrag;
+          renderAll();
+        }
+        beforeDrag = null;
+      },
     });
     const mq = window.matchMedia('(prefers-color-scheme: dark)');
     view.setTheme(mq.matches);

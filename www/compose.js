@@ -95,14 +95,14 @@ export function factorNumbers(text, rep, what = '') {
   if (p.kind === 'quaternion') {
     if (!isQuat(rep)) return { ok: false, message: 'This is a quaternion with named components: choose Quaternion as the representation.' };
     const [x, y, z, w] = p.xyzw;
-    return { ok: true, values: rep === 'quat-wxyz' ? [w, x, y, z] : [x, y, z, w], byName: true };
+    return { ok: true, values: rep === 'quat-wxyz' ? [w, x, y, z] : [x, y, z, w], ...(p.tool ? { tool: p.tool } : { byName: true }) };
   }
   const residue = s.replace(NUMBER, ' ').replace(DECORATION, ' ');
   const clean = /^[\s[\](){};,:<>]*$/.test(residue);
   if (clean && p.kind === 'matrix' && rep === 'matrix') return { ok: true, values: p.m, from16: p.from === 16, columnMajor: p.columnMajor };
   if (clean && p.kind === 'quaternion?' && n === 4) return { ok: true, values: p.numbers };
   if (clean && p.kind === 'euler?' && n === 3) return { ok: true, values: p.angles };
-  if (p.kind === 'euler') return { ok: false, message: `A three.js Euler: choose Euler angles, ${p.seq}, rad, and type its angles in that order, ${p.angles.join(', ')}.` };
+  if (p.kind === 'euler') return { ok: false, message: `${p.tool ?? 'A three.js Euler'}: choose Euler angles, ${p.seq}, ${p.degrees ? 'deg' : 'rad'}, and type its angles in that order, ${p.angles.join(', ')}.` };
   const bad = parsed.find((q) => !q.ok);
   if (bad) return { ok: false, message: bad.message };
   return { ok: false, message: p.kind === 'error' ? p.message : `Expected ${n} numbers.` };
@@ -118,11 +118,14 @@ export function factorRotation(rk, f) {
   const v = got.values;
   const notes = [];
   if (got.byName) notes.push('read by component names');
+  if (got.tool) notes.push(`read as ${got.tool}`);
   if (got.from16) notes.push(`the upper 3×3 of a ${got.columnMajor ? 'column-major ' : ''}4×4`);
   // The angles of the factor, for the same warning as the Euler panel's: `pi/2` in degrees is 1.57°.
   const angles = f.rep === 'euler' ? v : f.rep === 'axisangle' ? [v[3]] : f.rep === 'rotvec' ? v : null;
   const look = angles && otherUnitLook(angles, f.units === 'deg');
-  if (look) notes.push(`these look like ${look}, but the units are ${f.units === 'deg' ? 'degrees' : 'radians'}`);
+  // π typed in degrees is the number 3.14159…, which someone typing it rarely means.
+  if (angles && f.units === 'deg' && /pi|π/i.test(f.text)) notes.push('π is the number 3.14159… here, so pi/2 is 1.571°: for radians, choose rad');
+  else if (look) notes.push(`these look like ${look}, but the units are ${f.units === 'deg' ? 'degrees' : 'radians'}`);
   if (isQuat(f.rep)) {
     const q = f.rep === 'quat-wxyz' ? v.slice(1).concat(v[0]) : v;
     const nq = norm(q);

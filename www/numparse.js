@@ -54,8 +54,9 @@ function quote(s) {
 
 /**
  * Parse one typed number. Accepts decimals, scientific notation, a Unicode minus, and
- * multiples of pi ("pi/2", "-2π", "0.5*pi").
- * @returns {{ok: true, value: number} | {ok: false, message: string}}
+ * multiples of pi ("pi/2", "-2π", "0.5*pi"), which are numbers (π/2 is 1.5707…, whatever the
+ * units) and say so with `pi: true`, for the pages' warning where the units are degrees.
+ * @returns {{ok: true, value: number, pi?: true} | {ok: false, message: string}}
  */
 export function parseNumber(raw) {
   const text = String(raw ?? '');
@@ -76,7 +77,7 @@ export function parseNumber(raw) {
     if (m.den === 0) return { ok: false, message: 'Division by zero.' };
     v = m.sign * m.coef * Math.PI / m.den;
     if (!Number.isFinite(v)) return { ok: false, message: `${quote(s)} is too large.` };
-    return { ok: true, value: v };
+    return { ok: true, value: v, pi: true };
   }
   if (/^[+-]?\d+,\d+$/.test(s)) return { ok: false, message: `${quote(s)}: use a point for decimals, e.g. ${s.replace(',', '.')}.` };
   return { ok: false, message: `${quote(s)} is not a number.` };

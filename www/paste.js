@@ -19,8 +19,15 @@
 //   row-major when its last row is (0, 0, 0, 1) up to the last number,
 //   column-major (three.js `elements`, OpenGL) when its translation is in
 //   the 13th to 15th numbers instead, refused when it is neither;
-// - three.js's Euler (`Euler {_x: …, _y: …, _z: …, _order: 'XYZ'}`): its
+// - three.js's Euler (`Euler {_x: …, _y: …, _z: …, _order: 'XYZ'}`, and its
+//   source `new THREE.Euler(x, y, z, 'XYZ')`, order 'XYZ' when left out): its
 //   angles by axis, in radians, in its (intrinsic) order, unambiguous;
+// - Blender's `Euler((x, y, z), 'XYZ')`: angles by axis, in radians, about
+//   the fixed axes in the order named (extrinsic: 'XYZ' is rotkit's 'xyz');
+// - Unity's `Quaternion.Euler(x, y, z)`: degrees, z then x then y about the
+//   fixed axes (rotkit's 'YXZ' with [y, x, z]), the numbers Unity prints;
+// - a quaternion constructed as `new THREE.Quaternion(x, y, z, w)` (three.js,
+//   Unity, Babylon.js: `new` and a class named Quaternion take x, y, z, w);
 // - roll, pitch and yaw by name: ZYX intrinsic (yaw about z, then pitch,
 //   then roll), whose unit the user must say;
 // - x, y, z angles by name without an order: angles by axis, taken in the
@@ -44,6 +51,42 @@ const NAMED = /(?:^|[^A-Za-z0-9])_?([wxyzWXYZ])["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\
 const BETWEEN_NAMED = /^[\s,;"'_]*$/;
 /** three.js's Euler order, as it prints it (`_order: 'XYZ'`). */
 const THREE_ORDER = /\b_?order["']?\s*:\s*["']([XYZ]{3})["']/;
+/** A number in source code (a C# `f` suffix allowed). */
+const CODE_NUMBER = String.raw`([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)[fFdD]?`;
+/** Three or four numbers between commas, captured. */
+const CODE_ARGS = (n) => Array(n).fill(String.raw`\s*${CODE_NUMBER}\s*`).join(',');
+/** An order argument, captured: `, 'XYZ'`. */
+const CODE_ORDER = String.raw`(?:,\s*["']([XYZ]{3})["']\s*)?`;
+/**
+ * Rotations written as source code, each read as [kind, sequence of the
+ * angles' axes (or the quaternion's components), unit]:
+ * three.js `new THREE.Euler(x, y, z, order)` (not a method such as Unity's
+ * `Quaternion.Euler`), Blender `Euler((x, y, z), order)`, Unity
+ * `Quaternion.Euler(x, y, z)`, and `new … Quaternion(x, y, z, w)`.
+ */
+const CODE_FORMS = [
+  { re: new RegExp(String.raw`\bQuaternion\.Euler\s*\(${CODE_ARGS(3)}\)`), euler: () => ({ seq: 'YXZ', axes: 'yxz', degrees: true, tool: 'Unity’s Quaternion.Euler' }) },
+  { re: new RegExp(String.raw`(?<![\w.])(?:mathutils\.)?Euler\s*\(\s*[(\[]${CODE_ARGS(3)}[)\]]\s*${CODE_ORDER}\)`), euler: (order = 'XYZ') => ({ seq: order.toLowerCase(), axes: order.toLowerCase(), degrees: false, tool: 'Blender’s Euler' }) },
+  { re: new RegExp(String.raw`(?<![\w.])(?:THREE\.)?Euler\s*\(${CODE_ARGS(3)}${CODE_ORDER}\)`), euler: (order = 'XYZ') => ({ seq: order, axes: order.toLowerCase(), degrees: false, tool: 'three.js’s Euler' }) },
+  { re: new RegExp(String.raw`\bnew\s+(?:\w+\.)*Quaternion\s*\(${CODE_ARGS(4)}\)`), quaternion: true },
+];
+
+/** What a rotation written as source code in `s` is (see CODE_FORMS), or null. */
+function codeForm(s) {
+  for (const form of CODE_FORMS) {
+    const m = form.re.exec(s);
+    if (!m) continue;
+    const n = m.slice(1, form.quaternion ? 5 : 4).map(Number);
+    if (form.quaternion) return { kind: 'quaternion', xyzw: n, tool: 'new Quaternion(x, y, z, w)' };
+    const order = m[4];
+    if (order !== undefined && new Set(order).size !== 3) return { kind: 'error', message: `The order ${quoted(order)} does not name three different axes.` };
+    const { seq, axes, degrees, tool } = form.euler(order);
+    const byAxis = { x: n[0], y: n[1], z: n[2] };
+    return { kind: 'euler', seq, angles: [...axes].map((k) => byAxis[k]), ...(degrees ? { degrees } : {}), tool };
+  }
+  return null;
+}
+
 /** Roll, pitch and yaw by name (`roll: 10`, `"yaw"=30`). */
 const RPY = /(?:^|[^A-Za-z0-9])["']?(roll|pitch|yaw)["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)/gi;
 /** Texts that look like numbers but are none of the ones read: refused with what they are. */
@@ -121,10 +164,11 @@ function upper3x3(n, byColumns) {
 
 /**
  * What `text` holds.
- * @returns {{ kind: 'quaternion', xyzw: number[] }
+ * @returns {{ kind: 'quaternion', xyzw: number[], tool?: string } (`tool`: read from that code form)
  *   | { kind: 'quaternion?', numbers: number[] }
  *   | { kind: 'matrix', m: number[], from: 9 | 16, columnMajor?: true }
- *   | { kind: 'euler', seq: string, angles: number[] } (radians, in sequence order)
+ *   | { kind: 'euler', seq: string, angles: number[], degrees?: true, tool?: string }
+ *     (in sequence order, radians unless `degrees`; `tool` names the code form read)
  *   | { kind: 'euler?', angles: number[], seq?: string } (in sequence order; in `seq` where given)
  *   | { kind: 'euler?', byAxis: { x: number, y: number, z: number } } (angles by axis, no order)
  *   | { kind: 'error', message: string }}
@@ -167,6 +211,8 @@ export function readPaste(text) {
   const named = runs.filter((r) => Object.keys(r).length === 4);
   if (named.length === 1) return { kind: 'quaternion', xyzw: ['x', 'y', 'z', 'w'].map((k) => named[0][k]) };
   if (named.length > 1) return { kind: 'error', message: `Found ${named.length} quaternions with named components: paste one.` };
+  const code = codeForm(s);
+  if (code) return code;
   const rpy = [...s.matchAll(RPY)];
   if (rpy.length > 0) {
     const by = Object.fromEntries(rpy.map((m) => [m[1].toLowerCase(), Number(m[2])]));

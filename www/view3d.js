@@ -49,7 +49,7 @@ function arrow(dir, color, length, radius) {
   return g;
 }
 
-export function createView(container, { onRotate, onRotateEnd } = {}) {
+export function createView(container, { onRotate, onRotateEnd, onRotateStart, onRotateCancel } = {}) {
   if (!webglAvailable()) {
     const p = document.createElement('p');
     p.className = 'view-fallback';
@@ -167,10 +167,13 @@ export function createView(container, { onRotate, onRotateEnd } = {}) {
   let drag = null;
   canvas.addEventListener('pointerdown', (e) => {
     if (e.button !== 0) return;
-    e.preventDefault();
+    // A touch is left to the browser until it moves sideways (touch-action below): a
+    // preventDefault here would stop a vertical swipe from scrolling the page.
+    if (e.pointerType !== 'touch') e.preventDefault();
     container.focus({ preventScroll: true });
     canvas.setPointerCapture(e.pointerId);
     drag = { id: e.pointerId, last: sphere(e.clientX, e.clientY), moved: false };
+    onRotateStart?.();
   });
   canvas.addEventListener('pointermove', (e) => {
     if (!drag || e.pointerId !== drag.id) return;
@@ -188,11 +191,17 @@ export function createView(container, { onRotate, onRotateEnd } = {}) {
     if (!drag || e.pointerId !== drag.id) return;
     const moved = drag.moved;
     drag = null;
-    if (moved) onRotateEnd?.();
+    // A cancelled drag is one the browser took over (a swipe that became a scroll): what it
+    // turned is undone.
+    if (e.type === 'pointercancel') onRotateCancel?.();
+    else if (moved) onRotateEnd?.();
   };
   canvas.addEventListener('pointerup', end);
   canvas.addEventListener('pointercancel', end);
-  canvas.style.touchAction = 'none';
+  // On a touch screen a vertical swipe scrolls the page, as everywhere else, and a pinch
+  // zooms; a drag that starts sideways turns the body (as <model-viewer> does), and may
+  // then go any way.
+  canvas.style.touchAction = 'pan-y pinch-zoom';
 
   // Keyboard: arrows turn about the screen's vertical and horizontal axes.
   container.addEventListener('keydown', (e) => {

@@ -111,6 +111,17 @@ test('the Euler panel shows the other solution, and warns when the angles look l
     await page.click('#euler-apply');
     assert.match(await page.$eval('#euler-other', (el) => el.textContent), /^The other solution, the same rotation: \(-150\.000°, 160\.000°, -170\.000°\); its middle angle is outside \[−90°, 90°\]/);
     assert.equal(await page.$eval('#euler-notice', (el) => el.textContent), '');
+    // A negative middle angle: π − θ₂ is 200°, shown as −160°, within (−180°, 180°] as the others.
+    await fill(page, { 'euler-1': '10', 'euler-2': '-20', 'euler-3': '30' });
+    await page.click('#euler-apply');
+    assert.match(await page.$eval('#euler-other', (el) => el.textContent), /\(-170\.000°, -160\.000°, -150\.000°\)/);
+    // π typed under Degrees is the number 3.14159…: said so even beside an angle beyond 2π.
+    await fill(page, { 'euler-1': '90', 'euler-2': 'pi/4', 'euler-3': '0' });
+    await page.click('#euler-apply');
+    assert.match(await page.$eval('#euler-notice', (el) => el.textContent), /^π in degrees\? “pi\/4” is the number 0\.785398, read as 0\.785398° because the units are Degrees\. For pi\/4 radians \(45°\), switch Units to Radians, or type 45\./);
+    await fill(page, { 'axis-x': '0', 'axis-y': '0', 'axis-z': '1', 'axis-angle': 'π/2' });
+    await page.click('#axis-apply');
+    assert.match(await page.$eval('#axis-notice', (el) => el.textContent), /^π in degrees\? “π\/2” is the number 1\.5708, read as 1\.5708°/);
     // Radians typed under Degrees.
     await fill(page, { 'euler-1': '0.5', 'euler-2': '1.2', 'euler-3': '0.3' });
     await page.click('#euler-apply');
@@ -471,6 +482,30 @@ test('dragging on the 3D view changes the quaternion, live, and reset returns to
     await page.click('#reset');
     assert.deepEqual(await values(page, QUAT), ['1.000', '0.000', '0.000', '0.000']);
   });
+});
+
+test('on a touch screen a vertical swipe over the 3D view scrolls the page and turns nothing; a sideways drag turns the body', async () => {
+  await withPage(async (page) => {
+    const cdp = await page.context().newCDPSession(page);
+    const swipe = async (x0, y0, dx, dy) => {
+      const at = (k) => [{ x: x0 + (dx * k) / 10, y: y0 + (dy * k) / 10 }];
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
+      for (let k = 1; k <= 10; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(k) });
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    };
+    await page.evaluate(() => window.scrollTo(0, 60));
+    const box = await (await page.$('#view3d canvas')).boundingBox();
+    const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+    const hash0 = new URL(page.url()).hash;
+    await swipe(cx, cy + 60, 0, -150);
+    await page.waitForFunction(() => window.scrollY > 60);
+    assert.deepEqual(await values(page, QUAT), ['1.000', '0.000', '0.000', '0.000'], 'a vertical swipe turns nothing');
+    assert.equal(new URL(page.url()).hash, hash0);
+    const box2 = await (await page.$('#view3d canvas')).boundingBox();
+    await swipe(box2.x + box2.width / 2 - 60, box2.y + box2.height / 2, 120, 10);
+    assert.notEqual((await values(page, QUAT))[0], '1.000', 'a sideways drag turns the body');
+    assert.notEqual(new URL(page.url()).hash, hash0, 'and the link follows');
+  }, { touch: true, viewport: { width: 375, height: 667 } });
 });
 
 test('copy buttons copy plain arrays; code snippets match the rotation', async () => {

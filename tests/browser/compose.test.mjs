@@ -270,7 +270,12 @@ test('a factor whose angles look like the other unit says so, as the Euler panel
   const rk = (await import('node:module')).createRequire(import.meta.url)('../../pkg');
   const { factorRotation } = await import('../../www/compose.js');
   const notes = (rep, units, text) => factorRotation(rk, { rep, units, seq: 'ZYX', text }).notes;
-  assert.deepEqual(notes('euler', 'deg', 'pi/2, 0, 0'), ['these look like radians, but the units are degrees']);
+  const piNote = 'π is the number 3.14159… here, so pi/2 is 1.571°: for radians, choose rad';
+  assert.deepEqual(notes('euler', 'deg', 'pi/2, 0, 0'), [piNote]);
+  assert.deepEqual(notes('euler', 'deg', '90, pi/4, 0'), [piNote], 'π beside an angle beyond 2π, which alone would not warn');
+  assert.deepEqual(notes('axisangle', 'deg', '0, 0, 1, π/2'), [piNote]);
+  assert.deepEqual(notes('euler', 'rad', 'pi/2, 0, 0'), []);
+  assert.deepEqual(notes('euler', 'deg', '0.1, 0.2, 0.3'), ['these look like radians, but the units are degrees']);
   assert.deepEqual(notes('axisangle', 'deg', '0, 0, 1, 1.5708'), ['these look like radians, but the units are degrees']);
   assert.deepEqual(notes('rotvec', 'rad', '0, 0, 90'), ['these look like degrees, but the units are radians']);
   assert.deepEqual(notes('euler', 'deg', '90, 0, 0'), []);

@@ -72,12 +72,13 @@ export async function launchBrowser() {
 }
 
 /**
- * A fresh context + page that records problems. Returns { page, context, problems, requests }.
+ * A fresh context + page that records problems (`touch`: a phone's, with a touch screen).
+ * Returns { page, context, problems, requests }.
  * `problems` collects console errors, uncaught exceptions, failed requests and requests
  * outside the page's origin.
  */
-export async function openPage(browser, baseUrl, { hash = '', colorScheme = 'light', viewport = { width: 1366, height: 900 }, permissions = [] } = {}) {
-  const context = await browser.newContext({ colorScheme, viewport, acceptDownloads: true, serviceWorkers: 'block' });
+export async function openPage(browser, baseUrl, { hash = '', colorScheme = 'light', viewport = { width: 1366, height: 900 }, permissions = [], touch = false } = {}) {
+  const context = await browser.newContext({ colorScheme, viewport, acceptDownloads: true, serviceWorkers: 'block', ...(touch ? { hasTouch: true, isMobile: true } : {}) });
   if (permissions.length) await context.grantPermissions(permissions, { origin: new URL(baseUrl).origin });
   const page = await context.newPage();
   const origin = new URL(baseUrl).origin;

@@ -13,7 +13,8 @@ test('numbers and multiples of pi', () => {
     ['pi', Math.PI], ['-pi/2', -Math.PI / 2], ['2π', 2 * Math.PI], ['0.5*pi', Math.PI / 2], ['0.5 * pi / 2', Math.PI / 4],
     ['.5pi', Math.PI / 2], ['+ pi', Math.PI], ['- 2 * π / 4', -Math.PI / 2], ['PI/4', Math.PI / 4],
   ];
-  for (const [text, value] of cases) assert.deepEqual(parseNumber(text), { ok: true, value }, text);
+  // A multiple of π says so, for the page's warning where the units are degrees.
+  for (const [text, value] of cases) assert.deepEqual(parseNumber(text), { ok: true, value, ...(/pi|π/i.test(text) ? { pi: true } : {}) }, text);
 });
 
 test('what is not a number says why', () => {
@@ -48,7 +49,7 @@ test('hostile text: refused at once, over the length cap or not', () => {
     if (text.length > MAX_NUMBER_LENGTH) assert.match(r.message, new RegExp(`^Too long: a number here has at most ${MAX_NUMBER_LENGTH} characters`));
     assert.ok(r.message.length < 200, 'the message does not echo the text');
   }
-  assert.deepEqual(parseNumber(' '.repeat(40) + 'pi' + ' '.repeat(40)), { ok: true, value: Math.PI });
+  assert.deepEqual(parseNumber(' '.repeat(40) + 'pi' + ' '.repeat(40)), { ok: true, value: Math.PI, pi: true });
 });
 
 test('a value shown beside its bound gets the digits that tell them apart', () => {

@@ -100,6 +100,52 @@ test("three.js's Euler printout: its angles by axis in its own order, in radians
   assert.deepEqual(readPaste('z: 0.3\ny: 0.2\nx: 0.1'), { kind: 'euler?', byAxis: { x: 0.1, y: 0.2, z: 0.3 } });
 });
 
+test("rotations written as code: three.js's and Blender's Euler, Unity's Quaternion.Euler, new Quaternion(x, y, z, w)", async () => {
+  const THREE = await import('three');
+  const { Rotation } = (await import('node:module')).createRequire(import.meta.url)('../../pkg');
+  // The rotation rotkit makes of what was read, against a product of elemental turns in three.js.
+  const turn = (axis, a) => new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(...{ x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] }[axis]), a);
+  const product = (...turns) => turns.reduce((acc, [axis, a]) => acc.multiply(turn(axis, a)), new THREE.Quaternion());
+  const read = (text) => {
+    const r = readPaste(text);
+    assert.equal(r.kind, 'euler', text);
+    const q = Rotation.fromEuler(r.seq, r.angles, { degrees: r.degrees === true }).toQuaternion();
+    return { r, q: [q[3], q[0], q[1], q[2]] };
+  };
+  const wxyz = (t) => [t.w, t.x, t.y, t.z];
+  const [x, y, z] = [0.1, 0.2, 0.3];
+  for (const order of ['XYZ', 'ZYX', 'YZX']) {
+    // three.js: intrinsic, R = R_first R_second R_third, angles by axis.
+    const { r, q } = read(`const e = new THREE.Euler(${x}, ${y}, ${z}, '${order}');`);
+    assert.equal(r.tool, 'three.js’s Euler');
+    const ref = new THREE.Quaternion().setFromEuler(new THREE.Euler(x, y, z, order));
+    assert.ok(quatDistance(wxyz(ref), q) < 1e-15, order);
+    // Blender: about the fixed axes in the order named, R = R_third R_second R_first.
+    const b = read(`obj.rotation_euler = mathutils.Euler((${x}, ${y}, ${z}), '${order}')`);
+    const byAxis = { x, y, z };
+    const [o1, o2, o3] = [...order.toLowerCase()];
+    assert.ok(quatDistance(wxyz(product([o3, byAxis[o3]], [o2, byAxis[o2]], [o1, byAxis[o1]])), b.q) < 1e-15, `Blender ${order}`);
+  }
+  assert.deepEqual(read('new Euler(0.1, 0.2, 0.3)').r.seq, 'XYZ', "three.js's default order");
+  assert.deepEqual(read('Euler([0.1, 0.2, 0.3])').r.seq, 'xyz', "Blender's default order");
+  // Unity, degrees: z, then x, then y about the fixed axes: R = Ry Rx Rz; its documented
+  // Quaternion.Euler(0, 90, 0) is (0, 0.7071, 0, 0.7071).
+  const u = read('transform.rotation = Quaternion.Euler(30f, 45f, 10f);');
+  assert.deepEqual([u.r.seq, u.r.degrees, u.r.tool], ['YXZ', true, 'Unity’s Quaternion.Euler']);
+  const d = Math.PI / 180;
+  assert.ok(quatDistance(wxyz(product(['y', 45 * d], ['x', 30 * d], ['z', 10 * d])), u.q) < 1e-15);
+  assert.ok(quatDistance([S, 0, S, 0], read('Quaternion.Euler(0, 90, 0)').q) < 1e-15);
+  // A method named Euler on something else is not three.js's constructor.
+  assert.equal(readPaste('Foo.Euler(0.1, 0.2, 0.3)').kind, 'euler?');
+  assert.match(readPaste("new THREE.Euler(0.1, 0.2, 0.3, 'XXZ')").message, /“XXZ” does not name three different axes/);
+  // new …Quaternion(x, y, z, w): three.js, Unity, Babylon.js all take x, y, z, w.
+  for (const text of ['new THREE.Quaternion(0, 0, 0.7071, 0.7071)', 'var q = new Quaternion(0f, 0f, 0.7071f, 0.7071f);', 'new BABYLON.Quaternion(0, 0, 0.7071, 0.7071)']) {
+    assert.deepEqual(readPaste(text), { kind: 'quaternion', xyzw: [0, 0, 0.7071, 0.7071], tool: 'new Quaternion(x, y, z, w)' }, text);
+  }
+  // Without `new` the order is not known (pyquaternion's Quaternion(w, x, y, z)): asked.
+  assert.equal(readPaste('Quaternion(0.7071, 0, 0, 0.7071)').kind, 'quaternion?');
+});
+
 test('roll, pitch and yaw by name are ZYX intrinsic, [yaw, pitch, roll], whatever their order', () => {
   for (const text of ['roll: 10, pitch: 20, yaw: 30', '{"yaw": 30, "pitch": 20, "roll": 10}', 'Yaw=30 Pitch=20 Roll=10']) {
     assert.deepEqual(readPaste(text), { kind: 'euler?', seq: 'ZYX', angles: [30, 20, 10] }, text);
@@ -203,6 +249,14 @@ test('the page fills the panel, and asks when four or three numbers are ambiguou
     const q = (await values(page, QUAT)).map(Number);
     assert.ok(quatDistance([tq.w, tq.x, tq.y, tq.z], q) < 1e-15, `three.js ${tq.toArray()} vs the page ${q}`);
     await page.selectOption('#precision', '3');
+    // The same as three.js code: order and radians taken from it, and said.
+    await page.selectOption('#euler-seq', 'YXZ');
+    await page.selectOption('#euler-units', 'deg');
+    await page.fill('#paste-input', "mesh.rotation.copy(new THREE.Euler(0.1, 0.2, 0.3, 'ZYX'));");
+    await page.click('#paste-fill');
+    assert.deepEqual([await page.$eval('#euler-seq', (el) => el.value), await page.$eval('#euler-units', (el) => el.value)], ['ZYX', 'rad']);
+    assert.equal(await page.$eval('#paste-status', (el) => el.textContent), 'Read as three.js’s Euler: filled the Euler angles (ZYX, radians).');
+    assert.ok(quatDistance([tq.w, tq.x, tq.y, tq.z], (await values(page, QUAT)).map(Number)) < 1e-3);
 
     await page.fill('#paste-input', '1 2 3 4 5');
     await page.click('#paste-fill');
@@ -216,6 +270,18 @@ test('the page fills the panel, and asks when four or three numbers are ambiguou
     await page.click('#paste-fill');
     assert.equal(await page.$eval('#euler-seq', (el) => el.value), 'ZYX');
     assert.deepEqual(await values(page, EULER), ['30.000', '20.000', '10.000']);
+    // ROS's radians: ticked as the likely answer when every angle looks like one.
+    await page.fill('#paste-input', 'roll: 0.1\npitch: 0.2\nyaw: 0.3');
+    await page.click('#paste-fill');
+    assert.equal(await page.$eval('input[name="paste-answer"]:checked', (el) => el.value), 'rad');
+    await page.click('#paste-fill');
+    assert.equal(await page.$eval('#euler-units', (el) => el.value), 'rad');
+    // Taken as degrees anyway: filled, and the panel's warning is repeated where the paste is.
+    await page.fill('#paste-input', 'roll: 0.15, pitch: 0.2, yaw: 0.3');
+    await page.click('#paste-fill');
+    await page.check('input[name="paste-answer"][value="deg"]');
+    await page.click('#paste-fill');
+    assert.equal(await page.$eval('#paste-status', (el) => el.textContent), 'Filled the Euler angles (ZYX, degrees). The panel warns: Radians?');
 
     // Angles named by axis go to their axes in the convention shown (in ZYX: z first), never by position.
     await page.fill('#paste-input', 'x: 10\ny: 20\nz: 30');
