@@ -35,6 +35,14 @@ export const typedSubarray = /** @type {<T extends ArrayBufferView>(v: T, begin:
 );
 export const hasOwn = Object.prototype.hasOwnProperty;
 /**
+ * Whether the buffers `a` and `b` may be one memory: the same object, or
+ * neither an ArrayBuffer, so SharedArrayBuffers (two of those can be one
+ * memory, such as one posted to a worker and back, and nothing tells them
+ * apart).
+ * @param {ArrayBufferLike} a @param {ArrayBufferLike} b
+ */
+export const mayShare = (a, b) => a === b || !(a instanceof ArrayBuffer || b instanceof ArrayBuffer);
+/**
  * `Array.prototype.slice` as a function of its receiver, bound now: numbers
  * `begin` … `end − 1` of a typed array as a new plain array, element by
  * element (defined, not assigned; `Array.from` would call the typed
@@ -305,10 +313,24 @@ export function ok(status, prefix) {
  * @param {unknown} e @param {string} param
  */
 function unreadable(e, param) {
-  if (ours.has(/** @type {object} */ (e))) return e;
+  if (ownError(e, param)) return e;
   const error = raise('unreadable', { param, reason: reasonOf(e) });
   define(error, 'cause', e);
   return error;
+}
+
+/**
+ * Whether `e` is rotkit's own error about `param` or a part of it (`q[2]`,
+ * `opts.degrees`), raised by the call reading it, or one about the page
+ * (`intercepted`: a table the call read while it checked `param`): one of
+ * ours about anything else came from a nested call that a getter or setter
+ * made, and is the caller's error like any other that code throws.
+ * @param {unknown} e @param {string} param
+ */
+function ownError(e, param) {
+  if (!ours.has(/** @type {object} */ (e))) return false;
+  const { param: p, kind } = /** @type {{ param: unknown, kind: unknown }} */ (e);
+  return p === param || kind === 'intercepted' || String(p).startsWith(`${param}.`) || String(p).startsWith(`${param}[`);
 }
 
 /**
@@ -584,7 +606,7 @@ function fillList(out, area, param) {
       else defineProperty(out, i, { value: copy[i], writable: true, enumerable: true, configurable: true });
     }
   } catch (e) {
-    if (ours.has(/** @type {object} */ (e))) throw e;
+    if (ownError(e, param)) throw e;
     if (readOnly(out, i)) throw raise('readOnly', { param, index: i });
     const error = raise('unwritable', { param, reason: reasonOf(e) });
     define(error, 'cause', e);

@@ -2,7 +2,7 @@
 // a conversion, input checks, and raw buffers that copy inputs into wasm
 // memory, run one raw call and copy the results out. Internal.
 
-import { raw, append, position, typedKind, typedBuffer, typedOffset, typedLength, typedSet, typedSubarray, typeName, raise, refusal, ok, realLength, representationNames, strides, representations, outArea, inWasmMemory } from './arguments.js';
+import { raw, append, position, typedKind, typedBuffer, typedOffset, typedLength, typedSet, typedSubarray, mayShare, typeName, raise, refusal, ok, realLength, representationNames, strides, representations, outArea, inWasmMemory } from './arguments.js';
 
 /**
  * The decoded conversion options: codes and flags for the raw calls.
@@ -239,8 +239,9 @@ export function chunks() {
  * taken from by `subarray` (`array`'s own would call its species: any code,
  * giving any numbers), or as a copy where `array` is a view of rotkit's own
  * memory (a Batch's buffers: allocating the chunk buffers may grow that
- * memory and detach it) or shares its buffer with `out` or `lock` (the
- * results of a chunk written there could overwrite items of a later one).
+ * memory and detach it) or may share its memory with `out` or `lock` (the
+ * results of a chunk written there could overwrite items of a later one):
+ * the same buffer, or SharedArrayBuffers (`mayShare`).
  * @template {Float64Array | Float32Array} T @param {T} array
  * @param {ArrayBufferView} [out] @param {ArrayBufferView} [lock] @returns {T}
  */
@@ -250,7 +251,7 @@ export function outsideWasm(array, out, lock) {
   const Kind = /** @type {Float64ArrayConstructor} */ (globalThis[/** @type {'Float64Array'} */ (typedKind(array))]);
   return /** @type {T} */ (
     /** @type {unknown} */ (
-      inWasmMemory(array) || buffer === (out && typedBuffer(out)) || buffer === (lock && typedBuffer(lock))
+      inWasmMemory(array) || (out !== undefined && mayShare(buffer, typedBuffer(out))) || (lock !== undefined && mayShare(buffer, typedBuffer(lock)))
         ? new Kind(array)
         : new Kind(/** @type {ArrayBuffer} */ (buffer), typedOffset(array), typedLength(array))
     )

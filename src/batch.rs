@@ -669,16 +669,21 @@ impl Job {
             Representation::AxisAngle => from_axis_angle_in([a, b, c], d, self.opts.degrees),
             Representation::RotationVector => from_rotation_vector_in([a, b, c], self.opts.degrees),
         };
-        let (values, locked) = match rotation {
-            Ok(r) => self.outputs(r),
-            Err(error) if !self.opts.invalid_as_nan => return Err(BatchError { index, error }),
-            Err(_) => ([f64::NAN; 9], false),
+        // A refused item is NaNs whether or not the refusal is raised: its
+        // slot keeps nothing of what the SIMD pass made of it (the Euler
+        // angles of a zero quaternion are finite).
+        let (values, locked, refused) = match rotation {
+            Ok(r) => {
+                let (values, locked) = self.outputs(r);
+                (values, locked, None)
+            }
+            Err(error) => ([f64::NAN; 9], false, (!self.opts.invalid_as_nan).then_some(error)),
         };
         write(output, at, &values[..so]);
         if let Some(flag) = flag {
             *flag = u8::from(locked);
         }
-        Ok(())
+        refused.map_or(Ok(()), |error| Err(BatchError { index, error }))
     }
 
     /// `r` in the output representation (the first `stride` numbers), and

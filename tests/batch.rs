@@ -207,6 +207,22 @@ fn invalid_items_are_errors_naming_the_index_or_nan() {
     .unwrap_err();
     assert_eq!(err.index, 3);
     assert_eq!(err.error.param(), "q");
+    // The refused item's slot is NaNs when the refusal is raised too, in every
+    // representation: the SIMD pass makes finite Euler angles of a zero quaternion.
+    for to in representations() {
+        let mut slot = vec![7.0; 6 * to.stride()];
+        let raised = convert(
+            Representation::Quaternion,
+            to,
+            &quats,
+            &mut slot,
+            None,
+            BatchOptions::default(),
+        );
+        assert_eq!(raised.map_err(|e| e.index), Err(3), "{to:?}");
+        let item = &slot[3 * to.stride()..4 * to.stride()];
+        assert!(item.iter().all(|v| v.is_nan()), "{to:?}: {item:?}");
+    }
     let nan = BatchOptions {
         invalid_as_nan: true,
         ..BatchOptions::default()

@@ -118,6 +118,31 @@ test('convert: bad items name their index; invalid: "nan" marks them instead', (
   assert.equal(convert(new Float64Array([0, 0, 0, 1]), { from: 'quaternion', to: 'matrix' })[0], 1);
 });
 
+test('Batch: a refused item is NaNs in the output whether or not the refusal is raised, in every representation', () => {
+  const cases = [['euler', { seq: 'ZYX' }, 3], ['matrix', {}, 9], ['axisAngle', {}, 4], ['rotationVector', {}, 3], ['quaternion', {}, 4]];
+  for (const [to, extra, k] of cases) {
+    for (const invalid of ['throw', 'nan']) {
+      const b = new Batch(3, { from: 'quaternion', to, invalid, ...extra });
+      b.output.fill(777);
+      b.input.set([0, 0, 0, 1, 0, 0, 0, 0, 0, 0, Math.SQRT1_2, Math.SQRT1_2]);
+      if (invalid === 'throw') assert.throws(() => b.run(), (e) => e instanceof RangeError && e.item === 1, to);
+      else b.run();
+      const out = b.output;
+      // The Euler angles of a zero quaternion come out of the SIMD pass finite (0, −90°, 0).
+      assert.ok(out.subarray(k, 2 * k).every(Number.isNaN), `${to}, ${invalid}: ${Array.from(out.subarray(k, 2 * k))}`);
+      assert.ok(out.subarray(0, k).every(Number.isFinite), `${to}, ${invalid}: the item before`);
+      const one = new Batch(1, { from: 'quaternion', to, invalid, ...extra });
+      one.output.fill(777);
+      one.input.set([0, 0, 0, 0]);
+      if (invalid === 'throw') assert.throws(() => one.runOne(), RangeError);
+      else one.runOne();
+      assert.ok(one.output.every(Number.isNaN), `${to}, ${invalid}: runOne`);
+      b.free();
+      one.free();
+    }
+  }
+});
+
 test('convert: wrong types and lengths', () => {
   const q = new Float64Array([0, 0, 0, 1]);
   const cases = [

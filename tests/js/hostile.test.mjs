@@ -448,6 +448,18 @@ test('1. re-entrancy: getters and setters that call rotkit do not change the out
   assertStillWorks('after the re-entrancy cases');
 });
 
+test('1. re-entrancy: a nested call that fails inside a getter is the getter\'s error, not one about the outer call\'s arguments', () => {
+  const good = new Float64Array([0, 0, 0, 1, 0, 0, 0, 1]);
+  const opts = { from: 'quaternion', get to() { convert(new Float64Array(4), { from: 'quaternion', to: 'matrix' }); return 'matrix'; } };
+  assert.throws(() => convert(good, opts), (e) => e instanceof TypeError && e.kind === 'unreadable' && e.param === 'opts.to' && e.item === undefined &&
+    /^opts\.to could not be read: /.test(e.message) && e.cause?.param === 'input' && e.cause?.item === 0);
+  const q = [0, 0, 0, 1];
+  Object.defineProperty(q, 0, { get() { Rotation.fromEuler('XXY', [0, 0, 0]); return 0; } });
+  assert.throws(() => Rotation.fromQuaternion(q), (e) => e instanceof TypeError && e.kind === 'unreadable' && e.param === 'q' && e.cause?.param === 'seq');
+  // rotkit's own refusal of the argument itself still comes through as it is.
+  assert.throws(() => Rotation.fromQuaternion([0, 0, 'x', 1]), (e) => e instanceof TypeError && e.kind !== 'unreadable' && /^q/.test(e.param));
+});
+
 test('1. re-entrancy: a getter that frees the rotation being used never gives another result', () => {
   const r = Rotation.fromEuler('ZYX', [0.3, 0.2, 0.1]);
   const expected = r.apply([1, 2, 3]);
@@ -1293,6 +1305,20 @@ test('11. convert of more than one chunk into an out or gimbalLock on the input\
   const got = outcome(() => convert(qInput, { from: 'quaternion', to: 'euler', seq: 'XYZ', gimbalLock }));
   assert.deepEqual(got, { value: plain(eulerExpected) }, 'Euler angles with flags written over the input');
   assertSameBits(Array.from(gimbalLock), Array.from(flagsExpected), 'the flags');
+
+  // The same through two SharedArrayBuffer objects of one memory (a clone, as one posted to
+  // a worker and back): nothing tells them apart, so a shared input is copied first.
+  const shared = new SharedArrayBuffer(8 * 9 * n);
+  const sharedInput = new Float64Array(shared, 0, 3 * n);
+  sharedInput.set(angles);
+  const alias = new Float64Array(structuredClone(shared));
+  convert(sharedInput, { from: 'euler', to: 'matrix', seq: 'ZYX', out: alias });
+  assertSameBits(Array.from(alias), Array.from(expected), 'matrices written over their own Euler angles, through another SharedArrayBuffer');
+  const sharedQ = new SharedArrayBuffer(8 * 4 * n);
+  new Float64Array(sharedQ).set(q);
+  const sharedFlags = new Uint8Array(structuredClone(sharedQ), 8 * 4 * 4096, n);
+  const sharedGot = outcome(() => convert(new Float64Array(sharedQ), { from: 'quaternion', to: 'euler', seq: 'XYZ', gimbalLock: sharedFlags }));
+  assert.deepEqual(sharedGot, { value: plain(eulerExpected) }, 'flags written over the input through another SharedArrayBuffer');
 });
 
 // ---- 12. typed arrays whose species is not their own -------------------------------

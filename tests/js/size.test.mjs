@@ -6,7 +6,10 @@
 // brought it to 44.8 KB (README "Speed and size" says where the bytes go),
 // so this held the line at 45 KB; exact quarter turns in degrees (0.5 KB,
 // paid for in part by sharing one Rotation::from_quaternion) moved it to
-// 46 KB. The rest of the toolkit is the second
+// 46 KB; three fixes of silently wrong or misleading results (NaNs in a
+// refused Batch item's slot, +36 bytes; SharedArrayBuffer inputs copied where
+// they may alias out; nested calls' errors wrapped, +70) to 46.5 KB. The rest
+// of the toolkit is the second
 // entry, rotkit/toolkit, over its own wasm: its size is printed here, and
 // the README says what it costs. The size is deterministic: any growth of
 // the conversions past the line fails here.
@@ -15,7 +18,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 
-const LIMIT = 46 * 1024;
+const LIMIT = 46.5 * 1024;
 
 test(`web build, wasm + JS, gzip -9, is at most ${LIMIT / 1024} KB`, () => {
   const file = (f) => readFileSync(new URL(`../../pkg/web/${f}`, import.meta.url));

@@ -61,6 +61,19 @@ test('web build: init before use, then the same results as the Node build', () =
   }
 });
 
+test('web toolkit build: before init, every call is refused with rotkit\'s message, the ones that check for wasm memory first included', async () => {
+  const k = await import('../../pkg/web/toolkit/rotkit.js');
+  for (const call of [
+    () => k.mean(new Float64Array([0, 0, 0, 1])),
+    () => k.alignVectors([[1, 0, 0]], [[0, 1, 0]]),
+    () => k.Rotations.identity(2).inverse(),
+    () => k.Rotations.identity(2).magnitude(),
+    () => k.Rotations.identity(2).toMatrices(),
+  ]) {
+    assert.throws(call, (e) => e instanceof TypeError && e.kind === 'uninitialized' && /^rotkit: await init\(\)/.test(e.message), String(call));
+  }
+});
+
 test('web build: `using` works on an engine without Symbol.dispose (the fallback symbol downlevel `using` looks up)', () => {
   // A fresh realm has no Symbol.dispose (Node adds its own to the main
   // one only): the build evaluated there must not key its dispose methods
