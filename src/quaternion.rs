@@ -11,7 +11,7 @@
 use glam::{DQuat, DVec3};
 
 use crate::error::{ensure_finite, Error};
-use crate::kernels::{self, TWO_600};
+use crate::kernels;
 use crate::lanes::{each, Lanes};
 use crate::rotation::canonical_sign;
 
@@ -141,7 +141,9 @@ impl Quaternion {
         } else {
             sin_t / t
         };
-        let v = v * (ew * sinc);
+        // e^w first where it is large, last where it is small: either way
+        // no partial product underflows or overflows where the result does not.
+        let v = if ew < 1.0 { v * sinc * ew } else { v * (ew * sinc) };
         let e = Self::new(v.x, v.y, v.z, ew * cos_t);
         if e.to_array(false).iter().all(|c| c.is_finite()) {
             Ok(e)
@@ -174,12 +176,14 @@ impl Quaternion {
                 [0.0; 3]
             }
         } else {
-            // The angle of |v| and w, both scaled by 2^600 where v is tiny:
-            // |v| of subnormal components rounds to a subnormal, which lost
-            // most of its bits (an angle 8% off). A w that then overflows
-            // gives the angle 0 or π, as the true one (|v|/|w| < 1e-277
-            // rad) is to f64.
-            let k = if max_abs(&a[..3]) < 1e-150 { TWO_600 } else { 1.0 };
+            // The angle of |v| and w, both scaled where v is tiny by the
+            // power of two that brings v's largest component to [1, 2): |v|
+            // of subnormal components rounds to a subnormal, which lost most
+            // of its bits (an angle 8% off). A w that then overflows gives
+            // the angle 0 or π, as the true one (|v|/|w| < 1e-308 rad) is to
+            // f64.
+            let small = max_abs(&a[..3]);
+            let k = if small < 1e-150 { range_scale(small) } else { 1.0 };
             let s = if k == 1.0 {
                 s
             } else {
@@ -228,17 +232,18 @@ fn max_abs(a: &[f64]) -> f64 {
     a.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
 }
 
-/// The power of two, 2^-600 or 2^600, that brings a largest magnitude `m`
-/// (finite, non-zero) from beyond 1e±150 to within them, where squares are
+/// The power of two that brings a largest magnitude `m` (finite, non-zero)
+/// to [1, 2), or a subnormal one to [2^-51, 2) (2^1023), where squares are
 /// finite and normal: multiplying by it is exact, so a vector scaled by it
-/// keeps every bit (components 2^474 times smaller than the largest aside,
-/// which count for nothing in its norm).
+/// keeps every bit of every component that is normal beside the largest
+/// (scaling by a fixed 2^∓600 pushed those 1e300 times smaller into the
+/// subnormals, or below them).
 fn range_scale(m: f64) -> f64 {
-    if m < 1.0 {
-        TWO_600
-    } else {
-        1.0 / TWO_600
-    }
+    // For m = f · 2^e, f in [1, 2), the exponent field of 2^-e is 2046
+    // less m's; for e = 1023 that is 0, and the factor 2^-1023 (subnormal,
+    // and still exact) is taken instead.
+    const EXPONENT: u64 = 0x7ff << 52;
+    f64::from_bits((2046 << 52) - (m.to_bits() & EXPONENT)).max(f64::from_bits(1 << 51))
 }
 
 /// Euclidean norm of any short vector, never overflowing or underflowing on
@@ -420,8 +425,8 @@ fn normalized<const N: usize>(
     if m == 0.0 {
         return Err(Error::ZeroNorm { param });
     }
-    // The scaled largest component lies within 2.6e-143 and 4.3e128: in
-    // range.
+    // The scaled largest component lies in [1, 2), or for a subnormal one
+    // in [2^-51, 2): in range.
     let s = range_scale(m);
     Ok(unit(a.map(|v| v * s)))
 }
@@ -460,6 +465,49 @@ mod tests {
                 .to_array(false),
             [1.0, 0.0, 0.0, 0.0]
         );
+    }
+
+    /// Within `ulps` units in the last place of `want` (a normal number).
+    fn close(got: f64, want: f64, ulps: f64) -> bool {
+        (got - want).abs() <= ulps * f64::EPSILON * want.abs()
+    }
+
+    #[test]
+    fn components_far_apart_keep_the_small_ones() {
+        // Exact references: the normalized small component is the ratio,
+        // atan2 of a tiny ratio is the ratio, e^w scales exp's vector part.
+        // The fixed 2^∓600 scales these had went below the subnormals (0) or
+        // into them (digits lost); exp underflowed e^w · sin|v|/|v| first.
+        let n = |q: [f64; 4]| {
+            Quaternion::from_array(q, false)
+                .normalize("q")
+                .unwrap()
+                .to_array(false)
+        };
+        assert!(
+            close(n([1e-150, 0.0, 0.0, 1e150])[0], 1e-300, 2.0),
+            "{:?}",
+            n([1e-150, 0.0, 0.0, 1e150])
+        );
+        assert!(close(n([1e-140, 0.0, 0.0, 1e160])[0], 1e-300, 2.0));
+        assert!(close(n([1e160, 0.0, 0.0, 1e-130])[3], 1e-290, 2.0));
+        assert!(close(n([1e-300, 0.0, 0.0, 1e-150])[0], 1e-150, 2.0));
+        let log = Quaternion::new(1e-160, 0.0, 0.0, 1e140).log("q").unwrap();
+        assert!(close(log.0.x, 1e-300, 2.0), "{log:?}");
+        for (v, w) in [(1e300, -690.0), (1e10, -705.0), (3.0, -700.0)] {
+            let tiny = Quaternion::new(v, 0.0, 0.0, w).exp("q").unwrap();
+            let unit = Quaternion::new(v, 0.0, 0.0, 0.0).exp("q").unwrap();
+            assert!(
+                close(tiny.0.x, unit.0.x * w.exp(), 4.0),
+                "e^({w} + {v} i): {tiny:?}"
+            );
+        }
+        let r = crate::Rotation::IDENTITY;
+        assert_eq!(
+            r.apply([1.7e308, 1e-300, 2e-300]).unwrap(),
+            [1.7e308, 1e-300, 2e-300]
+        );
+        assert_eq!(r.apply([1e301, 1e-140, 0.0]).unwrap(), [1e301, 1e-140, 0.0]);
     }
 
     /// `x · 2^k` where that is exact (no rounding in the subnormals, no

@@ -112,11 +112,12 @@ impl Rotation {
     /// of the result exceeds f64::MAX.
     pub fn apply(self, v: [f64; 3]) -> Result<[f64; 3], Error> {
         ensure_finite("v", &v)?;
-        // Rotating keeps the length, but the intermediate products of a
-        // vector near f64::MAX overflow: rotate it scaled down by a power of
-        // two (exactly) and scale back.
+        // Rotating keeps the length, but the sums of three products of a
+        // vector near f64::MAX overflow: rotate it scaled down by 4 (exactly,
+        // and no further, so that its small components keep their bits) and
+        // scale back.
         let big = v.iter().any(|c| c.abs() > 1e300);
-        let scale = if big { 2f64.powi(-600) } else { 1.0 };
+        let scale = if big { 0.25 } else { 1.0 };
         let m = crate::matrix::to_matrix(self);
         let [x, y, z] = v.map(|c| c * scale);
         let row = |k: usize| m[k] * x + m[k + 1] * y + m[k + 2] * z;
@@ -257,7 +258,7 @@ impl Rotation {
     ///
     /// # Errors
     /// [`Error::NonFinite`] naming `t`; [`Error::Overflow`] naming `t` for
-    /// a `t` so large that `t·θ` overflows.
+    /// a `t` so large that `t·θ/2` overflows.
     ///
     /// ```
     /// use rotkit::{from_axis_angle, Rotation};
