@@ -370,12 +370,13 @@ fn check_batch(input: &[f64], out: &[f64], stride: usize, param: &'static str) -
 /// The quaternions are transformed as they are — not normalized, sign
 /// kept — by the exact map `(v, w) → (det(P)·P·v, w)`, so a unit input
 /// gives a unit output with the same bits, and a non-canonical one stays
-/// non-canonical (`q` and `−q` are one rotation either way). Nothing is
-/// written when an error is returned.
+/// non-canonical (`q` and `−q` are one rotation either way). A zero
+/// quaternion, which is no rotation, is refused as everywhere else. Nothing
+/// is written when an error is returned.
 ///
 /// # Errors
 /// [`Error::Length`] naming `q` (not a multiple of 4) or `out` (not as long
-/// as `q`); [`Error::NonFinite`] naming `q`.
+/// as `q`); [`Error::NonFinite`] or [`Error::ZeroNorm`] naming `q`.
 ///
 /// ```
 /// use rotkit::frame::{change_frame_quaternions, Frame};
@@ -392,6 +393,9 @@ pub fn change_frame_quaternions(
     out: &mut [f64],
 ) -> Result<(), Error> {
     check_batch(q, out, 4, "q")?;
+    if q.chunks_exact(4).any(|item| item.iter().all(|v| *v == 0.0)) {
+        return Err(Error::ZeroNorm { param: "q" });
+    }
     let c = change(from, to);
     let (v0, w_at) = if scalar_first { (1, 0) } else { (0, 3) };
     for (src, dst) in q.chunks_exact(4).zip(out.chunks_exact_mut(4)) {

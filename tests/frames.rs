@@ -417,6 +417,17 @@ fn batches() {
     .unwrap_err();
     assert_eq!(e, Error::NonFinite { param: "q" });
     assert_eq!(out, [7.0; 8]);
+    // A zero quaternion is no rotation: refused, as by every other quaternion input.
+    let e = change_frame_quaternions(
+        &[0.0, 0.0, 0.0, 1.0, 0.0, -0.0, 0.0, 0.0],
+        false,
+        flu,
+        unity,
+        &mut out,
+    )
+    .unwrap_err();
+    assert_eq!(e, Error::ZeroNorm { param: "q" });
+    assert_eq!(out, [7.0; 8]);
     let mut out = [7.0; 6];
     let e = change_frame_vectors(&[0.0; 4], flu, unity, &mut out[..4]).unwrap_err();
     assert_eq!(

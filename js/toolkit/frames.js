@@ -145,7 +145,8 @@ export function changeFrameVector(v, from, to) {
  *
  * Throws `TypeError` unless `q` is a Float64Array or Float32Array,
  * `RangeError` for a length that is not a multiple of 4, a NaN or
- * infinite component, or a frame as `changeFrame`.
+ * infinite component, a zero quaternion (naming its item), or a frame as
+ * `changeFrame`.
  *
  * @example changeFrames(new Float64Array([0.5, 0.5, 0.5, 0.5]), 'FLU', 'RUF') // Float64Array [0.5, -0.5, -0.5, 0.5]
  * @param {Float64Array | Float32Array} q

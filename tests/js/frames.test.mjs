@@ -171,6 +171,7 @@ test('every error names its parameter, quotes the text, and has the right class'
     [() => changeFrames([0, 0, 0, 1], 'FLU', 'RUF'), TypeError, 'typedArray', 'q', 'q must be a Float64Array or Float32Array, got an array'],
     [() => changeFrames(new Float64Array(5), 'FLU', 'RUF'), RangeError, 'lengthMultiple', 'q', 'q: length 5 is not a multiple of 4, the numbers per item'],
     [() => changeFrames(new Float64Array([0, 0, 0, 1, 0, 0, NaN, 1]), 'FLU', 'RUF'), RangeError, 'nonFinite', 'q', 'q item 1: q: every component must be finite (found NaN or ±Infinity)'],
+    [() => changeFrames(new Float64Array([0, 0, 0, 1, 0, 0, 0, 0]), 'FLU', 'RUF'), RangeError, 'zeroNorm', 'q', 'q item 1: q: is zero (norm 0), which gives no direction and no rotation'],
     [() => changeFrameVectors(new Float64Array([1, 2, 3, 4, 5, 6, Infinity, 0, 0]), 'FLU', 'RUF'), RangeError, 'nonFinite', 'v', 'v item 2: v: every component must be finite (found NaN or ±Infinity)'],
     [() => changeFrames(new Float64Array(4), 'FLU', 'RUF', { scalarfirst: true }), TypeError, 'unknownOptionNear', 'opts', "opts: unknown option 'scalarfirst'; did you mean 'scalarFirst'? (the options here are scalarFirst)"],
     [() => changeFrames(new Float64Array(4), 'FLU', 'RUF', { scalarFirst: 1 }), TypeError, 'optionType', 'opts.scalarFirst', 'opts.scalarFirst must be a boolean, got number'],
