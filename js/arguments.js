@@ -765,6 +765,21 @@ function lookUpSequence(seq, param) {
   return code;
 }
 
+/**
+ * Whether `v` is a plain object: its prototype null or `Object.prototype`,
+ * this realm's or another's (an object literal from an iframe or a `vm`
+ * context: a prototype whose own prototype is null and that has
+ * `isPrototypeOf`); what a Proxy's trap throws meanwhile is a TypeError
+ * naming `param`.
+ * @param {unknown} v @param {string} param
+ */
+export function plainObject(v, param) {
+  return v !== null && typeof v === 'object' && reading(param, () => {
+    const proto = Object.getPrototypeOf(v);
+    return proto === null || proto === Object.prototype || (Object.getPrototypeOf(proto) === null && hasOwn.call(proto, 'isPrototypeOf'));
+  });
+}
+
 /** @type {Readonly<Record<string, any>>} */
 export const NO_OPTIONS = Object.freeze(Object.create(null));
 
@@ -783,8 +798,7 @@ export function options(opts, setName, param = 'opts') {
   if (opts !== undefined) {
     // A plain object (or one without a prototype): a Map, Date or class
     // instance would have its entries silently ignored.
-    const proto = opts === null || typeof opts !== 'object' ? undefined : reading(param, () => Object.getPrototypeOf(opts));
-    if (proto !== Object.prototype && proto !== null) {
+    if (!plainObject(opts, param)) {
       const got = typeof opts === 'object' && opts !== null && !Array.isArray(opts) && typedKind(opts) === undefined ? 'an object that is not a plain object' : typeName(opts);
       throw raise('options', { param, keys: set.keys, got });
     }

@@ -2,7 +2,7 @@
 // convention finder (src/convention_finder.rs), the matching tool presets
 // (src/presets.rs) named by the core.
 
-import { numbers, matrix, options, NO_OPTIONS, raise, refusal, outArea, raw, built, append, position, quoted, reading, typeName, typedKind } from '../arguments.js';
+import { numbers, matrix, options, NO_OPTIONS, raise, refusal, outArea, raw, built, append, position, quoted, reading, typeName, typedKind, plainObject } from '../arguments.js';
 
 /** @typedef {import('../rotkit_raw.js').FindConventionsOptions} FindConventionsOptions */
 /** @typedef {import('../rotkit_raw.js').EulerSequenceName} EulerSequenceName */
@@ -71,8 +71,7 @@ const KEYS = new Set(['quaternion', 'order', 'matrix']);
  */
 function readExpected(expected) {
   const param = 'expected';
-  const proto = expected === null || typeof expected !== 'object' ? undefined : reading(param, () => Object.getPrototypeOf(expected));
-  if ((proto !== Object.prototype && proto !== null) || Array.isArray(expected) || typedKind(expected) !== undefined) {
+  if (!plainObject(expected, param) || Array.isArray(expected) || typedKind(expected) !== undefined) {
     const got = typeof expected === 'object' && expected !== null && !Array.isArray(expected) && typedKind(expected) === undefined ? 'an object that is not a plain object' : typeName(expected);
     throw raise('expectedShape', { param, got });
   }

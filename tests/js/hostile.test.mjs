@@ -1023,6 +1023,22 @@ test('5. options: misspelt keys are named, a polluted Object.prototype changes n
   assertStillWorks('after the options cases');
 });
 
+test('5. options: a plain object from another realm (an iframe, a vm context) is a plain object; its Maps, arrays and class instances are not', () => {
+  const realm = vm.createContext({});
+  const other = (code) => vm.runInContext(code, realm);
+  const q = [0.5, 0.5, 0.5, 0.5];
+  assert.deepEqual(Rotation.fromQuaternion([1, 0, 0, 0], other('({ scalarFirst: true })')).toQuaternion(), [0, 0, 0, 1]);
+  assert.deepEqual(Rotation.fromQuaternion(q, other('Object.create(null)')).toQuaternion(), q);
+  assert.equal(convert(new Float64Array(q), other("({ from: 'quaternion', to: 'matrix' })")).length, 9);
+  assert.throws(() => Rotation.fromQuaternion(q, other('({ scalarfirst: true })')), (e) => e instanceof TypeError && e.kind === 'unknownOptionNear');
+  for (const code of ['new Map()', '[]', 'new (class Options { constructor() { this.scalarFirst = true; } })()', 'Object.create(Object.create(null))']) {
+    assert.throws(() => Rotation.fromQuaternion(q, other(code)), (e) => e instanceof TypeError && e.kind === 'options' && e.param === 'opts', code);
+  }
+  const k = require('../../pkg/toolkit');
+  assert.equal(k.lookAt([0, 1, 0], undefined, { axes: other("({ forward: '+X', up: '+Z' })") }).angleTo(k.lookAt([0, 1, 0], undefined, { axes: 'ros' })), 0);
+  assert.ok(k.findConventions([0.1, 0.2, 0.3], other('({ quaternion: [0.9833474, 0.0342708, 0.1060205, 0.1435722], order: "wxyz" })'), { decimals: 7 }).length > 0);
+});
+
 test('5. options: every option name the core defines, set on Object.prototype, changes no result of the toolkit', () => {
   const k = require('../../pkg/toolkit');
   const typed = (a) => new Float64Array(a);

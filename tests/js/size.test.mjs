@@ -8,8 +8,9 @@
 // paid for in part by sharing one Rotation::from_quaternion) moved it to
 // 46 KB; three fixes of silently wrong or misleading results (NaNs in a
 // refused Batch item's slot, +36 bytes; SharedArrayBuffer inputs copied where
-// they may alias out; nested calls' errors wrapped, +70) to 46.5 KB. The rest
-// of the toolkit is the second
+// they may alias out; nested calls' errors wrapped, +70) to 46.5 KB, which
+// also holds small components kept beside huge ones (+65) and plain options
+// from another realm (+30). The rest of the toolkit is the second
 // entry, rotkit/toolkit, over its own wasm: its size is printed here, and
 // the README says what it costs. The size is deterministic: any growth of
 // the conversions past the line fails here.
