@@ -574,9 +574,10 @@ let quaternionUnary;
  * result is checked to be finite (`RangeError` naming the operation where
  * it overflows). Results below the smallest normal f64 (about 2.2e-308)
  * keep only the digits f64 has there, and one beyond its smallest
- * subnormal (5e-324) is 0, as in any f64 arithmetic: `mul`, `scale` and
- * `exp` of tiny quaternions can give the zero quaternion, which `inverse`,
- * `normalize` and `log` then refuse.
+ * subnormal (5e-324) is 0, as in any f64 arithmetic: `mul` and `scale` of
+ * tiny quaternions, and `exp` of one with a very negative `w` (below about
+ * −745), can give the zero quaternion, which `inverse`, `normalize` and
+ * `log` then refuse.
  *
  * Printing: `String(q)` is `Quaternion([x, y, z, w])`; `JSON.stringify(q)`
  * gives `{"x":…,"y":…,"z":…,"w":…}`.

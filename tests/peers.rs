@@ -53,7 +53,9 @@ fn glam_euler_rot_names_map_to_rotkit_sequences() {
 #[test]
 fn glam_to_euler_near_gimbal_lock() {
     let zyx = EulerSequence::parse("seq", "ZYX").unwrap();
-    let (mut glam_worst, mut ours_worst) = (0.0f64, 0.0f64);
+    // glam's worst outside rotkit's 1e-7 lock band and inside it (where rotkit
+    // sets the third angle to 0 and is within 2e-7 rad by design).
+    let (mut glam_outside, mut glam_inside, mut ours_worst) = (0.0f64, 0.0f64, 0.0f64);
     for k in 1..=16 {
         for i in 0..200 {
             let (yaw, roll) = (-3.0 + 0.03 * i as f64, 2.9 - 0.029 * i as f64);
@@ -61,13 +63,21 @@ fn glam_to_euler_near_gimbal_lock() {
             let r = from_euler(zyx, [yaw, pitch, roll]).unwrap();
             let q = r.quat();
             let (a, b, c) = q.to_euler(EulerRot::ZYX);
-            glam_worst = glam_worst.max(r.angle_to(rotation(DQuat::from_euler(EulerRot::ZYX, a, b, c))));
+            let glam = r.angle_to(rotation(DQuat::from_euler(EulerRot::ZYX, a, b, c)));
+            if k <= 7 {
+                glam_outside = glam_outside.max(glam);
+            } else {
+                glam_inside = glam_inside.max(glam);
+            }
             let e = to_euler(r, zyx);
             if !e.gimbal_lock {
                 ours_worst = ours_worst.max(r.angle_to(from_euler(zyx, e.angles).unwrap()));
             }
         }
     }
-    println!("round trip near lock (pitch = 90° − 1e-1 … 1e-16): glam to_euler {glam_worst:.2e} rad, rotkit {ours_worst:.2e} rad");
+    println!(
+        "round trip near lock: glam to_euler {glam_outside:.2e} rad at pitch = 90° − 1e-1 … 1e-7 rad, {glam_inside:.2e} rad at 90° − 1e-8 … 1e-16; \
+         rotkit {ours_worst:.2e} rad outside its band"
+    );
     assert!(ours_worst <= 4e-15);
 }

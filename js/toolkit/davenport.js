@@ -264,7 +264,7 @@ export class DavenportAxes {
    * angle (naming its item: `angles item 3: …`).
    *
    * @example new DavenportAxes([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'i').quaternionsFromAngles(new Float64Array([0, 0, 180, 180, 0, 0]), { degrees: true })
-   * // Float64Array [1, 0, 0, 0, 0, 0, 1, 0] (≈: cos 90° is 6e-17)
+   * // Float64Array [1, 0, 0, 0, 0, 0, 1, 0]
    * @param {Float64Array | Float32Array} angles
    * @param {DavenportArrayOptions} [opts]
    * @returns {Float64Array}

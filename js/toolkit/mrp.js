@@ -63,7 +63,7 @@ export function toMrp(r) {
  * the axis is the canonical quaternion's.
  *
  * Throws `TypeError` unless `r` is a `Rotation` and `t` a number,
- * `RangeError` for a non-finite `t` or one so large that `t·θ` overflows.
+ * `RangeError` for a non-finite `t` or one so large that `t·θ/2` overflows.
  *
  * @example pow(Rotation.fromAxisAngle([0, 0, 1], 0.6), 3).toAxisAngle() // ≈ { axis: [0, 0, 1], angle: 1.8 }
  * @example pow(Rotation.fromAxisAngle([1, 0, 0], 1), -0.5).toRotationVector() // ≈ [-0.5, 0, 0]

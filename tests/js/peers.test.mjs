@@ -36,6 +36,27 @@ test('three.js: Quaternion(x, y, z, w) is fromQuaternion([x, y, z, w]); Euler(x,
   }
 });
 
+test("the README's accuracy claim: near gimbal lock three.js's ZYX round trip is off by up to 8.8e-4 rad, rotkit's by 1e-15", () => {
+  // three.js 0.187 sets roll to 0 once |sin(pitch)| ≥ 0.9999999, about 4.47e-4 rad from ±90°:
+  // just inside that, its round trip errs by twice the distance to the lock.
+  const worst = (d) => {
+    let three = 0, ours = 0;
+    for (let i = 0; i < 200; i++) {
+      const r = Rotation.fromEuler('ZYX', [Math.sin(i) * 3, Math.PI / 2 - d * (i % 2 ? 1 : -1), Math.cos(i * 1.7) * 3]);
+      const tq = new THREE.Quaternion(...r.toQuaternion());
+      const back = new THREE.Quaternion().setFromEuler(new THREE.Euler().setFromQuaternion(tq, 'ZYX'));
+      three = Math.max(three, r.angleTo(Rotation.fromQuaternion([back.x, back.y, back.z, back.w])));
+      ours = Math.max(ours, Rotation.fromEuler('ZYX', r.toEuler('ZYX').angles).angleTo(r));
+    }
+    return { three, ours };
+  };
+  const near = worst(4.4e-4);
+  assert.ok(near.three > 8.7e-4 && near.three < 8.9e-4, `three.js at 4.4e-4 rad: ${near.three}`);
+  assert.ok(near.ours < 2e-15, `rotkit at 4.4e-4 rad: ${near.ours}`);
+  const far = worst(5e-4);
+  assert.ok(far.three < 1e-11, `three.js at 5e-4 rad, before its lock branch: ${far.three}`);
+});
+
 test('three.js: Matrix4.elements is column-major, so its upper 3×3 read row-major is toMatrix()', () => {
   const r = rng(2);
   for (let i = 0; i < 100; i++) {
