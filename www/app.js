@@ -1051,7 +1051,11 @@ function wire() {
     state.qorder = $('quat-order').value;
     orderQuatFields(); writeHash(); compose.update();
   });
-  $('reset').addEventListener('click', () => setRotation(Rotation.identity(), { notices: [] }));
+  $('reset').addEventListener('click', () => {
+    setRotation(Rotation.identity(), { notices: [] });
+    // What the page said about the link it was opened with is moot now.
+    $('page-notice').hidden = true;
+  });
   $('copy-link').addEventListener('click', () => { writeHash(); copyText(location.href, 'the link'); });
   for (const b of document.querySelectorAll('button[data-copy]')) {
     b.addEventListener('click', () => {
@@ -1087,6 +1091,8 @@ function wire() {
   for (const id of ['batch-from', 'batch-to']) $(id).addEventListener('change', syncBatchControls);
   $('batch-convert').addEventListener('click', runBatch);
   $('paste-fill').addEventListener('click', fillFromPaste);
+  // Ctrl+Enter (⌘+Enter) fills, as in the convention finder; Enter alone is a new line.
+  $('paste-input').addEventListener('keydown', (ev) => { if (ev.key === 'Enter' && (ev.ctrlKey || ev.metaKey)) { ev.preventDefault(); fillFromPaste(); } });
   $('batch-cancel').addEventListener('click', cancelBatch);
   $('batch-download').addEventListener('click', downloadBatch);
   $('batch-file').addEventListener('change', async () => {
@@ -1116,6 +1122,12 @@ async function loadView() {
         setRotation(next, { notices: [], updateUrl: false });
       },
       onRotateEnd() { beforeDrag = null; writeHash(); },
+      // A keyboard user hears where each step went (the status is a polite live region).
+      onKeyTurn() {
+        const q = state.rot.toQuaternion();
+        const by = { w: q[3], x: q[0], y: q[1], z: q[2] };
+        status(`Quaternion ${[...state.qorder].map((k) => `${k} ${fmt(by[k], state.prec)}`).join(', ')}`);
+      },
       onRotateCancel() {
         // Back to exactly the rotation the link still holds (it is written only at a drag's end).
         if (beforeDrag && beforeDrag !== state.linkQ) {

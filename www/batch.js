@@ -139,7 +139,12 @@ export function convertBatch(rk, text, opts, onProgress) {
     total++;
     const toks = splitLine(line);
     if (toks.length !== rep.n) {
-      errors.push({ line: lineNo, message: `expected ${rep.n} numbers, found ${toks.length}.${decimalCommaHint(line)}` });
+      // Counted as items: say so where some are words, not numbers (`bad line` is not 2
+      // numbers), unless the decimal-comma hint says more.
+      const hint = decimalCommaHint(line);
+      const word = hint ? undefined : toks.find((t) => !parseNumber(t).ok);
+      const what = word === undefined ? '' : ` (not all numbers: “${word.length > 24 ? `${word.slice(0, 23)}…` : word}”)`;
+      errors.push({ line: lineNo, message: `expected ${rep.n} numbers, found ${toks.length}${what}.${hint}` });
       return;
     }
     const vals = [];

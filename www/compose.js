@@ -329,7 +329,7 @@ export function createCompose(ctx) {
     const inv = q('.f-inv');
     inv.textContent = `${LETTERS[i]}⁻¹`;
     inv.setAttribute('aria-pressed', String(f.inverted));
-    inv.setAttribute('aria-label', `Invert factor ${LETTERS[i]}`);
+    inv.setAttribute('aria-label', `${LETTERS[i]}⁻¹: invert factor ${LETTERS[i]}`);
     q('.f-up').disabled = i === 0;
     q('.f-up').setAttribute('aria-label', `Move factor ${LETTERS[i]} up`);
     q('.f-down').disabled = i === factors.length - 1;

@@ -186,7 +186,8 @@ export function createFinder({ rk, use }) {
       b.type = 'button';
       b.className = g === 0 && !ambiguous ? 'btn primary finder-use' : 'btn finder-use';
       b.textContent = 'Use this';
-      b.setAttribute('aria-label', `Use ${best.sequence} ${best.degrees ? 'degrees' : 'radians'}: load the rotation with this convention selected`);
+      // The visible words first, so that voice control ("click Use this") finds it.
+      b.setAttribute('aria-label', `Use this: ${best.sequence} in ${best.degrees ? 'degrees' : 'radians'}, loading the rotation with this convention selected`);
       b.addEventListener('click', () => useThis(best, angles));
       actions.append(b);
       li.append(actions);

@@ -49,7 +49,7 @@ function arrow(dir, color, length, radius) {
   return g;
 }
 
-export function createView(container, { onRotate, onRotateEnd, onRotateStart, onRotateCancel } = {}) {
+export function createView(container, { onRotate, onRotateEnd, onRotateStart, onRotateCancel, onKeyTurn } = {}) {
   if (!webglAvailable()) {
     const p = document.createElement('p');
     p.className = 'view-fallback';
@@ -220,6 +220,7 @@ export function createView(container, { onRotate, onRotateEnd, onRotateStart, on
     const w = camToWorld(axis);
     onRotate?.([w.x, w.y, w.z], sign * step);
     onRotateEnd?.();
+    onKeyTurn?.();
   });
 
   return {

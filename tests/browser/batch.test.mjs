@@ -215,6 +215,12 @@ test('a row with decimal commas says so, miscounted or not', async () => {
     { line: 3, message: 'expected 3 numbers, found 2.' + hint },
     { line: 4, message: 'column 1: “10,5”: use a point for decimals, e.g. 10.5.' },
   ]);
+  // Words are counted as items, and said to be no numbers.
+  const words = convertBatch(rk, 'bad line\n1 2', { from: 'euler', fromSeq: 'ZYX', fromUnits: 'deg', to: 'matrix' });
+  assert.deepEqual(words.errors, [
+    { line: 1, message: 'expected 3 numbers, found 2 (not all numbers: “bad”).' },
+    { line: 2, message: 'expected 3 numbers, found 2.' },
+  ]);
 });
 
 test('rows judged as the panels judge them: scaled identities, a zero axis for whole turns', async () => {
