@@ -1309,11 +1309,12 @@ export class Batch {
    * Converts the first `count` items (default: all).
    *
    * Throws `TypeError` for a `count` that is not a number, `RangeError`
-   * for one that is not a whole number up to the capacity, or for an item that cannot be converted (naming its index,
-   * e.g. `input item 3: q: is zero …`, also in the error's `item`). After
-   * such a refusal `output` holds the results of the items before it and
-   * NaNs for the refused item; what the items after it hold is not
-   * defined. With `invalid: 'nan'` every such item is NaNs and none throws.
+   * for one that is not a whole number up to the capacity, or for an item
+   * that cannot be converted (naming its index, e.g. `input item 3: q: is
+   * zero …`, also in the error's `item`). After such a refusal `output`
+   * holds the results of the items before it and NaNs for the refused
+   * item; what the items after it hold is not defined. With
+   * `invalid: 'nan'` every such item is NaNs and none throws.
    * @param {number} [count]
    */
   run(count) {

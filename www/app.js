@@ -205,8 +205,8 @@ function renderEuler() {
 /**
  * The other Euler triple of the same rotation, in words: the middle angle
  * reflected (π − θ₂ for Tait-Bryan, −θ₂ for proper sequences) and the outer
- * ones turned by a half turn, each in (−π, π]. Shown only once rotkit confirms it is the same
- * rotation.
+ * ones turned by a half turn, each in (−π, π]. Shown only once rotkit
+ * confirms it is the same rotation.
  */
 function otherSolutionText(seq, angles) {
   const half = degrees() ? 180 : Math.PI;
