@@ -34,14 +34,24 @@ export const typedSubarray = /** @type {<T extends ArrayBufferView>(v: T, begin:
   Function.prototype.call.bind(TypedArrayPrototype.subarray)
 );
 export const hasOwn = Object.prototype.hasOwnProperty;
+/** `ArrayBuffer.prototype.byteLength`'s getter, taken now: it throws for anything but an ArrayBuffer, whatever its prototype. */
+const arrayBufferLength = Function.prototype.call.bind(/** @type {Function} */ (Object.getOwnPropertyDescriptor(ArrayBuffer.prototype, 'byteLength')?.get));
+/** Whether `b` is no ArrayBuffer (so a SharedArrayBuffer). @param {ArrayBufferLike} b */
+const shared = (b) => {
+  try {
+    arrayBufferLength(b);
+    return false;
+  } catch {
+    return true;
+  }
+};
 /**
  * Whether the buffers `a` and `b` may be one memory: the same object, or
- * neither an ArrayBuffer, so SharedArrayBuffers (two of those can be one
- * memory, such as one posted to a worker and back, and nothing tells them
- * apart).
+ * both SharedArrayBuffers (two of those can be one memory, such as one
+ * posted to a worker and back, and nothing tells them apart).
  * @param {ArrayBufferLike} a @param {ArrayBufferLike} b
  */
-export const mayShare = (a, b) => a === b || !(a instanceof ArrayBuffer || b instanceof ArrayBuffer);
+export const mayShare = (a, b) => a === b || (shared(a) && shared(b));
 /**
  * `Array.prototype.slice` as a function of its receiver, bound now: numbers
  * `begin` … `end − 1` of a typed array as a new plain array, element by

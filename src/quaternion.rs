@@ -83,8 +83,8 @@ impl Quaternion {
 
     /// Multiplicative inverse `q* / |q|²`: one correctly rounded division
     /// per component (by the rounded `|q|²`). Where `|q|²` would overflow or
-    /// underflow, that is done on `u = q · 2^∓600`, exactly scaled, and
-    /// `q⁻¹ = 2^∓600 · u⁻¹` scaled back: as accurate wherever the inverse is
+    /// underflow, that is done on `u = q · s`, scaled exactly by a power of
+    /// two ([`range_scale`]), and `q⁻¹ = s · u⁻¹`: as accurate wherever the inverse is
     /// representable (`[1e308; 4]` has `[-2.5e-309, …, 2.5e-309]`, where
     /// `|q|²` alone is +∞).
     ///
@@ -176,14 +176,17 @@ impl Quaternion {
                 [0.0; 3]
             }
         } else {
-            // The angle of |v| and w, both scaled where v is tiny by the
-            // power of two that brings v's largest component to [1, 2): |v|
-            // of subnormal components rounds to a subnormal, which lost most
-            // of its bits (an angle 8% off). A w that then overflows gives
-            // the angle 0 or π, as the true one (|v|/|w| < 1e-308 rad) is to
-            // f64.
+            // The angle of |v| and w, both scaled where v is tiny: |v| of
+            // subnormal components rounds to a subnormal, which lost most of
+            // its bits (an angle 8% off). By the power of two that brings v's
+            // largest component to [2, 4), or a smaller one where w would
+            // then pass 2^1002: atan2 needs only their ratio.
             let small = max_abs(&a[..3]);
-            let k = if small < 1e-150 { range_scale(small) } else { 1.0 };
+            let k = if small < 1e-150 {
+                range_scale(small).min(range_scale(self.0.w.abs()) * TWO_1000)
+            } else {
+                1.0
+            };
             let s = if k == 1.0 {
                 s
             } else {
@@ -227,23 +230,29 @@ impl std::ops::Mul<f64> for Quaternion {
     }
 }
 
+/// 2^1000.
+const TWO_1000: f64 = 1.0715086071862673e301;
+
 /// Largest absolute value of the components.
 fn max_abs(a: &[f64]) -> f64 {
     a.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
 }
 
 /// The power of two that brings a largest magnitude `m` (finite, non-zero)
-/// to [1, 2), or a subnormal one to [2^-51, 2) (2^1023), where squares are
-/// finite and normal: multiplying by it is exact, so a vector scaled by it
-/// keeps every bit of every component that is normal beside the largest
-/// (scaling by a fixed 2^∓600 pushed those 1e300 times smaller into the
-/// subnormals, or below them).
+/// to [2, 4), or a subnormal one by 2^600 to within 1e±150, where squares
+/// are finite and normal, and a vector scaled by it is never taken for one
+/// already unit ([`unit_lanes`]; [1, 2) would take `1 + 2⁻⁵²` for one).
+/// Multiplying by it is exact wherever the products are normal: scaling by
+/// a fixed 2^∓600 made subnormal (or zero) components that were normal
+/// numbers 1e300 times smaller than the largest.
 fn range_scale(m: f64) -> f64 {
-    // For m = f · 2^e, f in [1, 2), the exponent field of 2^-e is 2046
-    // less m's; for e = 1023 that is 0, and the factor 2^-1023 (subnormal,
-    // and still exact) is taken instead.
+    if m < f64::MIN_POSITIVE {
+        return kernels::TWO_600;
+    }
+    // For m = f · 2^e, f in [1, 2), 2^(1−e) has the exponent field 2047
+    // less m's: normal for every normal m.
     const EXPONENT: u64 = 0x7ff << 52;
-    f64::from_bits((2046 << 52) - (m.to_bits() & EXPONENT)).max(f64::from_bits(1 << 51))
+    f64::from_bits((2047 << 52) - (m.to_bits() & EXPONENT))
 }
 
 /// Euclidean norm of any short vector, never overflowing or underflowing on
@@ -425,8 +434,8 @@ fn normalized<const N: usize>(
     if m == 0.0 {
         return Err(Error::ZeroNorm { param });
     }
-    // The scaled largest component lies in [1, 2), or for a subnormal one
-    // in [2^-51, 2): in range.
+    // The scaled largest component lies in [2, 4), or for a subnormal one
+    // within 2.6e-143 and 2.2e-127: in range.
     let s = range_scale(m);
     Ok(unit(a.map(|v| v * s)))
 }
@@ -494,6 +503,18 @@ mod tests {
         assert!(close(n([1e-300, 0.0, 0.0, 1e-150])[0], 1e-150, 2.0));
         let log = Quaternion::new(1e-160, 0.0, 0.0, 1e140).log("q").unwrap();
         assert!(close(log.0.x, 1e-300, 2.0), "{log:?}");
+        // A subnormal angle beside a w of ordinary size: w scaled no further than 2^1002.
+        let log = Quaternion::new(0.0, 0.0, f64::MIN_POSITIVE, 58.0)
+            .log("q")
+            .unwrap();
+        let want = f64::MIN_POSITIVE / 58.0;
+        assert!((log.0.z - want).abs() <= 5e-324, "{log:?} against {want:e}");
+        // Scaled to [1, 2), a largest component of 1 + 2⁻⁵² times a power of two
+        // passed for unit and came back undivided.
+        for k in [-700, -400, 400, 700] {
+            let q = [0.0, 0.0, 0.0, (1.0 + f64::EPSILON) * 2f64.powi(k)];
+            assert_eq!(n(q), [0.0, 0.0, 0.0, 1.0], "2^{k}");
+        }
         for (v, w) in [(1e300, -690.0), (1e10, -705.0), (3.0, -700.0)] {
             let tiny = Quaternion::new(v, 0.0, 0.0, w).exp("q").unwrap();
             let unit = Quaternion::new(v, 0.0, 0.0, 0.0).exp("q").unwrap();

@@ -114,8 +114,8 @@ impl Rotation {
         ensure_finite("v", &v)?;
         // Rotating keeps the length, but the sums of three products of a
         // vector near f64::MAX overflow: rotate it scaled down by 4 (exactly,
-        // and no further, so that its small components keep their bits) and
-        // scale back.
+        // but for subnormal components, and no further, so that its small
+        // normal components keep their bits) and scale back.
         let big = v.iter().any(|c| c.abs() > 1e300);
         let scale = if big { 0.25 } else { 1.0 };
         let m = crate::matrix::to_matrix(self);

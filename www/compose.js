@@ -124,7 +124,8 @@ export function factorRotation(rk, f) {
   const angles = f.rep === 'euler' ? v : f.rep === 'axisangle' ? [v[3]] : f.rep === 'rotvec' ? v : null;
   const look = angles && otherUnitLook(angles, f.units === 'deg');
   // π typed in degrees is the number 3.14159…, which someone typing it rarely means.
-  if (angles && f.units === 'deg' && /pi|π/i.test(f.text)) notes.push('π is the number 3.14159… here, so pi/2 is 1.571°: for radians, choose rad');
+  const angleTexts = splitLine(String(f.text).replace(/\n/g, ' ')).slice(f.rep === 'axisangle' ? 3 : 0);
+  if (angles && f.units === 'deg' && angleTexts.some((t) => parseNumber(t).pi)) notes.push('π is the number 3.14159… here, so pi/2 is 1.571°: for radians, choose rad');
   else if (look) notes.push(`these look like ${look}, but the units are ${f.units === 'deg' ? 'degrees' : 'radians'}`);
   if (isQuat(f.rep)) {
     const q = f.rep === 'quat-wxyz' ? v.slice(1).concat(v[0]) : v;

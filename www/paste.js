@@ -20,14 +20,19 @@
 //   column-major (three.js `elements`, OpenGL) when its translation is in
 //   the 13th to 15th numbers instead, refused when it is neither;
 // - three.js's Euler (`Euler {_x: …, _y: …, _z: …, _order: 'XYZ'}`, and its
-//   source `new THREE.Euler(x, y, z, 'XYZ')`, order 'XYZ' when left out): its
-//   angles by axis, in radians, in its (intrinsic) order, unambiguous;
+//   source `new THREE.Euler(x, y, z, 'XYZ')`, order 'XYZ' when left out, or
+//   `new Euler(x, y, z, 'XYZ')` with the order given: OGL's, whose default is
+//   'YXZ', reads alike): its angles by axis, in radians, in its (intrinsic)
+//   order, unambiguous;
 // - Blender's `Euler((x, y, z), 'XYZ')`: angles by axis, in radians, about
 //   the fixed axes in the order named (extrinsic: 'XYZ' is rotkit's 'xyz');
 // - Unity's `Quaternion.Euler(x, y, z)`: degrees, z then x then y about the
 //   fixed axes (rotkit's 'YXZ' with [y, x, z]), the numbers Unity prints;
-// - a quaternion constructed as `new THREE.Quaternion(x, y, z, w)` (three.js,
-//   Unity, Babylon.js: `new` and a class named Quaternion take x, y, z, w);
+// - `new THREE.Quaternion(x, y, z, w)` and `new BABYLON.Quaternion(x, y, z,
+//   w)` (a bare `new Quaternion(…)` is w first in Quaternion.js, Hipparchus
+//   and others, x first in Unity: asked);
+//   each code form alone: with a second one, or other numbers beside it, the
+//   text is refused;
 // - roll, pitch and yaw by name: ZYX intrinsic (yaw about z, then pitch,
 //   then roll), whose unit the user must say;
 // - x, y, z angles by name without an order: angles by axis, taken in the
@@ -62,29 +67,42 @@ const CODE_ORDER = String.raw`(?:,\s*["']([XYZ]{3})["']\s*)?`;
  * angles' axes (or the quaternion's components), unit]:
  * three.js `new THREE.Euler(x, y, z, order)` (not a method such as Unity's
  * `Quaternion.Euler`), Blender `Euler((x, y, z), order)`, Unity
- * `Quaternion.Euler(x, y, z)`, and `new … Quaternion(x, y, z, w)`.
+ * `Quaternion.Euler(x, y, z)`, and three.js's and Babylon.js's `new
+ * Quaternion(x, y, z, w)`. The patterns are global: every occurrence counts.
  */
 const CODE_FORMS = [
-  { re: new RegExp(String.raw`\bQuaternion\.Euler\s*\(${CODE_ARGS(3)}\)`), euler: () => ({ seq: 'YXZ', axes: 'yxz', degrees: true, tool: 'Unity’s Quaternion.Euler' }) },
-  { re: new RegExp(String.raw`(?<![\w.])(?:mathutils\.)?Euler\s*\(\s*[(\[]${CODE_ARGS(3)}[)\]]\s*${CODE_ORDER}\)`), euler: (order = 'XYZ') => ({ seq: order.toLowerCase(), axes: order.toLowerCase(), degrees: false, tool: 'Blender’s Euler' }) },
-  { re: new RegExp(String.raw`(?<![\w.])(?:THREE\.)?Euler\s*\(${CODE_ARGS(3)}${CODE_ORDER}\)`), euler: (order = 'XYZ') => ({ seq: order, axes: order.toLowerCase(), degrees: false, tool: 'three.js’s Euler' }) },
-  { re: new RegExp(String.raw`\bnew\s+(?:\w+\.)*Quaternion\s*\(${CODE_ARGS(4)}\)`), quaternion: true },
+  { re: new RegExp(String.raw`\bQuaternion\.Euler\s*\(${CODE_ARGS(3)}\)`, 'g'), euler: () => ({ seq: 'YXZ', axes: 'yxz', degrees: true, tool: 'Unity’s Quaternion.Euler' }) },
+  { re: new RegExp(String.raw`(?<![\w.])(?:mathutils\.)?Euler\s*\(\s*[(\[]${CODE_ARGS(3)}[)\]]\s*${CODE_ORDER}\)`, 'g'), euler: (order = 'XYZ') => ({ seq: order.toLowerCase(), axes: order.toLowerCase(), degrees: false, tool: 'Blender’s Euler' }) },
+  // A bare Euler(x, y, z) only with its order: OGL's default order is not three.js's.
+  { re: new RegExp(String.raw`(?<![\w.])(THREE\.)?Euler\s*\(${CODE_ARGS(3)}${CODE_ORDER}\)`, 'g'), three: true, euler: (order = 'XYZ') => ({ seq: order, axes: order.toLowerCase(), degrees: false, tool: 'three.js’s Euler' }) },
+  { re: new RegExp(String.raw`\bnew\s+(?:THREE|BABYLON)\.Quaternion\s*\(${CODE_ARGS(4)}\)`, 'g'), quaternion: true },
 ];
 
-/** What a rotation written as source code in `s` is (see CODE_FORMS), or null. */
-function codeForm(s) {
+/**
+ * What a rotation written as source code in `s` is (see CODE_FORMS), or
+ * null; refused where there are two, or numbers besides its own (`count`,
+ * the numbers in the whole text).
+ */
+function codeForm(s, count) {
+  const found = [];
   for (const form of CODE_FORMS) {
-    const m = form.re.exec(s);
-    if (!m) continue;
-    const n = m.slice(1, form.quaternion ? 5 : 4).map(Number);
-    if (form.quaternion) return { kind: 'quaternion', xyzw: n, tool: 'new Quaternion(x, y, z, w)' };
-    const order = m[4];
-    if (order !== undefined && new Set(order).size !== 3) return { kind: 'error', message: `The order ${quoted(order)} does not name three different axes.` };
-    const { seq, axes, degrees, tool } = form.euler(order);
-    const byAxis = { x: n[0], y: n[1], z: n[2] };
-    return { kind: 'euler', seq, angles: [...axes].map((k) => byAxis[k]), ...(degrees ? { degrees } : {}), tool };
+    for (const m of s.matchAll(form.re)) {
+      // (three.js's group 1 is the THREE. prefix: its numbers follow it.)
+      const n = m.slice(form.three ? 2 : 1, (form.three ? 2 : 1) + (form.quaternion ? 4 : 3)).map(Number);
+      const order = m[form.three ? 5 : 4];
+      if (form.three && m[1] === undefined && order === undefined) continue;
+      found.push({ form, n, order });
+    }
   }
-  return null;
+  if (found.length === 0) return null;
+  if (found.length > 1) return { kind: 'error', message: `Found ${found.length} rotations written as code: paste one.` };
+  const [{ form, n, order }] = found;
+  if (count !== n.length) return { kind: 'error', message: `Found ${count - n.length} more ${count - n.length === 1 ? 'number' : 'numbers'} beside the rotation written as code: paste it alone.` };
+  if (form.quaternion) return { kind: 'quaternion', xyzw: n, tool: 'new Quaternion(x, y, z, w) (three.js, Babylon.js)' };
+  if (order !== undefined && new Set(order).size !== 3) return { kind: 'error', message: `The order ${quoted(order)} does not name three different axes.` };
+  const { seq, axes, degrees, tool } = form.euler(order);
+  const byAxis = { x: n[0], y: n[1], z: n[2] };
+  return { kind: 'euler', seq, angles: [...axes].map((k) => byAxis[k]), ...(degrees ? { degrees } : {}), tool };
 }
 
 /** Roll, pitch and yaw by name (`roll: 10`, `"yaw"=30`). */
@@ -211,7 +229,7 @@ export function readPaste(text) {
   const named = runs.filter((r) => Object.keys(r).length === 4);
   if (named.length === 1) return { kind: 'quaternion', xyzw: ['x', 'y', 'z', 'w'].map((k) => named[0][k]) };
   if (named.length > 1) return { kind: 'error', message: `Found ${named.length} quaternions with named components: paste one.` };
-  const code = codeForm(s);
+  const code = codeForm(s, numbers.length);
   if (code) return code;
   const rpy = [...s.matchAll(RPY)];
   if (rpy.length > 0) {

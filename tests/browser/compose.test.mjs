@@ -275,6 +275,7 @@ test('a factor whose angles look like the other unit says so, as the Euler panel
   assert.deepEqual(notes('euler', 'deg', '90, pi/4, 0'), [piNote], 'π beside an angle beyond 2π, which alone would not warn');
   assert.deepEqual(notes('axisangle', 'deg', '0, 0, 1, π/2'), [piNote]);
   assert.deepEqual(notes('euler', 'rad', 'pi/2, 0, 0'), []);
+  assert.deepEqual(notes('axisangle', 'deg', 'pi, 0, 1, 90'), [], 'π in an axis component is no angle');
   assert.deepEqual(notes('euler', 'deg', '0.1, 0.2, 0.3'), ['these look like radians, but the units are degrees']);
   assert.deepEqual(notes('axisangle', 'deg', '0, 0, 1, 1.5708'), ['these look like radians, but the units are degrees']);
   assert.deepEqual(notes('rotvec', 'rad', '0, 0, 90'), ['these look like degrees, but the units are radians']);

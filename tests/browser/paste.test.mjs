@@ -126,7 +126,10 @@ test("rotations written as code: three.js's and Blender's Euler, Unity's Quatern
     const [o1, o2, o3] = [...order.toLowerCase()];
     assert.ok(quatDistance(wxyz(product([o3, byAxis[o3]], [o2, byAxis[o2]], [o1, byAxis[o1]])), b.q) < 1e-15, `Blender ${order}`);
   }
-  assert.deepEqual(read('new Euler(0.1, 0.2, 0.3)').r.seq, 'XYZ', "three.js's default order");
+  assert.deepEqual(read('new THREE.Euler(0.1, 0.2, 0.3)').r.seq, 'XYZ', "three.js's default order");
+  // A bare Euler(x, y, z) with no order may be OGL's, whose default is YXZ: three numbers, asked.
+  assert.deepEqual(readPaste('new Euler(0.1, 0.2, 0.3)'), { kind: 'euler?', angles: [0.1, 0.2, 0.3] });
+  assert.deepEqual(read("new Euler(0.1, 0.2, 0.3, 'ZYX')").r.seq, 'ZYX');
   assert.deepEqual(read('Euler([0.1, 0.2, 0.3])').r.seq, 'xyz', "Blender's default order");
   // Unity, degrees: z, then x, then y about the fixed axes: R = Ry Rx Rz; its documented
   // Quaternion.Euler(0, 90, 0) is (0, 0.7071, 0, 0.7071).
@@ -138,12 +141,18 @@ test("rotations written as code: three.js's and Blender's Euler, Unity's Quatern
   // A method named Euler on something else is not three.js's constructor.
   assert.equal(readPaste('Foo.Euler(0.1, 0.2, 0.3)').kind, 'euler?');
   assert.match(readPaste("new THREE.Euler(0.1, 0.2, 0.3, 'XXZ')").message, /“XXZ” does not name three different axes/);
-  // new …Quaternion(x, y, z, w): three.js, Unity, Babylon.js all take x, y, z, w.
-  for (const text of ['new THREE.Quaternion(0, 0, 0.7071, 0.7071)', 'var q = new Quaternion(0f, 0f, 0.7071f, 0.7071f);', 'new BABYLON.Quaternion(0, 0, 0.7071, 0.7071)']) {
-    assert.deepEqual(readPaste(text), { kind: 'quaternion', xyzw: [0, 0, 0.7071, 0.7071], tool: 'new Quaternion(x, y, z, w)' }, text);
+  // three.js's and Babylon.js's new Quaternion(x, y, z, w).
+  for (const text of ['new THREE.Quaternion(0, 0, 0.7071, 0.7071)', 'new BABYLON.Quaternion(0, 0, 0.7071, 0.7071)']) {
+    assert.deepEqual(readPaste(text), { kind: 'quaternion', xyzw: [0, 0, 0.7071, 0.7071], tool: 'new Quaternion(x, y, z, w) (three.js, Babylon.js)' }, text);
   }
-  // Without `new` the order is not known (pyquaternion's Quaternion(w, x, y, z)): asked.
-  assert.equal(readPaste('Quaternion(0.7071, 0, 0, 0.7071)').kind, 'quaternion?');
+  // Any other Quaternion(…) may be w first (Quaternion.js, Hipparchus, pyquaternion) or not (Unity): asked.
+  for (const text of ['var q = new Quaternion(0f, 0f, 0.7071f, 0.7071f);', 'new Quaternion(0.7071, 0, 0, 0.7071)', 'Quaternion(0.7071, 0, 0, 0.7071)']) {
+    assert.equal(readPaste(text).kind, 'quaternion?', text);
+  }
+  // A code form alone: two of them, or other numbers beside one, are refused rather than one picked.
+  assert.match(readPaste('a = new THREE.Quaternion(0, 0, 0, 1); b = new THREE.Quaternion(0, 0, 1, 0);').message, /^Found 2 rotations written as code/);
+  assert.match(readPaste('new THREE.Euler(0.1, 0.2, 0.3); Quaternion.Euler(10, 20, 30)').message, /^Found 2 rotations written as code/);
+  assert.match(readPaste('new THREE.Euler(1, 2, 3) 4 5').message, /^Found 2 more numbers beside the rotation written as code/);
 });
 
 test('roll, pitch and yaw by name are ZYX intrinsic, [yaw, pitch, roll], whatever their order', () => {

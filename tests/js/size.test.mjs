@@ -6,11 +6,11 @@
 // brought it to 44.8 KB (README "Speed and size" says where the bytes go),
 // so this held the line at 45 KB; exact quarter turns in degrees (0.5 KB,
 // paid for in part by sharing one Rotation::from_quaternion) moved it to
-// 46 KB; three fixes of silently wrong or misleading results (NaNs in a
-// refused Batch item's slot, +36 bytes; SharedArrayBuffer inputs copied where
-// they may alias out; nested calls' errors wrapped, +70) to 46.5 KB, which
-// also holds small components kept beside huge ones (+65) and plain options
-// from another realm (+30). The rest of the toolkit is the second
+// 46 KB; fixes of silently wrong or misleading results to 46.5 KB (NaNs in
+// a refused Batch item's slot, SharedArrayBuffer inputs copied where they may
+// alias out, nested calls' errors wrapped, small components kept beside huge
+// ones, plain options from another realm: 47,029 → 47,332 bytes). The rest
+// of the toolkit is the second
 // entry, rotkit/toolkit, over its own wasm: its size is printed here, and
 // the README says what it costs. The size is deterministic: any growth of
 // the conversions past the line fails here.
