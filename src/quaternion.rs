@@ -83,8 +83,9 @@ impl Quaternion {
 
     /// Multiplicative inverse `q* / |q|²`: one correctly rounded division
     /// per component (by the rounded `|q|²`). Where `|q|²` would overflow or
-    /// underflow, that is done on `u = q · s`, scaled exactly by a power of
-    /// two ([`range_scale`]), and `q⁻¹ = s · u⁻¹`: as accurate wherever the inverse is
+    /// underflow, that is done on `u = q · s`, scaled exactly by the power
+    /// of two that brings its largest component to [2, 4), and
+    /// `q⁻¹ = s · u⁻¹`: as accurate wherever the inverse is
     /// representable (`[1e308; 4]` has `[-2.5e-309, …, 2.5e-309]`, where
     /// `|q|²` alone is +∞).
     ///
@@ -176,14 +177,18 @@ impl Quaternion {
                 [0.0; 3]
             }
         } else {
-            // The angle of |v| and w, both scaled where v is tiny: |v| of
-            // subnormal components rounds to a subnormal, which lost most of
-            // its bits (an angle 8% off). By the power of two that brings v's
-            // largest component to [2, 4), or a smaller one where w would
-            // then pass 2^1002: atan2 needs only their ratio.
-            let small = max_abs(&a[..3]);
-            let k = if small < 1e-150 {
-                range_scale(small).min(range_scale(self.0.w.abs()) * TWO_1000)
+            // The angle of |v| and w, both scaled where v is tiny or huge
+            // (atan2 needs only their ratio). |v| of subnormal components
+            // rounds to a subnormal, which lost most of its bits (an angle 8%
+            // off): scaled by the power of two that brings v's largest
+            // component to [2, 4), or a smaller one where w would then pass
+            // 2^1002. |v| of components near f64::MAX overflows (atan2(∞, w)
+            // is π/2 whatever w): scaled as the whole quaternion.
+            let large = max_abs(&a[..3]);
+            let k = if large < 1e-150 {
+                range_scale(large).min(range_scale(self.0.w.abs()) * TWO_1000)
+            } else if large > 1e150 {
+                range_scale(m)
             } else {
                 1.0
             };
@@ -239,7 +244,7 @@ fn max_abs(a: &[f64]) -> f64 {
 }
 
 /// The power of two that brings a largest magnitude `m` (finite, non-zero)
-/// to [2, 4), or a subnormal one by 2^600 to within 1e±150, where squares
+/// to [2, 4), or a subnormal one by 2^600 to [2^-474, 2^-422), where squares
 /// are finite and normal, and a vector scaled by it is never taken for one
 /// already unit ([`unit_lanes`]; [1, 2) would take `1 + 2⁻⁵²` for one).
 /// Multiplying by it is exact wherever the products are normal: scaling by
@@ -435,7 +440,7 @@ fn normalized<const N: usize>(
         return Err(Error::ZeroNorm { param });
     }
     // The scaled largest component lies in [2, 4), or for a subnormal one
-    // within 2.6e-143 and 2.2e-127: in range.
+    // in [2^-474, 2^-422): in range.
     let s = range_scale(m);
     Ok(unit(a.map(|v| v * s)))
 }
@@ -503,6 +508,12 @@ mod tests {
         assert!(close(n([1e-300, 0.0, 0.0, 1e-150])[0], 1e-150, 2.0));
         let log = Quaternion::new(1e-160, 0.0, 0.0, 1e140).log("q").unwrap();
         assert!(close(log.0.x, 1e-300, 2.0), "{log:?}");
+        // A vector part whose norm overflows: the angle from the scaled ratio
+        // (each component 0.58301873…, by 60-digit mpmath).
+        let log = Quaternion::new(1.3e308, 1.3e308, 0.0, 1.7e308).log("q").unwrap();
+        assert!(close(log.0.x, 0.583_018_738_924_656_2, 4.0), "{log:?}");
+        let log = Quaternion::new(1.5e308, 1.5e308, 0.0, -1e308).log("q").unwrap();
+        assert!(close(log.0.y, 1.422_208_811_535_195_9, 4.0), "{log:?}");
         // A subnormal angle beside a w of ordinary size: w scaled no further than 2^1002.
         let log = Quaternion::new(0.0, 0.0, f64::MIN_POSITIVE, 58.0)
             .log("q")

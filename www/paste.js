@@ -31,16 +31,17 @@
 // - `new THREE.Quaternion(x, y, z, w)` and `new BABYLON.Quaternion(x, y, z,
 //   w)` (a bare `new Quaternion(…)` is w first in Quaternion.js, Hipparchus
 //   and others, x first in Unity: asked);
-//   each code form alone: with a second one, or other numbers beside it, the
-//   text is refused;
+//   each code form alone: with a second one, or other numbers beside it
+//   (outside quotes: Blender's `"Cube.001"` is a name), the text is refused;
 // - roll, pitch and yaw by name: ZYX intrinsic (yaw about z, then pitch,
 //   then roll), whose unit the user must say;
 // - x, y, z angles by name without an order: angles by axis, taken in the
 //   convention chosen on the page (which must turn about three different
 //   axes), whose unit the user must say;
 // - 3 numbers: Euler angles whose unit the user must say.
-// NaN, infinities, hexadecimal, a dangling exponent (`1.5e`) and numbers
-// that underflow to 0 are refused, never read as other numbers. Anything
+// NaN, infinities, hexadecimal, a dangling exponent (`1.5e`), numbers
+// that underflow to 0 and expressions (`pi/2`, `Math.PI / 2`, `90 * t`,
+// `radians(90)`) are refused, never read as other numbers. Anything
 // else is refused with the count it found. The text is scanned in one pass
 // (capped at MAX_PASTE_LENGTH characters), so no input is slow.
 
@@ -89,7 +90,7 @@ function codeForm(s, count) {
     for (const m of s.matchAll(form.re)) {
       // (three.js's group 1 is the THREE. prefix: its numbers follow it.)
       const n = m.slice(form.three ? 2 : 1, (form.three ? 2 : 1) + (form.quaternion ? 4 : 3)).map(Number);
-      const order = m[form.three ? 5 : 4];
+      const order = form.quaternion ? undefined : m[form.three ? 5 : 4];
       if (form.three && m[1] === undefined && order === undefined) continue;
       found.push({ form, n, order });
     }
@@ -112,7 +113,30 @@ const NOT_NUMBERS = [
   [/(?:^|[^A-Za-z0-9_])[-+]?(?:nan|inf|infinity)(?![A-Za-z0-9_])|∞/i, () => 'NaN and infinities are not numbers of a rotation: paste finite numbers.'],
   [/(?:^|[^A-Za-z0-9_.])[-+]?0[xX][0-9a-fA-F]+/, (m) => `${quoted(m)} is hexadecimal, which is not read: paste decimals.`],
   [/(?:^|[^A-Za-z0-9_.])[-+]?(?:\d+(?:\.\d*)?|\.\d+)[eE](?![-+]?\d)/, (m) => `${quoted(m)} is not a number: its exponent is missing.`],
+  // Arithmetic would be read as its bare numbers (`Math.PI / 2` as 2).
+  [/\bpi\b|π|\bPI\b|\b(?:radians|deg2rad|degToRad|toRadians)\s*\(|Deg2Rad|(?:\d|\b[A-Za-z_]\w*|\))\s*[*/]\s*(?:\d|\.\d|[A-Za-z_(])/,
+    (_, s, m) => `${quoted(around(s, m.index))} is an expression, which is not read: paste its value, or type it into a panel's field (they read pi/2).`],
 ];
+
+/**
+ * The argument of `s` around index `at`: from the separator before it to the one after it
+ * (commas, semicolons, brackets, line ends), parentheses inside it kept whole.
+ */
+function around(s, at) {
+  let from = at, to = at, depth = 0;
+  while (from > 0 && !/[,;[{\n]/.test(s[from - 1]) && !(s[from - 1] === '(' && depth === 0)) {
+    if (s[from - 1] === ')') depth++;
+    else if (s[from - 1] === '(') depth--;
+    from--;
+  }
+  depth = 0;
+  while (to < s.length && !/[,;\]}\n]/.test(s[to]) && !(s[to] === ')' && depth === 0)) {
+    if (s[to] === '(') depth++;
+    else if (s[to] === ')') depth--;
+    to++;
+  }
+  return s.slice(from, to).trim();
+}
 
 /** A text as a message quotes it: trimmed, cut to 24 characters. */
 function quoted(m) {
@@ -196,7 +220,7 @@ export function readPaste(text) {
   if (s.length > MAX_PASTE_LENGTH) return { kind: 'error', message: `Too long: paste at most ${MAX_PASTE_LENGTH} characters.` };
   for (const [pattern, message] of NOT_NUMBERS) {
     const m = pattern.exec(s);
-    if (m) return { kind: 'error', message: message(m[0]) };
+    if (m) return { kind: 'error', message: message(m[0], s, m) };
   }
   const matches = [...s.matchAll(NUMBER_OR_NAME)].filter((m) => !/^[A-Za-z_]/.test(m[0]));
   // Whole numbers joined by a bare comma (`0,5`) in a text that separates its numbers some
@@ -229,7 +253,9 @@ export function readPaste(text) {
   const named = runs.filter((r) => Object.keys(r).length === 4);
   if (named.length === 1) return { kind: 'quaternion', xyzw: ['x', 'y', 'z', 'w'].map((k) => named[0][k]) };
   if (named.length > 1) return { kind: 'error', message: `Found ${named.length} quaternions with named components: paste one.` };
-  const code = codeForm(s, numbers.length);
+  // The numbers outside quotes, which a code form must be all of (`"Cube.001"` is a name).
+  const unquoted = s.replace(/"[^"\n]*"|'[^'\n]*'/g, (q) => ' '.repeat(q.length));
+  const code = codeForm(s, [...unquoted.matchAll(NUMBER_OR_NAME)].filter((m) => !/^[A-Za-z_]/.test(m[0])).length);
   if (code) return code;
   const rpy = [...s.matchAll(RPY)];
   if (rpy.length > 0) {

@@ -153,6 +153,19 @@ test("rotations written as code: three.js's and Blender's Euler, Unity's Quatern
   assert.match(readPaste('a = new THREE.Quaternion(0, 0, 0, 1); b = new THREE.Quaternion(0, 0, 1, 0);').message, /^Found 2 rotations written as code/);
   assert.match(readPaste('new THREE.Euler(0.1, 0.2, 0.3); Quaternion.Euler(10, 20, 30)').message, /^Found 2 rotations written as code/);
   assert.match(readPaste('new THREE.Euler(1, 2, 3) 4 5').message, /^Found 2 more numbers beside the rotation written as code/);
+  // Numbers in quotes are names: Blender's duplicates are "Cube.001".
+  assert.deepEqual(read(`bpy.data.objects["Cube.001"].rotation_euler = Euler((0.1, 0.2, 0.3), 'XYZ')`).r.angles, [0.1, 0.2, 0.3]);
+  // Expressions would be read as their bare numbers (Math.PI / 2 as 2): refused, naming the argument.
+  for (const [text, what] of [
+    ['new THREE.Euler(0, Math.PI / 2, 0)', 'Math.PI / 2'],
+    ['transform.rotation = Quaternion.Euler(0, 90 * Time.deltaTime, 0);', '90 * Time.deltaTime'],
+    ["Euler((radians(90), 0, 0), 'XYZ')", 'radians(90)'],
+    ['q.setFromAxisAngle(new THREE.Vector3(0, 1, 0), Math.PI / 2)', 'Math.PI / 2'],
+    ['0 pi/2 0', '0 pi/2 0'],
+    ['[1/2, 0, 0]', '1/2'],
+  ]) {
+    assert.equal(readPaste(text).message, `“${what}” is an expression, which is not read: paste its value, or type it into a panel's field (they read pi/2).`, text);
+  }
 });
 
 test('roll, pitch and yaw by name are ZYX intrinsic, [yaw, pitch, roll], whatever their order', () => {
