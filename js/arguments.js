@@ -930,6 +930,8 @@ function newOutArea() {
 
 /** Whether `v` lies in rotkit's own wasm memory (its real buffer, whatever `buffer` it claims). @param {ArrayBufferView} v */
 export function inWasmMemory(v) {
+  // The output area first: taking it is what says "await init()" before the wasm is loaded.
+  outArea();
   return typedBuffer(v) === raw.wasm_memory().buffer;
 }
 

@@ -85,9 +85,6 @@ export function alignVectors(a, b, opts) {
   unchanged(av, 3 * na, 'a');
   unchanged(bv, 3 * nb, 'b');
   let status = 0;
-  // The output area first: taking it is what says "await init()" before the wasm is loaded
-  // (and again after the call, whose buffers may have grown the memory).
-  outArea();
   // One copy of each list into wasm memory, one raw call; the copies read
   // the typed arrays' real contents (not a `length` they claim).
   withBuffers(w === undefined ? [av, bv] : [av, bv, w], [3 * na, 3 * nb, nw], 0, undefined, undefined, 0, 'alignVectors',

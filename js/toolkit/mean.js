@@ -106,8 +106,6 @@ export function mean(rotations, opts) {
  * @param {Float64Array | Float32Array | undefined} w @param {number} nw
  */
 function meanOf(q, n, scalarFirst, w, nw) {
-  // The output area first: taking it is what says "await init()" before the wasm is loaded.
-  outArea();
   const qs = outsideWasm(q);
   const ws = w === undefined ? undefined : outsideWasm(w);
   const b = chunks();

@@ -2,7 +2,7 @@
 // quaternions in one Float64Array and does everything through the batch
 // path (SciPy's `Rotation` holding many, three.js has no counterpart).
 
-import { append, hasOwn, position, number, options, NO_OPTIONS, outArea, sequence, representations, representationNames, raise, instanceError, INSPECT, INTERNAL, rotationParts, reading, typedSet, typedSubarray, realLength, typedKind, typeName } from '../arguments.js';
+import { append, hasOwn, position, number, options, NO_OPTIONS, sequence, representations, representationNames, raise, instanceError, INSPECT, INTERNAL, rotationParts, reading, typedSet, typedSubarray, realLength, typedKind, typeName } from '../arguments.js';
 import { typedNumbers, convertChunks, withBuffers, notWhole } from '../buffers.js';
 import { Rotation, composeRotations, applyRotations, randomQuaternions } from '../index.js';
 import { mean as meanOf } from './mean.js';
@@ -362,8 +362,6 @@ export class Rotations {
   inverse() {
     const q = Rotations.#quaternions(this, 'this');
     const n = q.length / 4;
-    // The output area first: taking it is what says "await init()" before the wasm is loaded.
-    outArea();
     return new Rotations(INTERNAL, withBuffers([q], [q.length], q.length, undefined, undefined, 0, 'inverse', (b) => b.invert_rotations(n, false), 'this'));
   }
 
@@ -442,7 +440,6 @@ export class Rotations {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'AngleOptions');
     const q = Rotations.#quaternions(this, 'this');
     const n = q.length / 4;
-    outArea();
     return withBuffers([q], [q.length], n, undefined, undefined, 0, 'magnitude', (b) => b.rotation_magnitudes(n, false, o.degrees === true), 'this');
   }
 

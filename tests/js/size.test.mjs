@@ -9,7 +9,7 @@
 // 46 KB; fixes of silently wrong or misleading results to 46.5 KB (NaNs in
 // a refused Batch item's slot, SharedArrayBuffer inputs copied where they may
 // alias out, nested calls' errors wrapped, small components kept beside huge
-// ones, plain options from another realm: 47,029 → 47,344 bytes). The rest
+// ones, plain options from another realm: 47,029 → 47,345 bytes). The rest
 // of the toolkit is the second
 // entry, rotkit/toolkit, over its own wasm: its size is printed here, and
 // the README says what it costs. The size is deterministic: any growth of
