@@ -230,12 +230,14 @@ function otherSolutionText(seq, angles) {
  */
 function piNotice(ids) {
   if (!degrees()) return null;
-  const id = ids.find((i) => parseNumber($(i).value).pi);
-  if (!id) return null;
-  const typed = $(id).value.trim();
-  const v = parseNumber(typed).value;
-  const meant = prose(v * 180 / Math.PI, 6);
-  return { kind: 'warn', title: 'π in degrees?', text: `“${typed}” is the number ${prose(v, 6)}, read as ${prose(v, 6)}° because the units are Degrees. For ${typed} radians (${meant}°), switch Units to Radians, or type ${meant}.` };
+  for (const id of ids) {
+    const typed = $(id).value.trim();
+    const p = parseNumber(typed);
+    if (!p.pi) continue;
+    const meant = prose(p.value * 180 / Math.PI, 6);
+    return { kind: 'warn', title: 'π in degrees?', text: `“${typed}” is the number ${prose(p.value, 6)}, read as ${prose(p.value, 6)}° because the units are Degrees. For ${typed} radians (${meant}°), switch Units to Radians, or type ${meant}.` };
+  }
+  return null;
 }
 
 /** A notice when the angles typed look like the other unit (or a field in degrees holds π: see piNotice). */

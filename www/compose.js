@@ -72,7 +72,8 @@ const DECORATION = /\b(?:np\.|numpy\.)?array\b|\bdtype\s*=\s*\w+|\bMatrix\w*|\bQ
 
 /**
  * The numbers of one factor's text, for representation `rep`:
- * {ok: true, values, byName?} or {ok: false, message}.
+ * {ok: true, values, pi?, byName?, tool?} or {ok: false, message} (`pi`, where a plain
+ * list has a multiple of π in it: per value, whether it was typed as one).
  * A plain list goes through parseNumber token by token (so "pi/2" works and "1,5" or "0x"
  * is an error, never silently read); a printed form goes through readPaste, and only when
  * nothing but numbers and known decoration is in it.
@@ -85,7 +86,10 @@ export function factorNumbers(text, rep, what = '') {
   const toks = splitLine(s.replace(/\n/g, ' '));
   const parsed = toks.map((t) => parseNumber(t));
   if (parsed.every((p) => p.ok)) {
-    if (parsed.length === n) return { ok: true, values: parsed.map((p) => p.value) };
+    if (parsed.length === n) {
+      const values = parsed.map((p) => p.value);
+      return parsed.some((p) => p.pi) ? { ok: true, values, pi: parsed.map((p) => p.pi === true) } : { ok: true, values };
+    }
     if (!(rep === 'matrix' && parsed.length === 16)) {
       return { ok: false, message: `Expected ${n} numbers${what ? ` (${what})` : ''}, found ${parsed.length}.${decimalCommaHint(s)}` };
     }
@@ -124,8 +128,9 @@ export function factorRotation(rk, f) {
   const angles = f.rep === 'euler' ? v : f.rep === 'axisangle' ? [v[3]] : f.rep === 'rotvec' ? v : null;
   const look = angles && otherUnitLook(angles, f.units === 'deg');
   // π typed in degrees is the number 3.14159…, which someone typing it rarely means.
-  const angleTexts = splitLine(String(f.text).replace(/\n/g, ' ')).slice(f.rep === 'axisangle' ? 3 : 0);
-  if (angles && f.units === 'deg' && angleTexts.some((t) => parseNumber(t).pi)) notes.push('π is the number 3.14159… here, so pi/2 is 1.571°: for radians, choose rad');
+  // (Only a plain list has π in it: a printed form with an expression is refused.)
+  const piAngle = (got.pi ?? []).slice(f.rep === 'axisangle' ? 3 : 0).some(Boolean);
+  if (angles && f.units === 'deg' && piAngle) notes.push('π is the number 3.14159… here, so pi/2 is 1.571°: for radians, choose rad');
   else if (look) notes.push(`these look like ${look}, but the units are ${f.units === 'deg' ? 'degrees' : 'radians'}`);
   if (isQuat(f.rep)) {
     const q = f.rep === 'quat-wxyz' ? v.slice(1).concat(v[0]) : v;

@@ -53,6 +53,8 @@ export const MAX_PASTE_LENGTH = 10000;
 /** A number, or a name (matched so that its digits are not: `dtype=float32`, `Matrix4`, `q1`). */
 const NUMBER_OR_NAME = /[A-Za-z_]\w*|[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?/g;
 const NAMED = /(?:^|[^A-Za-z0-9])_?([wxyzWXYZ])["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)/dg;
+/** The number matches of `text` (NUMBER_OR_NAME's, names left out). @param {string} text */
+const numberMatches = (text) => [...text.matchAll(NUMBER_OR_NAME)].filter((m) => !/^[A-Za-z_]/.test(m[0]));
 /** What may stand between two components of one named quaternion. */
 const BETWEEN_NAMED = /^[\s,;"'_]*$/;
 /** three.js's Euler order, as it prints it (`_order: 'XYZ'`). */
@@ -222,7 +224,7 @@ export function readPaste(text) {
     const m = pattern.exec(s);
     if (m) return { kind: 'error', message: message(m[0], s, m) };
   }
-  const matches = [...s.matchAll(NUMBER_OR_NAME)].filter((m) => !/^[A-Za-z_]/.test(m[0]));
+  const matches = numberMatches(s);
   // Whole numbers joined by a bare comma (`0,5`) in a text that separates its numbers some
   // other way: the comma may be a decimal one, which would make two numbers of one. Some other
   // way is spaces within a line (`90 0 0,5`, `x: 1,5 y: 2`), a comma and a space (`0,1, 0,2`),
@@ -255,7 +257,7 @@ export function readPaste(text) {
   if (named.length > 1) return { kind: 'error', message: `Found ${named.length} quaternions with named components: paste one.` };
   // The numbers outside quotes, which a code form must be all of (`"Cube.001"` is a name).
   const unquoted = s.replace(/"[^"\n]*"|'[^'\n]*'/g, (q) => ' '.repeat(q.length));
-  const code = codeForm(s, [...unquoted.matchAll(NUMBER_OR_NAME)].filter((m) => !/^[A-Za-z_]/.test(m[0])).length);
+  const code = codeForm(s, numberMatches(unquoted).length);
   if (code) return code;
   const rpy = [...s.matchAll(RPY)];
   if (rpy.length > 0) {
