@@ -51,8 +51,17 @@ export function typedSubarray(v, begin, end) {
   const View = viewClasses[/** @type {'Float64Array'} */ (typedKind(v))];
   return /** @type {T} */ (/** @type {unknown} */ (new View(typedBuffer(v), typedOffset(v) + begin * View.BYTES_PER_ELEMENT, end - begin)));
 }
-/** `%TypedArray%[Symbol.species]`'s getter, taken now. */
-const speciesGetter = ownDescriptor(TypedArray, Symbol.species)?.get;
+/**
+ * `View` with its %TypedArray% and that one's `Symbol.species` getter, taken
+ * now: each class's own, since a test runner's context (Jest's, Vitest's vm
+ * pools) may hold another realm's `Uint8Array` beside its own `Float64Array`.
+ * @param {Function} View
+ */
+const withBase = (View) => {
+  const base = getPrototypeOf(View);
+  return { View, base, species: ownDescriptor(base, Symbol.species)?.get };
+};
+const guardedViews = [withBase(Float64Array), withBase(Uint8Array)];
 /**
  * Whether `Float64Array` and `Uint8Array` still make their own views:
  * wasm-bindgen's glue takes every string and view it passes as a
@@ -63,10 +72,15 @@ const speciesGetter = ownDescriptor(TypedArray, Symbol.species)?.get;
  * which run no getter.
  */
 function speciesIntact() {
-  return ownDescriptor(TypedArray, Symbol.species)?.get === speciesGetter && makesOwn(viewClasses.Float64Array) && makesOwn(viewClasses.Uint8Array);
+  return makesOwn(guardedViews[0]) && makesOwn(guardedViews[1]);
 }
-/** Whether `View[Symbol.species]` and `View.prototype.constructor` are `View`. @param {Function} View */
-const makesOwn = (View) => getPrototypeOf(View) === TypedArray && !hasOwn.call(View, Symbol.species) && ownDescriptor(View.prototype, 'constructor')?.value === View;
+/**
+ * Whether `View`'s base and its species getter are still those taken at
+ * load, and `View[Symbol.species]` and `View.prototype.constructor` are `View`.
+ * @param {ReturnType<typeof withBase>} guarded
+ */
+const makesOwn = ({ View, base, species }) =>
+  getPrototypeOf(View) === base && ownDescriptor(base, Symbol.species)?.get === species && !hasOwn.call(View, Symbol.species) && ownDescriptor(View.prototype, 'constructor')?.value === View;
 export const hasOwn = Object.prototype.hasOwnProperty;
 /** `ArrayBuffer.prototype.byteLength`'s getter, taken now: it throws for anything but an ArrayBuffer, whatever its prototype. */
 const arrayBufferLength = Function.prototype.call.bind(/** @type {Function} */ (Object.getOwnPropertyDescriptor(ArrayBuffer.prototype, 'byteLength')?.get));

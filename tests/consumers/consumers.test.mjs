@@ -348,6 +348,27 @@ test('vitest (Node environment): a test file imports "rotkit", awaits init() and
   assert.match(log, /Tests\s+2 passed \(2\)/, log);
 });
 
+// Jest's Node environment and Vitest's vm pools run each test file in a
+// context whose Uint8Array is the outer realm's (beside the context's own
+// Float64Array): the façade took that for a page's tampering and refused
+// every sequence, option and message ('seq: intercepted').
+test("vitest's vmThreads pool (another realm's Uint8Array, as in Jest): conversions, options, messages and the toolkit work", () => {
+  const dir = project('vitest-vm', {
+    'realm.test.mjs': `import { test, expect } from 'vitest';\nimport { Rotation, convert, lookAt } from 'rotkit/toolkit';\n\n` +
+      `test('the context mixes realms, as Jest does', () => {\n` +
+      `  expect(Object.getPrototypeOf(Uint8Array)).not.toBe(Object.getPrototypeOf(Int8Array));\n});\n` +
+      `test('sequences, options, messages, batches and the toolkit', () => {\n` +
+      `  expect(Rotation.fromEuler('ZYX', [45, 90, 0], { degrees: true }).toQuaternion({ scalarFirst: true }).map((c) => +c.toFixed(4))).toEqual([0.6533, -0.2706, 0.6533, 0.2706]);\n` +
+      `  expect(Rotation.identity().toEuler('XYZ')).toEqual({ angles: [0, 0, 0], gimbalLock: false });\n` +
+      `  expect(() => Rotation.fromQuaternion([0, 0, 0, 0])).toThrow(/q: is zero/);\n` +
+      `  expect(() => Rotation.fromEuler('ZYX', [0, 0, 0], { degree: true })).toThrow(/did you mean 'degrees'/);\n` +
+      `  expect(Array.from(convert(new Float64Array([0, 0, 0, 1]), { from: 'quaternion', to: 'matrix' }))).toEqual([1, 0, 0, 0, 1, 0, 0, 0, 1]);\n` +
+      `  expect(lookAt([0, 0, 1], [0, 1, 0]).toQuaternion()).toEqual([0, 0, 0, 1]);\n});\n`,
+  });
+  const log = run(process.execPath, [path.join(ROOT, 'node_modules', 'vitest', 'vitest.mjs'), 'run', '--pool', 'vmThreads', '--environment', 'node'], dir).replace(/\x1b\[[\d;]*m/g, '');
+  assert.match(log, /Tests\s+2 passed \(2\)/, log);
+});
+
 // The .wasm subpaths are assets (for require.resolve, bundlers' `?url`
 // imports, copying), which arethetypeswrong can only report as modules that
 // fail to resolve: it checks every other entry point of the exports map.
