@@ -491,7 +491,10 @@ function shownFields(values) {
 export function refusal(batch = 'input', subject, param, first = 0) {
   const before = prototypes();
   const r = inside(raw.take_error);
-  const several = typeof batch === 'object' && r !== undefined && typeof r.item === 'number' && hasOwn.call(batch, r.param);
+  // Own fields only: `item` is absent from most refusals, and a page's
+  // Object.prototype.item must not make them batch items.
+  const item = r !== undefined && hasOwn.call(r, 'item') && typeof r.item === 'number' ? first + r.item : undefined;
+  const several = typeof batch === 'object' && item !== undefined && hasOwn.call(batch, r.param);
   const prefix = typeof batch === 'string' ? batch : several ? /** @type {string} */ (r.param) : 'input';
   if (r === undefined) return raise('unreadable', { param: prefix, reason: 'the core refused it' });
   if (!whole(r, before)) return raise('intercepted', { param: param ?? prefix });
@@ -516,8 +519,7 @@ export function refusal(batch = 'input', subject, param, first = 0) {
   const shown = shownFields(values);
   for (let i = 0; i < keys.length; i++) define(fields, keys[i], /** @type {string | number} */ (shown[i]));
   const inner = raise(r.kind, fields);
-  if (typeof r.item !== 'number') return inner;
-  const item = first + r.item;
+  if (item === undefined) return inner;
   // The parameter is the batch (`input`, `quaternions`); the item's own
   // field (`q`, `axis`) is in the message.
   const e = mark(new RangeError(raise('batchItem', { param: prefix, item, message: inner.message }).message), r.kind, prefix);
@@ -1050,9 +1052,12 @@ export function options(opts, setName, param = 'opts') {
       return given;
     });
   }
-  set.options.forEach((spec, key) => {
+  // By index over the names: Map.prototype.forEach is the page's to replace.
+  for (let i = 0; i < set.names.length; i++) {
+    const key = set.names[i];
+    const spec = /** @type {OptionSpec} */ (mapGet(set.options, key));
     if (spec.required && values[key] === undefined) throw raise('optionRequired', { param, key, choices: choices(spec.type) });
-  });
+  }
   return values;
 }
 

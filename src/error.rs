@@ -560,6 +560,11 @@ pub const MESSAGES: &[Message] = &[
         "Slerp and RotationSpline share an internal base class, which has no public constructor: use \
          new Slerp(times, rotations) or new RotationSpline(times, rotations, opts)",
     )),
+    toolkit(type_error(
+        "replacedBase",
+        "{class} cannot be constructed: its base class was replaced (Object.setPrototypeOf), and rotkit hands its \
+         keyframes and internals to no other",
+    )),
     toolkit(range(
         "setCounts",
         "{param}: {got} {what} cannot pair with {length} rotations (the counts must be equal, or one of them 1)",

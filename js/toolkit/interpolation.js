@@ -7,6 +7,7 @@
 
 import { raw, number, readInto, options, NO_OPTIONS, raise, refusal, ok, outArea, reading, typedKind, typedSet, typedSubarray, typeName, realLength, instanceError, ownClass, rotationParts, INSPECT, DISPOSE, INTERNAL, freeRaw } from '../arguments.js';
 import { allocate, chunks, CHUNK } from '../buffers.js';
+import { arrayLength } from './lists.js';
 import { Rotations, rotationsParts, quaternionsOfList, bitsHash } from './rotations.js';
 
 /** @typedef {import('../rotkit_raw.js').SplineOptions} SplineOptions */
@@ -22,6 +23,18 @@ const MAX_TIMES = 2 ** 24;
 
 /** Releases the raw objects of interpolators that were never freed. */
 const gone = new FinalizationRegistry(freeRaw);
+const getPrototypeOf = Object.getPrototypeOf;
+
+/**
+ * Refuses to go on unless `C`'s base class is still `Keyframed`: `super()`
+ * calls whatever `C`'s prototype is when it runs, and would hand a
+ * replacement the module's token (which forges any Rotation) and the raw
+ * interpolator. Called right before `super()`, with no page code between.
+ * @param {Function} C @param {string} cls
+ */
+function intactBase(C, cls) {
+  if (getPrototypeOf(C) !== Keyframed) throw raise('replacedBase', { class: cls });
+}
 
 /**
  * `v`, an array of numbers, Float64Array or Float32Array, as a new
@@ -33,13 +46,13 @@ function timeList(v, param, id = 'timeList') {
   return reading(param, () => {
     let n;
     if (Array.isArray(v)) {
-      n = v.length;
+      n = arrayLength(v, param, MAX_TIMES);
     } else {
       const kind = typedKind(v);
       if (kind !== 'Float64Array' && kind !== 'Float32Array') throw raise(id, { param, got: typeName(v) });
       n = realLength(/** @type {Float64Array | Float32Array} */ (v), param);
+      if (n > MAX_TIMES) throw raise('wholeNumber', { param: `${param}.length`, max: MAX_TIMES, got: n });
     }
-    if (n > MAX_TIMES) throw raise('wholeNumber', { param: `${param}.length`, max: MAX_TIMES, got: n });
     const out = new Float64Array(n);
     if (!Array.isArray(v)) {
       // The real contents, whatever `length` or elements the array claims.
@@ -255,6 +268,7 @@ export class Slerp extends Keyframed {
    */
   constructor(times, rotations) {
     const { t, q } = keyframes(times, rotations);
+    intactBase(Slerp, 'Slerp');
     super(INTERNAL, build(t, q, false, (b, nt, nq) => raw.SlerpInterpolator.build(b, nt, nq)), t, q, 'Slerp');
   }
 
@@ -354,6 +368,7 @@ export class RotationSpline extends Keyframed {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'SplineOptions');
     const iterations = o.maxIterations ?? 10;
     const { t, q } = keyframes(times, rotations);
+    intactBase(RotationSpline, 'RotationSpline');
     super(INTERNAL, build(t, q, true, (b, nt, nq) => raw.SplineInterpolator.build(b, nt, nq, iterations)), t, q, 'RotationSpline', iterations);
   }
 

@@ -24,7 +24,7 @@ export function vectorsOf(v, param) {
     }
     if (!Array.isArray(v)) throw raise('vectorList', { param, got: typeName(v) });
     const list = /** @type {unknown[]} */ (v);
-    const n = list.length;
+    const n = arrayLength(list, param);
     const out = newNumbers(3 * n, param);
     for (let i = 0; i < n; i++) {
       const p = numbers(list[i], 3, `${param}[${i}]`);
@@ -66,10 +66,24 @@ export function weightsOf(w, param) {
  * @param {unknown[]} list @param {string} param
  */
 export function numberList(list, param) {
-  const n = list.length;
+  const n = arrayLength(list, param);
   const out = newNumbers(n, param);
   readInto(list, n, param, out, 0);
   return out;
+}
+
+/**
+ * The `length` of the array `list`, read once: a whole number up to `max`
+ * (an array's own always is; a Proxy's may be 2.5, NaN or a string), or a
+ * RangeError naming `param.length`.
+ * @param {unknown[]} list @param {string} param @param {number} [max]
+ */
+export function arrayLength(list, param, max = 2 ** 32 - 1) {
+  const n = list.length;
+  if (typeof n !== 'number' || !(n >= 0 && n <= max && n % 1 === 0)) {
+    throw raise('wholeNumber', { param: `${param}.length`, max, got: typeof n === 'number' ? n : typeName(n) });
+  }
+  return n;
 }
 
 /** A new Float64Array of `n` numbers, or a RangeError naming `param` past the engine's limit. @param {number} n @param {string} param */

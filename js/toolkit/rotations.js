@@ -6,7 +6,7 @@ import { append, hasOwn, position, number, options, NO_OPTIONS, sequence, repres
 import { typedNumbers, convertChunks, withBuffers, notWhole } from '../buffers.js';
 import { Rotation, composeRotations, applyRotations, randomQuaternions } from '../index.js';
 import { meanNamed } from './mean.js';
-import { numberList } from './lists.js';
+import { numberList, arrayLength } from './lists.js';
 
 /** @typedef {import('../rotkit_raw.js').QuaternionOptions} QuaternionOptions */
 /** @typedef {import('../rotkit_raw.js').AngleOptions} AngleOptions */
@@ -596,8 +596,7 @@ export function bitsHash(...arrays) {
 export function quaternionsOfList(rotations, id) {
   return reading('rotations', () => {
     if (!Array.isArray(rotations)) throw raise(id, { param: 'rotations', got: typeName(rotations) });
-    const n = rotations.length;
-    if (n > MAX_LENGTH) throw raise('wholeNumber', { param: 'rotations.length', max: MAX_LENGTH, got: n });
+    const n = arrayLength(rotations, 'rotations', MAX_LENGTH);
     const q = new Float64Array(4 * n);
     for (let i = 0; i < n; i++) rotationParts.write(rotations[i], `rotations[${i}]`, q, 4 * i);
     return q;

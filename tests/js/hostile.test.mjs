@@ -43,7 +43,12 @@
 //  25. a Batch whose call ran out of stack: a TypeError saying so, and its
 //      collection ends no process;
 //  26. the toolkit's frame and preset caches under a replaced Map.prototype,
-//      eulerSequences() under a species.
+//      eulerSequences() under a species;
+//  27. the toolkit's own ways in: a base class swapped under Slerp or
+//      RotationSpline (which would be handed the module's token), a
+//      Map.prototype.forEach that skips required options, a Proxy array whose
+//      length is 2.5 or NaN, an Object.prototype.item that made every refusal
+//      a batch item's.
 // No assertion is about time; the cases are seeded (mulberry32).
 
 import test from 'node:test';
@@ -2035,4 +2040,59 @@ test('26. the toolkit\'s frame and preset caches under a replaced Map.prototype;
   const run = spawnSync(process.execPath, ['-e', script], { encoding: 'utf8' });
   assert.equal(run.status, 0, run.stderr);
   assert.equal(run.stdout.trim(), 'intercepted 24');
+});
+
+// ---- 27. the toolkit's own ways in -----------------------------------------------------
+
+test('27. a swapped base class, a replaced Map forEach, Proxy lengths that are no lengths, Object.prototype.item', () => {
+  const k = require('../../pkg/toolkit');
+  // super() calls whatever the class's prototype is then: a page's stand-in
+  // was handed the token that forges any Rotation (non-unit, NaN) or set.
+  for (const [C, name] of [[k.Slerp, 'Slerp'], [k.RotationSpline, 'RotationSpline']]) {
+    const base = Object.getPrototypeOf(C);
+    let handed;
+    Object.setPrototypeOf(C, function Steal(...args) { handed = args; return {}; });
+    try {
+      assertRefuses(() => new C([0, 1], k.Rotations.identity(2)), /base class was replaced/, name, TypeError);
+    } finally {
+      Object.setPrototypeOf(C, base);
+    }
+    assert.equal(handed, undefined, name);
+    assert.ok(new C([0, 1], k.Rotations.identity(2)) instanceof C);
+  }
+  // The required options were checked with the page's Map.prototype.forEach.
+  const { forEach } = Map.prototype;
+  Map.prototype.forEach = function () {};
+  try {
+    assertRefuses(() => k.lookAt([1, 0, 0], [0, 0, 1], { axes: { forward: '+Y' } }), /opts\.axes\.up is required/, 'lookAt', TypeError);
+    assertRefuses(() => k.convert(new Float64Array(4), {}), /opts\.from is required/, 'convert', TypeError);
+  } finally {
+    Map.prototype.forEach = forEach;
+  }
+  // An array Proxy's length is whatever its trap says: 2.5 made a set of
+  // length 2.5 whose last rotation read undefined components; NaN an empty result.
+  const identity = k.Rotation.identity();
+  const lying = (length, items) => new Proxy(items, { get: (t, key) => (key === 'length' ? length : t[key]) });
+  for (const length of [2.5, NaN, -1, '2', undefined]) {
+    const label = `length ${String(length)}`;
+    assertRefuses(() => k.Rotations.fromRotations(lying(length, [identity, identity, identity])), /rotations\.length must be a whole number/, label, RangeError);
+    assertRefuses(() => new k.Slerp(lying(length, [0, 1, 2]), k.Rotations.identity(3)), /times\.length must be a whole number/, label, RangeError);
+    assertRefuses(() => k.alignVectors(lying(length, [[1, 0, 0], [0, 1, 0], [0, 0, 1]]), [[1, 0, 0], [0, 1, 0], [0, 0, 1]]), /a\.length must be a whole number/, label, RangeError);
+    assertRefuses(() => k.Rotations.identity(3).mean({ weights: lying(length, [1, 1, 1]) }), /opts\.weights\.length must be a whole number/, label, RangeError);
+  }
+  // The core's refusal object has no own `item` unless it is a batch item's.
+  Object.prototype.item = 3;
+  try {
+    for (const [fn, re] of [
+      [() => k.lookAt([0, 0, 0]), /^forward: is zero/],
+      [() => Rotation.fromQuaternion([0, 0, 0, 0]), /^q: is zero/],
+      [() => new k.Slerp([0, 1], k.Rotations.identity(2)).at(5), /^t: 5 is 4 outside/],
+    ]) {
+      const e = assertRefuses(fn, re, String(re), RangeError);
+      assert.equal(Object.hasOwn(e, 'item'), false, e.message);
+    }
+  } finally {
+    delete Object.prototype.item;
+  }
+  assertStillWorks('after the toolkit\'s ways in');
 });
