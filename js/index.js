@@ -237,7 +237,10 @@ export class Rotation {
    * precision.
    *
    * In degrees the length is an angle like any other: its whole turns
-   * are taken off exactly and quarter turns are exact.
+   * are taken off exactly and quarter turns are exact. The length itself
+   * is `|v|` rounded to f64 (a relative error of about 1e-16) unless `v`
+   * lies along an axis, so a vector many turns long is off by about
+   * `|v|`·1e-16 (1e20° along (1, 1, 0) leaves no digit of its angle).
    *
    * Throws `TypeError` unless `v` is 3 numbers, `RangeError` for
    * non-finite values or a vector whose length exceeds the largest f64

@@ -99,6 +99,9 @@ pub(crate) fn wide_axis_angle(q: [Wide; 4]) -> ([Wide; 3], Wide) {
 
 /// The rotation whose axis is the direction of `v` and whose angle is `|v|`
 /// radians. Tiny vectors keep full relative precision (series expansion).
+/// The angle is `|v|` rounded to f64 (exact along an axis, else with a
+/// relative error of about 1e-16), so a vector many turns long is off by
+/// about `|v|`·1e-16 rad.
 ///
 /// # Errors
 /// [`Error::NonFinite`] naming `v`; [`Error::Overflow`] when `|v|` exceeds

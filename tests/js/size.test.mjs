@@ -47,10 +47,13 @@ test(`web build, wasm + JS, gzip -9, is at most ${LIMIT / 1024} KB`, () => {
   assert.deepEqual([...modules], ['./rotkit_bg.js']);
 });
 
-test('the docs state the cap this test holds, or none: the README the number, the CHANGELOG no number of its own', () => {
+test('the docs state the cap this test holds, or none: the README the number, the CHANGELOG and docs/performance.md none of their own', () => {
   // The CHANGELOG said "44.9 KB gzip, held under 45 KB by tests/js/size.test.mjs" long after the cap
-  // moved (and the README's "fails above" lagged the cap once).
+  // moved (and the README's "fails above" lagged the cap once); docs/performance.md said "46.2 KB …
+  // fails above 46.5 KB … 271 bytes left" two caps later.
   const doc = (f) => readFileSync(new URL(`../../${f}`, import.meta.url), 'utf8');
   assert.match(doc('README.md'), new RegExp(`measured by \`tests/js/size.test.mjs\`, which fails above ${LIMIT / 1024} KB`));
-  assert.doesNotMatch(doc('CHANGELOG.md'), /\d+(\.\d+)? KB gzip|under \d+(\.\d+)? KB/);
+  for (const f of ['CHANGELOG.md', 'docs/performance.md']) {
+    assert.doesNotMatch(doc(f), /\d+(\.\d+)? KB gzip|under \d+(\.\d+)? KB|fails above|bytes left/, f);
+  }
 });
