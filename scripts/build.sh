@@ -23,14 +23,24 @@ bash scripts/bootstrap.sh --build
 # downloads nothing.
 export PATH="$PWD/node_modules/.bin:$PATH"
 
+# Dependencies' source paths (panic locations carry them) as /crates/…: the
+# package then names no directory of the build machine, and its size does
+# not depend on where CARGO_HOME is. Added to .cargo/config.toml's flags.
+shopt -s nullglob
+remaps=()
+for dir in "${CARGO_HOME:-$HOME/.cargo}"/registry/src/*/; do
+  remaps+=("'--remap-path-prefix=${dir%/}=/crates'")
+done
+remap="target.wasm32-unknown-unknown.rustflags=[$(IFS=,; echo "${remaps[*]}")]"
+
 package() {
   rm -rf pkg build/wasm-pack
   # Two wasm modules per target: rotkit (the conversions) and rotkit_toolkit
   # (the same plus the toolkit's exports, `--features toolkit`), so that
   # users who only convert download only the conversions.
   for target in web nodejs; do
-    wasm-pack --quiet build --release --target "$target" --out-dir "build/wasm-pack/$target" --out-name rotkit --no-pack
-    wasm-pack --quiet build --release --target "$target" --out-dir "build/wasm-pack/$target-toolkit" --out-name rotkit_toolkit --no-pack -- --features toolkit
+    wasm-pack --quiet build --release --target "$target" --out-dir "build/wasm-pack/$target" --out-name rotkit --no-pack -- --config "$remap"
+    wasm-pack --quiet build --release --target "$target" --out-dir "build/wasm-pack/$target-toolkit" --out-name rotkit_toolkit --no-pack -- --features toolkit --config "$remap"
   done
   node scripts/assemble-package.mjs build/wasm-pack pkg
 }

@@ -47,6 +47,16 @@ test(`web build, wasm + JS, gzip -9, is at most ${LIMIT / 1024} KB`, () => {
   assert.deepEqual([...modules], ['./rotkit_bg.js']);
 });
 
+test('no .wasm names a directory of the build machine (dependencies\' paths are remapped to /crates)', () => {
+  // They carried /root/.cargo/registry/src/index.crates.io-…/js-sys-…/src/…, and so a size that
+  // depended on where CARGO_HOME was.
+  for (const f of ['rotkit_bg.wasm', 'toolkit/rotkit_toolkit_bg.wasm']) {
+    const text = readFileSync(new URL(`../../pkg/web/${f}`, import.meta.url), 'latin1');
+    assert.doesNotMatch(text, /registry\/src|\.cargo|\/home\/|\/root\//, f);
+    assert.match(text, /\/crates\/js-sys-/, f);
+  }
+});
+
 test('the docs state the cap this test holds, or none: the README the number, the CHANGELOG and docs/performance.md none of their own', () => {
   // The CHANGELOG said "44.9 KB gzip, held under 45 KB by tests/js/size.test.mjs" long after the cap
   // moved (and the README's "fails above" lagged the cap once); docs/performance.md said "46.2 KB …
