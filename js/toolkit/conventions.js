@@ -62,7 +62,7 @@ export function eulerSequences() {
 }
 
 const ORDERS = ['xyzw', 'wxyz'];
-const KEYS = new Set(['quaternion', 'order', 'matrix']);
+const KEYS = ['quaternion', 'order', 'matrix'];
 
 /**
  * `expected` read once: the numbers (4 or 9) and the finder's kind (0 a
@@ -83,7 +83,8 @@ function readExpected(expected) {
     const keys = Reflect.ownKeys(e);
     for (let i = 0; i < keys.length; i++) {
       const key = keys[i];
-      if (typeof key !== 'string' || !KEYS.has(key)) throw raise('expectedShape', { param, got: `an object with the key '${String(key).slice(0, 40)}'` });
+      // `position`, not a Set's `has`, which a page may have replaced.
+      if (typeof key !== 'string' || position(KEYS, key) < 0) throw raise('expectedShape', { param, got: `an object with the key '${String(key).slice(0, 40)}'` });
       values[key] = e[key];
     }
   });

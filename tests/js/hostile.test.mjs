@@ -48,7 +48,7 @@
 //      RotationSpline (which would be handed the module's token), a
 //      Map.prototype.forEach that skips required options, a Proxy array whose
 //      length is 2.5 or NaN, an Object.prototype.item that made every refusal
-//      a batch item's.
+//      a batch item's, a Set.prototype.has that let unknown keys through.
 // No assertion is about time; the cases are seeded (mulberry32).
 
 import test from 'node:test';
@@ -2068,6 +2068,14 @@ test('27. a swapped base class, a replaced Map forEach, Proxy lengths that are n
     assertRefuses(() => k.convert(new Float64Array(4), {}), /opts\.from is required/, 'convert', TypeError);
   } finally {
     Map.prototype.forEach = forEach;
+  }
+  // The finder's `expected` keys were checked with the page's Set.prototype.has.
+  const { has } = Set.prototype;
+  Set.prototype.has = () => true;
+  try {
+    assertRefuses(() => k.findConventions([0, 0, 0], { quaternion: [0, 0, 0, 1], quaternoin: 1 }), /^expected must be .*'quaternoin'/, 'findConventions', TypeError);
+  } finally {
+    Set.prototype.has = has;
   }
   // An array Proxy's length is whatever its trap says: 2.5 made a set of
   // length 2.5 whose last rotation read undefined components; NaN an empty result.
