@@ -562,7 +562,7 @@ export class Rotation {
 
   /** Node's `util.inspect` (and `console.log`) form: `toString()`. */
   [INSPECT]() {
-    return this.toString();
+    return Rotation.prototype.toString.call(this);
   }
 
   /**
@@ -836,7 +836,7 @@ export class Quaternion {
 
   /** Node's `util.inspect` form: `toString()`. */
   [INSPECT]() {
-    return this.toString();
+    return Quaternion.prototype.toString.call(this);
   }
 
   /** `toString()` (`'Quaternion'` for anything else), which deep-equality checks compare: see `Rotation`'s. */

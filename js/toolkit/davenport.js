@@ -354,7 +354,7 @@ export class DavenportAxes {
 
   /** Node's `util.inspect` (and `console.log`) form, as `toString`. */
   [INSPECT]() {
-    return this.toString();
+    return DavenportAxes.prototype.toString.call(this);
   }
 
   /** `toString()` (`'DavenportAxes'` for anything else), which deep-equality checks compare: see `Rotation`'s. */

@@ -221,7 +221,7 @@ class Keyframed {
 
   /** Node's `util.inspect` (and `console.log`) form: `toString()`. */
   [INSPECT]() {
-    return this.toString();
+    return Keyframed.prototype.toString.call(this);
   }
 }
 

@@ -537,7 +537,7 @@ export class Rotations {
 
   /** Node's `util.inspect` (and `console.log`) form: `Rotations(n)`. */
   [INSPECT]() {
-    return this.toString();
+    return Rotations.prototype.toString.call(this);
   }
 
   /**

@@ -2102,5 +2102,10 @@ test('27. a swapped base class, a replaced Map forEach, Proxy lengths that are n
   } finally {
     delete Object.prototype.item;
   }
+  // util.inspect's method on another `this` gave the engine's "Cannot read properties of null".
+  const inspect = Symbol.for('nodejs.util.inspect.custom');
+  for (const C of [k.Rotation, k.Quaternion, k.Rotations, k.Slerp, k.RotationSpline, k.DavenportAxes]) {
+    for (const other of [null, {}]) assertRefuses(() => C.prototype[inspect].call(other), /^this must be a /, `${C.name} inspect`, TypeError);
+  }
   assertStillWorks('after the toolkit\'s ways in');
 });
