@@ -14,7 +14,15 @@
 //! not linear in the rates: like SciPy, rotkit solves the linearized
 //! block-tridiagonal system again with the nonlinear term from the
 //! previous rates, at most 10 times, until no rate changes by more than
-//! `1e-9 · (1 + |rate|)`.
+//! `1e-9 · (1 + |rate|)`, rates in radians per longest gap between
+//! keyframes. SciPy takes them per unit of time, which makes its test
+//! absolute for small rates: with times in ms or ns its iteration stops
+//! after one solve, its acceleration jumping at keyframes (by 3e-2 of its
+//! size for keyframes 1e9 units apart). In units of the longest gap the
+//! spline does not depend on the unit of time, and the test bounds what
+//! the last change of rates moves a rotation to about 1e-9 rad (a change
+//! `δ` of a rate moves the segments beside it by at most `4/27 · δ · Δt`);
+//! where the longest gap is 1 it is SciPy's.
 //!
 //! Angular rates and accelerations are in the **body frame** (SciPy's
 //! convention too): `ω` with `R⁻¹ Ṙ = [ω]×`, so `R(t + h) ≈ R(t) ·
@@ -336,13 +344,20 @@ impl RotationSpline {
         check_keyframes(times, rotations.len())?;
         let steps = rotations.len() - 1;
         let dt: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+        // The solve runs in units of the longest gap, so that its
+        // convergence test is the same whatever the caller's unit of time
+        // (see [`RotationSpline::converged`]) and its terms (`1/Δt²`) stay
+        // in f64 for any spacing, only its unevenness limited.
+        let unit = dt.iter().fold(0.0, |m: f64, &d| m.max(d));
+        let u: Vec<f64> = dt.iter().map(|d| d / unit).collect();
         let rv: Vec<DVec3> = rotations
             .windows(2)
             .map(|w| DVec3::from_array(to_rotation_vector(w[0].inverse().multiply(w[1]))))
             .collect();
-        // rates[j]: the rate at keyframe j + 1 (SciPy's indexing); the last
-        // stays v/Δt of the last step, the first keyframe's is v_0/Δt_0.
-        let mut rates: Vec<DVec3> = rv.iter().zip(&dt).map(|(v, t)| *v / *t).collect();
+        // rates[j]: the rate at keyframe j + 1 (SciPy's indexing), in
+        // radians per longest gap; the last stays v/Δt of the last step,
+        // the first keyframe's is v_0/Δt_0.
+        let mut rates: Vec<DVec3> = rv.iter().zip(&u).map(|(v, u)| *v / *u).collect();
         let first = rates[0];
         let dot: Vec<DMat3> = rv.iter().map(|v| dot_matrix(*v)).collect();
         let mut converged = true;
@@ -350,36 +365,33 @@ impl RotationSpline {
             converged = false;
             let inner = steps - 1;
             let rate: Vec<DMat3> = rv.iter().map(|v| rate_matrix(*v)).collect();
-            let lower: Vec<DMat3> = (0..inner).map(|r| rate[r] * (2.0 / dt[r])).collect();
-            let upper: Vec<DMat3> = (0..inner).map(|r| dot[r + 1] * (2.0 / dt[r + 1])).collect();
-            let diag: Vec<f64> = (0..inner)
-                .map(|r| 4.0 * (1.0 / dt[r] + 1.0 / dt[r + 1]))
-                .collect();
+            let lower: Vec<DMat3> = (0..inner).map(|r| rate[r] * (2.0 / u[r])).collect();
+            let upper: Vec<DMat3> = (0..inner).map(|r| dot[r + 1] * (2.0 / u[r + 1])).collect();
+            let diag: Vec<f64> = (0..inner).map(|r| 4.0 * (1.0 / u[r] + 1.0 / u[r + 1])).collect();
             let system = BlockTridiagonal::new(lower, &diag, &upper);
+            // (v/u)/u: u² alone underflows (a gap 1e-160 of the longest)
+            // where v/u² does not.
             let mut b0: Vec<DVec3> = (0..inner)
-                .map(|r| 6.0 * (rv[r] / (dt[r] * dt[r]) + rv[r + 1] / (dt[r + 1] * dt[r + 1])))
+                .map(|r| 6.0 * (rv[r] / u[r] / u[r] + rv[r + 1] / u[r + 1] / u[r + 1]))
                 .collect();
-            b0[0] -= 2.0 / dt[0] * (rate[0] * first);
-            b0[inner - 1] -= 2.0 / dt[steps - 1] * (dot[steps - 1] * rates[steps - 1]);
+            b0[0] -= 2.0 / u[0] * (rate[0] * first);
+            b0[inner - 1] -= 2.0 / u[steps - 1] * (dot[steps - 1] * rates[steps - 1]);
+            // A term past f64 (`v/u²` for a gap 1e-300 of the longest): the
+            // spline's accelerations, in units of the longest gap, overflow.
+            if !(b0.iter().all(|b| b.is_finite()) && diag.iter().all(|d| d.is_finite())) {
+                return Err(Error::Overflow { param: "times" });
+            }
             for _ in 0..max_iterations {
                 let b: Vec<DVec3> = (0..inner)
                     .map(|j| b0[j] - nonlinear(rv[j], dot[j] * rates[j]))
                     .collect();
                 let new = system.solve(&b);
-                // Diverged (rates past f64): no later iteration brings them
-                // back, and NaN would never pass the test below, so the
-                // loop would run all of `max_iterations` (usize::MAX: for
-                // ever) before the overflow is reported.
+                // From finite terms the rates pass f64 only as the
+                // iteration diverges: no later iteration brings them back,
+                // and NaN would never pass the test below, so the loop
+                // would run all of `max_iterations` (usize::MAX: for ever).
                 if !new.iter().all(|r| r.is_finite()) {
-                    // From finite terms the rates pass f64 only as the
-                    // iteration diverges; with a term past f64 already
-                    // (`1/Δt²` for a gap of 1e-300), it is the overflow.
-                    let finite = b0.iter().all(|b| b.is_finite()) && diag.iter().all(|d| d.is_finite());
-                    return Err(if finite {
-                        Error::Diverged { param: "times" }
-                    } else {
-                        Error::Overflow { param: "times" }
-                    });
+                    return Err(Error::Diverged { param: "times" });
                 }
                 let mut done = true;
                 for (old, new) in rates.iter_mut().zip(&new) {
@@ -395,8 +407,8 @@ impl RotationSpline {
         }
         let mut cubics = Vec::with_capacity(steps);
         for j in 0..steps {
-            let start = if j == 0 { first } else { rates[j - 1] };
-            let end = dot[j] * rates[j];
+            let start = (if j == 0 { first } else { rates[j - 1] }) / unit;
+            let end = dot[j] * rates[j] / unit;
             let (v, h) = (rv[j], dt[j]);
             let c0 = (-2.0 * v + h * start + h * end) / (h * h * h);
             let c1 = (3.0 * v - 2.0 * h * start - h * end) / (h * h);
@@ -432,8 +444,10 @@ impl RotationSpline {
     }
 
     /// Whether the rates met SciPy's tolerance, no rate changing by more
-    /// than `1e-9 · (1 + |rate|)` in the last iteration, within the
-    /// iterations allowed (true for two keyframes, which need none). When
+    /// than `1e-9 · (1 + |rate|)` in the last iteration, rates in radians
+    /// per longest gap between keyframes (the module docs say why; SciPy's
+    /// where that gap is 1), within the iterations allowed (true for two
+    /// keyframes, which need none). The same for any unit of time. When
     /// false, as with SciPy's spline then, the spline still passes through
     /// every keyframe with a continuous rate, but its acceleration jumps at
     /// keyframes; [`RotationSpline::with_max_iterations`] can iterate

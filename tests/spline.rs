@@ -474,3 +474,46 @@ fn a_diverging_iteration_stops_at_once() {
         Error::Diverged { param: "times" }
     );
 }
+
+/// `converged` means what it says: the acceleration's jump at inner
+/// keyframes (its size just after less just before) is below 1e-6 of its
+/// size whenever the spline says it converged, in any unit of time.
+#[test]
+fn converged_means_a_continuous_acceleration() {
+    let mut cases: Vec<(String, Vec<f64>, Vec<Rotation>)> = splines()
+        .into_iter()
+        .map(|(name, times, keys, _)| (name, times, keys))
+        .collect();
+    cases.push((
+        "axes".into(),
+        vec![0.0, 1.0, 2.0, 3.0],
+        vec![
+            Rotation::IDENTITY,
+            from_axis_angle([1.0, 0.0, 0.0], 1.0).unwrap(),
+            from_axis_angle([0.0, 1.0, 0.0], 1.0).unwrap(),
+            from_axis_angle([0.0, 0.0, 1.0], 1.0).unwrap(),
+        ],
+    ));
+    let mut worst = 0.0f64;
+    let mut checked = 0;
+    for (name, times, keys) in &cases {
+        for s in [1e-9, 1e-3, 1.0, 1e3, 1e6, 1e9, 1e12] {
+            let scaled: Vec<f64> = times.iter().map(|t| t * s).collect();
+            let spline = RotationSpline::with_max_iterations(&scaled, keys, 1000).unwrap();
+            if !spline.converged() {
+                continue;
+            }
+            for k in 1..scaled.len() - 1 {
+                let d = 1e-9 * (scaled[k + 1] - scaled[k - 1]);
+                let after = spline.angular_acceleration(scaled[k] + d).unwrap();
+                let before = spline.angular_acceleration(scaled[k] - d).unwrap();
+                let jump = norm(sub(after, before)) / norm(after).max(norm(before));
+                assert!(jump < 1e-6, "{name}, times × {s:e}, keyframe {k}: jump {jump:e}");
+                worst = worst.max(jump);
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 100);
+    println!("acceleration jumps where converged: at most {worst:e} of its size");
+}

@@ -392,8 +392,10 @@ export class RotationSpline extends Keyframed {
 
   /**
    * Whether the rates met SciPy's tolerance (no rate changing by more than
-   * `1e-9 · (1 + |rate|)` in the last iteration) within the iterations
-   * allowed; always true for two keyframes. When false, as for SciPy's
+   * `1e-9 · (1 + |rate|)` in the last iteration, rates in radians per
+   * longest gap between keyframes, so that it is the same for any unit of
+   * time; SciPy's where that gap is 1) within the iterations allowed;
+   * always true for two keyframes. When false, as for SciPy's
    * spline then, the spline still passes through every keyframe with a
    * continuous rate, but its acceleration jumps at keyframes: pass a larger
    * `maxIterations`.

@@ -28,7 +28,8 @@ pub const OPTION_SETS: &[OptionSet] = &[
         OptionType::Iterations,
         "How many times at most the spline's angular rates are solved for, a whole number from 0 to 1000. \
          Default 10, SciPy's: often too few for large steps (`converged` is then false and the angular \
-         acceleration jumps at keyframes); more iterations stop as soon as the rates meet SciPy's tolerance.",
+         acceleration jumps at keyframes); more iterations stop as soon as the rates meet SciPy's tolerance \
+         (in radians per longest gap between keyframes, whatever the unit of time).",
     )],
 },
     OptionSet {
