@@ -263,12 +263,17 @@ impl BlockTridiagonal {
     }
 }
 
-/// A cubic of one segment: `v(x) = ((c0 x + c1) x + c2) x`, `x = t − t_k`.
+/// A cubic of one segment in its own unit of time, the gap `h`:
+/// `v = ((a s + b) s + c) s`, `s = (t − t_k)/h`. Its coefficients are
+/// angles (`c = h · v̇(t_k)`), in f64 for any gap, where those in `t − t_k`
+/// (`a/h³`) are not: `h³` overflows above gaps of 1e102 and underflows
+/// below 1e-103.
 #[derive(Debug, Clone, Copy)]
 struct Cubic {
-    c0: DVec3,
-    c1: DVec3,
-    c2: DVec3,
+    a: DVec3,
+    b: DVec3,
+    c: DVec3,
+    h: f64,
 }
 
 /// An interpolator of rotations with continuous angular rate and
@@ -304,10 +309,13 @@ impl RotationSpline {
     /// `rotations`; [`Error::NotIncreasing`] naming `times` with the index
     /// of the first time that is NaN or ±Infinity (`finite: false`) or not
     /// greater than the one before; [`Error::Overflow`] naming `times` when
-    /// the spline's coefficients overflow (gaps so small that `1/Δt³`
-    /// does); [`Error::Diverged`] naming `times` when its iteration's rates
-    /// pass f64, for gaps so uneven (1e-3 next to 1e3) that it diverges,
-    /// where SciPy's fails too.
+    /// gaps are so uneven that the solve's terms overflow (a step's angle
+    /// over its gap squared, in units of the longest gap: a radian over a
+    /// gap 1e-154 of the longest); [`Error::Diverged`] naming `times` when
+    /// its iteration's rates pass f64, for gaps so uneven (1e-3 next to
+    /// 1e3) that it diverges, where SciPy's fails too. Evenly spaced times
+    /// are never refused, however close or far apart (the spline is the
+    /// same in any unit of time).
     pub fn new(times: &[f64], rotations: &[Rotation]) -> Result<RotationSpline, Error> {
         Self::with_max_iterations(times, rotations, MAX_ITER)
     }
@@ -407,13 +415,17 @@ impl RotationSpline {
         }
         let mut cubics = Vec::with_capacity(steps);
         for j in 0..steps {
-            let start = (if j == 0 { first } else { rates[j - 1] }) / unit;
-            let end = dot[j] * rates[j] / unit;
-            let (v, h) = (rv[j], dt[j]);
-            let c0 = (-2.0 * v + h * start + h * end) / (h * h * h);
-            let c1 = (3.0 * v - 2.0 * h * start - h * end) / (h * h);
-            let cubic = Cubic { c0, c1, c2: start };
-            if !(c0.is_finite() && c1.is_finite() && start.is_finite()) {
+            // Rates times the gap: the angles of the Hermite form.
+            let start = u[j] * if j == 0 { first } else { rates[j - 1] };
+            let end = u[j] * (dot[j] * rates[j]);
+            let v = rv[j];
+            let cubic = Cubic {
+                a: -2.0 * v + start + end,
+                b: 3.0 * v - 2.0 * start - end,
+                c: start,
+                h: dt[j],
+            };
+            if !(cubic.a.is_finite() && cubic.b.is_finite() && cubic.c.is_finite()) {
                 // Past f64 after an iteration that did not converge: it
                 // was diverging (its rates grown on the way, not yet
                 // past f64 themselves).
@@ -462,11 +474,16 @@ impl RotationSpline {
             return Err(Error::NonFinite { param: "t" });
         }
         let k = segment(&self.times, t, hint);
-        let x = t - self.times[k];
-        let Cubic { c0, c1, c2 } = self.cubics[k];
-        let v = ((c0 * x + c1) * x + c2) * x;
-        let v_dot = (3.0 * c0 * x + 2.0 * c1) * x + c2;
-        let v_ddot = 6.0 * c0 * x + 2.0 * c1;
+        let (t_k, Cubic { a, b, c, h }) = (self.times[k], self.cubics[k]);
+        let x = t - t_k;
+        // x passes f64 only far outside the range (t = −1e308 with times
+        // near 1e308), where s = x/h, in gaps, may not.
+        let s = if x.is_finite() { x / h } else { t / h - t_k / h };
+        let v = ((a * s + b) * s + c) * s;
+        // Divided by h last (and twice rather than by h²): they pass f64,
+        // or round to 0, only where the rate and acceleration do.
+        let v_dot = ((3.0 * a * s + 2.0 * b) * s + c) / h;
+        let v_ddot = (6.0 * a * s + 2.0 * b) / h / h;
         Ok((k, v, v_dot, v_ddot))
     }
 
@@ -509,7 +526,8 @@ impl RotationSpline {
     /// time (SciPy's `spline(t, 1)`).
     ///
     /// # Errors
-    /// As [`RotationSpline::at`].
+    /// As [`RotationSpline::at`], and [`Error::Overflow`] naming `t` where
+    /// the rate itself passes f64 (keyframes a radian and 1e-309 apart).
     pub fn angular_rate(&self, t: f64) -> Result<[f64; 3], Error> {
         self.rate_from(t, 0).map(|(w, _)| w)
     }
@@ -518,7 +536,9 @@ impl RotationSpline {
     /// unit of time squared (SciPy's `spline(t, 2)`).
     ///
     /// # Errors
-    /// As [`RotationSpline::at`].
+    /// As [`RotationSpline::at`], and [`Error::Overflow`] naming `t` where
+    /// the acceleration itself passes f64 (keyframes a radian and 1e-155
+    /// apart); below f64's smallest it rounds to 0 (1e162 apart).
     pub fn angular_acceleration(&self, t: f64) -> Result<[f64; 3], Error> {
         self.acceleration_from(t, 0).map(|(a, _)| a)
     }

@@ -475,6 +475,130 @@ fn a_diverging_iteration_stops_at_once() {
     );
 }
 
+/// The spline does not depend on the unit of time: keyframe times × `s`
+/// give the same iterations (so the same `converged`) and the same
+/// rotations at the same scaled times, rates ÷ `s` and accelerations ÷
+/// `s²`: bit for bit for `s` a power of two, 2^±900 (which scale every
+/// step of the arithmetic exactly), and to the rounding of the scaled
+/// times for powers of ten, 1e-300 to 1e300. Its convergence test once
+/// compared rate changes with `1e-9 · (1 + |rate|)` in the caller's unit,
+/// absolute for the small rates of times in ms or ns, so that it stopped
+/// after one solve and said converged; and gaps above 1e102 made `Δt³`
+/// overflow and the cubics' leading coefficients 0 (0.9 rad off at 1e103,
+/// converged), those from 1e104 refused as diverging.
+#[test]
+fn the_unit_of_time_does_not_matter() {
+    let keys = [
+        Rotation::IDENTITY,
+        from_axis_angle([1.0, 0.0, 0.0], 1.0).unwrap(),
+        from_axis_angle([0.0, 1.0, 0.0], 1.0).unwrap(),
+        from_axis_angle([0.0, 0.0, 1.0], 1.0).unwrap(),
+    ];
+    let mut cases = vec![("axes".to_string(), vec![0.0, 1.0, 2.0, 3.0], keys.to_vec())];
+    cases.extend(
+        splines()
+            .into_iter()
+            .map(|(name, times, keys, _)| (name, times, keys)),
+    );
+    let twos = [
+        -900, -500, -340, -100, -40, -20, -10, -1, 1, 10, 20, 30, 40, 100, 340, 345, 500, 900,
+    ];
+    let tens = [
+        1e-300, 1e-200, 1e-150, 1e-100, 1e-12, 1e-9, 1e-6, 1e-3, 0.37, 1e3, 1e6, 1e9, 1e12, 1e50, 1e102,
+        1e103, 1e104, 1e150, 1e200, 1e300,
+    ];
+    let scales = twos
+        .iter()
+        .map(|&k| (2f64.powi(k), true))
+        .chain(tens.iter().map(|&s| (s, false)));
+    let (mut worst_q, mut worst_w, mut worst_a) = (0.0f64, 0.0f64, 0.0f64);
+    for (name, times, keys) in &cases {
+        let (t0, t1) = (times[0], times[times.len() - 1]);
+        let queries: Vec<f64> = (0..=40)
+            .map(|i| t0 - 0.1 + (t1 - t0 + 0.2) * i as f64 / 40.0)
+            .collect();
+        for iterations in [10, 1000] {
+            let unit = RotationSpline::with_max_iterations(times, keys, iterations).unwrap();
+            for (s, exact) in scales.clone() {
+                let scaled: Vec<f64> = times.iter().map(|t| t * s).collect();
+                let spline = RotationSpline::with_max_iterations(&scaled, keys, iterations).unwrap();
+                let at = format!("{name}, {iterations} iterations, times × {s:e}");
+                assert_eq!(spline.converged(), unit.converged(), "{at}");
+                for &u in &queries {
+                    let (r, r_s) = (unit.at(u).unwrap(), spline.at(u * s).unwrap());
+                    let w = unit.angular_rate(u).unwrap();
+                    let w_s = spline.angular_rate(u * s).unwrap().map(|c| c * s);
+                    let a = unit.angular_acceleration(u).unwrap();
+                    let a_s = spline.angular_acceleration(u * s);
+                    // Accelerations past f64 overflow; those below it round
+                    // to 0, or to subnormals, which hold fewer digits.
+                    let expected = a.map(|c| c / s / s);
+                    let a_s = if expected.iter().any(|c| c.is_infinite()) {
+                        assert_eq!(a_s.unwrap_err(), Error::Overflow { param: "t" }, "{at}: t = {u}");
+                        None
+                    } else if expected.iter().zip(a).any(|(e, a)| a != 0.0 && e.abs() < 1e-290) {
+                        assert!(a_s.unwrap().iter().all(|c| c.abs() < 1e-280), "{at}: t = {u}");
+                        None
+                    } else {
+                        Some(a_s.unwrap().map(|c| c * s * s))
+                    };
+                    if exact {
+                        assert_eq!(r_s, r, "{at}: t = {u}");
+                        assert_eq!(w_s, w, "{at}: t = {u}");
+                        if let Some(a_s) = a_s {
+                            assert_eq!(a_s, a, "{at}: t = {u}");
+                        }
+                        continue;
+                    }
+                    // Times t·s round to t·s(1 ± ε/2): the keyframes' move the
+                    // spline, the query's moves along it, by |ω t| ε or so (up
+                    // to 2e-13 rad here, times up to 34).
+                    let err = r_s.angle_to(r);
+                    let ratio = err / (f64::EPSILON * (1.0 + u.abs()) * (1.0 + norm(w)));
+                    assert!(ratio < 32.0, "{at}: t = {u}: {err:e} rad, {ratio} ε");
+                    worst_q = worst_q.max(ratio);
+                    let err = norm(sub(w_s, w)) / (1.0 + norm(w));
+                    assert!(err < 1e-12, "{at}: t = {u}: rate {w_s:?} vs {w:?}");
+                    worst_w = worst_w.max(err);
+                    if let Some(a_s) = a_s {
+                        let err = norm(sub(a_s, a)) / (1.0 + norm(a));
+                        assert!(err < 1e-11, "{at}: t = {u}: acceleration {a_s:?} vs {a:?}");
+                        worst_a = worst_a.max(err);
+                    }
+                }
+            }
+        }
+    }
+    println!(
+        "times × 2^k: bit for bit; × 1e-300 … 1e300: rotation {worst_q:.1} ε (1 + |t|)(1 + |ω|), rate {worst_w:e}, acceleration {worst_a:e}"
+    );
+}
+
+/// Far outside the range of times near f64::MAX, `t − t_k` passes f64
+/// where the time in gaps, and the rotation, do not: the spline there is
+/// that of the times ÷ 16 (exactly scaled) at `t` ÷ 16.
+#[test]
+fn extrapolation_beyond_f64_differences_of_times() {
+    let keys = [z(0.0), from_axis_angle([1.0, 0.0, 0.0], 1.0).unwrap(), z(0.5)];
+    let times = [1e308, 1.5e308, 1.7e308];
+    let spline = RotationSpline::new(&times, &keys).unwrap();
+    let reference = RotationSpline::new(&times.map(|t| t / 16.0), &keys).unwrap();
+    for t in [-1.7e308, -f64::MAX] {
+        let (w, w_ref) = (
+            spline.angular_rate(t).unwrap(),
+            reference.angular_rate(t / 16.0).unwrap(),
+        );
+        // Rounding t − t_k (in gaps) by ε moves the rotation by ε |ω| |t − t_k|.
+        let x = t / 16.0 - 1e308 / 16.0;
+        let bound = 4.0 * f64::EPSILON * norm(w_ref.map(|c| c * x));
+        let err = spline.at(t).unwrap().angle_to(reference.at(t / 16.0).unwrap());
+        assert!(err < bound, "{t:e}: {err:e} rad, more than {bound:e}");
+        let (w, w_ref) = (w.map(|c| c * 16e300), w_ref.map(|c| c * 1e300));
+        let err = norm(sub(w, w_ref)) / norm(w_ref);
+        assert!(err < 1e-13, "{t:e}: rate × 16e300 {w:?} vs × 1e300 {w_ref:?}");
+    }
+}
+
 /// `converged` means what it says: the acceleration's jump at inner
 /// keyframes (its size just after less just before) is below 1e-6 of its
 /// size whenever the spline says it converged, in any unit of time.

@@ -342,8 +342,9 @@ export class RotationSpline extends Keyframed {
    *
    * Throws as `new Slerp` does; `TypeError` for an unknown option or one
    * of the wrong type, `RangeError` for `maxIterations` that is not a whole
-   * number from 0 to 1000, or times so close (or so uneven) that the
-   * spline's coefficients overflow.
+   * number from 0 to 1000, or times so uneven that the spline's iteration
+   * diverges (1e-3 beside 1e3, as SciPy's) or its terms overflow (a gap
+   * below about 1e-154 of the longest); evenly spaced times never are.
    *
    * @example new RotationSpline([0, 1, 2], Rotations.random(3, { seed: 2 }), { maxIterations: 100 }).converged // true
    * @param {Times} times
@@ -434,7 +435,8 @@ export class RotationSpline extends Keyframed {
   /**
    * The angular rate (body frame, radians per unit of time): `[x, y, z]`
    * for a number `t`; for a list of times a Float64Array of 3 numbers per
-   * time. Throws as `at` / `atTimes` do.
+   * time. Throws as `at` / `atTimes` do, and `RangeError` where the rate
+   * itself overflows (keyframes a radian and 1e-309 apart).
    *
    * @example new RotationSpline([0, 2], [Rotation.identity(), Rotation.fromAxisAngle([1, 0, 0], 1)]).angularRate(1) // ≈ [0.5, 0, 0]
    * @overload
@@ -462,7 +464,9 @@ export class RotationSpline extends Keyframed {
   /**
    * The angular acceleration (body frame, radians per unit of time
    * squared): `[x, y, z]` for a number `t`, for a list of times a
-   * Float64Array of 3 numbers per time. Throws as `angularRate` does.
+   * Float64Array of 3 numbers per time. Throws as `angularRate` does
+   * (where the acceleration overflows: keyframes a radian and 1e-155
+   * apart); below f64's smallest it rounds to 0 (1e162 apart).
    *
    * @example new RotationSpline([0, 2], [Rotation.identity(), Rotation.fromAxisAngle([1, 0, 0], 1)]).angularAcceleration([0, 1]) // ≈ Float64Array [0, 0, 0, 0, 0, 0]
    * @overload

@@ -129,6 +129,30 @@ test('maxIterations: more iterations converge where SciPy\'s 10 do not', () => {
   assert.ok(helped >= 1, 'some fixture case needs more than 10 iterations');
 });
 
+test('the unit of time does not matter: times in ns, or 1e-300 and 1e300 apart', () => {
+  // SciPy's test of convergence, absolute for small rates, stopped after one
+  // solve for times in ns (the acceleration jumping by 3e-2 of its size, the
+  // spline 4.5e-3 rad off), and gaps above 1e102 made Δt³ overflow (0.9 rad off
+  // at 1e103, from 1e104 refused as uneven).
+  const rs = [z(0), Rotation.fromAxisAngle([1, 0, 0], 1), Rotation.fromAxisAngle([0, 1, 0], 1), z(1)];
+  const unit = new RotationSpline([0, 1, 2, 3], rs, { maxIterations: 1000 });
+  for (const s of [1e-300, 1e-9, 1e-3, 1e6, 1e9, 1e103, 1e300]) {
+    const sp = new RotationSpline([0, s, 2 * s, 3 * s], rs, { maxIterations: 1000 });
+    assert.equal(sp.converged, unit.converged, String(s));
+    for (const f of [-0.5, 0.25, 1.5, 2.3, 2.75, 3.5]) {
+      assert.ok(sp.at(f * s).angleTo(unit.at(f)) < 1e-14, `${s}: ${f}`);
+      assert.ok(rel(sp.angularRate(f * s).map((c) => c * s), unit.angularRate(f)) < 1e-13, `${s}: ${f}`);
+    }
+    sp.free();
+  }
+  // Accelerations of 1e600 rad/unit² are past f64, those of 1e-600 round to 0.
+  const tiny = new RotationSpline([0, 1e-300, 2e-300, 3e-300], rs);
+  assert.throws(() => tiny.angularAcceleration(1e-300), { name: 'RangeError', message: 't: the result does not fit in an f64 (it overflows)' });
+  const huge = new RotationSpline([0, 1e300, 2e300, 3e300], rs);
+  assert.deepEqual(huge.angularAcceleration(1.5e300).map(Math.abs), [0, 0, 0]);
+  for (const o of [unit, tiny, huge]) o.free();
+});
+
 test('every refusal: TypeError or RangeError, with its message', () => {
   const two = [z(0), z(1)];
   const s = new Slerp([0, 2], two);
@@ -141,7 +165,8 @@ test('every refusal: TypeError or RangeError, with its message', () => {
     [() => new Slerp([0, NaN], two), RangeError, 'times item 1: times[1]: must be finite (found NaN or ±Infinity)'],
     [() => new RotationSpline(new Float64Array([-Infinity, 0]), two), RangeError, 'times item 0: times[0]: must be finite (found NaN or ±Infinity)'],
     [() => new Slerp([-Number.MAX_VALUE, Number.MAX_VALUE], two), RangeError, 'times: the result does not fit in an f64 (it overflows)'],
-    [() => new RotationSpline([0, 1e-110, 2e-110], [z(0), z(1), z(2)]), RangeError, 'times: the result does not fit in an f64 (it overflows)'],
+    // A radian over a gap 1e-160 of the one beside it: accelerations of 1e320 rad/unit².
+    [() => new RotationSpline([0, 1e-160, 1], [z(0), z(1), z(2)]), RangeError, 'times: the result does not fit in an f64 (it overflows)'],
     // SciPy's iteration diverges for these times too; it was reported as an overflow.
     [() => new RotationSpline([0, 0.1, 0.5, 2, 2.0001, 7], Rotations.random(6, { seed: 3 })), RangeError,
       "times: the spline's angular rates diverged (its iteration, SciPy's, does for times spaced this unevenly, a short gap beside a long one); space the keyframes more evenly"],
