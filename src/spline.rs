@@ -14,7 +14,15 @@
 //! not linear in the rates: like SciPy, rotkit solves the linearized
 //! block-tridiagonal system again with the nonlinear term from the
 //! previous rates, at most 10 times, until no rate changes by more than
-//! `1e-9 · (1 + |rate|)`.
+//! `1e-9 · (1 + |rate|)`, rates in radians per longest gap between
+//! keyframes. SciPy takes them per unit of time, which makes its test
+//! absolute for small rates: with times in ms or ns its iteration stops
+//! after one solve, its acceleration jumping at keyframes (by 3e-2 of its
+//! size for keyframes 1e9 units apart). In units of the longest gap the
+//! spline does not depend on the unit of time, and the test bounds what
+//! the last change of rates moves a rotation to about 1e-9 rad (a change
+//! `δ` of a rate moves the segments beside it by at most `4/27 · δ · Δt`);
+//! where the longest gap is 1 it is SciPy's.
 //!
 //! Angular rates and accelerations are in the **body frame** (SciPy's
 //! convention too): `ω` with `R⁻¹ Ṙ = [ω]×`, so `R(t + h) ≈ R(t) ·
@@ -255,12 +263,17 @@ impl BlockTridiagonal {
     }
 }
 
-/// A cubic of one segment: `v(x) = ((c0 x + c1) x + c2) x`, `x = t − t_k`.
+/// A cubic of one segment in its own unit of time, the gap `h`:
+/// `v = ((a s + b) s + c) s`, `s = (t − t_k)/h`. Its coefficients are
+/// angles (`c = h · v̇(t_k)`), in f64 for any gap, where those in `t − t_k`
+/// (`a/h³`) are not: `h³` overflows above gaps of 1e102 and underflows
+/// below 1e-103.
 #[derive(Debug, Clone, Copy)]
 struct Cubic {
-    c0: DVec3,
-    c1: DVec3,
-    c2: DVec3,
+    a: DVec3,
+    b: DVec3,
+    c: DVec3,
+    h: f64,
 }
 
 /// An interpolator of rotations with continuous angular rate and
@@ -296,10 +309,13 @@ impl RotationSpline {
     /// `rotations`; [`Error::NotIncreasing`] naming `times` with the index
     /// of the first time that is NaN or ±Infinity (`finite: false`) or not
     /// greater than the one before; [`Error::Overflow`] naming `times` when
-    /// the spline's coefficients overflow (gaps so small that `1/Δt³`
-    /// does); [`Error::Diverged`] naming `times` when its iteration's rates
-    /// pass f64, for gaps so uneven (1e-3 next to 1e3) that it diverges,
-    /// where SciPy's fails too.
+    /// gaps are so uneven that the solve's terms overflow (a step's angle
+    /// over its gap squared, in units of the longest gap: a radian over a
+    /// gap 1e-154 of the longest); [`Error::Diverged`] naming `times` when
+    /// its iteration's rates pass f64, for gaps so uneven (1e-3 next to
+    /// 1e3) that it diverges, where SciPy's fails too. Evenly spaced times
+    /// are never refused, however close or far apart (the spline is the
+    /// same in any unit of time).
     pub fn new(times: &[f64], rotations: &[Rotation]) -> Result<RotationSpline, Error> {
         Self::with_max_iterations(times, rotations, MAX_ITER)
     }
@@ -336,13 +352,20 @@ impl RotationSpline {
         check_keyframes(times, rotations.len())?;
         let steps = rotations.len() - 1;
         let dt: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+        // The solve runs in units of the longest gap, so that its
+        // convergence test is the same whatever the caller's unit of time
+        // (see [`RotationSpline::converged`]) and its terms (`1/Δt²`) stay
+        // in f64 for any spacing, only its unevenness limited.
+        let unit = dt.iter().fold(0.0, |m: f64, &d| m.max(d));
+        let u: Vec<f64> = dt.iter().map(|d| d / unit).collect();
         let rv: Vec<DVec3> = rotations
             .windows(2)
             .map(|w| DVec3::from_array(to_rotation_vector(w[0].inverse().multiply(w[1]))))
             .collect();
-        // rates[j]: the rate at keyframe j + 1 (SciPy's indexing); the last
-        // stays v/Δt of the last step, the first keyframe's is v_0/Δt_0.
-        let mut rates: Vec<DVec3> = rv.iter().zip(&dt).map(|(v, t)| *v / *t).collect();
+        // rates[j]: the rate at keyframe j + 1 (SciPy's indexing), in
+        // radians per longest gap; the last stays v/Δt of the last step,
+        // the first keyframe's is v_0/Δt_0.
+        let mut rates: Vec<DVec3> = rv.iter().zip(&u).map(|(v, u)| *v / *u).collect();
         let first = rates[0];
         let dot: Vec<DMat3> = rv.iter().map(|v| dot_matrix(*v)).collect();
         let mut converged = true;
@@ -350,36 +373,33 @@ impl RotationSpline {
             converged = false;
             let inner = steps - 1;
             let rate: Vec<DMat3> = rv.iter().map(|v| rate_matrix(*v)).collect();
-            let lower: Vec<DMat3> = (0..inner).map(|r| rate[r] * (2.0 / dt[r])).collect();
-            let upper: Vec<DMat3> = (0..inner).map(|r| dot[r + 1] * (2.0 / dt[r + 1])).collect();
-            let diag: Vec<f64> = (0..inner)
-                .map(|r| 4.0 * (1.0 / dt[r] + 1.0 / dt[r + 1]))
-                .collect();
+            let lower: Vec<DMat3> = (0..inner).map(|r| rate[r] * (2.0 / u[r])).collect();
+            let upper: Vec<DMat3> = (0..inner).map(|r| dot[r + 1] * (2.0 / u[r + 1])).collect();
+            let diag: Vec<f64> = (0..inner).map(|r| 4.0 * (1.0 / u[r] + 1.0 / u[r + 1])).collect();
             let system = BlockTridiagonal::new(lower, &diag, &upper);
+            // (v/u)/u: u² alone underflows (a gap 1e-160 of the longest)
+            // where v/u² does not.
             let mut b0: Vec<DVec3> = (0..inner)
-                .map(|r| 6.0 * (rv[r] / (dt[r] * dt[r]) + rv[r + 1] / (dt[r + 1] * dt[r + 1])))
+                .map(|r| 6.0 * (rv[r] / u[r] / u[r] + rv[r + 1] / u[r + 1] / u[r + 1]))
                 .collect();
-            b0[0] -= 2.0 / dt[0] * (rate[0] * first);
-            b0[inner - 1] -= 2.0 / dt[steps - 1] * (dot[steps - 1] * rates[steps - 1]);
+            b0[0] -= 2.0 / u[0] * (rate[0] * first);
+            b0[inner - 1] -= 2.0 / u[steps - 1] * (dot[steps - 1] * rates[steps - 1]);
+            // A term past f64 (`v/u²` for a gap 1e-300 of the longest): the
+            // spline's accelerations, in units of the longest gap, overflow.
+            if !(b0.iter().all(|b| b.is_finite()) && diag.iter().all(|d| d.is_finite())) {
+                return Err(Error::Overflow { param: "times" });
+            }
             for _ in 0..max_iterations {
                 let b: Vec<DVec3> = (0..inner)
                     .map(|j| b0[j] - nonlinear(rv[j], dot[j] * rates[j]))
                     .collect();
                 let new = system.solve(&b);
-                // Diverged (rates past f64): no later iteration brings them
-                // back, and NaN would never pass the test below, so the
-                // loop would run all of `max_iterations` (usize::MAX: for
-                // ever) before the overflow is reported.
+                // From finite terms the rates pass f64 only as the
+                // iteration diverges: no later iteration brings them back,
+                // and NaN would never pass the test below, so the loop
+                // would run all of `max_iterations` (usize::MAX: for ever).
                 if !new.iter().all(|r| r.is_finite()) {
-                    // From finite terms the rates pass f64 only as the
-                    // iteration diverges; with a term past f64 already
-                    // (`1/Δt²` for a gap of 1e-300), it is the overflow.
-                    let finite = b0.iter().all(|b| b.is_finite()) && diag.iter().all(|d| d.is_finite());
-                    return Err(if finite {
-                        Error::Diverged { param: "times" }
-                    } else {
-                        Error::Overflow { param: "times" }
-                    });
+                    return Err(Error::Diverged { param: "times" });
                 }
                 let mut done = true;
                 for (old, new) in rates.iter_mut().zip(&new) {
@@ -395,13 +415,17 @@ impl RotationSpline {
         }
         let mut cubics = Vec::with_capacity(steps);
         for j in 0..steps {
-            let start = if j == 0 { first } else { rates[j - 1] };
-            let end = dot[j] * rates[j];
-            let (v, h) = (rv[j], dt[j]);
-            let c0 = (-2.0 * v + h * start + h * end) / (h * h * h);
-            let c1 = (3.0 * v - 2.0 * h * start - h * end) / (h * h);
-            let cubic = Cubic { c0, c1, c2: start };
-            if !(c0.is_finite() && c1.is_finite() && start.is_finite()) {
+            // Rates times the gap: the angles of the Hermite form.
+            let start = u[j] * if j == 0 { first } else { rates[j - 1] };
+            let end = u[j] * (dot[j] * rates[j]);
+            let v = rv[j];
+            let cubic = Cubic {
+                a: -2.0 * v + start + end,
+                b: 3.0 * v - 2.0 * start - end,
+                c: start,
+                h: dt[j],
+            };
+            if !(cubic.a.is_finite() && cubic.b.is_finite() && cubic.c.is_finite()) {
                 // Past f64 after an iteration that did not converge: it
                 // was diverging (its rates grown on the way, not yet
                 // past f64 themselves).
@@ -432,8 +456,10 @@ impl RotationSpline {
     }
 
     /// Whether the rates met SciPy's tolerance, no rate changing by more
-    /// than `1e-9 · (1 + |rate|)` in the last iteration, within the
-    /// iterations allowed (true for two keyframes, which need none). When
+    /// than `1e-9 · (1 + |rate|)` in the last iteration, rates in radians
+    /// per longest gap between keyframes (the module docs say why; SciPy's
+    /// where that gap is 1), within the iterations allowed (true for two
+    /// keyframes, which need none). The same for any unit of time. When
     /// false, as with SciPy's spline then, the spline still passes through
     /// every keyframe with a continuous rate, but its acceleration jumps at
     /// keyframes; [`RotationSpline::with_max_iterations`] can iterate
@@ -448,11 +474,16 @@ impl RotationSpline {
             return Err(Error::NonFinite { param: "t" });
         }
         let k = segment(&self.times, t, hint);
-        let x = t - self.times[k];
-        let Cubic { c0, c1, c2 } = self.cubics[k];
-        let v = ((c0 * x + c1) * x + c2) * x;
-        let v_dot = (3.0 * c0 * x + 2.0 * c1) * x + c2;
-        let v_ddot = 6.0 * c0 * x + 2.0 * c1;
+        let (t_k, Cubic { a, b, c, h }) = (self.times[k], self.cubics[k]);
+        let x = t - t_k;
+        // x passes f64 only far outside the range (t = −1e308 with times
+        // near 1e308), where s = x/h, in gaps, may not.
+        let s = if x.is_finite() { x / h } else { t / h - t_k / h };
+        let v = ((a * s + b) * s + c) * s;
+        // Divided by h last (and twice rather than by h²): they pass f64,
+        // or round to 0, only where the rate and acceleration do.
+        let v_dot = ((3.0 * a * s + 2.0 * b) * s + c) / h;
+        let v_ddot = (6.0 * a * s + 2.0 * b) / h / h;
         Ok((k, v, v_dot, v_ddot))
     }
 
@@ -495,7 +526,8 @@ impl RotationSpline {
     /// time (SciPy's `spline(t, 1)`).
     ///
     /// # Errors
-    /// As [`RotationSpline::at`].
+    /// As [`RotationSpline::at`], and [`Error::Overflow`] naming `t` where
+    /// the rate itself passes f64 (keyframes a radian and 1e-309 apart).
     pub fn angular_rate(&self, t: f64) -> Result<[f64; 3], Error> {
         self.rate_from(t, 0).map(|(w, _)| w)
     }
@@ -504,7 +536,9 @@ impl RotationSpline {
     /// unit of time squared (SciPy's `spline(t, 2)`).
     ///
     /// # Errors
-    /// As [`RotationSpline::at`].
+    /// As [`RotationSpline::at`], and [`Error::Overflow`] naming `t` where
+    /// the acceleration itself passes f64 (keyframes a radian and 1e-155
+    /// apart); below f64's smallest it rounds to 0 (1e162 apart).
     pub fn angular_acceleration(&self, t: f64) -> Result<[f64; 3], Error> {
         self.acceleration_from(t, 0).map(|(a, _)| a)
     }
