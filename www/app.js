@@ -3,7 +3,7 @@
 // User input reaches the DOM only through textContent / value, never as HTML.
 
 import * as rk from './pkg/toolkit/rotkit.js';
-import { parseNumber, fmt, full, prose, proseBeyond, splitLine, otherUnitLook, norm, proseNorm, piWarning, unitWarning } from './numparse.js';
+import { parseNumber, shownFields, fmt, full, prose, proseBeyond, splitLine, otherUnitLook, norm, proseNorm, piWarning, unitWarning } from './numparse.js';
 import { isSequence, fillSeqSelect, isProper, isIntrinsic, seqDescription } from './conventions.js';
 import { REPS, convertBatch, shownBatch, LISTED_ERRORS, matrixProblem } from './batch.js';
 import { readPaste } from './paste.js';
@@ -62,7 +62,7 @@ function readPanel(panel) {
   const values = [];
   let ok = true;
   for (const id of ids) {
-    const p = parseNumber($(id).value);
+    const p = fields.read($(id));
     if (p.ok) {
       clearInvalid(id);
       values.push(p.value);
@@ -156,13 +156,11 @@ function setRotation(r, { notices = null, source = null, updateUrl = true } = {}
 const degrees = () => state.units === 'deg';
 const unitSym = () => (degrees() ? '°' : ' rad');
 
-/** The text each field was last given by a render (show): a field holding other text was typed in since. */
-const shownText = {};
+/** The panels' fields, each with the exact value behind the rounded text it shows. */
+const fields = shownFields();
 
 function show(id, v) {
-  const text = fmt(v, state.prec);
-  $(id).value = text;
-  shownText[id] = text;
+  fields.show($(id), v, state.prec);
 }
 
 /** How a panel's Apply reads its fields under the current settings, for the "Not applied yet" notice. */
@@ -182,9 +180,9 @@ function howApplyReads(panel) {
  * fields keep their text, and their panel says so and how its Apply will read them.
  */
 function keepingTyped(panels, render) {
-  const typed = panels.flatMap((p) => PANELS[p].filter((id) => $(id).value !== shownText[id]).map((id) => ({ p, id, text: $(id).value })));
+  const typed = panels.flatMap((p) => PANELS[p].filter((id) => fields.typed($(id))).map((id) => ({ p, id, text: $(id).value })));
   render();
-  for (const { id, text } of typed) $(id).value = text;
+  for (const { id, text } of typed) fields.put($(id), text);
   for (const p of new Set(typed.map((t) => t.p))) {
     setNotices(p, [{ kind: 'info', title: 'Not applied yet.', text: `What you typed is kept: ${howApplyReads(p)}` }]);
   }
@@ -980,7 +978,7 @@ function fillFromPaste() {
   if (res.kind === 'quaternion') fillQuat(res.xyzw, res.tool);
   else if (res.kind === 'euler') fillEuler(res.angles, res.degrees ? 'deg' : 'rad', res.seq, res.tool);
   else {
-    PANELS.matrix.forEach((id, i) => { $(id).value = String(res.m[i]); });
+    PANELS.matrix.forEach((id, i) => { fields.put($(id), String(res.m[i])); });
     const how = res.columnMajor ? 'read column by column, as three.js and OpenGL store it' : 'row-major';
     say(filled(applyMatrix(false), 'matrix', res.from === 9 ? `Filled the matrix (${how}).` : `Filled the matrix with the upper 3×3 of the 4×4 (${how}).`));
   }
@@ -1007,7 +1005,7 @@ function fillEuler(angles, units, seq = state.seq, tool) {
   for (const [id, v] of [['euler-seq', seq], ['euler-units', units]]) {
     if ($(id).value !== v) { $(id).value = v; $(id).dispatchEvent(new Event('change')); }
   }
-  PANELS.euler.forEach((id, i) => { $(id).value = String(angles[i]); });
+  PANELS.euler.forEach((id, i) => { fields.put($(id), String(angles[i])); });
   const done = `${tool ? `Read as ${tool}: f` : 'F'}illed the Euler angles (${seq}, ${units === 'deg' ? 'degrees' : 'radians'}).`;
   $('paste-status').textContent = filled(applyEuler(), 'euler', withWarnings('euler', done));
 }
@@ -1015,7 +1013,7 @@ function fillEuler(angles, units, seq = state.seq, tool) {
 /** Put [x, y, z, w] (numbers, or the texts pasted) into the quaternion fields, each into its component's. */
 function putQuat([x, y, z, w]) {
   const byId = { 'quat-x': x, 'quat-y': y, 'quat-z': z, 'quat-w': w };
-  for (const [id, v] of Object.entries(byId)) { $(id).value = String(v); clearInvalid(id); }
+  for (const [id, v] of Object.entries(byId)) { fields.put($(id), String(v)); clearInvalid(id); }
 }
 
 /** Fill and apply the quaternion panel from [x, y, z, w]; `tool` names the code form read. */
@@ -1086,8 +1084,8 @@ function wire() {
       input.addEventListener('paste', (ev) => {
         const text = ev.clipboardData?.getData('text') ?? '';
         const toks = splitLine(text.replace(/\n/g, ' '));
-        const fields = [...form.querySelectorAll('input[type="text"]')];
-        const whole = toks.length === fields.length && toks.length > 1 && toks.every((t) => parseNumber(t).ok);
+        const inputs = [...form.querySelectorAll('input[type="text"]')];
+        const whole = toks.length === inputs.length && toks.length > 1 && toks.every((t) => parseNumber(t).ok);
         if (panel === 'quat') {
           // Numbers without names are in either order, whatever the fields show: asked, as
           // Paste anything asks; named ones are read by their names.
@@ -1103,9 +1101,9 @@ function wire() {
         }
         if (whole) {
           ev.preventDefault();
-          fields.forEach((f, i) => { f.value = toks[i]; clearInvalid(f.id); });
+          inputs.forEach((f, i) => { fields.put(f, toks[i]); clearInvalid(f.id); });
           // Which field took which number, in words (the matrix's, row by row).
-          const names = fields.map((f) => form.querySelector(`label[for="${f.id}"]`)?.textContent?.trim() || f.id);
+          const names = inputs.map((f) => form.querySelector(`label[for="${f.id}"]`)?.textContent?.trim() || f.id);
           status(`Pasted ${toks.length} numbers into ${names.join(', ')}, in that order; press Apply Rotation.`);
         }
       });

@@ -92,6 +92,32 @@ export function fmt(v, prec) {
   return s;
 }
 
+/**
+ * Number fields that show values rounded to the decimals chosen: each field's value is kept
+ * beside the text it was shown as, and read back while the field still holds exactly that
+ * text, so that applying an untouched field does not round the rotation to what is shown.
+ * `put` writes a text that is the user's (pasted, or kept over a re-render): it is read as typed.
+ */
+export function shownFields() {
+  const shown = new Map();
+  return {
+    show(input, v, prec) {
+      const text = fmt(v, prec);
+      input.value = text;
+      shown.set(input.id, { text, value: v });
+    },
+    put(input, text) {
+      input.value = text;
+      shown.delete(input.id);
+    },
+    typed: (input) => shown.get(input.id)?.text !== input.value,
+    read(input) {
+      const s = shown.get(input.id);
+      return s && s.text === input.value ? { ok: true, value: s.value } : parseNumber(input.value);
+    },
+  };
+}
+
 /** Full-precision text for links, copies and code. */
 export function full(v) { return Object.is(v, -0) ? '0' : String(v); }
 

@@ -6,7 +6,7 @@
 // into another tool's axes is the Frames card's job. User text reaches the DOM only through
 // textContent / value.
 
-import { parseNumber, fmt, full, norm, proseNorm, unitWarning } from './numparse.js';
+import { parseNumber, shownFields, fmt, full, norm, proseNorm, unitWarning } from './numparse.js';
 import { isIntrinsic, isProper, seqDescription } from './conventions.js';
 
 const DIR = { F: 'forward', B: 'back', L: 'left', R: 'right', U: 'up', D: 'down', N: 'north', S: 'south', E: 'east', W: 'west' };
@@ -84,6 +84,8 @@ export function createTool(ctx) {
   const QUAT = ['tool-q1', 'tool-q2', 'tool-q3', 'tool-q4'];
 
   const tool = () => rk.preset(select.value);
+  /** The card's fields, each with the exact value behind the rounded text it shows. */
+  const fields = shownFields();
   const unitOf = (p) => (p.angleUnit === 'degrees' ? '°' : ' rad');
 
   function setNotices(list2) {
@@ -116,7 +118,7 @@ export function createTool(ctx) {
     const v = [];
     let ok = true;
     for (const id of ids) {
-      const r = parseNumber($(id).value);
+      const r = fields.read($(id));
       if (r.ok) { unmark(id); v.push(r.value); } else { mark(id, r.message); ok = false; }
     }
     if (!ok) document.querySelector(ids.map((id) => `#${id}[aria-invalid="true"]`).join(','))?.focus();
@@ -226,7 +228,7 @@ export function createTool(ctx) {
     const name = shortName(p);
     if (p.eulerCall) {
       const e = rk.toShownAngles(p.id, r);
-      ANGLES.forEach((id, i) => { $(id).value = fmt(e.angles[i], s.prec); unmark(id); });
+      ANGLES.forEach((id, i) => { fields.show($(id), e.angles[i], s.prec); unmark(id); });
       const names = angleNames(p);
       lines.push(`${name} angles (${names.join(', ')}) = ${e.angles.map((a) => fmt(a, s.prec) + unitOf(p)).join(', ')}${e.gimbalLock ? '  (gimbal lock: the third angle of the sequence set to 0)' : ''}`);
       $('tool-gimbal').hidden = !e.gimbalLock;
@@ -238,7 +240,7 @@ export function createTool(ctx) {
     }
     if (p.quaternionOrder) {
       const q = rk.writeQuaternion(p.id, r);
-      QUAT.forEach((id, i) => { $(id).value = fmt(q[i], s.prec); unmark(id); });
+      QUAT.forEach((id, i) => { fields.show($(id), q[i], s.prec); unmark(id); });
       lines.push(`${name} quaternion (${[...p.quaternionOrder].join(', ')}) = ${q.map((v) => fmt(v, s.prec)).join(', ')}`);
     }
     $('tool-printout').textContent = lines.join('\n');

@@ -758,3 +758,36 @@ test('the convention menus show their options whole at 1280 px, and a Compose ro
     }, { viewport: { width: 390, height: 844 }, touch: true, colorScheme });
   }
 });
+
+test('Apply on untouched fields keeps the rotation exactly: the decimals change only what is shown', async () => {
+  // Quaternion.Euler(30, 45, 60) printed with 5 decimals; at 0 decimals the panels show 1, 0, 0, 0.
+  const hash = '#wxyz=0.82236,0.39190,0.20056,0.36042';
+  for (const [prec, panel] of [['0', 'quat'], ['0', 'euler'], ['0', 'matrix'], ['0', 'axis'], ['0', 'rotvec'], ['3', 'quat'], ['1', 'matrix']]) {
+    await withPage(async (page) => {
+      const before = await page.evaluate(() => location.hash.split('&')[0]);
+      await page.click(`#${panel}-apply`);
+      const after = await page.evaluate(() => location.hash.split('&')[0]);
+      const link = (h) => h.slice('#wxyz='.length).split(',').map(Number);
+      near(link(after), link(before), 1e-12);
+      const notice = await page.$eval(`#${panel}-notice`, (el) => el.textContent);
+      assert.doesNotMatch(notice, /Normalized|Axis normalized|Rejected|Re-expressed/, `${panel} at ${prec} decimals: ${notice}`);
+    }, { hash: `${hash}&prec=${prec}` });
+  }
+  await withPage(async (page) => {
+    // One field edited: that one is read as typed, the others keep their exact values.
+    await page.fill('#quat-w', '0.8');
+    await page.click('#quat-apply');
+    await page.selectOption('#precision', 'full');
+    const q0 = [0.82236, 0.39190, 0.20056, 0.36042];
+    const n0 = Math.hypot(...q0);
+    near(await pageQuat(page), [0.8, ...q0.slice(1).map((v) => v / n0)], 1e-12);
+    // The Tool card alike: its fields show Unity's angles and quaternion at 0 decimals.
+    await page.selectOption('#precision', '0');
+    const link = async () => (await page.evaluate(() => location.hash.split('&')[0])).slice('#wxyz='.length).split(',').map(Number);
+    const before = await link();
+    for (const form of ['euler', 'quat']) {
+      await page.click(`#tool-${form}-apply`);
+      near(await link(), before, 1e-12);
+    }
+  }, { hash: `${hash}&prec=0` });
+});
