@@ -1265,12 +1265,12 @@ async function main() {
     });
     createFinder({
       rk,
-      use(r, { seq, units, qorder }, words) {
+      use(r, { seq, units, qorder }, words, from) {
         state.seq = seq;
         state.units = units;
         if (qorder) state.qorder = qorder;
         syncControls();
-        setRotation(r, { notices: [{ kind: 'info', title: 'From “Which convention is this?”.', text: `Euler ${seq} (${words}) in ${units === 'deg' ? 'degrees' : 'radians'}; the angles here are in sequence order.` }], source: 'euler' });
+        setRotation(r, { notices: [{ kind: 'info', title: 'From “Which convention is this?”.', text: `Euler ${seq} (${words}) in ${units === 'deg' ? 'degrees' : 'radians'}; the angles here are in sequence order.${from}` }], source: 'euler' });
         compose.update();
         status(`Loaded with ${seq} in ${units === 'deg' ? 'degrees' : 'radians'}.`);
         $('euler-form').scrollIntoView({ block: 'nearest' });

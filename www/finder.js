@@ -9,6 +9,7 @@
 import { parseNumber, splitLine, prose } from './numparse.js';
 import { readPaste } from './paste.js';
 import { isIntrinsic, isProper } from './conventions.js';
+import { shownParts, angleNames as toolAngleNames } from './tool.js';
 
 /** Groups listed before "and n more". */
 const SHOWN_GROUPS = 8;
@@ -61,6 +62,7 @@ function detailWords(i) {
     LAYOUT_WORDS[i.layout],
     i.passive ? 'passive (the inverse: a change of frame)' : 'active',
     ...(i.anglesNegated ? ['all three angles negated'] : []),
+    ...(i.negatedWords ? [i.negatedWords] : []),
   ].join(' · ');
 }
 
@@ -75,8 +77,9 @@ function roundingText(d) {
 }
 
 /**
- * Wires the card. `rk` is the toolkit package; `use(rotation, { seq, units, qorder }, words)`
- * loads a rotation into the page's panels with that convention selected.
+ * Wires the card. `rk` is the toolkit package; `use(rotation, { seq, units, qorder }, words,
+ * from)` loads a rotation into the page's panels with that convention selected (`from`: what
+ * became of the angles pasted, in words, or '').
  */
 export function createFinder({ rk, use }) {
   const $ = (id) => document.getElementById(id);
@@ -86,7 +89,9 @@ export function createFinder({ rk, use }) {
   const list = $('finder-list');
 
   function readAngles(text) {
-    const parts = splitLine(String(text).replace(/\u2212/g, '-'));
+    // Labels as tools print them (Unreal's `P=30 Y=45 R=60`, `x: 30`) and degree signs are
+    // dropped: the angles are read in the order printed, which is what the search is about.
+    const parts = splitLine(String(text).replace(/\u2212/g, '-').replace(/\b[A-Za-z]+\s*[:=]/g, ' ').replace(/°/g, ' '));
     if (parts.length !== 3) return { error: `Angles: found ${parts.length} numbers; paste the three angles as the tool printed them.` };
     const angles = [];
     for (const p of parts) {
@@ -104,7 +109,9 @@ export function createFinder({ rk, use }) {
     switch (res.kind) {
       case 'quaternion': return { expected: { quaternion: res.xyzw, order: 'xyzw' }, decimals, what: 'quaternion' };
       case 'quaternion?': return { expected: { quaternion: res.numbers }, decimals, what: 'quaternion' };
-      case 'matrix': return { expected: { matrix: res.m }, decimals, what: 'matrix' };
+      // The 9 numbers in the order printed (a tool's layout is what is looked for), not the
+      // rotation matrix Paste anything reads from a column-major printout.
+      case 'matrix': return { expected: { matrix: res.columnMajor ? [0, 3, 6, 1, 4, 7, 2, 5, 8].map((k) => res.m[k]) : res.m }, decimals, what: 'matrix' };
       case 'euler':
       case 'euler?': return { error: 'Found 3 numbers where the quaternion or matrix goes: paste 4 (a quaternion) or 9 (a matrix).' };
       default: return { error: res.message };
@@ -116,14 +123,58 @@ export function createFinder({ rk, use }) {
     return members.find((i) => !i.passive && !i.anglesNegated) ?? members[0];
   }
 
+  /**
+   * The matches of the tools whose presets negate some of their angles only (Unreal's pitch
+   * and roll), which the library's search leaves out: the library's search on the angles with
+   * those signs undone, kept where it is the preset's own convention. Each is a group of one,
+   * with `shownSigns` and `negatedWords` (what was negated).
+   */
+  function partlyNegated(angles, expected, opts) {
+    const out = [];
+    for (const p of rk.presets()) {
+      if (!p.eulerCall) continue;
+      const parts = shownParts(p.shownOrder);
+      const signs = parts.map((x) => x.sign);
+      if (signs.every((x) => x === signs[0])) continue;
+      // The place in the sequence of each shown turn (a repeated axis keeps its order).
+      const seq = [...p.eulerSequence.toUpperCase()];
+      const places = [];
+      for (const { axis } of parts) places.push(seq.findIndex((c, k) => c === axis && !places.includes(k)));
+      const layoutFits = (l) => (l === 'xyzw' || l === 'wxyz' ? (p.quaternionOrder ?? l) === l : (p.matrixLayout ?? l) === l);
+      const hit = rk.findConventions(angles.map((x, k) => x * signs[k]), expected, opts).find((i) => i.sequence === p.eulerSequence
+        && i.shownOrder.every((place, k) => place === places[k]) && i.degrees === (p.angleUnit === 'degrees')
+        && i.passive === p.passive && !i.anglesNegated && layoutFits(i.layout));
+      if (!hit) continue;
+      const names = toolAngleNames(p).filter((_, k) => signs[k] < 0);
+      out.push({ ...hit, presets: [p.id], shownSigns: signs, negatedWords: `${names.join(' and ')} negated, as ${p.name} does` });
+    }
+    return out;
+  }
+
+  /** The library's matches and the partly negated ones, as one list of groups, best first. */
+  function merged(found, extra) {
+    const groups = [];
+    for (const i of found) (groups[i.group] ??= []).push(i);
+    for (const i of extra) groups.push([i]);
+    groups.sort((a, b) => a[0].residual - b[0].residual);
+    const ambiguous = groups.length > 1;
+    return groups.flatMap((members, group) => members.map((i) => ({ ...i, group, ambiguous })));
+  }
+
   function useThis(i, angles) {
     const a = [0, 0, 0];
-    const sign = i.anglesNegated ? -1 : 1;
-    i.shownOrder.forEach((place, k) => { a[place] = sign * angles[k]; });
+    const signs = i.shownSigns ?? [1, 1, 1].map(() => (i.anglesNegated ? -1 : 1));
+    i.shownOrder.forEach((place, k) => { a[place] = signs[k] * angles[k]; });
     let r = rk.Rotation.fromEuler(i.sequence, a, { degrees: i.degrees });
     if (i.passive) { const inv = r.inverse(); r.free(); r = inv; }
     const qorder = i.layout === 'xyzw' || i.layout === 'wxyz' ? i.layout : undefined;
-    use(r, { seq: i.sequence, units: i.degrees ? 'deg' : 'rad', qorder }, sequenceWords(i.sequence, i.shownOrder));
+    // What became of the angles pasted, where the panel shows them otherwise.
+    const how = [
+      ...(i.shownOrder.some((place, k) => place !== k) ? ['put in sequence order'] : []),
+      ...(i.negatedWords ? [i.negatedWords] : i.anglesNegated ? ['all three negated'] : []),
+    ];
+    const from = how.length ? ` The angles pasted (${angles.join(', ')}) were ${how.join(', ')}: (${a.join(', ')}).` : '';
+    use(r, { seq: i.sequence, units: i.degrees ? 'deg' : 'rad', qorder }, sequenceWords(i.sequence, i.shownOrder), from);
   }
 
   function render(found, angles, angleDecimals, expectedDecimals, what) {
@@ -211,10 +262,11 @@ export function createFinder({ rk, use }) {
     if (a.error || e.error) { say(a.error ?? e.error); return; }
     let found;
     try {
-      found = rk.findConventions(a.angles, e.expected, {
+      const opts = {
         ...(a.decimals === null ? {} : { angleDecimals: a.decimals }),
         ...(e.decimals === null ? {} : { expectedDecimals: e.decimals }),
-      });
+      };
+      found = merged(rk.findConventions(a.angles, e.expected, opts), partlyNegated(a.angles, e.expected, opts));
     } catch (err) {
       // The library's message starts with its parameter's name; the card's fields have their own.
       const field = { expected: 'The quaternion or matrix', angles: 'The angles' }[err?.param];

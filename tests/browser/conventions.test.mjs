@@ -109,3 +109,38 @@ for (const colorScheme of ['light', 'dark']) {
     }, { colorScheme, viewport: { width: 360, height: 800 } });
   });
 }
+
+test("Unreal Engine's FRotator, which negates pitch and roll, is found, its ToString() labels read; Use this says what became of the angles", async () => {
+  await withPage(async (page) => {
+    // FRotator(30, 45, 60).Quaternion(), printed by FQuat::ToString().
+    const fquat = 'X=-0.36042 Y=-0.39190 Z=0.20056 W=0.82236';
+    for (const angles of ['30, 45, 60', 'P=30.000000 Y=45.000000 R=60.000000']) {
+      const r = await find(page, angles, fquat);
+      assert.match(r.status, /^One convention reproduces these numbers/, angles);
+      assert.match(r.items[0], /^ZYX intrinsic Z-Y-X \(yaw, pitch, roll\), shown as pitch, yaw, roll\s+degrees · quaternion x, y, z, w · active · Pitch and Roll negated, as Unreal Engine does/);
+      assert.match(r.items[0], /Tools: Unreal Engine/);
+    }
+    await page.click('#finder-list .finder-use');
+    assert.deepEqual(await values(page, EULER), ['45.000', '-30.000', '-60.000']);
+    assert.match(await page.$eval('#euler-notice', (el) => el.textContent), /The angles pasted \(30, 45, 60\) were put in sequence order, Pitch and Roll negated, as Unreal Engine does: \(45, -30, -60\)\./);
+    // Labels and degree signs, as tools and people write angles.
+    for (const angles of ['30°, 45°, 60°', 'x: 30, y: 45, z: 60']) {
+      const u = await find(page, angles, UNITY_QUAT);
+      assert.match(u.status, /^One convention reproduces these numbers/, angles);
+      assert.match(u.items[0], /Tools: Unity/);
+    }
+  });
+});
+
+test("three.js's own matrix printout (its elements, column by column) is three.js's, with or without the key", async () => {
+  await withPage(async (page) => {
+    // new THREE.Matrix4().makeRotationFromEuler(new THREE.Euler(0.3, 0.5, 0.7, 'XYZ')).elements
+    const elements = '0.671212,0.723807,-0.159928,0.000000,-0.565354,0.639409,0.521086,0.000000,0.479426,-0.259343,0.838387,0.000000,0.000000,0.000000,0.000000,1.000000';
+    for (const text of [`{"elements":[${elements}]}`, elements]) {
+      const r = await find(page, '0.3, 0.5, 0.7', text);
+      assert.match(r.items[0], /^XYZ intrinsic X-Y-Z/);
+      assert.match(r.items[0], /transposed matrix \(row vectors, v′ = v R\)/, text.slice(0, 20));
+      assert.match(r.items[0], /Tools: three\.js/, text.slice(0, 20));
+    }
+  });
+});
