@@ -9,7 +9,7 @@ import { REPS, convertBatch, shownBatch, LISTED_ERRORS, matrixProblem } from './
 import { readPaste } from './paste.js';
 import { createCompose, factorsFromLink, factorLink } from './compose.js';
 import { createFinder } from './finder.js';
-import { createTool } from './tool.js';
+import { createTool, angleNames as toolAngleNames, shownParts } from './tool.js';
 import { createFrames } from './frames.js';
 
 const $ = (id) => document.getElementById(id);
@@ -924,6 +924,10 @@ const PASTE_QUESTIONS = {
         : 'Three numbers: Euler angles in the convention chosen above, in which unit?'),
     answers: [['deg', 'Degrees'], ['rad', 'Radians']],
   },
+  'matrix?': {
+    question: () => 'Sixteen numbers in one list, with no translation to tell how they are laid out: a 4×4 row by row reads as the inverse rotation of the same list column by column. In which order are they?',
+    answers: [['rows', 'Row by row (NumPy, Eigen, Unity, MATLAB)'], ['columns', 'Column by column (three.js toArray(), Babylon.js m, OpenGL)']],
+  },
 };
 
 /** What a paste's question is about: a new question (and its default answer) when it changes. */
@@ -959,7 +963,10 @@ function fillFromPaste() {
       return;
     }
     choice.hidden = true;
-    if (res.kind === 'quaternion?') {
+    if (res.kind === 'matrix?') {
+      const columns = picked.value === 'columns';
+      fillMatrix({ m: columns ? res.byColumns : res.byRows, from: 16, columnMajor: columns });
+    } else if (res.kind === 'quaternion?') {
       const n = res.numbers;
       fillQuat(picked.value === 'xyzw' ? n : [n[1], n[2], n[3], n[0]]);
     } else if (res.byAxis) {
@@ -977,11 +984,43 @@ function fillFromPaste() {
   choice.hidden = true;
   if (res.kind === 'quaternion') fillQuat(res.xyzw, res.tool);
   else if (res.kind === 'euler') fillEuler(res.angles, res.degrees ? 'deg' : 'rad', res.seq, res.tool);
-  else {
-    PANELS.matrix.forEach((id, i) => { fields.put($(id), String(res.m[i])); });
-    const how = res.columnMajor ? 'read column by column, as three.js and OpenGL store it' : 'row-major';
-    say(filled(applyMatrix(false), 'matrix', res.from === 9 ? `Filled the matrix (${how}).` : `Filled the matrix with the upper 3×3 of the 4×4 (${how}).`));
+  else if (res.kind === 'preset') fillPreset(res);
+  else fillMatrix(res);
+}
+
+/** Fill and apply the matrix panel from readPaste's matrix `res` (row by row, and how it was read). */
+function fillMatrix(res) {
+  PANELS.matrix.forEach((id, i) => { fields.put($(id), String(res.m[i])); });
+  const how = res.columnMajor ? `read column by column${res.tool ? '' : ', as three.js and OpenGL store it'}` : 'row-major';
+  const done = res.from === 9 ? `illed the matrix (${how}).` : `illed the matrix with the upper 3×3 of the 4×4 (${how}).`;
+  $('paste-status').textContent = filled(applyMatrix(false), 'matrix', res.tool ? `Read as ${res.tool}: f${done}` : `F${done}`);
+}
+
+/**
+ * Make the rotation a tool's angles, as it shows them, are in its preset (rotkit's
+ * fromShownAngles), with the preset's sequence and unit selected and the Tool card on the tool,
+ * so that both show the same turns.
+ */
+function fillPreset({ preset, angles, tool }) {
+  const p = rk.preset(preset);
+  let r;
+  try {
+    r = rk.fromShownAngles(preset, angles);
+  } catch (e) {
+    $('paste-status').textContent = errText(e);
+    return;
   }
+  for (const [id, v] of [['euler-seq', p.eulerSequence], ['euler-units', p.angleUnit === 'degrees' ? 'deg' : 'rad']]) {
+    if ($(id).value !== v) { $(id).value = v; $(id).dispatchEvent(new Event('change')); }
+  }
+  $('tool-select').value = preset;
+  $('tool-select').dispatchEvent(new Event('change'));
+  const names = toolAngleNames(p);
+  const signs = shownParts(p.shownOrder).map((x) => x.sign);
+  const negated = names.filter((_, k) => signs[k] < 0);
+  const read = `Read as ${tool}: ${names.map((n, k) => `${n} ${angles[k]}`).join(', ')} by the ${p.name} preset${negated.length ? `, which negates ${negated.join(' and ')}` : ''}.`;
+  setRotation(r, { notices: [{ kind: 'info', title: 'From Paste anything.', text: `${read} Shown here as ${p.eulerSequence} in sequence order, and in the Tool card as ${p.name} shows it.` }], source: 'euler' });
+  $('paste-status').textContent = read;
 }
 
 /** What the paste says once a panel was filled: `done`, or where the panel said why it refused. */

@@ -109,11 +109,14 @@ export function createFinder({ rk, use }) {
     switch (res.kind) {
       case 'quaternion': return { expected: { quaternion: res.xyzw, order: 'xyzw' }, decimals, what: 'quaternion' };
       case 'quaternion?': return { expected: { quaternion: res.numbers }, decimals, what: 'quaternion' };
+      // Either layout: the search tries the matrix and its transpose.
+      case 'matrix?': return { expected: { matrix: res.byRows }, decimals, what: 'matrix' };
       // The 9 numbers in the order printed (a tool's layout is what is looked for), not the
       // rotation matrix Paste anything reads from a column-major printout.
       case 'matrix': return { expected: { matrix: res.columnMajor ? [0, 3, 6, 1, 4, 7, 2, 5, 8].map((k) => res.m[k]) : res.m }, decimals, what: 'matrix' };
       case 'euler':
-      case 'euler?': return { error: 'Found 3 numbers where the quaternion or matrix goes: paste 4 (a quaternion) or 9 (a matrix).' };
+      case 'euler?':
+      case 'preset': return { error: 'Found 3 numbers where the quaternion or matrix goes: paste 4 (a quaternion) or 9 (a matrix).' };
       default: return { error: res.message };
     }
   }

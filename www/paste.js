@@ -15,10 +15,16 @@
 //   row-major as all of them print, but for three.js's `elements` (its
 //   Matrix3 and Matrix4, as JSON.stringify or the console print them),
 //   which are column-major;
+//   Godot 4's Basis `[X: (…), Y: (…), Z: (…)]` is its columns;
 // - 16 numbers: a homogeneous 4×4 matrix, whose rotation is its upper 3×3:
 //   row-major when its last row is (0, 0, 0, 1) up to the last number,
 //   column-major (three.js `elements`, OpenGL) when its translation is in
-//   the 13th to 15th numbers instead, refused when it is neither;
+//   the 13th to 15th numbers instead, refused when it is neither; without
+//   a translation to tell, row-major when printed as four rows (lines,
+//   `;`, nested brackets: NumPy, Eigen, MATLAB, Unity), else (one flat list:
+//   three.js `toArray()`, Babylon.js `m`, OpenGL) the user must say which;
+// - Unreal Engine's `FRotator::ToString()` (`P=… Y=… R=…`): its preset's
+//   angles, read by the page with the preset (pitch and roll negated);
 // - three.js's Euler (`Euler {_x: …, _y: …, _z: …, _order: 'XYZ'}`, and its
 //   source `new THREE.Euler(x, y, z, 'XYZ')`, order 'XYZ' when left out, or
 //   `new Euler(x, y, z, 'XYZ')` with the order given: OGL's, whose default is
@@ -113,6 +119,17 @@ const numbersOf = (m, from, n) => m.slice(from, from + n).map(Number);
  * numbers in quotes beside it count, but for a position (`xyz="…"`), which is no rotation.
  */
 const CODE_FORMS = [
+  // Godot 4 prints a Basis as its columns (Basis's operator String).
+  {
+    re: new RegExp(String.raw`\[\s*X:\s*\(${CODE_ARGS(3)}\)\s*,\s*Y:\s*\(${CODE_ARGS(3)}\)\s*,\s*Z:\s*\(${CODE_ARGS(3)}\)\s*\]`, 'g'),
+    read: (m) => ({ kind: 'matrix', m: [1, 4, 7, 2, 5, 8, 3, 6, 9].map((k) => Number(m[k])), from: 9, columnMajor: true, tool: 'Godot 4’s Basis (its columns X, Y, Z)' }),
+  },
+  // Unreal's FRotator::ToString(): the tool's own angles, which its preset reads (by position
+  // they would be another rotation: Unreal negates pitch and roll).
+  {
+    re: new RegExp(String.raw`\bP=${CODE_NUMBER}\s+Y=${CODE_NUMBER}\s+R=${CODE_NUMBER}`, 'g'),
+    read: (m) => ({ kind: 'preset', preset: 'unreal-engine', angles: numbersOf(m, 1, 3), tool: 'Unreal Engine’s FRotator::ToString() (P=pitch Y=yaw R=roll)' }),
+  },
   {
     re: new RegExp(String.raw`\bQuaternion\.Euler\s*\(${CODE_ARGS(3)}\)`, 'g'),
     read: (m) => euler('YXZ', byAxes(numbersOf(m, 1, 3), 'yxz'), true, 'Unity’s Quaternion.Euler'),
@@ -338,16 +355,26 @@ const THREE_ELEMENTS = /\belements\b/;
  * the last column is free of translation (not a homogeneous transform).
  */
 function upper3x3(n, byColumns) {
-  if (!byColumns && n[12] === 0 && n[13] === 0 && n[14] === 0) return { m: [0, 1, 2, 4, 5, 6, 8, 9, 10].map((i) => n[i]), columnMajor: false };
-  if (n[3] === 0 && n[7] === 0 && n[11] === 0) return { m: [0, 4, 8, 1, 5, 9, 2, 6, 10].map((i) => n[i]), columnMajor: true };
+  if (!byColumns && n[12] === 0 && n[13] === 0 && n[14] === 0) return { m: ROWS_3x3.map((i) => n[i]), columnMajor: false };
+  if (n[3] === 0 && n[7] === 0 && n[11] === 0) return { m: COLUMNS_3x3.map((i) => n[i]), columnMajor: true };
   return null;
 }
+/** Where the upper 3×3 of 16 numbers is, row by row, read by rows or by columns. */
+const ROWS_3x3 = [0, 1, 2, 4, 5, 6, 8, 9, 10];
+const COLUMNS_3x3 = [0, 4, 8, 1, 5, 9, 2, 6, 10];
+
+/** Whether 16 numbers (`gaps`, the texts between them) are printed as four rows of four. */
+const inRows = (gaps) => gaps.every((g, k) => /[\n\r;\]]/.test(g) === (k % 4 === 3));
 
 /**
  * What `text` holds.
  * @returns {{ kind: 'quaternion', xyzw: number[], tool?: string } (`tool`: read from that code form)
  *   | { kind: 'quaternion?', numbers: number[] }
- *   | { kind: 'matrix', m: number[], from: 9 | 16, columnMajor?: true }
+ *   | { kind: 'matrix', m: number[], from: 9 | 16, columnMajor?: true, tool?: string }
+ *   | { kind: 'matrix?', byRows: number[], byColumns: number[] } (a flat 4×4 without translation: its
+ *     upper 3×3 row by row, read either way)
+ *   | { kind: 'preset', preset: string, angles: number[], tool: string } (a tool's angles as it
+ *     shows them, for its preset: rotkit's fromShownAngles)
  *   | { kind: 'euler', seq: string, angles: number[], degrees?: true, tool?: string }
  *     (in sequence order, radians unless `degrees`; `tool` names the code form read)
  *   | { kind: 'euler?', angles: number[], seq?: string } (in sequence order; in `seq` where given)
@@ -422,6 +449,11 @@ export function readPaste(text) {
     case 4: return { kind: 'quaternion?', numbers };
     case 9: return byColumns ? { kind: 'matrix', m: [0, 3, 6, 1, 4, 7, 2, 5, 8].map((i) => numbers[i]), from: 9, columnMajor: true } : { kind: 'matrix', m: numbers, from: 9 };
     case 16: {
+      // No translation to tell the layouts apart, and no rows printed: asked.
+      const untranslated = [3, 7, 11, 12, 13, 14].every((k) => numbers[k] === 0);
+      if (untranslated && !byColumns && !inRows(gaps)) {
+        return { kind: 'matrix?', byRows: ROWS_3x3.map((k) => numbers[k]), byColumns: COLUMNS_3x3.map((k) => numbers[k]) };
+      }
       const block = upper3x3(numbers, byColumns);
       if (!block) return { kind: 'error', message: 'Found 16 numbers that are not a 4×4 transform: neither its last row nor its last column starts with 0, 0, 0.' };
       return { kind: 'matrix', m: block.m, from: 16, ...(block.columnMajor ? { columnMajor: true } : {}) };

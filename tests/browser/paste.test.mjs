@@ -436,3 +436,50 @@ test('on a fresh page, URDF, SciPy and tf fill their own convention and unit, wi
     assert.deepEqual(await values(page, QUAT), ['0.707', '0.000', '0.000', '0.707']);
   });
 });
+
+test("Godot 4's Basis is its columns; Unreal's FRotator is its preset's; a flat 4×4 without translation is asked", () => {
+  // Basis(Vector3(0, 0, 1), deg_to_rad(30)) printed by Godot 4: columns X, Y, Z.
+  const c = 0.866025;
+  assert.deepEqual(readPaste('[X: (0.866025, 0.5, 0), Y: (-0.5, 0.866025, 0), Z: (0, 0, 1)]'),
+    { kind: 'matrix', m: [c, -0.5, 0, 0.5, c, 0, 0, 0, 1], from: 9, columnMajor: true, tool: 'Godot 4’s Basis (its columns X, Y, Z)' });
+  // FRotator(30, 45, 60).ToString(): by the preset, never by position nor Y= as a quaternion's y.
+  const r = readPaste('P=30.000000 Y=45.000000 R=60.000000');
+  assert.deepEqual([r.kind, r.preset, r.angles], ['preset', 'unreal-engine', [30, 45, 60]]);
+  // A flat list of 16 with no translation reads either way: asked. Printed as rows, or with a
+  // translation, or three.js's elements, it tells.
+  const flat = '0.866025 0.5 0 0 -0.5 0.866025 0 0 0 0 1 0 0 0 0 1';
+  assert.deepEqual(readPaste(flat), { kind: 'matrix?', byRows: [c, 0.5, 0, -0.5, c, 0, 0, 0, 1], byColumns: [c, -0.5, 0, 0.5, c, 0, 0, 0, 1] });
+  assert.equal(readPaste(flat.replace(/ 0 0 0 1$/, ' 1 2 3 1')).columnMajor, true);
+  assert.deepEqual(readPaste('0.866025 0.5 0 0\n-0.5 0.866025 0 0\n0 0 1 0\n0 0 0 1').m, [c, 0.5, 0, -0.5, c, 0, 0, 0, 1]);
+  assert.deepEqual(readPaste('[[0.866025, 0.5, 0, 0], [-0.5, 0.866025, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]').m, [c, 0.5, 0, -0.5, c, 0, 0, 0, 1]);
+});
+
+test('on the page: Godot 4 Basis +30° about z, Unreal FRotator through its preset, a flat 4×4 asked', async () => {
+  await withPage(async (page) => {
+    const fillWith = async (text) => { await page.fill('#paste-input', text); await page.click('#paste-fill'); };
+    await fillWith('[X: (0.866025, 0.5, 0), Y: (-0.5, 0.866025, 0), Z: (0, 0, 1)]');
+    assert.deepEqual(await values(page, EULER), ['30.000', '0.000', '0.000']);
+    assert.match(await page.$eval('#paste-status', (el) => el.textContent), /^Read as Godot 4’s Basis \(its columns X, Y, Z\): filled the matrix/);
+
+    await fillWith('P=30.000000 Y=45.000000 R=60.000000');
+    assert.equal(await page.$eval('#paste-choice', (el) => el.hidden), true, 'nothing to ask');
+    assert.deepEqual([await page.$eval('#euler-seq', (el) => el.value), await page.$eval('#euler-units', (el) => el.value)], ['ZYX', 'deg']);
+    assert.deepEqual(await values(page, EULER), ['45.000', '-30.000', '-60.000']);
+    assert.equal(await page.$eval('#tool-select', (el) => el.value), 'unreal-engine');
+    assert.deepEqual(await values(page, ['tool-a1', 'tool-a2', 'tool-a3']), ['30.000', '45.000', '60.000']);
+    assert.match(await page.$eval('#euler-notice', (el) => el.textContent), /Pitch 30, Yaw 45, Roll 60 by the Unreal Engine preset, which negates Pitch and Roll/);
+
+    // Babylon.js's m of RotationZ(π/6): its translation is 0, so the list alone does not tell.
+    await fillWith('0.866025 0.5 0 0 -0.5 0.866025 0 0 0 0 1 0 0 0 0 1');
+    assert.equal(await page.$eval('#paste-choice', (el) => el.hidden), false);
+    assert.match(await page.$eval('#paste-question', (el) => el.textContent), /^Sixteen numbers in one list/);
+    await page.check('input[name="paste-answer"][value="columns"]');
+    await page.click('#paste-fill');
+    assert.deepEqual(await values(page, EULER), ['30.000', '0.000', '0.000']);
+    await fillWith('0.866025 0.5 0 0 -0.5 0.866025 0 0 0 0 1 0 0 0 0 1');
+    await page.check('input[name="paste-answer"][value="rows"]');
+    await page.click('#paste-fill');
+    assert.deepEqual(await values(page, EULER), ['-30.000', '0.000', '0.000']);
+    await screenshot(page.locator('#paste'), 'paste-godot-unreal.png');
+  });
+});
