@@ -511,7 +511,7 @@ function applyRotvec() {
 // the Tool and Frames choices, and one f=rep~seq~units~inverted~text per Compose factor
 
 /** Card fields kept in the link: [hash key, element id, the page's default]. */
-const LINKED_FIELDS = [['tool', 'tool-select', 'unity'], ['from', 'frame-from', 'FLU'], ['to', 'frame-to', 'RUF']];
+const LINKED_FIELDS = [['tool', 'tool-select', 'unity'], ['from', 'frame-from', 'FLU'], ['to', 'frame-to', 'RUF'], ['vec', 'frame-vec', '1, 0, 0']];
 /** Card fields read from the link, set once the cards exist ([element id, value]). */
 const linked = [];
 /** Compose factors read from the link, given to the card once it exists. */
@@ -581,10 +581,12 @@ function readHash() {
   linked.length = 0;
   for (const [key, id, fallback] of LINKED_FIELDS) {
     const v = p.get(key) ?? fallback;
-    // A frame text is the Frames card's to judge (it shows the library's message); it only has to be short.
+    // A frame text or the vector is the Frames card's to judge (it shows the library's message
+    // or its own); it only has to be short.
     const problem = key === 'tool'
       ? !rk.presets().some((t) => t.id === v) && `unknown tool “${v.slice(0, 24)}”`
-      : v.length > 24 && `the ${key} frame in the link is too long`;
+      : key === 'vec' ? v.length > 200 && 'the Frames vector in the link is too long'
+        : v.length > 24 && `the ${key} frame in the link is too long`;
     if (problem) problems.push(problem);
     linked.push([id, problem ? fallback : v]);
   }

@@ -8,6 +8,10 @@
 import { parseNumber, splitLine, fmt, full } from './numparse.js';
 
 const WORDS = { F: 'forward', B: 'back', L: 'left', R: 'right', U: 'up', D: 'down' };
+/** The same directions said by compass, for a frame written in compass letters (the library's N = F, E = R). */
+const COMPASS = { F: 'north', B: 'south', L: 'west', R: 'east', U: 'up', D: 'down' };
+/** A frame written in compass letters ('NED', 'ENU'): a world's axes. */
+const isCompass = (text) => /^[NSEWUD]{3}$/i.test(text) && /[NSEW]/i.test(text);
 /** The direction letter of a reference axis (F = +X, L = +Y, U = +Z) with its sign. */
 const LETTER = [['F', 'B'], ['L', 'R'], ['U', 'D']];
 const COMMON = [['FLU', 'x forward, y left, z up (ROS body)'], ['RUF', 'x right, y up, z forward (Unity)'], ['ENU', 'east, north, up'], ['NED', 'north, east, down'], ['RDF', 'x right, y down, z forward (OpenCV camera)'], ['LUF', 'x left, y up, z forward (glTF, three.js)'], ['FRU', 'x forward, y right, z up (Unreal)'], ['+X-Z+Y', 'signed axes of a reference']];
@@ -62,7 +66,8 @@ export function createFrames(ctx) {
 
   function describe(text, f) {
     const tool = tools.find((p) => p.id === text);
-    const axes = f.dirs.map((d, i) => `${'xyz'[i]} ${WORDS[d]}`).join(', ');
+    const words = isCompass(text) ? COMPASS : WORDS;
+    const axes = f.dirs.map((d, i) => `${'xyz'[i]} ${words[d]}`).join(', ');
     return `${tool ? `${tool.name}'s world, ${tool.world}: ` : ''}${axes}; ${f.right ? 'right' : 'left'}-handed.`;
   }
 
@@ -118,6 +123,7 @@ export function createFrames(ctx) {
       for (const id of ['frames-quat', 'frames-euler', 'frames-matrix', 'frames-axis']) $(id).textContent = '—';
       vecOut.textContent = '—';
       hand.hidden = true;
+      $('frames-world').hidden = true;
       $('frames-use').disabled = true;
       $('frames-copy').disabled = true;
       return;
@@ -144,14 +150,23 @@ export function createFrames(ctx) {
       vecOut.textContent = '—';
     }
     hand.hidden = false;
+    // A tool by its name ('Unity', not 'unity').
+    const named = (text) => tools.find((p) => p.id === text)?.name ?? text;
     if (from.right !== to.right) {
       hand.className = 'notice warn frames-hand';
-      hand.textContent = `${fromText} is ${from.right ? 'right' : 'left'}-handed and ${toText} is ${to.right ? 'right' : 'left'}-handed: the change of axes is a mirror, so the rotation's sense flips. ` +
+      hand.textContent = `${named(fromText)} is ${from.right ? 'right' : 'left'}-handed and ${named(toText)} is ${to.right ? 'right' : 'left'}-handed: the change of axes is a mirror, so the rotation's sense flips. ` +
         'The same physical turn has the opposite sign about the carried-over axis (axis′ = −P axis, same angle): a counter-clockwise turn in one has the numbers of a clockwise one in the other.';
     } else {
       hand.className = 'notice info frames-hand';
       hand.textContent = `Both frames are ${from.right ? 'right' : 'left'}-handed: the axis is carried over (axis′ = P axis) and the angle and its sense stay.`;
     }
+    // changeFrame writes the body's axes in the new frame too: from NED to ENU an aircraft's
+    // body comes out RFU, a quarter turn from the FLU body of ROS's REP 103 (and mavros).
+    const compass = [fromText, toText].filter(isCompass);
+    $('frames-world').hidden = compass.length === 0;
+    $('frames-world').textContent = compass.length === 0 ? '' : `${compass.join(' and ')} ${compass.length > 1 ? 'are' : 'is a'} compass frame${compass.length > 1 ? 's' : ''}, but Frames changes a body's axes with the world's (a body at rest faces north: N is F, E is R), so ` +
+      'this is not how ROS (REP 103) and mavros write an aircraft’s attitude, with the world in ENU and the body in FLU (x forward, y left, z up). ' +
+      'For that, change from aerospace to ros, then turn 90° about up: Rz(+90°) · changeFrame(q, \'aerospace\', \'ros\') (rotkit’s README, “Tools’ conventions and coordinate frames”).';
     $('frames-use').disabled = false;
     $('frames-copy').disabled = false;
   }

@@ -286,3 +286,23 @@ test('the link keeps the chosen tool and frames: a shared link opens on them, an
     assert.equal(await page.$$eval('img[src="x"]', (els) => els.length), 0);
   }, { hash: '#wxyz=1,0,0,0&tool=%3Cimg%20src%3Dx%3E&from=FFU' });
 });
+
+test('Frames: NED and ENU are described by compass and say that REP 103 attitudes need a quarter turn; tools by name; the vector kept in the link', async () => {
+  await withPage(async (page) => {
+    await fill(page, { 'frame-from': 'NED', 'frame-to': 'ENU', 'frame-vec': '1, 2, 3' });
+    assert.equal(await text(page, '#frame-from-desc'), 'x north, y east, z down; right-handed.');
+    assert.equal(await text(page, '#frame-to-desc'), 'x east, y north, z up; right-handed.');
+    const world = await page.$eval('#frames-world', (el) => ({ hidden: el.hidden, text: el.textContent }));
+    assert.equal(world.hidden, false);
+    assert.match(world.text, /^NED and ENU are compass frames, but Frames changes a body's axes with the world's .*not how ROS \(REP 103\) and mavros write an aircraft’s attitude.*Rz\(\+90°\) · changeFrame\(q, 'aerospace', 'ros'\)/);
+    const hash = new URLSearchParams((await page.evaluate(() => location.hash)).slice(1));
+    assert.equal(hash.get('vec'), '1, 2, 3');
+    await fill(page, { 'frame-from': 'unity', 'frame-to': 'ros' });
+    assert.equal(await page.$eval('#frames-world', (el) => el.hidden), true);
+    assert.match(await text(page, '#frames-hand'), /^Unity is left-handed and ROS \(tf2, URDF rpy\) is right-handed/);
+  });
+  await withPage(async (page) => {
+    assert.equal(await page.$eval('#frame-vec', (el) => el.value), '1, 2, 3');
+    assert.match(await text(page, '#frame-vec-out'), /^\(/);
+  }, { hash: '#wxyz=1,0,0,0&vec=1,+2,+3' });
+});
