@@ -287,8 +287,19 @@ function gimbalText(seq, angles) {
   const zeroed = isProper(seq)
     ? `The third angle (θ₃, about ${L[2]}) was set to 0 and the first (θ₁, about ${L[0]}) carries the whole turn.`
     : `The third angle, ${L[2]}, was set to 0 and ${L[0]} carries the whole turn.`;
+  // Off the singular value (inside the band where the library locks), the angles shown are not
+  // exactly this rotation: how far they are, rather than a claim that they are.
+  let exactness = `Other pairs with the same ${combo} describe the same rotation.`;
+  if (mid !== lock) {
+    try {
+      const shown = Rotation.fromEuler(seq, a);
+      const d = shown.angleTo(state.rot) / toRad;
+      shown.free();
+      exactness = `Since the middle angle is not exactly ${unit(prose(lock, 6))}, the angles shown give a rotation ${unit(prose(d, 3))} from this one, not exactly it, and other pairs with the same ${combo} other rotations near it; the quaternion, the matrix and the link hold the exact rotation.`;
+    } catch { /* keep the plain wording */ }
+  }
   return `${why[0].toUpperCase()}${why.slice(1)}: only their ${combo} (${what}) is determined and one degree of freedom is lost. ` +
-    `${zeroed} Other pairs with the same ${combo} describe the same rotation.`;
+    `${zeroed} ${exactness}`;
 }
 
 function renderMatrix() {
@@ -499,6 +510,15 @@ function applyRotvec() {
   }
   const len = norm(v);
   const notices = [piWarning(typedIn(PANELS.rotvec), degrees())].filter(Boolean);
+  // The angle is |v| less whole turns, but |v| is only known to its double-precision spacing
+  // (the components' rounding and the length's own): beyond ~1e10 turns that is a sizeable
+  // part of a turn, and the rotation is what the rounding made it.
+  const turn = degrees() ? 360 : 2 * Math.PI;
+  const spacing = len > 0 ? 2 ** (Math.floor(Math.log2(len)) - 52) : 0;
+  if (spacing > 1e-6 * turn) {
+    notices.push({ kind: 'warn', title: 'Imprecise.', text: `Its length, ${prose(len, 6)}${unitSym()}, is a double-precision number whose neighbours are ${prose(spacing, 6)}${unitSym()} apart: ` +
+      (spacing >= turn / 4 ? 'more than a quarter turn, so the rotation shown depends on that rounding alone, not on the numbers typed.' : 'the angle left after its whole turns is uncertain by that much.') });
+  }
   if (len > (degrees() ? 180 : Math.PI) * (1 + 1e-12)) {
     notices.push({ kind: 'info', title: 'Re-expressed.', text: `Its length, ${prose(len, 6)}${unitSym()}, is more than half a turn; the same rotation is shown as the shorter one.` });
   }

@@ -791,3 +791,28 @@ test('Apply on untouched fields keeps the rotation exactly: the decimals change 
     }
   }, { hash: `${hash}&prec=0` });
 });
+
+test('inside the gimbal-lock band the notice says how far the angles shown are from the rotation; a huge rotation vector warns', async () => {
+  const q = eulerToQuat('ZYX', [0.3, Math.PI / 2 - 1e-7, 0.5]);
+  await withPage(async (page) => {
+    const lock = await page.$eval('#gimbal-lock', (el) => el.textContent);
+    assert.doesNotMatch(lock, /describe the same rotation/);
+    const d = Number(/the angles shown give a rotation ([\d.e+-]+) rad from this one, not exactly it/.exec(lock)?.[1]);
+    assert.ok(d > 1e-8 && d < 1e-7, lock);
+  }, { hash: `#wxyz=${q.join(',')}&seq=ZYX&units=rad&prec=full` });
+  await withPage(async (page) => {
+    // Exactly at the lock it is exact.
+    await fill(page, { 'euler-1': '30', 'euler-2': '90', 'euler-3': '0' });
+    await page.click('#euler-apply');
+    assert.match(await page.$eval('#gimbal-lock', (el) => el.textContent), /Other pairs with the same difference describe the same rotation\.$/);
+    // |(1e20, 1e20, 0)°| has neighbours 16384° apart: the angle is the rounding's.
+    await fill(page, { 'rotvec-x': '1e20', 'rotvec-y': '1e20', 'rotvec-z': '0' });
+    await page.click('#rotvec-apply');
+    const warn = await page.$eval('#rotvec-notice .notice.warn', (el) => el.textContent);
+    assert.match(warn, /^Imprecise\. Its length, 1\.41421e\+20°, is a double-precision number whose neighbours are 16384° apart: more than a quarter turn/);
+    // An ordinary long vector does not warn.
+    await fill(page, { 'rotvec-x': '3600', 'rotvec-y': '0', 'rotvec-z': '0' });
+    await page.click('#rotvec-apply');
+    assert.equal(await page.$$eval('#rotvec-notice .notice.warn', (els) => els.length), 0);
+  });
+});
