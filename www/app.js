@@ -741,6 +741,7 @@ function codeText() {
       "import * as THREE from 'three';",
       '',
       `const q = new THREE.Quaternion(${x}, ${y}, ${z}, ${w});  // x, y, z, w`,
+      'const object = new THREE.Object3D();  // or your mesh, camera, …',
       'object.quaternion.copy(q);',
     ];
     if (isProper(seq)) {

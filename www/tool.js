@@ -45,6 +45,16 @@ export function angleNames(p) {
   return parts.map((s) => s.axis);
 }
 
+/**
+ * How a tool's own Euler printout is known to differ from rotkit's ranges, by preset id (the
+ * presets say how a tool's angles map, not how it picks among equivalent ones).
+ */
+const PRINT_QUIRKS = {
+  unity: 'Unity shows them in [0°, 360°)',
+  eigen: 'Eigen’s eulerAngles puts its first angle in [0°, 180°]',
+  'three-js': 'three.js’s setFromQuaternion sets one angle to 0 near its middle angle’s ±90°',
+};
+
 /** The tool's name without what its preset adds in parentheses: 'ROS (tf2, URDF rpy)' → 'ROS'. */
 const shortName = (p) => p.name.replace(/ \(.*\)$/, '');
 
@@ -179,8 +189,9 @@ export function createTool(ctx) {
   /** What the printout's numbers keep to, for tool `p`, and how the tool itself may print the same rotation. */
   function printNote(p) {
     const here = [p.eulerCall && `the angles are in rotkit’s ranges (${rangesWords(p)})`, p.quaternionOrder && 'the quaternion has w ≥ 0'].filter(Boolean);
+    const quirk = PRINT_QUIRKS[p.id];
     const there = [
-      p.eulerCall && 'the angles by whole turns or as the other set of angles (Unity’s [0°, 360°); Eigen’s first angle in [0°, 180°]; three.js near 90°, where it sets one angle to 0)',
+      p.eulerCall && `the angles by whole turns or as the other set of angles${quirk ? ` (${quirk})` : ''}`,
       p.quaternionOrder && 'the quaternion as −q',
     ].filter(Boolean);
     return `Here ${here.join(' and ')}: ${shortName(p)} itself may print the same rotation otherwise, ${there.join(', and ')}.`;
@@ -259,6 +270,21 @@ export function createTool(ctx) {
     update();
   }
 
+  /**
+   * The library's refusal of the numbers in `ids` (`what` they are, in words), its parameter's
+   * name replaced by those words; the fields marked by it and the first focused.
+   */
+  function reject(ids, what, e) {
+    const text = errText(e);
+    const prefix = `${e?.param}: `;
+    setNotices([{ kind: 'error', title: 'Rejected.', text: `${(text.startsWith(prefix) ? `${what} ${text.slice(prefix.length)}` : text).replace(/\.?$/, '.')} Nothing was changed.`, id: 'tool-problem' }]);
+    for (const id of ids) {
+      $(id).setAttribute('aria-invalid', 'true');
+      $(id).setAttribute('aria-describedby', 'tool-problem');
+    }
+    $(ids[0]).focus();
+  }
+
   function applyAngles() {
     const p = tool();
     const v = read(ANGLES);
@@ -267,7 +293,7 @@ export function createTool(ctx) {
     try {
       r = rk.fromShownAngles(p.id, v);
     } catch (e) {
-      setNotices([{ kind: 'error', title: 'Rejected.', text: errText(e), id: 'tool-problem' }]);
+      reject(ANGLES, 'The angles', e);
       return;
     }
     const names = angleNames(p);
@@ -291,7 +317,7 @@ export function createTool(ctx) {
     try {
       r = rk.readQuaternion(p.id, v);
     } catch (e) {
-      setNotices([{ kind: 'error', title: 'Rejected.', text: errText(e), id: 'tool-problem' }]);
+      reject(QUAT, 'The quaternion', e);
       return;
     }
     const notes = [];

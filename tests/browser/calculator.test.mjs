@@ -816,3 +816,18 @@ test('inside the gimbal-lock band the notice says how far the angles shown are f
     assert.equal(await page.$$eval('#rotvec-notice .notice.warn', (els) => els.length), 0);
   });
 });
+
+test("the three.js snippet runs as it is, with three.js's own module, and gives the current rotation", async () => {
+  const THREE = await import('three');
+  await withPage(async (page) => {
+    await page.click('label:has(input[name=code-lang][value=three])');
+    const code = await page.$eval('#code-snippet', (el) => el.textContent);
+    // The import is the one line a module needs; the rest runs as written.
+    const body = code.replace(/^import \* as THREE from 'three';\n/, '');
+    const run = new Function('THREE', `${body}\nreturn { q: object.quaternion, e };`);
+    const { q, e } = run(THREE);
+    near([q.w, q.x, q.y, q.z], [0.82236, 0.39190, 0.20056, 0.36042], 1e-4);
+    const qe = new THREE.Quaternion().setFromEuler(e);
+    near([qe.w, qe.x, qe.y, qe.z], [q.w, q.x, q.y, q.z], 1e-12);
+  }, { hash: '#wxyz=0.82236,0.39190,0.20056,0.36042' });
+});

@@ -147,7 +147,11 @@ test("the Tool card says only what is true of the tool: SciPy's Euler angles, AD
     // Nor is it a math library, though its preset has no world frame.
     await page.selectOption('#tool-select', 'adams');
     assert.match(await text(page, '#tool-facts'), /Axes\s*no world frame in its preset: the axes are whatever the model or the program says/);
-    assert.equal(await note(), 'Here the angles are in rotkit’s ranges (first and third turns within ±180°, the middle one within [0°, 180°]): MSC ADAMS itself may print the same rotation otherwise, the angles by whole turns or as the other set of angles (Unity’s [0°, 360°); Eigen’s first angle in [0°, 180°]; three.js near 90°, where it sets one angle to 0).');
+    assert.equal(await note(), 'Here the angles are in rotkit’s ranges (first and third turns within ±180°, the middle one within [0°, 180°]): MSC ADAMS itself may print the same rotation otherwise, the angles by whole turns or as the other set of angles.');
+    // Each tool's own quirk on its own card only.
+    await page.selectOption('#tool-select', 'unity');
+    assert.match(await note(), /the other set of angles \(Unity shows them in \[0°, 360°\)\), and the quaternion as −q\.$/);
+    assert.doesNotMatch(await note(), /Eigen|three\.js/);
     await page.selectOption('#tool-select', 'ros');
     assert.match(await note(), /^Here the angles are in rotkit’s ranges \(first and third turns within ±π, the middle one within ±π\/2\) and the quaternion has w ≥ 0: ROS itself may print/);
   });
@@ -169,6 +173,10 @@ test('a bad angle or quaternion in the Tool card is marked and changes nothing',
     await page.click('#tool-quat-apply');
     assert.match(await text(page, '#tool-notice'), /Rejected\..*zero/i);
     near(await current(page), [1, 0, 0, 0], 1e-15);
+    // In the card's words (not the library's parameter name), the four fields marked by it, the first focused.
+    assert.equal(await text(page, '#tool-notice'), 'Rejected. The quaternion is zero (norm 0), which gives no direction and no rotation. Nothing was changed.');
+    assert.deepEqual(await page.$$eval('#tool-quat-form input', (els) => els.map((i) => [i.getAttribute('aria-invalid'), i.getAttribute('aria-describedby')])), Array(4).fill(['true', 'tool-problem']));
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'tool-q1');
   });
 });
 
