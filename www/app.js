@@ -511,7 +511,7 @@ function applyRotvec() {
   const len = norm(v);
   const notices = [piWarning(typedIn(PANELS.rotvec), degrees())].filter(Boolean);
   // The angle is |v| less whole turns, but |v| is only known to its double-precision spacing
-  // (the components' rounding and the length's own): beyond ~1e10 turns that is a sizeable
+  // (the components' rounding and the length's own): beyond ~5e9 turns that is a sizeable
   // part of a turn, and the rotation is what the rounding made it.
   const turn = degrees() ? 360 : 2 * Math.PI;
   const spacing = len > 0 ? 2 ** (Math.floor(Math.log2(len)) - 52) : 0;

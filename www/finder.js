@@ -166,7 +166,7 @@ export function createFinder({ rk, use }) {
 
   function useThis(i, angles) {
     const a = [0, 0, 0];
-    const signs = i.shownSigns ?? [1, 1, 1].map(() => (i.anglesNegated ? -1 : 1));
+    const signs = i.shownSigns ?? Array(3).fill(i.anglesNegated ? -1 : 1);
     i.shownOrder.forEach((place, k) => { a[place] = signs[k] * angles[k]; });
     let r = rk.Rotation.fromEuler(i.sequence, a, { degrees: i.degrees });
     if (i.passive) { const inv = r.inverse(); r.free(); r = inv; }
