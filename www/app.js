@@ -3,13 +3,13 @@
 // User input reaches the DOM only through textContent / value, never as HTML.
 
 import * as rk from './pkg/toolkit/rotkit.js';
-import { parseNumber, fmt, full, prose, proseBeyond, splitLine, otherUnitLook, norm, proseNorm, piWarning, unitWarning } from './numparse.js';
+import { parseNumber, shownFields, fmt, full, prose, proseBeyond, splitLine, otherUnitLook, norm, proseNorm, piWarning, unitWarning } from './numparse.js';
 import { isSequence, fillSeqSelect, isProper, isIntrinsic, seqDescription } from './conventions.js';
 import { REPS, convertBatch, shownBatch, LISTED_ERRORS, matrixProblem } from './batch.js';
 import { readPaste } from './paste.js';
 import { createCompose, factorsFromLink, factorLink } from './compose.js';
 import { createFinder } from './finder.js';
-import { createTool } from './tool.js';
+import { createTool, angleNames as toolAngleNames, shownParts } from './tool.js';
 import { createFrames } from './frames.js';
 
 const $ = (id) => document.getElementById(id);
@@ -62,7 +62,7 @@ function readPanel(panel) {
   const values = [];
   let ok = true;
   for (const id of ids) {
-    const p = parseNumber($(id).value);
+    const p = fields.read($(id));
     if (p.ok) {
       clearInvalid(id);
       values.push(p.value);
@@ -156,13 +156,11 @@ function setRotation(r, { notices = null, source = null, updateUrl = true } = {}
 const degrees = () => state.units === 'deg';
 const unitSym = () => (degrees() ? '°' : ' rad');
 
-/** The text each field was last given by a render (show): a field holding other text was typed in since. */
-const shownText = {};
+/** The panels' fields, each with the exact value behind the rounded text it shows. */
+const fields = shownFields();
 
 function show(id, v) {
-  const text = fmt(v, state.prec);
-  $(id).value = text;
-  shownText[id] = text;
+  fields.show($(id), v, state.prec);
 }
 
 /** How a panel's Apply reads its fields under the current settings, for the "Not applied yet" notice. */
@@ -182,9 +180,9 @@ function howApplyReads(panel) {
  * fields keep their text, and their panel says so and how its Apply will read them.
  */
 function keepingTyped(panels, render) {
-  const typed = panels.flatMap((p) => PANELS[p].filter((id) => $(id).value !== shownText[id]).map((id) => ({ p, id, text: $(id).value })));
+  const typed = panels.flatMap((p) => PANELS[p].filter((id) => fields.typed($(id))).map((id) => ({ p, id, text: $(id).value })));
   render();
-  for (const { id, text } of typed) $(id).value = text;
+  for (const { id, text } of typed) fields.put($(id), text);
   for (const p of new Set(typed.map((t) => t.p))) {
     setNotices(p, [{ kind: 'info', title: 'Not applied yet.', text: `What you typed is kept: ${howApplyReads(p)}` }]);
   }
@@ -289,8 +287,19 @@ function gimbalText(seq, angles) {
   const zeroed = isProper(seq)
     ? `The third angle (θ₃, about ${L[2]}) was set to 0 and the first (θ₁, about ${L[0]}) carries the whole turn.`
     : `The third angle, ${L[2]}, was set to 0 and ${L[0]} carries the whole turn.`;
+  // Off the singular value (inside the band where the library locks), the angles shown are not
+  // exactly this rotation: how far they are, rather than a claim that they are.
+  let exactness = `Other pairs with the same ${combo} describe the same rotation.`;
+  if (mid !== lock) {
+    try {
+      const shown = Rotation.fromEuler(seq, a);
+      const d = shown.angleTo(state.rot) / toRad;
+      shown.free();
+      exactness = `Since the middle angle is not exactly ${unit(prose(lock, 6))}, the angles shown give a rotation ${unit(prose(d, 3))} from this one, not exactly it, and other pairs with the same ${combo} other rotations near it; the quaternion, the matrix and the link hold the exact rotation.`;
+    } catch { /* keep the plain wording */ }
+  }
   return `${why[0].toUpperCase()}${why.slice(1)}: only their ${combo} (${what}) is determined and one degree of freedom is lost. ` +
-    `${zeroed} Other pairs with the same ${combo} describe the same rotation.`;
+    `${zeroed} ${exactness}`;
 }
 
 function renderMatrix() {
@@ -501,6 +510,15 @@ function applyRotvec() {
   }
   const len = norm(v);
   const notices = [piWarning(typedIn(PANELS.rotvec), degrees())].filter(Boolean);
+  // The angle is |v| less whole turns, but |v| is only known to its double-precision spacing
+  // (the components' rounding and the length's own): beyond ~5e9 turns that is a sizeable
+  // part of a turn, and the rotation is what the rounding made it.
+  const turn = degrees() ? 360 : 2 * Math.PI;
+  const spacing = len > 0 ? 2 ** (Math.floor(Math.log2(len)) - 52) : 0;
+  if (spacing > 1e-6 * turn) {
+    notices.push({ kind: 'warn', title: 'Imprecise.', text: `Its length, ${prose(len, 6)}${unitSym()}, is a double-precision number whose neighbours are ${prose(spacing, 6)}${unitSym()} apart: ` +
+      (spacing >= turn / 4 ? 'more than a quarter turn, so the rotation shown depends on that rounding alone, not on the numbers typed.' : 'the angle left after its whole turns is uncertain by that much.') });
+  }
   if (len > (degrees() ? 180 : Math.PI) * (1 + 1e-12)) {
     notices.push({ kind: 'info', title: 'Re-expressed.', text: `Its length, ${prose(len, 6)}${unitSym()}, is more than half a turn; the same rotation is shown as the shorter one.` });
   }
@@ -513,7 +531,7 @@ function applyRotvec() {
 // the Tool and Frames choices, and one f=rep~seq~units~inverted~text per Compose factor
 
 /** Card fields kept in the link: [hash key, element id, the page's default]. */
-const LINKED_FIELDS = [['tool', 'tool-select', 'unity'], ['from', 'frame-from', 'FLU'], ['to', 'frame-to', 'RUF']];
+const LINKED_FIELDS = [['tool', 'tool-select', 'unity'], ['from', 'frame-from', 'FLU'], ['to', 'frame-to', 'RUF'], ['vec', 'frame-vec', '1, 0, 0']];
 /** Card fields read from the link, set once the cards exist ([element id, value]). */
 const linked = [];
 /** Compose factors read from the link, given to the card once it exists. */
@@ -583,10 +601,12 @@ function readHash() {
   linked.length = 0;
   for (const [key, id, fallback] of LINKED_FIELDS) {
     const v = p.get(key) ?? fallback;
-    // A frame text is the Frames card's to judge (it shows the library's message); it only has to be short.
+    // A frame text or the vector is the Frames card's to judge (it shows the library's message
+    // or its own); it only has to be short.
     const problem = key === 'tool'
       ? !rk.presets().some((t) => t.id === v) && `unknown tool “${v.slice(0, 24)}”`
-      : v.length > 24 && `the ${key} frame in the link is too long`;
+      : key === 'vec' ? v.length > 200 && 'the Frames vector in the link is too long'
+        : v.length > 24 && `the ${key} frame in the link is too long`;
     if (problem) problems.push(problem);
     linked.push([id, problem ? fallback : v]);
   }
@@ -721,6 +741,7 @@ function codeText() {
       "import * as THREE from 'three';",
       '',
       `const q = new THREE.Quaternion(${x}, ${y}, ${z}, ${w});  // x, y, z, w`,
+      'const object = new THREE.Object3D();  // or your mesh, camera, …',
       'object.quaternion.copy(q);',
     ];
     if (isProper(seq)) {
@@ -926,6 +947,10 @@ const PASTE_QUESTIONS = {
         : 'Three numbers: Euler angles in the convention chosen above, in which unit?'),
     answers: [['deg', 'Degrees'], ['rad', 'Radians']],
   },
+  'matrix?': {
+    question: () => 'Sixteen numbers in one list, with no translation to tell how they are laid out: a 4×4 row by row reads as the inverse rotation of the same list column by column. In which order are they?',
+    answers: [['rows', 'Row by row (NumPy, Eigen, Unity, MATLAB)'], ['columns', 'Column by column (three.js toArray(), Babylon.js m, OpenGL)']],
+  },
 };
 
 /** What a paste's question is about: a new question (and its default answer) when it changes. */
@@ -961,7 +986,10 @@ function fillFromPaste() {
       return;
     }
     choice.hidden = true;
-    if (res.kind === 'quaternion?') {
+    if (res.kind === 'matrix?') {
+      const columns = picked.value === 'columns';
+      fillMatrix({ m: columns ? res.byColumns : res.byRows, from: 16, columnMajor: columns });
+    } else if (res.kind === 'quaternion?') {
       const n = res.numbers;
       fillQuat(picked.value === 'xyzw' ? n : [n[1], n[2], n[3], n[0]]);
     } else if (res.byAxis) {
@@ -979,11 +1007,43 @@ function fillFromPaste() {
   choice.hidden = true;
   if (res.kind === 'quaternion') fillQuat(res.xyzw, res.tool);
   else if (res.kind === 'euler') fillEuler(res.angles, res.degrees ? 'deg' : 'rad', res.seq, res.tool);
-  else {
-    PANELS.matrix.forEach((id, i) => { $(id).value = String(res.m[i]); });
-    const how = res.columnMajor ? 'read column by column, as three.js and OpenGL store it' : 'row-major';
-    say(filled(applyMatrix(false), 'matrix', res.from === 9 ? `Filled the matrix (${how}).` : `Filled the matrix with the upper 3×3 of the 4×4 (${how}).`));
+  else if (res.kind === 'preset') fillPreset(res);
+  else fillMatrix(res);
+}
+
+/** Fill and apply the matrix panel from readPaste's matrix `res` (row by row, and how it was read). */
+function fillMatrix(res) {
+  PANELS.matrix.forEach((id, i) => { fields.put($(id), String(res.m[i])); });
+  const how = res.columnMajor ? `read column by column${res.tool ? '' : ', as three.js and OpenGL store it'}` : 'row-major';
+  const done = res.from === 9 ? `illed the matrix (${how}).` : `illed the matrix with the upper 3×3 of the 4×4 (${how}).`;
+  $('paste-status').textContent = filled(applyMatrix(false), 'matrix', res.tool ? `Read as ${res.tool}: f${done}` : `F${done}`);
+}
+
+/**
+ * Make the rotation a tool's angles, as it shows them, are in its preset (rotkit's
+ * fromShownAngles), with the preset's sequence and unit selected and the Tool card on the tool,
+ * so that both show the same turns.
+ */
+function fillPreset({ preset, angles, tool }) {
+  const p = rk.preset(preset);
+  let r;
+  try {
+    r = rk.fromShownAngles(preset, angles);
+  } catch (e) {
+    $('paste-status').textContent = errText(e);
+    return;
   }
+  for (const [id, v] of [['euler-seq', p.eulerSequence], ['euler-units', p.angleUnit === 'degrees' ? 'deg' : 'rad']]) {
+    if ($(id).value !== v) { $(id).value = v; $(id).dispatchEvent(new Event('change')); }
+  }
+  $('tool-select').value = preset;
+  $('tool-select').dispatchEvent(new Event('change'));
+  const names = toolAngleNames(p);
+  const signs = shownParts(p.shownOrder).map((x) => x.sign);
+  const negated = names.filter((_, k) => signs[k] < 0);
+  const read = `Read as ${tool}: ${names.map((n, k) => `${n} ${angles[k]}`).join(', ')} by the ${p.name} preset${negated.length ? `, which negates ${negated.join(' and ')}` : ''}.`;
+  setRotation(r, { notices: [{ kind: 'info', title: 'From Paste anything.', text: `${read} Shown here as ${p.eulerSequence} in sequence order, and in the Tool card as ${p.name} shows it.` }], source: 'euler' });
+  $('paste-status').textContent = read;
 }
 
 /** What the paste says once a panel was filled: `done`, or where the panel said why it refused. */
@@ -1007,7 +1067,7 @@ function fillEuler(angles, units, seq = state.seq, tool) {
   for (const [id, v] of [['euler-seq', seq], ['euler-units', units]]) {
     if ($(id).value !== v) { $(id).value = v; $(id).dispatchEvent(new Event('change')); }
   }
-  PANELS.euler.forEach((id, i) => { $(id).value = String(angles[i]); });
+  PANELS.euler.forEach((id, i) => { fields.put($(id), String(angles[i])); });
   const done = `${tool ? `Read as ${tool}: f` : 'F'}illed the Euler angles (${seq}, ${units === 'deg' ? 'degrees' : 'radians'}).`;
   $('paste-status').textContent = filled(applyEuler(), 'euler', withWarnings('euler', done));
 }
@@ -1015,7 +1075,7 @@ function fillEuler(angles, units, seq = state.seq, tool) {
 /** Put [x, y, z, w] (numbers, or the texts pasted) into the quaternion fields, each into its component's. */
 function putQuat([x, y, z, w]) {
   const byId = { 'quat-x': x, 'quat-y': y, 'quat-z': z, 'quat-w': w };
-  for (const [id, v] of Object.entries(byId)) { $(id).value = String(v); clearInvalid(id); }
+  for (const [id, v] of Object.entries(byId)) { fields.put($(id), String(v)); clearInvalid(id); }
 }
 
 /** Fill and apply the quaternion panel from [x, y, z, w]; `tool` names the code form read. */
@@ -1086,8 +1146,8 @@ function wire() {
       input.addEventListener('paste', (ev) => {
         const text = ev.clipboardData?.getData('text') ?? '';
         const toks = splitLine(text.replace(/\n/g, ' '));
-        const fields = [...form.querySelectorAll('input[type="text"]')];
-        const whole = toks.length === fields.length && toks.length > 1 && toks.every((t) => parseNumber(t).ok);
+        const inputs = [...form.querySelectorAll('input[type="text"]')];
+        const whole = toks.length === inputs.length && toks.length > 1 && toks.every((t) => parseNumber(t).ok);
         if (panel === 'quat') {
           // Numbers without names are in either order, whatever the fields show: asked, as
           // Paste anything asks; named ones are read by their names.
@@ -1103,9 +1163,9 @@ function wire() {
         }
         if (whole) {
           ev.preventDefault();
-          fields.forEach((f, i) => { f.value = toks[i]; clearInvalid(f.id); });
+          inputs.forEach((f, i) => { fields.put(f, toks[i]); clearInvalid(f.id); });
           // Which field took which number, in words (the matrix's, row by row).
-          const names = fields.map((f) => form.querySelector(`label[for="${f.id}"]`)?.textContent?.trim() || f.id);
+          const names = inputs.map((f) => form.querySelector(`label[for="${f.id}"]`)?.textContent?.trim() || f.id);
           status(`Pasted ${toks.length} numbers into ${names.join(', ')}, in that order; press Apply Rotation.`);
         }
       });
@@ -1267,12 +1327,12 @@ async function main() {
     });
     createFinder({
       rk,
-      use(r, { seq, units, qorder }, words) {
+      use(r, { seq, units, qorder }, words, from) {
         state.seq = seq;
         state.units = units;
         if (qorder) state.qorder = qorder;
         syncControls();
-        setRotation(r, { notices: [{ kind: 'info', title: 'From “Which convention is this?”.', text: `Euler ${seq} (${words}) in ${units === 'deg' ? 'degrees' : 'radians'}; the angles here are in sequence order.` }], source: 'euler' });
+        setRotation(r, { notices: [{ kind: 'info', title: 'From “Which convention is this?”.', text: `Euler ${seq} (${words}) in ${units === 'deg' ? 'degrees' : 'radians'}; the angles here are in sequence order.${from}` }], source: 'euler' });
         compose.update();
         status(`Loaded with ${seq} in ${units === 'deg' ? 'degrees' : 'radians'}.`);
         $('euler-form').scrollIntoView({ block: 'nearest' });

@@ -6,7 +6,7 @@
 // into another tool's axes is the Frames card's job. User text reaches the DOM only through
 // textContent / value.
 
-import { parseNumber, fmt, full, norm, proseNorm, unitWarning } from './numparse.js';
+import { parseNumber, shownFields, fmt, full, norm, proseNorm, unitWarning } from './numparse.js';
 import { isIntrinsic, isProper, seqDescription } from './conventions.js';
 
 const DIR = { F: 'forward', B: 'back', L: 'left', R: 'right', U: 'up', D: 'down', N: 'north', S: 'south', E: 'east', W: 'west' };
@@ -44,6 +44,16 @@ export function angleNames(p) {
   }
   return parts.map((s) => s.axis);
 }
+
+/**
+ * How a tool's own Euler printout is known to differ from rotkit's ranges, by preset id (the
+ * presets say how a tool's angles map, not how it picks among equivalent ones).
+ */
+const PRINT_QUIRKS = {
+  unity: 'Unity shows them in [0°, 360°)',
+  eigen: 'Eigen’s eulerAngles puts its first angle in [0°, 180°]',
+  'three-js': 'three.js’s setFromQuaternion sets one angle to 0 near its middle angle’s ±90°',
+};
 
 /** The tool's name without what its preset adds in parentheses: 'ROS (tf2, URDF rpy)' → 'ROS'. */
 const shortName = (p) => p.name.replace(/ \(.*\)$/, '');
@@ -84,6 +94,8 @@ export function createTool(ctx) {
   const QUAT = ['tool-q1', 'tool-q2', 'tool-q3', 'tool-q4'];
 
   const tool = () => rk.preset(select.value);
+  /** The card's fields, each with the exact value behind the rounded text it shows. */
+  const fields = shownFields();
   const unitOf = (p) => (p.angleUnit === 'degrees' ? '°' : ' rad');
 
   function setNotices(list2) {
@@ -116,7 +128,7 @@ export function createTool(ctx) {
     const v = [];
     let ok = true;
     for (const id of ids) {
-      const r = parseNumber($(id).value);
+      const r = fields.read($(id));
       if (r.ok) { unmark(id); v.push(r.value); } else { mark(id, r.message); ok = false; }
     }
     if (!ok) document.querySelector(ids.map((id) => `#${id}[aria-invalid="true"]`).join(','))?.focus();
@@ -177,8 +189,9 @@ export function createTool(ctx) {
   /** What the printout's numbers keep to, for tool `p`, and how the tool itself may print the same rotation. */
   function printNote(p) {
     const here = [p.eulerCall && `the angles are in rotkit’s ranges (${rangesWords(p)})`, p.quaternionOrder && 'the quaternion has w ≥ 0'].filter(Boolean);
+    const quirk = PRINT_QUIRKS[p.id];
     const there = [
-      p.eulerCall && 'the angles by whole turns or as the other set of angles (Unity’s [0°, 360°); Eigen’s first angle in [0°, 180°]; three.js near 90°, where it sets one angle to 0)',
+      p.eulerCall && `the angles by whole turns or as the other set of angles${quirk ? ` (${quirk})` : ''}`,
       p.quaternionOrder && 'the quaternion as −q',
     ].filter(Boolean);
     return `Here ${here.join(' and ')}: ${shortName(p)} itself may print the same rotation otherwise, ${there.join(', and ')}.`;
@@ -226,7 +239,7 @@ export function createTool(ctx) {
     const name = shortName(p);
     if (p.eulerCall) {
       const e = rk.toShownAngles(p.id, r);
-      ANGLES.forEach((id, i) => { $(id).value = fmt(e.angles[i], s.prec); unmark(id); });
+      ANGLES.forEach((id, i) => { fields.show($(id), e.angles[i], s.prec); unmark(id); });
       const names = angleNames(p);
       lines.push(`${name} angles (${names.join(', ')}) = ${e.angles.map((a) => fmt(a, s.prec) + unitOf(p)).join(', ')}${e.gimbalLock ? '  (gimbal lock: the third angle of the sequence set to 0)' : ''}`);
       $('tool-gimbal').hidden = !e.gimbalLock;
@@ -238,7 +251,7 @@ export function createTool(ctx) {
     }
     if (p.quaternionOrder) {
       const q = rk.writeQuaternion(p.id, r);
-      QUAT.forEach((id, i) => { $(id).value = fmt(q[i], s.prec); unmark(id); });
+      QUAT.forEach((id, i) => { fields.show($(id), q[i], s.prec); unmark(id); });
       lines.push(`${name} quaternion (${[...p.quaternionOrder].join(', ')}) = ${q.map((v) => fmt(v, s.prec)).join(', ')}`);
     }
     $('tool-printout').textContent = lines.join('\n');
@@ -257,6 +270,21 @@ export function createTool(ctx) {
     update();
   }
 
+  /**
+   * The library's refusal of the numbers in `ids` (`what` they are, in words), its parameter's
+   * name replaced by those words; the fields marked by it and the first focused.
+   */
+  function reject(ids, what, e) {
+    const text = errText(e);
+    const prefix = `${e?.param}: `;
+    setNotices([{ kind: 'error', title: 'Rejected.', text: `${(text.startsWith(prefix) ? `${what} ${text.slice(prefix.length)}` : text).replace(/\.?$/, '.')} Nothing was changed.`, id: 'tool-problem' }]);
+    for (const id of ids) {
+      $(id).setAttribute('aria-invalid', 'true');
+      $(id).setAttribute('aria-describedby', 'tool-problem');
+    }
+    $(ids[0]).focus();
+  }
+
   function applyAngles() {
     const p = tool();
     const v = read(ANGLES);
@@ -265,7 +293,7 @@ export function createTool(ctx) {
     try {
       r = rk.fromShownAngles(p.id, v);
     } catch (e) {
-      setNotices([{ kind: 'error', title: 'Rejected.', text: errText(e), id: 'tool-problem' }]);
+      reject(ANGLES, 'The angles', e);
       return;
     }
     const names = angleNames(p);
@@ -289,7 +317,7 @@ export function createTool(ctx) {
     try {
       r = rk.readQuaternion(p.id, v);
     } catch (e) {
-      setNotices([{ kind: 'error', title: 'Rejected.', text: errText(e), id: 'tool-problem' }]);
+      reject(QUAT, 'The quaternion', e);
       return;
     }
     const notes = [];

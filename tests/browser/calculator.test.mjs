@@ -758,3 +758,76 @@ test('the convention menus show their options whole at 1280 px, and a Compose ro
     }, { viewport: { width: 390, height: 844 }, touch: true, colorScheme });
   }
 });
+
+test('Apply on untouched fields keeps the rotation exactly: the decimals change only what is shown', async () => {
+  // Quaternion.Euler(30, 45, 60) printed with 5 decimals; at 0 decimals the panels show 1, 0, 0, 0.
+  const hash = '#wxyz=0.82236,0.39190,0.20056,0.36042';
+  for (const [prec, panel] of [['0', 'quat'], ['0', 'euler'], ['0', 'matrix'], ['0', 'axis'], ['0', 'rotvec'], ['3', 'quat'], ['1', 'matrix']]) {
+    await withPage(async (page) => {
+      const before = await page.evaluate(() => location.hash.split('&')[0]);
+      await page.click(`#${panel}-apply`);
+      const after = await page.evaluate(() => location.hash.split('&')[0]);
+      const link = (h) => h.slice('#wxyz='.length).split(',').map(Number);
+      near(link(after), link(before), 1e-12);
+      const notice = await page.$eval(`#${panel}-notice`, (el) => el.textContent);
+      assert.doesNotMatch(notice, /Normalized|Axis normalized|Rejected|Re-expressed/, `${panel} at ${prec} decimals: ${notice}`);
+    }, { hash: `${hash}&prec=${prec}` });
+  }
+  await withPage(async (page) => {
+    // One field edited: that one is read as typed, the others keep their exact values.
+    await page.fill('#quat-w', '0.8');
+    await page.click('#quat-apply');
+    await page.selectOption('#precision', 'full');
+    const q0 = [0.82236, 0.39190, 0.20056, 0.36042];
+    const n0 = Math.hypot(...q0);
+    near(await pageQuat(page), [0.8, ...q0.slice(1).map((v) => v / n0)], 1e-12);
+    // The Tool card alike: its fields show Unity's angles and quaternion at 0 decimals.
+    await page.selectOption('#precision', '0');
+    const link = async () => (await page.evaluate(() => location.hash.split('&')[0])).slice('#wxyz='.length).split(',').map(Number);
+    const before = await link();
+    for (const form of ['euler', 'quat']) {
+      await page.click(`#tool-${form}-apply`);
+      near(await link(), before, 1e-12);
+    }
+  }, { hash: `${hash}&prec=0` });
+});
+
+test('inside the gimbal-lock band the notice says how far the angles shown are from the rotation; a huge rotation vector warns', async () => {
+  const q = eulerToQuat('ZYX', [0.3, Math.PI / 2 - 1e-7, 0.5]);
+  await withPage(async (page) => {
+    const lock = await page.$eval('#gimbal-lock', (el) => el.textContent);
+    assert.doesNotMatch(lock, /describe the same rotation/);
+    const d = Number(/the angles shown give a rotation ([\d.e+-]+) rad from this one, not exactly it/.exec(lock)?.[1]);
+    assert.ok(d > 1e-8 && d < 1e-7, lock);
+  }, { hash: `#wxyz=${q.join(',')}&seq=ZYX&units=rad&prec=full` });
+  await withPage(async (page) => {
+    // Exactly at the lock it is exact.
+    await fill(page, { 'euler-1': '30', 'euler-2': '90', 'euler-3': '0' });
+    await page.click('#euler-apply');
+    assert.match(await page.$eval('#gimbal-lock', (el) => el.textContent), /Other pairs with the same difference describe the same rotation\.$/);
+    // |(1e20, 1e20, 0)°| has neighbours 16384° apart: the angle is the rounding's.
+    await fill(page, { 'rotvec-x': '1e20', 'rotvec-y': '1e20', 'rotvec-z': '0' });
+    await page.click('#rotvec-apply');
+    const warn = await page.$eval('#rotvec-notice .notice.warn', (el) => el.textContent);
+    assert.match(warn, /^Imprecise\. Its length, 1\.41421e\+20°, is a double-precision number whose neighbours are 16384° apart: more than a quarter turn/);
+    // An ordinary long vector does not warn.
+    await fill(page, { 'rotvec-x': '3600', 'rotvec-y': '0', 'rotvec-z': '0' });
+    await page.click('#rotvec-apply');
+    assert.equal(await page.$$eval('#rotvec-notice .notice.warn', (els) => els.length), 0);
+  });
+});
+
+test("the three.js snippet runs as it is, with three.js's own module, and gives the current rotation", async () => {
+  const THREE = await import('three');
+  await withPage(async (page) => {
+    await page.click('label:has(input[name=code-lang][value=three])');
+    const code = await page.$eval('#code-snippet', (el) => el.textContent);
+    // The import is the one line a module needs; the rest runs as written.
+    const body = code.replace(/^import \* as THREE from 'three';\n/, '');
+    const run = new Function('THREE', `${body}\nreturn { q: object.quaternion, e };`);
+    const { q, e } = run(THREE);
+    near([q.w, q.x, q.y, q.z], [0.82236, 0.39190, 0.20056, 0.36042], 1e-4);
+    const qe = new THREE.Quaternion().setFromEuler(e);
+    near([qe.w, qe.x, qe.y, qe.z], [q.w, q.x, q.y, q.z], 1e-12);
+  }, { hash: '#wxyz=0.82236,0.39190,0.20056,0.36042' });
+});

@@ -147,7 +147,11 @@ test("the Tool card says only what is true of the tool: SciPy's Euler angles, AD
     // Nor is it a math library, though its preset has no world frame.
     await page.selectOption('#tool-select', 'adams');
     assert.match(await text(page, '#tool-facts'), /Axes\s*no world frame in its preset: the axes are whatever the model or the program says/);
-    assert.equal(await note(), 'Here the angles are in rotkit’s ranges (first and third turns within ±180°, the middle one within [0°, 180°]): MSC ADAMS itself may print the same rotation otherwise, the angles by whole turns or as the other set of angles (Unity’s [0°, 360°); Eigen’s first angle in [0°, 180°]; three.js near 90°, where it sets one angle to 0).');
+    assert.equal(await note(), 'Here the angles are in rotkit’s ranges (first and third turns within ±180°, the middle one within [0°, 180°]): MSC ADAMS itself may print the same rotation otherwise, the angles by whole turns or as the other set of angles.');
+    // Each tool's own quirk on its own card only.
+    await page.selectOption('#tool-select', 'unity');
+    assert.match(await note(), /the other set of angles \(Unity shows them in \[0°, 360°\)\), and the quaternion as −q\.$/);
+    assert.doesNotMatch(await note(), /Eigen|three\.js/);
     await page.selectOption('#tool-select', 'ros');
     assert.match(await note(), /^Here the angles are in rotkit’s ranges \(first and third turns within ±π, the middle one within ±π\/2\) and the quaternion has w ≥ 0: ROS itself may print/);
   });
@@ -169,6 +173,10 @@ test('a bad angle or quaternion in the Tool card is marked and changes nothing',
     await page.click('#tool-quat-apply');
     assert.match(await text(page, '#tool-notice'), /Rejected\..*zero/i);
     near(await current(page), [1, 0, 0, 0], 1e-15);
+    // In the card's words (not the library's parameter name), the four fields marked by it, the first focused.
+    assert.equal(await text(page, '#tool-notice'), 'Rejected. The quaternion is zero (norm 0), which gives no direction and no rotation. Nothing was changed.');
+    assert.deepEqual(await page.$$eval('#tool-quat-form input', (els) => els.map((i) => [i.getAttribute('aria-invalid'), i.getAttribute('aria-describedby')])), Array(4).fill(['true', 'tool-problem']));
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'tool-q1');
   });
 });
 
@@ -285,4 +293,24 @@ test('the link keeps the chosen tool and frames: a shared link opens on them, an
     assert.match(await text(page, '#frame-from-error'), /repeated/);
     assert.equal(await page.$$eval('img[src="x"]', (els) => els.length), 0);
   }, { hash: '#wxyz=1,0,0,0&tool=%3Cimg%20src%3Dx%3E&from=FFU' });
+});
+
+test('Frames: NED and ENU are described by compass and say that REP 103 attitudes need a quarter turn; tools by name; the vector kept in the link', async () => {
+  await withPage(async (page) => {
+    await fill(page, { 'frame-from': 'NED', 'frame-to': 'ENU', 'frame-vec': '1, 2, 3' });
+    assert.equal(await text(page, '#frame-from-desc'), 'x north, y east, z down; right-handed.');
+    assert.equal(await text(page, '#frame-to-desc'), 'x east, y north, z up; right-handed.');
+    const world = await page.$eval('#frames-world', (el) => ({ hidden: el.hidden, text: el.textContent }));
+    assert.equal(world.hidden, false);
+    assert.match(world.text, /^NED and ENU are compass frames, but Frames changes a body's axes with the world's .*not how ROS \(REP 103\) and mavros write an aircraft’s attitude.*Rz\(\+90°\) · changeFrame\(q, 'aerospace', 'ros'\)/);
+    const hash = new URLSearchParams((await page.evaluate(() => location.hash)).slice(1));
+    assert.equal(hash.get('vec'), '1, 2, 3');
+    await fill(page, { 'frame-from': 'unity', 'frame-to': 'ros' });
+    assert.equal(await page.$eval('#frames-world', (el) => el.hidden), true);
+    assert.match(await text(page, '#frames-hand'), /^Unity is left-handed and ROS \(tf2, URDF rpy\) is right-handed/);
+  });
+  await withPage(async (page) => {
+    assert.equal(await page.$eval('#frame-vec', (el) => el.value), '1, 2, 3');
+    assert.match(await text(page, '#frame-vec-out'), /^\(/);
+  }, { hash: '#wxyz=1,0,0,0&vec=1,+2,+3' });
 });
