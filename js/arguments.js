@@ -1135,6 +1135,7 @@ let outView = new Float64Array(0);
  * The output area, viewed anew after the wasm memory grew (or at first
  * use); the rare view is made out of line, so that V8 inlines this into
  * every caller (see `notNumber`).
+ * @returns {Float64Array}
  */
 export function outArea() {
   // A length as a condition: the comparison with 0 took its bytecode past

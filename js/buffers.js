@@ -151,6 +151,7 @@ function refuseMemoryViews(out, lock) {
  * @param {number} outLen @param {Float64Array | undefined} outOpt @param {Uint8Array | undefined} lock
  * @param {number} lockLen
  * @param {string} param @param {(b: import('./rotkit_raw.js').Buffers) => number} call @param {string | Record<string, string>} prefix
+ * @returns {Float64Array}
  */
 export function withBuffers(inputs, lens, outLen, outOpt, lock, lockLen, param, call, prefix) {
   refuseMemoryViews(outOpt, lock);
@@ -269,6 +270,7 @@ export function outsideWasm(array, out, lock) {
  * @param {Float64Array | Float32Array} array @param {number} n @param {Conversion} c
  * @param {Float64Array | undefined} out @param {Uint8Array | undefined} lock
  * @param {string} [param] what an item's refusal names (`input item 3: …`)
+ * @returns {Float64Array}
  */
 export function convertChunks(array, n, c, out, lock, param = 'input') {
   refuseMemoryViews(out, lock);

@@ -1330,17 +1330,17 @@ export class Batch {
     return this.#capacity;
   }
 
-  /** The input numbers: a view on wasm memory (see the class docs). */
+  /** The input numbers: a view on wasm memory (see the class docs). @returns {Float64Array} */
   get input() {
     return batchView(this, (b) => b.input());
   }
 
-  /** The output numbers: a view on wasm memory. */
+  /** The output numbers: a view on wasm memory. @returns {Float64Array} */
   get output() {
     return batchView(this, (b) => b.output());
   }
 
-  /** One byte per item, 1 where an Euler output is at gimbal lock. */
+  /** One byte per item, 1 where an Euler output is at gimbal lock. @returns {Uint8Array} */
   get gimbalLock() {
     return batchView(this, (b) => b.lock());
   }

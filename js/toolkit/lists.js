@@ -63,7 +63,7 @@ export function weightsOf(w, param) {
  * The numbers of the array `list` in a new Float64Array, its length and
  * each element read once, by index (no iterator a page could have
  * replaced), each checked to be a number.
- * @param {unknown[]} list @param {string} param
+ * @param {unknown[]} list @param {string} param @returns {Float64Array}
  */
 export function numberList(list, param) {
   const n = arrayLength(list, param);

@@ -105,6 +105,32 @@ test('no declaration names a private member (tsc writes static ones as "__#priva
   for (const f of files) assert.doesNotMatch(readFileSync(join(dir, f), 'utf8'), /__#private@/, f);
 });
 
+// The README's TypeScript floor is 5.2, the first with the esnext.disposable
+// lib the declarations reference (checked by hand with tsc 5.2, 5.3 and 5.6,
+// Node and bundler resolution, skipLibCheck off). The repository's own tsc
+// is newer: this catches the types it can write that older ones lack. With
+// no `@returns`, tsc 5.7+ wrote the Batch views as `Float64Array<ArrayBufferLike>`,
+// which tsc 5.6 and older refuse (TS2315 "Type 'Float64Array' is not generic")
+// and, under skipLibCheck, turn into `any`.
+test('the declarations use no type newer than TypeScript 5.2 (the README\'s floor)', () => {
+  const newer = [
+    [/\b(Float(32|64)|U?Int(8|16|32)|Uint8Clamped|Big(Ui|I)nt64)Array</, 'a generic typed array (TypeScript 5.7)'],
+    [/\b(IteratorObject|BuiltinIteratorReturn|ArrayIterator|MapIterator|SetIterator|StringIterator)\b/, 'an iterator type of TypeScript 5.6'],
+    [/\bNoInfer</, 'NoInfer (TypeScript 5.4)'],
+    [/\/\/\/ <reference lib="(?!esnext\.disposable")/, 'a lib reference other than esnext.disposable (TypeScript 5.2)'],
+  ];
+  const dir = fileURLToPath(new URL('../../pkg/', import.meta.url));
+  const files = readdirSync(dir, { recursive: true }).map(String).filter((f) => /\.d\.m?ts$/.test(f));
+  assert.ok(files.length >= 8, `${files.length} declaration files`);
+  const found = [];
+  for (const f of files) {
+    readFileSync(join(dir, f), 'utf8').split('\n').forEach((line, i) => {
+      for (const [pattern, what] of newer) if (pattern.test(line)) found.push(`${f}:${i + 1}: ${what}`);
+    });
+  }
+  assert.deepEqual(found, []);
+});
+
 /** The exports and class members of a declaration file that have no doc comment. */
 function undocumented(file) {
   const program = programOf(file);
