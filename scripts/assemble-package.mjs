@@ -92,11 +92,30 @@ function withoutPrivateStatics(d) {
   return kept.join('\n');
 }
 /**
+ * The glue's declarations to ship for both builds: the nodejs glue's. The
+ * web glue's are the same followed by those of wasm-bindgen's loader
+ * (`default`, `initSync`), whose `InitInput` names DOM types (`RequestInfo`,
+ * `BufferSource`, `WebAssembly.Module`): a project without the DOM library
+ * under bundler resolution, which picks web/, did not compile. No one
+ * imports the web glue (it is bundled into rotkit.js): its loader is what
+ * the façade's `init`/`initSync` call, and they are typed by their JSDoc
+ * with no DOM type.
+ */
+function glueDeclarations(web, node) {
+  const [webTypes, nodeTypes] = [web, node].map((s) => readFileSync(join(s.dir, 'rotkit_raw.d.ts'), 'utf8'));
+  if (!webTypes.startsWith(nodeTypes)) {
+    console.error(`assemble-package: the web glue's declarations (${web.glue}) are no longer the nodejs glue's and its loader's`);
+    process.exit(1);
+  }
+  return nodeTypes;
+}
+
+/**
  * The façade's declarations, one per module under its own name (modules
  * import each other's types), the entry's re-exported by rotkit.d.ts, and
- * the glue's; for Node, also the ES module entry's (`nodeEsm`).
+ * the glue's (`glue`); for Node, also the ES module entry's (`nodeEsm`).
  */
-function declarations(s, entry, into, nodeEsm) {
+function declarations(s, entry, into, nodeEsm, glue) {
   for (const file of readdirSync(s.types, { recursive: true })) {
     const name = String(file);
     if (!name.endsWith('.d.ts')) continue;
@@ -110,7 +129,7 @@ function declarations(s, entry, into, nodeEsm) {
   // its types are that build's too, as an ES module's, so that a program
   // mixing import and require sees one Rotation class, as at run time.
   if (nodeEsm) writeFileSync(join(into, 'rotkit.d.mts'), `${disposable}export * from '${module}';\nimport { init } from '${module}';\nexport default init;\n`);
-  writeFileSync(join(into, 'rotkit_raw.d.ts'), disposable + readFileSync(join(s.dir, 'rotkit_raw.d.ts'), 'utf8'));
+  writeFileSync(join(into, 'rotkit_raw.d.ts'), disposable + glue);
 }
 
 /** The names a CommonJS build exports. @param {string} file */
@@ -138,8 +157,9 @@ for (const entry of entries) {
   copyFileSync(join(web.glue, `${entry.wasm}_bg.wasm`), join(webOut, `${entry.wasm}_bg.wasm`));
   copyFileSync(join(node.glue, `${entry.wasm}_bg.wasm`), join(nodeOut, `${entry.wasm}_bg.wasm`));
   copyFileSync(join(node.dir, 'rotkit_raw.js'), join(nodeOut, 'rotkit_raw.js'));
-  declarations(web, entry, webOut, false);
-  declarations(node, entry, nodeOut, true);
+  const glue = glueDeclarations(web, node);
+  declarations(web, entry, webOut, false, glue);
+  declarations(node, entry, nodeOut, true, glue);
 }
 
 // web/ is an ES module scope. Its main and types are for resolvers that do

@@ -228,6 +228,9 @@ export const usedToolkit = [first, n, unity, ids, sensitivity, rate, average];
     'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'nodenext', moduleResolution: 'nodenext', target: 'es2022', lib: ['es2022'], types: [], skipLibCheck: false }, files: ['index.mts'] }),
   });
   run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', noDom], noDom);
+  // The same under bundler resolution (a Node app bundled by tsup or esbuild), which picks the web build.
+  fs.writeFileSync(path.join(noDom, 'tsconfig.bundler.json'), JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'esnext', moduleResolution: 'bundler', target: 'es2022', lib: ['es2022'], types: [], skipLibCheck: false }, files: ['index.mts'] }));
+  run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', path.join(noDom, 'tsconfig.bundler.json')], noDom);
   const web = project('ts-web', {
     'index.ts': `import init, { initSync, Rotation, Quaternion, Batch, convert, directx, analyzeMatrix, type ConvertOptions, type RepresentationName, type EulerSequenceName } from 'rotkit';\nawait init();\nvoid initSync;\n${typed}`,
     'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'esnext', moduleResolution: 'bundler', target: 'es2022', lib: ['es2022', 'dom'], types: [] }, files: ['index.ts'] }),

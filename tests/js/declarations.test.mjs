@@ -18,17 +18,26 @@ import ts from 'typescript';
 const require = createRequire(import.meta.url);
 const pkg = (f) => fileURLToPath(new URL(`../../pkg/${f}`, import.meta.url));
 
-/** A TypeScript program of one declaration file, as a strict consumer compiles it. */
-function programOf(file) {
+/** A TypeScript program of one declaration file, as a strict consumer compiles it (`dom`: with the DOM library). */
+function programOf(file, { dom = true } = {}) {
   return ts.createProgram([file], {
     strict: true,
     noEmit: true,
     target: ts.ScriptTarget.ES2022,
     module: ts.ModuleKind.ESNext,
     moduleResolution: ts.ModuleResolutionKind.Bundler,
-    lib: ['lib.es2022.d.ts', 'lib.dom.d.ts', 'lib.esnext.disposable.d.ts'],
+    lib: ['lib.es2022.d.ts', ...(dom ? ['lib.dom.d.ts'] : []), 'lib.esnext.disposable.d.ts'],
+    // Without the DOM, no @types either (@types/node declares a few web globals).
+    ...(dom ? {} : { types: [] }),
   });
 }
+
+/** `diagnostics` as messages, each with its file and line. */
+const messages = (diagnostics) =>
+  diagnostics.map((d) => {
+    const at = d.file ? `${d.file.fileName.replace(/^.*\/pkg\//, '')}:${d.file.getLineAndCharacterOfPosition(d.start ?? 0).line + 1}: ` : '';
+    return at + ts.flattenDiagnosticMessageText(d.messageText, '\n').split('\n')[0];
+  });
 
 /** Exports and class members a declaration file declares. */
 function declared(file) {
@@ -129,6 +138,49 @@ test('the declarations use no type newer than TypeScript 5.2 (the README\'s floo
     });
   }
   assert.deepEqual(found, []);
+});
+
+// Bundler resolution picks the web build, also for a Node app that tsup or
+// esbuild bundles, whose tsconfig has no DOM library: the web glue's
+// loader declarations (wasm-bindgen's InitInput) named RequestInfo,
+// BufferSource and WebAssembly, and did not compile there.
+test('the web declarations compile without the DOM library (bundler resolution), both entries', () => {
+  for (const file of ['web/rotkit.d.ts', 'web/toolkit/rotkit.d.ts']) {
+    assert.deepEqual(messages(ts.getPreEmitDiagnostics(programOf(pkg(file), { dom: false }))), [], file);
+  }
+});
+
+test('init and initSync take what a page loads the wasm from, as a strict TypeScript file with the DOM library', () => {
+  const tmp = mkdtempSync(join(tmpdir(), 'rotkit-init-'));
+  try {
+    const file = join(tmp, 'init.ts');
+    writeFileSync(file, `import init, { initSync } from ${JSON.stringify(pkg('web/rotkit.js'))};
+import { init as initToolkit } from ${JSON.stringify(pkg('web/toolkit/rotkit.js'))};
+declare const url: string, bytes: Uint8Array, buffer: ArrayBuffer, source: BufferSource, module: WebAssembly.Module, response: Response;
+export async function load() {
+  await init();
+  await init(url);
+  await init(new URL('rotkit_bg.wasm', import.meta.url));
+  await init(new Request(url));
+  await init(fetch(url));
+  await init(response);
+  await init(source);
+  await init(bytes);
+  await init(buffer);
+  await init(module);
+  await init({ module_or_path: fetch(url) });
+  await initToolkit(fetch(url));
+  initSync(source);
+  initSync(bytes);
+  initSync(buffer);
+  initSync(module);
+  initSync({ module });
+}
+`);
+    assert.deepEqual(messages(ts.getPreEmitDiagnostics(programOf(file))), []);
+  } finally {
+    rmSync(tmp, { recursive: true, force: true });
+  }
 });
 
 /** The exports and class members of a declaration file that have no doc comment. */
