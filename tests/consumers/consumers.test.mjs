@@ -320,6 +320,24 @@ test('esbuild: an app bundled with --bundle --format=esm, plus the README\'s cop
   assert.equal(await pageResult(path.join(dir, 'dist')), EXPECTED);
 });
 
+// The README's other esbuild recipe, in TypeScript: the wasm imported by its
+// subpath through esbuild's file loader, typed by the README's own
+// `declare module` line (the package gives the .wasm subpaths no types).
+test("esbuild: the README's file-loader recipe type-checks in strict TypeScript and converts in Chromium", async () => {
+  const readme = fs.readFileSync(path.join(ROOT, 'README.md'), 'utf8');
+  const declaration = readme.match(/`(declare module 'rotkit\/rotkit_bg\.wasm' \{[^`]*\})`/)?.[1];
+  assert.ok(declaration, "the README declares 'rotkit/rotkit_bg.wasm' for TypeScript");
+  const dir = project('esbuild-ts', {
+    'index.ts': `import init, { Rotation } from 'rotkit';\nimport wasmUrl from 'rotkit/rotkit_bg.wasm';\nawait init(wasmUrl);\ndocument.querySelector('#out')!.textContent = ${CONVERT};\n`,
+    'rotkit-wasm.d.ts': `${declaration}\n`,
+    'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'esnext', moduleResolution: 'bundler', target: 'es2022', lib: ['es2022', 'dom'], types: [] }, files: ['index.ts', 'rotkit-wasm.d.ts'] }),
+  });
+  run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', dir], dir);
+  run(bin('esbuild'), ['index.ts', '--bundle', '--format=esm', '--loader:.wasm=file', '--outdir=dist', '--log-level=warning'], dir);
+  fs.writeFileSync(path.join(dir, 'dist', 'index.html'), PAGE.replace('./main.js', './index.js'));
+  assert.equal(await pageResult(path.join(dir, 'dist')), EXPECTED);
+});
+
 test('module worker: a worker imports the browser module, awaits init() and posts the conversion back', async () => {
   const dir = project('worker', {
     'index.html': PAGE,
@@ -373,8 +391,10 @@ test("vitest's vmThreads pool (another realm's Uint8Array, as in Jest): conversi
 });
 
 // The .wasm subpaths are assets (for require.resolve, bundlers' `?url`
-// imports, copying), which arethetypeswrong can only report as modules that
-// fail to resolve: it checks every other entry point of the exports map.
+// imports, copying) with no types, since what importing one gives is the
+// bundler's choice (the README's esbuild recipe declares it), which
+// arethetypeswrong can only report as modules that fail to resolve: it
+// checks every other entry point of the exports map.
 test('arethetypeswrong and publint find no problems in the tarball', () => {
   const attw = run(bin('attw'), [tarball, '--exclude-entrypoints', './rotkit_bg.wasm', './web/rotkit_bg.wasm', './toolkit/rotkit_toolkit_bg.wasm', '--format', 'table-flipped', '--no-color', '--no-emoji'], work);
   assert.match(attw, /No problems found/, attw);
