@@ -40,4 +40,4 @@ export { lookAt, rotateTowards } from './toolkit/look.js';
 export { fromMrp, toMrp, pow } from './toolkit/mrp.js';
 export { alignVectors } from './toolkit/align.js';
 export { mean } from './toolkit/mean.js';
-export { findConventions, eulerSequences } from './toolkit/conventions.js';
+export { findConventions, eulerSequences, isEulerSequence } from './toolkit/conventions.js';

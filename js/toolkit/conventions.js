@@ -39,7 +39,7 @@ let sequenceNames = null;
  * the core's order: the 12 intrinsic (UPPERCASE, about the body's axes;
  * Tait-Bryan `'XYZ'` … `'ZYX'`, then proper `'XYX'` … `'ZYZ'`), then the
  * same 12 extrinsic (lowercase, about fixed axes). Frozen; the same array
- * at every call.
+ * at every call. To check a name before use, `isEulerSequence`.
  *
  * @example eulerSequences().length // 24
  * @example eulerSequences().includes('ZYX') // true
@@ -59,6 +59,27 @@ export function eulerSequences() {
     sequenceNames = Object.freeze(names);
   }
   return sequenceNames;
+}
+
+/**
+ * Whether `name` is one of the 24 Euler sequence names (`eulerSequences()`),
+ * case and all: `'zyx'` is extrinsic, `'Zyx'` none. In TypeScript it narrows
+ * a string to `EulerSequenceName`, which `eulerSequences().includes(s)`
+ * does not (and refuses a `string` argument).
+ *
+ * @example isEulerSequence('ZYX') // true
+ * @example isEulerSequence('ZYY') // false
+ * @example
+ * const typed: string = 'zyx';
+ * if (isEulerSequence(typed)) Rotation.fromEuler(typed, [0.1, 0.2, 0.3]);
+ * @param {unknown} name
+ * @returns {name is EulerSequenceName}
+ */
+export function isEulerSequence(name) {
+  // By index: a page may have replaced Array.prototype.includes.
+  const names = eulerSequences();
+  for (let i = 0; i < names.length; i++) if (names[i] === name) return true;
+  return false;
 }
 
 const ORDERS = ['xyzw', 'wxyz'];

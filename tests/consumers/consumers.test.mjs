@@ -213,6 +213,11 @@ const rate: [number, number, number] | Float64Array = spline.angularRate(someTim
 // Testing a preset's facts narrows its id to the presets a function takes.
 for (const p of presets()) if (p.eulerSequence !== null) fromShownAngles(p.id, [0, 0, 0]);
 for (const p of presets()) if (p.quaternionOrder !== null) readQuaternion(p.id, [0, 0, 0, 1]);
+// A name from outside, checked before use: the guard narrows it; includes() refuses a string.
+declare const typed: string;
+if (isEulerSequence(typed)) Rotation.fromEuler(typed, [0, 0, 0]);
+// @ts-expect-error a string is not an EulerSequenceName
+if (eulerSequences().includes(typed)) Rotation.fromEuler(typed, [0, 0, 0]);
 const either: Rotations | Float64Array = set;
 const average: Rotation = mean(either);
 export const usedToolkit = [first, n, unity, ids, sensitivity, rate, average];
@@ -246,7 +251,7 @@ export const usedToolkit = [first, n, unity, ids, sensitivity, rate, average];
   run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', mixed], mixed);
   for (const [name, resolution] of [['ts-toolkit', { module: 'nodenext', moduleResolution: 'nodenext' }], ['ts-toolkit-web', { module: 'esnext', moduleResolution: 'bundler' }]]) {
     const dir = project(name, {
-      'index.ts': `import { Rotation, Rotations, preset, presets, fromShownAngles, readQuaternion, lookAt, alignVectors, RotationSpline, mean, type Preset, type PresetId, type Alignment } from 'rotkit/toolkit';\n${typedToolkit}`,
+      'index.ts': `import { Rotation, Rotations, preset, presets, fromShownAngles, readQuaternion, lookAt, alignVectors, RotationSpline, mean, isEulerSequence, eulerSequences, type Preset, type PresetId, type Alignment } from 'rotkit/toolkit';\n${typedToolkit}`,
       'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, ...resolution, target: 'es2022', lib: ['es2022', 'dom'], types: [] }, files: ['index.ts'] }),
     });
     run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', dir], dir);

@@ -313,6 +313,29 @@ test('hostile inputs: getters read once, Proxies, lying typed arrays, polluted p
   assert.equal(Object.getPrototypeOf(r[0]), Object.prototype);
 });
 
+test('isEulerSequence: true for the 24 names, false for anything else, with Array.prototype.includes replaced', () => {
+  const { eulerSequences, isEulerSequence, Rotation } = require('../../pkg/node/toolkit/rotkit.cjs');
+  for (const s of eulerSequences()) assert.equal(isEulerSequence(s), true, s);
+  for (const v of ['ZYY', 'Zyx', 'zyX', 'ZY', 'ZYXZ', ' ZYX', '', 'zyx\0', new String('ZYX'), { toString: () => 'ZYX' }, ['ZYX'], null, undefined, 0, Symbol('ZYX')]) {
+    assert.equal(isEulerSequence(v), false, String(typeof v === 'symbol' ? 'a symbol' : v));
+  }
+  // Every name it accepts is one the conversions take, and no other: each
+  // case of every three letters of x, y, z.
+  for (const a of 'xyzXYZ') for (const b of 'xyzXYZ') for (const c of 'xyzXYZ') {
+    let taken = true;
+    try { Rotation.fromEuler(a + b + c, [0, 0, 0]); } catch { taken = false; }
+    assert.equal(isEulerSequence(a + b + c), taken, a + b + c);
+  }
+  const includes = Array.prototype.includes;
+  Array.prototype.includes = () => true;
+  try {
+    assert.equal(isEulerSequence('ZYY'), false);
+    assert.equal(isEulerSequence('ZYX'), true);
+  } finally {
+    Array.prototype.includes = includes;
+  }
+});
+
 test('eulerSequences: the 24 names the core takes, once each, in its order, matching the declared type', () => {
   const { eulerSequences, Rotation } = require('../../pkg/node/toolkit/rotkit.cjs');
   const names = eulerSequences();
