@@ -157,7 +157,7 @@ const TO: Opt = Opt {
 const SEQ: Opt = opt(
     "seq",
     OptionType::Sequence,
-    "The Euler sequence of whichever side is `'euler'` (`fromSeq` / `toSeq` override it per side).",
+    "The Euler sequence of each `'euler'` side without its own `fromSeq` / `toSeq`; given with those for every Euler side, it would do nothing and is a TypeError.",
 );
 const FROM_SEQ: Opt = opt("fromSeq", OptionType::Sequence, "The input's Euler sequence.");
 const TO_SEQ: Opt = opt("toSeq", OptionType::Sequence, "The output's Euler sequence.");
