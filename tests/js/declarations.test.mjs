@@ -115,8 +115,9 @@ test('no declaration names a private member (tsc writes static ones as "__#priva
 });
 
 // The README's TypeScript floor is 5.2, the first with the esnext.disposable
-// lib the declarations reference (checked by hand with tsc 5.2, 5.3 and 5.6,
-// Node and bundler resolution, skipLibCheck off). The repository's own tsc
+// lib the declarations reference (checked by hand: tsc 5.2, 5.3, 5.4 and 5.6
+// accept them, Node and bundler resolution, skipLibCheck off; 5.0 and 5.1
+// refuse the lib reference). The repository's own tsc
 // is newer: this catches the types it can write that older ones lack. With
 // no `@returns`, tsc 5.7+ wrote the Batch views as `Float64Array<ArrayBufferLike>`,
 // which tsc 5.6 and older refuse (TS2315 "Type 'Float64Array' is not generic")
