@@ -213,6 +213,11 @@ const rate: [number, number, number] | Float64Array = spline.angularRate(someTim
 // Testing a preset's facts narrows its id to the presets a function takes.
 for (const p of presets()) if (p.eulerSequence !== null) fromShownAngles(p.id, [0, 0, 0]);
 for (const p of presets()) if (p.quaternionOrder !== null) readQuaternion(p.id, [0, 0, 0, 1]);
+// A name from outside, checked before use: the guard narrows it; includes() refuses a string.
+declare const typed: string;
+if (isEulerSequence(typed)) Rotation.fromEuler(typed, [0, 0, 0]);
+// @ts-expect-error a string is not an EulerSequenceName
+if (eulerSequences().includes(typed)) Rotation.fromEuler(typed, [0, 0, 0]);
 const either: Rotations | Float64Array = set;
 const average: Rotation = mean(either);
 export const usedToolkit = [first, n, unity, ids, sensitivity, rate, average];
@@ -228,6 +233,9 @@ export const usedToolkit = [first, n, unity, ids, sensitivity, rate, average];
     'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'nodenext', moduleResolution: 'nodenext', target: 'es2022', lib: ['es2022'], types: [], skipLibCheck: false }, files: ['index.mts'] }),
   });
   run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', noDom], noDom);
+  // The same under bundler resolution (a Node app bundled by tsup or esbuild), which picks the web build.
+  fs.writeFileSync(path.join(noDom, 'tsconfig.bundler.json'), JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'esnext', moduleResolution: 'bundler', target: 'es2022', lib: ['es2022'], types: [], skipLibCheck: false }, files: ['index.mts'] }));
+  run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', path.join(noDom, 'tsconfig.bundler.json')], noDom);
   const web = project('ts-web', {
     'index.ts': `import init, { initSync, Rotation, Quaternion, Batch, convert, directx, analyzeMatrix, type ConvertOptions, type RepresentationName, type EulerSequenceName } from 'rotkit';\nawait init();\nvoid initSync;\n${typed}`,
     'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'esnext', moduleResolution: 'bundler', target: 'es2022', lib: ['es2022', 'dom'], types: [] }, files: ['index.ts'] }),
@@ -243,7 +251,7 @@ export const usedToolkit = [first, n, unity, ids, sensitivity, rate, average];
   run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', mixed], mixed);
   for (const [name, resolution] of [['ts-toolkit', { module: 'nodenext', moduleResolution: 'nodenext' }], ['ts-toolkit-web', { module: 'esnext', moduleResolution: 'bundler' }]]) {
     const dir = project(name, {
-      'index.ts': `import { Rotation, Rotations, preset, presets, fromShownAngles, readQuaternion, lookAt, alignVectors, RotationSpline, mean, type Preset, type PresetId, type Alignment } from 'rotkit/toolkit';\n${typedToolkit}`,
+      'index.ts': `import { Rotation, Rotations, preset, presets, fromShownAngles, readQuaternion, lookAt, alignVectors, RotationSpline, mean, isEulerSequence, eulerSequences, type Preset, type PresetId, type Alignment } from 'rotkit/toolkit';\n${typedToolkit}`,
       'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, ...resolution, target: 'es2022', lib: ['es2022', 'dom'], types: [] }, files: ['index.ts'] }),
     });
     run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', dir], dir);
@@ -317,6 +325,24 @@ test('esbuild: an app bundled with --bundle --format=esm, plus the README\'s cop
   assert.equal(await pageResult(path.join(dir, 'dist')), EXPECTED);
 });
 
+// The README's other esbuild recipe, in TypeScript: the wasm imported by its
+// subpath through esbuild's file loader, typed by the README's own
+// `declare module` line (the package gives the .wasm subpaths no types).
+test("esbuild: the README's file-loader recipe type-checks in strict TypeScript and converts in Chromium", async () => {
+  const readme = fs.readFileSync(path.join(ROOT, 'README.md'), 'utf8');
+  const declaration = readme.match(/`(declare module 'rotkit\/rotkit_bg\.wasm' \{[^`]*\})`/)?.[1];
+  assert.ok(declaration, "the README declares 'rotkit/rotkit_bg.wasm' for TypeScript");
+  const dir = project('esbuild-ts', {
+    'index.ts': `import init, { Rotation } from 'rotkit';\nimport wasmUrl from 'rotkit/rotkit_bg.wasm';\nawait init(wasmUrl);\ndocument.querySelector('#out')!.textContent = ${CONVERT};\n`,
+    'rotkit-wasm.d.ts': `${declaration}\n`,
+    'tsconfig.json': JSON.stringify({ compilerOptions: { strict: true, noEmit: true, module: 'esnext', moduleResolution: 'bundler', target: 'es2022', lib: ['es2022', 'dom'], types: [] }, files: ['index.ts', 'rotkit-wasm.d.ts'] }),
+  });
+  run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', dir], dir);
+  run(bin('esbuild'), ['index.ts', '--bundle', '--format=esm', '--loader:.wasm=file', '--outdir=dist', '--log-level=warning'], dir);
+  fs.writeFileSync(path.join(dir, 'dist', 'index.html'), PAGE.replace('./main.js', './index.js'));
+  assert.equal(await pageResult(path.join(dir, 'dist')), EXPECTED);
+});
+
 test('module worker: a worker imports the browser module, awaits init() and posts the conversion back', async () => {
   const dir = project('worker', {
     'index.html': PAGE,
@@ -370,8 +396,10 @@ test("vitest's vmThreads pool (another realm's Uint8Array, as in Jest): conversi
 });
 
 // The .wasm subpaths are assets (for require.resolve, bundlers' `?url`
-// imports, copying), which arethetypeswrong can only report as modules that
-// fail to resolve: it checks every other entry point of the exports map.
+// imports, copying) with no types, since what importing one gives is the
+// bundler's choice (the README's esbuild recipe declares it), which
+// arethetypeswrong can only report as modules that fail to resolve: it
+// checks every other entry point of the exports map.
 test('arethetypeswrong and publint find no problems in the tarball', () => {
   const attw = run(bin('attw'), [tarball, '--exclude-entrypoints', './rotkit_bg.wasm', './web/rotkit_bg.wasm', './toolkit/rotkit_toolkit_bg.wasm', '--format', 'table-flipped', '--no-color', '--no-emoji'], work);
   assert.match(attw, /No problems found/, attw);

@@ -18,17 +18,26 @@ import ts from 'typescript';
 const require = createRequire(import.meta.url);
 const pkg = (f) => fileURLToPath(new URL(`../../pkg/${f}`, import.meta.url));
 
-/** A TypeScript program of one declaration file, as a strict consumer compiles it. */
-function programOf(file) {
+/** A TypeScript program of one declaration file, as a strict consumer compiles it (`dom`: with the DOM library). */
+function programOf(file, { dom = true } = {}) {
   return ts.createProgram([file], {
     strict: true,
     noEmit: true,
     target: ts.ScriptTarget.ES2022,
     module: ts.ModuleKind.ESNext,
     moduleResolution: ts.ModuleResolutionKind.Bundler,
-    lib: ['lib.es2022.d.ts', 'lib.dom.d.ts', 'lib.esnext.disposable.d.ts'],
+    lib: ['lib.es2022.d.ts', ...(dom ? ['lib.dom.d.ts'] : []), 'lib.esnext.disposable.d.ts'],
+    // Without the DOM, no @types either (@types/node declares a few web globals).
+    ...(dom ? {} : { types: [] }),
   });
 }
+
+/** `diagnostics` as messages, each with its file and line. */
+const messages = (diagnostics) =>
+  diagnostics.map((d) => {
+    const at = d.file ? `${d.file.fileName.replace(/^.*\/pkg\//, '')}:${d.file.getLineAndCharacterOfPosition(d.start ?? 0).line + 1}: ` : '';
+    return at + ts.flattenDiagnosticMessageText(d.messageText, '\n').split('\n')[0];
+  });
 
 /** Exports and class members a declaration file declares. */
 function declared(file) {
@@ -103,6 +112,76 @@ test('no declaration names a private member (tsc writes static ones as "__#priva
   const files = readdirSync(dir, { recursive: true }).map(String).filter((f) => f.endsWith('.d.ts'));
   assert.ok(files.length >= 8, `${files.length} declaration files`);
   for (const f of files) assert.doesNotMatch(readFileSync(join(dir, f), 'utf8'), /__#private@/, f);
+});
+
+// The README's TypeScript floor is 5.2, the first with the esnext.disposable
+// lib the declarations reference (checked by hand: tsc 5.2, 5.3, 5.4 and 5.6
+// accept them, Node and bundler resolution, skipLibCheck off; 5.0 and 5.1
+// refuse the lib reference). The repository's own tsc
+// is newer: this catches the types it can write that older ones lack. With
+// no `@returns`, tsc 5.7+ wrote the Batch views as `Float64Array<ArrayBufferLike>`,
+// which tsc 5.6 and older refuse (TS2315 "Type 'Float64Array' is not generic")
+// and, under skipLibCheck, turn into `any`.
+test('the declarations use no type newer than TypeScript 5.2 (the README\'s floor)', () => {
+  const newer = [
+    [/\b(Float(32|64)|U?Int(8|16|32)|Uint8Clamped|Big(Ui|I)nt64)Array</, 'a generic typed array (TypeScript 5.7)'],
+    [/\b(IteratorObject|BuiltinIteratorReturn|ArrayIterator|MapIterator|SetIterator|StringIterator)\b/, 'an iterator type of TypeScript 5.6'],
+    [/\bNoInfer</, 'NoInfer (TypeScript 5.4)'],
+    [/\/\/\/ <reference lib="(?!esnext\.disposable")/, 'a lib reference other than esnext.disposable (TypeScript 5.2)'],
+  ];
+  const dir = fileURLToPath(new URL('../../pkg/', import.meta.url));
+  const files = readdirSync(dir, { recursive: true }).map(String).filter((f) => /\.d\.m?ts$/.test(f));
+  assert.ok(files.length >= 8, `${files.length} declaration files`);
+  const found = [];
+  for (const f of files) {
+    readFileSync(join(dir, f), 'utf8').split('\n').forEach((line, i) => {
+      for (const [pattern, what] of newer) if (pattern.test(line)) found.push(`${f}:${i + 1}: ${what}`);
+    });
+  }
+  assert.deepEqual(found, []);
+});
+
+// Bundler resolution picks the web build, also for a Node app that tsup or
+// esbuild bundles, whose tsconfig has no DOM library: the web glue's
+// loader declarations (wasm-bindgen's InitInput) named RequestInfo,
+// BufferSource and WebAssembly, and did not compile there.
+test('the web declarations compile without the DOM library (bundler resolution), both entries', () => {
+  for (const file of ['web/rotkit.d.ts', 'web/toolkit/rotkit.d.ts']) {
+    assert.deepEqual(messages(ts.getPreEmitDiagnostics(programOf(pkg(file), { dom: false }))), [], file);
+  }
+});
+
+test('init and initSync take what a page loads the wasm from, as a strict TypeScript file with the DOM library', () => {
+  const tmp = mkdtempSync(join(tmpdir(), 'rotkit-init-'));
+  try {
+    const file = join(tmp, 'init.ts');
+    writeFileSync(file, `import init, { initSync } from ${JSON.stringify(pkg('web/rotkit.js'))};
+import { init as initToolkit } from ${JSON.stringify(pkg('web/toolkit/rotkit.js'))};
+declare const url: string, bytes: Uint8Array, buffer: ArrayBuffer, source: BufferSource, module: WebAssembly.Module, response: Response;
+export async function load() {
+  await init();
+  await init(url);
+  await init(new URL('rotkit_bg.wasm', import.meta.url));
+  await init(new Request(url));
+  await init(fetch(url));
+  await init(response);
+  await init(source);
+  await init(bytes);
+  await init(buffer);
+  await init(module);
+  await init({ module_or_path: fetch(url) });
+  await initToolkit(fetch(url));
+  initSync(source);
+  initSync(bytes);
+  initSync(buffer);
+  initSync(module);
+  initSync({ module });
+}
+`);
+    assert.deepEqual(messages(ts.getPreEmitDiagnostics(programOf(file))), []);
+  } finally {
+    rmSync(tmp, { recursive: true, force: true });
+  }
 });
 
 /** The exports and class members of a declaration file that have no doc comment. */
