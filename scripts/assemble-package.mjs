@@ -154,9 +154,18 @@ for (const entry of entries) {
   // Strict, as the ES module source is: in sloppy mode a write into a frozen
   // `out` would be dropped silently instead of throwing.
   await nodeBundle.write({ file: join(nodeOut, 'rotkit.cjs'), format: 'cjs', banner: `${banner}\n'use strict';`, exports: 'named' });
-  copyFileSync(join(web.glue, `${entry.wasm}_bg.wasm`), join(webOut, `${entry.wasm}_bg.wasm`));
-  copyFileSync(join(node.glue, `${entry.wasm}_bg.wasm`), join(nodeOut, `${entry.wasm}_bg.wasm`));
-  copyFileSync(join(node.dir, 'rotkit_raw.js'), join(nodeOut, 'rotkit_raw.js'));
+  // One .wasm per entry, in web/: the nodejs target's is the same bytes
+  // (one cargo build and wasm-opt run each), so its glue reads web/'s
+  // rather than the package carrying a second copy (312 KB unpacked).
+  const wasm = `${entry.wasm}_bg.wasm`;
+  if (!readFileSync(join(web.glue, wasm)).equals(readFileSync(join(node.glue, wasm)))) {
+    throw new Error(`${wasm}: the web and nodejs builds differ, so node/ cannot read web/'s`);
+  }
+  copyFileSync(join(web.glue, wasm), join(webOut, wasm));
+  const ownPath = `const wasmPath = \`\${__dirname}/${wasm}\`;`;
+  const nodeGlue = readFileSync(join(node.dir, 'rotkit_raw.js'), 'utf8');
+  if (!nodeGlue.includes(ownPath)) throw new Error(`${node.dir}/rotkit_raw.js: no \`${ownPath}\` to point at web/'s ${wasm}`);
+  writeFileSync(join(nodeOut, 'rotkit_raw.js'), nodeGlue.replace(ownPath, `const wasmPath = \`\${__dirname}/${entry.dir === '' ? '../web' : `../../web/${entry.dir}`}/${wasm}\`;`));
   const glue = glueDeclarations(web, node);
   declarations(web, entry, webOut, false, glue);
   declarations(node, entry, nodeOut, true, glue);

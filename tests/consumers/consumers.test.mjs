@@ -60,19 +60,20 @@ after(async () => {
 test('the tarball holds only the package', () => {
   const files = JSON.parse(fs.readFileSync(path.join(work, 'files.json'), 'utf8')).sort();
   // The documents, and per build (node/, web/) and entry (the conversions
-  // at the top, the toolkit under toolkit/): the bundle, its wasm, the glue
-  // (Node), the declarations of the façade's modules and of the glue, and
-  // (Node) those of the ES module entry.
-  const entry = (dir, wasm, bundle) => [`${dir}${bundle}`, `${dir}${wasm}_bg.wasm`, `${dir}rotkit.d.ts`, `${dir}rotkit_raw.d.ts`];
+  // at the top, the toolkit under toolkit/): the bundle, the glue (Node),
+  // the declarations of the façade's modules and of the glue, and (Node)
+  // those of the ES module entry; each entry's wasm once, in web/ (the Node
+  // glue reads it there: a second, identical copy was 312 KB unpacked).
+  const entry = (dir, bundle) => [`${dir}${bundle}`, `${dir}rotkit.d.ts`, `${dir}rotkit_raw.d.ts`];
   for (const must of [
     'CHANGELOG.md', 'LICENSE-APACHE', 'LICENSE-MIT', 'README.md', 'package.json', 'web/package.json', 'toolkit/package.json',
-    ...entry('node/', 'rotkit', 'rotkit.cjs'), 'node/rotkit.mjs', 'node/rotkit.d.mts', 'node/rotkit_raw.js', ...entry('web/', 'rotkit', 'rotkit.js'),
-    ...entry('node/toolkit/', 'rotkit_toolkit', 'rotkit.cjs'), 'node/toolkit/rotkit.mjs', 'node/toolkit/rotkit.d.mts', 'node/toolkit/rotkit_raw.js',
-    ...entry('web/toolkit/', 'rotkit_toolkit', 'rotkit.js'),
+    ...entry('node/', 'rotkit.cjs'), 'node/rotkit.mjs', 'node/rotkit.d.mts', 'node/rotkit_raw.js', ...entry('web/', 'rotkit.js'), 'web/rotkit_bg.wasm',
+    ...entry('node/toolkit/', 'rotkit.cjs'), 'node/toolkit/rotkit.mjs', 'node/toolkit/rotkit.d.mts', 'node/toolkit/rotkit_raw.js',
+    ...entry('web/toolkit/', 'rotkit.js'), 'web/toolkit/rotkit_toolkit_bg.wasm',
   ]) {
     assert.ok(files.includes(must), `the tarball has ${must}`);
   }
-  const allowed = /^(CHANGELOG\.md|LICENSE-APACHE|LICENSE-MIT|README\.md|package\.json|(web|toolkit)\/package\.json|(node|web)\/(toolkit\/)?(rotkit\.(cjs|mjs|js)|rotkit_raw\.js|rotkit(_toolkit)?_bg\.wasm|([a-z]+\/)?[a-z_]+\.d\.ts|rotkit\.d\.mts))$/;
+  const allowed = /^(CHANGELOG\.md|LICENSE-APACHE|LICENSE-MIT|README\.md|package\.json|(web|toolkit)\/package\.json|web\/(toolkit\/)?rotkit(_toolkit)?_bg\.wasm|(node|web)\/(toolkit\/)?(rotkit\.(cjs|mjs|js)|rotkit_raw\.js|([a-z]+\/)?[a-z_]+\.d\.ts|rotkit\.d\.mts))$/;
   assert.deepEqual(files.filter((f) => !allowed.test(f)), []);
   const meta = JSON.parse(fs.readFileSync(path.join(ROOT, 'pkg', 'package.json'), 'utf8'));
   for (const key of ['name', 'version', 'description', 'license', 'repository', 'keywords', 'types', 'sideEffects', 'files', 'exports']) {
