@@ -58,9 +58,13 @@ pub struct DavenportAngles {
     pub gimbal_lock: bool,
 }
 
+/// The largest `|(n₁ × n₂)·n₃|` (`sin λ`, see [`to_davenport`]) taken for
+/// the first and third axes parallel or antiparallel: 4ε.
+const PARALLEL: f64 = 4.0 * f64::EPSILON;
+
 fn dot(a: DVec3, b: DVec3) -> f64 {
-    // Summed in component order, as SciPy's `vecdot` does: where the sum is
-    // an exact zero its sign, which decides the sign of λ = ±π, is the same.
+    // Summed in component order, as SciPy's `vecdot` does: the same
+    // rounding.
     a.x * b.x + a.y * b.y + a.z * b.z
 }
 
@@ -157,8 +161,14 @@ pub(crate) fn from_davenport_in(
 /// signed angle from `n₃` to `n₁` about `n₂` (the turn about `n₂` by `λ`
 /// takes `n₃` onto `n₁`): the middle angle lies in `[-λ, π - λ]` for
 /// `λ ≥ 0` and in `[-λ - π, -λ]` for `λ < 0` (Tait-Bryan axes:
-/// `[-π/2, π/2]`; first = third axis: `[0, π]`), as SciPy's. For coordinate
-/// axes the angles are those of [`crate::to_euler`] for the same sequence.
+/// `[-π/2, π/2]`), as SciPy's. Where the first and third axes are the same
+/// or opposite to rounding (`|(n₁ × n₂)·n₃| ≤ 4ε`, e.g. `a` and `2.7a`),
+/// λ is exactly 0 or π: the middle angle lies in `[0, π]` for the same
+/// axis and in `[-π, 0]` for opposite ones (SciPy decides these by the
+/// sign of that rounding; axes less than 4ε rad from parallel are taken
+/// as parallel, which moves the round trip by at most about 1e-15 rad). For
+/// coordinate axes the angles are those of [`crate::to_euler`] for the
+/// same sequence.
 ///
 /// Where the middle turn is within [`crate::GIMBAL_LOCK_TOLERANCE`] of
 /// lining the first axis up with the third (gimbal lock), only the sum or
@@ -193,7 +203,12 @@ pub fn to_davenport(
     let intrinsic = order == DavenportOrder::Intrinsic;
     let (n1, n3) = if intrinsic { (a3, a1) } else { (a1, a3) };
     let cross = n1.cross(n2);
-    let lambda = kernels::atan2_f64(dot(n3, cross), dot(n3, n1));
+    // With n₃ = ±n₁ (to rounding) sin λ is rounding noise, up to 1.5ε
+    // measured for unit axes, whose sign chose between the two ranges:
+    // there λ is 0 or π exactly.
+    let sin = dot(n3, cross);
+    let sin = if sin.abs() <= PARALLEL { 0.0 } else { sin };
+    let lambda = kernels::atan2_f64(sin, dot(n3, n1));
     // For λ < 0 the analysis runs on −n₂ (a turn by −θ about n₂), which
     // makes λ positive; the middle angle is negated back at the end. (The
     // same choice as SciPy's, for its ranges.)

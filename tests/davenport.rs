@@ -82,14 +82,17 @@ fn reference(axes: [[f64; 3]; 3], order: DavenportOrder, angles: [f64; 3]) -> Ro
     from_matrix(m.concat().try_into().unwrap(), false).unwrap()
 }
 
-/// λ as `to_davenport` computes it, of the sequence in its extrinsic form:
-/// the signed angle about the second axis from the third to the first.
+/// λ as `to_davenport` documents it, of the sequence in its extrinsic
+/// form: the signed angle about the second axis from the third to the
+/// first, exactly 0 or π where `sin λ` is at rounding level (≤ 4ε).
 fn lambda(axes: [[f64; 3]; 3], order: DavenportOrder) -> f64 {
     let [a1, n2, a3] = axes.map(unit);
     let (n1, n3) = if order == Intrinsic { (a3, a1) } else { (a1, a3) };
     let c = cross(n1, n2);
     let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    dot(n3, c).atan2(dot(n3, n1))
+    let sin = dot(n3, c);
+    let sin = if sin.abs() <= 4.0 * f64::EPSILON { 0.0 } else { sin };
+    sin.atan2(dot(n3, n1))
 }
 
 /// How far the sequence is from gimbal lock: the distance of θ, the turn
@@ -137,6 +140,25 @@ fn order_of(v: &Value) -> DavenportOrder {
     }
 }
 
+/// SciPy's angles, or where its middle angle is outside the range
+/// `to_davenport` documents the other solution `(α + π, −β, γ + π)`, at
+/// the lock `(α, −β, 0)`: for first and third axes the same or opposite
+/// to rounding SciPy picks the range by the sign of that rounding (see
+/// `same_or_opposite_outer_axes_keep_the_range_whatever_the_rounding`).
+fn in_documented_range(scipy: [f64; 3], lock: bool, axes: [[f64; 3]; 3], order: DavenportOrder) -> [f64; 3] {
+    let l = lambda(axes, order);
+    let (lo, hi) = if l >= 0.0 { (-l, PI - l) } else { (-l - PI, -l) };
+    if lo - 1e-15 <= scipy[1] && scipy[1] <= hi + 1e-15 {
+        return scipy;
+    }
+    assert!(l == 0.0 || l == PI, "{axes:?} {order:?} {scipy:?}");
+    if lock {
+        return [scipy[0], -scipy[1], 0.0];
+    }
+    let wrap = |a: f64| if a > PI { a - 2.0 * PI } else { a };
+    [wrap(scipy[0] + PI), -scipy[1], wrap(scipy[2] + PI)]
+}
+
 #[test]
 fn scipy_as_davenport() {
     let (mut worst_angle, mut worst_rot, mut worst_lock_rot, mut compared, mut locks) =
@@ -147,7 +169,7 @@ fn scipy_as_davenport() {
         let order = order_of(&case["order"]);
         for c in case["as"].as_array().unwrap() {
             let r = Rotation::from_quaternion(nums(&c["q"]), false).unwrap();
-            let scipy: [f64; 3] = nums(&c["angles"]);
+            let scipy = in_documented_range(nums(&c["angles"]), c["lock"].as_bool().unwrap(), axes, order);
             let ours = to_davenport(r, axes, order).unwrap();
             assert_eq!(
                 ours.gimbal_lock,
@@ -348,6 +370,48 @@ fn middle_angle_range_is_set_by_the_turn_from_the_third_axis_to_the_first() {
             .all(|(a, b)| (a - b).abs() < 1e-12),
         "{back:?}"
     );
+}
+
+/// Same and opposite outer axes that are not coordinate axes: the middle
+/// angle in [0, π] and [−π, 0], whatever the rounding of `(n₁ × n₂)·n₃`
+/// (zero in exact arithmetic), whose sign chose the range before: with the
+/// issue's axes `[a, b, a]` the middle angle was negative for every
+/// rotation (SciPy 1.17 gives it positive there), and for random
+/// orthonormal `(a, b)` in about a third of the cases, `[a, b, −a]` split
+/// between the ranges. Outer axes of different lengths (`a`, `2.7a`) are
+/// the same axis too. Round trips stay within 4e-15 rad.
+#[test]
+fn same_or_opposite_outer_axes_keep_the_range_whatever_the_rounding() {
+    let a = [0.12475946311071158, -0.8899401802915512, 0.43868160648352705];
+    let b = [0.8432345773530339, -0.13789569762502962, -0.5195577197316548];
+    let mut rng = Rng(404);
+    let mut pairs = vec![(a, b)];
+    for _ in 0..200 {
+        let m = rotkit::to_matrix(rng.rotation());
+        pairs.push(([m[0], m[3], m[6]], [m[1], m[4], m[7]]));
+    }
+    let (mut worst, mut n) = (0.0f64, 0);
+    for (i, &(a, b)) in pairs.iter().enumerate() {
+        let k = [1.0, 2.7, 0.3][i % 3];
+        let a3 = a.map(|v| k * v);
+        for (third, lo, hi) in [(a3, 0.0, PI), (a3.map(|v| -v), -PI, 0.0)] {
+            for order in [Intrinsic, Extrinsic] {
+                for _ in 0..10 {
+                    let r = rng.rotation();
+                    let d = to_davenport(r, [a, b, third], order).unwrap();
+                    let m = d.angles[1];
+                    assert!(lo <= m && m <= hi, "{a:?} {b:?} {third:?} {order:?}: {m}");
+                    if !d.gimbal_lock {
+                        n += 1;
+                        worst =
+                            worst.max(r.angle_to(from_davenport([a, b, third], order, d.angles).unwrap()));
+                    }
+                }
+            }
+        }
+    }
+    println!("same/opposite outer axes: {n} round trips, worst {worst:e} rad");
+    assert!(worst <= 4e-15, "{worst:e}");
 }
 
 #[test]

@@ -123,7 +123,9 @@ function make(a, intrinsic, angles, degrees) {
  * or, with `{ degrees: true }`, degrees, with SciPy's ranges: the first
  * and third in [-π, π], the middle in an interval of length π set by the
  * axes — [-π/2, π/2] for three mutually orthogonal axes, [0, π] where the
- * first and third are the same axis, and in general [-λ, π - λ] where λ ≥ 0
+ * first and third are the same axis and [-π, 0] where they are opposite
+ * (to rounding, any lengths: `a` and `2.7a`; SciPy decides these by the
+ * sign of rounding errors), and in general [-λ, π - λ] where λ ≥ 0
  * is the signed angle (right-handed) about the middle axis from the third
  * (for `'intrinsic'`: the first) axis to the other outer one (SciPy's rule;
  * for λ < 0, [-λ - π, -λ]): for `[[1, 0, 0], [0, 1, 0], [1, 0, 1]]`, λ is

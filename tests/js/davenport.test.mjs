@@ -24,13 +24,28 @@ const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 const unit = (a) => a.map((x) => x / Math.hypot(...a));
 
-/** The ends of the middle angle's range, where the lock is (SciPy's rule: see toDavenport's doc). */
+/** The ends of the middle angle's range, where the lock is (SciPy's rule: see toDavenport's doc; λ exactly 0 or π where its sine is at rounding level). */
 function lockEnds(axes, intrinsic) {
   let [n1, n2, n3] = axes.map(unit);
   if (intrinsic) [n1, n3] = [n3, n1];
-  const lambda = Math.atan2(dot(n3, cross(n1, n2)), dot(n3, n1));
+  const sin = dot(n3, cross(n1, n2));
+  const lambda = Math.atan2(Math.abs(sin) <= 4 * Number.EPSILON ? 0 : sin, dot(n3, n1));
   const low = lambda >= 0 ? -lambda : -lambda - PI;
   return [low, low + PI];
+}
+
+/**
+ * SciPy's angles, or where its middle angle is outside the documented range the other solution
+ * (α + π, −β, γ + π), at the lock (α, −β, 0): for first and third axes the same or opposite to
+ * rounding, SciPy picks the range by the sign of that rounding.
+ */
+function inDocumentedRange(angles, lock, axes, intrinsic) {
+  const [low, high] = lockEnds(axes, intrinsic);
+  if (low - 1e-15 <= angles[1] && angles[1] <= high + 1e-15) return angles;
+  assert.ok(low === 0 || low === -PI, `${JSON.stringify(axes)}: ${angles}`);
+  if (lock) return [angles[0], -angles[1], 0];
+  const wrap = (a) => (a > PI ? a - 2 * PI : a);
+  return [wrap(angles[0] + PI), -angles[1], wrap(angles[2] + PI)];
 }
 
 /** How far the middle angle is from the ends of its range. */
@@ -51,7 +66,8 @@ test("SciPy's as_davenport and from_davenport, through the JS API", () => {
     const intrinsic = c.order === 'i';
     // SciPy's short spelling and the long one, alternately.
     const order = k % 4 < 2 ? c.order : intrinsic ? 'intrinsic' : 'extrinsic';
-    for (const item of c.as) {
+    for (const given of c.as) {
+      const item = { ...given, angles: inDocumentedRange(given.angles, given.lock, c.axes, intrinsic) };
       const r = Rotation.fromQuaternion(item.q);
       const ours = toDavenport(r, c.axes, order);
       assert.equal(ours.gimbalLock, item.lock, `${JSON.stringify(c.axes)} ${order} ${item.q}`);
