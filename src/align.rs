@@ -585,6 +585,50 @@ pub(crate) fn scaled_cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
+/// The direction of `a × b` for any finite `a`, `b`: `a × b` times a power
+/// of two, its largest component in [1, 2), each component to about one
+/// rounding of itself (or 0 where it is below 2⁻¹⁰⁷⁴ of the largest); zero
+/// where `a × b` is exactly zero. Each product keeps its exponent apart
+/// from its mantissas, so a cross product carried by components 2¹⁰²² and
+/// more below the vectors' largest (`up` off `forward` by 1e-300 relative)
+/// keeps its digits, where scaling each vector as a whole made them
+/// subnormal or zero.
+pub(crate) fn cross_direction(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    // x = m·2^e, m in [1, 2); a zero's exponent below any product's.
+    let split = |x: f64| {
+        if x == 0.0 {
+            (0.0, i32::MIN / 4)
+        } else {
+            let e = exponent(x.abs());
+            (times_pow2(x, -e), e)
+        }
+    };
+    let (a, b) = (a.map(split), b.map(split));
+    // a_i b_j − a_j b_i as (value, exponent), the smaller product shifted
+    // to the larger's exponent.
+    let component = |i: usize, j: usize| {
+        let (p, q) = (a[i].1 + b[j].1, a[j].1 + b[i].1);
+        let e = p.max(q);
+        let d = difference_of_products(
+            a[i].0,
+            times_pow2(b[j].0, p - e),
+            a[j].0,
+            times_pow2(b[i].0, q - e),
+        );
+        (d, e)
+    };
+    let c = [component(1, 2), component(2, 0), component(0, 1)];
+    let top = c
+        .iter()
+        .filter(|(d, _)| *d != 0.0)
+        .map(|&(d, e)| e + exponent(d.abs()))
+        .max();
+    match top {
+        Some(top) => c.map(|(d, e)| times_pow2(d, e - top)),
+        None => [0.0; 3],
+    }
+}
+
 /// The binary exponent of `m ≥ 0` (0 for 0).
 fn exponent_or_zero(m: f64) -> i32 {
     if m > 0.0 {

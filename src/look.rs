@@ -8,7 +8,7 @@
 
 use glam::DQuat;
 
-use crate::align::{from_unit_vectors, scaled, scaled_cross};
+use crate::align::{cross_direction, from_unit_vectors};
 use crate::error::Error;
 use crate::kernels;
 use crate::matrix::from_matrix;
@@ -148,8 +148,10 @@ impl LookAxes {
 /// f̂ × û`.
 ///
 /// The basis is built as `ŝ = normalize(forward × up)` (with exact
-/// products, so near-parallel inputs keep every digit of that small cross
-/// product), `f̂ = normalize(forward)`, `û = ŝ × f̂`; the quaternion comes
+/// products whose exponents are kept apart, so near-parallel inputs keep
+/// every digit of that small cross product at any scales: an `up` off
+/// `forward` by 1e-300 of its length too), `f̂ = normalize(forward)`,
+/// `û = ŝ × f̂`; the quaternion comes
 /// from that orthonormal matrix by [`crate::from_matrix`] (Shepperd's
 /// method). Measured within 5.4e-16 rad of a double-double Gram–Schmidt
 /// reference for random inputs in all 24 body frames, and within 5.1e-16
@@ -159,8 +161,7 @@ impl LookAxes {
 /// defines is honoured however close it is: its digits are in the input.
 ///
 /// **`up` parallel or antiparallel to `forward`** (their cross product
-/// zero in f64: exactly parallel, or closer than f64 can tell), the roll
-/// about forward is undefined. Then the
+/// exactly zero), the roll about forward is undefined. Then the
 /// result is the smallest rotation taking the body forward axis to
 /// `forward`, [`crate::from_unit_vectors`]`(axes.forward, forward)`:
 /// deterministic, never NaN, and the forward axis still points exactly
@@ -192,20 +193,17 @@ impl LookAxes {
 /// ```
 pub fn look_at(forward: [f64; 3], up: [f64; 3], axes: LookAxes) -> Result<Rotation, Error> {
     let axes = LookAxes::new(axes.forward, axes.up)?;
-    let f = scaled("forward", forward)?;
-    let u = scaled("up", up)?;
-    // Scaled, so that a small cross product is never below the normal
-    // range: there it had lost its digits, its direction was not
-    // perpendicular to forward, and the matrix was refused or projected off
-    // it (f and u have their largest components in [1, 2), as
-    // `scaled_cross` needs; normalizing undoes the scale to the bit).
-    let c = scaled_cross(f, u);
+    let fh = normalize_n("forward", forward)?;
+    normalize_n("up", up)?;
+    // Never below the normal range, whatever the inputs' scales: a small
+    // cross product there had lost its digits, its direction was not
+    // perpendicular to forward, and the matrix was refused or projected
+    // off it.
+    let c = cross_direction(forward, up);
     if c == [0.0; 3] {
-        return from_unit_vectors(axes.forward.vector(), f);
+        return from_unit_vectors(axes.forward.vector(), forward);
     }
     let s = normalize_n("up", c)?;
-    let n = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
-    let fh = f.map(|v| v / n);
     let uh = [
         s[1] * fh[2] - s[2] * fh[1],
         s[2] * fh[0] - s[0] * fh[2],

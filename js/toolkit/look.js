@@ -102,12 +102,13 @@ toolkitOptionTypes.lookAxes = {
  * `lookAt(target − position, camera.up, { axes: 'camera' })`.
  *
  * Where `up` is parallel or antiparallel to `forward` (their cross
- * product is zero in f64) the roll is undefined: the result is then the
+ * product is exactly zero) the roll is undefined: the result is then the
  * smallest rotation taking the forward axis to `forward`
  * (`Rotation.fromUnitVectors`), and the body still looks exactly along
  * `forward`. (three.js nudges the direction by 1e-4 there, so it looks
  * about 1e-4 rad off.) A nearly parallel `up` keeps its roll: every digit
- * of it is used.
+ * of it is used, at any scales (an `up` off `forward` by 1e-300 of its
+ * length too).
  *
  * Throws `TypeError` unless `forward` and `up` are 3 numbers or `opts` has
  * only `axes`, or for an `opts.axes` of the wrong type; `RangeError` for a
