@@ -170,7 +170,10 @@ pub struct Alignment {
 ///   identity.
 ///
 /// Vectors and weights are scaled by powers of two (exactly) before use,
-/// so lengths from 1e-300 to 1e300 work.
+/// so lengths from 1e-300 to 1e300 work; `rssd` and, with an infinite
+/// weight, the angle about the primary pair take each pair at its own
+/// scale, so a pair far shorter than the others (1e-300 beside 1e300)
+/// still counts as its length says.
 ///
 /// # Errors
 /// - [`Error::Empty`] naming `a` when there are no pairs;
@@ -260,26 +263,36 @@ pub fn align_vectors(a: &[[f64; 3]], b: &[[f64; 3]], weights: Option<&[f64]>) ->
 
     let (rotation, unique, sensitivity) = if n == 1 || infinite.is_some() {
         let p = infinite.unwrap_or(0);
-        let (rotation, unique) = constrained(a, b, p, &weight, &sa, &sb, &sw)?;
+        let (rotation, unique) = constrained(a, b, p, &weight)?;
         (rotation, unique, None)
     } else {
         wahba(a, b, &weight, &sa, &sb, &sw, ea + eb)?
     };
 
-    // rssd from the residuals, with a and b at one common scale.
-    let e = ea.max(eb);
+    // rssd from the residuals, each pair's at its own scale 2^e (aᵢ and
+    // bᵢ alike) and summed at the largest `wᵢ 2^2e`, 2^top (top even, so
+    // that the root scales exactly): from one common scale the residual of
+    // a pair far below the largest vectors underflowed.
+    let pair_scale = |i: usize| {
+        let w = weight(i);
+        let e = top_exponent(a[i]).max(top_exponent(b[i]))?;
+        (w > 0.0 && w < f64::INFINITY).then(|| (e, 2 * e + exponent(w)))
+    };
+    let top = (0..n)
+        .filter_map(|i| pair_scale(i).map(|(_, k)| k))
+        .max()
+        .map_or(0, |t| (t + 1) & !1);
     let q = rotation.quat();
     let mut sum = 0.0;
     for i in 0..n {
-        let w = weight(i);
-        if w == f64::INFINITY {
+        let Some((e, _)) = pair_scale(i) else {
             continue;
-        }
+        };
         let ai = DVec3::from_array(a[i].map(|c| times_pow2(c, -e)));
         let bi = DVec3::from_array(b[i].map(|c| times_pow2(c, -e)));
-        sum += sw(w) * (ai - q.mul_vec3(bi)).length_squared();
+        sum += times_pow2(weight(i), 2 * e - top) * (ai - q.mul_vec3(bi)).length_squared();
     }
-    let rssd = times_pow2(times_pow2(sum.sqrt(), e), ew / 2);
+    let rssd = times_pow2(sum.sqrt(), top / 2);
     if !rssd.is_finite() {
         return Err(Error::Overflow { param: "a" });
     }
@@ -300,9 +313,6 @@ fn constrained(
     b: &[[f64; 3]],
     p: usize,
     weight: &dyn Fn(usize) -> f64,
-    sa: &dyn Fn([f64; 3]) -> [f64; 3],
-    sb: &dyn Fn([f64; 3]) -> [f64; 3],
-    sw: &dyn Fn(f64) -> f64,
 ) -> Result<(Rotation, bool), Error> {
     let primary =
         from_unit_vectors(b[p], a[p]).map_err(|e| e.renamed(if e.param() == "a" { "b" } else { "a" }))?;
@@ -311,11 +321,29 @@ fn constrained(
     }
     let axis = DVec3::from_array(scaled("a", a[p])?).normalize();
     let q = primary.quat();
+    // Each pair's terms are bilinear in aᵢ and bᵢ and linear in wᵢ: they
+    // are computed with aᵢ·2^-eaᵢ and bᵢ·2^-ebᵢ (largest components in
+    // [1, 2)) and added at the largest pair's scale 2^top of wᵢ 2^(eaᵢ+ebᵢ).
+    // From one scale for all the vectors, a pair 1e-200 the size of the
+    // primary underflowed and left the angle free.
+    let scales = |i: usize| {
+        let (ea, eb) = (top_exponent(a[i])?, top_exponent(b[i])?);
+        (i != p && weight(i) > 0.0).then_some((ea, eb))
+    };
+    let Some(top) = (0..a.len())
+        .filter_map(|i| scales(i).map(|(ea, eb)| ea + eb + exponent(weight(i))))
+        .max()
+    else {
+        return Ok((primary, false));
+    };
     let (mut sin, mut cos, mut size) = (0.0, 0.0, 0.0);
-    for i in (0..a.len()).filter(|&i| i != p) {
-        let w = sw(weight(i));
-        let ai = DVec3::from_array(sa(a[i]));
-        let ci = q.mul_vec3(DVec3::from_array(sb(b[i])));
+    for i in 0..a.len() {
+        let Some((ea, eb)) = scales(i) else {
+            continue;
+        };
+        let w = times_pow2(weight(i), ea + eb - top);
+        let ai = DVec3::from_array(a[i].map(|c| times_pow2(c, -ea)));
+        let ci = q.mul_vec3(DVec3::from_array(b[i].map(|c| times_pow2(c, -eb))));
         sin += w * ci.cross(ai).dot(axis);
         cos += w * (ci.dot(ai) - ci.dot(axis) * ai.dot(axis));
         size += w * ci.length() * ai.length();
@@ -627,6 +655,13 @@ pub(crate) fn cross_direction(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
         Some(top) => c.map(|(d, e)| times_pow2(d, e - top)),
         None => [0.0; 3],
     }
+}
+
+/// The binary exponent of `v`'s largest component in magnitude, or `None`
+/// for a zero vector.
+fn top_exponent(v: [f64; 3]) -> Option<i32> {
+    let m = v.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+    (m > 0.0).then(|| exponent(m))
 }
 
 /// The binary exponent of `m ≥ 0` (0 for 0).

@@ -393,6 +393,65 @@ fn infinite_weight_matches_its_pair_exactly() {
     assert!((fit.rssd - 1.0).abs() < 1e-15);
 }
 
+/// Secondary pairs far smaller than the infinitely weighted one: each
+/// pair's terms are computed at its own scale. From one scale for all the
+/// vectors, the second pair [0, s, 0] / [0, 0, s] under a primary [1, 0, 0]
+/// was honoured down to s = 1e-160 and at 1e-200 gave the identity with
+/// `unique` false; its residual squared underflowed in `rssd` too.
+#[test]
+fn infinite_weight_with_secondary_pairs_far_smaller() {
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    // −90° about x takes [0, 0, s] to [0, s, 0].
+    let quarter = Rotation::from_quaternion([-h, 0.0, 0.0, h], false).unwrap();
+    for (big, small) in [
+        (1.0, 1e-200),
+        (1.0, 1e-300),
+        (1.0, 5e-324),
+        (1e300, 1e-300),
+        (1e-300, 1e300),
+        (1e10, 1e-310),
+    ] {
+        let a = [[big, 0.0, 0.0], [0.0, small, 0.0]];
+        let b = [[big, 0.0, 0.0], [0.0, 0.0, small]];
+        let fit = align_vectors(&a, &b, Some(&[f64::INFINITY, 1.0])).unwrap();
+        assert!(fit.unique, "{big:e} {small:e}");
+        assert!(
+            fit.rotation.angle_to(quarter) <= 4e-16,
+            "{big:e} {small:e}: {:?}",
+            fit.rotation
+        );
+        // Lengths s and 2s: the residual is s.
+        let b2 = [[big, 0.0, 0.0], [0.0, 0.0, 2.0 * small]];
+        let fit = align_vectors(&a, &b2, Some(&[f64::INFINITY, 1.0])).unwrap();
+        assert!(
+            (fit.rssd - small).abs() <= 1e-15 * small,
+            "{big:e} {small:e}: rssd {:e}",
+            fit.rssd
+        );
+    }
+    // Two secondary pairs of lengths s and √2 s, wanting −90° and 0° about
+    // x: the best angle is atan2(−1, 2) (their sines and cosines weighted
+    // by |aᵢ||bᵢ|, 1 : 2), at any s, with rssd proportional to s.
+    let r = |s: f64| {
+        let t = 2f64.sqrt() * s;
+        let a = [[1.0, 0.0, 0.0], [0.0, s, 0.0], [0.0, t, 0.0]];
+        let b = [[1.0, 0.0, 0.0], [0.0, 0.0, s], [0.0, t, 0.0]];
+        align_vectors(&a, &b, Some(&[f64::INFINITY, 1.0, 1.0])).unwrap()
+    };
+    let want = rotkit::from_axis_angle([1.0, 0.0, 0.0], (-1f64).atan2(2.0)).unwrap();
+    let one = r(1.0);
+    assert!(one.rotation.angle_to(want) <= 4e-16);
+    for s in [1e-100, 1e-200, 1e-300, 1e100, 1e150] {
+        let fit = r(s);
+        assert!(fit.rotation.angle_to(want) <= 4e-16, "{s:e}");
+        assert!(
+            (fit.rssd / s - one.rssd).abs() <= 4e-16 * one.rssd,
+            "{s:e}: {:e}",
+            fit.rssd
+        );
+    }
+}
+
 fn norm(v: [f64; 3]) -> f64 {
     (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
 }
