@@ -96,6 +96,20 @@ impl DoubleDouble {
     }
 }
 
+/// `a·b·c` in double-double. Not inlined, as [`add_scaled`]: six copies of
+/// each were 0.3 KB of wasm (the determinant's sign, the relative
+/// rotation's `w` share one).
+#[inline(never)]
+pub(crate) fn product3(a: f64, b: f64, c: f64) -> DoubleDouble {
+    DoubleDouble::product(a, b).times(c)
+}
+
+/// `sum + p·scale` in double-double (`scale` a power of two).
+#[inline(never)]
+pub(crate) fn add_scaled(sum: DoubleDouble, p: DoubleDouble, scale: f64) -> DoubleDouble {
+    sum.add(p.times(scale))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

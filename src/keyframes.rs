@@ -15,7 +15,7 @@ use crate::batch::BatchError;
 use crate::error::Error;
 use crate::kernels;
 use crate::quaternion::norm3;
-use crate::rotation::{canonical, Rotation};
+use crate::rotation::{relative, Rotation};
 
 /// Checks keyframe times against the number of rotations: at least 2
 /// rotations, as many times, each finite and greater than the one before,
@@ -133,7 +133,7 @@ impl Slerp {
         let steps = rotations
             .windows(2)
             .map(|pair| {
-                let d = canonical(pair[0].quat().conjugate().mul_quat(pair[1].quat()));
+                let d = relative(pair[0].quat(), pair[1].quat());
                 let v = glam::DVec3::new(d.x, d.y, d.z);
                 let s = norm3(v);
                 Step {

@@ -13,7 +13,7 @@ use crate::error::Error;
 use crate::kernels;
 use crate::matrix::from_matrix;
 use crate::quaternion::normalize_n;
-use crate::rotation::{canonical, Rotation};
+use crate::rotation::{relative, Rotation};
 
 /// A coordinate axis of the body frame with a sign: `PlusZ` is `[0, 0, 1]`,
 /// `MinusZ` is `[0, 0, −1]`.
@@ -258,7 +258,7 @@ pub fn rotate_towards(from: Rotation, to: Rotation, max_angle: f64) -> Result<Ro
     if angle <= max_angle {
         return Ok(to);
     }
-    let d = canonical(from.quat().conjugate().mul_quat(to.quat()));
+    let d = relative(from.quat(), to.quat());
     if d.x == 0.0 && d.y == 0.0 && d.z == 0.0 {
         // Apart by less than the rounding of the product: no direction.
         return Ok(to);

@@ -6,7 +6,7 @@
 
 use glam::{DMat3, DQuat};
 
-use crate::double_double::DoubleDouble;
+use crate::double_double::{add_scaled, product3, DoubleDouble};
 use crate::error::{ensure_finite, Error};
 use crate::lanes::{build, each, Lanes, Wide};
 use crate::quaternion::{norm2, norm_n};
@@ -464,19 +464,6 @@ fn determinant(m: DMat3) -> (f64, bool) {
     }
     let (ms, es) = split_exponent(value);
     (scale2(ms, es + top), value > 0.0)
-}
-
-/// `a·b·c` in double-double. Not inlined, as [`add_scaled`]: six copies of
-/// each were 0.3 KB of wasm.
-#[inline(never)]
-fn product3(a: f64, b: f64, c: f64) -> DoubleDouble {
-    DoubleDouble::product(a, b).times(c)
-}
-
-/// `sum + p·scale` in double-double (`scale` a power of two).
-#[inline(never)]
-fn add_scaled(sum: DoubleDouble, p: DoubleDouble, scale: f64) -> DoubleDouble {
-    sum.add(p.times(scale))
 }
 
 fn measure(m: DMat3) -> Measures {

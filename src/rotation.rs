@@ -8,6 +8,7 @@
 
 use glam::{DQuat, DVec3};
 
+use crate::double_double::{add_scaled, product3, DoubleDouble};
 use crate::error::{ensure_finite, Error};
 use crate::kernels;
 use crate::lanes::{each, Lanes};
@@ -299,6 +300,23 @@ impl Rotation {
     pub fn approx_eq(self, other: Rotation, tol: f64) -> bool {
         self.angle_to(other) <= tol
     }
+}
+
+/// `a⁻¹ b` with its sign made canonical ([`canonical`]), its `w` — the dot
+/// product `a·b`, whose sign picks the shorter way round — summed in
+/// double-double from exact products: within about 1e-16 of a half turn
+/// the f64 product's rounding exceeds `a·b` (a [`crate::Slerp`] between
+/// rotations that far from π apart went the long way, π off at its
+/// midpoint).
+#[inline(never)]
+pub(crate) fn relative(a: DQuat, b: DQuat) -> DQuat {
+    let mut d = a.conjugate().mul_quat(b);
+    let (a, b) = (a.to_array(), b.to_array());
+    let w = (0..4).fold(DoubleDouble::ZERO, |s, i| {
+        add_scaled(s, product3(a[i], b[i], 1.0), 1.0)
+    });
+    d.w = w.value();
+    canonical(d)
 }
 
 /// Makes the sign unique: `w > 0`, or where `w = 0` the first non-zero of

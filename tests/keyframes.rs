@@ -5,6 +5,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use rotkit::error::Error;
+use rotkit::look::rotate_towards;
 use rotkit::{from_axis_angle, Rotation, Slerp};
 use serde_json::Value;
 
@@ -131,6 +132,43 @@ fn shorter_way_round_past_a_half_turn() {
     assert!(mid.angle_to(z(PI / 2.0)) < 1e-15);
     assert!(slerp.at(0.25).unwrap().angle_to(z(PI / 4.0)) < 1e-15);
     assert!(slerp.at(0.75).unwrap().angle_to(z(3.0 * PI / 4.0)) < 1e-15);
+}
+
+/// Rotations within about 1e-16 of a half turn apart: the sign of `a·b`
+/// (the `w` of `a⁻¹b`) picks the shorter way, and the f64 product's
+/// rounding exceeded it (0 or the wrong sign here): Slerp went the long
+/// way, π off the short arc's midpoint, and `rotate_towards` stepped
+/// 1e-10 the other way (2e-10 off). Rows [a, b, the short arc's midpoint
+/// normalize(a ± b), a 1e-10 rad step from a towards b]: the exact sign
+/// from rational arithmetic, the rest from mpmath at 60 digits
+/// (scripts/fixtures/near_half_turn.py).
+#[test]
+fn steps_within_1e_16_of_a_half_turn_take_the_shorter_way() {
+    #[rustfmt::skip]
+    let cases: [[[f64; 4]; 4]; 4] = [
+    [[0.3125732991353199, -0.2387996267699633, 0.48218654895868207, 0.7827955051771213], [0.4032854319835443, 0.5581644982180065, -0.6132361130026633, 0.38698155380879795], [-0.06414316427287443, -0.5635387371413967, 0.7745807925382865, 0.27988272910078377], [0.31257329911515563, -0.23879962679787153, 0.4821865489893439, 0.7827955051577722]],  // a·b = -2.80e-18, f64 0.0e+00
+    [[-0.08916017393664478, -0.6414954878243627, -0.08453679485293464, 0.7572235685717679], [-0.49151662534320717, 0.39847745587119454, 0.6874381563569454, 0.35644902210303425], [0.28450897524373586, -0.7353719207376641, -0.5458687229066603, 0.28339039953500467], [-0.08916017391206896, -0.6414954878442866, -0.08453679488730655, 0.7572235685539455]],  // a·b = -3.14e-17, f64 6.9e-18
+    [[0.26777781086079794, -0.23114665371102355, 0.3509416701890276, 0.8670099264793517], [0.1660909292763082, 0.8037402567610028, -0.4540548926646416, 0.3467701794001184], [0.30679152829581174, 0.4048848195806785, -0.07291205884250378, 0.8582721437366989], [0.26777781086910246, -0.23114665367083653, 0.3509416701663249, 0.8670099264966902]],  // a·b = 1.71e-17, f64 -2.8e-17
+    [[-0.6178987435871701, 0.3193384810404611, 0.5077275810338178, 0.5083667776888217], [0.7417158906514508, 0.23800247002234945, 0.61077349499284, 0.1420144345924626], [-0.9613927276705964, 0.05751324494557048, -0.0728644645339901, 0.25905022610701617], [-0.6178987436242559, 0.31933848102856094, 0.5077275810032791, 0.5083667776817209]],  // a·b = -2.34e-18, f64 5.6e-17
+    ];
+    for [a, b, mid, step] in cases {
+        let (ra, rb) = (q(a), q(b));
+        // Stored as given, so the exact sign is the one of these numbers.
+        assert_eq!((ra.to_quaternion(false), rb.to_quaternion(false)), (a, b));
+        let mid = q(mid);
+        let e = Slerp::new(&[0.0, 1.0], &[ra, rb])
+            .unwrap()
+            .at(0.5)
+            .unwrap()
+            .angle_to(mid);
+        assert!(e <= 4e-16, "Slerp {a:?} {b:?}: {e:e}");
+        let e = rotate_towards(ra, rb, 1e-10).unwrap().angle_to(q(step));
+        assert!(e <= 4e-16, "rotate_towards {a:?} {b:?}: {e:e}");
+    }
+}
+
+fn q(v: [f64; 4]) -> Rotation {
+    Rotation::from_quaternion(v, false).unwrap()
 }
 
 #[test]
