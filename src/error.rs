@@ -122,6 +122,11 @@ pub enum Error {
     /// More than one weight is +Infinity (`align_vectors` allows one: the
     /// pair it matches exactly).
     InfiniteWeights { param: &'static str },
+    /// A power `t` of a rotation by `θ` with `|t|·θ` (`turn`, radians)
+    /// beyond [`crate::rotation::POW_TURN_LIMIT`], where the rounding of
+    /// `θ` alone, `|t|` times over, moves the result by a radian or more
+    /// ([`crate::Rotation::pow`]).
+    NoDigits { param: &'static str, turn: f64 },
 }
 
 impl Error {
@@ -160,7 +165,8 @@ impl Error {
             | Error::Empty { param }
             | Error::InvalidWeight { param }
             | Error::ZeroWeights { param }
-            | Error::InfiniteWeights { param } => param,
+            | Error::InfiniteWeights { param }
+            | Error::NoDigits { param, .. } => param,
         }
     }
 }
@@ -196,6 +202,7 @@ impl Error {
             Error::InvalidWeight { .. } => "invalidWeight",
             Error::ZeroWeights { .. } => "zeroWeights",
             Error::InfiniteWeights { .. } => "infiniteWeights",
+            Error::NoDigits { .. } => "noDigits",
         }
     }
 
@@ -289,6 +296,7 @@ impl Error {
             ],
             Error::InvalidFrame { reason, .. } => [Some(("reason", Text(reason))), None, None, None],
             Error::NotInPreset { missing, .. } => [Some(("reason", Text(missing))), None, None, None],
+            Error::NoDigits { turn, .. } => [Some(("value", Number(turn))), None, None, None],
             Error::NonFinite { .. }
             | Error::Overflow { .. }
             | Error::ZeroNorm { .. }
@@ -489,6 +497,11 @@ pub const MESSAGES: &[Message] = &[
          ones, which leave the roll about forward undefined)",
     )),
     toolkit(range("notNonNegative", "{param}: must be a number ≥ 0 or +Infinity (got a negative number or NaN)")),
+    toolkit(range(
+        "noDigits",
+        "{param}: turns the rotation by |{param}|·θ = {value} rad, beyond 2^51 (2.3e15), where the rounding of θ alone, \
+         |{param}| times over, moves the result by a radian or more: no digit of it would be right",
+    )),
     // The JavaScript layer's checks of types, shapes and options.
     type_error("number", "{param} must be a number, got {got}"),
     type_error("list", "{param} must be an array or typed array of {n} numbers, got {got}"),
@@ -870,6 +883,10 @@ mod tests {
             Error::InvalidWeight { param: "weights" },
             Error::ZeroWeights { param: "weights" },
             Error::InfiniteWeights { param: "weights" },
+            Error::NoDigits {
+                param: "t",
+                turn: 3.1415926535897932e16,
+            },
         ];
         for e in &errors {
             let m = MESSAGES.iter().find(|m| m.id == e.message_id()).unwrap();
@@ -918,6 +935,8 @@ mod tests {
                  is allowed)",
                 "weights: every weight is zero, which leaves nothing to use",
                 "weights: at most one weight may be Infinity (the one pair matched exactly), found more",
+                "t: turns the rotation by |t|·θ = 31420000000000000 rad, beyond 2^51 (2.3e15), where the rounding of θ \
+                 alone, |t| times over, moves the result by a radian or more: no digit of it would be right",
             ]
         );
         assert!(errors[6]

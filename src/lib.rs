@@ -87,5 +87,5 @@ pub use matrix::{analyze_matrix, from_matrix, to_matrix, MatrixAnalysis, ORTHONO
 pub use mean::{mean, mean_of_quaternions};
 pub use mrp::{from_mrp, to_mrp};
 pub use quaternion::Quaternion;
-pub use rotation::Rotation;
+pub use rotation::{Rotation, POW_TURN_LIMIT};
 pub use spline::RotationSpline;

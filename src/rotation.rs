@@ -257,9 +257,15 @@ impl Rotation {
     /// positive), so `r^0.5` turns by π/2 about that axis. (SciPy takes
     /// the sign of the quaternion as it stored it there.)
     ///
+    /// θ is rounded to f64 before it is multiplied by `t` (as SciPy's), so
+    /// the result is within about `2.4·2^-53·|t|·θ` rad of the exact power
+    /// (measured against mpmath; plus one rounding): 1e-10 rad at
+    /// `|t|·θ = 4e5`, a radian at [`POW_TURN_LIMIT`] = 2^51.
+    ///
     /// # Errors
-    /// [`Error::NonFinite`] naming `t`; [`Error::Overflow`] naming `t` for
-    /// a `t` so large that `t·θ/2` overflows.
+    /// [`Error::NonFinite`] naming `t`; [`Error::NoDigits`] naming `t`
+    /// where `|t|·θ` exceeds [`POW_TURN_LIMIT`] (no digit of the result
+    /// would be right; SciPy returns it, and NaN for `t = 1e300`).
     ///
     /// ```
     /// use rotkit::{from_axis_angle, Rotation};
@@ -286,8 +292,13 @@ impl Rotation {
             return Ok(Rotation::IDENTITY);
         }
         let half = kernels::atan2_f64(s, self.q.w) * t;
-        if !half.is_finite() {
-            return Err(Error::Overflow { param: "t" });
+        // θ's rounding, |t| times over, moves the result by about
+        // 2.4·2^-53·|t|·θ (measured): a radian at |t|·θ = 2^51.
+        if half.abs() > 0.5 * POW_TURN_LIMIT {
+            return Err(Error::NoDigits {
+                param: "t",
+                turn: 2.0 * half.abs(),
+            });
         }
         let (sin, cos) = kernels::sin_cos_f64(half);
         let a = v * (sin / s);
@@ -301,6 +312,11 @@ impl Rotation {
         self.angle_to(other) <= tol
     }
 }
+
+/// The largest `|t|·θ` (radians) that [`Rotation::pow`] takes: 2^51
+/// (about 2.3e15), where the rounding of the angle `θ`, `|t|` times over,
+/// moves the result by about a radian.
+pub const POW_TURN_LIMIT: f64 = 2_251_799_813_685_248.0;
 
 /// `a⁻¹ b` with its sign made canonical ([`canonical`]), its `w` — the dot
 /// product `a·b`, whose sign picks the shorter way round — summed in
@@ -433,7 +449,10 @@ mod tests {
             [0.0, -6e-20, 0.0, 1.0]
         );
         assert_eq!(half.pow(f64::NAN), Err(Error::NonFinite { param: "t" }));
-        assert_eq!(half.pow(f64::MAX), Err(Error::Overflow { param: "t" }));
+        assert!(matches!(
+            half.pow(f64::MAX),
+            Err(Error::NoDigits { param: "t", .. })
+        ));
         assert_eq!(Rotation::IDENTITY.pow(f64::MAX), Ok(Rotation::IDENTITY));
     }
 

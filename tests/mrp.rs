@@ -6,7 +6,7 @@
 
 use std::f64::consts::PI;
 
-use rotkit::{from_axis_angle, from_mrp, to_axis_angle, to_mrp, Error, Rotation};
+use rotkit::{from_axis_angle, from_mrp, to_axis_angle, to_mrp, Error, Rotation, POW_TURN_LIMIT};
 use serde_json::Value;
 
 mod common;
@@ -269,9 +269,43 @@ fn pow_closed_forms() {
     }
     assert_eq!(r.pow(f64::NAN), Err(Error::NonFinite { param: "t" }));
     assert_eq!(r.pow(f64::INFINITY), Err(Error::NonFinite { param: "t" }));
-    // 1.5 rad (half of z(3.0)'s angle) times f64::MAX overflows.
-    assert_eq!(z(3.0).pow(f64::MAX), Err(Error::Overflow { param: "t" }));
-    assert!(r.pow(1e308).is_ok());
+    assert!(matches!(
+        z(3.0).pow(f64::MAX),
+        Err(Error::NoDigits { param: "t", .. })
+    ));
+}
+
+/// Large `|t|`: θ is rounded before it is multiplied, so the result is off
+/// by about 2.4·2⁻⁵³·|t|·θ (measured against mpmath), and past
+/// |t|·θ = 2⁵¹ that is a radian or more. A half turn (θ = π exactly,
+/// stored exactly) to an even power is the identity: at t = 1e10 the
+/// result is 2.24e-6 rad off (within the bound, 8.4e-6); t = 1e16 gave a
+/// rotation 0.38 rad off, 4e17 2.2 rad, 1e300 one of no meaning, all
+/// without an error (SciPy's are the same, and NaN for 1e300): these are
+/// refused.
+#[test]
+fn pow_refuses_where_no_digit_would_be_right() {
+    let half = rot([0.0, 0.0, 1.0, 0.0]);
+    let bound = |t: f64| 2.4 * f64::EPSILON / 2.0 * t.abs() * PI + f64::EPSILON;
+    for t in [2.0, 1e6, 1e10, 7e14] {
+        let e = half.pow(t).unwrap().magnitude();
+        assert!(e <= bound(t), "t = {t:e}: {e:e} > {:e}", bound(t));
+    }
+    // The line: |t|·θ = 2^51.
+    let t = POW_TURN_LIMIT / PI;
+    assert!(half.pow(t).is_ok() && half.pow(-t).is_ok());
+    for t in [t * (1.0 + 4.0 * f64::EPSILON), 1e16, -4e17, 1e300, f64::MAX] {
+        match half.pow(t) {
+            Err(Error::NoDigits { param: "t", turn }) => {
+                assert!(turn == (t * PI).abs() || (turn - (t * PI).abs()).abs() <= 1e-15 * turn)
+            }
+            other => panic!("t = {t:e}: {other:?}"),
+        }
+    }
+    // Small angles take large t: θ = 1e-10 to 1e20, a turn of 1e10 rad.
+    let small = from_axis_angle([0.0, 0.0, 1.0], 1e-10).unwrap();
+    assert!(small.pow(1e20).is_ok());
+    assert_eq!(POW_TURN_LIMIT, 2f64.powi(51));
 }
 
 #[test]

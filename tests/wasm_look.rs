@@ -212,20 +212,14 @@ fn mrp_and_pow_are_the_cores() {
         assert_eq!(rotation_pow(q[0], q[1], q[2], q[3], t), 0);
         same(&out::<4>(), &r.pow(t).unwrap().to_quaternion(false), "pow");
     }
-    // (t·θ/2 overflows only where θ/2 > 1: a turn of more than 2 rad.)
-    let big = held([0.0, 0.0, 1.0, 0.1]);
-    for (q, t, kind) in [
-        (q, f64::NAN, "nonFinite"),
-        (q, f64::INFINITY, "nonFinite"),
-        (big, f64::MAX, "overflow"),
-        (big, -f64::MAX, "overflow"),
+    // Past |t|·θ = 2^51 no digit of the result would be right.
+    for (t, kind) in [
+        (f64::NAN, "nonFinite"),
+        (f64::INFINITY, "nonFinite"),
+        (f64::MAX, "noDigits"),
+        (-1e16, "noDigits"),
     ] {
         assert_eq!(rotation_pow(q[0], q[1], q[2], q[3], t), FAILED);
         refusal(kind, "t");
     }
-    assert_eq!(
-        rotation_pow(q[0], q[1], q[2], q[3], f64::MAX),
-        0,
-        "θ/2 < 1: no overflow"
-    );
 }

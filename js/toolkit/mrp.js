@@ -60,10 +60,15 @@ export function toMrp(r) {
  * `t = 0` gives the identity, `1` `r` and `−1` its inverse, exactly;
  * `0.5` the square root; `|t| > 1` turns more than once, so
  * `pow(pow(r, t), 1 / t)` is `r` only while `|t|·θ ≤ π`. At a half turn
- * the axis is the canonical quaternion's.
+ * the axis is the canonical quaternion's. The angle θ is rounded to f64
+ * before it is multiplied, so the result is within about
+ * `2.4·2^-53·|t|·θ` rad (measured; plus one rounding) of the exact power:
+ * 1e-10 rad at `|t|·θ = 4e5`, a radian at `2^51`.
  *
  * Throws `TypeError` unless `r` is a `Rotation` and `t` a number,
- * `RangeError` for a non-finite `t` or one so large that `t·θ/2` overflows.
+ * `RangeError` for a non-finite `t`, or where `|t|·θ` exceeds 2^51 rad
+ * (about 2.3e15: no digit of the result would be right; SciPy returns
+ * such a result, and NaN for `t = 1e300`).
  *
  * @example pow(Rotation.fromAxisAngle([0, 0, 1], 0.6), 3).toAxisAngle() // ≈ { axis: [0, 0, 1], angle: 1.8 }
  * @example pow(Rotation.fromAxisAngle([1, 0, 0], 1), -0.5).toRotationVector() // ≈ [-0.5, 0, 0]
