@@ -128,7 +128,9 @@ pub(crate) struct QuaternionSums {
     /// `errors` (Knuth's two-sum), so that the error grows with a run's
     /// length, not the list's (uniform rotations, whose mean is as
     /// sensitive as it gets: 1e5 of them came 2.0e-12 rad from the
-    /// eigenvector of the exact sums, 1e6 1.2e-11; now 6.1e-14, 1.3e-14).
+    /// eigenvector of the exact sums, 1e6 1.2e-11; now 6.1e-14, 1.3e-14,
+    /// and up to 7.9e-14 for other seeds of 1e6: about ε over the relative
+    /// eigengap, 1e-3 there, which the f64 eigensolve leaves).
     pairs: [[Wide; 10]; SETS],
     errors: [[Wide; 10]; SETS],
     /// The sums of the odd items out of runs.
