@@ -109,7 +109,8 @@ pub struct Alignment {
     /// Computed from the residuals themselves (SciPy subtracts `2 Σ sᵢ`
     /// from `Σ wᵢ(‖aᵢ‖² + ‖bᵢ‖²)`, which cancels to about `√ε` times the
     /// vectors' size when the fit is close: rotkit's is accurate to
-    /// rounding down to 0).
+    /// rounding down to 0). `+∞` where it exceeds f64::MAX (vectors near
+    /// 1e300 with weights of 1e100, say); the rotation is unaffected.
     pub rssd: f64,
     /// SciPy's sensitivity matrix (3×3, row-major, symmetric): the
     /// covariance of the rotation estimate's error, as a small rotation
@@ -187,8 +188,7 @@ pub struct Alignment {
 ///   identity, or for one pair the rotation as if weighted 1);
 /// - [`Error::ZeroNorm`] naming `a` or `b` when the single pair's, or the
 ///   infinitely weighted pair's, vector is zero (SciPy: "Cannot align zero
-///   length primary vectors");
-/// - [`Error::Overflow`] naming `a` when `rssd` exceeds f64::MAX.
+///   length primary vectors").
 ///
 /// ```
 /// use rotkit::align::align_vectors;
@@ -292,10 +292,8 @@ pub fn align_vectors(a: &[[f64; 3]], b: &[[f64; 3]], weights: Option<&[f64]>) ->
         let bi = DVec3::from_array(b[i].map(|c| times_pow2(c, -e)));
         sum += times_pow2(weight(i), 2 * e - top) * (ai - q.mul_vec3(bi)).length_squared();
     }
+    // +∞ where it exceeds f64::MAX: the rotation is as good as ever.
     let rssd = times_pow2(sum.sqrt(), top / 2);
-    if !rssd.is_finite() {
-        return Err(Error::Overflow { param: "a" });
-    }
     Ok(Alignment {
         rotation,
         rssd,

@@ -559,12 +559,21 @@ fn refusals_name_the_argument() {
         Some(&[f64::INFINITY, 1.0]),
         Error::ZeroNorm { param: "b" },
     );
-    check(
+    // Only rssd overflows (√(1e300·2e600)): the fit is still the best, the
+    // identity here, with rssd +∞; this was refused as an overflow of `a`.
+    let fit = align_vectors(
         &[[1e300, 0.0, 0.0], [0.0, 1e300, 0.0]],
-        &[[1e300, 0.0, 0.0], [1e300, 0.0, 0.0]],
-        Some(&[1e300, 1e300]),
-        Error::Overflow { param: "a" },
+        &[[1e300, 0.0, 0.0], [0.0, 5e299, 0.0]],
+        Some(&[1e100, 1e100]),
+    )
+    .unwrap();
+    assert_eq!(
+        (fit.rotation, fit.rssd, fit.unique),
+        (Rotation::IDENTITY, f64::INFINITY, true)
     );
+    // Below f64::MAX it is finite and right: √1e300 · (2e154 − 1e154) = 1e304.
+    let fit = align_vectors(&[[2e154, 0.0, 0.0]], &[[1e154, 0.0, 0.0]], Some(&[1e300])).unwrap();
+    assert!((fit.rssd / 1e304 - 1.0).abs() <= 1e-15, "{:e}", fit.rssd);
     // Extremes that are fine: no NaN, no panic.
     for s in [f64::MAX, 5e-324] {
         let fit = align_vectors(

@@ -16,6 +16,8 @@ import { vectorsOf, weightsOf, unchanged, NO_WEIGHTS } from './lists.js';
  * @property {Rotation} rotation The rotation `R` that best takes the `b` vectors to the `a` vectors (`aᵢ ≈ R bᵢ`).
  * @property {number} rssd The root *sum* of squared distances, `√(Σ wᵢ ‖aᵢ − R bᵢ‖²)` (the infinitely weighted
  *   pair left out). SciPy ≥ 1.11 `rssd`; before 1.11 SciPy called it `rmsd`, though it is not a mean.
+ *   `Infinity` where it exceeds the largest number (vectors near 1e300 with weights of 1e100, say); the
+ *   rotation is unaffected.
  * @property {import('../index.js').Matrix9 | null} sensitivity SciPy's sensitivity matrix, 9 numbers row-major (symmetric): the
  *   covariance of the rotation's error as a small rotation vector in frame A, per unit of observation variance.
  *   `null` for one pair, an infinite weight, or a rotation that is not unique (where SciPy raises or warns), and

@@ -168,10 +168,12 @@ test('every refusal names its argument, with its class and message', () => {
   assert.ok(alignVectors([[0, 0, 0], [0, 1, 0], [0, 0, 1]], [[1, 0, 0], [1, 0, 0], [0, 1, 0]]).unique);
   refuses(() => alignVectors([[NaN, 0, 0]], [[1, 0, 0]]), RangeError, 'a: every component must be finite (found NaN or ±Infinity)', 'nonFinite');
   refuses(() => alignVectors(a, [[1, 0, 0], [0, Infinity, 0]]), RangeError, 'b: every component must be finite (found NaN or ±Infinity)', 'nonFinite');
-  // b = −a for three axes: the best rotation leaves one axis reversed, a residual of 2e308.
+  // b = −a for three axes: the best rotation leaves one axis reversed, a residual of 2e308: rssd Infinity,
+  // the rotation a half turn (it was refused as an overflow of a).
   const M = 1e308;
-  refuses(() => alignVectors([[M, 0, 0], [0, M, 0], [0, 0, M]], [[-M, 0, 0], [0, -M, 0], [0, 0, -M]]), RangeError,
-    'a: the result does not fit in an f64 (it overflows)', 'overflow');
+  const far = alignVectors([[M, 0, 0], [0, M, 0], [0, 0, M]], [[-M, 0, 0], [0, -M, 0], [0, 0, -M]]);
+  assert.equal(far.rssd, Infinity);
+  assert.ok(Math.abs(far.rotation.magnitude() - Math.PI) <= 1e-15);
   // Shapes and types.
   const list = (p, got) => `${p} must be an array of 3-vectors or a Float64Array (or Float32Array) of 3 numbers per vector, got ${got}`;
   refuses(() => alignVectors('abc', b), TypeError, list('a', 'string'), 'vectorList');
