@@ -404,25 +404,31 @@ fn wahba(
     let smallest = Rotation::from_quaternion([x, y, z, w], false)?;
     // The singular values of B (the last signed by det B) from K's
     // eigenvalues λ₁ = s₁+s₂+s₃, λ₂ = s₁−s₂−s₃, λ₃ = −s₁+s₂−s₃,
-    // λ₄ = −s₁−s₂+s₃; s₂ + s₃, the curvature of the objective about the
-    // axis B leaves softest, is half the gap λ₁ − λ₂.
+    // λ₄ = −s₁−s₂+s₃ (s₂ + s₃, the curvature about the axis B leaves
+    // softest, half the gap λ₁ − λ₂, is taken from B below).
     let s = [0.5 * (l[0] + l[1]), 0.5 * (l[0] + l[2]), 0.5 * (l[0] + l[3])];
-    let (rotation, soft) = if eig.gap() > tie {
-        (refined(smallest, &b_dd), s[1] + s[2])
+    let rotation = if eig.gap() > tie {
+        refined(smallest, &b_dd)
     } else {
         // A gap at f64's rounding of K: its eigenvector is any of the
-        // rotations about that axis, and the gap itself is rounding. Both
-        // from B in double-double instead (see `about_soft_axis`).
+        // rotations about that axis. The angle about it from B in
+        // double-double instead (see `about_soft_axis`).
         match about_soft_axis(&eig, smallest, &b_dd, tie) {
-            Some((best, curvature)) => (refined(best, &b_dd), curvature),
+            Some(best) => refined(best, &b_dd),
             None => return Ok((smallest, false, None)),
         }
     };
+    // ζ = (s₁+s₂)(s₂+s₃)(s₃+s₁) is the determinant of the objective's
+    // Hessian at the optimum (its eigenvalues are those sums), in
+    // double-double from B; s₂ + s₃ follows. From K's f64 eigenvalues it
+    // was good only to ε‖K‖: 4.9e-3 relative at (s₂+s₃)/s₁ = 2.5e-14, and
+    // the sensitivity with it (SciPy's SVD, 3.7e-4).
+    let zeta = adjugate(&hessian(&aligned(rotation.quat(), &b_dd))).1.value();
+    let soft = zeta / ((s[0] + s[1]) * (s[2] + s[0]));
     // SciPy's line for "not uniquely or poorly defined".
     if soft < 1e-16 * s[0] {
         return Ok((rotation, false, None));
     }
-    let zeta = (s[0] + s[1]) * soft * (s[2] + s[0]);
     // s₁s₂ + s₂s₃ + s₃s₁, with s₂ + s₃ as accurate as it was found.
     let kappa = s[0] * soft + s[1] * s[2];
     let mean_w = weight_sum / a.len() as f64;
@@ -477,6 +483,23 @@ fn torque(p: &[[DoubleDouble; 3]; 3]) -> [DoubleDouble; 3] {
     })
 }
 
+/// The objective's negative Hessian `M = tr(P) I − sym(P)` of `P`
+/// ([`aligned`]), whose eigenvalues at the optimum are `s₁+s₂`, `s₂+s₃`
+/// and `s₃+s₁`.
+fn hessian(p: &[[DoubleDouble; 3]; 3]) -> [[DoubleDouble; 3]; 3] {
+    let trace = p[0][0].add(p[1][1]).add(p[2][2]);
+    std::array::from_fn(|j| {
+        std::array::from_fn(|l| {
+            let half = p[j][l].add(p[l][j]).times(-0.5);
+            if j == l {
+                trace.add(half)
+            } else {
+                half
+            }
+        })
+    })
+}
+
 /// `r` refined by Newton's method on Wahba's objective `f(R) = Σ wᵢ aᵢ·R bᵢ`
 /// itself, in double-double from `B` in double-double.
 ///
@@ -495,17 +518,7 @@ fn torque(p: &[[DoubleDouble; 3]; 3]) -> [DoubleDouble; 3] {
 fn refined(mut r: Rotation, b: &[[DoubleDouble; 3]; 3]) -> Rotation {
     for _ in 0..4 {
         let p = aligned(r.quat(), b);
-        let trace = p[0][0].add(p[1][1]).add(p[2][2]);
-        let m: [[DoubleDouble; 3]; 3] = std::array::from_fn(|j| {
-            std::array::from_fn(|l| {
-                let half = p[j][l].add(p[l][j]).times(-0.5);
-                if j == l {
-                    trace.add(half)
-                } else {
-                    half
-                }
-            })
-        });
+        let m = hessian(&p);
         // A step as large as the q-method's own error can be (near its
         // tie, where `about_soft_axis` takes over) is no refinement.
         let Some(step) = solve_symmetric(m, torque(&p)).filter(|s| dot(*s, *s) < 1e-2) else {
@@ -524,23 +537,23 @@ fn refined(mut r: Rotation, b: &[[DoubleDouble; 3]; 3]) -> Rotation {
 
 /// Where `K`'s two largest eigenvalues tie to f64's rounding (the pairs
 /// nearly collinear, to within about 1e-7): the best rotation of the data
-/// as given, and `s₂ + s₃`, from `B` in double-double, or `None` where the
-/// data leave that rotation free to rounding (collinear pairs) or the tie
-/// is of three eigenvalues.
+/// as given, from `B` in double-double, or `None` where the data leave
+/// that rotation free to rounding (collinear pairs) or the tie is of three
+/// eigenvalues.
 ///
 /// The tied eigenvectors `q₁`, `q₂` span the rotations `rot(u, θ)·q₁` about
 /// one axis `u` (the half turn `q₂ q₁*` is about it), of which `smallest`
 /// is one. Along them the objective is exactly `f₀ + C cos θ + S sin θ` for
 /// `rot(u, θ)·smallest`, with `S = u·τ` and `C = tr(P) − uᵀPu` ([`aligned`],
-/// [`torque`]): its best is at `θ = atan2(S, C)`, and `√(S² + C²)` is the
-/// curvature `s₂ + s₃`, both accurate where `K` in f64 had rounded them
-/// away.
+/// [`torque`]): its best is at `θ = atan2(S, C)`, accurate where `K` in
+/// f64 had rounded it away, and `√(S² + C²)` is the curvature `s₂ + s₃`,
+/// which says whether the data resolve it.
 fn about_soft_axis(
     eig: &crate::eigen::Eigen,
     smallest: Rotation,
     b: &[[DoubleDouble; 3]; 3],
     tie: f64,
-) -> Option<(Rotation, f64)> {
+) -> Option<Rotation> {
     if eig.values[1] - eig.values[2] <= tie {
         return None;
     }
@@ -570,20 +583,25 @@ fn about_soft_axis(
     }
     let (s, c) = sin_cos_f64(0.5 * atan2_f64(sin, cos));
     let about = DQuat::from_xyzw(u.x * s, u.y * s, u.z * s, c);
-    Some((Rotation::from_unit(about).multiply(smallest), curvature))
+    Some(Rotation::from_unit(about).multiply(smallest))
 }
 
-/// `M⁻¹ t` for a symmetric 3×3 `M` (by its adjugate, in double-double), or
-/// `None` where `M` is singular or the result not finite.
-fn solve_symmetric(m: [[DoubleDouble; 3]; 3], t: [DoubleDouble; 3]) -> Option<[f64; 3]> {
+/// The adjugate and the determinant of a 3×3 `m`, in double-double.
+fn adjugate(m: &[[DoubleDouble; 3]; 3]) -> ([[DoubleDouble; 3]; 3], DoubleDouble) {
     let cof = |j: usize, l: usize| {
         let (j1, j2, l1, l2) = ((j + 1) % 3, (j + 2) % 3, (l + 1) % 3, (l + 2) % 3);
         m[j1][l1].mul(m[j2][l2]).sub(m[j1][l2].mul(m[j2][l1]))
     };
     let adj: [[DoubleDouble; 3]; 3] = std::array::from_fn(|j| std::array::from_fn(|l| cof(l, j)));
-    let det = (0..3)
-        .fold(DoubleDouble::ZERO, |s, k| s.add(m[0][k].mul(adj[k][0])))
-        .value();
+    let det = (0..3).fold(DoubleDouble::ZERO, |s, k| s.add(m[0][k].mul(adj[k][0])));
+    (adj, det)
+}
+
+/// `M⁻¹ t` for a symmetric 3×3 `M` (by its adjugate, in double-double), or
+/// `None` where `M` is singular or the result not finite.
+fn solve_symmetric(m: [[DoubleDouble; 3]; 3], t: [DoubleDouble; 3]) -> Option<[f64; 3]> {
+    let (adj, det) = adjugate(&m);
+    let det = det.value();
     let x = adj.map(|row| {
         (0..3)
             .fold(DoubleDouble::ZERO, |s, k| s.add(row[k].mul(t[k])))

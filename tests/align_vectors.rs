@@ -234,12 +234,15 @@ fn nearly_collinear_pairs_lose_only_what_the_data_does() {
 /// below, it is flagged not unique and still the best, to what double-double
 /// `B` resolves (about 2⁻¹⁰⁴/soft rad); at rounding level (collinear), one
 /// of the best. Before, pairs under about 3e-7 apart came back up to 3 rad
-/// from the best, and 3e-7 apart 2.2e-11 rad.
+/// from the best, and 3e-7 apart 2.2e-11 rad. The sensitivity matrix
+/// against SciPy's formula from the 80-digit singular values: it was
+/// 4.9e-3 off (relative) at soft = 2.5e-14 (the last case; SciPy's 3.7e-4),
+/// taking s₂ + s₃ from K's f64 eigenvalues.
 #[test]
 fn nearly_collinear_pairs_give_the_best_rotation_of_the_data() {
     let cases = common::fixture("align_exact");
     let cases = cases["cases"].as_array().unwrap();
-    let mut worst = [0.0f64; 2];
+    let (mut worst, mut worst_sensitivity) = ([0.0f64; 2], 0.0f64);
     for (i, case) in cases.iter().enumerate() {
         let (a, b, w) = (
             vectors(&case["a"]),
@@ -255,6 +258,18 @@ fn nearly_collinear_pairs_give_the_best_rotation_of_the_data() {
         if soft >= 1e-16 {
             assert!(angle <= 4e-16, "case {i}: soft {soft:e}: {angle:e} rad");
             worst[0] = worst[0].max(angle);
+            if let (Some(got), Some(want)) = (fit.sensitivity, case["sensitivity"].as_array()) {
+                let want: Vec<f64> = want.iter().map(|v| v.as_f64().unwrap()).collect();
+                // Scaled by the largest entry: at 1e-100 the entries' squares overflow.
+                let top = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let diff = (0..9)
+                    .map(|k| ((got[k] - want[k]) / top).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                let rel = diff / want.iter().map(|v| (v / top).powi(2)).sum::<f64>().sqrt();
+                assert!(rel <= 4e-15, "case {i}: soft {soft:e}: sensitivity {rel:e} off");
+                worst_sensitivity = worst_sensitivity.max(rel);
+            }
         } else if soft >= 1e-28 {
             assert!(
                 angle <= 4e-16 + 2f64.powi(-102) / soft,
@@ -275,7 +290,8 @@ fn nearly_collinear_pairs_give_the_best_rotation_of_the_data() {
         }
     }
     println!(
-        "exact best: unique within {:e} rad; below SciPy's line, error × soft ≤ {:e}",
+        "exact best: unique within {:e} rad, sensitivity within {worst_sensitivity:e} (relative); below \
+         SciPy's line, error × soft ≤ {:e}",
         worst[0], worst[1]
     );
 }
