@@ -109,7 +109,8 @@ pub struct Alignment {
     /// Computed from the residuals themselves (SciPy subtracts `2 Σ sᵢ`
     /// from `Σ wᵢ(‖aᵢ‖² + ‖bᵢ‖²)`, which cancels to about `√ε` times the
     /// vectors' size when the fit is close: rotkit's is accurate to
-    /// rounding down to 0).
+    /// rounding down to 0). `+∞` where it exceeds f64::MAX (vectors near
+    /// 1e300 with weights of 1e100, say); the rotation is unaffected.
     pub rssd: f64,
     /// SciPy's sensitivity matrix (3×3, row-major, symmetric): the
     /// covariance of the rotation estimate's error, as a small rotation
@@ -170,7 +171,10 @@ pub struct Alignment {
 ///   identity.
 ///
 /// Vectors and weights are scaled by powers of two (exactly) before use,
-/// so lengths from 1e-300 to 1e300 work.
+/// so lengths from 1e-300 to 1e300 work; `rssd` and, with an infinite
+/// weight, the angle about the primary pair take each pair at its own
+/// scale, so a pair far shorter than the others (1e-300 beside 1e300)
+/// still counts as its length says.
 ///
 /// # Errors
 /// - [`Error::Empty`] naming `a` when there are no pairs;
@@ -184,8 +188,7 @@ pub struct Alignment {
 ///   identity, or for one pair the rotation as if weighted 1);
 /// - [`Error::ZeroNorm`] naming `a` or `b` when the single pair's, or the
 ///   infinitely weighted pair's, vector is zero (SciPy: "Cannot align zero
-///   length primary vectors");
-/// - [`Error::Overflow`] naming `a` when `rssd` exceeds f64::MAX.
+///   length primary vectors").
 ///
 /// ```
 /// use rotkit::align::align_vectors;
@@ -260,29 +263,37 @@ pub fn align_vectors(a: &[[f64; 3]], b: &[[f64; 3]], weights: Option<&[f64]>) ->
 
     let (rotation, unique, sensitivity) = if n == 1 || infinite.is_some() {
         let p = infinite.unwrap_or(0);
-        let (rotation, unique) = constrained(a, b, p, &weight, &sa, &sb, &sw)?;
+        let (rotation, unique) = constrained(a, b, p, &weight)?;
         (rotation, unique, None)
     } else {
         wahba(a, b, &weight, &sa, &sb, &sw, ea + eb)?
     };
 
-    // rssd from the residuals, with a and b at one common scale.
-    let e = ea.max(eb);
+    // rssd from the residuals, each pair's at its own scale 2^e (aᵢ and
+    // bᵢ alike) and summed at the largest `wᵢ 2^2e`, 2^top (top even, so
+    // that the root scales exactly): from one common scale the residual of
+    // a pair far below the largest vectors underflowed.
+    let pair_scale = |i: usize| {
+        let w = weight(i);
+        let e = top_exponent(a[i]).max(top_exponent(b[i]))?;
+        (w > 0.0 && w < f64::INFINITY).then(|| (e, 2 * e + exponent(w)))
+    };
+    let top = (0..n)
+        .filter_map(|i| pair_scale(i).map(|(_, k)| k))
+        .max()
+        .map_or(0, |t| (t + 1) & !1);
     let q = rotation.quat();
     let mut sum = 0.0;
     for i in 0..n {
-        let w = weight(i);
-        if w == f64::INFINITY {
+        let Some((e, _)) = pair_scale(i) else {
             continue;
-        }
+        };
         let ai = DVec3::from_array(a[i].map(|c| times_pow2(c, -e)));
         let bi = DVec3::from_array(b[i].map(|c| times_pow2(c, -e)));
-        sum += sw(w) * (ai - q.mul_vec3(bi)).length_squared();
+        sum += times_pow2(weight(i), 2 * e - top) * (ai - q.mul_vec3(bi)).length_squared();
     }
-    let rssd = times_pow2(times_pow2(sum.sqrt(), e), ew / 2);
-    if !rssd.is_finite() {
-        return Err(Error::Overflow { param: "a" });
-    }
+    // +∞ where it exceeds f64::MAX: the rotation is as good as ever.
+    let rssd = times_pow2(sum.sqrt(), top / 2);
     Ok(Alignment {
         rotation,
         rssd,
@@ -300,9 +311,6 @@ fn constrained(
     b: &[[f64; 3]],
     p: usize,
     weight: &dyn Fn(usize) -> f64,
-    sa: &dyn Fn([f64; 3]) -> [f64; 3],
-    sb: &dyn Fn([f64; 3]) -> [f64; 3],
-    sw: &dyn Fn(f64) -> f64,
 ) -> Result<(Rotation, bool), Error> {
     let primary =
         from_unit_vectors(b[p], a[p]).map_err(|e| e.renamed(if e.param() == "a" { "b" } else { "a" }))?;
@@ -311,11 +319,29 @@ fn constrained(
     }
     let axis = DVec3::from_array(scaled("a", a[p])?).normalize();
     let q = primary.quat();
+    // Each pair's terms are bilinear in aᵢ and bᵢ and linear in wᵢ: they
+    // are computed with aᵢ·2^-eaᵢ and bᵢ·2^-ebᵢ (largest components in
+    // [1, 2)) and added at the largest pair's scale 2^top of wᵢ 2^(eaᵢ+ebᵢ).
+    // From one scale for all the vectors, a pair 1e-200 the size of the
+    // primary underflowed and left the angle free.
+    let scales = |i: usize| {
+        let (ea, eb) = (top_exponent(a[i])?, top_exponent(b[i])?);
+        (i != p && weight(i) > 0.0).then_some((ea, eb))
+    };
+    let Some(top) = (0..a.len())
+        .filter_map(|i| scales(i).map(|(ea, eb)| ea + eb + exponent(weight(i))))
+        .max()
+    else {
+        return Ok((primary, false));
+    };
     let (mut sin, mut cos, mut size) = (0.0, 0.0, 0.0);
-    for i in (0..a.len()).filter(|&i| i != p) {
-        let w = sw(weight(i));
-        let ai = DVec3::from_array(sa(a[i]));
-        let ci = q.mul_vec3(DVec3::from_array(sb(b[i])));
+    for i in 0..a.len() {
+        let Some((ea, eb)) = scales(i) else {
+            continue;
+        };
+        let w = times_pow2(weight(i), ea + eb - top);
+        let ai = DVec3::from_array(a[i].map(|c| times_pow2(c, -ea)));
+        let ci = q.mul_vec3(DVec3::from_array(b[i].map(|c| times_pow2(c, -eb))));
         sin += w * ci.cross(ai).dot(axis);
         cos += w * (ci.dot(ai) - ci.dot(axis) * ai.dot(axis));
         size += w * ci.length() * ai.length();
@@ -378,25 +404,31 @@ fn wahba(
     let smallest = Rotation::from_quaternion([x, y, z, w], false)?;
     // The singular values of B (the last signed by det B) from K's
     // eigenvalues λ₁ = s₁+s₂+s₃, λ₂ = s₁−s₂−s₃, λ₃ = −s₁+s₂−s₃,
-    // λ₄ = −s₁−s₂+s₃; s₂ + s₃, the curvature of the objective about the
-    // axis B leaves softest, is half the gap λ₁ − λ₂.
+    // λ₄ = −s₁−s₂+s₃ (s₂ + s₃, the curvature about the axis B leaves
+    // softest, half the gap λ₁ − λ₂, is taken from B below).
     let s = [0.5 * (l[0] + l[1]), 0.5 * (l[0] + l[2]), 0.5 * (l[0] + l[3])];
-    let (rotation, soft) = if eig.gap() > tie {
-        (refined(smallest, &b_dd), s[1] + s[2])
+    let rotation = if eig.gap() > tie {
+        refined(smallest, &b_dd)
     } else {
         // A gap at f64's rounding of K: its eigenvector is any of the
-        // rotations about that axis, and the gap itself is rounding. Both
-        // from B in double-double instead (see `about_soft_axis`).
+        // rotations about that axis. The angle about it from B in
+        // double-double instead (see `about_soft_axis`).
         match about_soft_axis(&eig, smallest, &b_dd, tie) {
-            Some((best, curvature)) => (refined(best, &b_dd), curvature),
+            Some(best) => refined(best, &b_dd),
             None => return Ok((smallest, false, None)),
         }
     };
+    // ζ = (s₁+s₂)(s₂+s₃)(s₃+s₁) is the determinant of the objective's
+    // Hessian at the optimum (its eigenvalues are those sums), in
+    // double-double from B; s₂ + s₃ follows. From K's f64 eigenvalues it
+    // was good only to ε‖K‖: 4.9e-3 relative at (s₂+s₃)/s₁ = 2.5e-14, and
+    // the sensitivity with it (SciPy's SVD, 3.7e-4).
+    let zeta = adjugate(&hessian(&aligned(rotation.quat(), &b_dd))).1.value();
+    let soft = zeta / ((s[0] + s[1]) * (s[2] + s[0]));
     // SciPy's line for "not uniquely or poorly defined".
     if soft < 1e-16 * s[0] {
         return Ok((rotation, false, None));
     }
-    let zeta = (s[0] + s[1]) * soft * (s[2] + s[0]);
     // s₁s₂ + s₂s₃ + s₃s₁, with s₂ + s₃ as accurate as it was found.
     let kappa = s[0] * soft + s[1] * s[2];
     let mean_w = weight_sum / a.len() as f64;
@@ -451,6 +483,23 @@ fn torque(p: &[[DoubleDouble; 3]; 3]) -> [DoubleDouble; 3] {
     })
 }
 
+/// The objective's negative Hessian `M = tr(P) I − sym(P)` of `P`
+/// ([`aligned`]), whose eigenvalues at the optimum are `s₁+s₂`, `s₂+s₃`
+/// and `s₃+s₁`.
+fn hessian(p: &[[DoubleDouble; 3]; 3]) -> [[DoubleDouble; 3]; 3] {
+    let trace = p[0][0].add(p[1][1]).add(p[2][2]);
+    std::array::from_fn(|j| {
+        std::array::from_fn(|l| {
+            let half = p[j][l].add(p[l][j]).times(-0.5);
+            if j == l {
+                trace.add(half)
+            } else {
+                half
+            }
+        })
+    })
+}
+
 /// `r` refined by Newton's method on Wahba's objective `f(R) = Σ wᵢ aᵢ·R bᵢ`
 /// itself, in double-double from `B` in double-double.
 ///
@@ -469,17 +518,7 @@ fn torque(p: &[[DoubleDouble; 3]; 3]) -> [DoubleDouble; 3] {
 fn refined(mut r: Rotation, b: &[[DoubleDouble; 3]; 3]) -> Rotation {
     for _ in 0..4 {
         let p = aligned(r.quat(), b);
-        let trace = p[0][0].add(p[1][1]).add(p[2][2]);
-        let m: [[DoubleDouble; 3]; 3] = std::array::from_fn(|j| {
-            std::array::from_fn(|l| {
-                let half = p[j][l].add(p[l][j]).times(-0.5);
-                if j == l {
-                    trace.add(half)
-                } else {
-                    half
-                }
-            })
-        });
+        let m = hessian(&p);
         // A step as large as the q-method's own error can be (near its
         // tie, where `about_soft_axis` takes over) is no refinement.
         let Some(step) = solve_symmetric(m, torque(&p)).filter(|s| dot(*s, *s) < 1e-2) else {
@@ -498,23 +537,23 @@ fn refined(mut r: Rotation, b: &[[DoubleDouble; 3]; 3]) -> Rotation {
 
 /// Where `K`'s two largest eigenvalues tie to f64's rounding (the pairs
 /// nearly collinear, to within about 1e-7): the best rotation of the data
-/// as given, and `s₂ + s₃`, from `B` in double-double, or `None` where the
-/// data leave that rotation free to rounding (collinear pairs) or the tie
-/// is of three eigenvalues.
+/// as given, from `B` in double-double, or `None` where the data leave
+/// that rotation free to rounding (collinear pairs) or the tie is of three
+/// eigenvalues.
 ///
 /// The tied eigenvectors `q₁`, `q₂` span the rotations `rot(u, θ)·q₁` about
 /// one axis `u` (the half turn `q₂ q₁*` is about it), of which `smallest`
 /// is one. Along them the objective is exactly `f₀ + C cos θ + S sin θ` for
 /// `rot(u, θ)·smallest`, with `S = u·τ` and `C = tr(P) − uᵀPu` ([`aligned`],
-/// [`torque`]): its best is at `θ = atan2(S, C)`, and `√(S² + C²)` is the
-/// curvature `s₂ + s₃`, both accurate where `K` in f64 had rounded them
-/// away.
+/// [`torque`]): its best is at `θ = atan2(S, C)`, accurate where `K` in
+/// f64 had rounded it away, and `√(S² + C²)` is the curvature `s₂ + s₃`,
+/// which says whether the data resolve it.
 fn about_soft_axis(
     eig: &crate::eigen::Eigen,
     smallest: Rotation,
     b: &[[DoubleDouble; 3]; 3],
     tie: f64,
-) -> Option<(Rotation, f64)> {
+) -> Option<Rotation> {
     if eig.values[1] - eig.values[2] <= tie {
         return None;
     }
@@ -544,20 +583,25 @@ fn about_soft_axis(
     }
     let (s, c) = sin_cos_f64(0.5 * atan2_f64(sin, cos));
     let about = DQuat::from_xyzw(u.x * s, u.y * s, u.z * s, c);
-    Some((Rotation::from_unit(about).multiply(smallest), curvature))
+    Some(Rotation::from_unit(about).multiply(smallest))
 }
 
-/// `M⁻¹ t` for a symmetric 3×3 `M` (by its adjugate, in double-double), or
-/// `None` where `M` is singular or the result not finite.
-fn solve_symmetric(m: [[DoubleDouble; 3]; 3], t: [DoubleDouble; 3]) -> Option<[f64; 3]> {
+/// The adjugate and the determinant of a 3×3 `m`, in double-double.
+fn adjugate(m: &[[DoubleDouble; 3]; 3]) -> ([[DoubleDouble; 3]; 3], DoubleDouble) {
     let cof = |j: usize, l: usize| {
         let (j1, j2, l1, l2) = ((j + 1) % 3, (j + 2) % 3, (l + 1) % 3, (l + 2) % 3);
         m[j1][l1].mul(m[j2][l2]).sub(m[j1][l2].mul(m[j2][l1]))
     };
     let adj: [[DoubleDouble; 3]; 3] = std::array::from_fn(|j| std::array::from_fn(|l| cof(l, j)));
-    let det = (0..3)
-        .fold(DoubleDouble::ZERO, |s, k| s.add(m[0][k].mul(adj[k][0])))
-        .value();
+    let det = (0..3).fold(DoubleDouble::ZERO, |s, k| s.add(m[0][k].mul(adj[k][0])));
+    (adj, det)
+}
+
+/// `M⁻¹ t` for a symmetric 3×3 `M` (by its adjugate, in double-double), or
+/// `None` where `M` is singular or the result not finite.
+fn solve_symmetric(m: [[DoubleDouble; 3]; 3], t: [DoubleDouble; 3]) -> Option<[f64; 3]> {
+    let (adj, det) = adjugate(&m);
+    let det = det.value();
     let x = adj.map(|row| {
         (0..3)
             .fold(DoubleDouble::ZERO, |s, k| s.add(row[k].mul(t[k])))
@@ -583,6 +627,57 @@ pub(crate) fn scaled_cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
         difference_of_products(a[2], b[0], a[0], b[2]),
         difference_of_products(a[0], b[1], a[1], b[0]),
     ]
+}
+
+/// The direction of `a × b` for any finite `a`, `b`: `a × b` times a power
+/// of two, its largest component in [1, 2), each component to about one
+/// rounding of itself (or 0 where it is below 2⁻¹⁰⁷⁴ of the largest); zero
+/// where `a × b` is exactly zero. Each product keeps its exponent apart
+/// from its mantissas, so a cross product carried by components 2¹⁰²² and
+/// more below the vectors' largest (`up` off `forward` by 1e-300 relative)
+/// keeps its digits, where scaling each vector as a whole made them
+/// subnormal or zero.
+pub(crate) fn cross_direction(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    // x = m·2^e, m in [1, 2); a zero's exponent below any product's.
+    let split = |x: f64| {
+        if x == 0.0 {
+            (0.0, i32::MIN / 4)
+        } else {
+            let e = exponent(x.abs());
+            (times_pow2(x, -e), e)
+        }
+    };
+    let (a, b) = (a.map(split), b.map(split));
+    // a_i b_j − a_j b_i as (value, exponent), the smaller product shifted
+    // to the larger's exponent.
+    let component = |i: usize, j: usize| {
+        let (p, q) = (a[i].1 + b[j].1, a[j].1 + b[i].1);
+        let e = p.max(q);
+        let d = difference_of_products(
+            a[i].0,
+            times_pow2(b[j].0, p - e),
+            a[j].0,
+            times_pow2(b[i].0, q - e),
+        );
+        (d, e)
+    };
+    let c = [component(1, 2), component(2, 0), component(0, 1)];
+    let top = c
+        .iter()
+        .filter(|(d, _)| *d != 0.0)
+        .map(|&(d, e)| e + exponent(d.abs()))
+        .max();
+    match top {
+        Some(top) => c.map(|(d, e)| times_pow2(d, e - top)),
+        None => [0.0; 3],
+    }
+}
+
+/// The binary exponent of `v`'s largest component in magnitude, or `None`
+/// for a zero vector.
+fn top_exponent(v: [f64; 3]) -> Option<i32> {
+    let m = v.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+    (m > 0.0).then(|| exponent(m))
 }
 
 /// The binary exponent of `m ≥ 0` (0 for 0).

@@ -234,12 +234,15 @@ fn nearly_collinear_pairs_lose_only_what_the_data_does() {
 /// below, it is flagged not unique and still the best, to what double-double
 /// `B` resolves (about 2⁻¹⁰⁴/soft rad); at rounding level (collinear), one
 /// of the best. Before, pairs under about 3e-7 apart came back up to 3 rad
-/// from the best, and 3e-7 apart 2.2e-11 rad.
+/// from the best, and 3e-7 apart 2.2e-11 rad. The sensitivity matrix
+/// against SciPy's formula from the 80-digit singular values: it was
+/// 4.9e-3 off (relative) at soft = 2.5e-14 (the last case; SciPy's 3.7e-4),
+/// taking s₂ + s₃ from K's f64 eigenvalues.
 #[test]
 fn nearly_collinear_pairs_give_the_best_rotation_of_the_data() {
     let cases = common::fixture("align_exact");
     let cases = cases["cases"].as_array().unwrap();
-    let mut worst = [0.0f64; 2];
+    let (mut worst, mut worst_sensitivity) = ([0.0f64; 2], 0.0f64);
     for (i, case) in cases.iter().enumerate() {
         let (a, b, w) = (
             vectors(&case["a"]),
@@ -255,6 +258,18 @@ fn nearly_collinear_pairs_give_the_best_rotation_of_the_data() {
         if soft >= 1e-16 {
             assert!(angle <= 4e-16, "case {i}: soft {soft:e}: {angle:e} rad");
             worst[0] = worst[0].max(angle);
+            if let (Some(got), Some(want)) = (fit.sensitivity, case["sensitivity"].as_array()) {
+                let want: Vec<f64> = want.iter().map(|v| v.as_f64().unwrap()).collect();
+                // Scaled by the largest entry: at 1e-100 the entries' squares overflow.
+                let top = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let diff = (0..9)
+                    .map(|k| ((got[k] - want[k]) / top).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                let rel = diff / want.iter().map(|v| (v / top).powi(2)).sum::<f64>().sqrt();
+                assert!(rel <= 4e-15, "case {i}: soft {soft:e}: sensitivity {rel:e} off");
+                worst_sensitivity = worst_sensitivity.max(rel);
+            }
         } else if soft >= 1e-28 {
             assert!(
                 angle <= 4e-16 + 2f64.powi(-102) / soft,
@@ -275,7 +290,8 @@ fn nearly_collinear_pairs_give_the_best_rotation_of_the_data() {
         }
     }
     println!(
-        "exact best: unique within {:e} rad; below SciPy's line, error × soft ≤ {:e}",
+        "exact best: unique within {:e} rad, sensitivity within {worst_sensitivity:e} (relative); below \
+         SciPy's line, error × soft ≤ {:e}",
         worst[0], worst[1]
     );
 }
@@ -393,6 +409,65 @@ fn infinite_weight_matches_its_pair_exactly() {
     assert!((fit.rssd - 1.0).abs() < 1e-15);
 }
 
+/// Secondary pairs far smaller than the infinitely weighted one: each
+/// pair's terms are computed at its own scale. From one scale for all the
+/// vectors, the second pair [0, s, 0] / [0, 0, s] under a primary [1, 0, 0]
+/// was honoured down to s = 1e-160 and at 1e-200 gave the identity with
+/// `unique` false; its residual squared underflowed in `rssd` too.
+#[test]
+fn infinite_weight_with_secondary_pairs_far_smaller() {
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    // −90° about x takes [0, 0, s] to [0, s, 0].
+    let quarter = Rotation::from_quaternion([-h, 0.0, 0.0, h], false).unwrap();
+    for (big, small) in [
+        (1.0, 1e-200),
+        (1.0, 1e-300),
+        (1.0, 5e-324),
+        (1e300, 1e-300),
+        (1e-300, 1e300),
+        (1e10, 1e-310),
+    ] {
+        let a = [[big, 0.0, 0.0], [0.0, small, 0.0]];
+        let b = [[big, 0.0, 0.0], [0.0, 0.0, small]];
+        let fit = align_vectors(&a, &b, Some(&[f64::INFINITY, 1.0])).unwrap();
+        assert!(fit.unique, "{big:e} {small:e}");
+        assert!(
+            fit.rotation.angle_to(quarter) <= 4e-16,
+            "{big:e} {small:e}: {:?}",
+            fit.rotation
+        );
+        // Lengths s and 2s: the residual is s.
+        let b2 = [[big, 0.0, 0.0], [0.0, 0.0, 2.0 * small]];
+        let fit = align_vectors(&a, &b2, Some(&[f64::INFINITY, 1.0])).unwrap();
+        assert!(
+            (fit.rssd - small).abs() <= 1e-15 * small,
+            "{big:e} {small:e}: rssd {:e}",
+            fit.rssd
+        );
+    }
+    // Two secondary pairs of lengths s and √2 s, wanting −90° and 0° about
+    // x: the best angle is atan2(−1, 2) (their sines and cosines weighted
+    // by |aᵢ||bᵢ|, 1 : 2), at any s, with rssd proportional to s.
+    let r = |s: f64| {
+        let t = 2f64.sqrt() * s;
+        let a = [[1.0, 0.0, 0.0], [0.0, s, 0.0], [0.0, t, 0.0]];
+        let b = [[1.0, 0.0, 0.0], [0.0, 0.0, s], [0.0, t, 0.0]];
+        align_vectors(&a, &b, Some(&[f64::INFINITY, 1.0, 1.0])).unwrap()
+    };
+    let want = rotkit::from_axis_angle([1.0, 0.0, 0.0], (-1f64).atan2(2.0)).unwrap();
+    let one = r(1.0);
+    assert!(one.rotation.angle_to(want) <= 4e-16);
+    for s in [1e-100, 1e-200, 1e-300, 1e100, 1e150] {
+        let fit = r(s);
+        assert!(fit.rotation.angle_to(want) <= 4e-16, "{s:e}");
+        assert!(
+            (fit.rssd / s - one.rssd).abs() <= 4e-16 * one.rssd,
+            "{s:e}: {:e}",
+            fit.rssd
+        );
+    }
+}
+
 fn norm(v: [f64; 3]) -> f64 {
     (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
 }
@@ -500,12 +575,21 @@ fn refusals_name_the_argument() {
         Some(&[f64::INFINITY, 1.0]),
         Error::ZeroNorm { param: "b" },
     );
-    check(
+    // Only rssd overflows (√(1e300·2e600)): the fit is still the best, the
+    // identity here, with rssd +∞; this was refused as an overflow of `a`.
+    let fit = align_vectors(
         &[[1e300, 0.0, 0.0], [0.0, 1e300, 0.0]],
-        &[[1e300, 0.0, 0.0], [1e300, 0.0, 0.0]],
-        Some(&[1e300, 1e300]),
-        Error::Overflow { param: "a" },
+        &[[1e300, 0.0, 0.0], [0.0, 5e299, 0.0]],
+        Some(&[1e100, 1e100]),
+    )
+    .unwrap();
+    assert_eq!(
+        (fit.rotation, fit.rssd, fit.unique),
+        (Rotation::IDENTITY, f64::INFINITY, true)
     );
+    // Below f64::MAX it is finite and right: √1e300 · (2e154 − 1e154) = 1e304.
+    let fit = align_vectors(&[[2e154, 0.0, 0.0]], &[[1e154, 0.0, 0.0]], Some(&[1e300])).unwrap();
+    assert!((fit.rssd / 1e304 - 1.0).abs() <= 1e-15, "{:e}", fit.rssd);
     // Extremes that are fine: no NaN, no panic.
     for s in [f64::MAX, 5e-324] {
         let fit = align_vectors(
