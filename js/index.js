@@ -493,7 +493,9 @@ export class Rotation {
 
   /**
    * Spherical linear interpolation along the shorter arc: `t = 0` gives
-   * `this`, `t = 1` gives `other` exactly.
+   * `this`, `t = 1` gives `other` exactly. For rotations within about
+   * 1e-16 rad of a half turn apart, whose two arcs differ by that much, it
+   * may take the longer (rotkit/toolkit's `Slerp` decides it exactly).
    *
    * Throws `TypeError` for a non-number `t`, `RangeError` for a non-finite
    * one.

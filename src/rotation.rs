@@ -186,7 +186,11 @@ impl Rotation {
     /// `t > 0.5` from the other end, `other · (other⁻¹ self)^(1−t)`, so
     /// that neither end is approached by a long step whose rounding would
     /// remain at the end. (Where the two arcs are equally short, a
-    /// relative half turn, both ends take the same one.)
+    /// relative half turn, both ends take the same one.) Which arc is
+    /// shorter comes from `self⁻¹ other` in f64: for rotations within about
+    /// 1e-16 rad of a half turn apart, whose arcs differ by that much, it
+    /// may take the other one (the toolkit's `Slerp` and `rotate_towards`
+    /// decide it in double-double).
     ///
     /// # Errors
     /// [`Error::NonFinite`] naming `t`; [`Error::Overflow`] for a `t` so
