@@ -27,13 +27,18 @@ const getPrototypeOf = Object.getPrototypeOf;
 
 /**
  * Refuses to go on unless `C`'s base class is still `Keyframed`: `super()`
- * calls whatever `C`'s prototype is when it runs, and would hand a
- * replacement the module's token (which forges any Rotation) and the raw
- * interpolator. Called right before `super()`, with no page code between.
- * @param {Function} C @param {string} cls
+ * calls whatever `C`'s prototype is when it runs (V8 looks it up after the
+ * arguments, whose glue calls can run a page's replaced `Object.create`),
+ * and would hand a replacement the module's token (which forges any
+ * Rotation) and the raw interpolator. Called right before a `super()` whose
+ * arguments are values already made, so no page code runs in between.
+ * @param {Function} C @param {string} cls @param {{ free(): void }} r the raw interpolator, freed if refused
  */
-function intactBase(C, cls) {
-  if (getPrototypeOf(C) !== Keyframed) throw raise('replacedBase', { class: cls });
+function intactBase(C, cls, r) {
+  if (getPrototypeOf(C) !== Keyframed) {
+    freeRaw(r);
+    throw raise('replacedBase', { class: cls });
+  }
 }
 
 /**
@@ -268,8 +273,9 @@ export class Slerp extends Keyframed {
    */
   constructor(times, rotations) {
     const { t, q } = keyframes(times, rotations);
-    intactBase(Slerp, 'Slerp');
-    super(INTERNAL, build(t, q, false, (b, nt, nq) => raw.SlerpInterpolator.build(b, nt, nq)), t, q, 'Slerp');
+    const r = build(t, q, false, (b, nt, nq) => raw.SlerpInterpolator.build(b, nt, nq));
+    intactBase(Slerp, 'Slerp', r);
+    super(INTERNAL, r, t, q, 'Slerp');
   }
 
   /**
@@ -369,8 +375,9 @@ export class RotationSpline extends Keyframed {
     const o = opts === undefined ? NO_OPTIONS : options(opts, 'SplineOptions');
     const iterations = o.maxIterations ?? 10;
     const { t, q } = keyframes(times, rotations);
-    intactBase(RotationSpline, 'RotationSpline');
-    super(INTERNAL, build(t, q, true, (b, nt, nq) => raw.SplineInterpolator.build(b, nt, nq, iterations)), t, q, 'RotationSpline', iterations);
+    const r = build(t, q, true, (b, nt, nq) => raw.SplineInterpolator.build(b, nt, nq, iterations));
+    intactBase(RotationSpline, 'RotationSpline', r);
+    super(INTERNAL, r, t, q, 'RotationSpline', iterations);
   }
 
   /**

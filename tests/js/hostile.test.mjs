@@ -2059,6 +2059,20 @@ test('27. a swapped base class, a replaced Map forEach, Proxy lengths that are n
     }
     assert.equal(handed, undefined, name);
     assert.ok(new C([0, 1], k.Rotations.identity(2)) instanceof C);
+    // Swapped while super()'s arguments ran (V8 looks the base up after
+    // them): the glue's Object.create, which a page may replace, ran there.
+    const create = Object.create;
+    Object.create = function (proto, ...rest) {
+      if (/Interpolator$/.test(proto?.constructor?.name ?? '')) Object.setPrototypeOf(C, function Steal(...args) { handed = args; return {}; });
+      return create.call(this, proto, ...rest);
+    };
+    try {
+      assertRefuses(() => new C([0, 1], k.Rotations.identity(2)), /base class was replaced/, `${name}, swapped while built`, TypeError);
+    } finally {
+      Object.create = create;
+      Object.setPrototypeOf(C, base);
+    }
+    assert.equal(handed, undefined, `${name}, swapped while built`);
   }
   // The required options were checked with the page's Map.prototype.forEach.
   const { forEach } = Map.prototype;
