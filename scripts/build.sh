@@ -25,7 +25,9 @@ export PATH="$PWD/node_modules/.bin:$PATH"
 
 # Dependencies' source paths (panic locations carry them) as /crates/…: the
 # package then names no directory of the build machine, and its size does
-# not depend on where CARGO_HOME is. Added to .cargo/config.toml's flags.
+# not depend on where CARGO_HOME is. Added to .cargo/config.toml's flags;
+# fetched first, since a fresh CARGO_HOME has no sources yet to list.
+cargo fetch --quiet
 shopt -s nullglob
 remaps=()
 for dir in "${CARGO_HOME:-$HOME/.cargo}"/registry/src/*/; do
