@@ -255,7 +255,9 @@ function otherSolutionText(seq, angles) {
 }
 
 /** The texts typed in the fields `ids`, for the unit warnings. */
-const typedIn = (ids) => ids.map((id) => $(id).value);
+// The fields' texts for the unit and π warnings, or none where no field was typed in: an
+// untouched panel holds the page's own numbers, which warn about nothing anyone typed.
+const typedIn = (ids) => (ids.some((id) => fields.typed($(id))) ? ids.map((id) => $(id).value) : []);
 
 /** Explain the lost degree of freedom, in words. */
 function gimbalText(seq, angles) {
@@ -515,7 +517,9 @@ function applyRotvec() {
   // part of a turn, and the rotation is what the rounding made it.
   const turn = degrees() ? 360 : 2 * Math.PI;
   const spacing = len > 0 ? 2 ** (Math.floor(Math.log2(len)) - 52) : 0;
-  if (spacing > 1e-6 * turn) {
+  // Along an axis the length is the component itself, exact, and so is the angle.
+  const alongAxis = v.filter((c) => c !== 0).length <= 1;
+  if (!alongAxis && spacing > 1e-6 * turn) {
     notices.push({ kind: 'warn', title: 'Imprecise.', text: `Its length, ${prose(len, 6)}${unitSym()}, is a double-precision number whose neighbours are ${prose(spacing, 6)}${unitSym()} apart: ` +
       (spacing >= turn / 4 ? 'more than a quarter turn, so the rotation shown depends on that rounding alone, not on the numbers typed.' : 'the angle left after its whole turns is uncertain by that much.') });
   }

@@ -162,7 +162,7 @@ export function createFrames(ctx) {
     }
     // changeFrame writes the body's axes in the new frame too: from NED to ENU an aircraft's
     // body comes out RFU, a quarter turn from the FLU body of ROS's REP 103 (and mavros).
-    const compass = [fromText, toText].filter(isCompass);
+    const compass = fromText.toUpperCase() === toText.toUpperCase() ? [] : [fromText, toText].filter(isCompass);
     $('frames-world').hidden = compass.length === 0;
     $('frames-world').textContent = compass.length === 0 ? '' : `${compass.join(' and ')} ${compass.length > 1 ? 'are' : 'is a'} compass frame${compass.length > 1 ? 's' : ''}, but Frames changes a body's axes with the world's (a body at rest faces north: N is F, E is R), so ` +
       'this is not how ROS (REP 103) and mavros write an aircraft’s attitude, with the world in ENU and the body in FLU (x forward, y left, z up). ' +

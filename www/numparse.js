@@ -100,6 +100,9 @@ export function fmt(v, prec) {
  */
 export function shownFields() {
   const shown = new Map();
+  // A field typed in holds the user's number, even where its text is again the one shown (at 0
+  // decimals "0" typed over "0" for 0.4° means 0).
+  globalThis.document?.addEventListener('input', (e) => shown.delete(e.target.id));
   return {
     show(input, v, prec) {
       const text = fmt(v, prec);

@@ -23,7 +23,8 @@
 //   a translation to tell, row-major when printed as four rows (lines,
 //   `;`, nested brackets: NumPy, Eigen, MATLAB, Unity), else (one flat list:
 //   three.js `toArray()`, Babylon.js `m`, OpenGL) the user must say which;
-// - Unreal Engine's `FRotator::ToString()` (`P=… Y=… R=…`): its preset's
+// - Unreal Engine's `FRotator::ToString()` (`P=… Y=… R=…`) and the editor's copy of one
+//   (`(Pitch=…,Yaw=…,Roll=…)`): its preset's
 //   angles, read by the page with the preset (pitch and roll negated);
 // - three.js's Euler (`Euler {_x: …, _y: …, _z: …, _order: 'XYZ'}`, and its
 //   source `new THREE.Euler(x, y, z, 'XYZ')`, order 'XYZ' when left out, or
@@ -129,6 +130,12 @@ const CODE_FORMS = [
   {
     re: new RegExp(String.raw`\bP=${CODE_NUMBER}\s+Y=${CODE_NUMBER}\s+R=${CODE_NUMBER}`, 'g'),
     read: (m) => ({ kind: 'preset', preset: 'unreal-engine', angles: numbersOf(m, 1, 3), tool: 'Unreal Engine’s FRotator::ToString() (P=pitch Y=yaw R=roll)' }),
+  },
+  // The same angles as the editor copies them (ExportText): by name they would be read as
+  // plain roll, pitch and yaw, Unreal's negations lost.
+  {
+    re: new RegExp(String.raw`\(\s*Pitch=${CODE_NUMBER}\s*,\s*Yaw=${CODE_NUMBER}\s*,\s*Roll=${CODE_NUMBER}\s*\)`, 'g'),
+    read: (m) => ({ kind: 'preset', preset: 'unreal-engine', angles: numbersOf(m, 1, 3), tool: 'Unreal Engine’s FRotator as the editor copies it (Pitch=…,Yaw=…,Roll=…)' }),
   },
   {
     re: new RegExp(String.raw`\bQuaternion\.Euler\s*\(${CODE_ARGS(3)}\)`, 'g'),

@@ -792,6 +792,24 @@ test('Apply on untouched fields keeps the rotation exactly: the decimals change 
   }, { hash: `${hash}&prec=0` });
 });
 
+test('Apply on untouched angles warns about no unit; a field retyped with the text it shows reads as typed', async () => {
+  // ZYX (0.5°, 1.2°, 0.3°): typed, small fractional angles look like radians.
+  const q = eulerToQuat('ZYX', [0.5, 1.2, 0.3].map((d) => d * Math.PI / 180));
+  await withPage(async (page) => {
+    for (const [button, notice] of [['#euler-apply', '#euler-notice'], ['#tool-euler-apply', '#tool-notice']]) {
+      await page.click(button);
+      assert.doesNotMatch(await page.$eval(notice, (el) => el.textContent), /Radians\?/, button);
+    }
+  }, { hash: `#wxyz=${q.join(',')}&seq=ZYX&units=deg&prec=3` });
+  await withPage(async (page) => {
+    // At 0 decimals the 0.4° shows as "0": typing "0" over it means 0.
+    await page.fill('#euler-1', '0');
+    await page.click('#euler-apply');
+    await page.selectOption('#precision', 'full');
+    near(await pageQuat(page), [1, 0, 0, 0], 1e-15);
+  }, { hash: `#wxyz=${eulerToQuat('ZYX', [0.4 * Math.PI / 180, 0, 0]).join(',')}&seq=ZYX&units=deg&prec=0` });
+});
+
 test('inside the gimbal-lock band the notice says how far the angles shown are from the rotation; a huge rotation vector warns', async () => {
   const q = eulerToQuat('ZYX', [0.3, Math.PI / 2 - 1e-7, 0.5]);
   await withPage(async (page) => {
@@ -810,10 +828,12 @@ test('inside the gimbal-lock band the notice says how far the angles shown are f
     await page.click('#rotvec-apply');
     const warn = await page.$eval('#rotvec-notice .notice.warn', (el) => el.textContent);
     assert.match(warn, /^Imprecise\. Its length, 1\.41421e\+20°, is a double-precision number whose neighbours are 16384° apart: more than a quarter turn/);
-    // An ordinary long vector does not warn.
-    await fill(page, { 'rotvec-x': '3600', 'rotvec-y': '0', 'rotvec-z': '0' });
-    await page.click('#rotvec-apply');
-    assert.equal(await page.$$eval('#rotvec-notice .notice.warn', (els) => els.length), 0);
+    // An ordinary long vector does not warn, nor a huge one along an axis, whose length is exact.
+    for (const x of ['3600', '1e20']) {
+      await fill(page, { 'rotvec-x': x, 'rotvec-y': '0', 'rotvec-z': '0' });
+      await page.click('#rotvec-apply');
+      assert.equal(await page.$$eval('#rotvec-notice .notice.warn', (els) => els.length), 0, x);
+    }
   });
 });
 

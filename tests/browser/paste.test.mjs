@@ -445,6 +445,9 @@ test("Godot 4's Basis is its columns; Unreal's FRotator is its preset's; a flat 
   // FRotator(30, 45, 60).ToString(): by the preset, never by position nor Y= as a quaternion's y.
   const r = readPaste('P=30.000000 Y=45.000000 R=60.000000');
   assert.deepEqual([r.kind, r.preset, r.angles], ['preset', 'unreal-engine', [30, 45, 60]]);
+  // The editor's copy of the same FRotator (ExportText), which by its names read as plain roll, pitch, yaw.
+  const copied = readPaste('(Pitch=30.000000,Yaw=45.000000,Roll=60.000000)');
+  assert.deepEqual([copied.kind, copied.preset, copied.angles], ['preset', 'unreal-engine', [30, 45, 60]]);
   // A flat list of 16 with no translation reads either way: asked. Printed as rows, or with a
   // translation, or three.js's elements, it tells.
   const flat = '0.866025 0.5 0 0 -0.5 0.866025 0 0 0 0 1 0 0 0 0 1';

@@ -305,6 +305,9 @@ test('Frames: NED and ENU are described by compass and say that REP 103 attitude
     assert.match(world.text, /^NED and ENU are compass frames, but Frames changes a body's axes with the world's .*not how ROS \(REP 103\) and mavros write an aircraft’s attitude.*Rz\(\+90°\) · changeFrame\(q, 'aerospace', 'ros'\)/);
     const hash = new URLSearchParams((await page.evaluate(() => location.hash)).slice(1));
     assert.equal(hash.get('vec'), '1, 2, 3');
+    // From a compass frame to itself nothing changes: nothing to warn about.
+    await fill(page, { 'frame-from': 'NED', 'frame-to': 'ned' });
+    assert.equal(await page.$eval('#frames-world', (el) => el.hidden), true);
     await fill(page, { 'frame-from': 'unity', 'frame-to': 'ros' });
     assert.equal(await page.$eval('#frames-world', (el) => el.hidden), true);
     assert.match(await text(page, '#frames-hand'), /^Unity is left-handed and ROS \(tf2, URDF rpy\) is right-handed/);
