@@ -3,7 +3,7 @@
 // User input reaches the DOM only through textContent / value, never as HTML.
 
 import * as rk from './pkg/toolkit/rotkit.js';
-import { parseNumber, shownFields, fmt, full, prose, proseBeyond, splitLine, otherUnitLook, norm, proseNorm, piWarning, unitWarning } from './numparse.js';
+import { parseNumber, exactFields, fmt, full, prose, proseBeyond, splitLine, otherUnitLook, norm, proseNorm, piWarning, unitWarning } from './numparse.js';
 import { isSequence, fillSeqSelect, isProper, isIntrinsic, seqDescription } from './conventions.js';
 import { REPS, convertBatch, shownBatch, LISTED_ERRORS, matrixProblem } from './batch.js';
 import { readPaste } from './paste.js';
@@ -157,7 +157,7 @@ const degrees = () => state.units === 'deg';
 const unitSym = () => (degrees() ? '°' : ' rad');
 
 /** The panels' fields, each with the exact value behind the rounded text it shows. */
-const fields = shownFields();
+const fields = exactFields();
 
 function show(id, v) {
   fields.show($(id), v, state.prec);

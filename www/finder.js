@@ -7,7 +7,7 @@
 // reaches the DOM only through textContent / value.
 
 import { parseNumber, splitLine, prose } from './numparse.js';
-import { readPaste } from './paste.js';
+import { readPaste, transposed } from './paste.js';
 import { isIntrinsic, isProper } from './conventions.js';
 import { shownParts, angleNames as toolAngleNames } from './tool.js';
 
@@ -113,7 +113,7 @@ export function createFinder({ rk, use }) {
       case 'matrix?': return { expected: { matrix: res.byRows }, decimals, what: 'matrix' };
       // The 9 numbers in the order printed (a tool's layout is what is looked for), not the
       // rotation matrix Paste anything reads from a column-major printout.
-      case 'matrix': return { expected: { matrix: res.columnMajor ? [0, 3, 6, 1, 4, 7, 2, 5, 8].map((k) => res.m[k]) : res.m }, decimals, what: 'matrix' };
+      case 'matrix': return { expected: { matrix: res.columnMajor ? transposed(res.m) : res.m }, decimals, what: 'matrix' };
       case 'euler':
       case 'euler?':
       case 'preset': return { error: 'Found 3 numbers where the quaternion or matrix goes: paste 4 (a quaternion) or 9 (a matrix).' };

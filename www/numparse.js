@@ -98,7 +98,7 @@ export function fmt(v, prec) {
  * text, so that applying an untouched field does not round the rotation to what is shown.
  * `put` writes a text that is the user's (pasted, or kept over a re-render): it is read as typed.
  */
-export function shownFields() {
+export function exactFields() {
   const shown = new Map();
   // A field typed in holds the user's number, even where its text is again the one shown (at 0
   // decimals "0" typed over "0" for 0.4° means 0).

@@ -68,6 +68,9 @@ import { decimalCommaHint } from './numparse.js';
 /** The longest paste read. */
 export const MAX_PASTE_LENGTH = 10000;
 
+/** The transpose of the 3×3 `m` (9 numbers): 9 printed column by column as rows, and back. @param {number[]} m */
+export const transposed = (m) => [0, 3, 6, 1, 4, 7, 2, 5, 8].map((k) => m[k]);
+
 /** A number, or a name (matched so that its digits are not: `dtype=float32`, `Matrix4`, `q1`). */
 const NUMBER_OR_NAME = /[A-Za-z_]\w*|[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?/g;
 const NAMED = /(?:^|[^A-Za-z0-9])_?([wxyzWXYZ])["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)/dg;
@@ -454,7 +457,7 @@ export function readPaste(text) {
   const byColumns = THREE_ELEMENTS.test(s);
   switch (numbers.length) {
     case 4: return { kind: 'quaternion?', numbers };
-    case 9: return byColumns ? { kind: 'matrix', m: [0, 3, 6, 1, 4, 7, 2, 5, 8].map((i) => numbers[i]), from: 9, columnMajor: true } : { kind: 'matrix', m: numbers, from: 9 };
+    case 9: return byColumns ? { kind: 'matrix', m: transposed(numbers), from: 9, columnMajor: true } : { kind: 'matrix', m: numbers, from: 9 };
     case 16: {
       // No translation to tell the layouts apart, and no rows printed: asked.
       const untranslated = [3, 7, 11, 12, 13, 14].every((k) => numbers[k] === 0);

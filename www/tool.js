@@ -6,7 +6,7 @@
 // into another tool's axes is the Frames card's job. User text reaches the DOM only through
 // textContent / value.
 
-import { parseNumber, shownFields, fmt, full, norm, proseNorm, unitWarning } from './numparse.js';
+import { parseNumber, exactFields, fmt, full, norm, proseNorm, unitWarning } from './numparse.js';
 import { isIntrinsic, isProper, seqDescription } from './conventions.js';
 
 const DIR = { F: 'forward', B: 'back', L: 'left', R: 'right', U: 'up', D: 'down', N: 'north', S: 'south', E: 'east', W: 'west' };
@@ -95,7 +95,7 @@ export function createTool(ctx) {
 
   const tool = () => rk.preset(select.value);
   /** The card's fields, each with the exact value behind the rounded text it shows. */
-  const fields = shownFields();
+  const fields = exactFields();
   const unitOf = (p) => (p.angleUnit === 'degrees' ? '°' : ' rad');
 
   function setNotices(list2) {
