@@ -123,10 +123,14 @@ const numbersOf = (m, from, n) => m.slice(from, from + n).map(Number);
  * numbers in quotes beside it count, but for a position (`xyz="…"`), which is no rotation.
  */
 const CODE_FORMS = [
-  // Godot 4 prints a Basis as its columns (Basis's operator String).
+  // Godot 4 prints a Basis as its columns (Basis's operator String); a Transform3D as its
+  // basis's columns and its origin, O.
   {
-    re: new RegExp(String.raw`\[\s*X:\s*\(${CODE_ARGS(3)}\)\s*,\s*Y:\s*\(${CODE_ARGS(3)}\)\s*,\s*Z:\s*\(${CODE_ARGS(3)}\)\s*\]`, 'g'),
-    read: (m) => ({ kind: 'matrix', m: [1, 4, 7, 2, 5, 8, 3, 6, 9].map((k) => Number(m[k])), from: 9, columnMajor: true, tool: 'Godot 4’s Basis (its columns X, Y, Z)' }),
+    re: new RegExp(String.raw`\[\s*X:\s*\(${CODE_ARGS(3)}\)\s*,\s*Y:\s*\(${CODE_ARGS(3)}\)\s*,\s*Z:\s*\(${CODE_ARGS(3)}\)\s*(?:,\s*O:\s*\(${CODE_ARGS(3)}\)\s*)?\]`, 'g'),
+    read: (m) => ({
+      kind: 'matrix', m: [1, 4, 7, 2, 5, 8, 3, 6, 9].map((k) => Number(m[k])), from: 9, columnMajor: true,
+      tool: m[10] === undefined ? 'Godot 4’s Basis (its columns X, Y, Z)' : 'Godot 4’s Transform3D (its basis’s columns X, Y, Z; the origin O left out)',
+    }),
   },
   // Unreal's FRotator::ToString(): the tool's own angles, which its preset reads (by position
   // they would be another rotation: Unreal negates pitch and roll).
@@ -459,10 +463,12 @@ export function readPaste(text) {
     case 4: return { kind: 'quaternion?', numbers };
     case 9: return byColumns ? { kind: 'matrix', m: transposed(numbers), from: 9, columnMajor: true } : { kind: 'matrix', m: numbers, from: 9 };
     case 16: {
-      // No translation to tell the layouts apart, and no rows printed: asked.
+      // No translation to tell the layouts apart, and no rows printed: asked, unless the two
+      // readings are the same matrix (a symmetric one, such as the identity).
       const untranslated = [3, 7, 11, 12, 13, 14].every((k) => numbers[k] === 0);
-      if (untranslated && !byColumns && !inRows(gaps)) {
-        return { kind: 'matrix?', byRows: ROWS_3x3.map((k) => numbers[k]), byColumns: COLUMNS_3x3.map((k) => numbers[k]) };
+      const rowsRead = ROWS_3x3.map((k) => numbers[k]), columnsRead = COLUMNS_3x3.map((k) => numbers[k]);
+      if (untranslated && !byColumns && !inRows(gaps) && rowsRead.some((x, k) => x !== columnsRead[k])) {
+        return { kind: 'matrix?', byRows: rowsRead, byColumns: columnsRead };
       }
       const block = upper3x3(numbers, byColumns);
       if (!block) return { kind: 'error', message: 'Found 16 numbers that are not a 4×4 transform: neither its last row nor its last column starts with 0, 0, 0.' };

@@ -442,6 +442,8 @@ test("Godot 4's Basis is its columns; Unreal's FRotator is its preset's; a flat 
   const c = 0.866025;
   assert.deepEqual(readPaste('[X: (0.866025, 0.5, 0), Y: (-0.5, 0.866025, 0), Z: (0, 0, 1)]'),
     { kind: 'matrix', m: [c, -0.5, 0, 0.5, c, 0, 0, 0, 1], from: 9, columnMajor: true, tool: 'Godot 4’s Basis (its columns X, Y, Z)' });
+  // A Transform3D: the same basis, its origin O beside it.
+  assert.deepEqual(readPaste('[X: (0.866025, 0.5, 0), Y: (-0.5, 0.866025, 0), Z: (0, 0, 1), O: (1, 2, 3)]').m, [c, -0.5, 0, 0.5, c, 0, 0, 0, 1]);
   // FRotator(30, 45, 60).ToString(): by the preset, never by position nor Y= as a quaternion's y.
   const r = readPaste('P=30.000000 Y=45.000000 R=60.000000');
   assert.deepEqual([r.kind, r.preset, r.angles], ['preset', 'unreal-engine', [30, 45, 60]]);
@@ -453,6 +455,8 @@ test("Godot 4's Basis is its columns; Unreal's FRotator is its preset's; a flat 
   const flat = '0.866025 0.5 0 0 -0.5 0.866025 0 0 0 0 1 0 0 0 0 1';
   assert.deepEqual(readPaste(flat), { kind: 'matrix?', byRows: [c, 0.5, 0, -0.5, c, 0, 0, 0, 1], byColumns: [c, -0.5, 0, 0.5, c, 0, 0, 0, 1] });
   assert.equal(readPaste(flat.replace(/ 0 0 0 1$/, ' 1 2 3 1')).columnMajor, true);
+  // Both readings the same matrix (the identity): nothing to ask.
+  assert.deepEqual(readPaste('1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1'), { kind: 'matrix', m: [1, 0, 0, 0, 1, 0, 0, 0, 1], from: 16 });
   assert.deepEqual(readPaste('0.866025 0.5 0 0\n-0.5 0.866025 0 0\n0 0 1 0\n0 0 0 1').m, [c, 0.5, 0, -0.5, c, 0, 0, 0, 1]);
   assert.deepEqual(readPaste('[[0.866025, 0.5, 0, 0], [-0.5, 0.866025, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]').m, [c, 0.5, 0, -0.5, c, 0, 0, 0, 1]);
 });
