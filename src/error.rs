@@ -582,6 +582,7 @@ pub const MESSAGES: &[Message] = &[
         "setCounts",
         "{param}: {got} {what} cannot pair with {length} rotations (the counts must be equal, or one of them 1)",
     )),
+    toolkit(range("setSize", "{param}: {got} rotations, more than a set holds ({max})")),
     toolkit(type_error("rotationList", "{param} must be an array of Rotation, got {got}")),
     toolkit(range(
         "index",

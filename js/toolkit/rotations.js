@@ -79,13 +79,14 @@ function reorder(q, toFirst) {
 
 /**
  * `input` as a Float64Array or Float32Array of whole items of `stride`
- * numbers, and its item count.
+ * numbers, at most a set's 2^24, and its item count.
  * @param {unknown} input @param {number} stride @param {string} param
  * @returns {{ array: Float64Array | Float32Array, count: number }}
  */
 function items(input, stride, param) {
   const { array, length: len } = typedNumbers(input, param);
   if (len % stride !== 0) throw notWhole(param, len, stride);
+  if (len / stride > MAX_LENGTH) throw raise('setSize', { param, got: len / stride, max: MAX_LENGTH });
   return { array, count: len / stride };
 }
 
@@ -94,7 +95,8 @@ function items(input, stride, param) {
  * `[x, y, z, w]` in one Float64Array, built, converted and combined
  * through the batch path (so as fast as `convert` and `composeRotations`),
  * with SciPy's semantics for a `Rotation` holding many. Immutable: every
- * method returns a new set or new arrays. Zero rotations are allowed.
+ * method returns a new set or new arrays. Zero rotations are allowed, and
+ * at most 2^24 (16,777,216): a set built past that is a RangeError.
  *
  * Conventions are those of `Rotation`: active, right-handed; quaternions
  * `[x, y, z, w]` unless `{ scalarFirst: true }`; matrices for column
@@ -339,7 +341,7 @@ export class Rotations {
       append(parts, part);
       total += part.length;
     }
-    if (total > 4 * MAX_LENGTH) throw raise('wholeNumber', { param: 'length', max: MAX_LENGTH, got: total / 4 });
+    if (total > 4 * MAX_LENGTH) throw raise('setSize', { param: 'others', got: total / 4, max: MAX_LENGTH });
     const q = new Float64Array(total);
     let at = 0;
     for (let i = 0; i < parts.length; i++) {

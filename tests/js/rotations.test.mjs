@@ -243,3 +243,12 @@ test('the JSDoc examples give what they say', () => {
   assert.deepEqual(Rotations.identity(2).toEuler('ZYX'), { angles: new Float64Array(6), gimbalLock: new Uint8Array(2) });
   assert.equal(Rotation.fromAxisAngle([0, 0, 1], 1e-12).magnitude(), 1e-12);
 });
+
+test('no set holds more than 2^24 rotations, whichever way it is built', () => {
+  // From typed arrays the limit was not applied: 2^24 + 1 quaternions made a set.
+  const over = 2 ** 24 + 1;
+  assert.throws(() => Rotations.fromQuaternions(new Float32Array(4 * over)),
+    (e) => e instanceof RangeError && e.param === 'q' && e.message === 'q: 16777217 rotations, more than a set holds (16777216)');
+  assert.throws(() => Rotations.fromRotationVectors(new Float32Array(3 * over)), (e) => e instanceof RangeError && e.param === 'v');
+  assert.throws(() => Rotations.identity(over), (e) => e instanceof RangeError && e.param === 'n');
+});
