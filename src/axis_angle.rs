@@ -19,7 +19,9 @@ use crate::rotation::{canonical_sign, Rotation};
 pub struct AxisAngle {
     /// Unit vector; `[1, 0, 0]` for the identity, whose axis is arbitrary.
     pub axis: [f64; 3],
-    /// In `[0, π]`.
+    /// In `[0, π]` from [`to_axis_angle`]; DirectXMath's
+    /// [`crate::directx::quaternion_to_axis_angle`] gives `[0, 2π)`, as
+    /// DirectXMath does.
     pub angle: f64,
 }
 

@@ -88,7 +88,9 @@ pub struct BatchOptions {
 #[derive(Debug, Clone, PartialEq)]
 pub struct BatchError {
     /// Which item (not which number): item `index` starts at number
-    /// `index · stride`.
+    /// `index · stride`; [`usize::MAX`] where the refusal is the whole
+    /// call's (a slice of the wrong length), which `Display` then shows
+    /// without an item.
     pub index: usize,
     /// Why.
     pub error: Error,
@@ -96,7 +98,12 @@ pub struct BatchError {
 
 impl fmt::Display for BatchError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "item {}: {}", self.index, self.error)
+        // usize::MAX: the whole call's refusal (a slice's length), no item's.
+        if self.index == usize::MAX {
+            write!(f, "{}", self.error)
+        } else {
+            write!(f, "item {}: {}", self.index, self.error)
+        }
     }
 }
 

@@ -465,7 +465,9 @@ fn half_unit(decimals: Option<u32>) -> f64 {
 /// [`Error::NotRotation`] naming `expected` for a matrix with `det ≤ 0`;
 /// [`Error::NotRotationWithinRounding`] naming `expected` for one with
 /// `‖MᵀM − I‖_F` above both [`ORTHONORMALITY_TOLERANCE`] and what rounding
-/// to `expected_decimals` can cause (`6h + 9h²`), which it reports.
+/// to `expected_decimals` can cause (`6h + 9h²`), which it reports;
+/// [`Error::Overflow`] naming `expected` for a matrix whose entries' squares
+/// pass f64 (1e200·I), as [`crate::analyze_matrix`].
 ///
 /// ```
 /// use rotkit::convention_finder::{find_conventions, Expected, FinderOptions, Layout};

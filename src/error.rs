@@ -1,9 +1,11 @@
 //! The one error type of the pure core.
 //!
 //! Every variant is a bad *value* (the JavaScript binding reports it as a
-//! `RangeError`); bad *types* and lengths cannot reach the core, which takes
-//! typed Rust arguments. Each error names the parameter it concerns, so the
-//! message a user sees says which argument to fix.
+//! `RangeError`), or a slice of the wrong length ([`Error::Length`]); bad
+//! *types* cannot reach the core, which takes typed Rust arguments. Each
+//! error names the parameter it concerns, so the message a user sees says
+//! which argument to fix (the names are the JavaScript API's where the
+//! two differ: `maxAngle`, `gimbalLock`, `out`).
 
 use std::fmt;
 
@@ -12,8 +14,10 @@ use std::fmt;
 ///
 /// `Copy`, and free of allocations (the caller has the text of a refused
 /// sequence), so that refusing costs nothing and the wasm build needs no
-/// heap for it.
+/// heap for it. `#[non_exhaustive]`: new refusals are added as variants,
+/// so a `match` on it needs a `_` arm.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub enum Error {
     /// A component is NaN or ±Infinity.
     NonFinite { param: &'static str },
@@ -173,6 +177,7 @@ impl Error {
 
 impl Error {
     /// The id of this refusal's message in [`MESSAGES`].
+    #[doc(hidden)]
     pub fn message_id(&self) -> &'static str {
         match self {
             Error::NonFinite { .. } => "nonFinite",
@@ -209,6 +214,7 @@ impl Error {
     /// Whether only the toolkit's functions give this error (beyond
     /// conversion: look-at, alignment, means, keyframes, frames, presets),
     /// as their messages are marked in [`MESSAGES`].
+    #[doc(hidden)]
     pub fn is_toolkit(&self) -> bool {
         !matches!(
             self,
@@ -226,6 +232,7 @@ impl Error {
     /// and `subject`: the one place they are derived from the variant, for
     /// [`Error::message`] here and for the JavaScript binding, which fills
     /// the same templates.
+    #[doc(hidden)]
     pub fn fields(&self) -> [Option<(&'static str, Field)>; 4] {
         use Field::{Count, Number, Text};
         match *self {
@@ -345,6 +352,7 @@ impl Error {
 /// number (both shown as the façade shows numbers: whole ones below 2^53
 /// in full, others to 4 significant digits), or a text.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[doc(hidden)]
 pub enum Field {
     Count(usize),
     Number(f64),
@@ -362,6 +370,7 @@ impl std::error::Error for Error {}
 /// The JavaScript class a message is thrown as: a wrong type or shape is a
 /// `TypeError`, a wrong value a `RangeError`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[doc(hidden)]
 pub enum ErrorClass {
     TypeError,
     RangeError,
@@ -380,6 +389,7 @@ impl ErrorClass {
 /// One message of rotkit's: an id, its class, and a template whose
 /// `{name}` fields are filled in by [`fill`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[doc(hidden)]
 pub struct Message {
     pub id: &'static str,
     pub class: ErrorClass,
@@ -415,6 +425,7 @@ const fn toolkit(m: Message) -> Message {
 /// Every message rotkit shows, the only copy of their text: [`Error`]'s
 /// (`Display` and [`Error::message`]) and those of the JavaScript layer,
 /// which gets this table from the wasm and fills the same templates.
+#[doc(hidden)]
 pub const MESSAGES: &[Message] = &[
     // The core's refusals (one per [`Error::message_id`]).
     range("nonFinite", "{param}: every component must be finite (found NaN or ±Infinity)"),
@@ -641,6 +652,7 @@ pub const MESSAGES: &[Message] = &[
 ];
 
 /// The template of message `id` (empty for an unknown id).
+#[doc(hidden)]
 pub fn template(id: &str) -> &'static str {
     MESSAGES.iter().find(|m| m.id == id).map_or("", |m| m.template)
 }
@@ -648,6 +660,7 @@ pub fn template(id: &str) -> &'static str {
 /// `template` with each `{name}` replaced by `value(name)`. A brace not
 /// followed by a name and `}` is kept as it is. (Written without slicing
 /// that could panic: the wasm build has no panic path.)
+#[doc(hidden)]
 pub fn fill<'a>(template: &str, value: &dyn Fn(&str) -> &'a str) -> String {
     let mut out = String::with_capacity(template.len() + 32);
     let mut pieces = template.split('{');
@@ -671,6 +684,7 @@ pub fn fill<'a>(template: &str, value: &dyn Fn(&str) -> &'a str) -> String {
 
 /// `text` in single quotes as a message shows it: at most 24 characters,
 /// then an ellipsis, so that a huge argument is not echoed whole.
+#[doc(hidden)]
 pub fn quote(text: &str) -> String {
     const SHOWN: usize = 24;
     let mut out = String::from("'");

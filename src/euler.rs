@@ -191,11 +191,14 @@ impl FromStr for EulerSequence {
     }
 }
 
-/// Angles from [`to_euler`].
+/// Angles from [`to_euler`], or as a tool shows them
+/// ([`crate::presets::Preset::shown_angles`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EulerAngles {
-    /// In sequence order, radians. First and third in `[-π, π]`; middle in
-    /// `[-π/2, π/2]` (Tait-Bryan) or `[0, π]` (proper).
+    /// From [`to_euler`]: in sequence order, radians, the first and third in
+    /// `[-π, π]`, the middle in `[-π/2, π/2]` (Tait-Bryan) or `[0, π]`
+    /// (proper). From a preset's `shown_angles`: in the tool's order,
+    /// signs and unit (see that function).
     pub angles: [f64; 3],
     /// True where the middle angle is within [`GIMBAL_LOCK_TOLERANCE`] of its
     /// singular value; the third angle is then 0.

@@ -70,6 +70,7 @@ pub mod spline;
 /// The JavaScript API (wasm32 builds only); public so that wasm tests can
 /// call it as JavaScript would.
 #[cfg(target_arch = "wasm32")]
+#[doc(hidden)]
 pub mod wasm;
 
 pub use align::{align_vectors, from_unit_vectors, Alignment};

@@ -56,13 +56,12 @@ impl SignedAxis {
 /// Which body axis [`look_at`] points along the look direction (`forward`)
 /// and which it turns towards the up direction (`up`). They must be
 /// perpendicular (different coordinate axes); the third body axis follows
-/// from the right-handed frame (`forward × up`).
+/// from the right-handed frame (`forward × up`). Made by [`LookAxes::new`]
+/// (or one of the constants), so never two along one axis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct LookAxes {
-    /// The body axis that ends up along the look direction.
-    pub forward: SignedAxis,
-    /// The body axis that ends up as close as possible to the up direction.
-    pub up: SignedAxis,
+    forward: SignedAxis,
+    up: SignedAxis,
 }
 
 impl Default for LookAxes {
@@ -137,6 +136,16 @@ impl LookAxes {
         }
         Ok(LookAxes { forward, up })
     }
+
+    /// The body axis that ends up along the look direction.
+    pub const fn forward(self) -> SignedAxis {
+        self.forward
+    }
+
+    /// The body axis that ends up as close as possible to the up direction.
+    pub const fn up(self) -> SignedAxis {
+        self.up
+    }
 }
 
 /// The rotation that turns the body axis `axes.forward` to point along
@@ -175,8 +184,7 @@ impl LookAxes {
 /// gives a degenerate matrix there too.)
 ///
 /// # Errors
-/// [`Error::AxesNotPerpendicular`] naming `axes`; [`Error::NonFinite`] or
-/// [`Error::ZeroNorm`] naming `forward` or `up`.
+/// [`Error::NonFinite`] or [`Error::ZeroNorm`] naming `forward` or `up`.
 ///
 /// ```
 /// use rotkit::look::{look_at, LookAxes};
@@ -192,7 +200,6 @@ impl LookAxes {
 /// assert!(v[0].abs() < 1e-16 && (v[1] - 1.0).abs() < 1e-15 && v[2].abs() < 1e-16);
 /// ```
 pub fn look_at(forward: [f64; 3], up: [f64; 3], axes: LookAxes) -> Result<Rotation, Error> {
-    let axes = LookAxes::new(axes.forward, axes.up)?;
     let fh = normalize_n("forward", forward)?;
     normalize_n("up", up)?;
     // Never below the normal range, whatever the inputs' scales: a small
@@ -278,12 +285,8 @@ mod tests {
         assert_eq!(SignedAxis::MinusY.vector(), [0.0, -1.0, 0.0]);
         assert_eq!(SignedAxis::PlusZ.vector(), [0.0, 0.0, 1.0]);
         assert_eq!(LookAxes::default(), LookAxes::OBJECT);
-        let bad = LookAxes {
-            forward: SignedAxis::PlusX,
-            up: SignedAxis::MinusX,
-        };
         assert_eq!(
-            look_at([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], bad),
+            LookAxes::new(SignedAxis::PlusX, SignedAxis::MinusX),
             Err(Error::AxesNotPerpendicular { param: "axes" })
         );
     }

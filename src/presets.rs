@@ -75,32 +75,43 @@ pub enum MatrixLayout {
     Transposed,
 }
 
-/// The rotation matrix a tool prints: which call, and its layout.
+/// The rotation matrix a tool prints: which call, and its layout. Read
+/// from the table, not built (`#[non_exhaustive]`).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct MatrixConvention {
     /// The call, field or printout it is (with which 9 of its numbers).
     pub call: &'static str,
+    /// How its 9 numbers relate to rotkit's matrix for column vectors.
     pub layout: MatrixLayout,
 }
 
 /// The unit a tool shows angles in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum AngleUnit {
+    /// Radians.
     Radians,
+    /// Degrees.
     Degrees,
 }
 
 /// One angle as the tool shows it: `sign ×` the angle at place `index` of
-/// the rotkit sequence (`sign` is ±1).
+/// the rotkit sequence (`sign` is ±1). Read from the table, not built
+/// (`#[non_exhaustive]`).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct ShownAngle {
+    /// The place (0, 1, 2) in the rotkit sequence of the angle shown.
     pub index: usize,
+    /// +1, or −1 where the tool shows the angle negated.
     pub sign: f64,
 }
 
 /// A tool's Euler angles: the rotkit sequence whose numbers match the
-/// tool's, and how the tool shows them.
+/// tool's, and how the tool shows them. Read from the table, not built
+/// (`#[non_exhaustive]`).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct EulerConvention {
     /// The tool's call or field these angles are for.
     pub call: &'static str,
@@ -111,11 +122,15 @@ pub struct EulerConvention {
     /// `k` is `shown[k].sign × angles[shown[k].index]`, `angles` in `seq`
     /// order.
     pub shown: [ShownAngle; 3],
+    /// The unit the tool shows (and takes) its angles in.
     pub unit: AngleUnit,
 }
 
-/// The conventions of one tool. See the [module docs](self).
+/// The conventions of one tool. See the [module docs](self). The table
+/// ([`all`], [`find`]) is the only source of them: read, not built
+/// (`#[non_exhaustive]`), since nothing checks a hand-made one.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct Preset {
     /// Kebab-case id for [`find`].
     pub id: &'static str,

@@ -124,11 +124,16 @@ impl Quaternion {
     /// (`[1e6, 2e6, 0, 0]`: 1.4e-10).
     ///
     /// # Errors
-    /// [`Error::Overflow`] naming `param` where `e^w` exceeds f64::MAX (`w`
-    /// above about 709.78; a component `e^w cos|v|` could still fit up to
-    /// 710.13, but is refused), or `|v|` does (its angle then has no value
-    /// in f64). Both came out as NaN before.
+    /// [`Error::NonFinite`] naming `param` for a NaN or infinite component
+    /// (`w = −∞` gave the zero quaternion); [`Error::Overflow`] naming
+    /// `param` where `e^w` exceeds f64::MAX (`w` above about 709.78; a
+    /// component `e^w cos|v|` could still fit up to 710.13, but is refused),
+    /// or `|v|` does (its angle then has no value in f64). Both came out as
+    /// NaN before.
     pub fn exp(self, param: &'static str) -> Result<Self, Error> {
+        if !self.0.is_finite() {
+            return Err(Error::NonFinite { param });
+        }
         let v = self.vector();
         let t = norm3(v);
         if t.is_infinite() {
@@ -690,6 +695,17 @@ mod tests {
 
     #[test]
     fn exp_refuses_what_does_not_fit() {
+        // A component NaN or infinite: NaN was "overflow", w = −∞ the zero quaternion.
+        for q in [
+            [f64::NAN, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 0.0, f64::NEG_INFINITY],
+            [1.0, 0.0, 0.0, f64::NEG_INFINITY],
+        ] {
+            assert_eq!(
+                Quaternion::new(q[0], q[1], q[2], q[3]).exp("q"),
+                Err(Error::NonFinite { param: "q" })
+            );
+        }
         let over = Err(Error::Overflow { param: "q" });
         // |v| beyond f64::MAX, and e^w beyond it: were NaN.
         assert_eq!(Quaternion::new(1.7e308, 1.7e308, 1.7e308, 0.0).exp("q"), over);

@@ -378,6 +378,8 @@ fn compose_broadcasts_one_item_against_any_count() {
             (usize::MAX, "out"),
             "({na}, {nb})"
         );
+        // The whole call's refusal reads as such: it said "item 18446744073709551615: out: …".
+        assert!(err.to_string().starts_with("out: length must be"), "{err}");
     }
     for (na, nb, param) in [(0, 3, "a"), (3, 0, "b"), (2, 3, "a"), (3, 2, "b")] {
         let err = compose(na, nb, na.max(nb)).unwrap_err();

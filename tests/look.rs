@@ -27,8 +27,8 @@ fn reference(forward: [f64; 3], up: [f64; 3], axes: LookAxes) -> Rotation {
     let s = dd_cross(f, u);
     // Body frame B = [a_f, a_u, a_f × a_u] (columns), target T = [f, u, s]:
     // R = T Bᵀ.
-    let bf = axes.forward.vector().map(|c| Dd(c, 0.0));
-    let bu = axes.up.vector().map(|c| Dd(c, 0.0));
+    let bf = axes.forward().vector().map(|c| Dd(c, 0.0));
+    let bu = axes.up().vector().map(|c| Dd(c, 0.0));
     let bs = dd_cross(bf, bu);
     let r = |i: usize, j: usize| f[i].mul(bf[j]).add(u[i].mul(bu[j])).add(s[i].mul(bs[j]));
     // Shepperd: the largest of 4w², 4x², 4y², 4z².
@@ -120,8 +120,8 @@ fn up_off_forward_by_a_subnormal_amount() {
     for t in [5e-324, 1e-323, 2e-323, 1e-320, 2.37e-318, 1e-310, 1e-300] {
         for axes in [LookAxes::OBJECT, LookAxes::CAMERA, LookAxes::ROS] {
             let r = look_at(f, [f[0], f[1], t], axes).unwrap_or_else(|e| panic!("t = {t:e}: {e}"));
-            let fwd = r.apply(axes.forward.vector()).unwrap();
-            let up = r.apply(axes.up.vector()).unwrap();
+            let fwd = r.apply(axes.forward().vector()).unwrap();
+            let up = r.apply(axes.up().vector()).unwrap();
             let off = (0..3).map(|i| (fwd[i] - f[i] / n).abs()).fold(0.0, f64::max);
             assert!(off <= 4e-16, "t = {t:e}, {axes:?}: forward off by {off:e}");
             assert!(
@@ -315,10 +315,10 @@ fn parallel_up_falls_back_to_the_smallest_rotation() {
                 let r = look_at(f, up, axes).unwrap();
                 let q = r.to_quaternion(false);
                 assert!(q.iter().all(|c| c.is_finite()));
-                let expected = from_unit_vectors(axes.forward.vector(), f).unwrap();
+                let expected = from_unit_vectors(axes.forward().vector(), f).unwrap();
                 assert_eq!(r, expected);
                 let n = f.iter().map(|c| c * c).sum::<f64>().sqrt();
-                let v = r.apply(axes.forward.vector()).unwrap();
+                let v = r.apply(axes.forward().vector()).unwrap();
                 assert!((0..3).all(|i| (v[i] - f[i] / n).abs() <= 1e-15));
             }
         }
@@ -327,12 +327,10 @@ fn parallel_up_falls_back_to_the_smallest_rotation() {
 
 #[test]
 fn refusals() {
-    let bad = LookAxes {
-        forward: SignedAxis::MinusY,
-        up: SignedAxis::PlusY,
-    };
+    // Two axes along one line make no LookAxes (its fields are private, so
+    // look_at never sees such a pair).
     assert_eq!(
-        look_at([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], bad),
+        LookAxes::new(SignedAxis::MinusY, SignedAxis::PlusY),
         Err(Error::AxesNotPerpendicular { param: "axes" })
     );
     assert_eq!(

@@ -60,7 +60,7 @@ fn the_names_table_is_the_codes_of_the_rust_tables() {
             .unwrap()
             .as_f64()
             .unwrap();
-        assert_eq!(c, f64::from(6 * code(a.forward) + code(a.up)), "{name}");
+        assert_eq!(c, f64::from(6 * code(a.forward()) + code(a.up())), "{name}");
     }
     assert_eq!(PRESETS[0].1, LookAxes::default());
 }

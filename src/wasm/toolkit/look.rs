@@ -89,8 +89,12 @@ fn axis(code: u32) -> SignedAxis {
 #[wasm_bindgen]
 pub fn look_axes_names(presets: bool) -> JsValue {
     if presets {
-        let fields =
-            PRESETS.map(|(name, a)| (name, Value::Number(f64::from(6 * code(a.forward) + code(a.up)))));
+        let fields = PRESETS.map(|(name, a)| {
+            (
+                name,
+                Value::Number(f64::from(6 * code(a.forward()) + code(a.up()))),
+            )
+        });
         object(&fields)
     } else {
         let fields = AXES.map(|(name, a)| (name, Value::Number(f64::from(code(a)))));
@@ -119,21 +123,19 @@ pub fn look_at(
     default_up: bool,
 ) -> i32 {
     let axes = match AXES.get(forward_axis as usize) {
-        Some(&(_, forward)) => LookAxes {
-            forward,
-            up: axis(up_axis),
-        },
-        None => LookAxes::default(),
+        Some(&(_, forward)) => LookAxes::new(forward, axis(up_axis)),
+        None => Ok(LookAxes::default()),
+    };
+    let axes = match axes {
+        Ok(axes) => axes,
+        Err(_) => return rotation(Err(Error::AxesNotPerpendicular { param: "opts.axes" })),
     };
     let up = if default_up {
-        axes.up.vector()
+        axes.up().vector()
     } else {
         [ux, uy, uz]
     };
-    rotation(look([fx, fy, fz], up, axes).map_err(|e| match e {
-        Error::AxesNotPerpendicular { .. } => Error::AxesNotPerpendicular { param: "opts.axes" },
-        e => e,
-    }))
+    rotation(look([fx, fy, fz], up, axes))
 }
 
 /// A step from `a` towards `b` by at most `max_angle` radians, to the
