@@ -44,7 +44,7 @@
 use std::f64::consts::PI;
 
 use crate::error::{ensure_finite, Error};
-use crate::euler::{from_euler, EulerSequence};
+use crate::euler::{from_euler_in, EulerSequence};
 use crate::matrix::{analyze_matrix, from_matrix, ORTHONORMALITY_TOLERANCE};
 use crate::presets::{AngleUnit, MatrixLayout, Preset, QuaternionOrder, PRESETS};
 use crate::rotation::Rotation;
@@ -291,18 +291,27 @@ impl Convention {
         EulerSequence::from_index(self.seq).unwrap_or(EulerSequence::from_valid_axes([0, 1, 2], true))
     }
 
-    fn sequence_angles(self, shown: [f64; 3]) -> [f64; 3] {
-        let unit = if self.degrees { PI / 180.0 } else { 1.0 };
-        let unit = if self.angles_negated { -unit } else { unit };
+    /// The shown angles in sequence order, negated where the convention
+    /// says, still in the shown unit.
+    fn in_sequence(self, shown: [f64; 3]) -> [f64; 3] {
+        let sign = if self.angles_negated { -1.0 } else { 1.0 };
         let mut a = [0.0; 3];
         for (k, &place) in PERMUTATIONS[self.perm].iter().enumerate() {
-            a[place] = shown[k] * unit;
+            a[place] = shown[k] * sign;
         }
         a
     }
 
+    fn sequence_angles(self, shown: [f64; 3]) -> [f64; 3] {
+        let unit = if self.degrees { PI / 180.0 } else { 1.0 };
+        self.in_sequence(shown).map(|a| a * unit)
+    }
+
+    /// In degrees through rotkit's exact degrees (whole turns off, quarter
+    /// turns exact), as the presets' angles are: `shown · π/180` put 2.2e-16
+    /// where Unity's (90, 90, 0) has exact zeros.
     fn rotation(self, shown: [f64; 3]) -> Result<Rotation, Error> {
-        let r = from_euler(self.sequence(), self.sequence_angles(shown))?;
+        let r = from_euler_in(&self.sequence().plan(), self.in_sequence(shown), self.degrees)?;
         Ok(if self.passive { r.inverse() } else { r })
     }
 

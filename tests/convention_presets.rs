@@ -355,3 +355,30 @@ fn a_field_that_differs_loses_the_preset() {
         assert!(!ids(&changed).contains(&"unity"), "{changed:?}");
     }
 }
+
+#[test]
+fn a_found_convention_in_degrees_gives_the_presets_exact_rotation() {
+    // Unity's Quaternion.Euler(90, 90, 0): its matrix is all 0s and ±1s, which
+    // the preset's exact degrees give; the finder's rotation for the same
+    // convention went through shown · π/180 and put 2.2e-16 where the zeros are.
+    let unity = presets::find("unity").unwrap();
+    let shown = [90.0, 90.0, 0.0];
+    let r = unity.rotation_from_shown_angles(shown).unwrap();
+    let found = find_conventions(
+        shown,
+        Expected::Quaternion(r.to_quaternion(false)),
+        FinderOptions::default(),
+    )
+    .unwrap();
+    let unity_match = found
+        .iter()
+        .find(|i| i.presets().any(|p| p.id == "unity"))
+        .expect("Unity is found");
+    assert_eq!(
+        unity_match.rotation(shown).unwrap().to_quaternion(false),
+        r.to_quaternion(false)
+    );
+    assert!(rotkit::to_matrix(unity_match.rotation(shown).unwrap())
+        .iter()
+        .all(|&x| x == 0.0 || x.abs() == 1.0));
+}
