@@ -23,7 +23,7 @@
 // (the stack pointer set back, species-free views, methods taken at load,
 // a Batch held for good named: +0.6 KB, 48,745 → 49,394 bytes; since, another realm's Uint8Array told
 // from tampering (Jest), refusals' own `item`, required options by index and pow's refusal past
-// |t|·θ = 2^51 were paid for by dependencies' source paths remapped to /crates/…: 49,396). The rest of the toolkit is the second
+// |t|·θ = 2^51 were paid for by dependencies' source paths remapped to /crates/…: 49,393). The rest of the toolkit is the second
 // entry, rotkit/toolkit, over its own wasm: its size is printed here, and
 // the README says what it costs. The size is deterministic: any growth of
 // the conversions past the line fails here.
