@@ -72,9 +72,8 @@ fn look_at_is_the_cores_for_every_pair_and_default() {
     for (_, fa) in AXES {
         for (_, ua) in AXES {
             let status = look_at(f[0], f[1], f[2], u[0], u[1], u[2], code(fa), code(ua), false);
-            let core = core_look_at(f, u, LookAxes { forward: fa, up: ua });
-            match core {
-                Ok(r) => {
+            match LookAxes::new(fa, ua).and_then(|axes| core_look_at(f, u, axes).map(|r| (axes, r))) {
+                Ok((axes, r)) => {
                     assert_eq!(status, 0);
                     same(&out::<4>(), &r.to_quaternion(false), "look_at");
                     pairs += 1;
@@ -83,7 +82,7 @@ fn look_at_is_the_cores_for_every_pair_and_default() {
                         look_at(f[0], f[1], f[2], 7.0, 7.0, 7.0, code(fa), code(ua), true),
                         0
                     );
-                    let d = core_look_at(f, ua.vector(), LookAxes { forward: fa, up: ua }).unwrap();
+                    let d = core_look_at(f, ua.vector(), axes).unwrap();
                     same(&out::<4>(), &d.to_quaternion(false), "default up");
                 }
                 Err(_) => {
