@@ -103,7 +103,8 @@ fn random_directions_every_body_frame_within_1e_15_rad() {
     for axes in frames {
         let e = worst(&cases, axes);
         all = all.max(e);
-        assert!(e <= 1e-15, "{axes:?}: worst {e:e}");
+        // src/look.rs quotes the worst (5.4e-16); this holds it to that.
+        assert!(e <= 6e-16, "{axes:?}: worst {e:e}");
     }
     eprintln!("look_at, 3000 random pairs × 24 body frames: worst {all:.1e} rad");
 }
@@ -186,7 +187,7 @@ fn up_near_parallel_and_antiparallel_within_1e_15_rad() {
             let e = worst(&cases, axes);
             all = all.max(e);
             eprintln!("look_at, 2000 pairs, up {phi:.0e} rad from ±forward, {axes:?}: worst {e:.1e} rad");
-            assert!(e <= 1e-15, "φ = {phi:e}, {axes:?}: worst {e:e}");
+            assert!(e <= 6e-16, "φ = {phi:e}, {axes:?}: worst {e:e}");
         }
     }
     eprintln!("look_at near-parallel up: worst {all:.1e} rad");
