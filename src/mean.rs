@@ -67,10 +67,11 @@ pub fn mean(rotations: &[Rotation], weights: Option<&[f64]>) -> Result<Rotation,
 /// for any quaternion normalized in f64), `1/‖qᵢ‖²` is taken as
 /// `2 − ‖qᵢ‖²`, within 2⁻⁵² of it (about what a division rounds): the
 /// division per item was a fifth of the pass's time. Weights are scaled by
-/// a power of two so that the sums cannot overflow. The sums are plain f64
-/// sums: over n items their rounding is about n·ε of the largest at worst
-/// (√n·ε typically), a tiny matter next to the eigenvector's own
-/// conditioning for well-separated means.
+/// a power of two so that the sums cannot overflow. The sums are
+/// compensated: each run's are added into the totals with Knuth's two-sum
+/// (see `QuaternionSums`), so their rounding grows with a run's length, not
+/// the list's, and what is left is the f64 eigensolve's, about ε over the
+/// relative gap of the two largest eigenvalues.
 ///
 /// # Errors
 /// [`Error::Empty`] naming `q`; [`Error::Length`] naming `q` when its
