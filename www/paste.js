@@ -58,8 +58,10 @@
 // Euler angles are refused where the text names a sequence ('xyz', "ZYX") or a
 // degrees=… flag that no form above read: the fill would not use it.
 // NaN, infinities, hexadecimal, a dangling exponent (`1.5e`), numbers
-// that underflow to 0 and expressions (`pi/2`, `Math.PI / 2`, `90 * t`,
-// `radians(90)`) are refused, never read as other numbers. Anything
+// that underflow to 0, expressions (`pi/2`, `Math.PI / 2`, `90 * t`,
+// `radians(90)`), a number run into another (`90+45`, `1.5.3`, `2024-01-05`,
+// `--30`), invisible characters (U+200B) and digits other than 0–9 (`９０`)
+// are refused, never read as other numbers or dropped. Anything
 // else is refused with the count it found. The text is scanned in one pass
 // (capped at MAX_PASTE_LENGTH characters), so no input is slow.
 
@@ -283,10 +285,44 @@ const NOT_NUMBERS = [
   [/(?:^|[^A-Za-z0-9_])[-+]?(?:nan|inf|infinity)(?![A-Za-z0-9_])|∞/i, () => 'NaN and infinities are not numbers of a rotation: paste finite numbers.'],
   [/(?:^|[^A-Za-z0-9_.])[-+]?0[xX][0-9a-fA-F]+/, (m) => `${quoted(m)} is hexadecimal, which is not read: paste decimals.`],
   [/(?:^|[^A-Za-z0-9_.])[-+]?(?:\d+(?:\.\d*)?|\.\d+)[eE](?![-+]?\d)/, (m) => `${quoted(m)} is not a number: its exponent is missing.`],
+  // Neither is read as nothing, which would join or drop digits (`4` U+200B `5` read as 4 and 5).
+  [/\p{Cf}/u, (m, s, at) => `The text holds an invisible character (U+${m.codePointAt(0).toString(16).toUpperCase().padStart(4, '0')}) in ${quoted(tokenAt(s, at.index).replace(/\p{Cf}/gu, '·'))} (shown as ·): delete it, and separate numbers with commas or spaces.`],
+  [/(?![0-9])\p{Nd}/u, (m, s, at) => `${quoted(tokenAt(s, at.index))} has digits other than 0–9, which are not read: type it with 0–9.`],
   // Arithmetic would be read as its bare numbers (`Math.PI / 2` as 2).
   [/\bpi\b|π|\bPI\b|\b(?:radians|deg2rad|degToRad|toRadians)\s*\(|Deg2Rad|(?:\d|\b[A-Za-z_]\w*|\))\s*[*/]\s*(?:\d|\.\d|[A-Za-z_(])/,
     (_, s, m) => `${quoted(around(s, m.index))} is an expression, which is not read: paste its value, or type it into a panel's field (they read pi/2).`],
 ];
+
+/**
+ * What may not touch a number: more of a number or a sign (`1.5.3`, `1e5e5`, `0.1..2`, `90+45`,
+ * `2024-01-05`) after it; a sign or a point (`--30`, `1.2.3`) or a digit (`x1.5`) before it.
+ */
+const RUN_ON_AFTER = /[-+.\deE]/, RUN_ON_BEFORE = /[-+.]/;
+/** A MATLAB term after a sign with no space (`0.5-0.5i`): legitimate, its i, j or k tells it. */
+const IMAGINARY = new RegExp(String.raw`(?=[-+])${MARKUP_NUMBER}[ijk](?![\w.])`, 'y');
+const imaginaryAt = (s, i) => { IMAGINARY.lastIndex = i; return IMAGINARY.test(s); };
+
+/**
+ * The refusal of the first number match of `matches` (in `s`) that is not delimited: its
+ * number-shaped prefix would be read as some other number. Or null.
+ */
+function runOn(s, matches) {
+  for (const m of matches) {
+    const end = m.index + m[0].length;
+    const before = s[m.index - 1] ?? '';
+    const runOnBefore = RUN_ON_BEFORE.test(before) || (/\d/.test(before) && !imaginaryAt(s, m.index));
+    if (runOnBefore || (RUN_ON_AFTER.test(s[end] ?? '') && !imaginaryAt(s, end))) {
+      return { kind: 'error', message: `${quoted(tokenAt(s, m.index))} is not a number: separate numbers with commas or spaces (arithmetic, dates and versions are not read).` };
+    }
+  }
+  return null;
+}
+
+/** The text of `s` around index `at` up to spaces, commas, semicolons, brackets or quotes. */
+function tokenAt(s, at) {
+  const from = s.slice(0, at).search(/[^\s,;()[\]{}"']*$/);
+  return s.slice(from, at) + /^[^\s,;()[\]{}"']*/.exec(s.slice(at))[0];
+}
 
 /**
  * The argument of `s` around index `at`: from the separator before it to the one after it
@@ -310,7 +346,7 @@ function around(s, at) {
 
 /** A text as a message quotes it: trimmed, cut to 24 characters. */
 function quoted(m) {
-  const t = m.replace(/^[^-+0-9.∞A-Za-z]+/, '');
+  const t = m.replace(/^[^-+.∞A-Za-z\p{Nd}]+/u, '');
   return `“${t.length > 24 ? `${t.slice(0, 23)}…` : t}”`;
 }
 
@@ -403,6 +439,8 @@ export function readPaste(text) {
     if (m) return { kind: 'error', message: message(m[0], s, m) };
   }
   const matches = numberMatches(s);
+  const runOnError = runOn(s, matches);
+  if (runOnError) return runOnError;
   // Whole numbers joined by a bare comma (`0,5`) in a text that separates its numbers some
   // other way: the comma may be a decimal one, which would make two numbers of one. Some other
   // way is spaces within a line (`90 0 0,5`, `x: 1,5 y: 2`), a comma and a space (`0,1, 0,2`),
@@ -418,7 +456,7 @@ export function readPaste(text) {
       if (rowBreak(g)) rowCounts.push(1);
       else rowCounts[rowCounts.length - 1]++;
     }
-    const spacedInLine = gaps.some((g) => !rowBreak(g) && /[ \t]/.test(g) && (!g.includes(',') || /^\s*,\s+$|^\s+,\s*$/.test(g)));
+    const spacedInLine = gaps.some((g) => !rowBreak(g) && /\s/.test(g) && (!g.includes(',') || /^\s*,\s+$|^\s+,\s*$/.test(g)));
     const matrixRows = rowCounts.length === 1 || ((rowCounts[0] === 3 || rowCounts[0] === 4) && rowCounts.every((c) => c === rowCounts[0]));
     if (spacedInLine || !matrixRows) {
       const written = `${matches[comma][0]},${matches[comma + 1][0]}`;

@@ -266,6 +266,15 @@ test('a factor with decimal commas says so, miscounted or not; one over the leng
   assert.deepEqual(factorNumbers('1'.repeat(10001), 'euler'), { ok: false, message: 'Too long: a factor has at most 10000 characters.' });
 });
 
+test('a factor with arithmetic, a malformed number or foreign digits is refused, never read as other numbers', async () => {
+  const { factorNumbers } = await import('../../www/compose.js');
+  // Each was read as numbers of the right count: (90, 45, 0), (180, -45, 0), (1.5, 0.3, 0), (2024, -1, -5).
+  for (const text of ['90+45, 0', '180-45 0', '1.5.3, 0', '2024-01-05', '4\u200b5, 10', '45, \uff19\uff10']) {
+    assert.equal(factorNumbers(text, 'euler').ok, false, text);
+  }
+  assert.deepEqual(factorNumbers('0.5-0.5i+0.5j-0.5k', 'quat-wxyz'), { ok: true, values: [0.5, -0.5, 0.5, -0.5], byName: true });
+});
+
 test('a factor whose angles look like the other unit says so, as the Euler panel does', async () => {
   const rk = (await import('node:module')).createRequire(import.meta.url)('../../pkg');
   const { factorRotation } = await import('../../www/compose.js');

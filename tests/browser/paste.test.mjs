@@ -32,6 +32,29 @@ test('the parser reads the usual printed forms', () => {
   assert.match(readPaste('1e999 0 0').message, /too large/);
 });
 
+test('a number run into another, or with digits or characters not read, is refused with its token quoted', () => {
+  // Each was read as other numbers: 90+45 as 90 and 45, 1.5.3 as 1.5 and 0.3, a date as three.
+  const refused = [
+    ['[90+45, 0]', '“90+45”'], ['180-45, 0, 0', '“180-45”'], ['1.5.3, 0', '“1.5.3”'], ['1.2.3.4', '“1.2.3.4”'],
+    ['1e5e5, 0, 0', '“1e5e5”'], ['--30, 45, 60', '“--30”'], ['2024-01-05', '“2024-01-05”'], ['0.1..2, 0.3', '“0.1..2”'],
+    ['4\u200b5, 10, 20', '(U+200B) in “4·5”'], ['45, \uff19\uff10, 0, 30', '“\uff19\uff10” has digits other than 0–9'],
+    ['1, \u0664\u0665, 2', '“\u0664\u0665” has digits other than 0–9'],
+  ];
+  for (const [text, says] of refused) {
+    const r = readPaste(text);
+    assert.equal(r.kind, 'error', text);
+    assert.ok(r.message.includes(says), `${text}: ${r.message}`);
+  }
+  // A no-break space separates as a space does, so the bare comma beside it may be a decimal one.
+  assert.match(readPaste('0,5\u00a090').message, /^“0,5” among numbers separated otherwise/);
+  assert.match(readPaste('12,5\u00a030\u00a045').message, /^“12,5” among numbers separated otherwise/);
+  // What a number may touch, as before: signs of exponents, suffixes, MATLAB's terms, brackets.
+  assert.deepEqual(readPaste('1e-5, -0.5, +3'), { kind: 'euler?', angles: [1e-5, -0.5, 3] });
+  assert.deepEqual(readPaste('.5, 5., 1E+10'), { kind: 'euler?', angles: [0.5, 5, 1e10] });
+  assert.deepEqual(readPaste('q = 0.1 + 0.2i + 0.3j + 0.4k'), { kind: 'quaternion', xyzw: [0.2, 0.3, 0.4, 0.1] });
+  assert.deepEqual(readPaste('new THREE.Quaternion(0f, 0, 0.7071f, 0.7071f)').xyzw, [0, 0, 0.7071, 0.7071]);
+});
+
 test("named components come from one quaternion: never a position's, a twist's or a scale's printed beside it", () => {
   // `ros2 topic echo /odom`: the twist's x, y, z follow the orientation.
   const odometry = `pose:
