@@ -808,6 +808,13 @@ const WORKER_LINES = 2000;
 const WORKER_CHARS = 200000;
 /** The worker converting now, if any. */
 let batchWorker = null;
+/**
+ * The large file opened (a File), converted in place of the box's text until the box is typed
+ * in: the box shows its first lines only (setting a textarea to 8 MB froze the page for 26 s).
+ */
+let batchFile = null;
+/** Lines of a large file the box shows. */
+const FILE_PREVIEW_LINES = 10;
 
 /** Lines in `text`, counted without splitting it. */
 function lineCount(text) {
@@ -817,10 +824,11 @@ function lineCount(text) {
 }
 
 function runBatch() {
-  const text = $('batch-input').value;
+  const file = batchFile;
+  const text = file ? '' : $('batch-input').value;
   // A batch still running (a file opened meanwhile) would land over this one's result.
   cancelBatch();
-  if ((text.length <= WORKER_CHARS && lineCount(text) <= WORKER_LINES) || typeof Worker !== 'function') {
+  if (!file && ((text.length <= WORKER_CHARS && lineCount(text) <= WORKER_LINES) || typeof Worker !== 'function')) {
     showBatch(shownBatch(convertBatch(rk, text, batchOptions())));
     return;
   }
@@ -857,7 +865,15 @@ function runBatch() {
     finish();
     $('batch-summary').textContent = `The conversion failed: ${event.message || 'the worker could not run'}`;
   };
-  worker.postMessage({ text, opts: batchOptions() });
+  // A file goes to the worker as it is, which reads it: its text never weighs on the page.
+  worker.postMessage({ ...(file ? { file } : { text }), opts: batchOptions() });
+}
+
+/** The note saying that the large file opened is converted, not the box's text (its first lines). */
+function showBatchFile() {
+  const note = $('batch-file-note');
+  note.hidden = batchFile === null;
+  if (batchFile) note.textContent = `Converting ${batchFile.name} (${prose(batchFile.size / 1048576, 3)} MB) from the file; the box shows its first ${FILE_PREVIEW_LINES} lines. Type in the box to convert its text instead.`;
 }
 
 /** Stops a batch running in the worker; the last result stays. */
@@ -1246,12 +1262,23 @@ function wire() {
   $('paste-input').addEventListener('keydown', (ev) => { if (ev.key === 'Enter' && (ev.ctrlKey || ev.metaKey)) { ev.preventDefault(); fillFromPaste(); } });
   $('batch-cancel').addEventListener('click', cancelBatch);
   $('batch-download').addEventListener('click', downloadBatch);
+  // Typing in the box converts the box's text again, not the file it previewed.
+  $('batch-input').addEventListener('input', () => { batchFile = null; showBatchFile(); });
   $('batch-file').addEventListener('change', async () => {
     const f = $('batch-file').files[0];
     if (!f) return;
     if (f.size > 20 * 1024 * 1024) { $('batch-summary').textContent = 'That file is larger than 20 MB; split it first.'; return; }
     try {
-      $('batch-input').value = await f.text();
+      if (f.size <= WORKER_CHARS || typeof Worker !== 'function') {
+        batchFile = null;
+        $('batch-input').value = await f.text();
+      } else {
+        // Its first lines only, cut at a line's end (a byte slice may end inside a character).
+        const head = (await f.slice(0, 4096).text()).split('\n').slice(0, FILE_PREVIEW_LINES).join('\n');
+        batchFile = f;
+        $('batch-input').value = head;
+      }
+      showBatchFile();
       runBatch();
     } catch (e) {
       $('batch-summary').textContent = `Could not read ${f.name}: ${errText(e)}`;

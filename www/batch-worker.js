@@ -8,8 +8,10 @@ import { convertBatch, shownBatch } from './batch.js';
 const ready = init();
 
 self.onmessage = async (event) => {
-  const { text, opts } = event.data;
+  const { file, opts } = event.data;
   try {
+    // A large file opened is sent as the File: read here, off the page's thread.
+    const text = file ? await file.text() : event.data.text;
     await ready;
     const result = convertBatch(rk, text, opts, (done, total) => self.postMessage({ type: 'progress', done, total }));
     self.postMessage({ type: 'done', result: shownBatch(result) });

@@ -187,6 +187,33 @@ test('CSV batch of 300,000 lines: converted in a worker with progress while the 
   });
 });
 
+test('a large file opened is converted from the file, the page responsive throughout; typing in the box converts the box again', async () => {
+  await withPage(async (page) => {
+    const N = 300000;
+    await page.selectOption('#batch-from', 'quat-xyzw');
+    await page.selectOption('#batch-to', 'euler');
+    // The longest task on the page's thread from the file's opening to its result (setting the
+    // box to the file's text took 6 s).
+    await page.evaluate(() => {
+      window.longest = 0;
+      new PerformanceObserver((list) => { for (const e of list.getEntries()) window.longest = Math.max(window.longest, e.duration); }).observe({ type: 'longtask' });
+    });
+    const buffer = Buffer.from(Array.from({ length: N }, () => '0, 0, 0, 1').join('\n'));
+    await page.setInputFiles('#batch-file', { name: 'big.csv', mimeType: 'text/csv', buffer });
+    await page.waitForFunction(() => /converted/.test(document.querySelector('#batch-summary').textContent), null, { timeout: 60000 });
+    assert.match(await page.$eval('#batch-summary', (el) => el.textContent), new RegExp(`^${N} of ${N} lines converted`));
+    const longest = await page.evaluate(() => window.longest);
+    assert.ok(longest < 1000, `the page's thread was busy for ${Math.round(longest)} ms at once`);
+    assert.equal((await page.$eval('#batch-input', (el) => el.value)).split('\n').length, 10, 'the box shows the first lines');
+    assert.match(await page.$eval('#batch-file-note', (el) => el.textContent), /^Converting big\.csv \(3\.15 MB\) from the file/);
+    // Typed in, the box is what converts.
+    await page.fill('#batch-input', '0, 0, 0, 1\n0, 0, 0, 1');
+    assert.equal(await page.$eval('#batch-file-note', (el) => el.hidden), true);
+    await page.click('#batch-convert');
+    await page.waitForFunction(() => /^2 of 2 lines converted/.test(document.querySelector('#batch-summary').textContent));
+  });
+});
+
 test('a file opened while a large batch runs replaces it: the large result never lands over the small one', async () => {
   await withPage(async (page) => {
     await page.$eval('#batch-input', (el) => { el.value = Array.from({ length: 300000 }, () => '1, 0, 0, 0').join('\n'); });
