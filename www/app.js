@@ -941,8 +941,7 @@ function showBatch(res) {
 
 function downloadBatch() {
   if (!batchResult || batchResult.converted === 0) return;
-  const blob = new Blob([batchResult.csv], { type: 'text/csv' });
-  const url = URL.createObjectURL(blob);
+  const url = URL.createObjectURL(batchResult.csv);
   const a = document.createElement('a');
   a.href = url;
   a.download = `rotations-${$('batch-to').value}.csv`;

@@ -172,8 +172,14 @@ export function convertBatch(rk, text, opts, onProgress) {
   return { header, rows, errors, notes, total };
 }
 
+/** Rows joined into one string at a time: the whole CSV as one string passed V8's longest (a 600 MB result). */
+const CSV_CHUNK_ROWS = 10000;
+
+/** The CSV of `header` and `rows`, as a Blob made of chunks (never one string). */
 export function toCsv(header, rows) {
-  return [header, ...rows].map((r) => r.join(',')).join('\n') + '\n';
+  const chunks = [`${header.join(',')}\n`];
+  for (let i = 0; i < rows.length; i += CSV_CHUNK_ROWS) chunks.push(`${rows.slice(i, i + CSV_CHUNK_ROWS).map((r) => r.join(',')).join('\n')}\n`);
+  return new Blob(chunks, { type: 'text/csv' });
 }
 
 /** Rows and errors the page shows of a batch; the rest is in the CSV text and the counts. */
@@ -181,7 +187,7 @@ export const PREVIEW_ROWS = 10;
 export const LISTED_ERRORS = 200;
 
 /**
- * What the page needs of convertBatch's result: the CSV text, the counts, and only the rows and
+ * What the page needs of convertBatch's result: the CSV (a Blob), the counts, and only the rows and
  * errors it shows. A worker posts this, not a million rows (their copy stalled the page 4.6 s).
  */
 export function shownBatch(result) {
@@ -193,6 +199,6 @@ export function shownBatch(result) {
     rows: result.rows.slice(0, PREVIEW_ROWS),
     errorCount: result.errors.length,
     errors: result.errors.slice(0, LISTED_ERRORS),
-    csv: result.rows.length ? toCsv(result.header, result.rows) : '',
+    csv: result.rows.length ? toCsv(result.header, result.rows) : null,
   };
 }

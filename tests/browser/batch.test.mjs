@@ -230,6 +230,15 @@ test('a file opened while a large batch runs replaces it: the large result never
   });
 });
 
+test("a result past V8's longest string is still a download: the CSV is a Blob of chunks", async () => {
+  const { toCsv } = await import('../../www/batch.js');
+  // 2.8 million matrix rows with line numbers, 551 MB: as one string, "Invalid string length".
+  const row = ['2800000', ...Array(9).fill('-0.12345678901234567')];
+  const csv = toCsv(['line', 'r11', 'r12', 'r13', 'r21', 'r22', 'r23', 'r31', 'r32', 'r33'], Array(2800000).fill(row));
+  assert.equal(csv.size, 41 + 2800000 * (row.join(',').length + 1));
+  assert.equal(await csv.slice(csv.size - 22).text(), ',-0.12345678901234567\n');
+});
+
 test('a row with decimal commas says so, miscounted or not', async () => {
   const rk = (await import('node:module')).createRequire(import.meta.url)('../../pkg');
   const { convertBatch } = await import('../../www/batch.js');
