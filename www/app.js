@@ -782,6 +782,8 @@ function renderCode() {
 // Batch
 
 let batchResult = null;
+/** Edits to the batch's rows or options, counted so that a result can tell it is no longer theirs. */
+let batchEdits = 0;
 
 function batchOptions() {
   return {
@@ -826,10 +828,13 @@ function lineCount(text) {
 function runBatch() {
   const file = batchFile;
   const text = file ? '' : $('batch-input').value;
+  const opts = batchOptions();
+  // What the result is of: its download's name, and whether rows or options changed since.
+  const stamp = { to: opts.to, edits: batchEdits };
   // A batch still running (a file opened meanwhile) would land over this one's result.
   cancelBatch();
   if (!file && ((text.length <= WORKER_CHARS && lineCount(text) <= WORKER_LINES) || typeof Worker !== 'function')) {
-    showBatch(shownBatch(convertBatch(rk, text, batchOptions())));
+    showBatch({ ...shownBatch(convertBatch(rk, text, opts)), ...stamp });
     return;
   }
   const worker = new Worker(new URL('./batch-worker.js', import.meta.url), { type: 'module' });
@@ -854,7 +859,7 @@ function runBatch() {
       $('batch-summary').textContent = `Converting… ${m.done} of ${m.total} lines.`;
     } else if (m.type === 'done') {
       finish();
-      showBatch(m.result);
+      showBatch({ ...m.result, ...stamp });
     } else {
       finish();
       $('batch-summary').textContent = `The conversion failed: ${m.message}`;
@@ -866,7 +871,7 @@ function runBatch() {
     $('batch-summary').textContent = `The conversion failed: ${event.message || 'the worker could not run'}`;
   };
   // A file goes to the worker as it is, which reads it: its text never weighs on the page.
-  worker.postMessage({ ...(file ? { file } : { text }), opts: batchOptions() });
+  worker.postMessage({ ...(file ? { file } : { text }), opts });
 }
 
 /** The note saying that the large file opened is converted, not the box's text (its first lines). */
@@ -874,6 +879,13 @@ function showBatchFile() {
   const note = $('batch-file-note');
   note.hidden = batchFile === null;
   if (batchFile) note.textContent = `Converting ${batchFile.name} (${prose(batchFile.size / 1048576, 3)} MB) from the file; the box shows its first ${FILE_PREVIEW_LINES} lines. Type in the box to convert its text instead.`;
+}
+
+/** A change to the batch's rows or options: a result shown says it is of the earlier ones. */
+function batchEdited() {
+  const fresh = batchResult?.edits === batchEdits;
+  batchEdits++;
+  if (fresh && batchWorker === null) showBatch(batchResult);
 }
 
 /** Stops a batch running in the worker; the last result stays. */
@@ -884,7 +896,7 @@ function cancelBatch() {
   $('batch-progress').hidden = true;
   $('batch-cancel').hidden = true;
   $('batch-convert').disabled = false;
-  $('batch-summary').textContent = 'Cancelled.';
+  $('batch-summary').textContent = batchResult ? 'Cancelled: the preview and the download are of the conversion before.' : 'Cancelled.';
 }
 
 function showBatch(res) {
@@ -897,6 +909,7 @@ function showBatch(res) {
   if (res.notes.headerSkipped) parts.push('The first line was skipped as a header.');
   if (res.notes.normalized) parts.push(`${res.notes.normalized} quaternion${res.notes.normalized === 1 ? ' was' : 's were'} not unit and ${res.notes.normalized === 1 ? 'was' : 'were'} normalized.`);
   if (res.notes.orthonormalized) parts.push(`${res.notes.orthonormalized} matri${res.notes.orthonormalized === 1 ? 'x was' : 'ces were'} orthonormalized (the farthest was ${prose(res.notes.maxDistance, 3)} from a rotation).`);
+  if (res.edits !== batchEdits) parts.push('The rows or options have changed since: this preview and the download are of the earlier ones; Convert again for the new.');
   sum.textContent = parts.join(' ');
   sum.className = 'batch-summary' + (res.errorCount ? ' has-errors' : '');
 
@@ -944,7 +957,7 @@ function downloadBatch() {
   const url = URL.createObjectURL(batchResult.csv);
   const a = document.createElement('a');
   a.href = url;
-  a.download = `rotations-${$('batch-to').value}.csv`;
+  a.download = `rotations-${batchResult.to}.csv`;
   document.body.append(a);
   a.click();
   a.remove();
@@ -1261,6 +1274,8 @@ function wire() {
   $('paste-input').addEventListener('keydown', (ev) => { if (ev.key === 'Enter' && (ev.ctrlKey || ev.metaKey)) { ev.preventDefault(); fillFromPaste(); } });
   $('batch-cancel').addEventListener('click', cancelBatch);
   $('batch-download').addEventListener('click', downloadBatch);
+  // Every control of the card fires input: the text, the menus, the checkboxes, the file.
+  $('batch').addEventListener('input', batchEdited);
   // Typing in the box converts the box's text again, not the file it previewed.
   $('batch-input').addEventListener('input', () => { batchFile = null; showBatchFile(); });
   $('batch-file').addEventListener('change', async () => {

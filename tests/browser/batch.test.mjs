@@ -214,6 +214,27 @@ test('a large file opened is converted from the file, the page responsive throug
   });
 });
 
+test("the download is named after the conversion that ran, and a result says when the rows or options changed since", async () => {
+  await withPage(async (page) => {
+    await page.fill('#batch-input', '1, 0, 0, 0\n0, 1, 0, 0');
+    await page.selectOption('#batch-to', 'euler');
+    await page.click('#batch-convert');
+    await page.waitForFunction(() => /^2 of 2 lines converted/.test(document.querySelector('#batch-summary').textContent));
+    const stale = /have changed since: this preview and the download are of the earlier ones/;
+    assert.doesNotMatch(await page.$eval('#batch-summary', (el) => el.textContent), stale);
+    // It was named after the "To" menu: rotations-matrix.csv holding Euler angles.
+    await page.selectOption('#batch-to', 'matrix');
+    assert.match(await page.$eval('#batch-summary', (el) => el.textContent), stale);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#batch-download')]);
+    assert.equal(download.suggestedFilename(), 'rotations-euler.csv');
+    await page.click('#batch-convert');
+    await page.waitForFunction(() => /^2 of 2 lines converted/.test(document.querySelector('#batch-summary').textContent));
+    assert.doesNotMatch(await page.$eval('#batch-summary', (el) => el.textContent), stale);
+    await page.fill('#batch-input', '0, 0, 1, 0');
+    assert.match(await page.$eval('#batch-summary', (el) => el.textContent), stale);
+  });
+});
+
 test('a file opened while a large batch runs replaces it: the large result never lands over the small one', async () => {
   await withPage(async (page) => {
     await page.$eval('#batch-input', (el) => { el.value = Array.from({ length: 300000 }, () => '1, 0, 0, 0').join('\n'); });
