@@ -534,8 +534,12 @@ function applyRotvec() {
 // URL state: #wxyz=w,x,y,z&seq=ZYX&units=deg&prec=3&qorder=wxyz (quaternion at full precision),
 // the Tool and Frames choices, and one f=rep~seq~units~inverted~text per Compose factor
 
-/** Card fields kept in the link: [hash key, element id, the page's default]. */
-const LINKED_FIELDS = [['tool', 'tool-select', 'unity'], ['from', 'frame-from', 'FLU'], ['to', 'frame-to', 'RUF'], ['vec', 'frame-vec', '1, 0, 0']];
+/**
+ * Card fields kept in the link: [hash key, element id, the page's default, the longest value a
+ * link holds (null: a tool is judged by its id)]. writeHash leaves a longer one out, since
+ * readHash refuses it (a 2 MB frame text rewrote a 2 MB link on every Apply).
+ */
+const LINKED_FIELDS = [['tool', 'tool-select', 'unity', null], ['from', 'frame-from', 'FLU', 24], ['to', 'frame-to', 'RUF', 24], ['vec', 'frame-vec', '1, 0, 0', 200]];
 /** Card fields read from the link, set once the cards exist ([element id, value]). */
 const linked = [];
 /** Compose factors read from the link, given to the card once it exists. */
@@ -550,10 +554,10 @@ function writeHash() {
   p.set('prec', String(state.prec));
   if (state.qorder !== 'wxyz') p.set('qorder', state.qorder);
   // The Tool and Frames cards' choices, where they differ from the page's defaults.
-  for (const [key, id, fallback] of LINKED_FIELDS) {
+  for (const [key, id, fallback, longest] of LINKED_FIELDS) {
     // (Empty until the cards are made: the Tool list is filled from presets().)
     const v = document.getElementById(id)?.value;
-    if (v && v !== fallback) p.set(key, v);
+    if (v && v !== fallback && !(longest !== null && v.length > longest)) p.set(key, v);
   }
   for (const f of compose.link()) p.append('f', f);
   const hash = '#' + p.toString().replace(/%2C/g, ',');
@@ -603,14 +607,13 @@ function readHash() {
   const qo = p.get('qorder');
   if (qo !== null) { if (qo === 'xyzw' || qo === 'wxyz') state.qorder = qo; else problems.push('qorder must be wxyz or xyzw'); }
   linked.length = 0;
-  for (const [key, id, fallback] of LINKED_FIELDS) {
+  for (const [key, id, fallback, longest] of LINKED_FIELDS) {
     const v = p.get(key) ?? fallback;
     // A frame text or the vector is the Frames card's to judge (it shows the library's message
     // or its own); it only has to be short.
     const problem = key === 'tool'
       ? !rk.presets().some((t) => t.id === v) && `unknown tool “${v.slice(0, 24)}”`
-      : key === 'vec' ? v.length > 200 && 'the Frames vector in the link is too long'
-        : v.length > 24 && `the ${key} frame in the link is too long`;
+      : v.length > longest && (key === 'vec' ? 'the Frames vector in the link is too long' : `the ${key} frame in the link is too long`);
     if (problem) problems.push(problem);
     linked.push([id, problem ? fallback : v]);
   }

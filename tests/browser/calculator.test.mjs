@@ -431,6 +431,20 @@ test("back and forward show each link's own page: what a link leaves out is the 
   });
 });
 
+test('the link holds no Frames field its reader would refuse: one too long is left out', async () => {
+  await withPage(async (page) => {
+    // Three numbers of 70 digits, which the card reads: 214 characters, over the link's 200.
+    const n = (d) => `${d}.${'0'.repeat(68)}`;
+    await page.fill('#frame-vec', `${n(1)}, ${n(2)}, ${n(3)}`);
+    await page.fill('#frame-from', `${'F'.repeat(30)}`);
+    await page.fill('#frame-vec', '1, 2, 0');
+    assert.match(await page.evaluate(() => location.hash), /&vec=1,\+2,\+0/);
+    await page.fill('#frame-vec', `${n(1)}, ${n(2)}, ${n(3)}`);
+    const hash = await page.evaluate(() => location.hash);
+    assert.doesNotMatch(hash, /vec=|from=/, hash);
+  });
+});
+
 test('the skip link (#panels) and an emptied hash change nothing: not the Compose chain, not the settings, not the link', async () => {
   const link = '#wxyz=0.5,0.5,0.5,0.5&seq=xyz&units=rad&prec=6&qorder=xyzw&tool=ros&f=euler%7EZYX%7Edeg%7E0%7E1,2,3';
   await withPage(async (page) => {
