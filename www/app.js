@@ -581,7 +581,8 @@ function pageNotice(text) {
 }
 
 /**
- * Restore settings and rotation from the hash. Returns true when a rotation was read.
+ * Restore settings and rotation from the hash. Returns true when a rotation was read (the
+ * identity, where the link names none).
  * What the link leaves out is the default, not what the page showed before (going back to
  * an earlier link must show that link's page, not keep the later one's settings).
  */
@@ -622,7 +623,10 @@ function readHash() {
   linkedFactors = read.factors;
   let got = false;
   const raw = p.get('wxyz') ?? p.get('q');
-  if (raw !== null) {
+  if (raw === null) {
+    adopt(Rotation.identity());
+    got = true;
+  } else {
     const toks = splitLine(raw);
     const nums = toks.map((t) => parseNumber(t));
     if (nums.length !== 4 || nums.some((n) => !n.ok)) {

@@ -431,6 +431,17 @@ test("back and forward show each link's own page: what a link leaves out is the 
   });
 });
 
+test("a link naming no rotation opens the identity, not the rotation shown before", async () => {
+  await withPage(async (page) => {
+    await page.evaluate(() => { location.hash = '#wxyz=0,1,0,0&seq=XYZ'; });
+    await page.waitForFunction(() => document.getElementById('euler-seq').value === 'XYZ');
+    await page.evaluate(() => { location.hash = '#prec=2'; });
+    await page.waitForFunction(() => document.getElementById('precision').value === '2');
+    assert.deepEqual(await values(page, QUAT), ['1.00', '0.00', '0.00', '0.00']);
+    assert.equal(await page.$eval('#page-notice', (el) => el.hidden), true);
+  });
+});
+
 test('the link holds no Frames field its reader would refuse: one too long is left out', async () => {
   await withPage(async (page) => {
     // Three numbers of 70 digits, which the card reads: 214 characters, over the link's 200.
