@@ -141,9 +141,10 @@ export function convertBatch(rk, text, opts, onProgress) {
     if (toks.length !== rep.n) {
       // Counted as items: say so where some are words, not numbers (`bad line` is not 2
       // numbers), unless the decimal-comma hint says more.
-      const hint = decimalCommaHint(line);
+      const hint = decimalCommaHint(line, toks.length < rep.n);
       const word = hint ? undefined : toks.find((t) => !parseNumber(t).ok);
-      const what = word === undefined ? '' : ` (not all numbers: “${word.length > 24 ? `${word.slice(0, 23)}…` : word}”)`;
+      const what = word === undefined ? '' : word.trim() === '' ? ' (some of them empty)'
+        : ` (not all numbers: “${word.length > 24 ? `${word.slice(0, 23)}…` : word}”)`;
       errors.push({ line: lineNo, message: `expected ${rep.n} numbers, found ${toks.length}${what}.${hint}` });
       return;
     }

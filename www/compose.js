@@ -91,7 +91,7 @@ export function factorNumbers(text, rep, what = '') {
       return parsed.some((p) => p.pi) ? { ok: true, values, pi: parsed.map((p) => p.pi === true) } : { ok: true, values };
     }
     if (!(rep === 'matrix' && parsed.length === 16)) {
-      return { ok: false, message: `Expected ${n} numbers${what ? ` (${what})` : ''}, found ${parsed.length}.${decimalCommaHint(s)}` };
+      return { ok: false, message: `Expected ${n} numbers${what ? ` (${what})` : ''}, found ${parsed.length}.${decimalCommaHint(s, parsed.length < n)}` };
     }
   }
   // A printed form: Paste anything reads it, if nothing else is in the text.

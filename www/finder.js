@@ -92,7 +92,7 @@ export function createFinder({ rk, use }) {
     // Labels as tools print them (Unreal's `P=30 Y=45 R=60`, `x: 30`) and degree signs are
     // dropped: the angles are read in the order printed, which is what the search is about.
     const parts = splitLine(String(text).replace(/\u2212/g, '-').replace(/\b[A-Za-z]+\s*[:=]/g, ' ').replace(/°/g, ' '));
-    if (parts.length !== 3) return { error: `Angles: found ${parts.length} numbers; paste the three angles as the tool printed them.` };
+    if (parts.length !== 3) return { error: `Angles: found ${parts.length} number${parts.length === 1 ? '' : 's'}; paste the three angles as the tool printed them.` };
     const angles = [];
     for (const p of parts) {
       const r = parseNumber(p);

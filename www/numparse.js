@@ -145,10 +145,13 @@ export function proseBeyond(v, bound, sig = 4) {
 
 /**
  * The hint for a count of numbers that decimal commas may have thrown off (`0,7071` read as
- * two numbers), to add to its message: '' when `text` has no digit, comma, digit in it.
+ * two numbers), to add to its message: '' when `text` has no digit, comma, digit in it, or
+ * when `fewer` numbers were found than expected in a text separated by commas alone
+ * (`1,0,0` for 4): there decimal commas would have made more numbers, not fewer.
  */
-export function decimalCommaHint(text) {
-  return /\d,\d/.test(text) ? ' If your numbers have decimal commas (0,7071), write points (0.7071).' : '';
+export function decimalCommaHint(text, fewer = false) {
+  if (!/\d,\d/.test(text) || (fewer && !/[;\t]|\S\s+\S/.test(text.trim()))) return '';
+  return ' If your numbers have decimal commas (0,7071), write points (0.7071).';
 }
 
 /**

@@ -278,6 +278,13 @@ test('a row with decimal commas says so, miscounted or not', async () => {
     { line: 1, message: 'expected 3 numbers, found 2 (not all numbers: “bad”).' },
     { line: 2, message: 'expected 3 numbers, found 2.' },
   ]);
+  // Commas alone, one short: decimal commas would have made more numbers, so no hint; empty
+  // fields are said to be, not quoted as “”.
+  const plain = convertBatch(rk, '1,0,0\n , , , ', { from: 'quat-wxyz', to: 'matrix' });
+  assert.deepEqual(plain.errors, [
+    { line: 1, message: 'expected 4 numbers, found 3.' },
+    { line: 2, message: 'expected 4 numbers, found 3 (some of them empty).' },
+  ]);
 });
 
 test('rows judged as the panels judge them: scaled identities, a zero axis for whole turns', async () => {

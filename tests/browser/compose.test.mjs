@@ -263,6 +263,7 @@ test('a factor with decimal commas says so, miscounted or not; one over the leng
   assert.deepEqual(factorNumbers('45 0,5 1', 'euler'), { ok: false, message: '“0,5”: use a point for decimals, e.g. 0.5.' });
   assert.deepEqual(factorNumbers('0,1,2', 'euler'), { ok: true, values: [0, 1, 2] });
   assert.deepEqual(factorNumbers('1, 2', 'euler'), { ok: false, message: 'Expected 3 numbers, found 2.' });
+  assert.deepEqual(factorNumbers('30,20', 'euler'), { ok: false, message: 'Expected 3 numbers, found 2.' }, 'commas alone, one short: no decimal-comma hint');
   assert.deepEqual(factorNumbers('1'.repeat(10001), 'euler'), { ok: false, message: 'Too long: a factor has at most 10000 characters.' });
 });
 

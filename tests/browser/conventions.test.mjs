@@ -78,6 +78,8 @@ test('nothing matches, ambiguous input, and refusals in words', async () => {
 
     r = await find(page, '1, 2', UNITY_QUAT);
     assert.match(r.status, /^Angles: found 2 numbers/);
+    r = await find(page, '30', UNITY_QUAT);
+    assert.match(r.status, /^Angles: found 1 number;/);
     r = await find(page, '1, 2, abc', UNITY_QUAT);
     assert.match(r.status, /^Angles: /);
     r = await find(page, UNITY_ANGLES, '1 2 3');
