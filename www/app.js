@@ -885,7 +885,7 @@ function runBatch() {
 function showBatchFile() {
   const note = $('batch-file-note');
   note.hidden = batchFile === null;
-  if (batchFile) note.textContent = `Converting ${batchFile.name} (${prose(batchFile.size / 1048576, 3)} MB) from the file; the box shows its first ${FILE_PREVIEW_LINES} lines. Type in the box to convert its text instead.`;
+  if (batchFile) note.textContent = `Converting ${batchFile.name} (${prose(batchFile.size / 1048576, 3)} MB) from the file; the box shows its first lines. Type in the box to convert its text instead.`;
 }
 
 /** A change to the batch's rows or options: a result shown says it is of the earlier ones. */
@@ -1294,8 +1294,10 @@ function wire() {
         batchFile = null;
         $('batch-input').value = await f.text();
       } else {
-        // Its first lines only, cut at a line's end (a byte slice may end inside a character).
-        const head = (await f.slice(0, 4096).text()).split('\n').slice(0, FILE_PREVIEW_LINES).join('\n');
+        // Its first lines only (ended as convertBatch ends them: CR alone too), the last one cut
+        // off where the slice may end inside it.
+        const lines = (await f.slice(0, 4096).text()).split(/\r\n|\n|\r/);
+        const head = lines.slice(0, Math.min(FILE_PREVIEW_LINES, lines.length - 1)).join('\n');
         batchFile = f;
         $('batch-input').value = head;
       }

@@ -211,6 +211,10 @@ test('a large file opened is converted from the file, the page responsive throug
     assert.equal(await page.$eval('#batch-file-note', (el) => el.hidden), true);
     await page.click('#batch-convert');
     await page.waitForFunction(() => /^2 of 2 lines converted/.test(document.querySelector('#batch-summary').textContent));
+    // Lines ended by CR alone are lines of the preview too (it was the file's first 4 KB as one).
+    await page.setInputFiles('#batch-file', { name: 'cr.csv', mimeType: 'text/csv', buffer: Buffer.from('0, 0, 0, 1\r'.repeat(30000)) });
+    await page.waitForFunction(() => /^30000 of 30000 lines converted/.test(document.querySelector('#batch-summary').textContent), null, { timeout: 60000 });
+    assert.equal(await page.$eval('#batch-input', (el) => el.value), Array(10).fill('0, 0, 0, 1').join('\n'));
   });
 });
 
