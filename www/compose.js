@@ -5,7 +5,7 @@
 // fromNumbers, the same checks the batch converter makes. User text reaches the DOM only
 // through textContent / value.
 
-import { parseNumber, splitLine, fmt, full, prose, decimalCommaHint, otherUnitLook, norm, proseNorm } from './numparse.js';
+import { parseNumber, splitLine, fmt, full, prose, decimalCommaHint, otherUnitLook, norm, proseNorm, DECIMAL } from './numparse.js';
 import { isSequence, fillSeqSelect, isIntrinsic } from './conventions.js';
 import { REPS, fromNumbers } from './batch.js';
 import { readPaste } from './paste.js';
@@ -67,7 +67,7 @@ const isQuat = (rep) => rep === 'quat-wxyz' || rep === 'quat-xyzw';
 const UNITS_REPS = ['euler', 'axisangle', 'rotvec'];
 
 /** Printed decoration a pasted array may carry around its numbers (NumPy, Eigen, MATLAB, three.js). */
-const NUMBER = /[-+\u2212]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?/g;
+const NUMBER = new RegExp(DECIMAL, 'g');
 const DECORATION = /\b(?:np\.|numpy\.)?array\b|\bdtype\s*=\s*\w+|\bMatrix\w*|\bQuaternion\w*|\bVector\w*|\bmat\b/gi;
 
 /**
@@ -101,7 +101,7 @@ export function factorNumbers(text, rep, what = '') {
     const [x, y, z, w] = p.xyzw;
     return { ok: true, values: rep === 'quat-wxyz' ? [w, x, y, z] : [x, y, z, w], ...(p.tool ? { tool: p.tool } : { byName: true }) };
   }
-  const residue = s.replace(NUMBER, ' ').replace(DECORATION, ' ');
+  const residue = s.replace(/\u2212/g, '-').replace(NUMBER, ' ').replace(DECORATION, ' ');
   const clean = /^[\s[\](){};,:<>]*$/.test(residue);
   if (clean && p.kind === 'matrix' && rep === 'matrix') return { ok: true, values: p.m, from16: p.from === 16, columnMajor: p.columnMajor };
   if (clean && p.kind === 'quaternion?' && n === 4) return { ok: true, values: p.numbers };

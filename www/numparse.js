@@ -1,6 +1,8 @@
 // Parsing typed numbers strictly (the page must say in words what is wrong) and formatting them.
 
-const DEC = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?$/i;
+/** A decimal number as the pages read it (`-1.5e-3`, `.5`, `5.`, `+3`): the one grammar they share. */
+export const DECIMAL = String.raw`[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?`;
+const DEC = new RegExp(`^${DECIMAL}$`);
 /** The longest text a number field takes: anything longer gets a clear message, not a slow parse. */
 export const MAX_NUMBER_LENGTH = 100;
 

@@ -65,7 +65,7 @@
 // else is refused with the count it found. The text is scanned in one pass
 // (capped at MAX_PASTE_LENGTH characters), so no input is slow.
 
-import { decimalCommaHint } from './numparse.js';
+import { decimalCommaHint, DECIMAL } from './numparse.js';
 
 /** The longest paste read. */
 export const MAX_PASTE_LENGTH = 10000;
@@ -74,8 +74,8 @@ export const MAX_PASTE_LENGTH = 10000;
 export const transposed = (m) => [0, 3, 6, 1, 4, 7, 2, 5, 8].map((k) => m[k]);
 
 /** A number, or a name (matched so that its digits are not: `dtype=float32`, `Matrix4`, `q1`). */
-const NUMBER_OR_NAME = /[A-Za-z_]\w*|[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?/g;
-const NAMED = /(?:^|[^A-Za-z0-9])_?([wxyzWXYZ])["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)/dg;
+const NUMBER_OR_NAME = new RegExp(String.raw`[A-Za-z_]\w*|${DECIMAL}`, 'g');
+const NAMED = new RegExp(String.raw`(?:^|[^A-Za-z0-9])_?([wxyzWXYZ])["']?\s*[:=]\s*(${DECIMAL})`, 'dg');
 /** The number matches of `text` (NUMBER_OR_NAME's, names left out). @param {string} text */
 const numberMatches = (text) => [...text.matchAll(NUMBER_OR_NAME)].filter((m) => !/^[A-Za-z_]/.test(m[0]));
 /** What may stand between two components of one named quaternion. */
@@ -83,9 +83,9 @@ const BETWEEN_NAMED = /^[\s,;"'_]*$/;
 /** three.js's Euler order, as it prints it (`_order: 'XYZ'`). */
 const THREE_ORDER = /\b_?order["']?\s*:\s*["']([XYZ]{3})["']/;
 /** A number in source code (a C# `f` suffix allowed). */
-const CODE_NUMBER = String.raw`([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)[fFdD]?`;
+const CODE_NUMBER = `(${DECIMAL})[fFdD]?`;
 /** A number in markup (URDF, SDF), captured. */
-const MARKUP_NUMBER = String.raw`([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)`;
+const MARKUP_NUMBER = `(${DECIMAL})`;
 /** Three or four numbers between commas, captured. */
 const CODE_ARGS = (n) => Array(n).fill(String.raw`\s*${CODE_NUMBER}\s*`).join(',');
 /** An order argument, captured: `, 'XYZ'`. */
@@ -277,7 +277,7 @@ function unread(s) {
 const READ_FORMS = 'SciPy’s from_euler, tf’s quaternion_from_euler, URDF’s rpy, SDF’s <pose>, three.js’s and Blender’s Euler';
 
 /** Roll, pitch and yaw by name (`roll: 10`, `"yaw"=30`). */
-const RPY = /(?:^|[^A-Za-z0-9])["']?(roll|pitch|yaw)["']?\s*[:=]\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)/gi;
+const RPY = new RegExp(String.raw`(?:^|[^A-Za-z0-9])["']?(roll|pitch|yaw)["']?\s*[:=]\s*(${DECIMAL})`, 'gi');
 /** Roll, pitch and yaw as one list named rpy (`rpy: [0, 0, 1.57]`, a ROS parameter file). */
 const RPY_LIST = new RegExp(String.raw`\brpy["']?\s*:\s*[\[(]${CODE_ARGS(3)}[\])]`, 'g');
 /** Texts that look like numbers but are none of the ones read: refused with what they are. */
