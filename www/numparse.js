@@ -49,6 +49,20 @@ function piMultiple(s) {
   return i === s.length ? { sign, coef: coef ?? 1, den } : null;
 }
 
+/**
+ * A character that is neither read nor may be dropped: an invisible (format) one, which would
+ * join or split digits unseen (`4` U+200B `5`), or a digit other than 0–9 (`９０`), refused
+ * rather than normalized (NFKC would also make x² x2). U+FEFF is white space, as for \s.
+ */
+export const STRAY = /(?!\uFEFF)\p{Cf}|(?![0-9])\p{Nd}/u;
+
+/** The refusal of `token`, which holds the STRAY character `ch`. */
+export function strayMessage(token, ch) {
+  if (/\p{Nd}/u.test(ch)) return `${quote(token)} has digits other than 0–9, which are not read: type it with 0–9.`;
+  const code = ch.codePointAt(0).toString(16).toUpperCase().padStart(4, '0');
+  return `${quote(token.replace(/(?!\uFEFF)\p{Cf}/gu, '·'))} holds an invisible character (U+${code}, shown as ·), which is not read: delete it.`;
+}
+
 function quote(s) {
   const t = s.length > 24 ? s.slice(0, 23) + '…' : s;
   return `“${t}”`;
@@ -81,6 +95,8 @@ export function parseNumber(raw) {
     if (!Number.isFinite(v)) return { ok: false, message: `${quote(s)} is too large.` };
     return { ok: true, value: v, pi: true };
   }
+  const stray = STRAY.exec(s);
+  if (stray) return { ok: false, message: strayMessage(s, stray[0]) };
   if (/^[+-]?\d+,\d+$/.test(s)) return { ok: false, message: `${quote(s)}: use a point for decimals, e.g. ${s.replace(',', '.')}.` };
   return { ok: false, message: `${quote(s)} is not a number.` };
 }

@@ -65,7 +65,7 @@
 // else is refused with the count it found. The text is scanned in one pass
 // (capped at MAX_PASTE_LENGTH characters), so no input is slow.
 
-import { decimalCommaHint, DECIMAL } from './numparse.js';
+import { decimalCommaHint, DECIMAL, STRAY, strayMessage } from './numparse.js';
 
 /** The longest paste read. */
 export const MAX_PASTE_LENGTH = 10000;
@@ -285,9 +285,7 @@ const NOT_NUMBERS = [
   [/(?:^|[^A-Za-z0-9_])[-+]?(?:nan|inf|infinity)(?![A-Za-z0-9_])|∞/i, () => 'NaN and infinities are not numbers of a rotation: paste finite numbers.'],
   [/(?:^|[^A-Za-z0-9_.])[-+]?0[xX][0-9a-fA-F]+/, (m) => `${quoted(m)} is hexadecimal, which is not read: paste decimals.`],
   [/(?:^|[^A-Za-z0-9_.])[-+]?(?:\d+(?:\.\d*)?|\.\d+)[eE](?![-+]?\d)/, (m) => `${quoted(m)} is not a number: its exponent is missing.`],
-  // Neither is read as nothing, which would join or drop digits (`4` U+200B `5` read as 4 and 5).
-  [/\p{Cf}/u, (m, s, at) => `The text holds an invisible character (U+${m.codePointAt(0).toString(16).toUpperCase().padStart(4, '0')}) in ${quoted(tokenAt(s, at.index).replace(/\p{Cf}/gu, '·'))} (shown as ·): delete it, and separate numbers with commas or spaces.`],
-  [/(?![0-9])\p{Nd}/u, (m, s, at) => `${quoted(tokenAt(s, at.index))} has digits other than 0–9, which are not read: type it with 0–9.`],
+  [STRAY, (m, s, at) => strayMessage(tokenAt(s, at.index), m)],
   // Arithmetic would be read as its bare numbers (`Math.PI / 2` as 2).
   [/\bpi\b|π|\bPI\b|\b(?:radians|deg2rad|degToRad|toRadians)\s*\(|Deg2Rad|(?:\d|\b[A-Za-z_]\w*|\))\s*[*/]\s*(?:\d|\.\d|[A-Za-z_(])/,
     (_, s, m) => `${quoted(around(s, m.index))} is an expression, which is not read: paste its value, or type it into a panel's field (they read pi/2).`],
@@ -346,7 +344,7 @@ function around(s, at) {
 
 /** A text as a message quotes it: trimmed, cut to 24 characters. */
 function quoted(m) {
-  const t = m.replace(/^[^-+.∞A-Za-z\p{Nd}]+/u, '');
+  const t = m.replace(/^[^-+0-9.∞A-Za-z]+/, '');
   return `“${t.length > 24 ? `${t.slice(0, 23)}…` : t}”`;
 }
 

@@ -273,6 +273,9 @@ test('a factor with arithmetic, a malformed number or foreign digits is refused,
   for (const text of ['90+45, 0', '180-45 0', '1.5.3, 0', '2024-01-05', '4\u200b5, 10', '45, \uff19\uff10']) {
     assert.equal(factorNumbers(text, 'euler').ok, false, text);
   }
+  // Said as what they are, not only "not a number" (the invisible character shown).
+  assert.match(factorNumbers('4\u200b5, 10, 20', 'euler').message, /^“4·5” holds an invisible character \(U\+200B/);
+  assert.match(factorNumbers('45, \uff19\uff10, 0', 'euler').message, /^“\uff19\uff10” has digits other than 0–9/);
   assert.deepEqual(factorNumbers('0.5-0.5i+0.5j-0.5k', 'quat-wxyz'), { ok: true, values: [0.5, -0.5, 0.5, -0.5], byName: true });
 });
 

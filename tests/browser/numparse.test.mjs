@@ -24,6 +24,8 @@ test('what is not a number says why', () => {
     ['2 pi pi', /is not a number/], ['<img src=x>', /is not a number/],
     // Underflow to 0 would be another number than the one typed; 0 written any way is 0.
     ['1e-400', /too small/], ['-2.5e-330', /too small/], ['1.5e', /is not a number/], ['0x1', /is not a number/],
+    // Said as what they are (the invisible character was quoted invisibly).
+    ['4\u200b5', /^“4·5” holds an invisible character \(U\+200B/], ['\uff19\uff10', /has digits other than 0–9/], ['\u0664\u0665', /has digits other than 0–9/],
   ];
   for (const zero of ['0', '-0', '0.000', '0e-400', '.0e5']) assert.equal(Math.abs(parseNumber(zero).value), 0, zero);
   assert.equal(parseNumber('5e-324').value, 5e-324);

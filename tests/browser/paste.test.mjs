@@ -37,7 +37,7 @@ test('a number run into another, or with digits or characters not read, is refus
   const refused = [
     ['[90+45, 0]', '“90+45”'], ['180-45, 0, 0', '“180-45”'], ['1.5.3, 0', '“1.5.3”'], ['1.2.3.4', '“1.2.3.4”'],
     ['1e5e5, 0, 0', '“1e5e5”'], ['--30, 45, 60', '“--30”'], ['2024-01-05', '“2024-01-05”'], ['0.1..2, 0.3', '“0.1..2”'],
-    ['4\u200b5, 10, 20', '(U+200B) in “4·5”'], ['45, \uff19\uff10, 0, 30', '“\uff19\uff10” has digits other than 0–9'],
+    ['4\u200b5, 10, 20', '“4·5” holds an invisible character (U+200B'], ['45, \uff19\uff10, 0, 30', '“\uff19\uff10” has digits other than 0–9'],
     ['1, \u0664\u0665, 2', '“\u0664\u0665” has digits other than 0–9'],
   ];
   for (const [text, says] of refused) {
