@@ -534,8 +534,12 @@ function applyRotvec() {
 // URL state: #wxyz=w,x,y,z&seq=ZYX&units=deg&prec=3&qorder=wxyz (quaternion at full precision),
 // the Tool and Frames choices, and one f=rep~seq~units~inverted~text per Compose factor
 
-/** Card fields kept in the link: [hash key, element id, the page's default]. */
-const LINKED_FIELDS = [['tool', 'tool-select', 'unity'], ['from', 'frame-from', 'FLU'], ['to', 'frame-to', 'RUF'], ['vec', 'frame-vec', '1, 0, 0']];
+/**
+ * Card fields kept in the link: [hash key, element id, the page's default, the longest value a
+ * link holds (null: a tool is judged by its id)]. writeHash leaves a longer one out, since
+ * readHash refuses it (a 2 MB frame text rewrote a 2 MB link on every Apply).
+ */
+const LINKED_FIELDS = [['tool', 'tool-select', 'unity', null], ['from', 'frame-from', 'FLU', 24], ['to', 'frame-to', 'RUF', 24], ['vec', 'frame-vec', '1, 0, 0', 200]];
 /** Card fields read from the link, set once the cards exist ([element id, value]). */
 const linked = [];
 /** Compose factors read from the link, given to the card once it exists. */
@@ -550,10 +554,10 @@ function writeHash() {
   p.set('prec', String(state.prec));
   if (state.qorder !== 'wxyz') p.set('qorder', state.qorder);
   // The Tool and Frames cards' choices, where they differ from the page's defaults.
-  for (const [key, id, fallback] of LINKED_FIELDS) {
+  for (const [key, id, fallback, longest] of LINKED_FIELDS) {
     // (Empty until the cards are made: the Tool list is filled from presets().)
     const v = document.getElementById(id)?.value;
-    if (v && v !== fallback) p.set(key, v);
+    if (v && v !== fallback && !(longest !== null && v.length > longest)) p.set(key, v);
   }
   for (const f of compose.link()) p.append('f', f);
   const hash = '#' + p.toString().replace(/%2C/g, ',');
@@ -577,7 +581,8 @@ function pageNotice(text) {
 }
 
 /**
- * Restore settings and rotation from the hash. Returns true when a rotation was read.
+ * Restore settings and rotation from the hash. Returns true when a rotation was read (the
+ * identity, where the link names none).
  * What the link leaves out is the default, not what the page showed before (going back to
  * an earlier link must show that link's page, not keep the later one's settings).
  */
@@ -603,14 +608,13 @@ function readHash() {
   const qo = p.get('qorder');
   if (qo !== null) { if (qo === 'xyzw' || qo === 'wxyz') state.qorder = qo; else problems.push('qorder must be wxyz or xyzw'); }
   linked.length = 0;
-  for (const [key, id, fallback] of LINKED_FIELDS) {
+  for (const [key, id, fallback, longest] of LINKED_FIELDS) {
     const v = p.get(key) ?? fallback;
     // A frame text or the vector is the Frames card's to judge (it shows the library's message
     // or its own); it only has to be short.
     const problem = key === 'tool'
       ? !rk.presets().some((t) => t.id === v) && `unknown tool “${v.slice(0, 24)}”`
-      : key === 'vec' ? v.length > 200 && 'the Frames vector in the link is too long'
-        : v.length > 24 && `the ${key} frame in the link is too long`;
+      : v.length > longest && (key === 'vec' ? 'the Frames vector in the link is too long' : `the ${key} frame in the link is too long`);
     if (problem) problems.push(problem);
     linked.push([id, problem ? fallback : v]);
   }
@@ -619,7 +623,10 @@ function readHash() {
   linkedFactors = read.factors;
   let got = false;
   const raw = p.get('wxyz') ?? p.get('q');
-  if (raw !== null) {
+  if (raw === null) {
+    adopt(Rotation.identity());
+    got = true;
+  } else {
     const toks = splitLine(raw);
     const nums = toks.map((t) => parseNumber(t));
     if (nums.length !== 4 || nums.some((n) => !n.ok)) {
@@ -782,6 +789,8 @@ function renderCode() {
 // Batch
 
 let batchResult = null;
+/** Edits to the batch's rows or options, counted so that a result can tell it is no longer theirs. */
+let batchEdits = 0;
 
 function batchOptions() {
   return {
@@ -808,6 +817,13 @@ const WORKER_LINES = 2000;
 const WORKER_CHARS = 200000;
 /** The worker converting now, if any. */
 let batchWorker = null;
+/**
+ * The large file opened (a File), converted in place of the box's text until the box is typed
+ * in: the box shows its first lines only (setting a textarea to 8 MB froze the page for 26 s).
+ */
+let batchFile = null;
+/** Lines of a large file the box shows. */
+const FILE_PREVIEW_LINES = 10;
 
 /** Lines in `text`, counted without splitting it. */
 function lineCount(text) {
@@ -817,11 +833,15 @@ function lineCount(text) {
 }
 
 function runBatch() {
-  const text = $('batch-input').value;
+  const file = batchFile;
+  const text = file ? '' : $('batch-input').value;
+  const opts = batchOptions();
+  // What the result is of: its download's name, and whether rows or options changed since.
+  const stamp = { to: opts.to, edits: batchEdits };
   // A batch still running (a file opened meanwhile) would land over this one's result.
   cancelBatch();
-  if ((text.length <= WORKER_CHARS && lineCount(text) <= WORKER_LINES) || typeof Worker !== 'function') {
-    showBatch(shownBatch(convertBatch(rk, text, batchOptions())));
+  if (!file && ((text.length <= WORKER_CHARS && lineCount(text) <= WORKER_LINES) || typeof Worker !== 'function')) {
+    showBatch({ ...shownBatch(convertBatch(rk, text, opts)), ...stamp });
     return;
   }
   const worker = new Worker(new URL('./batch-worker.js', import.meta.url), { type: 'module' });
@@ -846,7 +866,7 @@ function runBatch() {
       $('batch-summary').textContent = `Converting… ${m.done} of ${m.total} lines.`;
     } else if (m.type === 'done') {
       finish();
-      showBatch(m.result);
+      showBatch({ ...m.result, ...stamp });
     } else {
       finish();
       $('batch-summary').textContent = `The conversion failed: ${m.message}`;
@@ -857,7 +877,22 @@ function runBatch() {
     finish();
     $('batch-summary').textContent = `The conversion failed: ${event.message || 'the worker could not run'}`;
   };
-  worker.postMessage({ text, opts: batchOptions() });
+  // A file goes to the worker as it is, which reads it: its text never weighs on the page.
+  worker.postMessage({ ...(file ? { file } : { text }), opts });
+}
+
+/** The note saying that the large file opened is converted, not the box's text (its first lines). */
+function showBatchFile() {
+  const note = $('batch-file-note');
+  note.hidden = batchFile === null;
+  if (batchFile) note.textContent = `Converting ${batchFile.name} (${prose(batchFile.size / 1048576, 3)} MB) from the file; the box shows its first lines. Type in the box to convert its text instead.`;
+}
+
+/** A change to the batch's rows or options: a result shown says it is of the earlier ones. */
+function batchEdited() {
+  const fresh = batchResult?.edits === batchEdits;
+  batchEdits++;
+  if (fresh && batchWorker === null) showBatch(batchResult);
 }
 
 /** Stops a batch running in the worker; the last result stays. */
@@ -868,7 +903,7 @@ function cancelBatch() {
   $('batch-progress').hidden = true;
   $('batch-cancel').hidden = true;
   $('batch-convert').disabled = false;
-  $('batch-summary').textContent = 'Cancelled.';
+  $('batch-summary').textContent = batchResult ? 'Cancelled: the preview and the download are of the conversion before.' : 'Cancelled.';
 }
 
 function showBatch(res) {
@@ -881,6 +916,7 @@ function showBatch(res) {
   if (res.notes.headerSkipped) parts.push('The first line was skipped as a header.');
   if (res.notes.normalized) parts.push(`${res.notes.normalized} quaternion${res.notes.normalized === 1 ? ' was' : 's were'} not unit and ${res.notes.normalized === 1 ? 'was' : 'were'} normalized.`);
   if (res.notes.orthonormalized) parts.push(`${res.notes.orthonormalized} matri${res.notes.orthonormalized === 1 ? 'x was' : 'ces were'} orthonormalized (the farthest was ${prose(res.notes.maxDistance, 3)} from a rotation).`);
+  if (res.edits !== batchEdits) parts.push('The rows or options have changed since: this preview and the download are of the earlier ones; Convert again for the new.');
   sum.textContent = parts.join(' ');
   sum.className = 'batch-summary' + (res.errorCount ? ' has-errors' : '');
 
@@ -925,11 +961,10 @@ function showBatch(res) {
 
 function downloadBatch() {
   if (!batchResult || batchResult.converted === 0) return;
-  const blob = new Blob([batchResult.csv], { type: 'text/csv' });
-  const url = URL.createObjectURL(blob);
+  const url = URL.createObjectURL(batchResult.csv);
   const a = document.createElement('a');
   a.href = url;
-  a.download = `rotations-${$('batch-to').value}.csv`;
+  a.download = `rotations-${batchResult.to}.csv`;
   document.body.append(a);
   a.click();
   a.remove();
@@ -1246,12 +1281,27 @@ function wire() {
   $('paste-input').addEventListener('keydown', (ev) => { if (ev.key === 'Enter' && (ev.ctrlKey || ev.metaKey)) { ev.preventDefault(); fillFromPaste(); } });
   $('batch-cancel').addEventListener('click', cancelBatch);
   $('batch-download').addEventListener('click', downloadBatch);
+  // Every control of the card fires input: the text, the menus, the checkboxes, the file.
+  $('batch').addEventListener('input', batchEdited);
+  // Typing in the box converts the box's text again, not the file it previewed.
+  $('batch-input').addEventListener('input', () => { batchFile = null; showBatchFile(); });
   $('batch-file').addEventListener('change', async () => {
     const f = $('batch-file').files[0];
     if (!f) return;
     if (f.size > 20 * 1024 * 1024) { $('batch-summary').textContent = 'That file is larger than 20 MB; split it first.'; return; }
     try {
-      $('batch-input').value = await f.text();
+      if (f.size <= WORKER_CHARS || typeof Worker !== 'function') {
+        batchFile = null;
+        $('batch-input').value = await f.text();
+      } else {
+        // Its first lines only (ended as convertBatch ends them: CR alone too), the last one cut
+        // off where the slice may end inside it.
+        const lines = (await f.slice(0, 4096).text()).split(/\r\n|\n|\r/);
+        const head = lines.slice(0, Math.min(FILE_PREVIEW_LINES, lines.length - 1)).join('\n');
+        batchFile = f;
+        $('batch-input').value = head;
+      }
+      showBatchFile();
       runBatch();
     } catch (e) {
       $('batch-summary').textContent = `Could not read ${f.name}: ${errText(e)}`;

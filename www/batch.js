@@ -141,9 +141,10 @@ export function convertBatch(rk, text, opts, onProgress) {
     if (toks.length !== rep.n) {
       // Counted as items: say so where some are words, not numbers (`bad line` is not 2
       // numbers), unless the decimal-comma hint says more.
-      const hint = decimalCommaHint(line);
+      const hint = decimalCommaHint(line, toks.length < rep.n);
       const word = hint ? undefined : toks.find((t) => !parseNumber(t).ok);
-      const what = word === undefined ? '' : ` (not all numbers: “${word.length > 24 ? `${word.slice(0, 23)}…` : word}”)`;
+      const what = word === undefined ? '' : word.trim() === '' ? ' (some of them empty)'
+        : ` (not all numbers: “${word.length > 24 ? `${word.slice(0, 23)}…` : word}”)`;
       errors.push({ line: lineNo, message: `expected ${rep.n} numbers, found ${toks.length}${what}.${hint}` });
       return;
     }
@@ -172,8 +173,14 @@ export function convertBatch(rk, text, opts, onProgress) {
   return { header, rows, errors, notes, total };
 }
 
+/** Rows joined into one string at a time: the whole CSV as one string passed V8's longest (a 600 MB result). */
+const CSV_CHUNK_ROWS = 10000;
+
+/** The CSV of `header` and `rows`, as a Blob made of chunks (never one string). */
 export function toCsv(header, rows) {
-  return [header, ...rows].map((r) => r.join(',')).join('\n') + '\n';
+  const chunks = [`${header.join(',')}\n`];
+  for (let i = 0; i < rows.length; i += CSV_CHUNK_ROWS) chunks.push(`${rows.slice(i, i + CSV_CHUNK_ROWS).map((r) => r.join(',')).join('\n')}\n`);
+  return new Blob(chunks, { type: 'text/csv' });
 }
 
 /** Rows and errors the page shows of a batch; the rest is in the CSV text and the counts. */
@@ -181,7 +188,7 @@ export const PREVIEW_ROWS = 10;
 export const LISTED_ERRORS = 200;
 
 /**
- * What the page needs of convertBatch's result: the CSV text, the counts, and only the rows and
+ * What the page needs of convertBatch's result: the CSV (a Blob), the counts, and only the rows and
  * errors it shows. A worker posts this, not a million rows (their copy stalled the page 4.6 s).
  */
 export function shownBatch(result) {
@@ -193,6 +200,6 @@ export function shownBatch(result) {
     rows: result.rows.slice(0, PREVIEW_ROWS),
     errorCount: result.errors.length,
     errors: result.errors.slice(0, LISTED_ERRORS),
-    csv: result.rows.length ? toCsv(result.header, result.rows) : '',
+    csv: result.rows.length ? toCsv(result.header, result.rows) : null,
   };
 }

@@ -1,6 +1,8 @@
 // Parsing typed numbers strictly (the page must say in words what is wrong) and formatting them.
 
-const DEC = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?$/i;
+/** A decimal number as the pages read it (`-1.5e-3`, `.5`, `5.`, `+3`): the one grammar they share. */
+export const DECIMAL = String.raw`[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?`;
+const DEC = new RegExp(`^${DECIMAL}$`);
 /** The longest text a number field takes: anything longer gets a clear message, not a slow parse. */
 export const MAX_NUMBER_LENGTH = 100;
 
@@ -47,6 +49,20 @@ function piMultiple(s) {
   return i === s.length ? { sign, coef: coef ?? 1, den } : null;
 }
 
+/**
+ * A character that is neither read nor may be dropped: an invisible (format) one, which would
+ * join or split digits unseen (`4` U+200B `5`), or a digit other than 0–9 (`９０`), refused
+ * rather than normalized (NFKC would also make x² x2). U+FEFF is white space, as for \s.
+ */
+export const STRAY = /(?!\uFEFF)\p{Cf}|(?![0-9])\p{Nd}/u;
+
+/** The refusal of `token`, which holds the STRAY character `ch`. */
+export function strayMessage(token, ch) {
+  if (/\p{Nd}/u.test(ch)) return `${quote(token)} has digits other than 0–9, which are not read: type it with 0–9.`;
+  const code = ch.codePointAt(0).toString(16).toUpperCase().padStart(4, '0');
+  return `${quote(token.replace(/(?!\uFEFF)\p{Cf}/gu, '·'))} holds an invisible character (U+${code}, shown as ·), which is not read: delete it.`;
+}
+
 function quote(s) {
   const t = s.length > 24 ? s.slice(0, 23) + '…' : s;
   return `“${t}”`;
@@ -79,6 +95,8 @@ export function parseNumber(raw) {
     if (!Number.isFinite(v)) return { ok: false, message: `${quote(s)} is too large.` };
     return { ok: true, value: v, pi: true };
   }
+  const stray = STRAY.exec(s);
+  if (stray) return { ok: false, message: strayMessage(s, stray[0]) };
   if (/^[+-]?\d+,\d+$/.test(s)) return { ok: false, message: `${quote(s)}: use a point for decimals, e.g. ${s.replace(',', '.')}.` };
   return { ok: false, message: `${quote(s)} is not a number.` };
 }
@@ -145,10 +163,13 @@ export function proseBeyond(v, bound, sig = 4) {
 
 /**
  * The hint for a count of numbers that decimal commas may have thrown off (`0,7071` read as
- * two numbers), to add to its message: '' when `text` has no digit, comma, digit in it.
+ * two numbers), to add to its message: '' when `text` has no digit, comma, digit in it, or
+ * when `fewer` numbers were found than expected in a text separated by commas alone
+ * (`1,0,0` for 4): there decimal commas would have made more numbers, not fewer.
  */
-export function decimalCommaHint(text) {
-  return /\d,\d/.test(text) ? ' If your numbers have decimal commas (0,7071), write points (0.7071).' : '';
+export function decimalCommaHint(text, fewer = false) {
+  if (!/\d,\d/.test(text) || (fewer && !/[;\t]|\S\s+\S/.test(text.trim()))) return '';
+  return ' If your numbers have decimal commas (0,7071), write points (0.7071).';
 }
 
 /**

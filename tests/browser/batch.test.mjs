@@ -187,6 +187,58 @@ test('CSV batch of 300,000 lines: converted in a worker with progress while the 
   });
 });
 
+test('a large file opened is converted from the file, the page responsive throughout; typing in the box converts the box again', async () => {
+  await withPage(async (page) => {
+    const N = 300000;
+    await page.selectOption('#batch-from', 'quat-xyzw');
+    await page.selectOption('#batch-to', 'euler');
+    // The longest task on the page's thread from the file's opening to its result (setting the
+    // box to the file's text took 6 s).
+    await page.evaluate(() => {
+      window.longest = 0;
+      new PerformanceObserver((list) => { for (const e of list.getEntries()) window.longest = Math.max(window.longest, e.duration); }).observe({ type: 'longtask' });
+    });
+    const buffer = Buffer.from(Array.from({ length: N }, () => '0, 0, 0, 1').join('\n'));
+    await page.setInputFiles('#batch-file', { name: 'big.csv', mimeType: 'text/csv', buffer });
+    await page.waitForFunction(() => /converted/.test(document.querySelector('#batch-summary').textContent), null, { timeout: 60000 });
+    assert.match(await page.$eval('#batch-summary', (el) => el.textContent), new RegExp(`^${N} of ${N} lines converted`));
+    const longest = await page.evaluate(() => window.longest);
+    assert.ok(longest < 1000, `the page's thread was busy for ${Math.round(longest)} ms at once`);
+    assert.equal((await page.$eval('#batch-input', (el) => el.value)).split('\n').length, 10, 'the box shows the first lines');
+    assert.match(await page.$eval('#batch-file-note', (el) => el.textContent), /^Converting big\.csv \(3\.15 MB\) from the file/);
+    // Typed in, the box is what converts.
+    await page.fill('#batch-input', '0, 0, 0, 1\n0, 0, 0, 1');
+    assert.equal(await page.$eval('#batch-file-note', (el) => el.hidden), true);
+    await page.click('#batch-convert');
+    await page.waitForFunction(() => /^2 of 2 lines converted/.test(document.querySelector('#batch-summary').textContent));
+    // Lines ended by CR alone are lines of the preview too (it was the file's first 4 KB as one).
+    await page.setInputFiles('#batch-file', { name: 'cr.csv', mimeType: 'text/csv', buffer: Buffer.from('0, 0, 0, 1\r'.repeat(30000)) });
+    await page.waitForFunction(() => /^30000 of 30000 lines converted/.test(document.querySelector('#batch-summary').textContent), null, { timeout: 60000 });
+    assert.equal(await page.$eval('#batch-input', (el) => el.value), Array(10).fill('0, 0, 0, 1').join('\n'));
+  });
+});
+
+test("the download is named after the conversion that ran, and a result says when the rows or options changed since", async () => {
+  await withPage(async (page) => {
+    await page.fill('#batch-input', '1, 0, 0, 0\n0, 1, 0, 0');
+    await page.selectOption('#batch-to', 'euler');
+    await page.click('#batch-convert');
+    await page.waitForFunction(() => /^2 of 2 lines converted/.test(document.querySelector('#batch-summary').textContent));
+    const stale = /have changed since: this preview and the download are of the earlier ones/;
+    assert.doesNotMatch(await page.$eval('#batch-summary', (el) => el.textContent), stale);
+    // It was named after the "To" menu: rotations-matrix.csv holding Euler angles.
+    await page.selectOption('#batch-to', 'matrix');
+    assert.match(await page.$eval('#batch-summary', (el) => el.textContent), stale);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#batch-download')]);
+    assert.equal(download.suggestedFilename(), 'rotations-euler.csv');
+    await page.click('#batch-convert');
+    await page.waitForFunction(() => /^2 of 2 lines converted/.test(document.querySelector('#batch-summary').textContent));
+    assert.doesNotMatch(await page.$eval('#batch-summary', (el) => el.textContent), stale);
+    await page.fill('#batch-input', '0, 0, 1, 0');
+    assert.match(await page.$eval('#batch-summary', (el) => el.textContent), stale);
+  });
+});
+
 test('a file opened while a large batch runs replaces it: the large result never lands over the small one', async () => {
   await withPage(async (page) => {
     await page.$eval('#batch-input', (el) => { el.value = Array.from({ length: 300000 }, () => '1, 0, 0, 0').join('\n'); });
@@ -201,6 +253,15 @@ test('a file opened while a large batch runs replaces it: the large result never
     const rows = await page.$$eval('#batch-preview tbody tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.title)));
     assert.deepEqual(rows, [['1', '0', '0', '90', 'false']], "the file's one line: 90° about x");
   });
+});
+
+test("a result past V8's longest string is still a download: the CSV is a Blob of chunks", async () => {
+  const { toCsv } = await import('../../www/batch.js');
+  // 2.8 million matrix rows with line numbers, 551 MB: as one string, "Invalid string length".
+  const row = ['2800000', ...Array(9).fill('-0.12345678901234567')];
+  const csv = toCsv(['line', 'r11', 'r12', 'r13', 'r21', 'r22', 'r23', 'r31', 'r32', 'r33'], Array(2800000).fill(row));
+  assert.equal(csv.size, 41 + 2800000 * (row.join(',').length + 1));
+  assert.equal(await csv.slice(csv.size - 22).text(), ',-0.12345678901234567\n');
 });
 
 test('a row with decimal commas says so, miscounted or not', async () => {
@@ -220,6 +281,13 @@ test('a row with decimal commas says so, miscounted or not', async () => {
   assert.deepEqual(words.errors, [
     { line: 1, message: 'expected 3 numbers, found 2 (not all numbers: “bad”).' },
     { line: 2, message: 'expected 3 numbers, found 2.' },
+  ]);
+  // Commas alone, one short: decimal commas would have made more numbers, so no hint; empty
+  // fields are said to be, not quoted as “”.
+  const plain = convertBatch(rk, '1,0,0\n , , , ', { from: 'quat-wxyz', to: 'matrix' });
+  assert.deepEqual(plain.errors, [
+    { line: 1, message: 'expected 4 numbers, found 3.' },
+    { line: 2, message: 'expected 4 numbers, found 3 (some of them empty).' },
   ]);
 });
 
