@@ -165,6 +165,7 @@ pub(crate) fn degrees_vector_to_quaternion<L: Lanes>(v: [L; 3], theta: L, half: 
 }
 
 /// The rotation vector of `r`: unit axis times angle, the angle in `[0, π]`.
+#[must_use]
 pub fn to_rotation_vector(r: Rotation) -> [f64; 3] {
     to_rotation_vector_in(r, false)
 }

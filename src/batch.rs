@@ -59,6 +59,7 @@ pub enum Representation {
 
 impl Representation {
     /// Numbers per item.
+    #[must_use]
     pub const fn stride(self) -> usize {
         match self {
             Representation::Quaternion | Representation::AxisAngle => 4,

@@ -120,6 +120,7 @@ impl FinderOptions {
     /// let o = FinderOptions::decimals(3);
     /// assert_eq!((o.angle_decimals, o.expected_decimals, o.floor), (Some(3), Some(3), 1e-9));
     /// ```
+    #[must_use]
     pub fn decimals(d: u32) -> Self {
         FinderOptions {
             angle_decimals: Some(d),
@@ -180,6 +181,7 @@ pub struct Interpretation {
 impl Interpretation {
     /// The angles in sequence order, in radians, negated where
     /// [`Interpretation::angles_negated`]: what [`crate::from_euler`] takes.
+    #[must_use]
     pub fn sequence_angles(&self, shown: [f64; 3]) -> [f64; 3] {
         convention(self.code()).sequence_angles(shown)
     }

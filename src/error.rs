@@ -135,6 +135,7 @@ pub enum Error {
 
 impl Error {
     /// The name of the argument that was refused.
+    #[must_use]
     pub fn param(&self) -> &'static str {
         let mut copy = *self;
         copy.param_mut()
@@ -178,6 +179,7 @@ impl Error {
 impl Error {
     /// The id of this refusal's message in [`MESSAGES`].
     #[doc(hidden)]
+    #[must_use]
     pub fn message_id(&self) -> &'static str {
         match self {
             Error::NonFinite { .. } => "nonFinite",
@@ -215,6 +217,7 @@ impl Error {
     /// conversion: look-at, alignment, means, keyframes, frames, presets),
     /// as their messages are marked in [`MESSAGES`].
     #[doc(hidden)]
+    #[must_use]
     pub fn is_toolkit(&self) -> bool {
         !matches!(
             self,
@@ -233,6 +236,7 @@ impl Error {
     /// [`Error::message`] here and for the JavaScript binding, which fills
     /// the same templates.
     #[doc(hidden)]
+    #[must_use]
     pub fn fields(&self) -> [Option<(&'static str, Field)>; 4] {
         use Field::{Count, Number, Text};
         match *self {
@@ -322,6 +326,7 @@ impl Error {
     /// Euler sequence, when the caller has it) quoted in it. Built from
     /// [`MESSAGES`] without Rust's formatting machinery, which would add
     /// about 6 KB to the wasm build.
+    #[must_use]
     pub fn message(&self, subject: Option<&str>) -> String {
         let fields = self.fields();
         let numbers = shown_numbers(fields.map(|f| match f {
@@ -378,6 +383,7 @@ pub enum ErrorClass {
 
 impl ErrorClass {
     /// The class's JavaScript name.
+    #[must_use]
     pub const fn name(self) -> &'static str {
         match self {
             ErrorClass::TypeError => "TypeError",
@@ -653,6 +659,7 @@ pub const MESSAGES: &[Message] = &[
 
 /// The template of message `id` (empty for an unknown id).
 #[doc(hidden)]
+#[must_use]
 pub fn template(id: &str) -> &'static str {
     MESSAGES.iter().find(|m| m.id == id).map_or("", |m| m.template)
 }
@@ -685,6 +692,7 @@ pub fn fill<'a>(template: &str, value: &dyn Fn(&str) -> &'a str) -> String {
 /// `text` in single quotes as a message shows it: at most 24 characters,
 /// then an ellipsis, so that a huge argument is not echoed whole.
 #[doc(hidden)]
+#[must_use]
 pub fn quote(text: &str) -> String {
     const SHOWN: usize = 24;
     let mut out = String::from("'");

@@ -123,12 +123,14 @@ impl EulerSequence {
 
     /// The sequence's place in [`EulerSequence::all`], 0 to 23: a compact
     /// code for it (the JavaScript binding passes sequences this way).
+    #[must_use]
     pub fn index(self) -> usize {
         let pattern = AXIS_PATTERNS.iter().position(|&p| p == self.axes).unwrap_or(0);
         pattern + if self.intrinsic { 0 } else { AXIS_PATTERNS.len() }
     }
 
     /// The sequence with [`EulerSequence::index`] `i`, or `None` beyond 23.
+    #[must_use]
     pub fn from_index(i: usize) -> Option<Self> {
         let axes = *AXIS_PATTERNS.get(i % AXIS_PATTERNS.len())?;
         (i < 2 * AXIS_PATTERNS.len()).then_some(EulerSequence {
@@ -143,23 +145,27 @@ impl EulerSequence {
     }
 
     /// The axes in sequence order, 0 = x, 1 = y, 2 = z.
+    #[must_use]
     pub fn axes(self) -> [usize; 3] {
         self.axes
     }
 
     /// Whether the rotations are about the body's own (moving) axes.
+    #[must_use]
     pub fn is_intrinsic(self) -> bool {
         self.intrinsic
     }
 
     /// Whether the first and last axes are the same (`ZXZ`), as opposed to
     /// Tait-Bryan (three different axes, `ZYX`).
+    #[must_use]
     pub fn is_proper(self) -> bool {
         self.axes[0] == self.axes[2]
     }
 
     /// The same three turns described from the other frame: intrinsic `ABC`
     /// with `[a, b, c]` is extrinsic `cba` with `[c, b, a]`.
+    #[must_use]
     pub fn reversed(self) -> Self {
         let [i, j, k] = self.axes;
         EulerSequence {
@@ -172,6 +178,7 @@ impl EulerSequence {
 impl EulerSequence {
     /// The sequence's name, `"ZYX"` or `"zxz"` (without the formatting
     /// machinery, for the wasm build).
+    #[must_use]
     pub fn name(self) -> String {
         let letters = if self.intrinsic { "XYZ" } else { "xyz" };
         self.axes.iter().filter_map(|&a| letters.get(a..a + 1)).collect()
@@ -352,6 +359,7 @@ pub(crate) fn elementals_product<L: Lanes>(plan: &Plan, half: [(L, L); 3]) -> [L
 /// let [yaw, pitch, roll] = e.angles.map(f64::to_degrees);
 /// assert_eq!((format!("{yaw:.3}"), pitch, roll), ("45.078".to_string(), 90.0, 0.0));
 /// ```
+#[must_use]
 pub fn to_euler(r: Rotation, seq: EulerSequence) -> EulerAngles {
     let q = r.quat();
     let (angles, gimbal_lock) = one_to_euler(&seq.plan(), [q.x, q.y, q.z, q.w]);

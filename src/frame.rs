@@ -180,6 +180,7 @@ impl Frame {
     /// use rotkit::frame::Frame;
     /// assert_eq!(Frame::parse("f", "RUB").unwrap().signed_axes(), [-2, 3, -1]);
     /// ```
+    #[must_use]
     pub const fn signed_axes(self) -> [i8; 3] {
         let mut out = [0i8; 3];
         let mut k = 0;
@@ -194,6 +195,7 @@ impl Frame {
     /// The frame's axes as columns in the reference basis: 9 numbers
     /// row-major, each 0 or ±1 (the matrix taking this frame's coordinates
     /// to the reference's).
+    #[must_use]
     pub fn matrix(self) -> [f64; 9] {
         let mut m = [0.0; 9];
         for k in 0..3 {
@@ -204,6 +206,7 @@ impl Frame {
 
     /// `+1` for a right-handed frame (x × y = z), `−1` for a left-handed
     /// one: the determinant of [`Frame::matrix`].
+    #[must_use]
     pub const fn determinant(self) -> f64 {
         // The parity of the permutation: one transposition flips it.
         let [a, b, c] = self.axes;
@@ -223,11 +226,13 @@ impl Frame {
     /// Whether x × y = z (`"FLU"`, `"NED"`, `"ENU"`, `"RUB"`, `"RDF"`), as
     /// opposed to x × y = −z (`"RUF"`, Unity's and DirectX's; `"FRU"`,
     /// Unreal's).
+    #[must_use]
     pub const fn is_right_handed(self) -> bool {
         self.determinant() > 0.0
     }
 
     /// The frame in signed-axis spelling, `"+X-Z+Y"`.
+    #[must_use]
     pub fn name(self) -> String {
         let mut s = String::with_capacity(6);
         for k in 0..3 {
@@ -337,6 +342,7 @@ impl Change {
 /// let yaw = rotkit::to_euler(enu, "ZYX".parse().unwrap()).angles[0];
 /// assert!((yaw - 60f64.to_radians()).abs() < 1e-15);
 /// ```
+#[must_use]
 pub fn change_frame(r: Rotation, from: Frame, to: Frame) -> Rotation {
     let c = change(from, to);
     let q = r.quat();

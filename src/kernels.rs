@@ -221,6 +221,7 @@ pub(crate) fn whole_turns_off<L: Lanes>(x: L) -> L {
 /// assert_eq!(degrees_to_radians(-3600.0), 0.0);
 /// assert!(degrees_to_radians(f64::NAN).is_nan());
 /// ```
+#[must_use]
 pub fn degrees_to_radians(x: f64) -> f64 {
     turns_off_degrees(x).to_radians()
 }

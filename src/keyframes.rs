@@ -151,11 +151,13 @@ impl Slerp {
     }
 
     /// The keyframe times.
+    #[must_use]
     pub fn times(&self) -> &[f64] {
         &self.times
     }
 
     /// The keyframe rotations.
+    #[must_use]
     pub fn rotations(&self) -> &[Rotation] {
         &self.rotations
     }

@@ -29,6 +29,7 @@ pub enum SignedAxis {
 
 impl SignedAxis {
     /// The coordinate index: 0 for x, 1 for y, 2 for z.
+    #[must_use]
     pub const fn index(self) -> usize {
         match self {
             SignedAxis::PlusX | SignedAxis::MinusX => 0,
@@ -38,6 +39,7 @@ impl SignedAxis {
     }
 
     /// `1.0` for the `Plus` axes, `−1.0` for the `Minus` ones.
+    #[must_use]
     pub const fn sign(self) -> f64 {
         match self {
             SignedAxis::PlusX | SignedAxis::PlusY | SignedAxis::PlusZ => 1.0,
@@ -46,6 +48,7 @@ impl SignedAxis {
     }
 
     /// The unit vector along the axis.
+    #[must_use]
     pub const fn vector(self) -> [f64; 3] {
         let mut v = [0.0; 3];
         v[self.index()] = self.sign();
@@ -138,11 +141,13 @@ impl LookAxes {
     }
 
     /// The body axis that ends up along the look direction.
+    #[must_use]
     pub const fn forward(self) -> SignedAxis {
         self.forward
     }
 
     /// The body axis that ends up as close as possible to the up direction.
+    #[must_use]
     pub const fn up(self) -> SignedAxis {
         self.up
     }

@@ -110,6 +110,7 @@ fn to_row_major(m: DMat3) -> [f64; 9] {
 }
 
 /// The rotation matrix of `r`, 9 numbers row-major, for column vectors.
+#[must_use]
 pub fn to_matrix(r: Rotation) -> [f64; 9] {
     let DQuat { x, y, z, w } = r.quat();
     quaternion_to_matrix([x, y, z, w])

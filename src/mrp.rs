@@ -65,6 +65,7 @@ pub fn from_mrp(p: [f64; 3]) -> Result<Rotation, Error> {
 /// let half = Rotation::from_quaternion([0.0, -1.0, 0.0, 0.0], false).unwrap();
 /// assert_eq!(to_mrp(half), [0.0, 1.0, 0.0]);
 /// ```
+#[must_use]
 pub fn to_mrp(r: Rotation) -> [f64; 3] {
     let DQuat { x, y, z, w } = r.quat();
     let d = 1.0 + w;

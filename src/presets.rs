@@ -581,6 +581,7 @@ pub const PRESETS: &[Preset] = &[
 /// ```
 /// assert!(rotkit::presets::all().iter().any(|p| p.id == "ros"));
 /// ```
+#[must_use]
 pub fn all() -> &'static [Preset] {
     PRESETS
 }
@@ -592,6 +593,7 @@ pub fn all() -> &'static [Preset] {
 /// assert_eq!(rotkit::presets::find("gltf").unwrap().name, "glTF 2.0");
 /// assert!(rotkit::presets::find("Unity").is_none());
 /// ```
+#[must_use]
 pub fn find(id: &str) -> Option<&'static Preset> {
     PRESETS.iter().find(|p| p.id == id)
 }

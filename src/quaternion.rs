@@ -21,11 +21,13 @@ pub struct Quaternion(pub DQuat);
 
 impl Quaternion {
     /// Builds `w + x i + y j + z k`.
+    #[must_use]
     pub const fn new(x: f64, y: f64, z: f64, w: f64) -> Self {
         Quaternion(DQuat::from_xyzw(x, y, z, w))
     }
 
     /// From `[x, y, z, w]`, or `[w, x, y, z]` when `scalar_first`.
+    #[must_use]
     pub fn from_array(a: [f64; 4], scalar_first: bool) -> Self {
         if scalar_first {
             Self::new(a[1], a[2], a[3], a[0])
@@ -35,6 +37,7 @@ impl Quaternion {
     }
 
     /// `[x, y, z, w]`, or `[w, x, y, z]` when `scalar_first`.
+    #[must_use]
     pub fn to_array(self, scalar_first: bool) -> [f64; 4] {
         let q = self.0;
         if scalar_first {
@@ -45,11 +48,13 @@ impl Quaternion {
     }
 
     /// The vector part `(x, y, z)`.
+    #[must_use]
     pub fn vector(self) -> DVec3 {
         DVec3::new(self.0.x, self.0.y, self.0.z)
     }
 
     /// The scalar part `w`.
+    #[must_use]
     pub fn scalar(self) -> f64 {
         self.0.w
     }
@@ -57,6 +62,7 @@ impl Quaternion {
     /// Euclidean norm `√(x² + y² + z² + w²)`, without overflow or underflow
     /// on the way: +∞ only where the norm itself exceeds f64::MAX (four
     /// components of 1e308).
+    #[must_use]
     pub fn norm(self) -> f64 {
         norm4(self.to_array(false))
     }
@@ -72,11 +78,13 @@ impl Quaternion {
     }
 
     /// `w − x i − y j − z k`.
+    #[must_use]
     pub fn conjugate(self) -> Self {
         Quaternion(self.0.conjugate())
     }
 
     /// Four-dimensional dot product.
+    #[must_use]
     pub fn dot(self, o: Self) -> f64 {
         self.0.dot(o.0)
     }

@@ -28,6 +28,7 @@ pub struct SplitMix64 {
 
 impl SplitMix64 {
     /// The generator seeded with `seed`.
+    #[must_use]
     pub fn new(seed: u64) -> Self {
         SplitMix64 { state: seed }
     }

@@ -71,17 +71,20 @@ impl Rotation {
 
     /// The canonical unit quaternion, `[x, y, z, w]` or, with
     /// `scalar_first`, `[w, x, y, z]`.
+    #[must_use]
     pub fn to_quaternion(self, scalar_first: bool) -> [f64; 4] {
         Quaternion(self.q).to_array(scalar_first)
     }
 
     /// The canonical unit quaternion as a glam `DQuat`.
+    #[must_use]
     pub fn quat(self) -> DQuat {
         self.q
     }
 
     /// `self · other`: the rotation that applies `other` first, then `self`
     /// (the matrix product `R_self R_other`).
+    #[must_use]
     pub fn multiply(self, other: Rotation) -> Rotation {
         // A product of unit quaternions drifts from unit norm by a few ulps;
         // renormalizing keeps long chains of products exact.
@@ -100,6 +103,7 @@ impl Rotation {
     }
 
     /// The rotation that undoes this one.
+    #[must_use]
     pub fn inverse(self) -> Rotation {
         Rotation::from_unit(self.q.conjugate())
     }
@@ -145,6 +149,7 @@ impl Rotation {
     /// and `a − b` also holds the difference of their norms, along the
     /// bisector `a + b`; that part, `(|a|² − |b|²)/|a + b|`, is removed,
     /// or it would add a relative error of up to 1e-12 at 1e-10 rad.
+    #[must_use]
     pub fn angle_to(self, other: Rotation) -> f64 {
         // To the identity it is the magnitude, whose formula is exact about
         // a coordinate axis (this one gave 90.00000000000003° for 90°).
@@ -236,6 +241,7 @@ impl Rotation {
     /// let r = from_axis_angle([1.0, 2.0, 3.0], 1e-9).unwrap();
     /// assert!((r.magnitude() - 1e-9).abs() < 1e-24);
     /// ```
+    #[must_use]
     pub fn magnitude(self) -> f64 {
         let v = [self.q.x, self.q.y, self.q.z];
         // About a coordinate axis, |v| is that component's size exactly:
@@ -312,6 +318,7 @@ impl Rotation {
 
     /// Whether the two rotations differ by at most `tol` radians
     /// ([`Rotation::angle_to`]); `q` and `−q` are the same rotation.
+    #[must_use]
     pub fn approx_eq(self, other: Rotation, tol: f64) -> bool {
         self.angle_to(other) <= tol
     }

@@ -446,11 +446,13 @@ impl RotationSpline {
     }
 
     /// The keyframe times.
+    #[must_use]
     pub fn times(&self) -> &[f64] {
         &self.times
     }
 
     /// The keyframe rotations.
+    #[must_use]
     pub fn rotations(&self) -> &[Rotation] {
         &self.rotations
     }
@@ -464,6 +466,7 @@ impl RotationSpline {
     /// every keyframe with a continuous rate, but its acceleration jumps at
     /// keyframes; [`RotationSpline::with_max_iterations`] can iterate
     /// further.
+    #[must_use]
     pub fn converged(&self) -> bool {
         self.converged
     }
