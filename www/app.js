@@ -1279,6 +1279,13 @@ function wire() {
   $('paste-fill').addEventListener('click', fillFromPaste);
   // Ctrl+Enter (⌘+Enter) fills, as in the convention finder; Enter alone is a new line.
   $('paste-input').addEventListener('keydown', (ev) => { if (ev.key === 'Enter' && (ev.ctrlKey || ev.metaKey)) { ev.preventDefault(); fillFromPaste(); } });
+  // An answer is for the text it was asked about: an edited text is asked about afresh (the
+  // unit ticked for 0.1, 0.2, 0.3 was taken for 10, 20, 30 typed over it).
+  $('paste-input').addEventListener('input', () => {
+    if ($('paste-choice').hidden) return;
+    $('paste-choice').hidden = true;
+    $('paste-status').textContent = '';
+  });
   $('batch-cancel').addEventListener('click', cancelBatch);
   $('batch-download').addEventListener('click', downloadBatch);
   // Every control of the card fires input: the text, the menus, the checkboxes, the file.

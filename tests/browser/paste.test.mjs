@@ -513,3 +513,20 @@ test('on the page: Godot 4 Basis +30° about z, Unreal FRotator through its pres
     await screenshot(page.locator('#paste'), 'paste-godot-unreal.png');
   });
 });
+
+test('an answer is for the text it was asked about: a text edited before Fill is asked about again', async () => {
+  await withPage(async (page) => {
+    // 0.1, 0.2, 0.3 look like radians, and Radians is ticked; 10, 20, 30 typed over them was
+    // filled as radians, the earlier answer taken without a question.
+    await page.fill('#paste-input', '0.1, 0.2, 0.3');
+    await page.click('#paste-fill');
+    assert.equal(await page.$eval('input[name="paste-answer"]:checked', (el) => el.value), 'rad');
+    await page.fill('#paste-input', '10, 20, 30');
+    assert.equal(await page.$eval('#paste-choice', (el) => el.hidden), true);
+    await page.click('#paste-fill');
+    assert.equal(await page.$eval('#paste-choice', (el) => el.hidden), false, 'asked again');
+    assert.equal(await page.$eval('input[name="paste-answer"]:checked', (el) => el.value), 'deg');
+    await page.click('#paste-fill');
+    assert.equal(await page.$eval('#euler-units', (el) => el.value), 'deg');
+  });
+});
