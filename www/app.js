@@ -255,9 +255,7 @@ function otherSolutionText(seq, angles) {
 }
 
 /** The texts typed in the fields `ids`, for the unit warnings. */
-// The fields' texts for the unit and π warnings, or none where no field was typed in: an
-// untouched panel holds the page's own numbers, which warn about nothing anyone typed.
-const typedIn = (ids) => (ids.some((id) => fields.typed($(id))) ? ids.map((id) => $(id).value) : []);
+const typedIn = (ids) => fields.typedTexts(ids.map($));
 
 /** Explain the lost degree of freedom, in words. */
 function gimbalText(seq, angles) {

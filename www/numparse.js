@@ -132,6 +132,13 @@ export function exactFields() {
       shown.delete(input.id);
     },
     typed: (input) => shown.get(input.id)?.text !== input.value,
+    /**
+     * The texts of `inputs`, for the unit and π warnings, or none where no field of them was
+     * typed in: an untouched panel holds the page's own numbers, which warn about nothing typed.
+     */
+    typedTexts(inputs) {
+      return inputs.some((input) => this.typed(input)) ? inputs.map((input) => input.value) : [];
+    },
     read(input) {
       const s = shown.get(input.id);
       return s && s.text === input.value ? { ok: true, value: s.value } : parseNumber(input.value);

@@ -298,9 +298,7 @@ export function createTool(ctx) {
     }
     const names = angleNames(p);
     // Read from the fields as typed, before they show the rotation.
-    // As the page's panels: no warning about an untouched card's own numbers.
-    const typed = ANGLES.some((id) => fields.typed($(id))) ? ANGLES.map((id) => $(id).value) : [];
-    const notes = [unitWarning(typed, p.angleUnit === 'degrees', shortName(p))].filter(Boolean);
+    const notes = [unitWarning(fields.typedTexts(ANGLES.map($)), p.angleUnit === 'degrees', shortName(p))].filter(Boolean);
     const back = rk.toShownAngles(p.id, r);
     const tol = p.angleUnit === 'degrees' ? 1e-9 : 1e-11;
     if (!back.gimbalLock && back.angles.some((a, i) => Math.abs(a - v[i]) > tol)) {
