@@ -462,16 +462,19 @@ export class Rotation {
   }
 
   /**
-   * The angle of the rotation taking `this` to `other`, in [0, π] radians
-   * (atan2-based: exact for tiny angles, 0 for the same rotation).
+   * The angle of the rotation taking `this` to `other`, in [0, π] radians, or
+   * [0, 180] with `{ degrees: true }` (atan2-based: exact for tiny angles, 0
+   * for the same rotation).
    * @param {Rotation} other
+   * @param {AngleOptions} [opts]
    * @returns {number}
    */
-  angleTo(other) {
+  angleTo(other, opts) {
+    const o = opts === undefined ? NO_OPTIONS : options(opts, 'AngleOptions');
     const a = liveRotation(this, 'this');
     const b = liveRotation(other, 'other');
     outArea();
-    return raw.angle_to(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w, false);
+    return raw.angle_to(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w, o.degrees === true);
   }
 
   /**

@@ -198,6 +198,10 @@ test('angleTo is the rotation distance in [0, π]', () => {
   assertClose(id.angleTo(Rotation.fromAxisAngle([1, 0, 0], PI)), PI, 1e-15);
   assertClose(id.angleTo(Rotation.fromAxisAngle([1, 0, 0], 3 * PI / 2)), PI / 2, 1e-15, '270° is 90° away');
   assert.equal(id.angleTo(id), 0);
+  // In degrees, as magnitude() takes it; a misspelt option is refused (it was ignored: radians).
+  assert.equal(id.angleTo(Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true }), { degrees: true }), 90);
+  assert.equal(id.angleTo(Rotation.fromAxisAngle([1, 0, 0], PI), { degrees: false }), PI);
+  assert.throws(() => id.angleTo(id, { degree: true }), (e) => e instanceof TypeError && /^opts: unknown option 'degree'/.test(e.message));
   // near π: full precision, and never above π
   assertClose(id.angleTo(Rotation.fromAxisAngle([0, 1, 1], PI - 1e-10)), PI - 1e-10, 1e-15);
   assertClose(id.angleTo(Rotation.fromQuaternion([0, 0, 1, 0])), PI, 0);
