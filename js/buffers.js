@@ -18,6 +18,9 @@ import { raw, append, position, typedKind, typedBuffer, typedOffset, typedLength
  */
 
 /** @typedef {import('./rotkit_raw.js').EulerSequenceName} EulerSequenceName */
+
+/** `Uint8Array` as it was at load, whatever a page later puts in its place. */
+const Bytes = Uint8Array;
 /** @typedef {Exclude<import('./rotkit_raw.js').RepresentationName, 'euler'>} NotEuler */
 /**
  * The sequence options a conversion's two sides take, as `conversion`
@@ -132,11 +135,21 @@ export function allocate(input, output, lock, param) {
 function refuseMemoryViews(out, lock) {
   if (out !== undefined && inWasmMemory(out)) throw raise('memoryView', { param: 'opts.out' });
   if (lock !== undefined && inWasmMemory(lock)) throw raise('memoryView', { param: 'opts.gimbalLock' });
-  // Two SharedArrayBuffer objects may be one memory (one posted to a worker and back).
-  if (out !== undefined && lock !== undefined && mayShare(typedBuffer(out), typedBuffer(lock))) {
+  if (out !== undefined && lock !== undefined) {
+    const a = typedBuffer(out), b = typedBuffer(lock);
     const outAt = typedOffset(out), lockAt = typedOffset(lock);
-    if (outAt < lockAt + typedLength(lock) && lockAt < outAt + 8 * typedLength(out)) {
-      throw raise('overlap', { param: 'opts.gimbalLock', other: 'opts.out' });
+    const at = outAt > lockAt ? outAt : lockAt;
+    if (mayShare(a, b) && at < lockAt + typedLength(lock) && at < outAt + 8 * typedLength(out)) {
+      // Their ranges overlap by offset; whether they are one memory (one
+      // buffer, or two SharedArrayBuffer objects that are, one posted to a
+      // worker and back) a byte of both, which the call overwrites anyway,
+      // written through one and read through the other (then set back) tells.
+      const x = new Bytes(a, at, 1), y = new Bytes(b, at, 1);
+      const kept = y[0];
+      y[0] = ~x[0];
+      const one = x[0] === y[0];
+      y[0] = kept;
+      if (one) throw raise('overlap', { param: 'opts.gimbalLock', other: 'opts.out' });
     }
   }
 }

@@ -38,7 +38,7 @@
 //  21. a Symbol.species or constructor a page sets on Float64Array or Uint8Array:
 //      the right result or a TypeError saying so, never other memory's numbers;
 //  22. Map.prototype and WeakSet.prototype methods a page replaces after rotkit loaded;
-//  23. out and gimbalLock on two SharedArrayBuffer objects of one memory;
+//  23. out and gimbalLock on two SharedArrayBuffer objects of one memory (and of two);
 //  24. a page's setter that calls rotkit while a frame's refusal is built;
 //  25. a Batch whose call ran out of stack: a TypeError saying so, and its
 //      collection ends no process;
@@ -1950,6 +1950,14 @@ test('23. out and gimbalLock on two SharedArrayBuffer objects of one memory are 
       TypeError,
     );
   }
+  // Two memories at the same offsets, as a worker pipeline lays out its results and its flags, are
+  // not one: they were refused as overlapping by their offsets alone.
+  const out = new Float64Array(new SharedArrayBuffer(48));
+  const gimbalLock = new Uint8Array(new SharedArrayBuffer(2));
+  gimbalLock[0] = 7;
+  convert(input, { from: 'quaternion', to: 'euler', seq: 'ZYX', out, gimbalLock });
+  assert.deepEqual(Array.from(out), [0, 0, 0, 0, Math.PI / 2, 0]);
+  assert.deepEqual(Array.from(gimbalLock), [0, 1]);
 });
 
 // ---- 24. a nested call while a frame's refusal is built ---------------------------------
