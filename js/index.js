@@ -1272,11 +1272,11 @@ let batchView;
  * `input`, `output` and `gimbalLock` are views on wasm memory: get them
  * again after anything that allocates in wasm (creating another `Batch`,
  * a `convert`, `applyRotations` or `composeRotations` call), because
- * growing the memory detaches old views (they then have length 0). A
- * view, and each `subarray()` of it, keeps its Batch's memory alive: after
- * `free()` (or once the Batch is garbage-collected) the memory is released
- * only when none of them is left, so a stale view never writes into
- * another batch's data.
+ * growing the memory detaches old views (they then have length 0), and
+ * after `free()` of a Batch whose views were taken, which detaches them
+ * all. A view, and each `subarray()` of it, keeps a Batch that is
+ * garbage-collected without `free()` from releasing its memory until none
+ * of them is left, so a stale view never writes into another batch's data.
  *
  * @example
  * const b = new Batch(1000, { from: 'quaternion', to: 'euler', seq: 'ZYX' });
@@ -1404,12 +1404,27 @@ export class Batch {
     ok(status);
   }
 
-  /** Releases the buffers (once no view of them is left); the batch cannot be used afterwards. */
+  /**
+   * Releases the buffers now; the batch cannot be used afterwards. Where
+   * views of them were taken, every view of wasm memory is detached first
+   * (its length becomes 0, as when the memory grows): take views again
+   * after `free()`, as after anything that allocates in wasm.
+   */
   free() {
     if (typeof this !== 'object' || this === null || !(#holder in this) || this.#holder.freed) return;
     batchesGone.unregister(this);
-    this.#holder.freed = true;
-    release(this.#holder);
+    const h = this.#holder;
+    h.freed = true;
+    // A view kept after free() must not write into whatever reuses this
+    // memory. Waiting until the views are collected held it for good in a
+    // synchronous loop (FinalizationRegistry callbacks run between tasks):
+    // 1e4 batches of 1e4 items ran out of wasm memory. Growing the memory by
+    // nothing detaches every view of it at once.
+    if (h.views > 0) {
+      raw.wasm_memory().grow(0);
+      h.views = 0;
+    }
+    release(h);
   }
 
   /** Same as `free()`, for `using b = …`. */

@@ -143,10 +143,8 @@ function runTable(cases, check) {
 
 /** The ArrayBuffer of the whole wasm memory (as of now: it may grow). */
 function wasmMemory() {
-  const b = new Batch(1, { from: 'quaternion', to: 'quaternion' });
-  const buffer = b.input.buffer;
-  b.free();
-  return buffer;
+  // Left to the garbage collector: free() would detach the view's buffer.
+  return new Batch(1, { from: 'quaternion', to: 'quaternion' }).input.buffer;
 }
 
 /** A typed array on an ArrayBuffer that has been transferred away. */
@@ -1594,32 +1592,40 @@ test('15. a replaced typed-array iterator changes no result', () => {
 
 // ---- 16. a subarray of a Batch view ------------------------------------------------
 
-test("16. a subarray of a Batch view, kept after free() and its view's collection, cannot change another Batch's data", async () => {
+test("16. a subarray of a Batch view, kept after free() or after its Batch's and its view's collection, cannot change another Batch's data", async () => {
   v8.setFlagsFromString('--expose-gc');
   const gc = vm.runInNewContext('gc');
   const rand = mulberry32(0x5eed16);
   const opts = { from: 'quaternion', to: 'matrix' };
   const n = 64;
-  // Only the subarrays stay reachable: the views they came from are
-  // collected, and the FinalizationRegistry has its turn.
-  const parts = [];
+  const data = randomQuats(rand, n);
+  const subarrays = (b) => [b.input.subarray(0, 4 * n), b.output.subarray(9), b.gimbalLock.subarray(1, 3)];
+  // free(): every view of wasm memory is detached at once, so its memory is
+  // released now (held until the views were collected, a synchronous loop
+  // of batches ran out of memory).
+  const freed = [];
   for (let i = 0; i < 8; i++) {
     const b = new Batch(n, opts);
-    parts.push(b.input.subarray(0, 4 * n), b.output.subarray(9), b.gimbalLock.subarray(1, 3));
+    freed.push(...subarrays(b));
     b.free();
+    assert.ok(freed.every((p) => p.length === 0), `batch ${i}: the subarrays are detached by free()`);
   }
+  // Collected without free(): only the subarrays stay reachable; the
+  // Batches and the views they came from are collected, and the
+  // FinalizationRegistry has its turn, but the memory stays theirs.
+  const collected = [];
+  for (let i = 0; i < 8; i++) collected.push(...subarrays(new Batch(n, opts)));
   for (let i = 0; i < 4; i++) {
     gc();
     await new Promise((resolve) => setTimeout(resolve, 0));
   }
-  const data = randomQuats(rand, n);
   const batches = Array.from({ length: 8 }, () => {
     const b = new Batch(n, opts);
     b.input.set(data);
     return b;
   });
-  assert.ok(parts.every((p) => p.length > 0), 'the subarrays are not detached (the memory did not grow)');
-  for (const p of parts) scribble(p, p instanceof Uint8Array ? 1 : NaN);
+  assert.ok(collected.every((p) => p.length > 0), 'the subarrays are not detached (the memory did not grow)');
+  for (const p of [...freed, ...collected]) scribble(p, p instanceof Uint8Array ? 1 : NaN);
   batches.forEach((b, i) => assertSameBits(Array.from(b.input), Array.from(data), `Batch ${i}'s input after writes through old subarrays`));
   // Borrowed by an array of the caller's own, the view's subarray is that array's.
   const borrowed = batches[0].input.subarray.call(Float64Array.of(1, 2, 3, 4), 1, 3);

@@ -38,10 +38,11 @@ const require = createRequire(import.meta.url);
 const CYCLES = Number(process.env.ROTKIT_MEMORY_CYCLES ?? 1_000_000);
 const MiB = 1024 * 1024;
 const BOUND = 32 * MiB;
-// With free(), a Batch whose views were handed out keeps its memory until
-// the GC has collected those views (so a stale view never writes into
-// another object's memory): 9.2 MiB measured here, bound 16 MiB.
-const FREE_GROWTH_BOUND = 16 * MiB;
+// With free(), in a synchronous loop: free() detaches the views of wasm
+// memory and releases a Batch's buffers at once (it kept them until the GC
+// had collected the views, which a synchronous loop never lets happen:
+// 1e4 Batches of 1e4 items ran out of wasm memory).
+const FREE_GROWTH_BOUND = 2 * MiB;
 
 // Runs in the child: node --expose-gc -e CHILD <package path> <mode> <cycles>.
 const CHILD = String.raw`
@@ -114,9 +115,10 @@ function cycle(i) {
   let half = 0;
   for (let i = 0; i < cycles; i++) {
     cycle(i);
-    // Give the FinalizationRegistry's cleanup tasks a turn, as any program
-    // that returns to its event loop does.
-    if (i % 1000 === 999) await yieldToEventLoop();
+    // Without free(), give the FinalizationRegistry's cleanup tasks a turn,
+    // as any program that returns to its event loop does; with it, the
+    // loop is synchronous, as a script converting files in a loop is.
+    if (!free && i % 1000 === 999) await yieldToEventLoop();
     if (i === (cycles >> 1) - 1) half = memory();
   }
   const end = memory();
