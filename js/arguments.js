@@ -111,6 +111,7 @@ export const plainSlice = /** @type {(v: ArrayLike<number>, begin: number, end: 
 );
 const ownKeys = Object.keys;
 const parseJson = JSON.parse;
+const stringify = JSON.stringify;
 /** `Map`'s methods as functions of the map, taken now: a page's `Map.prototype.get` would otherwise choose the façade's cached sequences, options, messages and frames. */
 export const mapGet = /** @type {<K, V>(m: Map<K, V>, key: K) => V | undefined} */ (Function.prototype.call.bind(Map.prototype.get));
 export const mapSet = /** @type {<K, V>(m: Map<K, V>, key: K, value: V) => void} */ (Function.prototype.call.bind(Map.prototype.set));
@@ -1122,9 +1123,14 @@ function checkOption(v, spec, key, param) {
  */
 export const toolkitOptionTypes = Object.create(null);
 
-/** A string as a message quotes it, cut to 24 characters. @param {string} s */
+/**
+ * A string as a message quotes it, cut to 24 characters, its control
+ * characters escaped as JSON does (`'ZY\u0000'`: printed raw, a NUL reads as
+ * nothing at all).
+ * @param {string} s
+ */
 export function quoted(s) {
-  return `'${s.length > 24 ? `${s.slice(0, 24)}…` : s}'`;
+  return `'${stringify(s.length > 24 ? `${s.slice(0, 24)}…` : s).slice(1, -1)}'`;
 }
 
 // ---- The raw layer's output area -----------------------------------------

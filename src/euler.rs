@@ -75,8 +75,9 @@ impl EulerSequence {
     /// Reads a sequence such as `"ZYX"` (intrinsic) or `"zxz"` (extrinsic).
     ///
     /// # Errors
-    /// [`Error::InvalidSequence`] naming `param` for anything else: a wrong
-    /// length, a letter other than x/y/z, mixed case (`"XyZ"`), or two equal
+    /// [`Error::InvalidSequence`] naming `param` for anything else, with the
+    /// first of these reasons that applies: a character other than x, y or z
+    /// (`"ZY1"`), a wrong length, mixed case (`"XyZ"`), or two equal
     /// neighbours (`"XXY"`).
     ///
     /// ```
@@ -93,25 +94,22 @@ impl EulerSequence {
     /// UTF-8: anything but the six ASCII letters is refused anyway).
     pub(crate) fn parse_bytes(param: &'static str, bytes: &[u8]) -> Result<Self, Error> {
         let invalid = |reason| Error::InvalidSequence { param, reason };
+        // The letters first: "ZY1" and "ZYé" have a wrong letter, not a
+        // wrong case or (counted in bytes) a wrong length.
+        if !bytes.iter().all(|b| b"xyzXYZ".contains(b)) {
+            return Err(invalid("letters must be x, y or z"));
+        }
         if bytes.len() != 3 {
             return Err(invalid("it must have exactly 3 letters"));
         }
         let upper = bytes.iter().all(|b| b.is_ascii_uppercase());
-        let lower = bytes.iter().all(|b| b.is_ascii_lowercase());
-        if !upper && !lower {
+        if !upper && !bytes.iter().all(|b| b.is_ascii_lowercase()) {
             return Err(invalid(
                 "mixed case: all uppercase is intrinsic, all lowercase extrinsic",
             ));
         }
-        let mut axes = [0; 3];
-        for (axis, b) in axes.iter_mut().zip(bytes) {
-            *axis = match b.to_ascii_lowercase() {
-                b'x' => 0,
-                b'y' => 1,
-                b'z' => 2,
-                _ => return Err(invalid("letters must be x, y or z")),
-            };
-        }
+        // x, y and z of either case as 0, 1 and 2.
+        let axes = [0, 1, 2].map(|i| usize::from((bytes[i] | 0x20) - b'x'));
         if axes[0] == axes[1] || axes[1] == axes[2] {
             return Err(invalid("two neighbouring axes are equal"));
         }

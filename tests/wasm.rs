@@ -136,6 +136,10 @@ fn sequence_codes_are_the_index_in_all() {
         ("XXY", "neighbouring axes"),
         ("abc", "x, y or z"),
         ("", "exactly 3 letters"),
+        // A wrong character before a wrong case or a length in bytes.
+        ("ZY1", "x, y or z"),
+        ("ZYé", "x, y or z"),
+        ("ZYXé", "x, y or z"),
     ] {
         assert_eq!(parse_sequence(bad), FAILED, "{bad}");
         let error = refusal("invalidSequence", "seq");

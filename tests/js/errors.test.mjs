@@ -348,6 +348,10 @@ test('error messages say what was wrong, not only which parameter', () => {
   const msg = (fn) => { try { fn(); } catch (e) { return String(e.message); } return ''; };
   assert.match(msg(() => Rotation.fromQuaternion([1, 2, 3])), /4|four/i, 'q length: mentions 4');
   assert.match(msg(() => Rotation.fromEuler('XyZ', [0, 0, 0])), /XyZ|mixed|case/i, 'names the bad sequence or the mixed case');
+  // The first reason that applies: a wrong character (they were 'mixed case', or for 'ZYé', 2 + 2
+  // bytes, not 3 letters), shown escaped where it is a control character.
+  for (const seq of ['ZY1', 'Z Y', 'ZYé', 'ＸYZ']) assert.match(msg(() => Rotation.fromEuler(seq, [0, 0, 0])), /\(letters must be x, y or z\)/, seq);
+  assert.match(msg(() => Rotation.fromEuler('ZY\0', [0, 0, 0])), /^seq: 'ZY\\u0000' is not an Euler sequence \(letters must be x, y or z\)/);
   assert.match(msg(() => Rotation.fromMatrix(diag(-1, 1, 1))), /det|reflection/i, 'says reflection / determinant');
   assert.match(msg(() => Rotation.fromAxisAngle([0, 0, 0], 1)), /zero/i, 'says the axis is zero');
 });
