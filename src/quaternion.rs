@@ -149,17 +149,19 @@ impl Quaternion {
         }
         let ew = self.0.w.exp();
         let (sin_t, cos_t) = kernels::sin_cos_f64(t);
-        // sin(t)/t, with its Taylor series where the quotient would lose
-        // precision (and at t = 0, where it is 0/0).
-        let sinc = if t < 1e-4 {
+        // v·sin(t)/t as v·sinc(t) with its Taylor series where the quotient
+        // would lose precision (and at t = 0, where it is 0/0), and as
+        // (v/t)·sin(t) elsewhere: sin(t)/t underflowed to a subnormal for
+        // |v| near f64::MAX (6e-14 off).
+        let (v, s) = if t < 1e-4 {
             let t2 = t * t;
-            1.0 - t2 / 6.0 + t2 * t2 / 120.0
+            (v, 1.0 - t2 / 6.0 + t2 * t2 / 120.0)
         } else {
-            sin_t / t
+            (v / t, sin_t)
         };
         // e^w first where it is large, last where it is small: either way
         // no partial product underflows or overflows where the result does not.
-        let v = if ew < 1.0 { v * sinc * ew } else { v * (ew * sinc) };
+        let v = if ew < 1.0 { v * s * ew } else { v * (ew * s) };
         let e = Self::new(v.x, v.y, v.z, ew * cos_t);
         if e.to_array(false).iter().all(|c| c.is_finite()) {
             Ok(e)

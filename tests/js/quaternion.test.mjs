@@ -147,6 +147,12 @@ test('exp and log', () => {
   assertClose(t[0], 1e-12, 1e-27);
   const lt = arr(new Quaternion(1e-12, 0, 0, 1).log());
   assertClose(lt[0], 1e-12, 1e-27);
+  // A vector part near f64's largest: sin|v|/|v| underflowed to a subnormal (6.3e-14 off);
+  // the references are mpmath's sin and cos of the doubles, at 60 digits.
+  for (const [t, sin, cos] of [[Number.MAX_VALUE, 0.004961954789184062, -0.9999876894265599], [1e308, 0.4533964905016491, -0.8913089376870335]]) {
+    const [x, y, z, w] = arr(new Quaternion(t, 0, 0, 0).exp());
+    assert.ok(Math.abs(x - sin) <= 2.3e-16 * Math.abs(sin) && y === 0 && z === 0 && Math.abs(w - cos) <= 1.2e-16, `exp of [${t}, 0, 0, 0]: ${[x, y, z, w]}`);
+  }
   // exp(log(q)) = q, and log(exp(q)) = q for |vec| < π
   const rand = mulberry32(55);
   for (let n = 0; n < 200; n++) {
