@@ -37,6 +37,8 @@ use glam::{DQuat, DVec3};
 /// # Errors
 /// [`Error::NonFinite`] or [`Error::ZeroNorm`] naming `a` or `b`.
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::align::from_unit_vectors;
 /// let r = from_unit_vectors([1.0, 0.0, 0.0], [0.0, 2.0, 0.0]).unwrap();
@@ -189,6 +191,8 @@ pub struct Alignment {
 /// - [`Error::ZeroNorm`] naming `a` or `b` when the single pair's, or the
 ///   infinitely weighted pair's, vector is zero (SciPy: "Cannot align zero
 ///   length primary vectors").
+///
+/// # Examples
 ///
 /// ```
 /// use rotkit::align::align_vectors;

@@ -34,6 +34,8 @@ pub struct AxisAngle {
 /// [`Error::NonFinite`] naming `axis` or `angle`; [`Error::ZeroAxis`] naming
 /// `axis` for a zero axis with a non-zero angle.
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::from_axis_angle;
 /// let r = from_axis_angle([0.0, 0.0, 2.0], std::f64::consts::FRAC_PI_2).unwrap();
@@ -108,6 +110,8 @@ pub(crate) fn wide_axis_angle(q: [Wide; 4]) -> ([Wide; 3], Wide) {
 /// # Errors
 /// [`Error::NonFinite`] naming `v`; [`Error::Overflow`] when `|v|` exceeds
 /// f64::MAX.
+///
+/// # Examples
 ///
 /// ```
 /// use rotkit::{from_rotation_vector, to_rotation_vector};

@@ -12,6 +12,8 @@
 //! rotations — go one at a time through the exact single-rotation code,
 //! with its errors.
 //!
+//! # Examples
+//!
 //! ```
 //! use rotkit::batch::{convert, BatchOptions, Representation};
 //! use rotkit::EulerSequence;

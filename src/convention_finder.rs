@@ -80,6 +80,8 @@ pub enum Layout {
 impl From<MatrixLayout> for Layout {
     /// The layout a tool's printed matrix is read with.
     ///
+    /// # Examples
+    ///
     /// ```
     /// use rotkit::{presets, Layout};
     /// let dx = presets::find("directx-math").unwrap().matrix.unwrap();
@@ -114,6 +116,8 @@ impl FinderOptions {
     pub const DEFAULT_FLOOR: f64 = 1e-9;
 
     /// Angles and components both printed with `d` decimals.
+    ///
+    /// # Examples
     ///
     /// ```
     /// use rotkit::FinderOptions;
@@ -192,6 +196,8 @@ impl Interpretation {
     /// # Errors
     /// [`Error::NonFinite`] naming `angles`.
     ///
+    /// # Examples
+    ///
     /// ```
     /// use rotkit::{find_conventions, from_euler, Expected, FinderOptions};
     /// let shown = [10.0, 20.0, 30.0]; // degrees, in sequence order
@@ -214,6 +220,8 @@ impl Interpretation {
     /// DirectXMath's, Babylon.js's, three.js's and Godot's are the
     /// transpose) is the layout's (a preset without one matches either).
     /// Presets without Euler angles (glTF, SciPy) match nothing.
+    ///
+    /// # Examples
     ///
     /// ```
     /// use rotkit::convention_finder::{find_conventions, Expected, FinderOptions};
@@ -479,6 +487,8 @@ fn half_unit(decimals: Option<u32>) -> f64 {
 /// to `expected_decimals` can cause (`6h + 9h²`), which it reports;
 /// [`Error::Overflow`] naming `expected` for a matrix whose entries' squares
 /// pass f64 (1e200·I), as [`crate::analyze_matrix`].
+///
+/// # Examples
 ///
 /// ```
 /// use rotkit::convention_finder::{find_conventions, Expected, FinderOptions, Layout};

@@ -111,6 +111,8 @@ fn elemental(n: DVec3, (s, c): (f64, f64)) -> [f64; 4] {
 /// naming `axes` for a zero axis; [`Error::AxesNotOrthogonal`] naming
 /// `axes`.
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::{from_davenport, DavenportOrder};
 /// // SciPy's example: axes [2, 0, 0], [0, 1, 0], [1, 0, 1], extrinsic,
@@ -179,6 +181,8 @@ pub(crate) fn from_davenport_in(
 /// # Errors
 /// [`Error::NonFinite`] naming `axes`; [`Error::ZeroNorm`] naming `axes`
 /// for a zero axis; [`Error::AxesNotOrthogonal`] naming `axes`.
+///
+/// # Examples
 ///
 /// ```
 /// use rotkit::{from_davenport, to_davenport, DavenportOrder};

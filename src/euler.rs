@@ -79,6 +79,8 @@ impl EulerSequence {
     /// length, a letter other than x/y/z, mixed case (`"XyZ"`), or two equal
     /// neighbours (`"XXY"`).
     ///
+    /// # Examples
+    ///
     /// ```
     /// use rotkit::EulerSequence;
     /// let s = EulerSequence::parse("seq", "ZYX").unwrap();
@@ -290,6 +292,8 @@ impl Plan {
 /// # Errors
 /// [`Error::NonFinite`] naming `angles`.
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::{from_euler, EulerSequence};
 /// let zyx: EulerSequence = "ZYX".parse().unwrap();
@@ -349,6 +353,8 @@ pub(crate) fn elementals_product<L: Lanes>(plan: &Plan, half: [(L, L); 3]) -> [L
 /// middle in `[-π/2, π/2]` for Tait-Bryan and `[0, π]` for proper sequences.
 /// At gimbal lock (see [`GIMBAL_LOCK_TOLERANCE`]) the third angle is 0 and
 /// `gimbal_lock` is true.
+///
+/// # Examples
 ///
 /// ```
 /// use rotkit::{to_euler, EulerSequence, Rotation};

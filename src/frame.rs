@@ -34,6 +34,8 @@
 //! accepted); the sign must be `+` or `-` (ASCII). No whitespace is
 //! accepted anywhere: trim before parsing. The two spellings do not mix.
 //!
+//! # Examples
+//!
 //! ```
 //! use rotkit::frame::{change_frame_vector, Frame};
 //! let flu: Frame = "FLU".parse().unwrap();
@@ -102,6 +104,8 @@ impl Frame {
     /// `whitespace`, `unknown letter`, `bad sign`, `unknown axis`, or
     /// `repeated axis` (which also says which axis is then missing), as in
     /// `"+X+X+Z"`, `"FFU"`, `"NSU"`.
+    ///
+    /// # Examples
     ///
     /// ```
     /// use rotkit::frame::Frame;
@@ -175,6 +179,8 @@ impl Frame {
 
     /// For the frame's x, y, z axes: the reference direction each points
     /// along, as `±1` (X), `±2` (Y), `±3` (Z).
+    ///
+    /// # Examples
     ///
     /// ```
     /// use rotkit::frame::Frame;
@@ -322,6 +328,8 @@ impl Change {
 /// sign-flipped by `det(P)·P`, so the result is exact (no rounding), and
 /// `change_frame(change_frame(r, a, b), b, a) == r` bit for bit.
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::frame::{change_frame, Frame};
 /// use rotkit::Rotation;
@@ -356,6 +364,8 @@ pub fn change_frame(r: Rotation, from: Frame, to: Frame) -> Rotation {
 /// # Errors
 /// [`Error::NonFinite`] naming `v` for a NaN or infinite component, as
 /// [`change_frame_vectors`] refuses one.
+///
+/// # Examples
 ///
 /// ```
 /// use rotkit::frame::{change_frame_vector, Frame};
@@ -405,6 +415,8 @@ fn check_batch(input: &[f64], out: &[f64], stride: usize, param: &'static str) -
 /// [`Error::Length`] naming `q` (not a multiple of 4) or `out` (not as long
 /// as `q`); [`Error::NonFinite`] or [`Error::ZeroNorm`] naming `q`.
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::frame::{change_frame_quaternions, Frame};
 /// let (flu, unity): (Frame, Frame) = ("FLU".parse().unwrap(), "RUF".parse().unwrap());
@@ -441,6 +453,8 @@ pub fn change_frame_quaternions(
 /// # Errors
 /// [`Error::Length`] naming `v` (not a multiple of 3) or `out` (not as long
 /// as `v`); [`Error::NonFinite`] naming `v`.
+///
+/// # Examples
 ///
 /// ```
 /// use rotkit::frame::{change_frame_vectors, Frame};

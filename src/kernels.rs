@@ -214,6 +214,8 @@ pub(crate) fn whole_turns_off<L: Lanes>(x: L) -> L {
 /// converted so, a rotation vector's length (its angle) included. NaN for
 /// NaN and ±∞.
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::degrees_to_radians;
 /// // 1e6° is 2778 turns less 80°: the angle of −80°, to the bit.

@@ -101,6 +101,8 @@ struct Step {
 /// Exact at keyframes: at `t = t_k` the result is keyframe `k`'s rotation,
 /// bit for bit (SciPy's `R_{k−1} · exp(v_{k−1})` is within an ulp or so).
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::{from_axis_angle, keyframes::Slerp, Rotation};
 /// let keys = [Rotation::IDENTITY, from_axis_angle([0.0, 0.0, 1.0], 1.0).unwrap()];
@@ -221,6 +223,8 @@ impl Slerp {
     /// [`Slerp::at`], with its index and the error naming `t` (as [`Slerp::at`]
     /// does: the item, as a batch's errors name their items). Items before
     /// it are written.
+    ///
+    /// # Examples
     ///
     /// ```
     /// use rotkit::{from_axis_angle, keyframes::Slerp, Rotation};

@@ -30,6 +30,8 @@
 //! | MRP | `axis · tan(θ/4)`; out with norm ≤ 1 (angle ≤ π) |
 //! | look-at | body forward and up axes named by [`LookAxes`] (default +Z forward, +Y up) |
 //!
+//! ## Examples
+//!
 //! ```
 //! use rotkit::{from_euler, to_euler, EulerSequence};
 //! let zyx: EulerSequence = "ZYX".parse().unwrap();

@@ -128,6 +128,8 @@ impl LookAxes {
     /// [`Error::AxesNotPerpendicular`] naming `axes` when `forward` and
     /// `up` are the same coordinate axis (equal or opposite).
     ///
+    /// # Examples
+    ///
     /// ```
     /// use rotkit::look::{LookAxes, SignedAxis};
     /// assert_eq!(LookAxes::new(SignedAxis::PlusX, SignedAxis::PlusZ), Ok(LookAxes::ROS));
@@ -191,6 +193,8 @@ impl LookAxes {
 /// # Errors
 /// [`Error::NonFinite`] or [`Error::ZeroNorm`] naming `forward` or `up`.
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::look::{look_at, LookAxes};
 /// // three.js: an object at the origin, lookAt(1, 0, 0): +Z turns to +X,
@@ -253,6 +257,8 @@ pub fn look_at(forward: [f64; 3], up: [f64; 3], axes: LookAxes) -> Result<Rotati
 /// # Errors
 /// [`Error::NotNonNegative`] naming `maxAngle` for a negative or NaN
 /// `max_angle`.
+///
+/// # Examples
 ///
 /// ```
 /// use rotkit::{look::rotate_towards, from_axis_angle, Rotation};

@@ -240,6 +240,8 @@ pub fn analyze_matrix(m: [f64; 9]) -> Result<MatrixAnalysis, Error> {
 /// `D = diag(1e80, 1, 1e-80)`), whose polar factor the iteration cannot
 /// form in f64.
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::{from_matrix, to_matrix};
 /// // 90° about x.

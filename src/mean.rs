@@ -30,6 +30,8 @@ use crate::rotation::Rotation;
 /// [`Error::ZeroWeights`] when every weight is 0 (SciPy returns an
 /// arbitrary eigenvector of the zero matrix).
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::{from_euler, mean::mean, to_euler, EulerSequence};
 /// // SciPy's example: the mean of the identity and 1° about each axis.
@@ -79,6 +81,8 @@ pub fn mean(rotations: &[Rotation], weights: Option<&[f64]>) -> Result<Rotation,
 /// weight per quaternion; [`Error::NonFinite`] or [`Error::ZeroNorm`]
 /// naming `q`; [`Error::InvalidWeight`] and [`Error::ZeroWeights`] naming
 /// `weights`, as [`mean`].
+///
+/// # Examples
 ///
 /// ```
 /// use rotkit::mean::mean_of_quaternions;

@@ -23,6 +23,8 @@ use crate::rotation::Rotation;
 /// # Errors
 /// [`Error::NonFinite`] naming `p`.
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::mrp::{from_mrp, to_mrp};
 /// // A quarter turn about z: tan(π/8) along z.
@@ -58,6 +60,8 @@ pub fn from_mrp(p: [f64; 3]) -> Result<Rotation, Error> {
 /// canonical quaternion's vector part, whose first non-zero component is
 /// positive. (SciPy returns the vector part of the quaternion as it stores
 /// it there, which may have either sign.)
+///
+/// # Examples
 ///
 /// ```
 /// use rotkit::{mrp::to_mrp, Rotation};

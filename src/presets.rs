@@ -33,6 +33,8 @@
 //! [`crate::frame::change_frame`]). Math libraries with no world (SciPy,
 //! Eigen, MATLAB's `eul2quat`) have `world: None`.
 //!
+//! # Examples
+//!
 //! ```
 //! use rotkit::presets;
 //! let unity = presets::find("unity").unwrap();
@@ -578,6 +580,8 @@ pub const PRESETS: &[Preset] = &[
 
 /// Every preset, in table order.
 ///
+/// # Examples
+///
 /// ```
 /// assert!(rotkit::presets::all().iter().any(|p| p.id == "ros"));
 /// ```
@@ -588,6 +592,8 @@ pub fn all() -> &'static [Preset] {
 
 /// The preset with this id (exact, kebab-case: `"unity"`, `"three-js"`,
 /// `"unreal-engine"`, `"directx-math"`, …), or `None`.
+///
+/// # Examples
 ///
 /// ```
 /// assert_eq!(rotkit::presets::find("gltf").unwrap().name, "glTF 2.0");
@@ -631,6 +637,8 @@ impl Preset {
     /// [`Error::NotInPreset`] naming `preset` where it has no Euler angles;
     /// [`Error::NonFinite`] naming `angles`; [`Error::InvalidSequence`]
     /// naming `preset` for a hand-made preset whose shown index exceeds 2.
+    ///
+    /// # Examples
     ///
     /// ```
     /// use rotkit::presets;
@@ -692,6 +700,8 @@ impl Preset {
     /// # Errors
     /// [`Error::NotInPreset`] naming `preset` where it has no quaternion;
     /// [`Error::NonFinite`] or [`Error::ZeroNorm`] naming `q`.
+    ///
+    /// # Examples
     ///
     /// ```
     /// let blender = rotkit::presets::find("blender").unwrap(); // (w, x, y, z)

@@ -16,6 +16,8 @@ use glam::DQuat;
 /// The SplitMix64 generator: 64 bits of state, advanced by the golden-ratio
 /// increment and mixed by two xor-shift-multiply rounds.
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::random::SplitMix64;
 /// let mut g = SplitMix64::new(0);
@@ -56,6 +58,8 @@ impl SplitMix64 {
 /// `w ≥ 0`, one of each pair `q`, `−q`, and so its rotation is uniform on
 /// SO(3). (Shoemake's `θ3` in [0, 2π) would need a sign flip for half of
 /// the draws, a branch random data mispredicts.)
+///
+/// # Examples
 ///
 /// ```
 /// use rotkit::random::{random_rotation, SplitMix64};

@@ -52,6 +52,8 @@ impl Rotation {
     /// # Errors
     /// [`Error::NonFinite`] or [`Error::ZeroNorm`] naming `q`.
     ///
+    /// # Examples
+    ///
     /// ```
     /// use rotkit::Rotation;
     /// let r = Rotation::from_quaternion([0.0, 0.0, 2.0, 2.0], false).unwrap();
@@ -235,6 +237,8 @@ impl Rotation {
     /// Exact to the last bits for tiny angles (`2·acos(w)` would lose half
     /// the digits there) and near π alike.
     ///
+    /// # Examples
+    ///
     /// ```
     /// use rotkit::{from_axis_angle, Rotation};
     /// assert_eq!(Rotation::IDENTITY.magnitude(), 0.0);
@@ -276,6 +280,8 @@ impl Rotation {
     /// [`Error::NonFinite`] naming `t`; [`Error::NoDigits`] naming `t`
     /// where `|t|·θ` exceeds [`POW_TURN_LIMIT`] (no digit of the result
     /// would be right; SciPy returns it, and NaN for `t = 1e300`).
+    ///
+    /// # Examples
     ///
     /// ```
     /// use rotkit::{from_axis_angle, Rotation};

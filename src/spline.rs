@@ -283,6 +283,8 @@ struct Cubic {
 /// Exact at keyframes: at `t = t_k` the rotation is keyframe `k`'s, bit
 /// for bit. Two keyframes give a constant-rate turn, as [`crate::keyframes::Slerp`].
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::{from_axis_angle, spline::RotationSpline, Rotation};
 /// let z = |a: f64| from_axis_angle([0.0, 0.0, 1.0], a).unwrap();
@@ -331,6 +333,8 @@ impl RotationSpline {
     ///
     /// # Errors
     /// As [`RotationSpline::new`].
+    ///
+    /// # Examples
     ///
     /// ```
     /// use rotkit::{from_axis_angle, spline::RotationSpline};
@@ -556,6 +560,8 @@ impl RotationSpline {
     /// index and the error naming `t` (the item, as [`RotationSpline::at`]
     /// names it). Items before it are written.
     ///
+    /// # Examples
+    ///
     /// ```
     /// use rotkit::{from_axis_angle, spline::RotationSpline, Rotation};
     /// let keys = [Rotation::IDENTITY, from_axis_angle([1.0, 0.0, 0.0], 2.0).unwrap()];
@@ -573,15 +579,29 @@ impl RotationSpline {
         })
     }
 
-    /// [`RotationSpline::angular_rate`] for many times, 3 numbers each in
-    /// `out`; errors as [`RotationSpline::at_many`] (`out` must be
-    /// `3 · ts.len()` long).
+    /// [`RotationSpline::angular_rate`] for many times: the body-frame rate
+    /// of time `ts[i]`, radians per unit of time, in `out[3i..3i + 3]`.
+    /// Sorted times take O(1) each, others a binary search. See
+    /// [`RotationSpline::at_many`] for an example.
+    ///
+    /// # Errors
+    /// [`Error::Length`] naming `out` (index [`usize::MAX`]) when `out` is
+    /// not `3 · ts.len()` long; otherwise the first time refused by
+    /// [`RotationSpline::angular_rate`], with its index and the error
+    /// naming `t`. Items before it are written.
     pub fn angular_rate_many(&self, ts: &[f64], out: &mut [f64]) -> Result<(), BatchError> {
         many(ts, out, |t, hint| self.rate_from(t, hint))
     }
 
-    /// [`RotationSpline::angular_acceleration`] for many times, 3 numbers
-    /// each in `out`; errors as [`RotationSpline::angular_rate_many`].
+    /// [`RotationSpline::angular_acceleration`] for many times: the
+    /// body-frame acceleration of time `ts[i]`, radians per unit of time
+    /// squared, in `out[3i..3i + 3]`.
+    ///
+    /// # Errors
+    /// [`Error::Length`] naming `out` (index [`usize::MAX`]) when `out` is
+    /// not `3 · ts.len()` long; otherwise the first time refused by
+    /// [`RotationSpline::angular_acceleration`], with its index and the
+    /// error naming `t`. Items before it are written.
     pub fn angular_acceleration_many(&self, ts: &[f64], out: &mut [f64]) -> Result<(), BatchError> {
         many(ts, out, |t, hint| self.acceleration_from(t, hint))
     }
