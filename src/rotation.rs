@@ -17,6 +17,22 @@ use crate::quaternion::{canonical_unit, hamilton, norm3, norm_n, unit_lanes, Qua
 /// A rotation of 3D space. Always holds a unit quaternion in canonical form:
 /// `w > 0`, or where `w = 0`, the first non-zero of `x, y, z` positive, so
 /// each rotation has exactly one stored form.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::{from_axis_angle, Rotation};
+/// // q and −q are one rotation, stored once: in canonical form (w > 0).
+/// let a = Rotation::from_quaternion([0.0, 0.0, 0.6, 0.8], false).unwrap();
+/// let b = Rotation::from_quaternion([0.0, 0.0, -0.6, -0.8], false).unwrap();
+/// assert_eq!(a, b);
+/// assert_eq!(b.to_quaternion(false), [0.0, 0.0, 0.6, 0.8]);
+/// // Compose, invert, rotate vectors.
+/// let z90 = from_axis_angle([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_2).unwrap();
+/// let v = z90.multiply(z90).apply([1.0, 0.0, 0.0]).unwrap();
+/// assert!((v[0] + 1.0).abs() < 1e-15 && v[1].abs() < 1e-15);
+/// assert!(z90.multiply(z90.inverse()).approx_eq(Rotation::IDENTITY, 1e-15));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rotation {
     q: DQuat,
@@ -73,12 +89,44 @@ impl Rotation {
 
     /// The canonical unit quaternion, `[x, y, z, w]` or, with
     /// `scalar_first`, `[w, x, y, z]`.
+    ///
+    /// Scalar-last is the default; `q` and `−q` being one rotation, the sign
+    /// is that of the canonical form (`w > 0`, or where `w = 0` the first
+    /// non-zero of `x, y, z` positive).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, Rotation};
+    /// let h = 0.5f64.sqrt();
+    /// let r = from_axis_angle([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_2).unwrap();
+    /// let [x, y, z, w] = r.to_quaternion(false);
+    /// assert!(x == 0.0 && y == 0.0 && (z - h).abs() < 2e-16 && (w - h).abs() < 2e-16);
+    /// let [w1, _, _, z1] = r.to_quaternion(true);
+    /// assert_eq!((w1, z1), (w, z));
+    /// // −q comes back as q.
+    /// let minus = Rotation::from_quaternion([-0.0, -0.0, -0.6, -0.8], false).unwrap();
+    /// assert_eq!(minus.to_quaternion(false), [0.0, 0.0, 0.6, 0.8]);
+    /// // A half turn (w = 0): the first non-zero of x, y, z is made positive.
+    /// let half = Rotation::from_quaternion([0.0, -1.0, 0.0, 0.0], false).unwrap();
+    /// assert_eq!(half.to_quaternion(true), [0.0, 0.0, 1.0, 0.0]);
+    /// ```
     #[must_use]
     pub fn to_quaternion(self, scalar_first: bool) -> [f64; 4] {
         Quaternion(self.q).to_array(scalar_first)
     }
 
     /// The canonical unit quaternion as a glam `DQuat`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::Rotation;
+    /// let r = Rotation::from_quaternion([0.0, 0.0, 3.0, 4.0], false).unwrap();
+    /// let q = r.quat();
+    /// assert_eq!([q.x, q.y, q.z, q.w], r.to_quaternion(false));
+    /// assert_eq!([q.x, q.y, q.z, q.w], [0.0, 0.0, 0.6, 0.8]);
+    /// ```
     #[must_use]
     pub fn quat(self) -> DQuat {
         self.q
@@ -86,6 +134,29 @@ impl Rotation {
 
     /// `self · other`: the rotation that applies `other` first, then `self`
     /// (the matrix product `R_self R_other`).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, to_matrix};
+    /// use std::f64::consts::FRAC_PI_2;
+    /// let z90 = from_axis_angle([0.0, 0.0, 1.0], FRAC_PI_2).unwrap();
+    /// let x90 = from_axis_angle([1.0, 0.0, 0.0], FRAC_PI_2).unwrap();
+    /// // x90 first takes +z to −y, then z90 takes −y to +x.
+    /// let v = z90.multiply(x90).apply([0.0, 0.0, 1.0]).unwrap();
+    /// assert!((v[0] - 1.0).abs() < 1e-15 && v[1].abs() < 1e-15 && v[2].abs() < 1e-15);
+    /// // The other order: z90 leaves +z alone, then x90 takes it to −y.
+    /// let u = x90.multiply(z90).apply([0.0, 0.0, 1.0]).unwrap();
+    /// assert!(u[0].abs() < 1e-15 && (u[1] + 1.0).abs() < 1e-15 && u[2].abs() < 1e-15);
+    /// // As matrices: R_self · R_other.
+    /// let (a, b, ab) = (to_matrix(z90), to_matrix(x90), to_matrix(z90.multiply(x90)));
+    /// for i in 0..3 {
+    ///     for j in 0..3 {
+    ///         let p: f64 = (0..3).map(|k| a[3 * i + k] * b[3 * k + j]).sum();
+    ///         assert!((p - ab[3 * i + j]).abs() < 1e-15);
+    ///     }
+    /// }
+    /// ```
     #[must_use]
     pub fn multiply(self, other: Rotation) -> Rotation {
         // A product of unit quaternions drifts from unit norm by a few ulps;
@@ -105,6 +176,23 @@ impl Rotation {
     }
 
     /// The rotation that undoes this one.
+    ///
+    /// The conjugate quaternion, made canonical: a half turn (`w = 0`) is its
+    /// own inverse.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, Rotation};
+    /// let r = from_axis_angle([0.0, 0.0, 1.0], 0.5).unwrap();
+    /// let [x, y, z, w] = r.inverse().to_quaternion(false);
+    /// assert!(x == 0.0 && y == 0.0 && (z + 0.25f64.sin()).abs() < 1e-16 && (w - 0.25f64.cos()).abs() < 1e-16);
+    /// assert!(r.inverse().approx_eq(from_axis_angle([0.0, 0.0, 1.0], -0.5).unwrap(), 1e-16));
+    /// let s = from_axis_angle([1.0, 2.0, 3.0], 2.0).unwrap();
+    /// assert!(s.multiply(s.inverse()).angle_to(Rotation::IDENTITY) < 1e-15);
+    /// let half = Rotation::from_quaternion([1.0, 0.0, 0.0, 0.0], false).unwrap();
+    /// assert_eq!(half.inverse(), half);
+    /// ```
     #[must_use]
     pub fn inverse(self) -> Rotation {
         Rotation::from_unit(self.q.conjugate())
@@ -117,6 +205,20 @@ impl Rotation {
     /// # Errors
     /// [`Error::NonFinite`] naming `v`; [`Error::Overflow`] when a component
     /// of the result exceeds f64::MAX.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, Error, Rotation};
+    /// // A quarter turn about z, exactly: [1, 0, 0] goes to [0, 1, 0].
+    /// let z90 = Rotation::from_quaternion([0.0, 0.0, 1.0, 1.0], false).unwrap();
+    /// assert_eq!(z90.apply([1.0, 0.0, 0.0]).unwrap(), [0.0, 1.0, 0.0]);
+    /// // Lengths are kept.
+    /// let r = from_axis_angle([1.0, 1.0, 0.0], 1.0).unwrap();
+    /// let v = r.apply([3.0, 0.0, 4.0]).unwrap();
+    /// assert!(((v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt() - 5.0).abs() < 1e-14);
+    /// assert_eq!(r.apply([f64::NAN, 0.0, 0.0]), Err(Error::NonFinite { param: "v" }));
+    /// ```
     pub fn apply(self, v: [f64; 3]) -> Result<[f64; 3], Error> {
         ensure_finite("v", &v)?;
         // Rotating keeps the length, but the sums of three products of a
@@ -151,6 +253,21 @@ impl Rotation {
     /// and `a − b` also holds the difference of their norms, along the
     /// bisector `a + b`; that part, `(|a|² − |b|²)/|a + b|`, is removed,
     /// or it would add a relative error of up to 1e-12 at 1e-10 rad.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, Rotation};
+    /// let z = |a: f64| from_axis_angle([0.0, 0.0, 1.0], a).unwrap();
+    /// assert!((z(0.2).angle_to(z(0.9)) - 0.7).abs() < 1e-15);
+    /// assert_eq!(z(0.2).angle_to(z(0.2)), 0.0);
+    /// // The shorter way round: 4 rad one way is 2π − 4 the other.
+    /// assert!((z(-2.0).angle_to(z(2.0)) - (2.0 * std::f64::consts::PI - 4.0)).abs() < 1e-15);
+    /// // q and −q are the same rotation.
+    /// let q = Rotation::from_quaternion([0.1, 0.2, 0.3, 0.9], false).unwrap();
+    /// let minus_q = Rotation::from_quaternion([-0.1, -0.2, -0.3, -0.9], false).unwrap();
+    /// assert_eq!(q.angle_to(minus_q), 0.0);
+    /// ```
     #[must_use]
     pub fn angle_to(self, other: Rotation) -> f64 {
         // To the identity it is the magnitude, whose formula is exact about
@@ -202,6 +319,23 @@ impl Rotation {
     /// # Errors
     /// [`Error::NonFinite`] naming `t`; [`Error::Overflow`] for a `t` so
     /// large that the angle overflows.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, Rotation};
+    /// let z = |a: f64| from_axis_angle([0.0, 0.0, 1.0], a).unwrap();
+    /// let (a, b) = (z(0.2), z(1.0));
+    /// assert!(a.slerp(b, 0.25).unwrap().angle_to(z(0.4)) < 1e-15);
+    /// assert_eq!(a.slerp(b, 0.0).unwrap(), a);
+    /// assert_eq!(a.slerp(b, 1.0).unwrap(), b);
+    /// // Beyond [0, 1] it extrapolates.
+    /// assert!(a.slerp(b, 2.0).unwrap().angle_to(z(1.8)) < 1e-15);
+    /// // The shorter arc: from 3 rad to −3 rad is 2π − 6 through π, not 6 through 0.
+    /// let mid = z(3.0).slerp(z(-3.0), 0.5).unwrap();
+    /// assert!(mid.angle_to(z(std::f64::consts::PI)) < 1e-15);
+    /// assert!(a.slerp(b, f64::NAN).is_err());
+    /// ```
     pub fn slerp(self, other: Rotation, t: f64) -> Result<Rotation, Error> {
         ensure_finite("t", &[t])?;
         if t == 0.0 {
@@ -324,6 +458,20 @@ impl Rotation {
 
     /// Whether the two rotations differ by at most `tol` radians
     /// ([`Rotation::angle_to`]); `q` and `−q` are the same rotation.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, Rotation};
+    /// let a = from_axis_angle([0.0, 1.0, 0.0], 0.3).unwrap();
+    /// let b = from_axis_angle([0.0, 1.0, 0.0], 0.3 + 1e-10).unwrap();
+    /// assert!(a.approx_eq(b, 1e-9));
+    /// assert!(!a.approx_eq(b, 1e-11));
+    /// // q and −q: equal.
+    /// let q = Rotation::from_quaternion([0.0, 0.6, 0.0, 0.8], false).unwrap();
+    /// let minus_q = Rotation::from_quaternion([0.0, -0.6, 0.0, -0.8], false).unwrap();
+    /// assert!(q.approx_eq(minus_q, 0.0));
+    /// ```
     #[must_use]
     pub fn approx_eq(self, other: Rotation, tol: f64) -> bool {
         self.angle_to(other) <= tol
