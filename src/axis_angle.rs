@@ -15,6 +15,15 @@ use crate::quaternion::{norm3_lanes, normalize_n, unit3_lanes, unit_lanes};
 use crate::rotation::{canonical_sign, Rotation};
 
 /// An axis (unit length) and an angle in radians.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::{from_axis_angle, to_axis_angle};
+/// let aa = to_axis_angle(from_axis_angle([0.0, 3.0, 4.0], 1.0).unwrap());
+/// assert!((aa.axis[1] - 0.6).abs() < 1e-15 && (aa.axis[2] - 0.8).abs() < 1e-15);
+/// assert!((aa.angle - 1.0).abs() < 1e-15);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AxisAngle {
     /// Unit vector; `[1, 0, 0]` for the identity, whose axis is arbitrary.
@@ -74,6 +83,25 @@ pub(crate) fn axis_angle_to_quaternion<L: Lanes>(axis: [L; 3], half: (L, L)) -> 
 
 /// The axis and angle of `r`, angle in `[0, π]`. At exactly π the axis is
 /// the one whose first non-zero component is positive.
+///
+/// A rotation by more than π comes back as the shorter one the other way
+/// round (axis negated, angle `2π − θ`); the identity has axis `[1, 0, 0]`
+/// and angle 0.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::{from_axis_angle, to_axis_angle, Rotation};
+/// use std::f64::consts::PI;
+/// let aa = to_axis_angle(from_axis_angle([0.0, 0.0, 2.0], 0.5).unwrap());
+/// assert!(aa.axis[0] == 0.0 && aa.axis[1] == 0.0 && (aa.axis[2] - 1.0).abs() < 1e-16);
+/// assert!((aa.angle - 0.5).abs() < 1e-16);
+/// // 4 rad about +z is 2π − 4 about −z.
+/// let aa = to_axis_angle(from_axis_angle([0.0, 0.0, 1.0], 4.0).unwrap());
+/// assert!((aa.axis[2] + 1.0).abs() < 1e-16 && (aa.angle - (2.0 * PI - 4.0)).abs() < 1e-15);
+/// let id = to_axis_angle(Rotation::IDENTITY);
+/// assert_eq!((id.axis, id.angle), ([1.0, 0.0, 0.0], 0.0));
+/// ```
 pub fn to_axis_angle(r: Rotation) -> AxisAngle {
     let q = r.quat();
     let (axis, angle) = wide_axis_angle([q.x, q.y, q.z, q.w].map(Wide::splat));
@@ -169,6 +197,19 @@ pub(crate) fn degrees_vector_to_quaternion<L: Lanes>(v: [L; 3], theta: L, half: 
 }
 
 /// The rotation vector of `r`: unit axis times angle, the angle in `[0, π]`.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::{from_axis_angle, to_rotation_vector, Rotation};
+/// use std::f64::consts::PI;
+/// let v = to_rotation_vector(from_axis_angle([0.0, 0.0, 1.0], 0.5).unwrap());
+/// assert!(v[0] == 0.0 && v[1] == 0.0 && (v[2] - 0.5).abs() < 1e-16);
+/// // 3π/2 about +x is π/2 about −x.
+/// let v = to_rotation_vector(from_axis_angle([1.0, 0.0, 0.0], 1.5 * PI).unwrap());
+/// assert!((v[0] + PI / 2.0).abs() < 1e-15 && v[1] == 0.0 && v[2] == 0.0);
+/// assert_eq!(to_rotation_vector(Rotation::IDENTITY), [0.0, 0.0, 0.0]);
+/// ```
 #[must_use]
 pub fn to_rotation_vector(r: Rotation) -> [f64; 3] {
     to_rotation_vector_in(r, false)

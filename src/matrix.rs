@@ -110,6 +110,25 @@ fn to_row_major(m: DMat3) -> [f64; 9] {
 }
 
 /// The rotation matrix of `r`, 9 numbers row-major, for column vectors.
+///
+/// Row-major `[r11, r12, r13, r21, …, r33]`: the columns are the images of
+/// the x, y and z axes. Zeros and ±1 entries of a quarter turn about a
+/// coordinate axis come out exact.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::{from_axis_angle, to_matrix, Rotation};
+/// // 90° about z: x goes to y, y to −x.
+/// let z90 = from_axis_angle([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_2).unwrap();
+/// let m = to_matrix(z90);
+/// let want = [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+/// assert!(m.iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-15));
+/// // From the exact quarter-turn quaternion, the matrix is exact too.
+/// let exact = Rotation::from_quaternion([0.0, 0.0, 1.0, 1.0], false).unwrap();
+/// assert_eq!(to_matrix(exact), want);
+/// assert_eq!(to_matrix(Rotation::IDENTITY), [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
+/// ```
 #[must_use]
 pub fn to_matrix(r: Rotation) -> [f64; 9] {
     let DQuat { x, y, z, w } = r.quat();
@@ -160,6 +179,14 @@ pub(crate) fn quaternion_to_matrix<L: Lanes>(q: [L; 4]) -> [L; 9] {
 }
 
 /// What [`analyze_matrix`] finds out about a 3×3 matrix.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::analyze_matrix;
+/// let a = analyze_matrix([1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0]).unwrap();
+/// assert_eq!((a.determinant, a.orthonormality_error, a.distance), (1.0, 0.0, 0.0));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MatrixAnalysis {
     /// `det M`; +1 for a rotation, −1 for a reflection.
@@ -185,6 +212,22 @@ pub struct MatrixAnalysis {
 /// small for f64 is reported as 0.) The distance is that of the singular
 /// values, to the entries' rounding, also where the matrix is singular to
 /// rounding and its nearest rotation therefore not determined.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::{analyze_matrix, Error};
+/// // A scaling: det 2, ‖MᵀM − I‖ = ‖diag(3, 0, 0)‖ = 3, nearest rotation I at distance 1.
+/// let a = analyze_matrix([2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]).unwrap();
+/// assert!((a.determinant - 2.0).abs() < 1e-15);
+/// assert!((a.orthonormality_error - 3.0).abs() < 1e-15);
+/// assert!((a.distance - 1.0).abs() < 1e-15);
+/// // A reflection: det −1, orthonormal, no nearest rotation (NaN).
+/// let r = analyze_matrix([-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]).unwrap();
+/// assert_eq!((r.determinant, r.orthonormality_error), (-1.0, 0.0));
+/// assert!(r.distance.is_nan());
+/// assert_eq!(analyze_matrix([f64::NAN; 9]), Err(Error::NonFinite { param: "m" }));
+/// ```
 pub fn analyze_matrix(m: [f64; 9]) -> Result<MatrixAnalysis, Error> {
     ensure_finite("m", &m)?;
     let overflow = Err(Error::Overflow { param: "m" });
