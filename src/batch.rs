@@ -43,6 +43,15 @@ use crate::rotation::Rotation;
 use crate::{from_matrix, to_axis_angle, to_euler, to_matrix};
 
 /// A rotation representation and how many numbers one item takes.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::batch::Representation;
+/// let zyx = Representation::Euler("ZYX".parse().unwrap());
+/// assert_eq!(zyx.stride(), 3);
+/// assert_eq!(Representation::Matrix.stride(), 9);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Representation {
     /// `[x, y, z, w]` (or `[w, x, y, z]` with `scalar_first`), 4 numbers;
@@ -61,6 +70,16 @@ pub enum Representation {
 
 impl Representation {
     /// Numbers per item.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::batch::Representation;
+    /// assert_eq!(Representation::Quaternion.stride(), 4);
+    /// assert_eq!(Representation::AxisAngle.stride(), 4);
+    /// assert_eq!(Representation::RotationVector.stride(), 3);
+    /// assert_eq!(Representation::Matrix.stride(), 9);
+    /// ```
     #[must_use]
     pub const fn stride(self) -> usize {
         match self {
@@ -72,6 +91,29 @@ impl Representation {
 }
 
 /// Options shared by every batch conversion.
+///
+/// The default is radians, scalar-last quaternions, matrices within
+/// [`crate::ORTHONORMALITY_TOLERANCE`] of orthonormal, and an error for the
+/// first item that cannot be converted.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::batch::{convert, BatchOptions, Representation};
+/// let xyz = Representation::Euler("xyz".parse().unwrap());
+/// // Degrees in, scalar-first quaternions out; a zero quaternion gives NaNs.
+/// let opts = BatchOptions { degrees: true, scalar_first: true, ..BatchOptions::default() };
+/// let mut q = [0.0; 4];
+/// convert(xyz, Representation::Quaternion, &[0.0, 0.0, 90.0], &mut q, None, opts).unwrap();
+/// let h = 0.5f64.sqrt();
+/// assert!((q[0] - h).abs() < 1e-16 && q[1] == 0.0 && q[2] == 0.0 && (q[3] - h).abs() < 1e-16);
+/// let nan = BatchOptions { invalid_as_nan: true, ..BatchOptions::default() };
+/// let mut v = [0.0; 6];
+/// let quats = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0];
+/// convert(Representation::Quaternion, Representation::RotationVector, &quats, &mut v, None, nan).unwrap();
+/// assert_eq!(v[..3], [0.0, 0.0, 0.0]);
+/// assert!(v[3..].iter().all(|x| x.is_nan()));
+/// ```
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct BatchOptions {
     /// Euler angles, axis-angle angles and rotation vectors in degrees.
@@ -88,6 +130,20 @@ pub struct BatchOptions {
 }
 
 /// An item of a batch that could not be converted.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::batch::{convert, BatchOptions, Representation};
+/// use rotkit::Error;
+/// let quats = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0];
+/// let mut m = [0.0; 18];
+/// let e = convert(Representation::Quaternion, Representation::Matrix, &quats, &mut m, None, BatchOptions::default())
+///     .unwrap_err();
+/// assert_eq!(e.index, 1);
+/// assert!(matches!(e.error, Error::ZeroNorm { .. }));
+/// assert!(e.to_string().starts_with("item 1: "));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct BatchError {
     /// Which item (not which number): item `index` starts at number
@@ -121,6 +177,39 @@ impl std::error::Error for BatchError {}
 /// whole number of items or `output` / `gimbal_lock` do not fit it;
 /// otherwise the first item that cannot be converted (unless
 /// `invalid_as_nan`), with the single-rotation function's error.
+///
+/// Items are laid out one after another, [`Representation::stride`]
+/// numbers each: quaternions scalar-last unless `opts.scalar_first`,
+/// Euler angles in sequence order, matrices row-major for column vectors,
+/// axis-angle as `x, y, z, angle`; angles in radians unless
+/// `opts.degrees`. Output quaternions are canonical unit quaternions and
+/// Euler angles in the ranges of [`crate::to_euler`].
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::batch::{convert, BatchOptions, Representation};
+/// // Two row-major matrices: the identity and 90° about z.
+/// let m = [
+///     1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
+///     0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+/// ];
+/// let mut q = [0.0; 8];
+/// convert(Representation::Matrix, Representation::Quaternion, &m, &mut q, None, BatchOptions::default()).unwrap();
+/// let h = 0.5f64.sqrt();
+/// assert_eq!(q[..4], [0.0, 0.0, 0.0, 1.0]);
+/// assert!(q[4] == 0.0 && q[5] == 0.0 && (q[6] - h).abs() < 2e-16 && (q[7] - h).abs() < 2e-16);
+/// // Back to ZYX angles, with gimbal-lock flags: the second is at pitch 90°.
+/// let zyx = Representation::Euler("ZYX".parse().unwrap());
+/// let q2 = [0.0, 0.0, 0.0, 1.0, 0.0, h, 0.0, h];
+/// let (mut angles, mut lock) = ([0.0; 6], [9u8; 2]);
+/// convert(Representation::Quaternion, zyx, &q2, &mut angles, Some(&mut lock), BatchOptions::default()).unwrap();
+/// assert_eq!(lock, [0, 1]);
+/// assert!((angles[4] - std::f64::consts::FRAC_PI_2).abs() < 1e-15 && angles[5] == 0.0);
+/// // A length that is not a whole number of items is refused for the whole call.
+/// let e = convert(Representation::Quaternion, zyx, &q2[..7], &mut angles, None, BatchOptions::default()).unwrap_err();
+/// assert_eq!(e.index, usize::MAX);
+/// ```
 pub fn convert(
     from: Representation,
     to: Representation,
@@ -152,6 +241,25 @@ pub fn convert(
 ///
 /// # Errors
 /// As [`convert`] for its one item (index 0).
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::batch::{convert_one, BatchOptions, Representation};
+/// let zyx = Representation::Euler("ZYX".parse().unwrap());
+/// let h = 0.5f64.sqrt();
+/// let mut angles = [0.0; 3];
+/// // 90° about y: ZYX pitch 90°, at gimbal lock.
+/// let locked = convert_one(Representation::Quaternion, zyx, &[0.0, h, 0.0, h], &mut angles, BatchOptions::default()).unwrap();
+/// assert!(locked);
+/// assert!(angles[0].abs() < 1e-15 && (angles[1] - std::f64::consts::FRAC_PI_2).abs() < 1e-15 && angles[2] == 0.0);
+/// // A rotation vector in degrees to axis-angle.
+/// let opts = BatchOptions { degrees: true, ..BatchOptions::default() };
+/// let mut aa = [0.0; 4];
+/// let locked = convert_one(Representation::RotationVector, Representation::AxisAngle, &[0.0, 0.0, -30.0], &mut aa, opts).unwrap();
+/// assert!(!locked);
+/// assert!(aa[2] == -1.0 && (aa[3] - 30.0).abs() < 1e-13);
+/// ```
 pub fn convert_one(
     from: Representation,
     to: Representation,
@@ -756,6 +864,16 @@ fn each_rotation(
 /// [`Error::Length`] for a length that is not a multiple of 4 or an
 /// `output` of another length; a zero or non-finite quaternion at `index`
 /// (unless `invalid_as_nan`, which writes NaNs for it).
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::batch::{invert_rotations, BatchOptions};
+/// let q = [0.0, 0.0, 0.6, 0.8, 0.0, 0.0, 0.0, 2.0];
+/// let mut inv = [0.0; 8];
+/// invert_rotations(&q, &mut inv, BatchOptions::default()).unwrap();
+/// assert_eq!(inv, [0.0, 0.0, -0.6, 0.8, 0.0, 0.0, 0.0, 1.0]);
+/// ```
 pub fn invert_rotations(
     quaternions: &[f64],
     output: &mut [f64],
@@ -775,6 +893,17 @@ pub fn invert_rotations(
 ///
 /// # Errors
 /// As [`invert_rotations`], `output` holding one number per item.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::batch::{rotation_magnitudes, BatchOptions};
+/// let h = 0.5f64.sqrt();
+/// let q = [0.0, 0.0, h, h, 1.0, 0.0, 0.0, 0.0];
+/// let mut deg = [0.0; 2];
+/// rotation_magnitudes(&q, &mut deg, BatchOptions { degrees: true, ..BatchOptions::default() }).unwrap();
+/// assert!((deg[0] - 90.0).abs() < 1e-13 && (deg[1] - 180.0).abs() < 1e-13);
+/// ```
 pub fn rotation_magnitudes(
     quaternions: &[f64],
     output: &mut [f64],
@@ -799,6 +928,22 @@ pub fn rotation_magnitudes(
 /// [`Error::Length`] as in [`convert`] (`quaternions` must hold 1 or as
 /// many items as `vectors`); a zero or non-finite quaternion or a
 /// non-finite vector at `index` (unless `invalid_as_nan`).
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::batch::{apply_rotations, BatchOptions};
+/// // One quarter turn about z (exact), applied to two vectors.
+/// let q = [0.0, 0.0, 1.0, 1.0];
+/// let v = [1.0, 0.0, 0.0, 0.0, 2.0, 3.0];
+/// let mut out = [0.0; 6];
+/// apply_rotations(&q, &v, &mut out, BatchOptions::default()).unwrap();
+/// assert_eq!(out, [0.0, 1.0, 0.0, -2.0, 0.0, 3.0]);
+/// // One quaternion per vector: the identity, then the half turn about x.
+/// let qs = [0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0];
+/// apply_rotations(&qs, &v, &mut out, BatchOptions::default()).unwrap();
+/// assert_eq!(out, [1.0, 0.0, 0.0, 0.0, -2.0, -3.0]);
+/// ```
 pub fn apply_rotations(
     quaternions: &[f64],
     vectors: &[f64],
@@ -836,6 +981,26 @@ pub fn apply_rotations(
 /// [`Error::Length`] as in [`convert`] (different counts, neither 1,
 /// name the array with the other count: `(2, 3)` names `a`); a zero or
 /// non-finite quaternion at `index` (unless `invalid_as_nan`).
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::batch::{compose_rotations, BatchOptions};
+/// use rotkit::{from_axis_angle, Rotation};
+/// let z90 = from_axis_angle([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_2).unwrap();
+/// let x90 = from_axis_angle([1.0, 0.0, 0.0], std::f64::consts::FRAC_PI_2).unwrap();
+/// let a = z90.to_quaternion(false);
+/// let b = [x90.to_quaternion(false), z90.to_quaternion(false)].concat();
+/// // a (one item) with each of b: z90·x90 (x90 first), then z90·z90.
+/// let mut out = [0.0; 8];
+/// compose_rotations(&a, &b, &mut out, BatchOptions::default()).unwrap();
+/// let first = Rotation::from_quaternion(out[..4].try_into().unwrap(), false).unwrap();
+/// assert!(first.approx_eq(z90.multiply(x90), 1e-15));
+/// let v = first.apply([0.0, 0.0, 1.0]).unwrap();
+/// assert!((v[0] - 1.0).abs() < 1e-15);
+/// // z90·z90 is the half turn about z, [0, 0, 1, 0].
+/// assert!(out[4].abs() < 1e-16 && out[5].abs() < 1e-16 && (out[6] - 1.0).abs() < 1e-15 && out[7].abs() < 1e-15);
+/// ```
 pub fn compose_rotations(
     a: &[f64],
     b: &[f64],
