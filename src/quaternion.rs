@@ -16,17 +16,59 @@ use crate::lanes::{each, Lanes};
 use crate::rotation::canonical_sign;
 
 /// A quaternion `w + x i + y j + z k` with f64 components.
+///
+/// Components are stored scalar-last, as [`Quaternion::new`] takes them.
+/// `*` is the Hamilton product (`p * q` as a rotation: `q` first, then `p`),
+/// `+`, `-` and `* f64` act component-wise. Unlike [`crate::Rotation`], a
+/// quaternion is not normalized and keeps its sign.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::{Quaternion, Rotation};
+/// let (i, j, k) = (
+///     Quaternion::new(1.0, 0.0, 0.0, 0.0),
+///     Quaternion::new(0.0, 1.0, 0.0, 0.0),
+///     Quaternion::new(0.0, 0.0, 1.0, 0.0),
+/// );
+/// assert_eq!(i * j, k);
+/// assert_eq!(j * i, k * -1.0);
+/// assert_eq!((i + j - k).to_array(false), [1.0, 1.0, -1.0, 0.0]);
+/// // q and −q differ as quaternions but are one rotation.
+/// let q = Quaternion::new(0.1, 0.2, 0.3, 0.9);
+/// assert_ne!(q, q * -1.0);
+/// let r = |q: Quaternion| Rotation::from_quaternion(q.to_array(false), false).unwrap();
+/// assert_eq!(r(q), r(q * -1.0));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Quaternion(pub DQuat);
 
 impl Quaternion {
     /// Builds `w + x i + y j + z k`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// let q = Quaternion::new(1.0, 2.0, 3.0, 4.0);
+    /// assert_eq!(q.to_array(true), [4.0, 1.0, 2.0, 3.0]);
+    /// assert_eq!((q.vector().to_array(), q.scalar()), ([1.0, 2.0, 3.0], 4.0));
+    /// ```
     #[must_use]
     pub const fn new(x: f64, y: f64, z: f64, w: f64) -> Self {
         Quaternion(DQuat::from_xyzw(x, y, z, w))
     }
 
     /// From `[x, y, z, w]`, or `[w, x, y, z]` when `scalar_first`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// let q = Quaternion::new(1.0, 2.0, 3.0, 4.0);
+    /// assert_eq!(Quaternion::from_array([1.0, 2.0, 3.0, 4.0], false), q);
+    /// assert_eq!(Quaternion::from_array([4.0, 1.0, 2.0, 3.0], true), q);
+    /// ```
     #[must_use]
     pub fn from_array(a: [f64; 4], scalar_first: bool) -> Self {
         if scalar_first {
@@ -37,6 +79,15 @@ impl Quaternion {
     }
 
     /// `[x, y, z, w]`, or `[w, x, y, z]` when `scalar_first`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// let q = Quaternion::new(1.0, 2.0, 3.0, 4.0);
+    /// assert_eq!(q.to_array(false), [1.0, 2.0, 3.0, 4.0]);
+    /// assert_eq!(q.to_array(true), [4.0, 1.0, 2.0, 3.0]);
+    /// ```
     #[must_use]
     pub fn to_array(self, scalar_first: bool) -> [f64; 4] {
         let q = self.0;
@@ -48,12 +99,26 @@ impl Quaternion {
     }
 
     /// The vector part `(x, y, z)`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// assert_eq!(Quaternion::new(1.0, 2.0, 3.0, 4.0).vector().to_array(), [1.0, 2.0, 3.0]);
+    /// ```
     #[must_use]
     pub fn vector(self) -> DVec3 {
         DVec3::new(self.0.x, self.0.y, self.0.z)
     }
 
     /// The scalar part `w`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// assert_eq!(Quaternion::new(1.0, 2.0, 3.0, 4.0).scalar(), 4.0);
+    /// ```
     #[must_use]
     pub fn scalar(self) -> f64 {
         self.0.w
@@ -62,6 +127,16 @@ impl Quaternion {
     /// Euclidean norm `√(x² + y² + z² + w²)`, without overflow or underflow
     /// on the way: +∞ only where the norm itself exceeds f64::MAX (four
     /// components of 1e308).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// assert_eq!(Quaternion::new(1.0, 2.0, 2.0, 4.0).norm(), 5.0);
+    /// // The squares of 3e200 and 4e200 overflow; the norm does not.
+    /// let n = Quaternion::new(0.0, 3e200, 0.0, 4e200).norm();
+    /// assert!((n / 5e200 - 1.0).abs() < 1e-15);
+    /// ```
     #[must_use]
     pub fn norm(self) -> f64 {
         norm4(self.to_array(false))
@@ -72,18 +147,49 @@ impl Quaternion {
     /// # Errors
     /// [`Error::ZeroNorm`] for the zero quaternion, [`Error::NonFinite`] when a
     /// component is NaN or infinite; both name `param`.
+    ///
+    /// The result is a unit quaternion with the sign kept (not made
+    /// canonical: `-q` stays `-q`).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{Error, Quaternion};
+    /// let u = Quaternion::new(0.0, 0.0, -3.0, -4.0).normalize("q").unwrap();
+    /// let [x, y, z, w] = u.to_array(false);
+    /// assert!(x == 0.0 && y == 0.0 && (z + 0.6).abs() < 1e-16 && (w + 0.8).abs() < 1e-16);
+    /// assert_eq!(Quaternion::new(0.0, 0.0, 0.0, 0.0).normalize("q"), Err(Error::ZeroNorm { param: "q" }));
+    /// ```
     pub fn normalize(self, param: &'static str) -> Result<Self, Error> {
         let a = normalize4(param, self.to_array(false))?;
         Ok(Self::from_array(a, false))
     }
 
     /// `w − x i − y j − z k`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// let q = Quaternion::new(1.0, 2.0, 3.0, 4.0);
+    /// assert_eq!(q.conjugate().to_array(false), [-1.0, -2.0, -3.0, 4.0]);
+    /// // q q* = |q|², a real number.
+    /// assert_eq!((q * q.conjugate()).to_array(false), [0.0, 0.0, 0.0, 30.0]);
+    /// ```
     #[must_use]
     pub fn conjugate(self) -> Self {
         Quaternion(self.0.conjugate())
     }
 
     /// Four-dimensional dot product.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// let (p, q) = (Quaternion::new(1.0, 2.0, 3.0, 4.0), Quaternion::new(5.0, 6.0, 7.0, 8.0));
+    /// assert_eq!(p.dot(q), 70.0);
+    /// ```
     #[must_use]
     pub fn dot(self, o: Self) -> f64 {
         self.0.dot(o.0)
@@ -103,6 +209,19 @@ impl Quaternion {
     /// exceeds f64::MAX (quaternions shorter than about 5.6e-309, as
     /// `[5e-324, 0, 0, 0]`); all name `param`. (No inverse underflows to
     /// zero: its largest component is at least `1/(4·max|q_i|)`.)
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{Error, Quaternion};
+    /// let q = Quaternion::new(1.0, 2.0, 3.0, 4.0);
+    /// let inv = q.inverse("q").unwrap();
+    /// let want = [-1.0 / 30.0, -2.0 / 30.0, -3.0 / 30.0, 4.0 / 30.0];
+    /// assert!(inv.to_array(false).iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-17));
+    /// let one = (q * inv).to_array(false);
+    /// assert!(one.iter().zip([0.0, 0.0, 0.0, 1.0]).all(|(a, b)| (a - b).abs() < 1e-15));
+    /// assert_eq!(Quaternion::new(0.0, 0.0, 0.0, 0.0).inverse("q"), Err(Error::ZeroNorm { param: "q" }));
+    /// ```
     pub fn inverse(self, param: &'static str) -> Result<Self, Error> {
         let a = self.to_array(false);
         ensure_finite(param, &a)?;
@@ -138,6 +257,20 @@ impl Quaternion {
     /// component `e^w cos|v|` could still fit up to 710.13, but is refused),
     /// or `|v|` does (its angle then has no value in f64). Both came out as
     /// NaN before.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// // exp(θ/2 · k) is the unit quaternion of the rotation by θ about z.
+    /// let e = Quaternion::new(0.0, 0.0, 0.25, 0.0).exp("q").unwrap();
+    /// let [x, y, z, w] = e.to_array(false);
+    /// assert!(x == 0.0 && y == 0.0 && (z - 0.25f64.sin()).abs() < 1e-16 && (w - 0.25f64.cos()).abs() < 1e-16);
+    /// // The real part scales by e^w.
+    /// let e = Quaternion::new(0.0, 0.0, 0.0, 1.0).exp("q").unwrap();
+    /// assert!((e.scalar() - std::f64::consts::E).abs() < 1e-15);
+    /// assert!(Quaternion::new(0.0, 0.0, 0.0, 1000.0).exp("q").is_err());
+    /// ```
     pub fn exp(self, param: &'static str) -> Result<Self, Error> {
         if !self.0.is_finite() {
             return Err(Error::NonFinite { param });
@@ -178,6 +311,22 @@ impl Quaternion {
     /// # Errors
     /// [`Error::ZeroNorm`] for zero (its logarithm is −∞), [`Error::NonFinite`]
     /// for NaN or infinite components.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::Quaternion;
+    /// // A unit quaternion's logarithm is its half angle times its axis.
+    /// let q = Quaternion::new(0.0, 0.6, 0.0, 0.8);
+    /// let l = q.log("q").unwrap();
+    /// assert!(l.scalar().abs() < 1e-16 && (l.vector().y - 0.6f64.atan2(0.8)).abs() < 1e-16);
+    /// // exp undoes it.
+    /// let back = l.exp("q").unwrap().to_array(false);
+    /// assert!(back.iter().zip(q.to_array(false)).all(|(a, b)| (a - b).abs() < 1e-15));
+    /// // A negative real: ln 2 + π i.
+    /// let l = Quaternion::new(0.0, 0.0, 0.0, -2.0).log("q").unwrap();
+    /// assert_eq!(l.to_array(false), [std::f64::consts::PI, 0.0, 0.0, 2f64.ln()]);
+    /// ```
     pub fn log(self, param: &'static str) -> Result<Self, Error> {
         let a = self.to_array(false);
         ensure_finite(param, &a)?;
