@@ -130,6 +130,19 @@ impl Slerp {
     /// greater than the one before; [`Error::Overflow`] naming `times` when
     /// a gap between times exceeds f64::MAX. (SciPy accepts NaN times and
     /// fails later; rotkit refuses them here.)
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, keyframes::Slerp, Error, Rotation};
+    /// let keys = [Rotation::IDENTITY, from_axis_angle([1.0, 0.0, 0.0], 1.0).unwrap()];
+    /// assert!(Slerp::new(&[0.0, 1.0], &keys).is_ok());
+    /// assert_eq!(
+    ///     Slerp::new(&[1.0, 1.0], &keys).unwrap_err(),
+    ///     Error::NotIncreasing { param: "times", index: 1, finite: true }
+    /// );
+    /// assert!(matches!(Slerp::new(&[0.0], &keys[..1]), Err(Error::TooFew { .. })));
+    /// ```
     pub fn new(times: &[f64], rotations: &[Rotation]) -> Result<Slerp, Error> {
         check_keyframes(times, rotations.len())?;
         let steps = rotations
@@ -153,12 +166,23 @@ impl Slerp {
     }
 
     /// The keyframe times.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{keyframes::Slerp, Rotation};
+    /// let slerp = Slerp::new(&[0.0, 2.0], &[Rotation::IDENTITY; 2]).unwrap();
+    /// assert_eq!(slerp.times(), [0.0, 2.0]);
+    /// assert_eq!(slerp.rotations(), [Rotation::IDENTITY; 2]);
+    /// ```
     #[must_use]
     pub fn times(&self) -> &[f64] {
         &self.times
     }
 
     /// The keyframe rotations.
+    ///
+    /// See [`Slerp::times`] for an example.
     #[must_use]
     pub fn rotations(&self) -> &[Rotation] {
         &self.rotations
@@ -170,6 +194,23 @@ impl Slerp {
     /// # Errors
     /// [`Error::NonFinite`] naming `t`; [`Error::OutOfRange`] naming `t`
     /// outside the keyframes' times.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, keyframes::Slerp, Error};
+    /// let z = from_axis_angle([0.0, 0.0, 1.0], 1.0).unwrap();
+    /// let x = |a: f64| from_axis_angle([1.0, 0.0, 0.0], a).unwrap();
+    /// let keys = [x(0.0), z, z.multiply(x(1.0))];
+    /// let slerp = Slerp::new(&[0.0, 1.0, 3.0], &keys).unwrap();
+    /// // Halfway through the second segment: half of its step, about the body's x.
+    /// assert!(slerp.at(2.0).unwrap().angle_to(z.multiply(x(0.5))) < 1e-15);
+    /// assert_eq!(slerp.at(1.0).unwrap(), z);
+    /// assert_eq!(
+    ///     slerp.at(3.5).unwrap_err(),
+    ///     Error::OutOfRange { param: "t", value: 3.5, low: 0.0, high: 3.0 }
+    /// );
+    /// ```
     pub fn at(&self, t: f64) -> Result<Rotation, Error> {
         self.at_from(t, 0).map(|(r, _)| r)
     }

@@ -318,6 +318,19 @@ impl RotationSpline {
     /// 1e3) that it diverges, where SciPy's fails too. Evenly spaced times
     /// are never refused, however close or far apart (the spline is the
     /// same in any unit of time).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, spline::RotationSpline, Error, Rotation};
+    /// let keys = [Rotation::IDENTITY, from_axis_angle([1.0, 0.0, 0.0], 1.0).unwrap()];
+    /// assert!(RotationSpline::new(&[0.0, 1.0], &keys).is_ok());
+    /// assert_eq!(
+    ///     RotationSpline::new(&[0.0, f64::NAN], &keys).unwrap_err(),
+    ///     Error::NotIncreasing { param: "times", index: 1, finite: false }
+    /// );
+    /// assert!(matches!(RotationSpline::new(&[0.0, 1.0, 2.0], &keys), Err(Error::Length { .. })));
+    /// ```
     pub fn new(times: &[f64], rotations: &[Rotation]) -> Result<RotationSpline, Error> {
         Self::with_max_iterations(times, rotations, MAX_ITER)
     }
@@ -450,12 +463,24 @@ impl RotationSpline {
     }
 
     /// The keyframe times.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{spline::RotationSpline, Rotation};
+    /// let spline = RotationSpline::new(&[0.0, 2.0], &[Rotation::IDENTITY; 2]).unwrap();
+    /// assert_eq!(spline.times(), [0.0, 2.0]);
+    /// assert_eq!(spline.rotations(), [Rotation::IDENTITY; 2]);
+    /// assert!(spline.converged());
+    /// ```
     #[must_use]
     pub fn times(&self) -> &[f64] {
         &self.times
     }
 
     /// The keyframe rotations.
+    ///
+    /// See [`RotationSpline::times`] for an example.
     #[must_use]
     pub fn rotations(&self) -> &[Rotation] {
         &self.rotations
@@ -470,6 +495,8 @@ impl RotationSpline {
     /// every keyframe with a continuous rate, but its acceleration jumps at
     /// keyframes; [`RotationSpline::with_max_iterations`] can iterate
     /// further.
+    ///
+    /// See [`RotationSpline::with_max_iterations`] for an example.
     #[must_use]
     pub fn converged(&self) -> bool {
         self.converged
@@ -525,6 +552,22 @@ impl RotationSpline {
     /// # Errors
     /// [`Error::NonFinite`] naming `t`; [`Error::Overflow`] naming `t` for a
     /// time so far outside the range that the rotation vector overflows.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, spline::RotationSpline};
+    /// let z = |a: f64| from_axis_angle([0.0, 0.0, 1.0], a).unwrap();
+    /// let keys = [z(0.0), z(1.0), z(1.5)];
+    /// let spline = RotationSpline::new(&[0.0, 1.0, 2.0], &keys).unwrap();
+    /// // Exact at keyframes, bit for bit.
+    /// assert_eq!(spline.at(1.0).unwrap(), keys[1]);
+    /// // Two keyframes turn at a constant rate, before and after them too.
+    /// let line = RotationSpline::new(&[0.0, 1.0], &keys[..2]).unwrap();
+    /// assert!(line.at(0.25).unwrap().angle_to(z(0.25)) < 1e-15);
+    /// assert!(line.at(-1.0).unwrap().angle_to(z(-1.0)) < 1e-15);
+    /// assert!(line.at(f64::INFINITY).is_err());
+    /// ```
     pub fn at(&self, t: f64) -> Result<Rotation, Error> {
         self.rotation_from(t, 0).map(|(r, _)| r)
     }
@@ -535,6 +578,20 @@ impl RotationSpline {
     /// # Errors
     /// As [`RotationSpline::at`], and [`Error::Overflow`] naming `t` where
     /// the rate itself passes f64 (keyframes a radian and 1e-309 apart).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, spline::RotationSpline};
+    /// use std::f64::consts::FRAC_PI_2;
+    /// // From 90° about x, a turn of 1 rad about the body's z in 1 time unit.
+    /// let start = from_axis_angle([1.0, 0.0, 0.0], FRAC_PI_2).unwrap();
+    /// let end = start.multiply(from_axis_angle([0.0, 0.0, 1.0], 1.0).unwrap());
+    /// let spline = RotationSpline::new(&[0.0, 1.0], &[start, end]).unwrap();
+    /// let w = spline.angular_rate(0.5).unwrap();
+    /// // In the body frame [0, 0, 1]; in the fixed frame it would be [0, −1, 0].
+    /// assert!(w[0].abs() < 1e-15 && w[1].abs() < 1e-15 && (w[2] - 1.0).abs() < 1e-15);
+    /// ```
     pub fn angular_rate(&self, t: f64) -> Result<[f64; 3], Error> {
         self.rate_from(t, 0).map(|(w, _)| w)
     }
@@ -546,6 +603,25 @@ impl RotationSpline {
     /// As [`RotationSpline::at`], and [`Error::Overflow`] naming `t` where
     /// the acceleration itself passes f64 (keyframes a radian and 1e-155
     /// apart); below f64's smallest it rounds to 0 (1e162 apart).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, spline::RotationSpline};
+    /// let z = |a: f64| from_axis_angle([0.0, 0.0, 1.0], a).unwrap();
+    /// let spline = RotationSpline::new(&[0.0, 1.0, 2.0], &[z(0.0), z(1.0), z(3.0)]).unwrap();
+    /// // About one axis the acceleration is the derivative of the rate.
+    /// let (t, h) = (0.6, 1e-5);
+    /// let rate = |t| spline.angular_rate(t).unwrap()[2];
+    /// let a = spline.angular_acceleration(t).unwrap();
+    /// assert!(a[0].abs() < 1e-12 && a[1].abs() < 1e-12);
+    /// assert!((a[2] - (rate(t + h) - rate(t - h)) / (2.0 * h)).abs() < 1e-6);
+    /// // About one axis this is the cubic spline through 0, 1, 3 rad with the
+    /// // end steps' rates, 1 and 2, as end slopes: slope 1.5 at t = 1
+    /// // (1 + 4·1.5 + 2 = 3·(3 − 0)), second derivative 0.8 at t = 0.6.
+    /// assert!((rate(1.0) - 1.5).abs() < 1e-15);
+    /// assert!((a[2] - 0.8).abs() < 1e-14);
+    /// ```
     pub fn angular_acceleration(&self, t: f64) -> Result<[f64; 3], Error> {
         self.acceleration_from(t, 0).map(|(a, _)| a)
     }
@@ -602,6 +678,19 @@ impl RotationSpline {
     /// not `3 · ts.len()` long; otherwise the first time refused by
     /// [`RotationSpline::angular_acceleration`], with its index and the
     /// error naming `t`. Items before it are written.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, spline::RotationSpline};
+    /// let z = |a: f64| from_axis_angle([0.0, 0.0, 1.0], a).unwrap();
+    /// let spline = RotationSpline::new(&[0.0, 1.0, 2.0], &[z(0.0), z(1.0), z(3.0)]).unwrap();
+    /// let mut out = [0.0; 6];
+    /// spline.angular_acceleration_many(&[0.25, 1.5], &mut out).unwrap();
+    /// assert_eq!(out[..3], spline.angular_acceleration(0.25).unwrap());
+    /// assert_eq!(out[3..], spline.angular_acceleration(1.5).unwrap());
+    /// assert_eq!(spline.angular_acceleration_many(&[0.25], &mut out).unwrap_err().index, usize::MAX);
+    /// ```
     pub fn angular_acceleration_many(&self, ts: &[f64], out: &mut [f64]) -> Result<(), BatchError> {
         many(ts, out, |t, hint| self.acceleration_from(t, hint))
     }
