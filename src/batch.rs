@@ -172,18 +172,18 @@ impl std::error::Error for BatchError {}
 /// `gimbal_lock`, if given, receives 1 for each Euler output item at gimbal
 /// lock and 0 otherwise (for other outputs, 0).
 ///
-/// # Errors
-/// [`Error::Length`] (with `index` [`usize::MAX`]) when `input` is not a
-/// whole number of items or `output` / `gimbal_lock` do not fit it;
-/// otherwise the first item that cannot be converted (unless
-/// `invalid_as_nan`), with the single-rotation function's error.
-///
 /// Items are laid out one after another, [`Representation::stride`]
 /// numbers each: quaternions scalar-last unless `opts.scalar_first`,
 /// Euler angles in sequence order, matrices row-major for column vectors,
 /// axis-angle as `x, y, z, angle`; angles in radians unless
 /// `opts.degrees`. Output quaternions are canonical unit quaternions and
 /// Euler angles in the ranges of [`crate::to_euler`].
+///
+/// # Errors
+/// [`Error::Length`] (with `index` [`usize::MAX`]) when `input` is not a
+/// whole number of items or `output` / `gimbal_lock` do not fit it;
+/// otherwise the first item that cannot be converted (unless
+/// `invalid_as_nan`), with the single-rotation function's error.
 ///
 /// # Examples
 ///

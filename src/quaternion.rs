@@ -144,12 +144,12 @@ impl Quaternion {
 
     /// The same rotation direction at unit norm.
     ///
+    /// The result is a unit quaternion with the sign kept (not made
+    /// canonical: `-q` stays `-q`).
+    ///
     /// # Errors
     /// [`Error::ZeroNorm`] for the zero quaternion, [`Error::NonFinite`] when a
     /// component is NaN or infinite; both name `param`.
-    ///
-    /// The result is a unit quaternion with the sign kept (not made
-    /// canonical: `-q` stays `-q`).
     ///
     /// # Examples
     ///
