@@ -17,6 +17,30 @@
 //! component its branch picks positive. Values are f64-accurate, not
 //! DirectXMath's float32: the seed prints `5.96046e-08` for cos 90°, rotkit
 //! 6.1e-17.
+//!
+//! # Examples
+//!
+//! A row vector times the matrix: row `k` of `XMMatrixRotationZ(90°)` is
+//! where axis `k` goes, and the upper 3×3 is rotkit's matrix transposed.
+//!
+//! ```
+//! use rotkit::directx::{matrix_rotation_z, quaternion_multiply};
+//! use rotkit::{from_axis_angle, to_matrix};
+//! use std::f64::consts::FRAC_PI_2;
+//! let m = matrix_rotation_z(FRAC_PI_2).unwrap();
+//! // x (row 0) goes to y; the fourth row and column are those of the identity.
+//! assert!(m[0].abs() < 1e-16 && m[1] == 1.0 && m[2] == 0.0 && m[3] == 0.0);
+//! assert_eq!(m[12..], [0.0, 0.0, 0.0, 1.0]);
+//! let r = to_matrix(from_axis_angle([0.0, 0.0, 1.0], FRAC_PI_2).unwrap());
+//! for i in 0..3 {
+//!     for j in 0..3 {
+//!         assert!((m[4 * i + j] - r[3 * j + i]).abs() < 1e-15);
+//!     }
+//! }
+//! // XMQuaternionMultiply(q1, q2) is q2 · q1: i then j gives j·i = −k.
+//! let p = quaternion_multiply([1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]).unwrap();
+//! assert_eq!(p, [0.0, 0.0, -1.0, 0.0]);
+//! ```
 
 use crate::axis_angle::{from_axis_angle, AxisAngle};
 use crate::error::{ensure_finite, Error};
@@ -45,6 +69,20 @@ fn to_xm_matrix(m: [f64; 9]) -> [f64; 16] {
 /// [`Error::NonFinite`] naming `q1` or `q2`; [`Error::Overflow`] naming the
 /// operation, `quaternionMultiply`, when the product does not fit in f64
 /// (no one argument is at fault: as the JavaScript `Quaternion#mul` does).
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::directx::quaternion_multiply;
+/// use rotkit::{from_axis_angle, Rotation};
+/// let x90 = from_axis_angle([1.0, 0.0, 0.0], std::f64::consts::FRAC_PI_2).unwrap();
+/// let z90 = from_axis_angle([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_2).unwrap();
+/// // x90 first, then z90: rotkit's z90 · x90.
+/// let p = quaternion_multiply(x90.to_quaternion(false), z90.to_quaternion(false)).unwrap();
+/// assert!(Rotation::from_quaternion(p, false).unwrap().approx_eq(z90.multiply(x90), 1e-15));
+/// // Not normalized: |q1 q2| = |q1| |q2|.
+/// assert_eq!(quaternion_multiply([0.0, 0.0, 0.0, 2.0], [0.0, 0.0, 0.0, 3.0]).unwrap(), [0.0, 0.0, 0.0, 6.0]);
+/// ```
 pub fn quaternion_multiply(q1: [f64; 4], q2: [f64; 4]) -> Result<[f64; 4], Error> {
     ensure_finite("q1", &q1)?;
     ensure_finite("q2", &q2)?;
@@ -77,6 +115,20 @@ pub fn quaternion_multiply(q1: [f64; 4], q2: [f64; 4]) -> Result<[f64; 4], Error
 ///
 /// # Errors
 /// As [`crate::from_matrix`], naming `m`.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::directx::quaternion_rotation_matrix;
+/// let h = 0.5f64.sqrt();
+/// // −90° about z in DirectX's layout (rows are the axes' images: x goes to −y).
+/// let q = quaternion_rotation_matrix([0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]).unwrap();
+/// // r33 > 0 and r11 + r22 ≤ 0: z is made positive, so w < 0 (rotkit's
+/// // canonical form would be [0, 0, −√½, √½]).
+/// assert!(q[0] == 0.0 && q[1] == 0.0 && (q[2] - h).abs() < 2e-16 && (q[3] + h).abs() < 2e-16);
+/// // A reflection is refused.
+/// assert!(quaternion_rotation_matrix([-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]).is_err());
+/// ```
 pub fn quaternion_rotation_matrix(m: [f64; 9]) -> Result<[f64; 4], Error> {
     let q = from_matrix(transpose(m), false)?.to_quaternion(false);
     let (r11, r22, r33) = (m[0], m[4], m[8]);
@@ -99,6 +151,20 @@ pub fn quaternion_rotation_matrix(m: [f64; 9]) -> Result<[f64; 4], Error> {
 ///
 /// # Errors
 /// As [`Rotation::from_quaternion`], naming `q`.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::directx::matrix_rotation_quaternion;
+/// // 90° about z (exact quaternion, not normalized): x goes to y, y to −x.
+/// let m = matrix_rotation_quaternion([0.0, 0.0, 1.0, 1.0]).unwrap();
+/// assert_eq!(m, [
+///     0.0, 1.0, 0.0, 0.0,
+///     -1.0, 0.0, 0.0, 0.0,
+///     0.0, 0.0, 1.0, 0.0,
+///     0.0, 0.0, 0.0, 1.0,
+/// ]);
+/// ```
 pub fn matrix_rotation_quaternion(q: [f64; 4]) -> Result<[f64; 16], Error> {
     Ok(to_xm_matrix(to_matrix(Rotation::from_quaternion(q, false)?)))
 }
@@ -110,6 +176,21 @@ pub fn matrix_rotation_quaternion(q: [f64; 4]) -> Result<[f64; 16], Error> {
 ///
 /// # Errors
 /// [`Error::NonFinite`] naming `pitch`, `yaw` or `roll`.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::directx::quaternion_rotation_roll_pitch_yaw;
+/// use rotkit::{from_euler, Rotation};
+/// let (pitch, yaw, roll) = (0.1, 0.2, 0.3);
+/// let q = quaternion_rotation_roll_pitch_yaw(pitch, yaw, roll).unwrap();
+/// // rotkit's intrinsic YXZ with [yaw, pitch, roll].
+/// let r = from_euler("YXZ".parse().unwrap(), [yaw, pitch, roll]).unwrap();
+/// assert!(Rotation::from_quaternion(q, false).unwrap().approx_eq(r, 1e-15));
+/// // The sign is the formula's: pitch 3π/2 gives w < 0.
+/// let q = quaternion_rotation_roll_pitch_yaw(1.5 * std::f64::consts::PI, 0.0, 0.0).unwrap();
+/// assert!(q[3] < 0.0);
+/// ```
 pub fn quaternion_rotation_roll_pitch_yaw(pitch: f64, yaw: f64, roll: f64) -> Result<[f64; 4], Error> {
     euler_product(
         &ROLL_PITCH_YAW.plan(),
@@ -131,6 +212,19 @@ fn roll_pitch_yaw_angles(pitch: f64, yaw: f64, roll: f64) -> Result<[f64; 3], Er
 ///
 /// # Errors
 /// [`Error::NonFinite`] naming `pitch`, `yaw` or `roll`.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::directx::{matrix_rotation_quaternion, matrix_rotation_roll_pitch_yaw, quaternion_rotation_roll_pitch_yaw};
+/// let m = matrix_rotation_roll_pitch_yaw(0.1, 0.2, 0.3).unwrap();
+/// let q = quaternion_rotation_roll_pitch_yaw(0.1, 0.2, 0.3).unwrap();
+/// let n = matrix_rotation_quaternion(q).unwrap();
+/// assert!(m.iter().zip(n).all(|(a, b)| (a - b).abs() < 1e-15));
+/// // Yaw alone is about y: z (row 2) goes to x at 90°.
+/// let m = matrix_rotation_roll_pitch_yaw(0.0, std::f64::consts::FRAC_PI_2, 0.0).unwrap();
+/// assert!((m[8] - 1.0).abs() < 1e-15 && m[9].abs() < 1e-15 && m[10].abs() < 1e-15);
+/// ```
 pub fn matrix_rotation_roll_pitch_yaw(pitch: f64, yaw: f64, roll: f64) -> Result<[f64; 16], Error> {
     let q = quaternion_rotation_roll_pitch_yaw(pitch, yaw, roll)?;
     Ok(to_xm_matrix(to_matrix(Rotation::from_quaternion(q, false)?)))
@@ -145,6 +239,18 @@ pub fn matrix_rotation_roll_pitch_yaw(pitch: f64, yaw: f64, roll: f64) -> Result
 ///
 /// # Errors
 /// [`Error::NonFinite`] or [`Error::ZeroNorm`], naming `q`.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::directx::quaternion_to_axis_angle;
+/// // 4 rad about z with its sign kept (w = cos 2 < 0): angle 4, not 2π − 4.
+/// let aa = quaternion_to_axis_angle([0.0, 0.0, 2f64.sin(), 2f64.cos()]).unwrap();
+/// assert!((aa.angle - 4.0).abs() < 1e-15 && aa.axis == [0.0, 0.0, 1.0]);
+/// // −q: the other axis, 2π − 4.
+/// let aa = quaternion_to_axis_angle([0.0, 0.0, -2f64.sin(), -2f64.cos()]).unwrap();
+/// assert!((aa.angle - (2.0 * std::f64::consts::PI - 4.0)).abs() < 1e-15 && aa.axis == [0.0, 0.0, -1.0]);
+/// ```
 pub fn quaternion_to_axis_angle(q: [f64; 4]) -> Result<AxisAngle, Error> {
     let q = Quaternion::from_array(q, false).normalize("q")?;
     let v = q.vector();
@@ -160,6 +266,16 @@ pub fn quaternion_to_axis_angle(q: [f64; 4]) -> Result<AxisAngle, Error> {
 ///
 /// # Errors
 /// As [`crate::from_axis_angle`].
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::directx::{matrix_rotation_axis, matrix_rotation_z};
+/// let a = matrix_rotation_axis([0.0, 0.0, 2.0], 0.7).unwrap();
+/// let z = matrix_rotation_z(0.7).unwrap();
+/// assert!(a.iter().zip(z).all(|(p, q)| (p - q).abs() < 1e-15));
+/// assert!(matrix_rotation_axis([0.0; 3], 0.7).is_err());
+/// ```
 pub fn matrix_rotation_axis(axis: [f64; 3], angle: f64) -> Result<[f64; 16], Error> {
     Ok(to_xm_matrix(to_matrix(from_axis_angle(axis, angle)?)))
 }
@@ -180,26 +296,61 @@ fn elemental(axis: usize, angle: f64) -> Result<[f64; 16], Error> {
 }
 
 /// `XMMatrixRotationX(angle)`: `[[1, 0, 0], [0, c, s], [0, −s, c]]` in
-/// DirectX's layout.
+/// DirectX's layout (y goes to z at 90°; see the
+/// [module example](crate::directx#examples)).
 ///
 /// # Errors
 /// [`Error::NonFinite`] naming `angle`.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::directx::matrix_rotation_x;
+/// let (s, c) = 0.3f64.sin_cos();
+/// let m = matrix_rotation_x(0.3).unwrap();
+/// assert_eq!(m[4..7], [0.0, c, s]);
+/// assert_eq!(m[8..11], [0.0, -s, c]);
+/// ```
 pub fn matrix_rotation_x(angle: f64) -> Result<[f64; 16], Error> {
     elemental(0, angle)
 }
 
-/// `XMMatrixRotationY(angle)`.
+/// `XMMatrixRotationY(angle)`: `[[c, 0, −s], [0, 1, 0], [s, 0, c]]` in
+/// DirectX's layout (z goes to x at 90°; see the
+/// [module example](crate::directx#examples)).
 ///
 /// # Errors
 /// [`Error::NonFinite`] naming `angle`.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::directx::matrix_rotation_y;
+/// let (s, c) = 0.3f64.sin_cos();
+/// let m = matrix_rotation_y(0.3).unwrap();
+/// assert_eq!(m[..3], [c, 0.0, -s]);
+/// assert_eq!(m[8..11], [s, 0.0, c]);
+/// ```
 pub fn matrix_rotation_y(angle: f64) -> Result<[f64; 16], Error> {
     elemental(1, angle)
 }
 
-/// `XMMatrixRotationZ(angle)`.
+/// `XMMatrixRotationZ(angle)`: `[[c, s, 0], [−s, c, 0], [0, 0, 1]]` in
+/// DirectX's layout (x goes to y at 90°; see the
+/// [module example](crate::directx#examples)).
 ///
 /// # Errors
 /// [`Error::NonFinite`] naming `angle`.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::directx::matrix_rotation_z;
+/// let (s, c) = 0.3f64.sin_cos();
+/// let m = matrix_rotation_z(0.3).unwrap();
+/// assert_eq!(m[..3], [c, s, 0.0]);
+/// assert_eq!(m[4..7], [-s, c, 0.0]);
+/// ```
 pub fn matrix_rotation_z(angle: f64) -> Result<[f64; 16], Error> {
     elemental(2, angle)
 }
