@@ -55,6 +55,25 @@ pub(crate) const AXIS_PATTERNS: [[usize; 3]; 12] = [
 
 /// One of the 24 Euler-angle conventions: three axes and whether they are
 /// the body's (intrinsic) or the fixed frame's (extrinsic).
+///
+/// Parsed from SciPy's syntax ([`EulerSequence::parse`], or `str::parse`
+/// naming the parameter `seq`) and shown the same way (`Display`,
+/// [`EulerSequence::name`]).
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::{from_euler, EulerSequence};
+/// let zyx: EulerSequence = "ZYX".parse().unwrap();
+/// assert_eq!(zyx.to_string(), "ZYX");
+/// assert_eq!(zyx.axes(), [2, 1, 0]);
+/// assert!("ZZY".parse::<EulerSequence>().is_err());
+/// // Intrinsic: the later turns are about the body's axes as already turned.
+/// // Yaw 90° then pitch 90° about the new y (which is the old −x) takes x to −z.
+/// let r = from_euler(zyx, [std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2, 0.0]).unwrap();
+/// let v = r.apply([1.0, 0.0, 0.0]).unwrap();
+/// assert!(v[0].abs() < 1e-15 && v[1].abs() < 1e-15 && (v[2] + 1.0).abs() < 1e-15);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct EulerSequence {
     axes: [usize; 3],
@@ -64,6 +83,17 @@ pub struct EulerSequence {
 impl EulerSequence {
     /// All 24 sequences: the 12 intrinsic ones, then the 12 extrinsic ones,
     /// Tait-Bryan before proper in each.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::EulerSequence;
+    /// let all: Vec<String> = EulerSequence::all().map(|s| s.name()).collect();
+    /// assert_eq!(all.len(), 24);
+    /// assert_eq!((all[0].as_str(), all[6].as_str(), all[12].as_str()), ("XYZ", "XYX", "xyz"));
+    /// assert_eq!(EulerSequence::all().filter(|s| s.is_intrinsic()).count(), 12);
+    /// assert_eq!(EulerSequence::all().filter(|s| s.is_proper()).count(), 12);
+    /// ```
     pub fn all() -> impl Iterator<Item = EulerSequence> {
         [true, false].into_iter().flat_map(|intrinsic| {
             AXIS_PATTERNS
@@ -125,6 +155,17 @@ impl EulerSequence {
 
     /// The sequence's place in [`EulerSequence::all`], 0 to 23: a compact
     /// code for it (the JavaScript binding passes sequences this way).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::EulerSequence;
+    /// for (i, s) in EulerSequence::all().enumerate() {
+    ///     assert_eq!(s.index(), i);
+    ///     assert_eq!(EulerSequence::from_index(i), Some(s));
+    /// }
+    /// assert_eq!("zyx".parse::<EulerSequence>().unwrap().index(), 17);
+    /// ```
     #[must_use]
     pub fn index(self) -> usize {
         let pattern = AXIS_PATTERNS.iter().position(|&p| p == self.axes).unwrap_or(0);
@@ -132,6 +173,15 @@ impl EulerSequence {
     }
 
     /// The sequence with [`EulerSequence::index`] `i`, or `None` beyond 23.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::EulerSequence;
+    /// assert_eq!(EulerSequence::from_index(0).unwrap().name(), "XYZ");
+    /// assert_eq!(EulerSequence::from_index(23).unwrap().name(), "zyz");
+    /// assert_eq!(EulerSequence::from_index(24), None);
+    /// ```
     #[must_use]
     pub fn from_index(i: usize) -> Option<Self> {
         let axes = *AXIS_PATTERNS.get(i % AXIS_PATTERNS.len())?;
@@ -147,12 +197,30 @@ impl EulerSequence {
     }
 
     /// The axes in sequence order, 0 = x, 1 = y, 2 = z.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::EulerSequence;
+    /// assert_eq!("zxz".parse::<EulerSequence>().unwrap().axes(), [2, 0, 2]);
+    /// ```
     #[must_use]
     pub fn axes(self) -> [usize; 3] {
         self.axes
     }
 
     /// Whether the rotations are about the body's own (moving) axes.
+    ///
+    /// Uppercase names are intrinsic, lowercase extrinsic (about the fixed
+    /// axes).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::EulerSequence;
+    /// assert!("ZYX".parse::<EulerSequence>().unwrap().is_intrinsic());
+    /// assert!(!"zyx".parse::<EulerSequence>().unwrap().is_intrinsic());
+    /// ```
     #[must_use]
     pub fn is_intrinsic(self) -> bool {
         self.intrinsic
@@ -160,6 +228,14 @@ impl EulerSequence {
 
     /// Whether the first and last axes are the same (`ZXZ`), as opposed to
     /// Tait-Bryan (three different axes, `ZYX`).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::EulerSequence;
+    /// assert!("ZXZ".parse::<EulerSequence>().unwrap().is_proper());
+    /// assert!(!"ZYX".parse::<EulerSequence>().unwrap().is_proper());
+    /// ```
     #[must_use]
     pub fn is_proper(self) -> bool {
         self.axes[0] == self.axes[2]
@@ -167,6 +243,18 @@ impl EulerSequence {
 
     /// The same three turns described from the other frame: intrinsic `ABC`
     /// with `[a, b, c]` is extrinsic `cba` with `[c, b, a]`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_euler, EulerSequence};
+    /// let zyx: EulerSequence = "ZYX".parse().unwrap();
+    /// assert_eq!(zyx.reversed().name(), "xyz");
+    /// assert_eq!(zyx.reversed().reversed(), zyx);
+    /// let a = from_euler(zyx, [0.1, 0.2, 0.3]).unwrap();
+    /// let b = from_euler(zyx.reversed(), [0.3, 0.2, 0.1]).unwrap();
+    /// assert!(a.approx_eq(b, 1e-15));
+    /// ```
     #[must_use]
     pub fn reversed(self) -> Self {
         let [i, j, k] = self.axes;
@@ -180,6 +268,15 @@ impl EulerSequence {
 impl EulerSequence {
     /// The sequence's name, `"ZYX"` or `"zxz"` (without the formatting
     /// machinery, for the wasm build).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::EulerSequence;
+    /// let s = EulerSequence::parse("seq", "zxz").unwrap();
+    /// assert_eq!(s.name(), "zxz");
+    /// assert_eq!(s.name(), s.to_string());
+    /// ```
     #[must_use]
     pub fn name(self) -> String {
         let letters = if self.intrinsic { "XYZ" } else { "xyz" };
@@ -202,6 +299,19 @@ impl FromStr for EulerSequence {
 
 /// Angles from [`to_euler`], or as a tool shows them
 /// ([`crate::presets::Preset::shown_angles`]).
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::{from_euler, to_euler, EulerSequence};
+/// let xyz: EulerSequence = "XYZ".parse().unwrap();
+/// let e = to_euler(from_euler(xyz, [0.1, -0.2, 3.0]).unwrap(), xyz);
+/// assert!(!e.gimbal_lock);
+/// assert!(e.angles.iter().zip([0.1, -0.2, 3.0]).all(|(a, b)| (a - b).abs() < 1e-15));
+/// // At pitch 90° only the sum of the other two is determined: the third is 0.
+/// let e = to_euler(from_euler(xyz, [0.1, std::f64::consts::FRAC_PI_2, 0.3]).unwrap(), xyz);
+/// assert!(e.gimbal_lock && e.angles[2] == 0.0 && (e.angles[0] - 0.4).abs() < 1e-15);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EulerAngles {
     /// From [`to_euler`]: in sequence order, radians, the first and third in
