@@ -185,6 +185,8 @@ pub struct Interpretation {
 impl Interpretation {
     /// The angles in sequence order, in radians, negated where
     /// [`Interpretation::angles_negated`]: what [`crate::from_euler`] takes.
+    ///
+    /// See [`Interpretation::rotation`] for an example.
     #[must_use]
     pub fn sequence_angles(&self, shown: [f64; 3]) -> [f64; 3] {
         convention(self.code()).sequence_angles(shown)

@@ -135,6 +135,15 @@ pub enum Error {
 
 impl Error {
     /// The name of the argument that was refused.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, Error};
+    /// let e = from_axis_angle([0.0; 3], 1.0).unwrap_err();
+    /// assert_eq!(e, Error::ZeroAxis { param: "axis" });
+    /// assert_eq!(e.param(), "axis");
+    /// ```
     #[must_use]
     pub fn param(&self) -> &'static str {
         let mut copy = *self;
@@ -326,6 +335,19 @@ impl Error {
     /// Euler sequence, when the caller has it) quoted in it. Built from
     /// [`MESSAGES`] without Rust's formatting machinery, which would add
     /// about 6 KB to the wasm build.
+    ///
+    /// The message starts with the parameter's name; `Display` gives the same
+    /// message without a subject.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::EulerSequence;
+    /// let e = EulerSequence::parse("seq", "XXY").unwrap_err();
+    /// assert!(e.message(None).starts_with("seq: not an Euler sequence (two neighbouring axes are equal)"));
+    /// assert!(e.message(Some("XXY")).starts_with("seq: 'XXY' is not an Euler sequence"));
+    /// assert_eq!(e.to_string(), e.message(None));
+    /// ```
     #[must_use]
     pub fn message(&self, subject: Option<&str>) -> String {
         let fields = self.fields();

@@ -55,6 +55,16 @@ use crate::rotation::Rotation;
 /// A right- or left-handed orthonormal frame whose axes lie along the
 /// reference axes: a signed permutation. See the [module docs](self) for
 /// the text it is read from.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::frame::Frame;
+/// let ned = Frame::parse("frame", "NED").unwrap();
+/// assert_eq!(ned.name(), "+X-Y-Z");
+/// assert!(ned.is_right_handed());
+/// assert_eq!(Frame::REFERENCE, Frame::parse("frame", "FLU").unwrap());
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Frame {
     /// For the frame's x, y, z: the reference axis (0 = X, 1 = Y, 2 = Z).
@@ -201,6 +211,15 @@ impl Frame {
     /// The frame's axes as columns in the reference basis: 9 numbers
     /// row-major, each 0 or ±1 (the matrix taking this frame's coordinates
     /// to the reference's).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::frame::Frame;
+    /// // RUB: x = right (−Y), y = up (+Z), z = back (−X), as columns.
+    /// let m = Frame::parse("f", "RUB").unwrap().matrix();
+    /// assert_eq!(m, [0.0, 0.0, -1.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0]);
+    /// ```
     #[must_use]
     pub fn matrix(self) -> [f64; 9] {
         let mut m = [0.0; 9];
@@ -212,6 +231,14 @@ impl Frame {
 
     /// `+1` for a right-handed frame (x × y = z), `−1` for a left-handed
     /// one: the determinant of [`Frame::matrix`].
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::frame::Frame;
+    /// assert_eq!(Frame::parse("f", "RUB").unwrap().determinant(), 1.0);
+    /// assert_eq!(Frame::parse("f", "RUF").unwrap().determinant(), -1.0);
+    /// ```
     #[must_use]
     pub const fn determinant(self) -> f64 {
         // The parity of the permutation: one transposition flips it.
@@ -232,12 +259,28 @@ impl Frame {
     /// Whether x × y = z (`"FLU"`, `"NED"`, `"ENU"`, `"RUB"`, `"RDF"`), as
     /// opposed to x × y = −z (`"RUF"`, Unity's and DirectX's; `"FRU"`,
     /// Unreal's).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::frame::Frame;
+    /// assert!(Frame::parse("f", "ENU").unwrap().is_right_handed());
+    /// assert!(!Frame::parse("f", "FRU").unwrap().is_right_handed());
+    /// ```
     #[must_use]
     pub const fn is_right_handed(self) -> bool {
         self.determinant() > 0.0
     }
 
     /// The frame in signed-axis spelling, `"+X-Z+Y"`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::frame::Frame;
+    /// assert_eq!(Frame::parse("f", "FLU").unwrap().name(), "+X+Y+Z");
+    /// assert_eq!(Frame::parse("f", "RDF").unwrap().name(), "-Y-Z+X");
+    /// ```
     #[must_use]
     pub fn name(self) -> String {
         let mut s = String::with_capacity(6);

@@ -17,6 +17,14 @@ use crate::rotation::{relative, Rotation};
 
 /// A coordinate axis of the body frame with a sign: `PlusZ` is `[0, 0, 1]`,
 /// `MinusZ` is `[0, 0, −1]`.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::look::SignedAxis;
+/// assert_eq!(SignedAxis::MinusY.vector(), [0.0, -1.0, 0.0]);
+/// assert_eq!((SignedAxis::MinusY.index(), SignedAxis::MinusY.sign()), (1, -1.0));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SignedAxis {
     PlusX,
@@ -29,6 +37,14 @@ pub enum SignedAxis {
 
 impl SignedAxis {
     /// The coordinate index: 0 for x, 1 for y, 2 for z.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::look::SignedAxis;
+    /// assert_eq!(SignedAxis::PlusX.index(), 0);
+    /// assert_eq!(SignedAxis::MinusZ.index(), 2);
+    /// ```
     #[must_use]
     pub const fn index(self) -> usize {
         match self {
@@ -39,6 +55,14 @@ impl SignedAxis {
     }
 
     /// `1.0` for the `Plus` axes, `−1.0` for the `Minus` ones.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::look::SignedAxis;
+    /// assert_eq!(SignedAxis::PlusY.sign(), 1.0);
+    /// assert_eq!(SignedAxis::MinusY.sign(), -1.0);
+    /// ```
     #[must_use]
     pub const fn sign(self) -> f64 {
         match self {
@@ -48,6 +72,14 @@ impl SignedAxis {
     }
 
     /// The unit vector along the axis.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::look::SignedAxis;
+    /// assert_eq!(SignedAxis::PlusZ.vector(), [0.0, 0.0, 1.0]);
+    /// assert_eq!(SignedAxis::MinusX.vector(), [-1.0, 0.0, 0.0]);
+    /// ```
     #[must_use]
     pub const fn vector(self) -> [f64; 3] {
         let mut v = [0.0; 3];
@@ -61,6 +93,17 @@ impl SignedAxis {
 /// perpendicular (different coordinate axes); the third body axis follows
 /// from the right-handed frame (`forward × up`). Made by [`LookAxes::new`]
 /// (or one of the constants), so never two along one axis.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::look::{look_at, LookAxes, SignedAxis};
+/// assert_eq!(LookAxes::default(), LookAxes::OBJECT);
+/// assert_eq!((LookAxes::CAMERA.forward(), LookAxes::CAMERA.up()), (SignedAxis::MinusZ, SignedAxis::PlusY));
+/// // A camera looking down −z with +y up is not turned at all.
+/// let r = look_at([0.0, 0.0, -1.0], [0.0, 1.0, 0.0], LookAxes::CAMERA).unwrap();
+/// assert_eq!(r.to_quaternion(false), [0.0, 0.0, 0.0, 1.0]);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct LookAxes {
     forward: SignedAxis,
@@ -143,12 +186,28 @@ impl LookAxes {
     }
 
     /// The body axis that ends up along the look direction.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::look::{LookAxes, SignedAxis};
+    /// assert_eq!(LookAxes::ROS.forward(), SignedAxis::PlusX);
+    /// assert_eq!(LookAxes::OBJECT.forward(), SignedAxis::PlusZ);
+    /// ```
     #[must_use]
     pub const fn forward(self) -> SignedAxis {
         self.forward
     }
 
     /// The body axis that ends up as close as possible to the up direction.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::look::{LookAxes, SignedAxis};
+    /// assert_eq!(LookAxes::ROS.up(), SignedAxis::PlusZ);
+    /// assert_eq!(LookAxes::CAMERA.up(), SignedAxis::PlusY);
+    /// ```
     #[must_use]
     pub const fn up(self) -> SignedAxis {
         self.up

@@ -30,12 +30,31 @@ pub struct SplitMix64 {
 
 impl SplitMix64 {
     /// The generator seeded with `seed`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::random::SplitMix64;
+    /// let (mut a, mut b) = (SplitMix64::new(7), SplitMix64::new(7));
+    /// assert_eq!(a.next_u64(), b.next_u64());
+    /// assert_ne!(SplitMix64::new(7).next_u64(), SplitMix64::new(8).next_u64());
+    /// ```
     #[must_use]
     pub fn new(seed: u64) -> Self {
         SplitMix64 { state: seed }
     }
 
     /// The next 64 random bits.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::random::SplitMix64;
+    /// // The reference implementation's first outputs for seed 0.
+    /// let mut g = SplitMix64::new(0);
+    /// assert_eq!(g.next_u64(), 0xe220a8397b1dcdaf);
+    /// assert_eq!(g.next_u64(), 0x6e789e6aa1b965f4);
+    /// ```
     pub fn next_u64(&mut self) -> u64 {
         self.state = self.state.wrapping_add(0x9e37_79b9_7f4a_7c15);
         let mut z = self.state;
@@ -45,6 +64,16 @@ impl SplitMix64 {
     }
 
     /// A uniform f64 in [0, 1): the top 53 bits of [`SplitMix64::next_u64`].
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::random::SplitMix64;
+    /// let mut g = SplitMix64::new(0);
+    /// let x = g.next_f64();
+    /// assert_eq!(x, (0xe220a8397b1dcdafu64 >> 11) as f64 / 2f64.powi(53));
+    /// assert!((0.0..1.0).contains(&x));
+    /// ```
     pub fn next_f64(&mut self) -> f64 {
         (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
     }
@@ -77,6 +106,18 @@ pub fn random_rotation(g: &mut SplitMix64) -> Rotation {
 /// quaternions `[x, y, z, w]` (see [`random_rotation`]), drawn in order
 /// from `g`, so that `n` of them are the first `n` [`random_rotation`]s of
 /// the same seed. The last `out.len() % 4` numbers are left as they are.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::random::{random_quaternions, random_rotation, SplitMix64};
+/// let mut out = [0.0; 12];
+/// random_quaternions(&mut SplitMix64::new(5), &mut out);
+/// let mut g = SplitMix64::new(5);
+/// for q in out.chunks(4) {
+///     assert_eq!(q, random_rotation(&mut g).to_quaternion(false));
+/// }
+/// ```
 pub fn random_quaternions(g: &mut SplitMix64, out: &mut [f64]) {
     let mut pairs = out.chunks_exact_mut(8);
     for item in &mut pairs {
