@@ -99,6 +99,18 @@ pub fn from_unit_vectors(a: [f64; 3], b: [f64; 3]) -> Result<Rotation, Error> {
 }
 
 /// The result of [`align_vectors`].
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::{align_vectors, from_axis_angle};
+/// let r = from_axis_angle([0.0, 0.0, 1.0], 0.5).unwrap();
+/// let b = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+/// let a = b.map(|v| r.apply(v).unwrap());
+/// let fit = align_vectors(&a, &b, None).unwrap();
+/// assert!(fit.rotation.approx_eq(r, 1e-15));
+/// assert!(fit.rssd < 1e-15);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Alignment {
     /// The rotation `R` that best takes `b` to `a` (`a ≈ R b`).

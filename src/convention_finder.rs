@@ -50,6 +50,8 @@ use crate::presets::{AngleUnit, MatrixLayout, Preset, QuaternionOrder, PRESETS};
 use crate::rotation::Rotation;
 
 /// What the tool printed for the rotation.
+///
+/// See [`find_conventions`] and [`Interpretation::rotation`] for examples.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Expected {
     /// Four numbers, order unknown: both `[x, y, z, w]` and `[w, x, y, z]`
@@ -65,6 +67,8 @@ pub enum Expected {
 }
 
 /// How the expected numbers are read.
+///
+/// See [`Interpretation::presets`] for an example.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Layout {
     /// Quaternion `[x, y, z, w]`.
@@ -96,6 +100,8 @@ impl From<MatrixLayout> for Layout {
 }
 
 /// How exact the printed numbers are.
+///
+/// See [`FinderOptions::decimals`] for an example.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FinderOptions {
     /// Decimals the angles were printed with (in their own unit); `None`
@@ -147,6 +153,9 @@ impl Default for FinderOptions {
 
 /// One convention that explains the printed numbers. The fields before
 /// `residual` are what a tool preset would match.
+///
+/// See [`Interpretation::rotation`] and [`Interpretation::presets`] for
+/// examples.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Interpretation {
     /// The Euler sequence.

@@ -36,6 +36,18 @@ use crate::rotation::Rotation;
 pub const AXES_ORTHOGONALITY_TOLERANCE: f64 = 1e-7;
 
 /// Whether the three turns are about the body's axes or the fixed ones.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::{from_davenport, from_euler, DavenportOrder};
+/// let axes = [[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]];
+/// // With coordinate axes, Davenport angles are Euler angles: ZYX and zyx.
+/// let i = from_davenport(axes, DavenportOrder::Intrinsic, [0.1, 0.2, 0.3]).unwrap();
+/// let e = from_davenport(axes, DavenportOrder::Extrinsic, [0.1, 0.2, 0.3]).unwrap();
+/// assert!(i.approx_eq(from_euler("ZYX".parse().unwrap(), [0.1, 0.2, 0.3]).unwrap(), 1e-15));
+/// assert!(e.approx_eq(from_euler("zyx".parse().unwrap(), [0.1, 0.2, 0.3]).unwrap(), 1e-15));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum DavenportOrder {
     /// About the body's own axes as already rotated (SciPy's `'i'`,
@@ -47,6 +59,17 @@ pub enum DavenportOrder {
 }
 
 /// Angles from [`to_davenport`].
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::{from_davenport, to_davenport, DavenportOrder};
+/// let axes = [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+/// let r = from_davenport(axes, DavenportOrder::Intrinsic, [0.4, 1.0, -0.5]).unwrap();
+/// let d = to_davenport(r, axes, DavenportOrder::Intrinsic).unwrap();
+/// assert!(!d.gimbal_lock);
+/// assert!(d.angles.iter().zip([0.4, 1.0, -0.5]).all(|(a, b)| (a - b).abs() < 1e-14));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DavenportAngles {
     /// In axis order, radians. First and third in `[-π, π]`; the middle in

@@ -16,6 +16,20 @@ use std::fmt;
 /// sequence), so that refusing costs nothing and the wasm build needs no
 /// heap for it. `#[non_exhaustive]`: new refusals are added as variants,
 /// so a `match` on it needs a `_` arm.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::{Error, Rotation};
+/// match Rotation::from_quaternion([0.0; 4], false) {
+///     Err(Error::ZeroNorm { param }) => assert_eq!(param, "q"),
+///     Err(_) => unreachable!("another refusal"),
+///     Ok(_) => unreachable!("the zero quaternion is no rotation"),
+/// }
+/// let e = Rotation::from_quaternion([f64::NAN, 0.0, 0.0, 1.0], false).unwrap_err();
+/// assert_eq!(e, Error::NonFinite { param: "q" });
+/// assert!(e.to_string().starts_with("q: every component must be finite"));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub enum Error {

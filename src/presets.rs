@@ -52,6 +52,15 @@ use crate::frame::Frame;
 use crate::rotation::Rotation;
 
 /// The order of a tool's quaternion components.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::presets::{find, QuaternionOrder};
+/// assert_eq!(find("blender").unwrap().quaternion_order, Some(QuaternionOrder::Wxyz));
+/// assert_eq!(find("unity").unwrap().quaternion_order, Some(QuaternionOrder::Xyzw));
+/// assert_eq!(find("gltf").unwrap().euler, None);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum QuaternionOrder {
     /// `[x, y, z, w]`, scalar last (rotkit's default).
@@ -63,6 +72,14 @@ pub enum QuaternionOrder {
 /// How a tool's printed rotation matrix lays out its 9 numbers, read in the
 /// order it prints them (the finder's [`crate::Layout::Matrix`] and
 /// [`crate::Layout::MatrixTransposed`]).
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::presets::{find, MatrixLayout};
+/// assert_eq!(find("directx-math").unwrap().matrix.unwrap().layout, MatrixLayout::Transposed);
+/// assert_eq!(find("scipy").unwrap().matrix.unwrap().layout, MatrixLayout::Matrix);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum MatrixLayout {
     /// rotkit's: the matrix for column vectors (`v' = R v`), row by row
@@ -79,6 +96,8 @@ pub enum MatrixLayout {
 
 /// The rotation matrix a tool prints: which call, and its layout. Read
 /// from the table, not built (`#[non_exhaustive]`).
+///
+/// See [`MatrixLayout`] for an example.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub struct MatrixConvention {
@@ -89,6 +108,14 @@ pub struct MatrixConvention {
 }
 
 /// The unit a tool shows angles in.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::presets::{find, AngleUnit};
+/// assert_eq!(find("unity").unwrap().euler.unwrap().unit, AngleUnit::Degrees);
+/// assert_eq!(find("ros").unwrap().euler.unwrap().unit, AngleUnit::Radians);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum AngleUnit {
     /// Radians.
@@ -100,6 +127,8 @@ pub enum AngleUnit {
 /// One angle as the tool shows it: `sign ×` the angle at place `index` of
 /// the rotkit sequence (`sign` is ±1). Read from the table, not built
 /// (`#[non_exhaustive]`).
+///
+/// See [`EulerConvention`] for an example.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub struct ShownAngle {
@@ -112,6 +141,17 @@ pub struct ShownAngle {
 /// A tool's Euler angles: the rotkit sequence whose numbers match the
 /// tool's, and how the tool shows them. Read from the table, not built
 /// (`#[non_exhaustive]`).
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::presets::{find, AngleUnit};
+/// // Unity's Quaternion.Euler(x, y, z) is rotkit's YXZ with [y, x, z], in degrees.
+/// let e = find("unity").unwrap().euler.unwrap();
+/// assert_eq!(e.seq.name(), "YXZ");
+/// assert_eq!(e.shown.map(|s| (s.index, s.sign)), [(1, 1.0), (0, 1.0), (2, 1.0)]);
+/// assert_eq!(e.unit, AngleUnit::Degrees);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub struct EulerConvention {
@@ -131,6 +171,17 @@ pub struct EulerConvention {
 /// The conventions of one tool. See the [module docs](self). The table
 /// ([`all`], [`find`]) is the only source of them: read, not built
 /// (`#[non_exhaustive]`), since nothing checks a hand-made one.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::presets::{find, QuaternionOrder};
+/// let ros = find("ros").unwrap();
+/// assert!(ros.right_handed && !ros.passive);
+/// assert_eq!(ros.world.unwrap().name(), "+X+Y+Z");
+/// assert_eq!(ros.quaternion_order, Some(QuaternionOrder::Xyzw));
+/// assert_eq!(ros.euler.unwrap().seq.name(), "xyz");
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub struct Preset {
@@ -674,6 +725,19 @@ impl Preset {
     /// # Errors
     /// [`Error::NotInPreset`] naming `preset` where it has no Euler angles;
     /// [`Error::InvalidSequence`] as in [`Preset::rotation_from_shown_angles`].
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_euler, presets};
+    /// // ROS's roll, pitch, yaw (extrinsic xyz) are intrinsic ZYX's yaw, pitch, roll reversed.
+    /// let ros = presets::find("ros").unwrap();
+    /// let r = from_euler("ZYX".parse().unwrap(), [0.3, 0.2, 0.1]).unwrap();
+    /// let shown = ros.shown_angles(r).unwrap();
+    /// assert!(shown.angles.iter().zip([0.1, 0.2, 0.3]).all(|(a, b)| (a - b).abs() < 1e-15));
+    /// assert!(!shown.gimbal_lock);
+    /// assert!(presets::find("gltf").unwrap().shown_angles(r).is_err());
+    /// ```
     pub fn shown_angles(&self, r: Rotation) -> Result<EulerAngles, Error> {
         let e = self.euler_convention()?;
         let r = if self.passive { r.inverse() } else { r };
@@ -717,6 +781,16 @@ impl Preset {
     ///
     /// # Errors
     /// [`Error::NotInPreset`] naming `preset` where it has no quaternion.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, presets};
+    /// let half_z = from_axis_angle([0.0, 0.0, 1.0], std::f64::consts::PI).unwrap();
+    /// let blender = presets::find("blender").unwrap(); // (w, x, y, z)
+    /// let q = blender.write_quaternion(half_z).unwrap();
+    /// assert!(q[0].abs() < 1e-16 && q[1] == 0.0 && q[2] == 0.0 && q[3] == 1.0);
+    /// ```
     pub fn write_quaternion(&self, r: Rotation) -> Result<[f64; 4], Error> {
         let r = if self.passive { r.inverse() } else { r };
         Ok(r.to_quaternion(self.order()? == QuaternionOrder::Wxyz))
