@@ -112,8 +112,12 @@ fn to_row_major(m: DMat3) -> [f64; 9] {
 /// The rotation matrix of `r`, 9 numbers row-major, for column vectors.
 ///
 /// Row-major `[r11, r12, r13, r21, …, r33]`: the columns are the images of
-/// the x, y and z axes. Zeros and ±1 entries of a quarter turn about a
-/// coordinate axis come out exact.
+/// the x, y and z axes. Entries are within about 4.4e-16 of the stored
+/// quaternion's exact matrix; a quarter turn stored as equal components
+/// (`[0, 0, 1, 1]` normalized) gives exact zeros and ±1, but one built from
+/// the radian angle `FRAC_PI_2`, which is not exactly π/2, has `z` and `w`
+/// an ulp apart and so `r11 = 2.2e-16` (within that bound of its exact
+/// 6.1e-17).
 ///
 /// # Examples
 ///
@@ -124,6 +128,7 @@ fn to_row_major(m: DMat3) -> [f64; 9] {
 /// let m = to_matrix(z90);
 /// let want = [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
 /// assert!(m.iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-15));
+/// assert!(m[0] != 0.0 && m[0].abs() < 4.4e-16);
 /// // From the exact quarter-turn quaternion, the matrix is exact too.
 /// let exact = Rotation::from_quaternion([0.0, 0.0, 1.0, 1.0], false).unwrap();
 /// assert_eq!(to_matrix(exact), want);
