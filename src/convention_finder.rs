@@ -50,6 +50,8 @@ use crate::presets::{AngleUnit, MatrixLayout, Preset, QuaternionOrder, PRESETS};
 use crate::rotation::Rotation;
 
 /// What the tool printed for the rotation.
+///
+/// See [`find_conventions`] and [`Interpretation::rotation`] for examples.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Expected {
     /// Four numbers, order unknown: both `[x, y, z, w]` and `[w, x, y, z]`
@@ -65,6 +67,8 @@ pub enum Expected {
 }
 
 /// How the expected numbers are read.
+///
+/// See [`Interpretation::presets`] for an example.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Layout {
     /// Quaternion `[x, y, z, w]`.
@@ -80,6 +84,8 @@ pub enum Layout {
 impl From<MatrixLayout> for Layout {
     /// The layout a tool's printed matrix is read with.
     ///
+    /// # Examples
+    ///
     /// ```
     /// use rotkit::{presets, Layout};
     /// let dx = presets::find("directx-math").unwrap().matrix.unwrap();
@@ -94,6 +100,8 @@ impl From<MatrixLayout> for Layout {
 }
 
 /// How exact the printed numbers are.
+///
+/// See [`FinderOptions::decimals`] for an example.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FinderOptions {
     /// Decimals the angles were printed with (in their own unit); `None`
@@ -114,6 +122,8 @@ impl FinderOptions {
     pub const DEFAULT_FLOOR: f64 = 1e-9;
 
     /// Angles and components both printed with `d` decimals.
+    ///
+    /// # Examples
     ///
     /// ```
     /// use rotkit::FinderOptions;
@@ -143,6 +153,9 @@ impl Default for FinderOptions {
 
 /// One convention that explains the printed numbers. The fields before
 /// `residual` are what a tool preset would match.
+///
+/// See [`Interpretation::rotation`] and [`Interpretation::presets`] for
+/// examples.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Interpretation {
     /// The Euler sequence.
@@ -181,6 +194,8 @@ pub struct Interpretation {
 impl Interpretation {
     /// The angles in sequence order, in radians, negated where
     /// [`Interpretation::angles_negated`]: what [`crate::from_euler`] takes.
+    ///
+    /// See [`Interpretation::rotation`] for an example.
     #[must_use]
     pub fn sequence_angles(&self, shown: [f64; 3]) -> [f64; 3] {
         convention(self.code()).sequence_angles(shown)
@@ -191,6 +206,8 @@ impl Interpretation {
     ///
     /// # Errors
     /// [`Error::NonFinite`] naming `angles`.
+    ///
+    /// # Examples
     ///
     /// ```
     /// use rotkit::{find_conventions, from_euler, Expected, FinderOptions};
@@ -214,6 +231,8 @@ impl Interpretation {
     /// DirectXMath's, Babylon.js's, three.js's and Godot's are the
     /// transpose) is the layout's (a preset without one matches either).
     /// Presets without Euler angles (glTF, SciPy) match nothing.
+    ///
+    /// # Examples
     ///
     /// ```
     /// use rotkit::convention_finder::{find_conventions, Expected, FinderOptions};
@@ -479,6 +498,8 @@ fn half_unit(decimals: Option<u32>) -> f64 {
 /// to `expected_decimals` can cause (`6h + 9h²`), which it reports;
 /// [`Error::Overflow`] naming `expected` for a matrix whose entries' squares
 /// pass f64 (1e200·I), as [`crate::analyze_matrix`].
+///
+/// # Examples
 ///
 /// ```
 /// use rotkit::convention_finder::{find_conventions, Expected, FinderOptions, Layout};

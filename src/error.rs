@@ -16,6 +16,20 @@ use std::fmt;
 /// sequence), so that refusing costs nothing and the wasm build needs no
 /// heap for it. `#[non_exhaustive]`: new refusals are added as variants,
 /// so a `match` on it needs a `_` arm.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::{Error, Rotation};
+/// match Rotation::from_quaternion([0.0; 4], false) {
+///     Err(Error::ZeroNorm { param }) => assert_eq!(param, "q"),
+///     Err(_) => unreachable!("another refusal"),
+///     Ok(_) => unreachable!("the zero quaternion is no rotation"),
+/// }
+/// let e = Rotation::from_quaternion([f64::NAN, 0.0, 0.0, 1.0], false).unwrap_err();
+/// assert_eq!(e, Error::NonFinite { param: "q" });
+/// assert!(e.to_string().starts_with("q: every component must be finite"));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub enum Error {
@@ -135,6 +149,15 @@ pub enum Error {
 
 impl Error {
     /// The name of the argument that was refused.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::{from_axis_angle, Error};
+    /// let e = from_axis_angle([0.0; 3], 1.0).unwrap_err();
+    /// assert_eq!(e, Error::ZeroAxis { param: "axis" });
+    /// assert_eq!(e.param(), "axis");
+    /// ```
     #[must_use]
     pub fn param(&self) -> &'static str {
         let mut copy = *self;
@@ -326,6 +349,19 @@ impl Error {
     /// Euler sequence, when the caller has it) quoted in it. Built from
     /// [`MESSAGES`] without Rust's formatting machinery, which would add
     /// about 6 KB to the wasm build.
+    ///
+    /// The message starts with the parameter's name; `Display` gives the same
+    /// message without a subject.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::EulerSequence;
+    /// let e = EulerSequence::parse("seq", "XXY").unwrap_err();
+    /// assert!(e.message(None).starts_with("seq: not an Euler sequence (two neighbouring axes are equal)"));
+    /// assert!(e.message(Some("XXY")).starts_with("seq: 'XXY' is not an Euler sequence"));
+    /// assert_eq!(e.to_string(), e.message(None));
+    /// ```
     #[must_use]
     pub fn message(&self, subject: Option<&str>) -> String {
         let fields = self.fields();

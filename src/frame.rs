@@ -34,6 +34,8 @@
 //! accepted); the sign must be `+` or `-` (ASCII). No whitespace is
 //! accepted anywhere: trim before parsing. The two spellings do not mix.
 //!
+//! # Examples
+//!
 //! ```
 //! use rotkit::frame::{change_frame_vector, Frame};
 //! let flu: Frame = "FLU".parse().unwrap();
@@ -53,6 +55,16 @@ use crate::rotation::Rotation;
 /// A right- or left-handed orthonormal frame whose axes lie along the
 /// reference axes: a signed permutation. See the [module docs](self) for
 /// the text it is read from.
+///
+/// # Examples
+///
+/// ```
+/// use rotkit::frame::Frame;
+/// let ned = Frame::parse("frame", "NED").unwrap();
+/// assert_eq!(ned.name(), "+X-Y-Z");
+/// assert!(ned.is_right_handed());
+/// assert_eq!(Frame::REFERENCE, Frame::parse("frame", "FLU").unwrap());
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Frame {
     /// For the frame's x, y, z: the reference axis (0 = X, 1 = Y, 2 = Z).
@@ -102,6 +114,8 @@ impl Frame {
     /// `whitespace`, `unknown letter`, `bad sign`, `unknown axis`, or
     /// `repeated axis` (which also says which axis is then missing), as in
     /// `"+X+X+Z"`, `"FFU"`, `"NSU"`.
+    ///
+    /// # Examples
     ///
     /// ```
     /// use rotkit::frame::Frame;
@@ -176,6 +190,8 @@ impl Frame {
     /// For the frame's x, y, z axes: the reference direction each points
     /// along, as `±1` (X), `±2` (Y), `±3` (Z).
     ///
+    /// # Examples
+    ///
     /// ```
     /// use rotkit::frame::Frame;
     /// assert_eq!(Frame::parse("f", "RUB").unwrap().signed_axes(), [-2, 3, -1]);
@@ -195,6 +211,15 @@ impl Frame {
     /// The frame's axes as columns in the reference basis: 9 numbers
     /// row-major, each 0 or ±1 (the matrix taking this frame's coordinates
     /// to the reference's).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::frame::Frame;
+    /// // RUB: x = right (−Y), y = up (+Z), z = back (−X), as columns.
+    /// let m = Frame::parse("f", "RUB").unwrap().matrix();
+    /// assert_eq!(m, [0.0, 0.0, -1.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0]);
+    /// ```
     #[must_use]
     pub fn matrix(self) -> [f64; 9] {
         let mut m = [0.0; 9];
@@ -206,6 +231,14 @@ impl Frame {
 
     /// `+1` for a right-handed frame (x × y = z), `−1` for a left-handed
     /// one: the determinant of [`Frame::matrix`].
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::frame::Frame;
+    /// assert_eq!(Frame::parse("f", "RUB").unwrap().determinant(), 1.0);
+    /// assert_eq!(Frame::parse("f", "RUF").unwrap().determinant(), -1.0);
+    /// ```
     #[must_use]
     pub const fn determinant(self) -> f64 {
         // The parity of the permutation: one transposition flips it.
@@ -226,12 +259,28 @@ impl Frame {
     /// Whether x × y = z (`"FLU"`, `"NED"`, `"ENU"`, `"RUB"`, `"RDF"`), as
     /// opposed to x × y = −z (`"RUF"`, Unity's and DirectX's; `"FRU"`,
     /// Unreal's).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::frame::Frame;
+    /// assert!(Frame::parse("f", "ENU").unwrap().is_right_handed());
+    /// assert!(!Frame::parse("f", "FRU").unwrap().is_right_handed());
+    /// ```
     #[must_use]
     pub const fn is_right_handed(self) -> bool {
         self.determinant() > 0.0
     }
 
     /// The frame in signed-axis spelling, `"+X-Z+Y"`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rotkit::frame::Frame;
+    /// assert_eq!(Frame::parse("f", "FLU").unwrap().name(), "+X+Y+Z");
+    /// assert_eq!(Frame::parse("f", "RDF").unwrap().name(), "-Y-Z+X");
+    /// ```
     #[must_use]
     pub fn name(self) -> String {
         let mut s = String::with_capacity(6);
@@ -322,6 +371,8 @@ impl Change {
 /// sign-flipped by `det(P)·P`, so the result is exact (no rounding), and
 /// `change_frame(change_frame(r, a, b), b, a) == r` bit for bit.
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::frame::{change_frame, Frame};
 /// use rotkit::Rotation;
@@ -356,6 +407,8 @@ pub fn change_frame(r: Rotation, from: Frame, to: Frame) -> Rotation {
 /// # Errors
 /// [`Error::NonFinite`] naming `v` for a NaN or infinite component, as
 /// [`change_frame_vectors`] refuses one.
+///
+/// # Examples
 ///
 /// ```
 /// use rotkit::frame::{change_frame_vector, Frame};
@@ -405,6 +458,8 @@ fn check_batch(input: &[f64], out: &[f64], stride: usize, param: &'static str) -
 /// [`Error::Length`] naming `q` (not a multiple of 4) or `out` (not as long
 /// as `q`); [`Error::NonFinite`] or [`Error::ZeroNorm`] naming `q`.
 ///
+/// # Examples
+///
 /// ```
 /// use rotkit::frame::{change_frame_quaternions, Frame};
 /// let (flu, unity): (Frame, Frame) = ("FLU".parse().unwrap(), "RUF".parse().unwrap());
@@ -441,6 +496,8 @@ pub fn change_frame_quaternions(
 /// # Errors
 /// [`Error::Length`] naming `v` (not a multiple of 3) or `out` (not as long
 /// as `v`); [`Error::NonFinite`] naming `v`.
+///
+/// # Examples
 ///
 /// ```
 /// use rotkit::frame::{change_frame_vectors, Frame};
