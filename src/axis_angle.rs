@@ -102,6 +102,7 @@ pub(crate) fn axis_angle_to_quaternion<L: Lanes>(axis: [L; 3], half: (L, L)) -> 
 /// let id = to_axis_angle(Rotation::IDENTITY);
 /// assert_eq!((id.axis, id.angle), ([1.0, 0.0, 0.0], 0.0));
 /// ```
+#[must_use]
 pub fn to_axis_angle(r: Rotation) -> AxisAngle {
     let q = r.quat();
     let (axis, angle) = wide_axis_angle([q.x, q.y, q.z, q.w].map(Wide::splat));
