@@ -23,7 +23,11 @@
 // (the stack pointer set back, species-free views, methods taken at load,
 // a Batch held for good named: +0.6 KB, 48,745 → 49,394 bytes; since, another realm's Uint8Array told
 // from tampering (Jest), refusals' own `item`, required options by index and pow's refusal past
-// |t|·θ = 2^51 were paid for by dependencies' source paths remapped to /crates/…: 49,393). The rest of the toolkit is the second
+// |t|·θ = 2^51 were paid for by dependencies' source paths remapped to /crates/…: 49,393), and to 48.5 KB
+// for a false refusal, a leak and two silent slips (out and gimbalLock on two SharedArrayBuffers told
+// apart by a byte written through one, +62; Batch.free() releasing at once by detaching views, where a
+// synchronous loop ran out of wasm memory, +27; angleTo's degrees, +3; control characters escaped in
+// messages, +23; less Quaternion::exp and the sequence parser rewritten, −19: 49,489). The rest of the toolkit is the second
 // entry, rotkit/toolkit, over its own wasm: its size is printed here, and
 // the README says what it costs. The size is deterministic: any growth of
 // the conversions past the line fails here.
@@ -32,7 +36,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 
-const LIMIT = 48.25 * 1024;
+const LIMIT = 48.5 * 1024;
 
 test(`web build, wasm + JS, gzip -9, is at most ${LIMIT / 1024} KB`, () => {
   const file = (f) => readFileSync(new URL(`../../pkg/web/${f}`, import.meta.url));
