@@ -595,7 +595,7 @@ Per-call costs of a capacity-1 quaternion → ZYX Batch (JS loop of 1e6 calls, m
 
 Errors are rotation angles in radians, 2·atan2(|vec(q1⁻¹ q2)|, |w|), between the input quaternion and what comes back.
 
-**quaternion → ZYX Euler → quaternion**, each contender with its own two conversions: on ${acc.nr} random unit quaternions, and on ${acc.ng} quaternions whose ZYX pitch is ±(π/2 − d), d = 10^−U(6, 12) rad (within 1e-6 rad of gimbal lock, random sign, yaw and roll uniform). That set is split by rotkit's own lock flag: ${acc.inBand} items are in its lock band (within 1e-7 rad, where it sets the third angle to 0 by design: error there up to about 4e-7), ${acc.ng - acc.inBand} are outside. gl-matrix has no quaternion → Euler.
+**quaternion → ZYX Euler → quaternion**, each contender with its own two conversions: on ${acc.nr} random unit quaternions, and on ${acc.ng} quaternions whose ZYX pitch is ±(π/2 − d), d = 10^−U(6, 12) rad (within 1e-6 rad of gimbal lock, random sign, yaw and roll uniform). That set is split by rotkit's own lock flag: ${acc.inBand} items are in its lock band (within 1e-7 rad, where it sets the third angle to 0 by design: error there up to about 2e-7), ${acc.ng - acc.inBand} are outside. gl-matrix has no quaternion → Euler.
 
 ${mdTable(accHead, accRows)}
 
