@@ -14,6 +14,7 @@ import { mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'n
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import ts from 'typescript';
+import { declarationExamples } from './expected.mjs';
 
 const require = createRequire(import.meta.url);
 const pkg = (f) => fileURLToPath(new URL(`../../pkg/${f}`, import.meta.url));
@@ -213,30 +214,16 @@ test('every @example of the declarations type-checks in a strict TypeScript file
   // The examples are what users paste into .ts files: mean's mapped number[] to Euler angles, which
   // a Vector3Input does not take (TS2345), and RotationSpline's had an untyped arrow parameter.
   const dir = pkg('node/toolkit/');
-  const files = ['index.d.ts', ...readdirSync(join(dir, 'toolkit')).filter((f) => f.endsWith('.d.ts')).map((f) => join('toolkit', f))];
   const names = Object.keys(require('../../pkg/node/toolkit/rotkit.cjs')).filter((k) => k !== 'default' && k !== '__esModule');
   // What a few examples leave to the reader: directx's q1, q2, q3 and Batch's myQuaternions.
   let source = `import { ${names.join(', ')} } from ${JSON.stringify(join(dir, 'rotkit.js'))};
 declare const q1: [number, number, number, number], q2: [number, number, number, number], q3: [number, number, number, number];
 declare const myQuaternions: Float64Array;
 `;
-  let count = 0;
-  for (const f of files) {
-    for (const [, comment] of readFileSync(join(dir, f), 'utf8').matchAll(/\/\*\*([\s\S]*?)\*\//g)) {
-      let example = null;
-      for (const line of [...comment.split('\n').map((l) => l.replace(/^\s*\* ?/, '')), '@end']) {
-        if (line.startsWith('@')) {
-          if (example !== null) {
-            count++;
-            source += `//# ${f}, example ${count}\n{\n${example.join('\n')}\n}\n`;
-          }
-          example = line.startsWith('@example') ? [line.slice('@example'.length)] : null;
-        } else if (example !== null) {
-          example.push(line);
-        }
-      }
-    }
-  }
+  // The toolkit entry's declarations show rotkit's examples too (index.d.ts).
+  const examples = declarationExamples(dir);
+  for (const { file, index, code } of examples) source += `//# ${file}, example ${index}\n{\n${code}\n}\n`;
+  const count = examples.length;
   assert.ok(count >= 80, `${count} examples`);
   const tmp = mkdtempSync(join(tmpdir(), 'rotkit-examples-'));
   try {

@@ -11,47 +11,13 @@ import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { checkExpected } from './expected.mjs';
 
 const require = createRequire(import.meta.url);
 const rotkit = require('../../pkg');
 const readme = readFileSync(new URL('../../README.md', import.meta.url), 'utf8');
 const blocks = [...readme.matchAll(/```js\n([\s\S]*?)```/g)].map((m) => m[1]);
 const modules = [...readme.matchAll(/```mjs\n([\s\S]*?)```/g)].map((m) => m[1]);
-
-/** Leaves of a value in order: numbers, booleans, strings; keys checked on the way. */
-function leaves(value, path = '') {
-  if (ArrayBuffer.isView(value)) value = Array.from(value);
-  if (Array.isArray(value)) return value.flatMap((v, i) => leaves(v, `${path}[${i}]`));
-  if (value !== null && typeof value === 'object') {
-    return Object.keys(value).sort().flatMap((k) => leaves(value[k], `${path}.${k}`));
-  }
-  return [{ path, value }];
-}
-
-/** The number of decimals each number literal in `text` is written with. */
-function decimals(text) {
-  return [...text.matchAll(/-?\d+(?:\.(\d+))?(?:e-?\d+)?/g)].map((m) => (m[1] ? m[1].length : 0));
-}
-
-function checkExpected(actual, expectedText, where) {
-  const expected = (0, eval)(`(${expectedText})`);
-  const got = leaves(actual);
-  const want = leaves(expected);
-  assert.deepEqual(got.map((l) => l.path), want.map((l) => l.path), `${where}: shape of ${expectedText}`);
-  const places = decimals(expectedText.replace(/[a-zA-Z_]\w*(?=\s*:)|NaN/g, ''));
-  let n = 0;
-  for (const [i, w] of want.entries()) {
-    const g = got[i].value;
-    if (typeof w.value === 'number' && Number.isNaN(w.value)) {
-      assert.ok(Number.isNaN(g), `${where}: ${w.path} is ${g}, README says NaN`);
-    } else if (typeof w.value === 'number') {
-      const tol = 0.5 * 10 ** -places[n++] + 1e-12;
-      assert.ok(Math.abs(g - w.value) <= tol, `${where}: ${w.path} is ${g}, README says ${w.value}`);
-    } else {
-      assert.equal(g, w.value, `${where}: ${w.path}`);
-    }
-  }
-}
 
 test('README has examples', () => assert.ok(blocks.length >= 10, `${blocks.length} blocks`));
 
