@@ -70,6 +70,18 @@ let liveRotation;
  *
  * Printing: `String(r)` and Node's `console.log(r)` show
  * `Rotation([x, y, z, w])`; `JSON.stringify(r)` gives `{"x":…,"y":…,"z":…,"w":…}`.
+ *
+ * `rotkit` and `rotkit/toolkit` each load their own wasm and have their
+ * own `Rotation`: one entry's given to the other's functions is a
+ * `TypeError` (`… ('rotkit' and 'rotkit/toolkit' do not mix: import all
+ * from one)`), so import everything from one entry.
+ *
+ * @example
+ * const yaw = Rotation.fromEuler('ZYX', [90, 0, 0], { degrees: true });
+ * yaw.apply([1, 0, 0])                             // → [0, 1, 0]
+ * yaw.toQuaternion()                               // → [0, 0, 0.7071068, 0.7071068]
+ * yaw.multiply(yaw).toAxisAngle({ degrees: true }) // → { axis: [0, 0, 1], angle: 180 }
+ * String(Rotation.identity())                      // → 'Rotation([0, 0, 0, 1])'
  */
 export class Rotation {
   // The canonical unit quaternion the core returned; w is NaN after free().
@@ -119,7 +131,11 @@ export class Rotation {
     };
   }
 
-  /** The rotation that changes nothing. */
+  /**
+   * The rotation that changes nothing: the quaternion `[0, 0, 0, 1]`.
+   * @example Rotation.identity().apply([1, 2, 3]) // → [1, 2, 3]
+   * @returns {Rotation}
+   */
   static identity() {
     return new Rotation(INTERNAL, 0, 0, 0, 1);
   }
@@ -133,7 +149,10 @@ export class Rotation {
    * Throws `TypeError` unless `q` is 4 numbers, `RangeError` for a zero,
    * NaN or infinite quaternion.
    *
-   * @example Rotation.fromQuaternion([0, 0, Math.SQRT1_2, Math.SQRT1_2]) // 90° about z
+   * @example
+   * Rotation.fromQuaternion([0, 0, 1, 1]).toAxisAngle({ degrees: true })        // → { axis: [0, 0, 1], angle: 90 }
+   * Rotation.fromQuaternion([-1, 0, 0, 0], { scalarFirst: true }).toQuaternion() // → [0, 0, 0, 1]
+   * Rotation.fromQuaternion([0, 0, 0, 0])                                        // → throws RangeError: q: is zero
    * @param {QuaternionInput} q
    * @param {QuaternionOptions} [opts]
    * @returns {Rotation}
@@ -154,11 +173,16 @@ export class Rotation {
    * proper sequences like `'ZXZ'` too. Intrinsic `'ZYX'` `[a, b, c]`
    * equals extrinsic `'xyz'` `[c, b, a]`.
    *
+   * Any finite angles, not only those in `toEuler`'s ranges.
+   *
    * Throws `TypeError` for a non-string `seq` or `angles` not 3 numbers,
    * `RangeError` for an unknown or mixed-case sequence or a non-finite
    * angle.
    *
-   * @example Rotation.fromEuler('ZYX', [45, 90, 0], { degrees: true })
+   * @example
+   * Rotation.fromEuler('ZYX', [90, 0, 0], { degrees: true }).toQuaternion() // → [0, 0, 0.7071068, 0.7071068]
+   * Rotation.fromEuler('ZYX', [30, 20, 10], { degrees: true }).equals(Rotation.fromEuler('xyz', [10, 20, 30], { degrees: true })) // → true
+   * Rotation.fromEuler('ZYX', [0, NaN, 0])                                 // → throws RangeError: angles: every component must be finite
    * @param {EulerSequenceName} seq
    * @param {Vector3Input} angles
    * @param {AngleOptions} [opts]
@@ -192,7 +216,10 @@ export class Rotation {
    * included, but for some whose singular values lie more than about 1e280
    * apart (an overflow).
    *
-   * @example Rotation.fromMatrix([[1, 0, 0], [0, 0, -1], [0, 1, 0]]) // 90° about x
+   * @example
+   * Rotation.fromMatrix([[1, 0, 0], [0, 0, -1], [0, 1, 0]]).toAxisAngle({ degrees: true }) // → { axis: [1, 0, 0], angle: 90 }
+   * Rotation.fromMatrix([2, 0, 0, 0, 2, 0, 0, 0, 2], { orthonormalize: true }).toQuaternion() // → [0, 0, 0, 1]
+   * Rotation.fromMatrix([1, 0, 0, 0, 1, 0, 0, 0, -1])                                       // → throws RangeError: determinant is -1
    * @param {MatrixInput} m
    * @param {MatrixOptions} [opts]
    * @returns {Rotation}
@@ -206,7 +233,8 @@ export class Rotation {
   }
 
   /**
-   * From an axis (any non-zero length) and an angle, right-handed. A zero
+   * From an axis (any non-zero length) and an angle (any finite one),
+   * right-handed. A zero
    * axis is allowed only where the angle turns by nothing: 0, or in
    * degrees a whole number of turns (360°, −720°), which are the identity
    * exactly (2π radians is not: `2 * Math.PI` is not exactly a turn).
@@ -215,7 +243,10 @@ export class Rotation {
    * `RangeError` for non-finite values or a zero axis with any other
    * angle.
    *
-   * @example Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true })
+   * @example
+   * Rotation.fromAxisAngle([0, 0, 2], 90, { degrees: true }).toQuaternion()  // → [0, 0, 0.7071068, 0.7071068]
+   * Rotation.fromAxisAngle([0, 0, 0], 360, { degrees: true }).toQuaternion() // → [0, 0, 0, 1]
+   * Rotation.fromAxisAngle([0, 0, 0], 1)                                     // → throws RangeError: axis: the axis is zero
    * @param {Vector3Input} axis
    * @param {number} angle
    * @param {AngleOptions} [opts]
@@ -246,7 +277,9 @@ export class Rotation {
    * non-finite values or a vector whose length exceeds the largest f64
    * (about 1.8e308, in the vector's unit).
    *
-   * @example Rotation.fromRotationVector([Math.PI / 2, 0, 0]) // 90° about x
+   * @example
+   * Rotation.fromRotationVector([Math.PI / 2, 0, 0]).toAxisAngle({ degrees: true })          // → { axis: [1, 0, 0], angle: 90 }
+   * Rotation.fromRotationVector([0, 0, 450], { degrees: true }).toRotationVector({ degrees: true }) // → [0, 0, 90] // a whole turn off, exactly
    * @param {Vector3Input} v
    * @param {AngleOptions} [opts]
    * @returns {Rotation}
@@ -270,7 +303,7 @@ export class Rotation {
    *
    * Throws `TypeError` or `RangeError` for a seed that is not such a number.
    *
-   * @example Rotation.random({ seed: 42 }).equals(Rotation.random({ seed: 42 })) // true
+   * @example Rotation.random({ seed: 42 }).equals(Rotation.random({ seed: 42 })) // → true
    * @param {RandomOptions} [opts]
    * @returns {Rotation}
    */
@@ -294,7 +327,7 @@ export class Rotation {
    * Throws `TypeError` unless `a` and `b` are 3 numbers, `RangeError` for a
    * zero or non-finite vector (naming it).
    *
-   * @example Rotation.fromUnitVectors([1, 0, 0], [0, 2, 0]).toAxisAngle({ degrees: true }) // { axis: [0, 0, 1], angle: 90 }
+   * @example Rotation.fromUnitVectors([1, 0, 0], [0, 2, 0]).toAxisAngle({ degrees: true }) // → { axis: [0, 0, 1], angle: 90 }
    * @param {Vector3Input} a
    * @param {Vector3Input} b
    * @returns {Rotation}
@@ -313,7 +346,7 @@ export class Rotation {
    * The canonical unit quaternion, `[x, y, z, w]` or, with
    * `{ scalarFirst: true }`, `[w, x, y, z]`.
    *
-   * @example Rotation.identity().toQuaternion() // [0, 0, 0, 1]
+   * @example Rotation.identity().toQuaternion() // → [0, 0, 0, 1]
    * @param {QuaternionOptions} [opts]
    * @returns {Quaternion4}
    */
@@ -329,13 +362,20 @@ export class Rotation {
    * [0, π] (proper). Within 1e-7 rad of gimbal lock the third angle is set
    * to 0, the whole remaining rotation goes into the first, and
    * `gimbalLock` is true. Computed directly from the quaternion (Bernardes
-   * & Viollet 2022), accurate to ~1e-15 rad up to the lock.
+   * & Viollet 2022): the rotation the angles describe is within about
+   * 1e-15 rad of this one, up to the lock. Angle by angle, the first and
+   * third of a Tait-Bryan sequence are ill-conditioned near it: at δ rad
+   * from the lock they are good to about 2e-16/δ rad each (the README's
+   * "How it is computed"); the middle angle, and a proper sequence's,
+   * to about 1e-15 rad.
    *
    * Throws `TypeError` for a non-string `seq`, `RangeError` for an unknown
    * or mixed-case sequence.
    *
-   * @example Rotation.fromQuaternion([-0.271, 0.653, 0.271, 0.653]).toEuler('ZYX', { degrees: true })
-   * // { angles: [45.078…, 90, 0], gimbalLock: true }
+   * @example
+   * Rotation.fromQuaternion([-0.271, 0.653, 0.271, 0.653]).toEuler('ZYX', { degrees: true }) // → { angles: [45.078, 90, 0], gimbalLock: true }
+   * // 1.7e-7 rad from the lock: yaw and roll 3.4e-10 rad off, the rotation within 1.8e-16 rad
+   * Rotation.fromEuler('ZYX', [30, 89.99999, 40], { degrees: true }).toEuler('ZYX', { degrees: true }) // → { angles: [29.99999998, 89.99999, 39.99999998], gimbalLock: false }
    * @param {EulerSequenceName} seq
    * @param {AngleOptions} [opts]
    * @returns {{ angles: Vector3, gimbalLock: boolean }}
@@ -354,7 +394,7 @@ export class Rotation {
    * array. Diagonal entries use `w² + x² − y² − z²` forms, so quarter turns
    * give exact zeros.
    *
-   * @example Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true }).toMatrix() // [0, -1, 0, 1, 0, 0, 0, 0, 1]
+   * @example Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true }).toMatrix() // → [0, -1, 0, 1, 0, 0, 0, 0, 1]
    * @overload
    * @param {undefined} [out]
    * @returns {Matrix9}
@@ -390,8 +430,13 @@ export class Rotation {
   }
 
   /**
-   * Unit axis and angle in [0, π]; the identity gives axis [1, 0, 0],
-   * angle 0.
+   * Unit axis and angle in [0, π] (radians, or [0, 180] with
+   * `{ degrees: true }`): a turn the other way has the opposite axis; the
+   * identity gives axis [1, 0, 0], angle 0.
+   *
+   * @example
+   * Rotation.fromAxisAngle([0, 0, 1], -90, { degrees: true }).toAxisAngle({ degrees: true }) // → { axis: [0, 0, -1], angle: 90 }
+   * Rotation.identity().toAxisAngle()                                                      // → { axis: [1, 0, 0], angle: 0 }
    * @param {AngleOptions} [opts]
    * @returns {{ axis: Vector3, angle: number }}
    */
@@ -404,7 +449,11 @@ export class Rotation {
   }
 
   /**
-   * The rotation vector: the unit axis times the angle in [0, π].
+   * The rotation vector: the unit axis times the angle in [0, π] (radians,
+   * or [0, 180] with `{ degrees: true }`), so its length is at most π; the
+   * identity gives `[0, 0, 0]`.
+   *
+   * @example Rotation.fromAxisAngle([0, 0, 1], 270, { degrees: true }).toRotationVector({ degrees: true }) // → [0, 0, -90]
    * @param {AngleOptions} [opts]
    * @returns {Vector3}
    */
@@ -419,6 +468,15 @@ export class Rotation {
   /**
    * `this · other`: applies `other` first, then `this` (the matrix product
    * `R_this R_other`).
+   *
+   * Throws `TypeError` unless `other` (and `this`) is a live `Rotation` of
+   * this entry (not freed, not `rotkit/toolkit`'s in `rotkit`).
+   *
+   * @example
+   * const yaw = Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true });
+   * const roll = Rotation.fromAxisAngle([1, 0, 0], 90, { degrees: true });
+   * yaw.multiply(roll).apply([0, 1, 0]) // → [0, 0, 1] // roll first: y to z, which yaw leaves
+   * roll.multiply(yaw).apply([0, 1, 0]) // → [-1, 0, 0]
    * @param {Rotation} other
    * @returns {Rotation}
    */
@@ -431,7 +489,16 @@ export class Rotation {
   }
 
   /**
-   * The rotation that undoes this one.
+   * The rotation that undoes this one (the conjugate quaternion,
+   * canonical).
+   *
+   * Throws `TypeError` where `this` is not a live `Rotation` of this entry
+   * (`Rotation.prototype.inverse.call(x)`, a freed one, or one of the other
+   * entry's).
+   *
+   * @example
+   * Rotation.fromAxisAngle([0, 0, 1], 0.5).inverse().toRotationVector() // → [0, 0, -0.5]
+   * Rotation.prototype.inverse.call({})                               // → throws TypeError: this must be a Rotation
    * @returns {Rotation}
    */
   inverse() {
@@ -447,7 +514,7 @@ export class Rotation {
    * Throws `TypeError` unless `v` is 3 numbers, `RangeError` for
    * non-finite values or a result that overflows.
    *
-   * @example Rotation.fromAxisAngle([0, 0, 1], Math.PI / 2).apply([1, 0, 0]) // ≈ [0, 1, 0]
+   * @example Rotation.fromAxisAngle([0, 0, 1], Math.PI / 2).apply([1, 0, 0]) // → [0, 1, 0]
    * @param {Vector3Input} v
    * @returns {Vector3}
    */
@@ -464,6 +531,7 @@ export class Rotation {
   /**
    * The angle of the rotation taking `this` to `other`, in [0, π] radians
    * (atan2-based: exact for tiny angles, 0 for the same rotation).
+   * @example Rotation.identity().angleTo(Rotation.fromAxisAngle([0, 1, 0], 0.25)) // → 0.25
    * @param {Rotation} other
    * @returns {number}
    */
@@ -479,8 +547,8 @@ export class Rotation {
    * `{ degrees: true }` (SciPy's `magnitude()`): atan2-based, so exact for
    * tiny angles.
    *
-   * @example Rotation.fromAxisAngle([0, 0, 1], 1e-12).magnitude() // 1e-12
-   * @example Rotation.fromAxisAngle([0, 0, 1], 1e-12).magnitude({ degrees: true }) // 5.729577951308232e-11
+   * @example Rotation.fromAxisAngle([0, 0, 1], 1e-12).magnitude() // → 1e-12
+   * @example Rotation.fromAxisAngle([0, 0, 1], 1e-12).magnitude({ degrees: true }) // → 5.729577951308232e-11
    * @param {AngleOptions} [opts]
    * @returns {number}
    */
@@ -496,9 +564,19 @@ export class Rotation {
    * `this`, `t = 1` gives `other` exactly. For rotations within about
    * 1e-16 rad of a half turn apart, whose two arcs differ by that much, it
    * may take the longer (rotkit/toolkit's `Slerp` decides it exactly).
+   * `t` is any finite number: outside [0, 1] it extrapolates along the
+   * same great circle (`t = 2` turns twice as far, `t = −1` as far the
+   * other way).
    *
-   * Throws `TypeError` for a non-number `t`, `RangeError` for a non-finite
-   * one.
+   * Throws `TypeError` for a non-number `t` or an `other` that is not a
+   * live `Rotation` of this entry, `RangeError` for a non-finite `t`.
+   *
+   * @example
+   * const a = Rotation.identity(), b = Rotation.fromAxisAngle([0, 0, 1], 1);
+   * a.slerp(b, 0.25).toRotationVector() // → [0, 0, 0.25]
+   * a.slerp(b, 2).toRotationVector()    // → [0, 0, 2]
+   * a.slerp(b, -1).toRotationVector()   // → [0, 0, -1]
+   * a.slerp(b, Infinity)                // → throws RangeError: t:
    * @param {Rotation} other
    * @param {number} t
    * @returns {Rotation}
@@ -517,8 +595,14 @@ export class Rotation {
    * rotation; `q` and `−q` are the same rotation, and a rotation equals
    * itself for any `tol ≥ 0`.
    *
-   * Throws `TypeError` for a non-number `tol`, `RangeError` for a negative
-   * or NaN one.
+   * Throws `TypeError` for a non-number `tol` or an `other` that is not a
+   * live `Rotation` of this entry, `RangeError` for a negative or NaN `tol`.
+   *
+   * @example
+   * Rotation.fromQuaternion([0, 0, 0, -1]).equals(Rotation.identity())       // → true
+   * Rotation.fromAxisAngle([1, 0, 0], 1e-9).equals(Rotation.identity())       // → false
+   * Rotation.fromAxisAngle([1, 0, 0], 1e-9).equals(Rotation.identity(), 1e-6) // → true
+   * Rotation.identity().equals(Rotation.identity(), -1)                       // → throws RangeError: tol must be a number ≥ 0
    * @param {Rotation} other
    * @param {number} [tol]
    * @returns {boolean}
@@ -610,6 +694,14 @@ let quaternionUnary;
  *
  * Printing: `String(q)` is `Quaternion([x, y, z, w])`; `JSON.stringify(q)`
  * gives `{"x":…,"y":…,"z":…,"w":…}`.
+ *
+ * A method's `o` must be a live `Quaternion` (`TypeError` otherwise,
+ * naming `o`; the two entries' do not mix, as `Rotation`s do not).
+ *
+ * @example
+ * const i = new Quaternion(1, 0, 0, 0), j = new Quaternion(0, 1, 0, 0);
+ * i.mul(j).toArray()          // → [0, 0, 1, 0] // i j = k
+ * String(i.add(j).scale(2))   // → 'Quaternion([2, 2, 0, 0])'
  */
 export class Quaternion {
   // Always finite (the core checks every result); w is NaN after free().
@@ -645,10 +737,14 @@ export class Quaternion {
   static #shape = quaternionResult(new Float64Array([0.5, 0.5, 0.5, 0.5]));
 
   /**
-   * `w + x i + y j + z k`.
+   * `w + x i + y j + z k`, any finite components (zero included).
    *
    * Throws `TypeError` for a non-number, `RangeError` for NaN or ±Infinity
    * (naming the component).
+   *
+   * @example
+   * new Quaternion(1, 2, 3, 4).w         // → 4
+   * new Quaternion(0, 0, 0, NaN)         // → throws RangeError: w: every component must be finite
    * @param {number} x @param {number} y @param {number} z @param {number} w
    */
   constructor(x, y, z, w) {
@@ -673,7 +769,15 @@ export class Quaternion {
   }
 
   /**
-   * From `[x, y, z, w]`, or `[w, x, y, z]` with `{ scalarFirst: true }`.
+   * From `[x, y, z, w]`, or `[w, x, y, z]` with `{ scalarFirst: true }`,
+   * as given (not normalized; zero included).
+   *
+   * Throws `TypeError` unless `a` is 4 numbers, `RangeError` for a NaN or
+   * infinite one.
+   *
+   * @example
+   * Quaternion.fromArray([4, 1, 2, 3], { scalarFirst: true }).toArray() // → [1, 2, 3, 4]
+   * Quaternion.fromArray([0, 0, 0, 0]).norm()                          // → 0
    * @param {QuaternionInput} a
    * @param {QuaternionOptions} [opts]
    * @returns {Quaternion}
@@ -709,22 +813,44 @@ export class Quaternion {
     return liveQuaternion(this, 'this').#w;
   }
 
-  /** `this + o`. @param {Quaternion} o @returns {Quaternion} */
+  /**
+   * `this + o`; `RangeError` naming `add` where it overflows.
+   * @example new Quaternion(1, 0, 0, 0).add(new Quaternion(0, 0, 0, 1)).toArray() // → [1, 0, 0, 1]
+   * @param {Quaternion} o @returns {Quaternion}
+   */
   add(o) {
     return quaternionBinary(raw.quaternion_add, this, o);
   }
 
-  /** `this − o`. @param {Quaternion} o @returns {Quaternion} */
+  /**
+   * `this − o`; `RangeError` naming `sub` where it overflows.
+   * @example new Quaternion(1, 2, 3, 4).sub(new Quaternion(1, 1, 1, 1)).toArray() // → [0, 1, 2, 3]
+   * @param {Quaternion} o @returns {Quaternion}
+   */
   sub(o) {
     return quaternionBinary(raw.quaternion_sub, this, o);
   }
 
-  /** The Hamilton product `this · o`. @param {Quaternion} o @returns {Quaternion} */
+  /**
+   * The Hamilton product `this · o` (not commutative: as rotations, `o`
+   * applies first); `RangeError` naming `mul` where it overflows.
+   * @example
+   * const i = new Quaternion(1, 0, 0, 0), j = new Quaternion(0, 1, 0, 0);
+   * i.mul(j).toArray() // → [0, 0, 1, 0]
+   * j.mul(i).toArray() // → [0, 0, -1, 0]
+   * @param {Quaternion} o @returns {Quaternion}
+   */
   mul(o) {
     return quaternionBinary(raw.quaternion_mul, this, o);
   }
 
-  /** `this · s` for a number `s`. @param {number} s @returns {Quaternion} */
+  /**
+   * `this · s` for a finite number `s`: `TypeError` for a non-number,
+   * `RangeError` for NaN or ±Infinity (naming `s`) or, naming `scale`,
+   * where the result overflows.
+   * @example new Quaternion(1, 2, 3, 4).scale(0.5).toArray() // → [0.5, 1, 1.5, 2]
+   * @param {number} s @returns {Quaternion}
+   */
   scale(s) {
     const a = liveQuaternion(this, 'this');
     const k = number(s, 's');
@@ -733,7 +859,12 @@ export class Quaternion {
     return quaternionResult(area);
   }
 
-  /** The conjugate `w − x i − y j − z k`. @returns {Quaternion} */
+  /**
+   * The conjugate `w − x i − y j − z k` (for a unit quaternion, the
+   * inverse rotation).
+   * @example new Quaternion(1, 2, 3, 4).conjugate().toArray() // → [-1, -2, -3, 4]
+   * @returns {Quaternion}
+   */
   conjugate() {
     const a = liveQuaternion(this, 'this');
     return quaternionResult(Float64Array.of(-a.#x, -a.#y, -a.#z, a.#w));
@@ -743,13 +874,22 @@ export class Quaternion {
    * `this⁻¹ = conj / |q|²`, scaled so that huge and tiny quaternions work.
    * `RangeError` naming `inverse` for zero, or where the inverse overflows
    * (components below about 1e-308).
+   * @example
+   * new Quaternion(1, 1, 1, 1).inverse().toArray() // → [-0.25, -0.25, -0.25, 0.25]
+   * new Quaternion(0, 0, 0, 0).inverse()           // → throws RangeError: inverse: is zero
    * @returns {Quaternion}
    */
   inverse() {
     return quaternionUnary(raw.quaternion_inverse, this);
   }
 
-  /** `|q|`. @returns {number} */
+  /**
+   * `|q|`, the 4D length (≥ 0), scaled so that huge and tiny components
+   * keep their digits; `RangeError` naming `norm` where it overflows
+   * (components near the largest f64).
+   * @example new Quaternion(1, 2, 2, 4).norm() // → 5
+   * @returns {number}
+   */
   norm() {
     const a = liveQuaternion(this, 'this');
     outArea();
@@ -758,12 +898,20 @@ export class Quaternion {
     return n;
   }
 
-  /** `q / |q|`; `RangeError` naming `normalize` for zero. @returns {Quaternion} */
+  /**
+   * `q / |q|`; `RangeError` naming `normalize` for zero.
+   * @example new Quaternion(0, 0, 3, 4).normalize().toArray() // → [0, 0, 0.6, 0.8]
+   * @returns {Quaternion}
+   */
   normalize() {
     return quaternionUnary(raw.quaternion_normalize, this);
   }
 
-  /** The 4D dot product. @param {Quaternion} o @returns {number} */
+  /**
+   * The 4D dot product; `RangeError` naming `dot` where it overflows.
+   * @example new Quaternion(1, 2, 3, 4).dot(new Quaternion(1, 1, 1, 1)) // → 10
+   * @param {Quaternion} o @returns {number}
+   */
   dot(o) {
     const a = liveQuaternion(this, 'this');
     const b = liveQuaternion(o, 'o');
@@ -777,6 +925,7 @@ export class Quaternion {
    * The quaternion exponential `e^w (cos|v| + v̂ sin|v|)`; `RangeError` naming `exp` where it overflows (`w`
    * above about 709.78). |v| is rounded to f64, so a long vector's angle is off by about |v|·ε
    * (`[1e6, 2e6, 0, 0]`: 1.4e-10), as a rotation vector's.
+   * @example new Quaternion(Math.PI / 2, 0, 0, 0).exp().toArray() // → [1, 0, 0, 0] // e^(iπ/2) = i
    * @returns {Quaternion}
    */
   exp() {
@@ -784,10 +933,16 @@ export class Quaternion {
   }
 
   /**
-   * The quaternion logarithm `ln|q| + v̂ atan2(|v|, w)` (a negative real
-   * gives `π i`); `RangeError` naming `log` for zero. `ln|q|` is within
+   * The quaternion logarithm `ln|q| + v̂ atan2(|v|, w)`, the principal
+   * one: its vector part has length in [0, π] (a negative real gives
+   * `π i`), so `q.exp().log()` is `q` only where `q`'s vector part is at
+   * most π long; `RangeError` naming `log` for zero. `ln|q|` is within
    * about 1e-16 of the exact value, not relative to it (near |q| = 1 it is
    * the norm's rounding).
+   * @example
+   * new Quaternion(0, 0, Math.SQRT1_2, Math.SQRT1_2).log().toArray() // → [0, 0, 0.7853982, 0] // half the rotation vector
+   * new Quaternion(0, 0, 0, -1).log().toArray()                      // → [3.1415927, 0, 0, 0]
+   * new Quaternion(0, 0, 4, 0).exp().log().toArray()                 // → [0, 0, -2.2831853, 0] // 4 − 2π
    * @returns {Quaternion}
    */
   log() {
@@ -796,6 +951,7 @@ export class Quaternion {
 
   /**
    * `[x, y, z, w]`, or `[w, x, y, z]` with `{ scalarFirst: true }`.
+   * @example new Quaternion(1, 2, 3, 4).toArray({ scalarFirst: true }) // → [4, 1, 2, 3]
    * @param {QuaternionOptions} [opts]
    * @returns {Quaternion4}
    */
@@ -805,7 +961,14 @@ export class Quaternion {
     return o.scalarFirst === true ? [q.#w, q.#x, q.#y, q.#z] : [q.#x, q.#y, q.#z, q.#w];
   }
 
-  /** The rotation this quaternion represents (normalized); `RangeError` naming `toRotation` for zero. @returns {Rotation} */
+  /**
+   * The rotation this quaternion represents (normalized, canonical);
+   * `RangeError` naming `toRotation` for zero.
+   * @example
+   * new Quaternion(0, 0, 1, 1).toRotation().toAxisAngle({ degrees: true }) // → { axis: [0, 0, 1], angle: 90 }
+   * new Quaternion(0, 0, 0, -2).toRotation().toQuaternion()               // → [0, 0, 0, 1]
+   * @returns {Rotation}
+   */
   toRotation() {
     const q = liveQuaternion(this, 'this');
     const area = outArea();
@@ -813,7 +976,15 @@ export class Quaternion {
     return rotationResult(area);
   }
 
-  /** Marks this quaternion as disposed (optional; nothing to release). */
+  /**
+   * Marks this quaternion as disposed (optional; nothing to release):
+   * using it afterwards throws a `TypeError`.
+   * @example
+   * const q = new Quaternion(1, 2, 3, 4);
+   * q.free();
+   * String(q) // → 'Quaternion(freed)'
+   * q.norm()  // → throws TypeError: this Quaternion was freed
+   */
   free() {
     if (typeof this === 'object' && this !== null && #w in this) this.#w = NaN;
   }
@@ -830,7 +1001,11 @@ export class Quaternion {
     return Number.isNaN(this.#w) ? 'Quaternion(freed)' : `Quaternion([${this.#x}, ${this.#y}, ${this.#z}, ${this.#w}])`;
   }
 
-  /** `{ x, y, z, w }`, for `JSON.stringify`. @returns {{ x: number, y: number, z: number, w: number }} */
+  /**
+   * `{ x, y, z, w }`, for `JSON.stringify`.
+   * @example JSON.stringify(new Quaternion(1, 2, 3, 4)) // → '{"x":1,"y":2,"z":3,"w":4}'
+   * @returns {{ x: number, y: number, z: number, w: number }}
+   */
   toJSON() {
     const q = liveQuaternion(this, 'this');
     return { x: q.#x, y: q.#y, z: q.#z, w: q.#w };
@@ -862,7 +1037,7 @@ export class Quaternion {
  * `fromMatrix`, `convert` and `Batch` take a matrix without
  * `{ orthonormalize: true }` (0.01).
  *
- * @example analyzeMatrix([1, 0, 0, 0, 1, 0, 0, 0, -1]).determinant // -1
+ * @example analyzeMatrix([1, 0, 0, 0, 1, 0, 0, 0, -1]).determinant // → -1
  * @param {MatrixInput} m
  * @returns {{ determinant: number, orthonormalityError: number, distance: number, tolerance: number }}
  */
@@ -915,7 +1090,17 @@ function result(status, n) {
  * row-major acting on row vectors (`v' = v M`, the transpose of rotkit's);
  * `quaternionMultiply(q1, q2)` returns `q2 · q1`; roll-pitch-yaw takes
  * pitch (about x), yaw (about y), roll (about z), applying roll, then
- * pitch, then yaw. Radians. Results are plain arrays.
+ * pitch, then yaw. Radians, any finite angle. Results are plain arrays.
+ *
+ * Inputs are checked (`TypeError` for a wrong type or length,
+ * `RangeError` for NaN or ±Infinity, naming the parameter), and a
+ * quaternion or axis that stands for a rotation is normalized first,
+ * where DirectXMath assumes a unit one: its results are those
+ * DirectXMath gives for the normalized input.
+ *
+ * @example
+ * const q = directx.quaternionRotationRollPitchYaw(0, Math.PI / 2, 0); // yaw 90°, about y
+ * directx.matrixRotationQuaternion(q).slice(0, 3) // → [0, 0, -1] // row 0: where x goes, v' = v M
  */
 export class directx {
   /**
@@ -929,11 +1114,16 @@ export class directx {
   }
 
   /**
-   * `XMQuaternionMultiply(q1, q2)` = `q2 · q1`: `q1` applied first.
+   * `XMQuaternionMultiply(q1, q2)` = `q2 · q1`: `q1` applied first, so
+   * `q1·q2·q3` is `quaternionMultiply(quaternionMultiply(q3, q2), q1)`.
    * General quaternions, not normalized. `RangeError` naming
    * `quaternionMultiply` where the product overflows.
    *
-   * @example directx.quaternionMultiply(directx.quaternionMultiply(q3, q2), q1) // q1·q2·q3
+   * @example
+   * const qx = directx.quaternionRotationRollPitchYaw(Math.PI / 2, 0, 0); // 90° about x
+   * const qz = directx.quaternionRotationRollPitchYaw(0, 0, Math.PI / 2); // 90° about z
+   * directx.quaternionMultiply(qx, qz) // → [0.5, 0.5, 0.5, 0.5] // qx first
+   * Rotation.fromQuaternion(qz).multiply(Rotation.fromQuaternion(qx)).toQuaternion() // → [0.5, 0.5, 0.5, 0.5]
    * @param {QuaternionInput} q1 @param {QuaternionInput} q2
    * @returns {Quaternion4}
    */
@@ -948,8 +1138,17 @@ export class directx {
 
   /**
    * `XMQuaternionRotationMatrix(m)`: unit quaternion of an `XMMATRIX` (16
-   * numbers, only the upper 3×3 is used) or of its 3×3 (9 numbers).
-   * Refuses matrices that are not rotations (`RangeError`).
+   * numbers, only the upper 3×3 is used) or of its 3×3 (9 numbers), with
+   * the sign DirectXMath's method gives (`w` may be negative). The matrix
+   * is checked as `Rotation.fromMatrix` checks one (within 1e-2 of
+   * orthonormal it is projected to the nearest rotation).
+   *
+   * Throws `TypeError` for another length, `RangeError` for non-finite
+   * entries or a matrix that is not a rotation.
+   *
+   * @example
+   * directx.quaternionRotationMatrix(directx.matrixRotationX(Math.PI / 2)) // → [0.7071068, 0, 0, 0.7071068]
+   * directx.quaternionRotationMatrix([1, 0, 0, 0, 1, 0, 0, 0, -1])        // → throws RangeError: determinant is -1
    * @param {Readonly<Matrix16> | Readonly<Matrix9> | Float64Array | Float32Array} m
    * @returns {Quaternion4}
    */
@@ -969,7 +1168,13 @@ export class directx {
   }
 
   /**
-   * `XMMatrixRotationQuaternion(q)`: 16 numbers.
+   * `XMMatrixRotationQuaternion(q)`: 16 numbers, of `q` normalized first
+   * (DirectXMath assumes a unit `q`; any non-zero finite one is taken).
+   *
+   * Throws `TypeError` unless `q` is 4 numbers, `RangeError` for a zero,
+   * NaN or infinite one.
+   *
+   * @example directx.matrixRotationQuaternion([1, 0, 0, 1]) // → [1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1] // 90° about x
    * @param {QuaternionInput} q
    * @returns {Matrix16}
    */
@@ -981,9 +1186,13 @@ export class directx {
   }
 
   /**
-   * `XMQuaternionRotationRollPitchYaw(pitch, yaw, roll)`.
+   * `XMQuaternionRotationRollPitchYaw(pitch, yaw, roll)`, a unit
+   * quaternion.
    *
-   * @example directx.quaternionRotationRollPitchYaw(Math.PI / 2, 0, 0) // [0.7071…, 0, 0, 0.7071…]
+   * Throws `TypeError` for a non-number, `RangeError` for NaN or
+   * ±Infinity (naming `pitch`, `yaw` or `roll`).
+   *
+   * @example directx.quaternionRotationRollPitchYaw(Math.PI / 2, 0, 0) // → [0.7071068, 0, 0, 0.7071068]
    * @param {number} pitch @param {number} yaw @param {number} roll
    * @returns {Quaternion4}
    */
@@ -992,7 +1201,9 @@ export class directx {
   }
 
   /**
-   * `XMMatrixRotationRollPitchYaw(pitch, yaw, roll)`: 16 numbers.
+   * `XMMatrixRotationRollPitchYaw(pitch, yaw, roll)`: 16 numbers. Throws
+   * as `quaternionRotationRollPitchYaw` does.
+   * @example directx.matrixRotationRollPitchYaw(0, 0, Math.PI / 2).slice(0, 4) // → [0, 1, 0, 0] // roll 90°: x goes to y
    * @param {number} pitch @param {number} yaw @param {number} roll
    * @returns {Matrix16}
    */
@@ -1009,7 +1220,7 @@ export class directx {
    * Throws `TypeError` unless `q` is 4 numbers, `RangeError` for a zero,
    * NaN or infinite quaternion.
    *
-   * @example directx.quaternionToAxisAngle([0, 0, 0, -1]) // { axis: [1, 0, 0], angle: 6.283185307179586 } (2π)
+   * @example directx.quaternionToAxisAngle([0, 0, 0, -1]) // → { axis: [1, 0, 0], angle: 6.283185307179586 } // 2π: the sign is kept
    * @param {QuaternionInput} q
    * @returns {{ axis: Vector3, angle: number }}
    */
@@ -1022,7 +1233,16 @@ export class directx {
   }
 
   /**
-   * `XMMatrixRotationAxis(axis, angle)`: 16 numbers.
+   * `XMMatrixRotationAxis(axis, angle)`: 16 numbers. The axis is
+   * normalized first (as DirectXMath does) and may have any non-zero
+   * length; a zero axis is taken only with angle 0 (the identity).
+   *
+   * Throws `TypeError` unless `axis` is 3 numbers and `angle` a number,
+   * `RangeError` for non-finite values or a zero axis with another angle.
+   *
+   * @example
+   * directx.matrixRotationAxis([0, 0, 2], Math.PI / 2).slice(0, 4) // → [0, 1, 0, 0]
+   * directx.matrixRotationAxis([0, 0, 0], 1)                      // → throws RangeError: axis: the axis is zero
    * @param {Vector3Input} axis @param {number} angle
    * @returns {Matrix16}
    */
@@ -1034,21 +1254,34 @@ export class directx {
     return /** @type {Matrix16} */ (result(raw.dx_matrix_rotation_axis(x, y, z, t), 16));
   }
 
-  /** `XMMatrixRotationX(angle)`: 16 numbers. @param {number} angle @returns {Matrix16} */
+  /**
+   * `XMMatrixRotationX(angle)`: 16 numbers. `TypeError` for a non-number,
+   * `RangeError` for NaN or ±Infinity.
+   * @example directx.matrixRotationX(Math.PI / 2).slice(4, 8) // → [0, 0, 1, 0] // row 1: y goes to z
+   * @param {number} angle @returns {Matrix16}
+   */
   static matrixRotationX(angle) {
     const t = number(angle, 'angle');
     outArea();
     return /** @type {Matrix16} */ (result(raw.dx_matrix_rotation_x(t), 16));
   }
 
-  /** `XMMatrixRotationY(angle)`: 16 numbers. @param {number} angle @returns {Matrix16} */
+  /**
+   * `XMMatrixRotationY(angle)`: 16 numbers; throws as `matrixRotationX`.
+   * @example directx.matrixRotationY(Math.PI / 2).slice(0, 4) // → [0, 0, -1, 0] // row 0: x goes to −z
+   * @param {number} angle @returns {Matrix16}
+   */
   static matrixRotationY(angle) {
     const t = number(angle, 'angle');
     outArea();
     return /** @type {Matrix16} */ (result(raw.dx_matrix_rotation_y(t), 16));
   }
 
-  /** `XMMatrixRotationZ(angle)`: 16 numbers. @param {number} angle @returns {Matrix16} */
+  /**
+   * `XMMatrixRotationZ(angle)`: 16 numbers; throws as `matrixRotationX`.
+   * @example directx.matrixRotationZ(Math.PI / 2).slice(0, 4) // → [0, 1, 0, 0] // row 0: x goes to y
+   * @param {number} angle @returns {Matrix16}
+   */
   static matrixRotationZ(angle) {
     const t = number(angle, 'angle');
     outArea();
@@ -1081,8 +1314,7 @@ export class directx {
  * the refused one (the conversion runs in chunks of 4096 items), and
  * nothing is returned; with `invalid: 'nan'` such items come out as NaN instead.
  *
- * @example convert(new Float64Array([0, 0, 0, 1, 0, 0, Math.SQRT1_2, Math.SQRT1_2]), { from: 'quaternion', to: 'euler', seq: 'ZYX', degrees: true })
- * // Float64Array [0, 0, 0, 90, 0, 0]
+ * @example convert(new Float64Array([0, 0, 0, 1, 0, 0, Math.SQRT1_2, Math.SQRT1_2]), { from: 'quaternion', to: 'euler', seq: 'ZYX', degrees: true }) // → new Float64Array([0, 0, 0, 90, 0, 0])
  * @template {RepresentationName} F
  * @template {RepresentationName} T
  * @param {Float64Array | Float32Array} input
@@ -1107,10 +1339,26 @@ export function convert(input, opts) {
 
 /**
  * Rotates many 3-vectors: `vectors` (3 numbers each) by `quaternions` (4
- * each; one quaternion rotates them all). Returns a new Float64Array or
- * fills `opts.out`.
+ * each, `[w, x, y, z]` with `scalarFirst`, normalized as
+ * `Rotation.fromQuaternion` does). One quaternion rotates every vector
+ * (zero vectors included); otherwise there must be as many quaternions as
+ * vectors, quaternion i turning vector i. Many quaternions against one
+ * vector is refused (rotkit/toolkit's `Rotations.apply` broadcasts that
+ * way). Returns a new Float64Array of 3 numbers per vector, or fills
+ * `opts.out`.
  *
- * Throws as `convert`.
+ * Throws `TypeError` unless both are Float64Arrays or Float32Arrays (or
+ * for a bad option), `RangeError` for a length that is not whole items,
+ * counts that do not pair (naming `quaternions`), a wrong `out` length,
+ * or a zero or non-finite quaternion or non-finite vector, naming its item
+ * (`quaternions item 0: q: is zero …`); with `invalid: 'nan'` such an
+ * item comes out as NaNs instead.
+ *
+ * @example
+ * const quarter = new Float64Array([0, 0, Math.SQRT1_2, Math.SQRT1_2]); // 90° about z
+ * applyRotations(quarter, new Float64Array([1, 0, 0, 0, 1, 0])) // → new Float64Array([0, 1, 0, -1, 0, 0])
+ * applyRotations(new Float64Array([0, 0, 0, 1, ...quarter]), new Float64Array([1, 0, 0, 1, 0, 0])) // → new Float64Array([1, 0, 0, 0, 1, 0])
+ * applyRotations(new Float64Array([0, 0, 0, 1, ...quarter]), new Float64Array([1, 0, 0])) // → throws RangeError: quaternions: length must be 4, got 8
  * @param {Float64Array | Float32Array} quaternions
  * @param {Float64Array | Float32Array} vectors
  * @param {ComposeOptions} [opts]
@@ -1130,11 +1378,22 @@ export function applyRotations(quaternions, vectors, opts) {
 
 /**
  * The products `a[i]·b[i]` (b applied first) of two arrays of
- * quaternions, either of which may hold a single one (which then
- * multiplies every item of the other, zero items included); canonical unit
- * quaternions.
+ * quaternions (4 numbers each, normalized first; `[w, x, y, z]` with
+ * `scalarFirst`), as canonical unit quaternions in a new Float64Array or
+ * `opts.out`. Both sides hold as many, or either holds a single one,
+ * which then multiplies every item of the other (zero items included);
+ * other counts are refused.
  *
- * Throws as `convert`.
+ * Throws `TypeError` unless both are Float64Arrays or Float32Arrays (or
+ * for a bad option), `RangeError` for a length that is not whole items,
+ * counts that do not pair (naming `a`), a wrong `out` length, or a zero
+ * or non-finite quaternion, naming its item (`b item 0: q: is zero …`);
+ * with `invalid: 'nan'` such an item comes out as NaNs instead.
+ *
+ * @example
+ * const quarter = new Float64Array([0, 0, Math.SQRT1_2, Math.SQRT1_2]); // 90° about z
+ * composeRotations(quarter, new Float64Array([0, 0, 0, 1, ...quarter])) // → new Float64Array([0, 0, 0.7071068, 0.7071068, 0, 0, 1, 0])
+ * composeRotations(new Float64Array(8), new Float64Array(12)) // → throws RangeError: a: length must be 12, got 8
  * @param {Float64Array | Float32Array} a
  * @param {Float64Array | Float32Array} b
  * @param {ComposeOptions} [opts]
@@ -1171,7 +1430,7 @@ function randomSeed() {
  * Throws `TypeError` or `RangeError` for an `n` that is not a whole number
  * up to 2^24, or a bad seed.
  *
- * @example randomQuaternions(1000, { seed: 7 }).length // 4000
+ * @example randomQuaternions(1000, { seed: 7 }).length // → 4000
  * @param {number} n
  * @param {RandomQuaternionsOptions} [opts]
  * @returns {Float64Array}
@@ -1276,10 +1535,12 @@ let batchView;
  * another batch's data.
  *
  * @example
- * const b = new Batch(1000, { from: 'quaternion', to: 'euler', seq: 'ZYX' });
- * b.input.set(myQuaternions);      // 4 numbers per item
- * b.run(1000);
- * const angles = b.output;         // 3 numbers per item
+ * const b = new Batch(2, { from: 'quaternion', to: 'euler', seq: 'ZYX', degrees: true });
+ * b.input.set([0, 0, Math.SQRT1_2, Math.SQRT1_2, 0, Math.SQRT1_2, 0, Math.SQRT1_2]); // 4 numbers per item
+ * b.run();
+ * b.output     // → new Float64Array([90, 0, 0, 0, 90, 0])
+ * b.gimbalLock // → new Uint8Array([0, 1])
+ * b.free();
  * @template {RepresentationName} [F=RepresentationName]
  * @template {RepresentationName} [T=RepresentationName]
  */
@@ -1293,7 +1554,17 @@ export class Batch {
   /**
    * A batch of `capacity` items (a whole number up to 2^24) converting as
    * `opts` says (`from`, `to`, `seq` / `fromSeq` / `toSeq`, `degrees`,
-   * `scalarFirst`, `orthonormalize`, `invalid`).
+   * `scalarFirst`, `orthonormalize`, `invalid`), checked as `convert`
+   * checks its options (`out` and `gimbalLock` are `convert`'s only).
+   *
+   * Throws `TypeError` for a non-number `capacity`, a missing, unknown or
+   * mistyped option, or one this conversion cannot use; `RangeError` for
+   * a `capacity` that is not a whole number from 0 to 2^24, an unknown
+   * representation, or when the wasm memory cannot grow to hold it.
+   *
+   * @example
+   * new Batch(4, { from: 'matrix', to: 'quaternion' }).capacity       // → 4
+   * new Batch(0.5, { from: 'quaternion', to: 'matrix' })              // → throws RangeError: capacity must be a whole number from 0 to 16777216
    * @param {number} capacity
    * @param {import('./buffers.js').OptionsFor<F, T, import('./rotkit_raw.js').ConversionOptions, ConversionOptions>} opts
    */
@@ -1351,9 +1622,17 @@ export class Batch {
   }
 
   /**
-   * Converts the first item; returns its gimbal-lock flag. The cheapest
-   * way to convert one rotation at a time in a hot loop. Throws as `run`
-   * does, with NaNs in the output for an item it refuses.
+   * Converts the first item; returns its gimbal-lock flag (false for a
+   * non-Euler output). The cheapest way to convert one rotation at a time
+   * in a hot loop. Throws as `run` does, with NaNs in the output for an
+   * item it refuses, and `RangeError` for a batch of capacity 0.
+   *
+   * @example
+   * const b = new Batch(1, { from: 'quaternion', to: 'euler', seq: 'ZYX', degrees: true });
+   * b.input.set([0, Math.SQRT1_2, 0, Math.SQRT1_2]); // pitch 90°
+   * b.runOne()           // → true
+   * Array.from(b.output) // → [0, 90, 0]
+   * b.free();
    * @returns {boolean}
    */
   runOne() {
@@ -1379,6 +1658,14 @@ export class Batch {
    * holds the results of the items before it and NaNs for the refused
    * item; what the items after it hold is not defined. With
    * `invalid: 'nan'` every such item is NaNs and none throws.
+   *
+   * @example
+   * const b = new Batch(2, { from: 'axisAngle', to: 'quaternion', degrees: true });
+   * b.input.set([0, 0, 1, 180, 0, 0, 0, 90]); // the second's axis is zero
+   * b.run(1);                                 // the first only
+   * b.output.subarray(0, 4) // → new Float64Array([0, 0, 1, 0])
+   * b.run()                 // → throws RangeError: input item 1: axis: the axis is zero
+   * b.free();
    * @param {number} [count]
    */
   run(count) {
@@ -1441,6 +1728,18 @@ export class Batch {
  * the API; calling it again does nothing. The same code runs everywhere:
  * `import init, { Rotation } from 'rotkit'; await init();`.
  * Resolves to the wasm instance's exports (`undefined` in Node).
+ *
+ * Rejects (where it fetches) with `fetch`'s `TypeError` when the fetch
+ * fails, an `Error` (`failed to fetch Wasm: 404 Not Found …`) for an HTTP
+ * error status, and `WebAssembly.CompileError` for bytes that are not the
+ * wasm; after a rejection, `init` may be called again. A wasm served with
+ * another MIME type than `application/wasm` still loads, more slowly
+ * (`console.warn` says so): it is compiled from the bytes instead of as
+ * it streams in.
+ *
+ * @example
+ * await init(); // in Node, at once
+ * Rotation.identity().toQuaternion() // → [0, 0, 0, 1]
  * @param {WasmLocation | { module_or_path: WasmLocation }} [input]
  * @returns {Promise<Record<string, unknown> | undefined>}
  */
@@ -1455,8 +1754,14 @@ export async function init(input) {
 /**
  * Loads rotkit's wasm synchronously from its bytes or a compiled
  * `WebAssembly.Module` (browsers, workers); does nothing in Node, where it
- * is already loaded. Returns the instance's exports (`undefined` in Node).
- * Throws `TypeError` when given no bytes or module before it is loaded.
+ * is already loaded, nor where `init` has loaded it. Returns the
+ * instance's exports (`undefined` in Node).
+ * Throws `TypeError` when given no bytes or module before it is loaded,
+ * and `WebAssembly.CompileError` for bytes that are not the wasm.
+ *
+ * @example
+ * initSync(); // a worker passes the wasm's bytes or module; in Node it is loaded already
+ * Rotation.fromAxisAngle([0, 0, 1], 1).magnitude() // → 1
  * @param {WasmSource | { module: WasmSource }} [module]
  * @returns {Record<string, unknown> | undefined}
  */
