@@ -68,14 +68,13 @@ import { vectorsOf, weightsOf, unchanged, NO_WEIGHTS } from './lists.js';
  * @example
  * // SciPy's example: b rotated onto a, with noise in two pairs.
  * const fit = alignVectors([[0, 1, 0], [0, 1, 1], [0, 1, 1]], [[1, 0, 0], [1, 1.1, 0], [1, 0.9, 0]]);
- * fit.rotation.toMatrix(); // ≈ [0, 0, 1, 1, 0, 0, 0, 1, 0]
- * fit.rssd;                // ≈ 0.1414 (√0.02)
- * fit.sensitivity;         // ≈ [0.2, 0, 0, 0, 1.5, 1, 0, 1, 1]
- * fit.unique;              // true
+ * fit.rotation.toMatrix(); // → [0, 0, 1, 1, 0, 0, 0, 1, 0]
+ * fit.rssd;                // → 0.1414 // √0.02
+ * fit.sensitivity;         // → [0.2, 0, 0, 0, 1.5, 1, 0, 1, 1]
+ * fit.unique;              // → true
  * @example
  * // The first pair matched exactly, the second fixing the roll about it.
- * alignVectors([[0, 0, 1], [1, 0, 0]], [[1, 0, 0], [0, 1, 0]], { weights: [Infinity, 1] }).rotation.toMatrix();
- * // ≈ [0, 1, 0, 0, 0, 1, 1, 0, 0]
+ * alignVectors([[0, 0, 1], [1, 0, 0]], [[1, 0, 0], [0, 1, 0]], { weights: [Infinity, 1] }).rotation.toMatrix(); // → [0, 1, 0, 0, 0, 1, 1, 0, 0]
  * @param {VectorsInput} a
  * @param {VectorsInput} b
  * @param {AlignOptions} [opts]

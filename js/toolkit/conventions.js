@@ -41,8 +41,8 @@ let sequenceNames = null;
  * same 12 extrinsic (lowercase, about fixed axes). Frozen; the same array
  * at every call. To check a name before use, `isEulerSequence`.
  *
- * @example eulerSequences().length // 24
- * @example eulerSequences().includes('ZYX') // true
+ * @example eulerSequences().length // → 24
+ * @example eulerSequences().includes('ZYX') // → true
  * @returns {readonly EulerSequenceName[]}
  */
 export function eulerSequences() {
@@ -67,11 +67,12 @@ export function eulerSequences() {
  * a string to `EulerSequenceName`, which `eulerSequences().includes(s)`
  * does not (and refuses a `string` argument).
  *
- * @example isEulerSequence('ZYX') // true
- * @example isEulerSequence('ZYY') // false
+ * @example isEulerSequence('ZYX') // → true
+ * @example isEulerSequence('ZYY') // → false
  * @example
  * const typed: string = 'zyx';
- * if (isEulerSequence(typed)) Rotation.fromEuler(typed, [0.1, 0.2, 0.3]);
+ * isEulerSequence(typed) // → true
+ * if (isEulerSequence(typed)) Rotation.fromEuler(typed, [0.1, 0.2, 0.3]); // typed: EulerSequenceName here
  * @param {unknown} name
  * @returns {name is EulerSequenceName}
  */
@@ -163,9 +164,9 @@ function readExpected(expected) {
  * `'xyzw'` / `'wxyz'`, decimals that are not whole numbers from 0 to 20,
  * or a `floor` that is not a finite number ≥ 0.
  *
- * @example findConventions([0.1, 0.2, 0.3], { quaternion: [0.0342708, 0.1060205, 0.1435722, 0.9833474] }, { decimals: 7 })[0]
- * // { sequence: 'ZYX', shownOrder: [2, 1, 0], degrees: false, layout: 'xyzw', passive: false, anglesNegated: false,
- * //   residual: 6.366…e-8, tolerance: 3.510…e-7, group: 0, ambiguous: false, presets: ['ros'] }
+ * @example
+ * const [best] = findConventions([0.1, 0.2, 0.3], { quaternion: [0.0342708, 0.1060205, 0.1435722, 0.9833474] }, { decimals: 7 });
+ * best // → { sequence: 'ZYX', shownOrder: [2, 1, 0], degrees: false, layout: 'xyzw', passive: false, anglesNegated: false, residual: 6.366e-8, tolerance: 3.510e-7, group: 0, ambiguous: false, presets: ['ros'] }
  * @param {import('../index.js').Vector3Input} angles the three angles, as shown
  * @param {ExpectedRotation} expected
  * @param {FindConventionsOptions} [opts]

@@ -90,8 +90,7 @@ const held = new Float64Array(4);
  * that are not orthogonal (the message names the two axes and the cosine
  * of their angle).
  *
- * @example fromDavenport([[2, 0, 0], [0, 1, 0], [1, 0, 1]], 'extrinsic', [90, 45, 30], { degrees: true }).toQuaternion()
- * // ≈ [0.701057, 0.430459, -0.092296, 0.560986] (SciPy's docstring example)
+ * @example fromDavenport([[2, 0, 0], [0, 1, 0], [1, 0, 1]], 'extrinsic', [90, 45, 30], { degrees: true }).toQuaternion() // → [0.701057, 0.430459, -0.092296, 0.560986] // SciPy's docstring example
  * @param {DavenportAxesInput} axes
  * @param {DavenportOrder} order
  * @param {AnglesInput} angles
@@ -141,8 +140,7 @@ function make(a, intrinsic, angles, degrees) {
  * Throws as `fromDavenport` does for `axes` and `order`, and `TypeError`
  * unless `r` is a `Rotation`.
  *
- * @example toDavenport(Rotation.fromEuler('ZYX', [30, 20, 10], { degrees: true }), [[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'intrinsic', { degrees: true })
- * // { angles: ≈ [30, 20, 10], gimbalLock: false }
+ * @example toDavenport(Rotation.fromEuler('ZYX', [30, 20, 10], { degrees: true }), [[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'intrinsic', { degrees: true }) // → { angles: [30, 20, 10], gimbalLock: false }
  * @param {Rotation} r
  * @param {DavenportAxesInput} axes
  * @param {DavenportOrder} order
@@ -178,7 +176,7 @@ function anglesOf(a, intrinsic, r, degrees) {
  * Throws as `fromDavenport` does for `axes` and `order`.
  *
  * @example const yawPitchRoll = new DavenportAxes([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'intrinsic');
- * yawPitchRoll.toAngles(yawPitchRoll.fromAngles([0.3, 0.2, 0.1])).angles // ≈ [0.3, 0.2, 0.1]
+ * yawPitchRoll.toAngles(yawPitchRoll.fromAngles([0.3, 0.2, 0.1])).angles // → [0.3, 0.2, 0.1]
  */
 export class DavenportAxes {
   static {
@@ -191,6 +189,19 @@ export class DavenportAxes {
   #intrinsic;
 
   /**
+   * Axes and order as `fromDavenport` takes them: three axes of any finite
+   * non-zero length (kept as given, normalized where used), the second
+   * orthogonal to the first and the third (|cos| ≤ 1e-7); `'intrinsic'` /
+   * `'i'` or `'extrinsic'` / `'e'`.
+   *
+   * Throws `TypeError` for `axes` not three 3-vectors (or 9 numbers) or a
+   * non-string `order`; `RangeError` for an unknown order, non-finite
+   * numbers, a zero axis, or consecutive axes that are not orthogonal.
+   *
+   * @example
+   * new DavenportAxes([[0, 0, 2], [0, 1, 0], [1, 0, 0]], 'i').axes // → [[0, 0, 2], [0, 1, 0], [1, 0, 0]]
+   * new DavenportAxes([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'e').order // → 'extrinsic'
+   * new DavenportAxes([[0, 0, 1], [1, 1, 0], [1, 0, 0]], 'i')       // → throws RangeError: axes 2 and 3 must be orthogonal
    * @param {DavenportAxesInput} axes
    * @param {DavenportOrder} order
    */
@@ -231,8 +242,7 @@ export class DavenportAxes {
    * Throws `TypeError` unless `angles` is 3 numbers, `RangeError` for a
    * non-finite angle.
    *
-   * @example new DavenportAxes([[1, 0, 0], [0, 1, 0], [1, 0, 0]], 'e').fromAngles([0, 90, 0], { degrees: true }).toAxisAngle({ degrees: true })
-   * // { axis: [0, 1, 0], angle: 90 }
+   * @example new DavenportAxes([[1, 0, 0], [0, 1, 0], [1, 0, 0]], 'e').fromAngles([0, 90, 0], { degrees: true }).toAxisAngle({ degrees: true }) // → { axis: [0, 1, 0], angle: 90 }
    * @param {AnglesInput} angles
    * @param {AngleOptions} [opts]
    * @returns {Rotation}
@@ -249,8 +259,7 @@ export class DavenportAxes {
    *
    * Throws `TypeError` unless `r` is a `Rotation`.
    *
-   * @example new DavenportAxes([[1, 0, 0], [0, 1, 0], [1, 0, 0]], 'e').toAngles(Rotation.identity())
-   * // { angles: [0, 0, 0], gimbalLock: true }
+   * @example new DavenportAxes([[1, 0, 0], [0, 1, 0], [1, 0, 0]], 'e').toAngles(Rotation.identity()) // → { angles: [0, 0, 0], gimbalLock: true }
    * @param {Rotation} r
    * @param {AngleOptions} [opts]
    * @returns {{ angles: Vector3, gimbalLock: boolean }}
@@ -271,8 +280,7 @@ export class DavenportAxes {
    * `RangeError` for a length that is not a multiple of 3 or a non-finite
    * angle (naming its item: `angles item 3: …`).
    *
-   * @example new DavenportAxes([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'i').quaternionsFromAngles(new Float64Array([0, 0, 180, 180, 0, 0]), { degrees: true })
-   * // Float64Array [1, 0, 0, 0, 0, 0, 1, 0]
+   * @example new DavenportAxes([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'i').quaternionsFromAngles(new Float64Array([0, 0, 180, 180, 0, 0]), { degrees: true }) // → new Float64Array([1, 0, 0, 0, 0, 0, 1, 0])
    * @param {Float64Array | Float32Array} angles
    * @param {DavenportArrayOptions} [opts]
    * @returns {Float64Array}
@@ -310,8 +318,7 @@ export class DavenportAxes {
    * Float32Array, `RangeError` for a length that is not a multiple of 4 or
    * a zero or non-finite quaternion (naming its item).
    *
-   * @example new DavenportAxes([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'i').anglesFromQuaternions(new Float64Array([0, 0, 0, 1, 0, 0, 1, 1]))
-   * // { angles: Float64Array ≈ [0, 0, 0, π/2, 0, 0], gimbalLock: Uint8Array [0, 0] }
+   * @example new DavenportAxes([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'i').anglesFromQuaternions(new Float64Array([0, 0, 0, 1, 0, 0, 1, 1])) // → { angles: new Float64Array([0, 0, 0, 1.5707963, 0, 0]), gimbalLock: new Uint8Array([0, 0]) }
    * @param {Float64Array | Float32Array} quaternions
    * @param {DavenportArrayOptions} [opts]
    * @returns {{ angles: Float64Array, gimbalLock: Uint8Array }}

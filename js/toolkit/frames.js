@@ -110,8 +110,7 @@ const scratch = new Float64Array(4);
  * `to` and quoting it, with the reason) or a preset without a world frame
  * (`'scipy'`).
  *
- * @example changeFrame(Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true }), 'ros', 'unity').toQuaternion()
- * // ≈ [0, -0.7071, 0, 0.7071]: ROS's turn left (about up, +90°) is Unity's −90° about y
+ * @example changeFrame(Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true }), 'ros', 'unity').toQuaternion() // → [0, -0.7071, 0, 0.7071] // ROS's turn left (about up, +90°) is Unity's −90° about y
  * @param {Rotation} r
  * @param {FrameName} from
  * @param {FrameName} to
@@ -134,8 +133,8 @@ export function changeFrame(r, from, to) {
  * numbers, and `RangeError` for a NaN or infinite component (as
  * `changeFrameVectors` does).
  *
- * @example changeFrameVector([1, 2, 3], 'NED', 'ENU') // [2, 1, -3]: 1 north, 2 east, 3 down
- * @example changeFrameVector([1, 2, 0], 'ros', 'unity') // [-2, 0, 1]: forward and left, in Unity's axes
+ * @example changeFrameVector([1, 2, 3], 'NED', 'ENU') // → [2, 1, -3] // 1 north, 2 east, 3 down
+ * @example changeFrameVector([1, 2, 0], 'ros', 'unity') // → [-2, 0, 1] // forward and left, in Unity's axes
  * @param {Vector3Input} v
  * @param {FrameName} from
  * @param {FrameName} to
@@ -162,7 +161,7 @@ export function changeFrameVector(v, from, to) {
  * infinite component, a zero quaternion (naming its item), or a frame as
  * `changeFrame`.
  *
- * @example changeFrames(new Float64Array([0.5, 0.5, 0.5, 0.5]), 'FLU', 'RUF') // Float64Array [0.5, -0.5, -0.5, 0.5]
+ * @example changeFrames(new Float64Array([0.5, 0.5, 0.5, 0.5]), 'FLU', 'RUF') // → new Float64Array([0.5, -0.5, -0.5, 0.5])
  * @param {Float64Array | Float32Array} q
  * @param {FrameName} from
  * @param {FrameName} to
@@ -186,7 +185,7 @@ export function changeFrames(q, from, to, opts) {
  * `RangeError` for a length that is not a multiple of 3, a NaN or
  * infinite component, or a frame as `changeFrame`.
  *
- * @example changeFrameVectors(new Float64Array([1, 2, 3, 0.5, 0, 0]), 'FLU', 'RDF') // Float64Array [-2, -3, 1, -0, -0, 0.5]
+ * @example changeFrameVectors(new Float64Array([1, 2, 3, 0.5, 0, 0]), 'FLU', 'RDF') // → new Float64Array([-2, -3, 1, -0, -0, 0.5])
  * @param {Float64Array | Float32Array} v
  * @param {FrameName} from
  * @param {FrameName} to

@@ -248,8 +248,8 @@ class Keyframed {
  *
  * @example
  * const s = new Slerp([0, 2], [Rotation.identity(), Rotation.fromAxisAngle([0, 0, 1], Math.PI / 2)]);
- * s.at(1).toAxisAngle();                         // ≈ { axis: [0, 0, 1], angle: π/4 }
- * s.atTimes(new Float64Array([0, 0.5, 2])).length; // 3
+ * s.at(1).toAxisAngle();                         // → { axis: [0, 0, 1], angle: 0.7853982 } // π/4
+ * s.atTimes(new Float64Array([0, 0.5, 2])).length; // → 3
  * s.free();
  */
 export class Slerp extends Keyframed {
@@ -267,7 +267,7 @@ export class Slerp extends Keyframed {
    * increasing (naming the first as a batch item: `times item 2: …`, its
    * `param` `'times'` and `item` 2).
    *
-   * @example new Slerp(new Float64Array([0, 1, 3]), Rotations.random(3, { seed: 1 })).times // Float64Array [0, 1, 3]
+   * @example new Slerp(new Float64Array([0, 1, 3]), Rotations.random(3, { seed: 1 })).times // → new Float64Array([0, 1, 3])
    * @param {Times} times
    * @param {Rotations | readonly Rotation[]} rotations
    */
@@ -295,7 +295,7 @@ export class Slerp extends Keyframed {
    * Throws `TypeError` for a non-number, `RangeError` for NaN, ±Infinity
    * or a time outside the range.
    *
-   * @example new Slerp([0, 1], Rotations.fromRotationVectors(new Float64Array([0, 0, 0, 0, 0, 1]))).at(0.25).toRotationVector() // ≈ [0, 0, 0.25]
+   * @example new Slerp([0, 1], Rotations.fromRotationVectors(new Float64Array([0, 0, 0, 0, 0, 1]))).at(0.25).toRotationVector() // → [0, 0, 0.25]
    * @param {number} t
    * @returns {Rotation}
    */
@@ -312,7 +312,7 @@ export class Slerp extends Keyframed {
    * a `Rotations`. Throws as `at` does, a refused time naming its index
    * (`ts item 3: …`).
    *
-   * @example new Slerp([0, 1], [Rotation.identity(), Rotation.fromAxisAngle([1, 0, 0], 2)]).atTimes([0, 0.5, 1]).magnitude() // ≈ Float64Array [0, 1, 2]
+   * @example new Slerp([0, 1], [Rotation.identity(), Rotation.fromAxisAngle([1, 0, 0], 2)]).atTimes([0, 0.5, 1]).magnitude() // → new Float64Array([0, 1, 2])
    * @param {Times} ts
    * @returns {Rotations}
    */
@@ -346,10 +346,10 @@ export class Slerp extends Keyframed {
  *
  * @example
  * const s = new RotationSpline([0, 1, 2, 3], [0, 0.5, 1, 1.5].map((a) => Rotation.fromAxisAngle([0, 0, 1], a)));
- * s.at(1.5).toAxisAngle().angle;  // ≈ 0.75
- * s.angularRate(0.7);             // ≈ [0, 0, 0.5]
- * s.angularAcceleration(2.2);     // ≈ [0, 0, 0]
- * s.converged;                    // true
+ * s.at(1.5).toAxisAngle().angle;  // → 0.75
+ * s.angularRate(0.7);             // → [0, 0, 0.5]
+ * s.angularAcceleration(2.2);     // → [0, 0, 0]
+ * s.converged;                    // → true
  * s.free();
  */
 export class RotationSpline extends Keyframed {
@@ -363,10 +363,12 @@ export class RotationSpline extends Keyframed {
    * Throws as `new Slerp` does; `TypeError` for an unknown option or one
    * of the wrong type, `RangeError` for `maxIterations` that is not a whole
    * number from 0 to 1000, or times so uneven that the spline's iteration
-   * diverges (1e-3 beside 1e3, as SciPy's) or its terms overflow (a gap
+   * diverges, as SciPy's does (times `[0, 1e-3, 1, 1e3]`, a short gap
+   * between longer ones, for most rotations) or its terms overflow (a gap
    * below about 1e-154 of the longest); evenly spaced times never are.
    *
-   * @example new RotationSpline([0, 1, 2], Rotations.random(3, { seed: 2 }), { maxIterations: 100 }).converged // true
+   * @example new RotationSpline([0, 1, 2], Rotations.random(3, { seed: 2 }), { maxIterations: 100 }).converged // → true
+   * @example new RotationSpline([0, 1e-3, 1, 1e3], Rotations.random(4, { seed: 1 })) // → throws RangeError: times: the spline's angular rates diverged
    * @param {Times} times
    * @param {Rotations | readonly Rotation[]} rotations
    * @param {SplineOptions} [opts]
@@ -421,7 +423,12 @@ export class RotationSpline extends Keyframed {
    * always true for two keyframes. When false, as for SciPy's
    * spline then, the spline still passes through every keyframe with a
    * continuous rate, but its acceleration jumps at keyframes: pass a larger
-   * `maxIterations`.
+   * `maxIterations`. `TypeError` once the spline is freed.
+   *
+   * @example
+   * const rotations = Rotations.random(4, { seed: 3 });
+   * new RotationSpline([0, 1, 2, 3], rotations).converged                          // → false
+   * new RotationSpline([0, 1, 2, 3], rotations, { maxIterations: 100 }).converged // → true
    * @returns {boolean}
    */
   get converged() {
@@ -434,7 +441,7 @@ export class RotationSpline extends Keyframed {
    * Throws `TypeError` for a non-number, `RangeError` for NaN, ±Infinity,
    * or a time so far outside the range that the result overflows.
    *
-   * @example new RotationSpline([0, 1], [Rotation.identity(), Rotation.fromAxisAngle([0, 0, 1], 1)]).at(2).toRotationVector() // ≈ [0, 0, 2] (extrapolated)
+   * @example new RotationSpline([0, 1], [Rotation.identity(), Rotation.fromAxisAngle([0, 0, 1], 1)]).at(2).toRotationVector() // → [0, 0, 2] // extrapolated
    * @param {number} t
    * @returns {Rotation}
    */
@@ -446,7 +453,7 @@ export class RotationSpline extends Keyframed {
    * The rotations at times `ts` (any order; sorted times are fastest), as a
    * `Rotations`; throws as `at` does, a refused time naming its index.
    *
-   * @example new RotationSpline([0, 1], Rotations.identity(2)).atTimes(new Float64Array(5)).length // 5
+   * @example new RotationSpline([0, 1], Rotations.identity(2)).atTimes(new Float64Array(5)).length // → 5
    * @param {Times} ts
    * @returns {Rotations}
    */
@@ -460,7 +467,7 @@ export class RotationSpline extends Keyframed {
    * time. Throws as `at` / `atTimes` do, and `RangeError` where the rate
    * itself overflows (keyframes a radian and 1e-309 apart).
    *
-   * @example new RotationSpline([0, 2], [Rotation.identity(), Rotation.fromAxisAngle([1, 0, 0], 1)]).angularRate(1) // ≈ [0.5, 0, 0]
+   * @example new RotationSpline([0, 2], [Rotation.identity(), Rotation.fromAxisAngle([1, 0, 0], 1)]).angularRate(1) // → [0.5, 0, 0]
    * @overload
    * @param {number} t
    * @returns {[number, number, number]}
@@ -490,7 +497,7 @@ export class RotationSpline extends Keyframed {
    * (where the acceleration overflows: keyframes a radian and 1e-155
    * apart); below f64's smallest it rounds to 0 (1e162 apart).
    *
-   * @example new RotationSpline([0, 2], [Rotation.identity(), Rotation.fromAxisAngle([1, 0, 0], 1)]).angularAcceleration([0, 1]) // ≈ Float64Array [0, 0, 0, 0, 0, 0]
+   * @example new RotationSpline([0, 2], [Rotation.identity(), Rotation.fromAxisAngle([1, 0, 0], 1)]).angularAcceleration([0, 1]) // → new Float64Array([0, 0, 0, 0, 0, 0])
    * @overload
    * @param {number} t
    * @returns {[number, number, number]}

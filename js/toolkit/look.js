@@ -115,10 +115,10 @@ toolkitOptionTypes.lookAxes = {
  * zero or non-finite `forward` or `up` (naming it), an unknown preset or
  * axis name, or axes that are not perpendicular (naming `opts.axes`).
  *
- * @example lookAt([1, 0, 0]).toQuaternion() // ≈ [0, 0.7071, 0, 0.7071]: +Z turned to +X
- * @example lookAt([0, 0, -5], undefined, { axes: 'camera' }).toQuaternion() // [0, 0, 0, 1]
- * @example lookAt([0, 1, 0], undefined, { axes: 'ros' }).toQuaternion() // ≈ [0, 0, 0.7071, 0.7071]
- * @example lookAt([0, 1, 0]).apply([0, 0, 1]) // ≈ [0, 1, 0]: straight up, the smallest turn
+ * @example lookAt([1, 0, 0]).toQuaternion() // → [0, 0.7071, 0, 0.7071] // +Z turned to +X
+ * @example lookAt([0, 0, -5], undefined, { axes: 'camera' }).toQuaternion() // → [0, 0, 0, 1]
+ * @example lookAt([0, 1, 0], undefined, { axes: 'ros' }).toQuaternion() // → [0, 0, 0.7071, 0.7071]
+ * @example lookAt([0, 1, 0]).apply([0, 0, 1]) // → [0, 1, 0] // straight up, the smallest turn
  * @param {Vector3Input} forward
  * @param {Vector3Input} [up]
  * @param {LookAtOptions} [opts]
@@ -155,8 +155,8 @@ const pair = new Float64Array(8);
  * a number; `RangeError` for a negative or NaN `maxAngle` (three.js
  * slerps away from `to` for a negative step, a different operation).
  *
- * @example rotateTowards(Rotation.identity(), Rotation.fromAxisAngle([0, 0, 1], 1), 0.25).magnitude() // 0.25
- * @example rotateTowards(Rotation.identity(), Rotation.fromAxisAngle([0, 0, 1], 1), Infinity).toAxisAngle() // { axis: [0, 0, 1], angle: 1 }
+ * @example rotateTowards(Rotation.identity(), Rotation.fromAxisAngle([0, 0, 1], 1), 0.25).magnitude() // → 0.25
+ * @example rotateTowards(Rotation.identity(), Rotation.fromAxisAngle([0, 0, 1], 1), Infinity).toAxisAngle() // → { axis: [0, 0, 1], angle: 1 }
  * @param {Rotation} from
  * @param {Rotation} to
  * @param {number} maxAngle radians, ≥ 0

@@ -42,11 +42,10 @@ import { rotationsParts, quaternionsOfList } from './rotations.js';
  * @example
  * // SciPy's example: the identity and 1° about each axis.
  * const r = Rotations.fromEuler('zyx', new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1]), { degrees: true });
- * mean(r).toEuler('zyx', { degrees: true }).angles; // ≈ [0.24945696, 0.25054542, 0.24945696]
+ * mean(r).toEuler('zyx', { degrees: true }).angles; // → [0.24945696, 0.25054542, 0.24945696]
  * @example
  * // The mean of two rotations is their midpoint: 30° about z.
- * mean(new Float64Array([0, 0, 0, 1, 0, 0, Math.sin(Math.PI / 6), Math.cos(Math.PI / 6)])).toAxisAngle({ degrees: true });
- * // ≈ { axis: [0, 0, 1], angle: 30 }
+ * mean(new Float64Array([0, 0, 0, 1, 0, 0, Math.sin(Math.PI / 6), Math.cos(Math.PI / 6)])).toAxisAngle({ degrees: true }); // → { axis: [0, 0, 1], angle: 30 }
  * @overload
  * @param {Float64Array | Float32Array} rotations
  * @param {MeanOptions} [opts]

@@ -21,8 +21,8 @@ const held = new Float64Array(4);
  * Throws `TypeError` unless `p` is 3 numbers, `RangeError` for a
  * non-finite one.
  *
- * @example fromMrp([0, 0, Math.tan(Math.PI / 8)]).toAxisAngle({ degrees: true }) // { axis: [0, 0, 1], angle: 90 }
- * @example fromMrp([0, 0, -1 / Math.tan(Math.PI / 8)]).equals(fromMrp([0, 0, Math.tan(Math.PI / 8)])) // true: the shadow
+ * @example fromMrp([0, 0, Math.tan(Math.PI / 8)]).toAxisAngle({ degrees: true }) // → { axis: [0, 0, 1], angle: 90 }
+ * @example fromMrp([0, 0, -1 / Math.tan(Math.PI / 8)]).equals(fromMrp([0, 0, Math.tan(Math.PI / 8)])) // → true // the shadow
  * @param {Vector3Input} p
  * @returns {Rotation}
  */
@@ -43,7 +43,7 @@ export function fromMrp(p) {
  *
  * Throws `TypeError` unless `r` is a `Rotation`.
  *
- * @example toMrp(Rotation.fromAxisAngle([0, 0, 1], Math.PI / 2)) // ≈ [0, 0, 0.4142]: tan(π/8)
+ * @example toMrp(Rotation.fromAxisAngle([0, 0, 1], Math.PI / 2)) // → [0, 0, 0.4142136] // tan(π/8)
  * @param {Rotation} r
  * @returns {Vector3}
  */
@@ -70,8 +70,8 @@ export function toMrp(r) {
  * (about 2.3e15: no digit of the result would be right; SciPy returns
  * such a result, and NaN for `t = 1e300`).
  *
- * @example pow(Rotation.fromAxisAngle([0, 0, 1], 0.6), 3).toAxisAngle() // ≈ { axis: [0, 0, 1], angle: 1.8 }
- * @example pow(Rotation.fromAxisAngle([1, 0, 0], 1), -0.5).toRotationVector() // ≈ [-0.5, 0, 0]
+ * @example pow(Rotation.fromAxisAngle([0, 0, 1], 0.6), 3).toAxisAngle() // → { axis: [0, 0, 1], angle: 1.8 }
+ * @example pow(Rotation.fromAxisAngle([1, 0, 0], 1), -0.5).toRotationVector() // → [-0.5, 0, 0]
  * @param {Rotation} r
  * @param {number} t
  * @returns {Rotation}

@@ -137,8 +137,8 @@ function place(id, param) {
  * ROS, MATLAB, SciPy, Eigen, DirectXMath, aerospace (NED), MSC ADAMS and
  * V-REP / CoppeliaSim. The same array at every call.
  *
- * @example presets().map((p) => p.id).includes('unity') // true
- * @example preset('blender').quaternionOrder // 'wxyz'
+ * @example presets().map((p) => p.id).includes('unity') // → true
+ * @example preset('blender').quaternionOrder // → 'wxyz'
  * @returns {readonly Preset[]}
  */
 export function presets() {
@@ -153,11 +153,10 @@ export function presets() {
  * naming the known ids and the nearest one (`'threejs'`: did you mean
  * `'three-js'`?).
  *
- * @example preset('unity')
- * // { id: 'unity', name: 'Unity', handedness: 'left', world: 'RUF', quaternionOrder: 'xyzw',
- * //   eulerCall: 'Quaternion.Euler(x, y, z)', eulerSequence: 'YXZ', shownOrder: '+X+Y+Z',
- * //   angleUnit: 'degrees', matrixCall: 'Matrix4x4.Rotate(q).ToString(), …', matrixLayout: 'matrix',
- * //   passive: false, source: 'https://docs.unity3d.com/…' }
+ * @example
+ * const { id, name, handedness, world, quaternionOrder, eulerCall, eulerSequence, shownOrder, angleUnit, passive } = preset('unity');
+ * ({ id, name, handedness, world, quaternionOrder, eulerCall, eulerSequence, shownOrder, angleUnit, passive }) // → { id: 'unity', name: 'Unity', handedness: 'left', world: 'RUF', quaternionOrder: 'xyzw', eulerCall: 'Quaternion.Euler(x, y, z)', eulerSequence: 'YXZ', shownOrder: '+X+Y+Z', angleUnit: 'degrees', passive: false }
+ * preset('unity').source // → 'https://docs.unity3d.com/ScriptReference/Quaternion.Euler.html'
  * @param {PresetId} id
  * @returns {Preset}
  */
@@ -179,8 +178,8 @@ export function preset(id) {
  * `RangeError` for an unknown id, a preset without Euler angles (glTF,
  * SciPy), or a NaN or infinite angle.
  *
- * @example fromShownAngles('unity', [0, 90, 0]).toQuaternion() // ≈ [0, 0.7071, 0, 0.7071]
- * @example fromShownAngles('matlab', [0, Math.PI / 2, 0]).toQuaternion({ scalarFirst: true }) // ≈ [0.7071, 0, 0.7071, 0]
+ * @example fromShownAngles('unity', [0, 90, 0]).toQuaternion() // → [0, 0.7071, 0, 0.7071]
+ * @example fromShownAngles('matlab', [0, Math.PI / 2, 0]).toQuaternion({ scalarFirst: true }) // → [0.7071, 0, 0.7071, 0]
  * @param {EulerPresetId} presetId
  * @param {ShownAnglesInput} angles
  * @returns {Rotation}
@@ -207,8 +206,7 @@ export function fromShownAngles(presetId, angles) {
  * `Rotation`, `RangeError` for an unknown id or a preset without Euler
  * angles.
  *
- * @example toShownAngles('unity', fromShownAngles('unity', [30, 45, 60]))
- * // { angles: [30.000…, 45.000…, 60.000…], gimbalLock: false }
+ * @example toShownAngles('unity', fromShownAngles('unity', [30, 45, 60])) // → { angles: [29.999999999999993, 45, 59.99999999999999], gimbalLock: false }
  * @param {EulerPresetId} presetId
  * @param {Rotation} r
  * @returns {{ angles: [number, number, number], gimbalLock: boolean }}
@@ -232,7 +230,7 @@ export function toShownAngles(presetId, r) {
  * `RangeError` for an unknown id, a preset without a quaternion (ADAMS),
  * or a zero, NaN or infinite quaternion.
  *
- * @example readQuaternion('blender', [0, 0, 0, 1]).toQuaternion() // [0, 0, 1, 0]: 180° about z
+ * @example readQuaternion('blender', [0, 0, 0, 1]).toQuaternion() // → [0, 0, 1, 0] // 180° about z
  * @param {QuaternionPresetId} presetId
  * @param {QuaternionInput} q
  * @returns {Rotation}
@@ -254,7 +252,7 @@ export function readQuaternion(presetId, q) {
  * `Rotation`, `RangeError` for an unknown id or a preset without a
  * quaternion.
  *
- * @example writeQuaternion('blender', Rotation.identity()) // [1, 0, 0, 0]
+ * @example writeQuaternion('blender', Rotation.identity()) // → [1, 0, 0, 0]
  * @param {QuaternionPresetId} presetId
  * @param {Rotation} r
  * @returns {[number, number, number, number]}

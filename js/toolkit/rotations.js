@@ -104,9 +104,9 @@ function items(input, stride, param) {
  *
  * @example
  * const r = Rotations.fromEuler('ZYX', new Float64Array([90, 0, 0, 0, 90, 0]), { degrees: true });
- * r.length;                     // 2
- * r.at(0).toQuaternion();       // ≈ [0, 0, 0.7071, 0.7071]
- * r.inverse().multiply(r).magnitude(); // Float64Array [0, 0]
+ * r.length;                     // → 2
+ * r.at(0).toQuaternion();       // → [0, 0, 0.7071, 0.7071]
+ * r.inverse().multiply(r).magnitude(); // → new Float64Array([0, 0])
  */
 export class Rotations {
   /** The canonical unit quaternions, 4 numbers each. @type {Float64Array} */
@@ -143,7 +143,7 @@ export class Rotations {
    * `RangeError` for a length that is not a multiple of 4 or a zero or
    * non-finite item (naming it: `q item 3: …`).
    *
-   * @example Rotations.fromQuaternions(new Float64Array([0, 0, 0, 2, 1, 0, 0, 0])).length // 2
+   * @example Rotations.fromQuaternions(new Float64Array([0, 0, 0, 2, 1, 0, 0, 0])).length // → 2
    * @param {Float64Array | Float32Array} q
    * @param {QuaternionOptions} [opts]
    * @returns {Rotations}
@@ -162,8 +162,7 @@ export class Rotations {
    * Throws as `Rotation.fromEuler` does, and `RangeError` for a length
    * that is not a multiple of 3; an item's refusal names it.
    *
-   * @example Rotations.fromEuler('xyz', new Float64Array([0, 0, 90]), { degrees: true }).at(0).toQuaternion()
-   * // ≈ [0, 0, 0.7071, 0.7071]
+   * @example Rotations.fromEuler('xyz', new Float64Array([0, 0, 90]), { degrees: true }).at(0).toQuaternion() // → [0, 0, 0.7071, 0.7071]
    * @param {EulerSequenceName} seq
    * @param {Float64Array | Float32Array} angles
    * @param {AngleOptions} [opts]
@@ -181,7 +180,14 @@ export class Rotations {
    * vectors), checked as `Rotation.fromMatrix` checks them
    * (`{ orthonormalize: true }` takes the nearest rotation of each).
    *
-   * @example Rotations.fromMatrices(new Float64Array([1, 0, 0, 0, 1, 0, 0, 0, 1])).at(0).magnitude() // 0
+   * Throws `TypeError` unless `m` is a Float64Array or Float32Array,
+   * `RangeError` for a length that is not a multiple of 9 or a matrix
+   * `Rotation.fromMatrix` refuses (naming it: `m item 1: …`).
+   *
+   * @example
+   * Rotations.fromMatrices(new Float64Array([1, 0, 0, 0, 1, 0, 0, 0, 1])).at(0).magnitude() // → 0
+   * Rotations.fromMatrices(new Float64Array([1, 0, 0, 0, 1, 0, 0, 0, 1, 2, 0, 0, 0, 2, 0, 0, 0, 2])) // → throws RangeError: m item 1: m: not a rotation
+   * Rotations.fromMatrices(new Float64Array([2, 0, 0, 0, 2, 0, 0, 0, 2]), { orthonormalize: true }).toQuaternions() // → new Float64Array([0, 0, 0, 1])
    * @param {Float64Array | Float32Array} m
    * @param {MatrixOptions} [opts]
    * @returns {Rotations}
@@ -194,9 +200,17 @@ export class Rotations {
 
   /**
    * From axis-angle pairs, 4 numbers each (the axis, any non-zero length,
-   * then the angle).
+   * then the angle, any finite one), as `Rotation.fromAxisAngle` reads
+   * them (a zero axis only with a turn by nothing).
    *
-   * @example Rotations.fromAxisAngles(new Float64Array([0, 0, 1, 180]), { degrees: true }).at(0).toQuaternion() // ≈ [0, 0, 1, 0]
+   * Throws `TypeError` unless `axisAngles` is a Float64Array or
+   * Float32Array, `RangeError` for a length that is not a multiple of 4, a
+   * non-finite number or a zero axis with any other angle (naming the
+   * item: `axisAngles item 1: …`).
+   *
+   * @example
+   * Rotations.fromAxisAngles(new Float64Array([0, 0, 1, 180]), { degrees: true }).at(0).toQuaternion() // → [0, 0, 1, 0]
+   * Rotations.fromAxisAngles(new Float64Array([0, 0, 1, 90, 0, 0, 0, 90]), { degrees: true }) // → throws RangeError: axisAngles item 1: axis: the axis is zero
    * @param {Float64Array | Float32Array} axisAngles
    * @param {AngleOptions} [opts]
    * @returns {Rotations}
@@ -208,9 +222,16 @@ export class Rotations {
   }
 
   /**
-   * From rotation vectors (axis × angle), 3 numbers each.
+   * From rotation vectors (axis × angle), 3 numbers each, as
+   * `Rotation.fromRotationVector` reads them (any finite length).
    *
-   * @example Rotations.fromRotationVectors(new Float64Array([0, 0, Math.PI / 2])).at(0).magnitude() // π/2
+   * Throws `TypeError` unless `v` is a Float64Array or Float32Array,
+   * `RangeError` for a length that is not a multiple of 3 or a non-finite
+   * vector (naming the item: `v item 1: …`).
+   *
+   * @example
+   * Rotations.fromRotationVectors(new Float64Array([0, 0, Math.PI / 2])).at(0).magnitude() // → 1.5707963 // π/2
+   * Rotations.fromRotationVectors(new Float64Array([0, 0, 1, NaN, 0, 0])) // → throws RangeError: v item 1: v: every component must be finite
    * @param {Float64Array | Float32Array} v
    * @param {AngleOptions} [opts]
    * @returns {Rotations}
@@ -227,7 +248,7 @@ export class Rotations {
    * Throws `TypeError` naming the first argument that is not a live
    * `Rotation` (`rotations[2]`).
    *
-   * @example Rotations.of(Rotation.identity(), Rotation.fromEuler('ZYX', [1, 0, 0])).length // 2
+   * @example Rotations.of(Rotation.identity(), Rotation.fromEuler('ZYX', [1, 0, 0])).length // → 2
    * @param {...Rotation} rotations
    * @returns {Rotations}
    */
@@ -238,7 +259,15 @@ export class Rotations {
   /**
    * The set of an array of `Rotation`s, read once each, in order.
    *
-   * @example Rotations.fromRotations([Rotation.identity()]).length // 1
+   * Throws `TypeError` for anything but an array, or naming the first item
+   * that is not a live `Rotation` of this entry (`rotations[1]`; a
+   * `rotkit` one is not).
+   *
+   * @example
+   * Rotations.fromRotations([Rotation.identity(), Rotation.fromAxisAngle([0, 0, 1], 1)]).magnitude() // → new Float64Array([0, 1])
+   * const gone = Rotation.identity();
+   * gone.free();
+   * Rotations.fromRotations([Rotation.identity(), gone]) // → throws TypeError: rotations[1]: this Rotation was freed
    * @param {readonly Rotation[]} rotations
    * @returns {Rotations}
    */
@@ -247,8 +276,10 @@ export class Rotations {
   }
 
   /**
-   * `n` identity rotations.
-   * @example Rotations.identity(3).magnitude() // Float64Array [0, 0, 0]
+   * `n` identity rotations, `n` a whole number from 0 to 2^24
+   * (`TypeError` for a non-number, `RangeError` for any other).
+   * @example Rotations.identity(3).magnitude() // → new Float64Array([0, 0, 0])
+   * @example Rotations.identity(-1) // → throws RangeError: n must be a whole number from 0 to 16777216
    * @param {number} n
    * @returns {Rotations}
    */
@@ -260,8 +291,15 @@ export class Rotations {
 
   /**
    * `n` uniform random rotations: those of `randomQuaternions(n, opts)`
-   * (reproducible with `{ seed }`).
-   * @example Rotations.random(1000, { seed: 1 }).length // 1000
+   * (reproducible with `{ seed }`, a whole number from 0 to 2^53 − 1).
+   *
+   * Throws `TypeError` for a non-number `n` or seed, `RangeError` for an
+   * `n` that is not a whole number from 0 to 2^24 or a seed out of range.
+   *
+   * @example
+   * Rotations.random(1000, { seed: 1 }).length // → 1000
+   * Rotations.random(2, { seed: 1 }).at(0).equals(Rotation.random({ seed: 1 })) // → true
+   * Rotations.random(1.5) // → throws RangeError: n must be a whole number
    * @param {number} n
    * @param {RandomOptions} [opts]
    * @returns {Rotations}
@@ -281,6 +319,11 @@ export class Rotations {
    *
    * Throws `TypeError` for a non-number, `RangeError` for an index outside
    * the set or not whole.
+   *
+   * @example
+   * const r = Rotations.fromRotationVectors(new Float64Array([0, 0, 1, 0, 0, 2]));
+   * r.at(-1).toRotationVector() // → [0, 0, 2]
+   * r.at(2)                     // → throws RangeError: index: 2 is not an index of these 2 rotations
    * @param {number} index
    * @returns {Rotation}
    */
@@ -299,7 +342,7 @@ export class Rotations {
    * from the end, fractions are truncated, NaN is 0, bounds beyond the
    * ends are clamped. A bound that is not a number (`null`, `'1'`) is a
    * `TypeError`, as everywhere in rotkit.
-   * @example Rotations.identity(5).slice(-2).length // 2
+   * @example Rotations.identity(5).slice(-2).length // → 2
    * @param {number} [start]
    * @param {number} [end]
    * @returns {Rotations}
@@ -321,7 +364,17 @@ export class Rotations {
 
   /**
    * This set followed by the given sets and rotations, as a new set.
-   * @example Rotations.identity(2).concat(Rotations.identity(1), Rotation.identity()).length // 4
+   *
+   * Throws `TypeError` naming the first argument that is not a
+   * `Rotations` or a live `Rotation` of this entry (`others[0]`; an array
+   * of rotations is neither: spread it), `RangeError` where the result
+   * would hold more than 2^24 rotations.
+   *
+   * @example
+   * Rotations.identity(2).concat(Rotations.identity(1), Rotation.identity()).length // → 4
+   * const gone = Rotation.identity();
+   * gone.free();
+   * Rotations.identity(2).concat(Rotations.identity(1), gone) // → throws TypeError: others[1]: this Rotation was freed
    * @param {...(Rotations | Rotation)} others
    * @returns {Rotations}
    */
@@ -359,7 +412,7 @@ export class Rotations {
 
   /**
    * The inverse of each rotation.
-   * @example Rotations.fromEuler('ZYX', new Float64Array([1, 0, 0])).inverse().toRotationVectors() // Float64Array [0, 0, -1]
+   * @example Rotations.fromEuler('ZYX', new Float64Array([1, 0, 0])).inverse().toRotationVectors() // → new Float64Array([0, 0, -1])
    * @returns {Rotations}
    */
   inverse() {
@@ -377,7 +430,7 @@ export class Rotations {
    * Throws `TypeError` unless `other` is a `Rotations` or `Rotation`,
    * `RangeError` for counts that differ and neither is 1.
    *
-   * @example Rotations.identity(3).multiply(Rotation.fromEuler('ZYX', [1, 0, 0])).length // 3
+   * @example Rotations.identity(3).multiply(Rotation.fromEuler('ZYX', [1, 0, 0])).length // → 3
    * @param {Rotations | Rotation} other
    * @returns {Rotations}
    */
@@ -403,7 +456,7 @@ export class Rotations {
    * (or an array of 3 numbers), `RangeError` for counts that differ and
    * neither is 1, or a non-finite vector (naming it).
    *
-   * @example Rotations.fromEuler('ZYX', new Float64Array([Math.PI / 2, 0, 0])).apply(new Float64Array([1, 0, 0])) // ≈ [0, 1, 0]
+   * @example Rotations.fromEuler('ZYX', new Float64Array([Math.PI / 2, 0, 0])).apply(new Float64Array([1, 0, 0])) // → new Float64Array([0, 1, 0])
    * @param {Float64Array | Float32Array | readonly [number, number, number]} vectors
    * @returns {Float64Array}
    */
@@ -435,7 +488,7 @@ export class Rotations {
   /**
    * Each rotation's angle, in [0, π] radians (degrees with
    * `{ degrees: true }`), exact for tiny angles.
-   * @example Rotations.fromRotationVectors(new Float64Array([0, 0, 1e-12])).magnitude() // Float64Array [1e-12]
+   * @example Rotations.fromRotationVectors(new Float64Array([0, 0, 1e-12])).magnitude() // → new Float64Array([1e-12])
    * @param {AngleOptions} [opts]
    * @returns {Float64Array}
    */
@@ -449,7 +502,7 @@ export class Rotations {
   /**
    * The weighted chordal mean of the set's rotations: `mean(this, opts)`
    * (SciPy's `Rotation.mean`), one pass over its quaternions.
-   * @example Rotations.fromRotationVectors(new Float64Array([0, 0, 0.2, 0, 0, 0.4])).mean().toRotationVector() // ≈ [0, 0, 0.3]
+   * @example Rotations.fromRotationVectors(new Float64Array([0, 0, 0.2, 0, 0, 0.4])).mean().toRotationVector() // → [0, 0, 0.3]
    * @param {Omit<import('../rotkit_raw.js').MeanOptions, 'scalarFirst'>} [opts] `weights`
    * @returns {Rotation}
    */
@@ -461,6 +514,7 @@ export class Rotations {
   /**
    * The quaternions, 4 numbers each, canonical: `[x, y, z, w]` or, with
    * `{ scalarFirst: true }`, `[w, x, y, z]`. A new Float64Array.
+   * @example Rotations.fromQuaternions(new Float64Array([0, 0, 0, -2, 0, 1, 0, 1])).toQuaternions({ scalarFirst: true }) // → new Float64Array([1, 0, 0, 0, 0.7071068, 0, 0.7071068, 0])
    * @param {QuaternionOptions} [opts]
    * @returns {Float64Array}
    */
@@ -474,7 +528,7 @@ export class Rotations {
    * Euler angles in sequence `seq`, 3 numbers each, with the ranges and
    * gimbal-lock rule of `Rotation.toEuler`; `gimbalLock[i]` is 1 where
    * rotation i is within 1e-7 rad of the lock (its third angle then 0).
-   * @example Rotations.identity(2).toEuler('ZYX') // { angles: Float64Array [0, 0, 0, 0, 0, 0], gimbalLock: Uint8Array [0, 0] }
+   * @example Rotations.identity(2).toEuler('ZYX') // → { angles: new Float64Array([0, 0, 0, 0, 0, 0]), gimbalLock: new Uint8Array([0, 0]) }
    * @param {EulerSequenceName} seq
    * @param {AngleOptions} [opts]
    * @returns {{ angles: Float64Array, gimbalLock: Uint8Array }}
@@ -489,7 +543,9 @@ export class Rotations {
   }
 
   /**
-   * Rotation matrices, 9 numbers each (row-major, for column vectors).
+   * Rotation matrices, 9 numbers each (row-major, for column vectors), in
+   * a new Float64Array.
+   * @example Rotations.fromEuler('ZYX', new Float64Array([90, 0, 0]), { degrees: true }).toMatrices() // → new Float64Array([0, -1, 0, 1, 0, 0, 0, 0, 1])
    * @returns {Float64Array}
    */
   toMatrices() {
@@ -499,7 +555,9 @@ export class Rotations {
 
   /**
    * Axis-angle pairs, 4 numbers each: the unit axis, then the angle in
-   * [0, π] (see `Rotation.toAxisAngle`).
+   * [0, π] ([0, 180] with `{ degrees: true }`; see `Rotation.toAxisAngle`),
+   * in a new Float64Array.
+   * @example Rotations.fromEuler('ZYX', new Float64Array([-90, 0, 0, 0, 0, 0]), { degrees: true }).toAxisAngles({ degrees: true }) // → new Float64Array([0, 0, -1, 90, 1, 0, 0, 0])
    * @param {AngleOptions} [opts]
    * @returns {Float64Array}
    */
@@ -510,7 +568,9 @@ export class Rotations {
   }
 
   /**
-   * Rotation vectors (axis × angle, angle in [0, π]), 3 numbers each.
+   * Rotation vectors (axis × angle, angle in [0, π], or [0, 180] with
+   * `{ degrees: true }`), 3 numbers each, in a new Float64Array.
+   * @example Rotations.fromEuler('ZYX', new Float64Array([270, 0, 0]), { degrees: true }).toRotationVectors({ degrees: true }) // → new Float64Array([0, 0, -90])
    * @param {AngleOptions} [opts]
    * @returns {Float64Array}
    */
