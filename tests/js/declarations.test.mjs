@@ -215,10 +215,8 @@ test('every @example of the declarations type-checks in a strict TypeScript file
   // a Vector3Input does not take (TS2345), and RotationSpline's had an untyped arrow parameter.
   const dir = pkg('node/toolkit/');
   const names = Object.keys(require('../../pkg/node/toolkit/rotkit.cjs')).filter((k) => k !== 'default' && k !== '__esModule');
-  // What a few examples leave to the reader: directx's q1, q2, q3 and Batch's myQuaternions.
+  // Nothing else is declared: each example defines what it uses (examples.test.mjs runs them).
   let source = `import { ${names.join(', ')} } from ${JSON.stringify(join(dir, 'rotkit.js'))};
-declare const q1: [number, number, number, number], q2: [number, number, number, number], q3: [number, number, number, number];
-declare const myQuaternions: Float64Array;
 `;
   // The toolkit entry's declarations show rotkit's examples too (index.d.ts).
   const examples = declarationExamples(dir);

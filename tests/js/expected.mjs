@@ -58,8 +58,9 @@ export function checkExpected(actual, expectedText, where) {
   for (const { path, kind } of typedArrays(expected)) {
     assert.equal(at(actual, path)?.constructor?.name, kind, `${where}: ${path || 'the result'} is a ${kind}`);
   }
-  // Numbers only: keys, NaN and `new Float64Array` name none.
-  const tol = tolerances(expectedText.replace(/[a-zA-Z_]\w*(?=\s*:)|NaN|Float(32|64)Array|U?Int(8|16|32)Array/g, ''));
+  // Numbers only: strings, keys, NaN and `new Float64Array` hold none.
+  const numbersOnly = expectedText.replace(/'(?:[^'\\]|\\.)*'|"(?:[^"\\]|\\.)*"/g, "''").replace(/[a-zA-Z_]\w*(?=\s*:)|NaN|Float(32|64)Array|U?Int(8|16|32)Array/g, '');
+  const tol = tolerances(numbersOnly);
   let n = 0;
   for (const [i, w] of want.entries()) {
     const g = got[i].value;
