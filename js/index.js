@@ -793,22 +793,34 @@ export class Quaternion {
     return quaternionResult(Float64Array.of(x, y, z, w));
   }
 
-  /** The i component. */
+  /**
+   * The i component.
+   * @example new Quaternion(1, 2, 3, 4).x // → 1
+   */
   get x() {
     return liveQuaternion(this, 'this').#x;
   }
 
-  /** The j component. */
+  /**
+   * The j component.
+   * @example new Quaternion(1, 2, 3, 4).y // → 2
+   */
   get y() {
     return liveQuaternion(this, 'this').#y;
   }
 
-  /** The k component. */
+  /**
+   * The k component.
+   * @example new Quaternion(1, 2, 3, 4).z // → 3
+   */
   get z() {
     return liveQuaternion(this, 'this').#z;
   }
 
-  /** The scalar part. */
+  /**
+   * The scalar part.
+   * @example new Quaternion(1, 2, 3, 4).w // → 4
+   */
   get w() {
     return liveQuaternion(this, 'this').#w;
   }
@@ -995,7 +1007,10 @@ export class Quaternion {
     if (typeof this === 'object' && this !== null && #w in this) this.free();
   }
 
-  /** `Quaternion([x, y, z, w])`; `Quaternion(freed)` after `free()`. */
+  /**
+   * `Quaternion([x, y, z, w])`; `Quaternion(freed)` after `free()`.
+   * @example String(new Quaternion(1, 2, 3, 4)) // → 'Quaternion([1, 2, 3, 4])'
+   */
   toString() {
     if (typeof this !== 'object' || this === null || !(#w in this)) throw instanceError(this, 'this', 'Quaternion');
     return Number.isNaN(this.#w) ? 'Quaternion(freed)' : `Quaternion([${this.#x}, ${this.#y}, ${this.#z}, ${this.#w}])`;
