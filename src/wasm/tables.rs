@@ -443,6 +443,22 @@ const fn render(out: &mut [u8]) -> usize {
         at = put_literal(out, at, r == 0, REPRESENTATIONS[r]);
         r += 1;
     }
+    at = put(
+        out,
+        at,
+        ";\n/** What an error rotkit throws says went wrong, as its `kind`: the id of its message in the core's table. */\nexport type ErrorKind =",
+    );
+    let mut m = 0;
+    let mut first = true;
+    while m < MESSAGES.len() {
+        let msg = MESSAGES[m];
+        m += 1;
+        if msg.toolkit && !cfg!(feature = "toolkit") {
+            continue;
+        }
+        at = put_literal(out, at, first, msg.id);
+        first = false;
+    }
     at = put(out, at, ";\n");
     let mut s = 0;
     while s < OPTION_SETS.len() {

@@ -7,6 +7,7 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
+import { readFileSync } from 'node:fs';
 import { thrown } from './reference.test.mjs';
 
 const require = createRequire(import.meta.url);
@@ -98,4 +99,18 @@ test('a value that four digits would show as its bound is shown in full, as the 
   assert.ok(Number(shown) > 0.01 && Number(shown) < 0.0100002, e.message);
   // Far from the bound, four digits.
   assert.match(thrown(() => Rotation.fromMatrix([2, 0, 0, 0, 1, 0, 0, 0, 1])).message, /= 3 exceeds the tolerance 0\.01;/);
+});
+
+test("the declarations' ErrorKind is the union of the core's message ids, in each entry's build", () => {
+  const declared = (dir) => {
+    const m = readFileSync(new URL(`../../pkg/${dir}/rotkit_raw.d.ts`, import.meta.url), 'utf8').match(/export type ErrorKind =([^;]*);/);
+    assert.ok(m, `${dir}: no ErrorKind`);
+    return [...m[1].matchAll(/'([^']*)'/g)].map((k) => k[1]);
+  };
+  for (const entry of ['', '/toolkit']) {
+    const ids = JSON.parse(require(`../../pkg/node${entry}/rotkit_raw.js`).tables()).messages.map(([id]) => id);
+    assert.deepEqual(declared(`node${entry}`), ids, `node${entry}`);
+    assert.deepEqual(declared(`web${entry}`), ids, `web${entry}`);
+    assert.equal(ids.includes('setSize'), entry !== '', `the toolkit's kinds only in its build (${entry || 'rotkit'})`);
+  }
 });
