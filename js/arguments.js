@@ -26,6 +26,8 @@ const receiverOf = (key) =>
 export const typedLength = /** @type {(v: unknown) => number} */ (receiverOf('length'));
 /** The real byte offset of a typed array in its buffer. */
 export const typedOffset = /** @type {(v: unknown) => number} */ (receiverOf('byteOffset'));
+/** The real byte length of a typed array. */
+export const typedBytes = /** @type {(v: unknown) => number} */ (receiverOf('byteLength'));
 /** A typed array's class name from its internal slot, or undefined for anything else. */
 export const typedKind = /** @type {(v: unknown) => string | undefined} */ (receiverOf(Symbol.toStringTag));
 /** The real buffer of a typed array (not a `buffer` it may claim). */

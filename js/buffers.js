@@ -2,7 +2,7 @@
 // a conversion, input checks, and raw buffers that copy inputs into wasm
 // memory, run one raw call and copy the results out. Internal.
 
-import { raw, append, position, typedKind, typedBuffer, typedOffset, typedLength, typedSet, typedSubarray, mayShare, typeName, raise, refusal, ok, realLength, representationNames, strides, representations, outArea, inWasmMemory, checkSpecies, settle } from './arguments.js';
+import { raw, append, position, typedKind, typedBuffer, typedOffset, typedBytes, typedLength, typedSet, typedSubarray, mayShare, typeName, raise, refusal, ok, realLength, representationNames, strides, representations, outArea, inWasmMemory, checkSpecies, settle } from './arguments.js';
 
 /**
  * The decoded conversion options: codes and flags for the raw calls.
@@ -135,23 +135,30 @@ export function allocate(input, output, lock, param) {
 function refuseMemoryViews(out, lock) {
   if (out !== undefined && inWasmMemory(out)) throw raise('memoryView', { param: 'opts.out' });
   if (lock !== undefined && inWasmMemory(lock)) throw raise('memoryView', { param: 'opts.gimbalLock' });
-  if (out !== undefined && lock !== undefined) {
-    const a = typedBuffer(out), b = typedBuffer(lock);
-    const outAt = typedOffset(out), lockAt = typedOffset(lock);
-    const at = outAt > lockAt ? outAt : lockAt;
-    if (mayShare(a, b) && at < lockAt + typedLength(lock) && at < outAt + 8 * typedLength(out)) {
-      // Their ranges overlap by offset; whether they are one memory (one
-      // buffer, or two SharedArrayBuffer objects that are, one posted to a
-      // worker and back) a byte of both, which the call overwrites anyway,
-      // written through one and read through the other (then set back) tells.
-      const x = new Bytes(a, at, 1), y = new Bytes(b, at, 1);
-      const kept = y[0];
-      y[0] = ~x[0];
-      const one = x[0] === y[0];
-      y[0] = kept;
-      if (one) throw raise('overlap', { param: 'opts.gimbalLock', other: 'opts.out' });
-    }
+  if (out !== undefined && lock !== undefined && sharesBytes(out, lock)) {
+    throw raise('overlap', { param: 'opts.gimbalLock', other: 'opts.out' });
   }
+}
+
+/**
+ * Whether the typed array `v` and the view `w`, which the call writes, have
+ * bytes in common. Where their buffers may be one memory (one buffer, or two
+ * SharedArrayBuffer objects that are, one posted to a worker and back) and
+ * their ranges overlap by offset, a byte of both, written through `w` and
+ * read through `v` (then set back), tells.
+ * @param {ArrayBufferView} v @param {ArrayBufferView} w
+ */
+function sharesBytes(v, w) {
+  const a = typedBuffer(v), b = typedBuffer(w);
+  const vAt = typedOffset(v), wAt = typedOffset(w);
+  const at = vAt > wAt ? vAt : wAt;
+  if (!mayShare(a, b) || at >= vAt + typedBytes(v) || at >= wAt + typedBytes(w)) return false;
+  const x = new Bytes(a, at, 1), y = new Bytes(b, at, 1);
+  const kept = y[0];
+  y[0] = ~x[0];
+  const one = x[0] === y[0];
+  y[0] = kept;
+  return one;
 }
 
 /**
@@ -258,9 +265,8 @@ export function chunks() {
  * taken from by `subarray` (`array`'s own would call its species: any code,
  * giving any numbers), or as a copy where `array` is a view of rotkit's own
  * memory (a Batch's buffers: allocating the chunk buffers may grow that
- * memory and detach it) or may share its memory with `out` or `lock` (the
- * results of a chunk written there could overwrite items of a later one):
- * the same buffer, or SharedArrayBuffers (`mayShare`).
+ * memory and detach it) or shares bytes with `out` or `lock` (the results
+ * of a chunk written there could overwrite items of a later one).
  * @template {Float64Array | Float32Array} T @param {T} array
  * @param {ArrayBufferView} [out] @param {ArrayBufferView} [lock] @returns {T}
  */
@@ -270,7 +276,7 @@ export function outsideWasm(array, out, lock) {
   const Kind = /** @type {Float64ArrayConstructor} */ (globalThis[/** @type {'Float64Array'} */ (typedKind(array))]);
   return /** @type {T} */ (
     /** @type {unknown} */ (
-      inWasmMemory(array) || (out !== undefined && mayShare(buffer, typedBuffer(out))) || (lock !== undefined && mayShare(buffer, typedBuffer(lock)))
+      inWasmMemory(array) || (out !== undefined && sharesBytes(array, out)) || (lock !== undefined && sharesBytes(array, lock))
         ? new Kind(array)
         : new Kind(/** @type {ArrayBuffer} */ (buffer), typedOffset(array), typedLength(array))
     )

@@ -1964,6 +1964,26 @@ test('23. out and gimbalLock on two SharedArrayBuffer objects of one memory are 
   convert(input, { from: 'quaternion', to: 'euler', seq: 'ZYX', out, gimbalLock });
   assert.deepEqual(Array.from(out), [0, 0, 0, 0, Math.PI / 2, 0]);
   assert.deepEqual(Array.from(gimbalLock), [0, 1]);
+  // What tells them apart, a byte written through one and read through the other, is set back:
+  // a refused call leaves every byte of both as it was.
+  const before = Array.from(new Uint8Array(sab));
+  assertRefuses(
+    () => convert(input, { from: 'quaternion', to: 'euler', seq: 'ZYX', out: new Float64Array(sab, 8, 6), gimbalLock: new Uint8Array(alias, 9, 2) }),
+    /^opts\.gimbalLock shares memory with opts\.out/,
+    'an alias at an odd offset',
+    TypeError,
+  );
+  assert.deepEqual(Array.from(new Uint8Array(sab)), before, 'the probed byte is set back');
+  // An input on a SharedArrayBuffer: its results into another one (a worker's usual layout) are
+  // right, as they are into an alias of its own memory, written over it item by item.
+  const shared = new Float64Array(new SharedArrayBuffer(8 * 8));
+  shared.set(input);
+  const into = new Float64Array(new SharedArrayBuffer(8 * 6));
+  convert(shared, { from: 'quaternion', to: 'euler', seq: 'ZYX', out: into });
+  assert.deepEqual(Array.from(into), [0, 0, 0, 0, Math.PI / 2, 0]);
+  const over = new Float64Array(structuredClone(shared.buffer), 0, 6);
+  convert(shared, { from: 'quaternion', to: 'euler', seq: 'ZYX', out: over });
+  assert.deepEqual(Array.from(over), [0, 0, 0, 0, Math.PI / 2, 0], 'over its own input, through an alias');
 });
 
 // ---- 24. a nested call while a frame's refusal is built ---------------------------------
