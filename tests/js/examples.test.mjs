@@ -128,4 +128,9 @@ test('a wrong stated result, an unexpected throw and an unmarked result each fai
   await assert.rejects(run(mod, 'const q = Rotation.identity().toQuaternion();', 'nothing stated'), /states no result/);
   await assert.rejects(run(mod, 'Rotation.identity().magnitude() // → 1e-12', 'e-notation'), /is 0, expected 1e-12/);
   assert.equal(await run(mod, 'Rotation.identity().magnitude() // → 0 // a remark', 'remark'), 1);
+  // A whole number is what it says, not ±0.5; an object's numbers take their own written decimals,
+  // whatever order the result's keys come in.
+  await assert.rejects(run(mod, 'Rotation.fromQuaternion([0.4, -0.3, 0.2, 0.6]).toQuaternion() // → [0, 0, 0, 1]', 'whole numbers'), /expected 0 \(±1e-9\)/);
+  await assert.rejects(run(mod, 'Rotation.fromAxisAngle([0, 0, 1], 1.28).toAxisAngle() // → { axis: [0, 0, 1], angle: 0.7853982 }', 'keys'), /angle is 1\.28, expected 0\.7853982/);
+  await assert.rejects(run(mod, '({ angle: 1.28, axis: [0, 0, 1] }) // → { axis: [0, 0, 1], angle: 0.7853982 }', 'keys in another order'), /angle is 1\.28/);
 });

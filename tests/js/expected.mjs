@@ -8,12 +8,12 @@ import assert from 'node:assert/strict';
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 
-/** Leaves of a value in order: numbers, booleans, strings; keys checked on the way. */
+/** Leaves of a value in its own order (an object's keys as written): numbers, booleans, strings. */
 export function leaves(value, path = '') {
   if (ArrayBuffer.isView(value)) value = Array.from(value);
   if (Array.isArray(value)) return value.flatMap((v, i) => leaves(v, `${path}[${i}]`));
   if (value !== null && typeof value === 'object') {
-    return Object.keys(value).sort().flatMap((k) => leaves(value[k], `${path}.${k}`));
+    return Object.keys(value).flatMap((k) => leaves(value[k], `${path}.${k}`));
   }
   return [{ path, value }];
 }
@@ -33,13 +33,16 @@ function at(value, path) {
 }
 
 /**
- * The tolerance of each number literal in `text`: half a unit of its last
- * written digit (`0.7071`: 5e-5; `90`: 0.5; `1e-12`: 5e-13, relative to
- * its exponent), and 1e-12 more on a fixed-point number for its decimal
- * rounding.
+ * The tolerance of each number literal in `text`, in written order: half a
+ * unit of its last written decimal (`0.7071`: 5e-5; `1e-12`: 5e-13,
+ * relative to its exponent), with 1e-12 more on a fixed-point number for its
+ * decimal rounding; a whole number written without decimals (`90`, `0`) is
+ * what it says to 1e-9 of its size (it was ±0.5, which took
+ * [0.4, -0.3, 0.2, 0.6] for [0, 0, 0, 1]).
  */
 export function tolerances(text) {
   return [...text.matchAll(/-?\d+(?:\.(\d+))?(?:e([-+]?\d+))?/g)].map((m) => {
+    if (m[1] === undefined && m[2] === undefined) return 1e-9 * Math.max(1, Math.abs(Number(m[0])));
     const places = m[1] ? m[1].length : 0;
     return m[2] === undefined ? 0.5 * 10 ** -places + 1e-12 : 0.5 * 10 ** (Number(m[2]) - places) * (1 + 1e-9);
   });
@@ -52,9 +55,13 @@ export function tolerances(text) {
  */
 export function checkExpected(actual, expectedText, where) {
   const expected = (0, eval)(`(${expectedText})`);
-  const got = leaves(actual);
+  // The expectation's leaves in written order, which is the order of the
+  // tolerances; the result's looked up by path (its keys may come in
+  // another order: sorting both gave `angle` the tolerance of `axis[0]`).
   const want = leaves(expected);
-  assert.deepEqual(got.map((l) => l.path), want.map((l) => l.path), `${where}: shape of ${expectedText}`);
+  const sortedPaths = (ls) => ls.map((l) => l.path).sort();
+  assert.deepEqual(sortedPaths(leaves(actual)), sortedPaths(want), `${where}: shape of ${expectedText}`);
+  const got = want.map((l) => ({ value: at(actual, l.path) }));
   for (const { path, kind } of typedArrays(expected)) {
     assert.equal(at(actual, path)?.constructor?.name, kind, `${where}: ${path || 'the result'} is a ${kind}`);
   }
