@@ -11,10 +11,12 @@ import { raw, append, position, typedKind, typedBuffer, typedOffset, typedBytes,
  */
 
 /**
- * What a Batch's views keep alive: its raw buffers, released only once the
- * Batch is freed and no view of them is reachable any more, so that a view
- * kept after `free()` can never write into another object's memory.
- * @typedef {{ buffers: import('./rotkit_raw.js').Buffers | null, views: number, freed: boolean }} Holder
+ * What a Batch's views keep alive: its raw buffers, released by `free()` at
+ * once (every view of wasm memory detached first if any view of them was
+ * ever taken: `viewed`), or, once the Batch is garbage-collected, only when
+ * no view of them (`views` counts the live ones) is reachable any more, so
+ * that a view kept never writes into another object's memory.
+ * @typedef {{ buffers: import('./rotkit_raw.js').Buffers | null, views: number, viewed: boolean, freed: boolean }} Holder
  */
 
 /** @typedef {import('./rotkit_raw.js').EulerSequenceName} EulerSequenceName */

@@ -1519,6 +1519,7 @@ const HOLDER = Symbol('rotkit.batch');
  */
 function keep(view, holder) {
   holder.views += 1;
+  holder.viewed = true;
   viewsGone.register(view, holder);
   // One function for every view (a closure per view cost the getter 1.7 µs).
   Object.defineProperty(view, HOLDER, { value: holder });
@@ -1579,7 +1580,7 @@ let batchView;
  */
 export class Batch {
   /** @type {import('./buffers.js').Holder} */
-  #holder = { buffers: null, views: 0, freed: true };
+  #holder = { buffers: null, views: 0, viewed: false, freed: true };
   #capacity = 0;
   /** @type {import('./buffers.js').Conversion | null} */
   #c = null;
@@ -1608,7 +1609,7 @@ export class Batch {
     }
     const c = conversion(options(opts, 'ConversionOptions'), 'opts');
     const buffers = allocate(capacity * strides[c.from], capacity * strides[c.to], capacity, 'capacity');
-    this.#holder = { buffers, views: 0, freed: false };
+    this.#holder = { buffers, views: 0, viewed: false, freed: false };
     this.#capacity = capacity;
     this.#c = c;
     batchesGone.register(this, this.#holder, this);
@@ -1644,12 +1645,12 @@ export class Batch {
     return batchView(this, (b) => b.input());
   }
 
-  /** The output numbers: a view on wasm memory. @returns {Float64Array} */
+  /** The output numbers: a view on wasm memory (see the class docs). @returns {Float64Array} */
   get output() {
     return batchView(this, (b) => b.output());
   }
 
-  /** One byte per item, 1 where an Euler output is at gimbal lock. @returns {Uint8Array} */
+  /** One byte per item, 1 where an Euler output is at gimbal lock: a view on wasm memory (see the class docs). @returns {Uint8Array} */
   get gimbalLock() {
     return batchView(this, (b) => b.lock());
   }
@@ -1736,8 +1737,9 @@ export class Batch {
     // memory. Waiting until the views are collected held it for good in a
     // synchronous loop (FinalizationRegistry callbacks run between tasks):
     // 1e4 batches of 1e4 items ran out of wasm memory. Growing the memory by
-    // nothing detaches every view of it at once.
-    if (h.views > 0) {
+    // nothing detaches every view of it at once: wherever one was taken,
+    // since a view made over a collected one's buffer is not counted.
+    if (h.viewed) {
       raw.wasm_memory().grow(0);
       h.views = 0;
     }

@@ -1600,6 +1600,9 @@ test("16. a subarray of a Batch view, kept after free() or after its Batch's and
   const n = 64;
   const data = randomQuats(rand, n);
   const subarrays = (b) => [b.input.subarray(0, 4 * n), b.output.subarray(9), b.gimbalLock.subarray(1, 3)];
+  // Room made first (no view taken, so its free() detaches nothing), so that the batches below
+  // need not grow the memory, which would detach the subarrays and prove nothing.
+  new Batch(1 << 16, opts).free();
   // free(): every view of wasm memory is detached at once, so its memory is
   // released now (held until the views were collected, a synchronous loop
   // of batches ran out of memory).
@@ -1610,6 +1613,19 @@ test("16. a subarray of a Batch view, kept after free() or after its Batch's and
     b.free();
     assert.ok(freed.every((p) => p.length === 0), `batch ${i}: the subarrays are detached by free()`);
   }
+  // A view of the caller's own over a getter's view's buffer, that view since collected (so no
+  // longer counted): free() detached nothing, and it wrote into the next batch's data.
+  const mine = new Batch(n, opts);
+  const own = (() => {
+    const v = mine.input;
+    return new Float64Array(v.buffer, v.byteOffset, 4);
+  })();
+  for (let i = 0; i < 4; i++) {
+    gc();
+    await new Promise((resolve) => setTimeout(resolve, 0));
+  }
+  mine.free();
+  assert.equal(own.length, 0, "a view of the caller's own is detached by free() too");
   // Collected without free(): only the subarrays stay reachable; the
   // Batches and the views they came from are collected, and the
   // FinalizationRegistry has its turn, but the memory stays theirs.
