@@ -20,17 +20,19 @@ import { conversion, typedNumbers, allocate, withBuffers, outOption, notWhole, C
 
 /** @typedef {import('./rotkit_raw.js').EulerSequenceName} EulerSequenceName */
 /** @typedef {import('./rotkit_raw.js').RepresentationName} RepresentationName */
-/** @typedef {import('./rotkit_raw.js').ErrorKind} ErrorKind */
+/**
+ * What an error says went wrong, as its `kind`: the id of its message in
+ * the core's table, or `'uninitialized'`, the façade's own, for a call
+ * before the wasm is loaded (when the table cannot be read).
+ * @typedef {import('./rotkit_raw.js').ErrorKind | 'uninitialized'} ErrorKind
+ */
 /**
  * Every error rotkit throws: a `TypeError` or `RangeError` whose message
- * starts with the parameter's name, and which says the same to code:
- * `kind`, the id of its message (`'zeroNorm'`, `'optionUnknown'`, …);
- * `param`, the parameter (`'q'`, `'opts.degrees'`; `'input'` for a
- * batch's items); and for an item of a batch, `item`, its index.
- * @example
- * let caught: RotkitError | undefined;
- * try { convert(new Float64Array([0, 0, 0, 1, 0, 0, 0, 0]), { from: 'quaternion', to: 'matrix' }); } catch (e) { caught = e as RotkitError; }
- * [caught?.name, caught?.kind, caught?.param, caught?.item] // → ['RangeError', 'zeroNorm', 'input', 1]
+ * starts with the parameter's name (with `rotkit:` before `init()` has
+ * loaded the wasm), and which says the same to code: `kind`, the id of its
+ * message (`'zeroNorm'`, `'unknownOption'`, …); `param`, the parameter
+ * (`'q'`, `'opts.degrees'`; `'input'` for a batch's items); and for an item
+ * of a batch, `item`, its index. The README's "Errors" shows it in use.
  * @typedef {(TypeError | RangeError) & { readonly kind: ErrorKind, readonly param?: string, readonly item?: number }} RotkitError
  */
 /** @typedef {import('./rotkit_raw.js').QuaternionOptions} QuaternionOptions */

@@ -446,7 +446,7 @@ const fn render(out: &mut [u8]) -> usize {
     at = put(
         out,
         at,
-        ";\n/** What an error rotkit throws says went wrong, as its `kind`: the id of its message in the core's table. */\nexport type ErrorKind =",
+        ";\n/** The ids of the core's messages, what an error it refuses with gives as its `kind`. */\nexport type ErrorKind =",
     );
     let mut m = 0;
     let mut first = true;
