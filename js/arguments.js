@@ -113,7 +113,6 @@ export const plainSlice = /** @type {(v: ArrayLike<number>, begin: number, end: 
 );
 const ownKeys = Object.keys;
 const parseJson = JSON.parse;
-const stringify = JSON.stringify;
 /** `Map`'s methods as functions of the map, taken now: a page's `Map.prototype.get` would otherwise choose the façade's cached sequences, options, messages and frames. */
 export const mapGet = /** @type {<K, V>(m: Map<K, V>, key: K) => V | undefined} */ (Function.prototype.call.bind(Map.prototype.get));
 export const mapSet = /** @type {<K, V>(m: Map<K, V>, key: K, value: V) => void} */ (Function.prototype.call.bind(Map.prototype.set));
@@ -1126,13 +1125,14 @@ function checkOption(v, spec, key, param) {
 export const toolkitOptionTypes = Object.create(null);
 
 /**
- * A string as a message quotes it, cut to 24 characters, its control
- * characters escaped as JSON does (`'ZY\u0000'`: printed raw, a NUL reads as
- * nothing at all).
+ * A string as a message quotes it, cut to 24 characters, with what would
+ * not show escaped (`\u0000`): control characters, and those that show as
+ * nothing or reorder the text around them (zero widths, bidi controls,
+ * line and paragraph separators, the BOM). Raw, `'ZY\0'` read as `'ZY'`.
  * @param {string} s
  */
 export function quoted(s) {
-  return `'${stringify(s.length > 24 ? `${s.slice(0, 24)}…` : s).slice(1, -1)}'`;
+  return `'${(s.length > 24 ? `${s.slice(0, 24)}…` : s).replace(/[\0-\x1f\x7f-\x9f\u200b-\u200f\u2028-\u202e\u2066-\u2069\ufeff]/g, (c) => `\\u${(c.charCodeAt(0) + 65536).toString(16).slice(1)}`)}'`;
 }
 
 // ---- The raw layer's output area -----------------------------------------

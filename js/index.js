@@ -954,7 +954,8 @@ export class Quaternion {
 
   /**
    * The quaternion exponential `e^w (cos|v| + v̂ sin|v|)`; `RangeError` naming `exp` where it overflows (`w`
-   * above about 709.78). |v| is rounded to f64, so a long vector's angle is off by about |v|·ε
+   * above about 709.78), or where |v| itself does (past about 1.8e308, its angle has no value in f64, even if
+   * `e^w` is small). |v| is rounded to f64, so a long vector's angle is off by about |v|·ε
    * (`[1e6, 2e6, 0, 0]`: 1.4e-10), as a rotation vector's.
    * @example new Quaternion(Math.PI / 2, 0, 0, 0).exp().toArray() // → [1, 0, 0, 0] // e^(iπ/2) = i
    * @returns {Quaternion}

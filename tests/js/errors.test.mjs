@@ -352,6 +352,11 @@ test('error messages say what was wrong, not only which parameter', () => {
   // bytes, not 3 letters), shown escaped where it is a control character.
   for (const seq of ['ZY1', 'Z Y', 'ZYé', 'ＸYZ']) assert.match(msg(() => Rotation.fromEuler(seq, [0, 0, 0])), /\(letters must be x, y or z\)/, seq);
   assert.match(msg(() => Rotation.fromEuler('ZY\0', [0, 0, 0])), /^seq: 'ZY\\u0000' is not an Euler sequence \(letters must be x, y or z\)/);
+  // Nor what shows as nothing or turns the text around it (C1 controls, DEL, bidi overrides, zero widths).
+  for (const c of ['\u0085', '\u007f', '\u202e', '\u200b', '\ufeff']) {
+    assert.ok(msg(() => Rotation.fromEuler(`ZY${c}`, [0, 0, 0])).startsWith(`seq: 'ZY\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}' is not`), c);
+  }
+  assert.ok(msg(() => Rotation.fromEuler('a"b', [0, 0, 0])).startsWith(`seq: 'a"b' is not`), 'a quote as it is');
   assert.match(msg(() => Rotation.fromMatrix(diag(-1, 1, 1))), /det|reflection/i, 'says reflection / determinant');
   assert.match(msg(() => Rotation.fromAxisAngle([0, 0, 0], 1)), /zero/i, 'says the axis is zero');
 });
