@@ -9,7 +9,8 @@
 //! ([`align`], [`look`]), alignment of vector sets and means
 //! ([`align::align_vectors`], [`mod@mean`]), keyframe interpolation
 //! ([`keyframes`], [`spline`]), Davenport angles, MRPs and random rotations
-//! ([`davenport`], [`mrp`], [`random`]), coordinate frames and the
+//! ([`davenport`], [`mrp`], [`random`]), continuous Euler angles along a
+//! track ([`euler_track`]), coordinate frames and the
 //! conventions of 15 tools ([`frame`], [`presets`]), and the convention
 //! finder ([`convention_finder`]). (The cargo feature `toolkit` only adds
 //! their JavaScript exports to the wasm build.)
@@ -55,6 +56,7 @@ mod double_double;
 mod eigen;
 pub mod error;
 pub mod euler;
+pub mod euler_track;
 pub mod frame;
 mod kernels;
 pub mod keyframes;
@@ -83,6 +85,7 @@ pub use davenport::{
 };
 pub use error::Error;
 pub use euler::{from_euler, to_euler, EulerAngles, EulerSequence, GIMBAL_LOCK_TOLERANCE};
+pub use euler_track::{nearest_euler, unwrap_euler};
 pub use kernels::degrees_to_radians;
 pub use keyframes::Slerp;
 pub use look::{look_at, rotate_towards, LookAxes, SignedAxis};
