@@ -33,6 +33,12 @@
 //! (`a + c` at `b = 0`, `a − c` at `b = π`). Intrinsic ZYX at pitch +90°:
 //! `yaw − roll`.
 
+// Every function here is `#[inline]`, so that it is compiled only where it
+// is used: compiled into the crate as a whole, they changed how LLVM inlined
+// other functions of the conversions' wasm build, which uses none of them,
+// and made it 5 bytes bigger (gzip), against its size cap
+// (tests/js/size.test.mjs).
+
 use std::f64::consts::PI;
 
 use crate::batch::BatchError;
@@ -58,6 +64,7 @@ struct Track {
 }
 
 impl Track {
+    #[inline]
     fn new(seq: EulerSequence, degrees: bool) -> Track {
         let [i, j, _] = seq.axes();
         // An even permutation goes x → y → z → x: j follows i.
@@ -87,6 +94,7 @@ impl Track {
     /// `v` plus the whole number of half turns `k`, odd where `odd`, that
     /// brings it closest to `p`; `v` itself where `k` is 0, and where the
     /// sum would overflow (angles beyond 1e307, which have no digits left).
+    #[inline]
     fn near(self, v: f64, p: f64, odd: bool) -> f64 {
         // In half turns, divided first so that nothing overflows.
         let t = p / self.half - v / self.half;
@@ -109,6 +117,7 @@ impl Track {
     /// Whether the middle angle `b` is within [`GIMBAL_LOCK_TOLERANCE`] of
     /// gimbal lock: an odd multiple of π/2 (Tait-Bryan) or a multiple of π
     /// (proper).
+    #[inline]
     fn locked(self, b: f64) -> bool {
         let lock = if self.proper { 0.0 } else { self.half / 2.0 };
         // `%` is exact; the distance to the nearest multiple of a half turn.
@@ -119,6 +128,7 @@ impl Track {
 
     /// `ρ` of the module doc at middle angle `b` (at gimbal lock): the sign
     /// of sin b (Tait-Bryan) or cos b (proper), times the parity factor.
+    #[inline]
     fn rho(self, b: f64) -> f64 {
         let turn = 2.0 * self.half;
         let mut r = b % turn;
@@ -139,6 +149,7 @@ impl Track {
     }
 
     /// The triple of `x`'s rotation closest to `p` (see [`nearest_euler`]).
+    #[inline]
     fn step(self, x: [f64; 3], p: [f64; 3]) -> [f64; 3] {
         let [a, b, c] = x;
         if self.locked(b) {
@@ -214,14 +225,18 @@ impl Track {
 /// let next = nearest_euler(zyx, [-179.0, 10.0, 20.0], [179.0, 10.0, 20.0], true).unwrap();
 /// assert_eq!(next, [181.0, 10.0, 20.0]);
 /// ```
+#[inline]
 pub fn nearest_euler(
     seq: EulerSequence,
     angles: [f64; 3],
     previous: [f64; 3],
     degrees: bool,
 ) -> Result<[f64; 3], Error> {
-    crate::error::ensure_finite("angles", &angles)?;
-    crate::error::ensure_finite("previous", &previous)?;
+    for (param, values) in [("angles", angles), ("previous", previous)] {
+        if values.iter().any(|v| !v.is_finite()) {
+            return Err(Error::NonFinite { param });
+        }
+    }
     Ok(Track::new(seq, degrees).step(angles, previous))
 }
 
@@ -279,6 +294,7 @@ pub fn nearest_euler(
 /// unwrap_euler("ZYX".parse().unwrap(), &mut yaw, true).unwrap();
 /// assert_eq!(yaw, [170.0, 0.0, 0.0, 185.0, 0.0, 0.0, 200.0, 0.0, 0.0]);
 /// ```
+#[inline]
 pub fn unwrap_euler(seq: EulerSequence, angles: &mut [f64], degrees: bool) -> Result<(), BatchError> {
     if angles.len() % 3 != 0 {
         return Err(BatchError {
