@@ -166,7 +166,7 @@ const INVALID: Opt = opt(
     OptionType::Invalid,
     "What an item that cannot be converted does: `'throw'` (default) stops with a RangeError naming the item; `'nan'` writes NaNs for it and goes on.",
 );
-const OUT: Opt = opt(
+pub(crate) const OUT: Opt = opt(
     "out",
     OptionType::Out,
     "Write the results here (exactly as many numbers as the results) instead of a new Float64Array.",

@@ -6,6 +6,7 @@
 pub mod align;
 pub mod convention_finder;
 pub mod davenport;
+pub mod euler_track;
 pub mod frames;
 pub mod interpolation;
 pub mod look;
@@ -14,7 +15,7 @@ pub mod mrp;
 pub mod presets;
 pub mod rotations;
 
-use super::tables::{opt, Opt, OptionSet, OptionType, DEGREES, SCALAR_FIRST};
+use super::tables::{opt, Opt, OptionSet, OptionType, DEGREES, OUT, SCALAR_FIRST};
 
 /// The toolkit's option sets, after the conversions' in
 /// [`super::tables::OPTION_SETS`] (rendered into the same JSON and
@@ -32,6 +33,23 @@ pub const OPTION_SETS: &[OptionSet] = &[
          (in radians per longest gap between keyframes, whatever the unit of time).",
     )],
 },
+    OptionSet {
+        name: "UnwrapEulerOptions",
+        doc: "Options of `unwrapEuler`.",
+        options: &[DEGREES, OUT],
+    },
+    OptionSet {
+        name: "RotationsEulerOptions",
+        doc: "Options of `Rotations.prototype.toEuler`.",
+        options: &[
+            DEGREES,
+            opt(
+                "continuous",
+                OptionType::Boolean,
+                "Unwrap the angles along the set as a motion track (`unwrapEuler`): each rotation's triple is the one closest to the one before, so that outer angles run on past ±180° and a Tait-Bryan middle angle past ±90°, instead of each rotation's canonical angles. Default false.",
+            ),
+        ],
+    },
     OptionSet {
     name: "DavenportArrayOptions",
     doc: "Options of `DavenportAxes.prototype.quaternionsFromAngles` and `anglesFromQuaternions`.",
