@@ -24,6 +24,8 @@ import './toolkit/options.js';
 /** @typedef {import('./rotkit_raw.js').DavenportArrayOptions} DavenportArrayOptions */
 /** @typedef {import('./toolkit/interpolation.js').Times} Times */
 /** @typedef {import('./rotkit_raw.js').SplineOptions} SplineOptions */
+/** @typedef {import('./rotkit_raw.js').UnwrapEulerOptions} UnwrapEulerOptions */
+/** @typedef {import('./rotkit_raw.js').RotationsEulerOptions} RotationsEulerOptions */
 /** @typedef {import('./rotkit_raw.js').LookAtOptions} LookAtOptions */
 /** @typedef {import('./rotkit_raw.js').LookAxesName} LookAxesName */
 /** @typedef {import('./rotkit_raw.js').SignedAxisName} SignedAxisName */
@@ -41,3 +43,4 @@ export { fromMrp, toMrp, pow } from './toolkit/mrp.js';
 export { alignVectors } from './toolkit/align.js';
 export { mean } from './toolkit/mean.js';
 export { findConventions, eulerSequences, isEulerSequence } from './toolkit/conventions.js';
+export { unwrapEuler } from './toolkit/tracks.js';

@@ -7,9 +7,11 @@ import { typedNumbers, convertChunks, withBuffers, notWhole } from '../buffers.j
 import { Rotation, composeRotations, applyRotations, randomQuaternions } from '../index.js';
 import { meanNamed } from './mean.js';
 import { numberList, arrayLength } from './lists.js';
+import { unwrapped } from './tracks.js';
 
 /** @typedef {import('../rotkit_raw.js').QuaternionOptions} QuaternionOptions */
 /** @typedef {import('../rotkit_raw.js').AngleOptions} AngleOptions */
+/** @typedef {import('../rotkit_raw.js').RotationsEulerOptions} RotationsEulerOptions */
 /** @typedef {import('../rotkit_raw.js').MatrixOptions} MatrixOptions */
 /** @typedef {import('../rotkit_raw.js').RandomOptions} RandomOptions */
 /** @typedef {import('../rotkit_raw.js').EulerSequenceName} EulerSequenceName */
@@ -528,18 +530,26 @@ export class Rotations {
    * Euler angles in sequence `seq`, 3 numbers each, with the ranges and
    * gimbal-lock rule of `Rotation.toEuler`; `gimbalLock[i]` is 1 where
    * rotation i is within 1e-7 rad of the lock (its third angle then 0).
+   * With `{ continuous: true }` the set is read as a motion track and the
+   * angles are unwrapped along it (`unwrapEuler` of them: the first
+   * rotation's canonical angles, then each rotation's triple closest to the
+   * one before, outer angles running on past ±180°, a Tait-Bryan middle
+   * angle past ±90°, and at gimbal lock, where `gimbalLock` is still 1, the
+   * third angle held instead of set to 0).
    * @example Rotations.identity(2).toEuler('ZYX') // → { angles: new Float64Array([0, 0, 0, 0, 0, 0]), gimbalLock: new Uint8Array([0, 0]) }
+   * @example Rotations.fromEuler('ZYX', new Float64Array([170, 0, 0, 190, 0, 0]), { degrees: true }).toEuler('ZYX', { degrees: true, continuous: true }).angles // → new Float64Array([170, 0, 0, 190, 0, 0])
    * @param {EulerSequenceName} seq
-   * @param {AngleOptions} [opts]
+   * @param {RotationsEulerOptions} [opts]
    * @returns {{ angles: Float64Array, gimbalLock: Uint8Array }}
    */
   toEuler(seq, opts) {
-    const o = opts === undefined ? NO_OPTIONS : options(opts, 'AngleOptions');
+    const o = opts === undefined ? NO_OPTIONS : options(opts, 'RotationsEulerOptions');
     const s = sequence(seq, 'seq');
     const q = Rotations.#quaternions(this, 'this');
     const gimbalLock = new Uint8Array(q.length / 4);
-    const angles = batch(q, q.length / 4, 'quaternion', 'euler', { seq: s, degrees: o.degrees }, 'this', gimbalLock);
-    return { angles, gimbalLock };
+    const degrees = o.degrees === true;
+    const angles = batch(q, q.length / 4, 'quaternion', 'euler', { seq: s, degrees }, 'this', gimbalLock);
+    return { angles: o.continuous === true ? unwrapped(s, angles, angles.length, degrees, angles) : angles, gimbalLock };
   }
 
   /**
