@@ -44,6 +44,7 @@ use std::f64::consts::PI;
 use crate::batch::BatchError;
 use crate::error::Error;
 use crate::euler::{EulerSequence, GIMBAL_LOCK_TOLERANCE};
+use crate::kernels;
 
 /// π − `PI`: `PI` plus this is π to about 1e-32, so that adding `k`
 /// half turns does not drift by `k` times `PI`'s rounding.
@@ -99,9 +100,9 @@ impl Track {
         // In half turns, divided first so that nothing overflows.
         let t = p / self.half - v / self.half;
         let k = if odd {
-            2.0 * ((t - 1.0) / 2.0).round() + 1.0
+            2.0 * ((t - 1.0) / 2.0).round_ties_even() + 1.0
         } else {
-            2.0 * (t / 2.0).round()
+            2.0 * (t / 2.0).round_ties_even()
         };
         if k == 0.0 {
             return v;
@@ -116,31 +117,22 @@ impl Track {
 
     /// Whether the middle angle `b` is within [`GIMBAL_LOCK_TOLERANCE`] of
     /// gimbal lock: an odd multiple of π/2 (Tait-Bryan) or a multiple of π
-    /// (proper).
+    /// (proper). In half turns from the nearest lock, which is exact enough
+    /// for any `b` with digits left for the band (|b| below about 1e8 rad).
     #[inline]
     fn locked(self, b: f64) -> bool {
-        let lock = if self.proper { 0.0 } else { self.half / 2.0 };
-        // `%` is exact; the distance to the nearest multiple of a half turn.
-        let r = ((b - lock) % self.half).abs();
-        let d = r.min(self.half - r);
-        d * self.to_radians <= GIMBAL_LOCK_TOLERANCE
+        let lock = if self.proper { 0.0 } else { 0.5 };
+        let t = b / self.half - lock;
+        (t - t.round_ties_even()).abs() * PI <= GIMBAL_LOCK_TOLERANCE
     }
 
     /// `ρ` of the module doc at middle angle `b` (at gimbal lock): the sign
-    /// of sin b (Tait-Bryan) or cos b (proper), times the parity factor.
+    /// of sin b (Tait-Bryan) or cos b (proper), times the parity factor;
+    /// both are ±1 there, far from where the sign changes.
     #[inline]
     fn rho(self, b: f64) -> f64 {
-        let turn = 2.0 * self.half;
-        let mut r = b % turn;
-        if r < 0.0 {
-            r += turn;
-        }
-        // r in [0, 2π): at the lock, far from where the sign changes.
-        let positive = if self.proper {
-            r < self.half / 2.0 || r > 1.5 * self.half
-        } else {
-            r < self.half
-        };
+        let (sin, cos) = kernels::sin_cos_f64(b * self.to_radians);
+        let positive = if self.proper { cos > 0.0 } else { sin > 0.0 };
         if positive {
             self.parity
         } else {
