@@ -24,10 +24,11 @@
 // a Batch held for good named: +0.6 KB, 48,745 → 49,394 bytes; since, another realm's Uint8Array told
 // from tampering (Jest), refusals' own `item`, required options by index and pow's refusal past
 // |t|·θ = 2^51 were paid for by dependencies' source paths remapped to /crates/…: 49,393), and to 48.5 KB
-// for a false refusal, a leak and two silent slips (out and gimbalLock on two SharedArrayBuffers told
-// apart by a byte written through one, +62; Batch.free() releasing at once by detaching views, where a
-// synchronous loop ran out of wasm memory, +27; angleTo's degrees, +3; control characters escaped in
-// messages, +23; less Quaternion::exp and the sequence parser rewritten, −19: 49,489). The rest of the toolkit is the second
+// for a false refusal, a leak and two silent slips (out, gimbalLock and a shared input on two
+// SharedArrayBuffers told apart by a byte written through one, +69; Batch.free() releasing at once by
+// detaching views, where a synchronous loop ran out of wasm memory, +36; angleTo's degrees, +3; what
+// would not show in messages escaped (controls, bidi overrides, zero widths), +80; less
+// Quaternion::exp and the sequence parser rewritten, −19: 49,562). The rest of the toolkit is the second
 // entry, rotkit/toolkit, over its own wasm: its size is printed here, and
 // the README says what it costs. The size is deterministic: any growth of
 // the conversions past the line fails here.
