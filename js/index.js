@@ -1376,11 +1376,10 @@ export function convert(input, opts) {
  * Rotates many 3-vectors: `vectors` (3 numbers each) by `quaternions` (4
  * each, `[w, x, y, z]` with `scalarFirst`, normalized as
  * `Rotation.fromQuaternion` does). One quaternion rotates every vector
- * (zero vectors included); otherwise there must be as many quaternions as
- * vectors, quaternion i turning vector i. Many quaternions against one
- * vector is refused (rotkit/toolkit's `Rotations.apply` broadcasts that
- * way). Returns a new Float64Array of 3 numbers per vector, or fills
- * `opts.out`.
+ * (zero vectors included), and one vector is rotated by every quaternion
+ * (as SciPy's `Rotation.apply` broadcasts); otherwise there must be as many
+ * quaternions as vectors, quaternion i turning vector i. Returns a new
+ * Float64Array of 3 numbers per result, or fills `opts.out`.
  *
  * Throws `TypeError` unless both are Float64Arrays or Float32Arrays (or
  * for a bad option), `RangeError` for a length that is not whole items,
@@ -1393,7 +1392,8 @@ export function convert(input, opts) {
  * const quarter = new Float64Array([0, 0, Math.SQRT1_2, Math.SQRT1_2]); // 90° about z
  * applyRotations(quarter, new Float64Array([1, 0, 0, 0, 1, 0])) // → new Float64Array([0, 1, 0, -1, 0, 0])
  * applyRotations(new Float64Array([0, 0, 0, 1, ...quarter]), new Float64Array([1, 0, 0, 1, 0, 0])) // → new Float64Array([1, 0, 0, 0, 1, 0])
- * applyRotations(new Float64Array([0, 0, 0, 1, ...quarter]), new Float64Array([1, 0, 0])) // → throws RangeError: quaternions: length must be 4, got 8
+ * applyRotations(new Float64Array([0, 0, 0, 1, ...quarter]), new Float64Array([1, 0, 0])) // → new Float64Array([1, 0, 0, 0, 1, 0])
+ * applyRotations(new Float64Array([0, 0, 0, 1, ...quarter]), new Float64Array([1, 0, 0, 0, 1, 0, 0, 0, 1])) // → throws RangeError: quaternions: length must be 12, got 8
  * @param {Float64Array | Float32Array} quaternions
  * @param {Float64Array | Float32Array} vectors
  * @param {ComposeOptions} [opts]
@@ -1405,8 +1405,10 @@ export function applyRotations(quaternions, vectors, opts) {
   const nv = typedNumbers(vectors, 'vectors').length;
   if (nq % 4 !== 0) throw notWhole('quaternions', nq, 4);
   if (nv % 3 !== 0) throw notWhole('vectors', nv, 3);
-  const out = outOption(o.out, nv, 'opts.out');
-  return withBuffers([quaternions, vectors], [nq, nv], nv, out, undefined, 0, 'applyRotations', (b) =>
+  // One vector is rotated by every quaternion.
+  const n = nv === 3 ? 3 * (nq / 4) : nv;
+  const out = outOption(o.out, n, 'opts.out');
+  return withBuffers([quaternions, vectors], [nq, nv], n, out, undefined, 0, 'applyRotations', (b) =>
     b.apply_rotations(nq, o.scalarFirst === true, o.invalid === true),
   { quaternions: 'q', vectors: 'v' });
 }

@@ -921,13 +921,15 @@ pub fn rotation_magnitudes(
 }
 
 /// Rotates each 3-vector of `vectors` by the quaternion at the same index
-/// of `quaternions` (or by its only quaternion, if it holds one), writing
-/// `output`.
+/// of `quaternions`, writing `output`; where either holds a single item,
+/// it is paired with every item of the other (one quaternion rotates every
+/// vector; one vector is rotated by every quaternion, as SciPy's
+/// `Rotation.apply` broadcasts), zero items included.
 ///
 /// # Errors
-/// [`Error::Length`] as in [`convert`] (`quaternions` must hold 1 or as
-/// many items as `vectors`); a zero or non-finite quaternion or a
-/// non-finite vector at `index` (unless `invalid_as_nan`).
+/// [`Error::Length`] as in [`convert`] (different counts, neither 1, name
+/// `quaternions`); a zero or non-finite quaternion or a non-finite vector
+/// at `index` (unless `invalid_as_nan`).
 ///
 /// # Examples
 ///
@@ -943,6 +945,10 @@ pub fn rotation_magnitudes(
 /// let qs = [0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0];
 /// apply_rotations(&qs, &v, &mut out, BatchOptions::default()).unwrap();
 /// assert_eq!(out, [1.0, 0.0, 0.0, 0.0, -2.0, -3.0]);
+/// // Both quaternions on one vector.
+/// let mut two = [0.0; 6];
+/// apply_rotations(&qs, &[0.0, 2.0, 3.0], &mut two, BatchOptions::default()).unwrap();
+/// assert_eq!(two, [0.0, 2.0, 3.0, 0.0, -2.0, -3.0]);
 /// ```
 pub fn apply_rotations(
     quaternions: &[f64],
@@ -951,17 +957,21 @@ pub fn apply_rotations(
     opts: BatchOptions,
 ) -> Result<(), BatchError> {
     let nq = items(quaternions, 4, "quaternions")?;
-    let n = items(vectors, 3, "vectors")?;
+    let nv = items(vectors, 3, "vectors")?;
+    let n = if nv == 1 { nq } else { nv };
     // In numbers, as the message's "length" is everywhere.
-    if nq != 1 {
+    if nq != 1 && nv != 1 {
         fits(quaternions.len(), 4 * n, "quaternions")?;
     }
     fits(output.len(), 3 * n, "out")?;
-    let q_at = |i: usize| if nq == 1 { 0 } else { i };
+    let at = |count: usize, i: usize| if count == 1 { 0 } else { i };
     for i in 0..n {
-        let result = Rotation::from_quaternion(read(quaternions, 4 * q_at(i)), opts.scalar_first)
+        let result = Rotation::from_quaternion(read(quaternions, 4 * at(nq, i)), opts.scalar_first)
             .map_err(|e| e.renamed("quaternions"))
-            .and_then(|r| r.apply(read(vectors, 3 * i)).map_err(|e| e.renamed("vectors")));
+            .and_then(|r| {
+                r.apply(read(vectors, 3 * at(nv, i)))
+                    .map_err(|e| e.renamed("vectors"))
+            });
         match result {
             Ok(v) => write(output, 3 * i, &v),
             Err(error) if !opts.invalid_as_nan => return Err(BatchError { index: i, error }),

@@ -184,6 +184,18 @@ test('applyRotations and composeRotations match Rotation.apply and multiply', ()
     for (let k = 0; k < 3; k++) assert.ok(Math.abs(rotated[3 * i + k] - want[k]) < 1e-14);
     assert.ok(rot(composed, i).angleTo(rot(q, i).multiply(rot(q, 0))) <= 1e-15);
   }
+  // One vector rotated by every quaternion (SciPy broadcasts so; it was refused), bit for bit
+  // Rotation.apply, as are one quaternion against zero vectors and zero quaternions against one.
+  const one = v.subarray(3, 6);
+  const each = applyRotations(q, one);
+  assert.equal(each.length, 30);
+  for (let i = 0; i < 10; i++) assert.deepEqual(Array.from(each.subarray(3 * i, 3 * i + 3)), rot(q, i).apply(one));
+  assert.equal(applyRotations(new Float64Array(0), one).length, 0);
+  assert.equal(applyRotations(q.subarray(0, 4), new Float64Array(0)).length, 0);
+  assert.throws(() => applyRotations(q.subarray(0, 8), v.subarray(0, 9)), /^RangeError: quaternions: length must be 12, got 8/);
+  const out = new Float64Array(30);
+  assert.equal(applyRotations(q, one, { out }), out);
+  assert.deepEqual(Array.from(out), Array.from(each));
 });
 
 test('Batch: zero-copy views, partial runs, capacity 1 as the single-call path', () => {

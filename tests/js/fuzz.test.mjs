@@ -944,14 +944,17 @@ const OPS = [
       if (!(out instanceof Float64Array)) return `applyRotations: result ${describe(out)}`;
       const vin = listValues(a[1]);
       if (vin.length % 3 !== 0) return `applyRotations: accepted ${vin.length} vector numbers`;
-      if (out.length !== vin.length) return `applyRotations: output length ${out.length}, expected ${vin.length}`;
+      // One vector is rotated by every quaternion.
+      const one = vin.length === 3;
+      const expected = one ? 3 * (listValues(a[0]).length / 4) : vin.length;
+      if (out.length !== expected) return `applyRotations: output length ${out.length}, expected ${expected}`;
       if (a[2]?.out !== undefined && out !== a[2].out) return 'applyRotations: did not return opts.out';
-      // (With no vectors the quaternions are not used at all.)
+      // (With no results the other side is not used at all.)
       if (!nan && out.length && (hasNonFinite(a[0]) || hasNonFinite(a[1]))) return nonFiniteAccepted('applyRotations');
       for (let i = 0; i < out.length / 3; i++) {
         const item = Array.from(out.subarray(3 * i, 3 * i + 3));
         if (nan && item.every(Number.isNaN)) continue;
-        const p = rotatedVectorProblem(item, vin.slice(3 * i, 3 * i + 3), `applyRotations item ${i}`);
+        const p = rotatedVectorProblem(item, one ? vin : vin.slice(3 * i, 3 * i + 3), `applyRotations item ${i}`);
         if (p) return p;
       }
       return null;
