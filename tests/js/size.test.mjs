@@ -28,7 +28,8 @@
 // SharedArrayBuffers told apart by a byte written through one, +69; Batch.free() releasing at once by
 // detaching views, where a synchronous loop ran out of wasm memory, +36; angleTo's degrees, +3; what
 // would not show in messages escaped (controls, bidi overrides, zero widths), +80; less
-// Quaternion::exp and the sequence parser rewritten, −19: 49,562). The rest of the toolkit is the second
+// Quaternion::exp and the sequence parser rewritten, −19: 49,562; then applyRotations broadcasting one
+// vector over many quaternions, +25: 49,587). The rest of the toolkit is the second
 // entry, rotkit/toolkit, over its own wasm: its size is printed here, and
 // the README says what it costs. The size is deterministic: any growth of
 // the conversions past the line fails here.
