@@ -50,6 +50,10 @@ use crate::kernels;
 /// half turns does not drift by `k` times `PI`'s rounding.
 const PI_LO: f64 = 1.2246467991473532e-16;
 
+/// How far an angle is unwrapped: 2²² half turns (1.3e7 rad, 7.5e8°),
+/// below which an f64 holds it to 2⁻³⁰ of a half turn (3e-9 rad).
+const MOST_HALF_TURNS: f64 = 4_194_304.0;
+
 /// What one step needs to know about the sequence and the unit.
 #[derive(Clone, Copy)]
 struct Track {
@@ -94,7 +98,9 @@ impl Track {
 
     /// `v` plus the whole number of half turns `k`, odd where `odd`, that
     /// brings it closest to `p`; `v` itself where `k` is 0, and where the
-    /// sum would overflow (angles beyond 1e307, which have no digits left).
+    /// sum would reach [`MOST_HALF_TURNS`] half turns, where an f64 no
+    /// longer holds the angle to 2⁻³⁰ of a half turn (next to a previous
+    /// angle of 1e17 rad, 5 rad came out 2.76 rad off).
     #[inline]
     fn near(self, v: f64, p: f64, odd: bool) -> f64 {
         // In half turns, divided first so that nothing overflows.
@@ -108,7 +114,7 @@ impl Track {
             return v;
         }
         let out = v + k * self.half + k * self.half_lo;
-        if out.is_finite() {
+        if out.abs() < MOST_HALF_TURNS * self.half {
             out
         } else {
             v
@@ -118,12 +124,15 @@ impl Track {
     /// Whether the middle angle `b` is within [`GIMBAL_LOCK_TOLERANCE`] of
     /// gimbal lock: an odd multiple of π/2 (Tait-Bryan) or a multiple of π
     /// (proper). In half turns from the nearest lock, which is exact enough
-    /// for any `b` with digits left for the band (|b| below about 1e8 rad).
+    /// for any `b` with digits left for the band (|b| below about 1e8 rad),
+    /// and a few ulps wider than the band: [`crate::to_euler`] decides on
+    /// the distance before `b` is rounded, so at its −90° edge it flagged
+    /// frames this test, 5e-17 narrower there, did not hold.
     #[inline]
     fn locked(self, b: f64) -> bool {
         let lock = if self.proper { 0.0 } else { 0.5 };
         let t = b / self.half - lock;
-        (t - t.round_ties_even()).abs() * PI <= GIMBAL_LOCK_TOLERANCE
+        (t - t.round_ties_even()).abs() * PI <= GIMBAL_LOCK_TOLERANCE * (1.0 + 1e-8)
     }
 
     /// `ρ` of the module doc at middle angle `b` (at gimbal lock): the sign
@@ -202,8 +211,10 @@ impl Track {
 /// Elsewhere the result is `angles`' rotation to rounding: each angle is
 /// changed only by adding a whole number of half turns (π in two parts, so
 /// many turns do not drift; 180 exactly in degrees), and left as it is,
-/// bit for bit, where that number is 0. Angles beyond about 1e307 are left
-/// as they are.
+/// bit for bit, where that number is 0. An angle is not moved to 2²² half
+/// turns or beyond (1.3e7 rad, 7.5e8°: an f64 would hold it to less than
+/// 2⁻³⁰ of a half turn), so a track past that restarts from its input's
+/// angles.
 ///
 /// # Errors
 /// [`Error::NonFinite`] naming `angles` or `previous`.

@@ -506,3 +506,41 @@ fn refusals_zero_and_one_frames() {
     let y = nearest_euler(zyx, [-1.7e308, 0.1, 1.7e308], [1.7e308, 0.2, -1.7e308], false).unwrap();
     assert!(y.iter().all(|v| v.is_finite()));
 }
+
+#[test]
+fn frames_to_euler_flags_at_the_band_edge_are_held() {
+    // At the −90° edge, to_euler decides on the distance before the middle
+    // angle is rounded: frames it flagged, 5e-17 inside the band as it
+    // measured, were not held here (the third angle jumped to 0).
+    let mut rng = Rng(0x5eed_ed9e);
+    let mut missed = 0;
+    for seq in EulerSequence::all().filter(|s| !s.is_proper()) {
+        for _ in 0..2000 {
+            let b = -FRAC_PI_2 + GIMBAL_LOCK_TOLERANCE + rng.uniform(-2e-16, 2e-16);
+            let r = from_euler(seq, [0.5, b, 0.301]).unwrap();
+            let e = to_euler(r, seq);
+            if !e.gimbal_lock {
+                continue;
+            }
+            let out = nearest_euler(seq, e.angles, [0.5, b, 0.301], false).unwrap();
+            if out[2] != 0.301 {
+                missed += 1;
+            }
+        }
+    }
+    assert_eq!(missed, 0, "frames to_euler flags but the track does not hold");
+}
+
+#[test]
+fn an_angle_is_not_moved_where_an_f64_no_longer_holds_its_rotation() {
+    // Next to a previous angle of 1e17 rad, 5 rad came out as 1e17 (2.76 rad
+    // off); 1e20° as 1e20 (280° where 5° was meant). Below 2^22 half turns it
+    // still runs on.
+    let zyx: EulerSequence = "ZYX".parse().unwrap();
+    for (previous, degrees) in [(1e17, false), (1e12, false), (1e20, true), (1.797e308, true)] {
+        let out = nearest_euler(zyx, [5.0, 0.0, 0.0], [previous, 0.0, 0.0], degrees).unwrap();
+        assert_eq!(out, [5.0, 0.0, 0.0], "next to {previous}");
+    }
+    let out = nearest_euler(zyx, [5.0, 0.0, 0.0], [4e6 * PI, 0.0, 0.0], false).unwrap();
+    assert!(angle_between(rot(zyx, out, false), rot(zyx, [5.0, 0.0, 0.0], false)) < 3e-9 && out[0] > 1e7);
+}

@@ -50,8 +50,13 @@ export function unwrapped(seq, array, len, degrees, out) {
  * whole turns on each angle and the other solution (`a + 180°, 180° − b,
  * c + 180°` for Tait-Bryan sequences, `a + 180°, −b, c + 180°` for proper
  * ones), so every frame keeps its rotation to rounding, and an angle that
- * needs no change keeps its bits. The first frame is kept as given (to start
- * on the other solution, give it so); zero or one frame is returned as is.
+ * needs no change keeps its bits, and no angle is moved to 2²² half turns
+ * (7.5e8°, 1.3e7 rad) or past, where an f64 no longer holds it to 3e-9 rad
+ * (the track restarts from the input's angles there). The first frame is
+ * kept as given (to start on the other solution, give it so); zero or one
+ * frame is returned as is. One track per call: a BVH's frame-major
+ * channels, joint after joint in each frame, are split into one per joint
+ * first.
  *
  * Where the middle angle is within 1e-7 rad of gimbal lock (as `toEuler`
  * flags it), only a combination of the outer angles is determined: the
@@ -63,7 +68,8 @@ export function unwrapped(seq, array, len, degrees, out) {
  * A long track can be unwrapped in pieces: start each piece with the last
  * frame of the one before, as returned. `opts.out`, a Float64Array of the
  * same length, receives the result instead of a new array; it may be
- * `angles` itself (nothing is written there if the call throws). Blender's
+ * `angles` itself where that is a Float64Array (nothing is written there if
+ * the call throws). Blender's
  * `Euler.make_compatible` only adds whole turns; its
  * `Quaternion.to_euler(order, compat)` also tries the other solution (in
  * float32, the closer by the sum of absolute differences); neither holds
