@@ -402,16 +402,11 @@ const fn render_json(out: &mut [u8]) -> usize {
         s += 1;
     }
     at = put(out, at, "],\"messages\":[");
-    let mut m = 0;
-    let mut first = true;
+    let mut m = built_message(0);
     while m < MESSAGES.len() {
         let msg = MESSAGES[m];
-        m += 1;
-        if msg.toolkit && !cfg!(feature = "toolkit") {
-            continue;
-        }
-        at = put(out, at, if first { "[" } else { ",[" });
-        first = false;
+        at = put(out, at, if m == built_message(0) { "[" } else { ",[" });
+        m = built_message(m + 1);
         at = put_json(out, at, msg.id);
         at = put(out, at, ",");
         at = put_json(out, at, msg.class.name());
@@ -420,6 +415,15 @@ const fn render_json(out: &mut [u8]) -> usize {
         at = put(out, at, "]");
     }
     put(out, at, "]}")
+}
+
+/// The index of the first of [`MESSAGES`] at or after `m` that this build
+/// has (the conversions' leaves the toolkit's out), or its length.
+const fn built_message(mut m: usize) -> usize {
+    while m < MESSAGES.len() && MESSAGES[m].toolkit && !cfg!(feature = "toolkit") {
+        m += 1;
+    }
+    m
 }
 
 /// The tables as TypeScript declarations; returns their length in bytes.
@@ -448,16 +452,10 @@ const fn render(out: &mut [u8]) -> usize {
         at,
         ";\n/** The ids of the core's messages, what an error it refuses with gives as its `kind`. */\nexport type ErrorKind =",
     );
-    let mut m = 0;
-    let mut first = true;
+    let mut m = built_message(0);
     while m < MESSAGES.len() {
-        let msg = MESSAGES[m];
-        m += 1;
-        if msg.toolkit && !cfg!(feature = "toolkit") {
-            continue;
-        }
-        at = put_literal(out, at, first, msg.id);
-        first = false;
+        at = put_literal(out, at, m == built_message(0), MESSAGES[m].id);
+        m = built_message(m + 1);
     }
     at = put(out, at, ";\n");
     let mut s = 0;
