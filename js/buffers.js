@@ -101,13 +101,15 @@ export function conversion(o, param) {
 
 /**
  * `v`, a Float64Array or Float32Array, and its real length (an object: an
- * array destructured would go through an iterator a page may replace).
- * @param {unknown} v @param {string} param
+ * array destructured would go through an iterator a page may replace); for
+ * anything else the TypeError `id` names `param` (the toolkit's readers that
+ * also take arrays say so in theirs).
+ * @param {unknown} v @param {string} param @param {string} [id]
  * @returns {{ array: Float64Array | Float32Array, length: number }}
  */
-export function typedNumbers(v, param) {
+export function typedNumbers(v, param, id = 'typedArray') {
   const kind = typedKind(v);
-  if (kind !== 'Float64Array' && kind !== 'Float32Array') throw raise('typedArray', { param, got: typeName(v) });
+  if (kind !== 'Float64Array' && kind !== 'Float32Array') throw raise(id, { param, got: typeName(v) });
   const array = /** @type {Float64Array | Float32Array} */ (v);
   return { array, length: realLength(array, param) };
 }

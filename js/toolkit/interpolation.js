@@ -5,9 +5,9 @@
 // garbage-collected. Times are read once into a Float64Array of our own
 // before any raw call, so no getter of the caller's runs while wasm works.
 
-import { raw, number, readInto, options, NO_OPTIONS, raise, refusal, ok, outArea, reading, typedKind, typedSet, typedSubarray, typeName, realLength, instanceError, ownClass, rotationParts, INSPECT, DISPOSE, INTERNAL, freeRaw } from '../arguments.js';
-import { allocate, chunks, CHUNK } from '../buffers.js';
-import { arrayLength } from './lists.js';
+import { raw, number, options, NO_OPTIONS, raise, refusal, ok, outArea, reading, typedSet, typedSubarray, instanceError, ownClass, rotationParts, INSPECT, DISPOSE, INTERNAL, freeRaw } from '../arguments.js';
+import { allocate, chunks, CHUNK, typedNumbers } from '../buffers.js';
+import { numberList } from './lists.js';
 import { Rotations, rotationsParts, quaternionsOfList, bitsHash } from './rotations.js';
 
 /** @typedef {import('../rotkit_raw.js').SplineOptions} SplineOptions */
@@ -49,22 +49,12 @@ function intactBase(C, cls, r) {
  */
 function timeList(v, param, id = 'timeList') {
   return reading(param, () => {
-    let n;
-    if (Array.isArray(v)) {
-      n = arrayLength(v, param, MAX_TIMES);
-    } else {
-      const kind = typedKind(v);
-      if (kind !== 'Float64Array' && kind !== 'Float32Array') throw raise(id, { param, got: typeName(v) });
-      n = realLength(/** @type {Float64Array | Float32Array} */ (v), param);
-      if (n > MAX_TIMES) throw raise('wholeNumber', { param: `${param}.length`, max: MAX_TIMES, got: n });
-    }
-    const out = new Float64Array(n);
-    if (!Array.isArray(v)) {
-      // The real contents, whatever `length` or elements the array claims.
-      typedSet(out, /** @type {Float64Array | Float32Array} */ (v));
-      return out;
-    }
-    readInto(v, n, param, out, 0);
+    if (Array.isArray(v)) return numberList(v, param, MAX_TIMES);
+    const { array, length } = typedNumbers(v, param, id);
+    if (length > MAX_TIMES) throw raise('wholeNumber', { param: `${param}.length`, max: MAX_TIMES, got: length });
+    // The real contents, whatever `length` or elements the array claims.
+    const out = new Float64Array(length);
+    typedSet(out, array);
     return out;
   });
 }

@@ -60,13 +60,13 @@ export function weightsOf(w, param) {
 }
 
 /**
- * The numbers of the array `list` in a new Float64Array, its length and
- * each element read once, by index (no iterator a page could have
- * replaced), each checked to be a number.
- * @param {unknown[]} list @param {string} param @returns {Float64Array}
+ * The numbers of the array `list` in a new Float64Array, its length (at
+ * most `max`) and each element read once, by index (no iterator a page
+ * could have replaced), each checked to be a number.
+ * @param {unknown[]} list @param {string} param @param {number} [max] @returns {Float64Array}
  */
-export function numberList(list, param) {
-  const n = arrayLength(list, param);
+export function numberList(list, param, max) {
+  const n = arrayLength(list, param, max);
   const out = newNumbers(n, param);
   readInto(list, n, param, out, 0);
   return out;

@@ -2,7 +2,7 @@
 // Blender and Maya call it), over src/euler_track.rs: each frame rewritten
 // as the triple of the same rotation closest to the frame before.
 
-import { options, NO_OPTIONS, sequence, raise, reading, typedKind, typeName } from '../arguments.js';
+import { options, NO_OPTIONS, sequence, reading } from '../arguments.js';
 import { typedNumbers, notWhole, outOption, withBuffers } from '../buffers.js';
 import { numberList } from './lists.js';
 
@@ -20,9 +20,7 @@ function numbersOf(v, param) {
     const array = reading(param, () => numberList(/** @type {unknown[]} */ (v), param));
     return { array, length: array.length };
   }
-  const kind = typedKind(v);
-  if (kind !== 'Float64Array' && kind !== 'Float32Array') throw raise('timeList', { param, got: typeName(v) });
-  return typedNumbers(v, param);
+  return typedNumbers(v, param, 'timeList');
 }
 
 /**
