@@ -78,11 +78,7 @@ fn the_other_solution_and_whole_turns_are_the_same_rotation() {
     let mut worst = 0.0f64;
     for seq in EulerSequence::all() {
         for _ in 0..500 {
-            let [a, b, c] = [
-                rng.uniform(-4.0, 4.0),
-                rng.uniform(-4.0, 4.0),
-                rng.uniform(-4.0, 4.0),
-            ];
+            let [a, b, c] = [(); 3].map(|()| rng.uniform(-4.0, 4.0));
             let r = from_euler(seq, [a, b, c]).unwrap();
             let other = if seq.is_proper() { -b } else { PI - b };
             let flipped = from_euler(seq, [a + PI, other, c + PI]).unwrap();
@@ -115,11 +111,7 @@ fn at_gimbal_lock_only_a_plus_rho_c_is_determined() {
                 parity(seq) * b.sin().signum() * if seq.is_intrinsic() { 1.0 } else { -1.0 }
             };
             for _ in 0..50 {
-                let [a, c, d] = [
-                    rng.uniform(-4.0, 4.0),
-                    rng.uniform(-4.0, 4.0),
-                    rng.uniform(-4.0, 4.0),
-                ];
+                let [a, c, d] = [(); 3].map(|()| rng.uniform(-4.0, 4.0));
                 let r = from_euler(seq, [a, b, c]).unwrap();
                 let moved = from_euler(seq, [a + rho * d, b, c - d]).unwrap();
                 assert!(
